@@ -1,0 +1,234 @@
+"""Command line: ``orthoglide-cas SUBCOMMAND ...`` (also ``python -m orthoglide_cas``).
+
+Bad input — a non-number, a point outside the workspace, a trajectory through a singularity —
+prints one line on stderr naming the problem and exits with status 2; never a traceback.
+
+Other modules add subcommands by appending ``"module:function"`` to :data:`EXTENSIONS`; the
+function receives the ``subparsers`` object and registers its parsers with ``func=`` handlers
+that return an exit status.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import math
+import sys
+
+import numpy as np
+
+from . import __version__
+from .exceptions import InputError, OrthoglideError
+
+__all__ = ["main", "build_parser", "number", "EXTENSIONS"]
+
+#: ``"module:function"`` entries that register further subcommands.
+EXTENSIONS: list[str] = []
+
+PAPER_CONVENTION_HELP = (
+    "Errors are reported in the paper's Table 2 convention: 1e3 x the output of Eq. 15 with the "
+    "k's as printed applied to joint rates in mm/s and mm/s^2, labelled mm."
+)
+
+
+class _Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line on stderr and exit status 2."""
+
+    def error(self, message: str):  # noqa: D401 - argparse API
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def number(text: str) -> float:
+    """A finite float from the command line.
+
+    Examples
+    --------
+    >>> number("1.5")
+    1.5
+    >>> number("nan")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: not a finite number: 'nan'
+    """
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
+    return value
+
+
+def _count(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if value < 2:
+        raise argparse.ArgumentTypeError(f"need at least 2 samples, got {value}")
+    return value
+
+
+def _dump(obj) -> str:
+    def default(o):
+        if isinstance(o, np.ndarray):
+            return o.tolist()
+        if isinstance(o, np.generic):
+            return o.item()
+        raise TypeError(type(o).__name__)
+
+    return json.dumps(obj, indent=2, default=default)
+
+
+def _cmd_reproduce(args) -> int:
+    from .report import reproduce
+
+    reproduce(args.out, samples=args.samples, argv=["orthoglide-cas", *sys.argv[1:]])
+    return 0
+
+
+def _cmd_errors(args) -> int:
+    from .errors import ErrorModel, trajectory_errors
+    from .trajectory import Circle, joint_motion
+
+    circle = Circle(tuple(args.center), args.radius, args.plane, args.duration)
+    model = ErrorModel(*args.k)
+    motion = joint_motion(circle, samples=args.samples, mode=args.mode)
+    res = trajectory_errors(motion, model)
+    if args.json:
+        print(_dump(res.as_dict()))
+        return 0
+    print(f"{circle.label}, {args.samples} samples, mode {args.mode}")
+    print(PAPER_CONVENTION_HELP)
+    print(f"{'axis':>4} {'max (mm)':>10} {'mean (mm)':>10} {'worst-case max':>15}")
+    for i, axis in enumerate("xyz"):
+        print(f"{axis:>4} {res.max_mm[i]:10.4f} {res.mean_mm[i]:10.4f} "
+              f"{res.worst_case.max_abs[i]:15.4f}")
+    lim = res.limits
+    for i in range(3):
+        print(f"joint {i + 1}: peak |rho'| = {lim.peak_velocity[i]:8.2f} mm/s "
+              f"(limit {lim.max_velocity:g}), peak |rho''| = {lim.peak_acceleration[i]:9.2f} "
+              f"mm/s^2 (limit {lim.max_acceleration:g})")
+    print("actuator limits respected" if lim.ok else "ACTUATOR LIMITS EXCEEDED")
+    return 0
+
+
+def _cmd_ikp(args) -> int:
+    from .kinematics import WORKING_MODES, ikp, mode_string
+
+    X = np.array([args.x, args.y, args.z])
+    modes = [args.mode] if args.mode else [mode_string(m) for m in WORKING_MODES]
+    sols = {m: ikp(X, m).tolist() for m in modes}
+    if args.json:
+        print(_dump({"X": X.tolist(), "solutions": sols, "default_mode": "+++"}))
+        return 0
+    for m, rho in sols.items():
+        mark = "  (default)" if m == "+++" else ""
+        print(f"{m}  rho = [{rho[0]:.9g}, {rho[1]:.9g}, {rho[2]:.9g}]{mark}")
+    return 0
+
+
+def _cmd_dkp(args) -> int:
+    from .kinematics import DEFAULT_ASSEMBLY, dkp_all
+
+    rho = np.array([args.rho1, args.rho2, args.rho3])
+    sols = {a: X.tolist() for a, X in dkp_all(rho).items()}
+    if args.json:
+        print(_dump({
+            "rho": rho.tolist(),
+            "solutions": [{"assembly": a, "sign_det_A": a, "X": X,
+                           "default": a == DEFAULT_ASSEMBLY} for a, X in sols.items()],
+        }))
+        return 0
+    for a, X in sols.items():
+        mark = "  (default)" if a == DEFAULT_ASSEMBLY else ""
+        print(f"det(A) {'<' if a < 0 else '>'} 0  X = [{X[0]:.9g}, {X[1]:.9g}, {X[2]:.9g}]{mark}")
+    return 0
+
+
+def _mode(text: str) -> str:
+    from .kinematics import parse_mode
+
+    try:
+        parse_mode(text)
+    except InputError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+    return text
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The full argument parser, extensions included.
+
+    Examples
+    --------
+    >>> build_parser().parse_args(["ikp", "0", "0", "0"]).mode is None
+    True
+    """
+    parser = _Parser(prog="orthoglide-cas", description=__doc__.split("\n")[0],
+                     epilog=PAPER_CONVENTION_HELP)
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    p = sub.add_parser("reproduce", help="recompute the paper's results into a folder",
+                       description="Table 2 for T1..T5 (and whatever later stages add). "
+                       + PAPER_CONVENTION_HELP)
+    p.add_argument("--out", default="results", help="output folder (default: results/)")
+    p.add_argument("--samples", type=_count, default=2001,
+                   help="uniform samples per trajectory (default 2001, converged)")
+    p.set_defaults(func=_cmd_reproduce)
+
+    p = sub.add_parser("errors", help="projected error statistics of any circle",
+                       description=PAPER_CONVENTION_HELP)
+    p.add_argument("--center", nargs=3, type=number, required=True, metavar=("CX", "CY", "CZ"))
+    p.add_argument("--radius", type=number, default=40.0, help="mm (default 40)")
+    p.add_argument("--duration", type=number, default=1.0, help="s (default 1)")
+    p.add_argument("--plane", choices=("xy", "yz", "zx"), default="xy")
+    p.add_argument("--k", nargs=3, type=number, default=(4e-5, 5e-7, 2.4e-7),
+                   metavar=("K1", "K2", "K3"), help="error-model constants (default Eq. 13)")
+    p.add_argument("--samples", type=_count, default=2001)
+    p.add_argument("--mode", type=_mode, default="+++", help="working mode (default +++)")
+    p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    p.set_defaults(func=_cmd_errors)
+
+    p = sub.add_parser("ikp", help="inverse kinematics (all 8 working modes or one)")
+    for name in ("x", "y", "z"):
+        p.add_argument(name, type=number, help=f"{name} (mm)")
+    p.add_argument("--mode", type=_mode, default=None, help="one working mode, e.g. +-+")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_cmd_ikp)
+
+    p = sub.add_parser("dkp", help="direct kinematics (both assembly modes)")
+    for name in ("rho1", "rho2", "rho3"):
+        p.add_argument(name, type=number, help=f"{name} (mm)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_cmd_dkp)
+
+    for entry in EXTENSIONS:
+        module, func = entry.split(":")
+        getattr(importlib.import_module(module), func)(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point; returns the exit status.
+
+    Examples
+    --------
+    >>> main(["ikp", "0", "0", "0", "--mode", "+++"])
+    +++  rho = [310, 310, 310]  (default)
+    0
+    """
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except OrthoglideError as exc:
+        print(f"orthoglide-cas {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

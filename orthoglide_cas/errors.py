@@ -1,0 +1,295 @@
+"""The joint-error model (Eq. 12), its projection into the workspace (Eq. 15), statistics.
+
+Units and the paper's convention
+--------------------------------
+The model ``Δρ_i = k1 + k2 ρ̇_i + k3 ρ̈_i`` is evaluated with ρ̇ in mm/s and ρ̈ in mm/s² and the
+constants of Eq. 13 as printed (``k1 = 4e-5``, ``k2 = 5e-7``, ``k3 = 2.4e-7``).  The paper's
+Table 2 then reports **10³ × Eq. 15's output, labelled mm** — i.e. it reads the model's output
+as metres.  :data:`PAPER_SCALE` is that factor; every ``*_mm`` value in this package that is
+compared with Table 2 is ``PAPER_SCALE ×`` the raw Eq. 15 output.  Pass ``scale=1`` to get the
+raw output in the units of the k's.
+
+Examples
+--------
+>>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
+>>> stats = trajectory_errors(joint_motion(paper_trajectory("T3")))
+>>> [round(v, 2) for v in stats.max_mm]
+[1.26, 1.22, 0.16]
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import kinematics as kin
+from .exceptions import InputError
+from .model import ORTHOGLIDE, Orthoglide
+from .paper import K as PAPER_K_EXACT
+from .trajectory import JointMotion, LimitCheck, check_limits
+
+__all__ = [
+    "ErrorModel",
+    "PAPER_MODEL",
+    "PAPER_SCALE",
+    "joint_errors",
+    "project_rss",
+    "project_worst_case",
+    "project_linear",
+    "exact_errors",
+    "AxisStatistics",
+    "axis_statistics",
+    "TrajectoryErrors",
+    "trajectory_errors",
+]
+
+#: Table 2 = PAPER_SCALE × Eq. 15 output (k's as printed, rates in mm/s and mm/s²).
+PAPER_SCALE = 1e3
+
+
+@dataclass(frozen=True)
+class ErrorModel:
+    """``Δρ_i = k1 + k2 ρ̇_i + k3 ρ̈_i`` (Eq. 12), the same constants for the three joints.
+
+    Examples
+    --------
+    >>> PAPER_MODEL.k
+    (4e-05, 5e-07, 2.4e-07)
+    >>> ErrorModel(1, 0, 0)(np.zeros(3), np.zeros(3)).tolist()
+    [1.0, 1.0, 1.0]
+    """
+
+    k1: float
+    k2: float
+    k3: float
+
+    def __post_init__(self) -> None:
+        for name in ("k1", "k2", "k3"):
+            value = getattr(self, name)
+            try:
+                number = float(value)
+            except (TypeError, ValueError) as exc:
+                raise InputError(f"{name} must be a number, got {value!r}") from exc
+            if not np.isfinite(number):
+                raise InputError(f"{name} must be finite, got {value!r}")
+            object.__setattr__(self, name, number)
+
+    @property
+    def k(self) -> tuple[float, float, float]:
+        return (self.k1, self.k2, self.k3)
+
+    def __call__(self, rhod, rhodd) -> np.ndarray:
+        return self.k1 + self.k2 * np.asarray(rhod) + self.k3 * np.asarray(rhodd)
+
+
+#: The constants of Eq. 13.
+PAPER_MODEL = ErrorModel(*(float(k) for k in PAPER_K_EXACT))
+
+
+def joint_errors(motion: JointMotion, model: ErrorModel = PAPER_MODEL) -> np.ndarray:
+    """Modeled joint errors along a motion, shape (3, n), in the units of the k's.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
+    >>> joint_errors(joint_motion(paper_trajectory("T1"), samples=3))[:, 0].tolist()
+    [4e-05, 4e-05, 4e-05]
+    """
+    return model(motion.rhod, motion.rhodd)
+
+
+def project_rss(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
+    """Eq. 15: ``ΔX_i = sqrt(sum_j (∂X_i/∂ρ_j)² e_j²)`` (root-sum-square).
+
+    Examples
+    --------
+    >>> project_rss(np.eye(3), np.array([3.0, 4.0, 0.0])).tolist()
+    [3.0, 4.0, 0.0]
+    >>> project_rss(np.ones((3, 3)), np.array([3.0, 4.0, 0.0])).tolist()
+    [5.0, 5.0, 5.0]
+    """
+    return np.sqrt(np.einsum("ij...,j...->i...", jac**2, e**2))
+
+
+def project_worst_case(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
+    """Worst-case bound ``sum_j |∂X_i/∂ρ_j| |e_j|`` (errors of unknown, independent sign).
+
+    Examples
+    --------
+    >>> project_worst_case(np.ones((3, 3)), np.array([3.0, -4.0, 0.0])).tolist()
+    [7.0, 7.0, 7.0]
+    """
+    return np.einsum("ij...,j...->i...", np.abs(jac), np.abs(e))
+
+
+def project_linear(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
+    """Signed first-order error ``(dX/dρ) e``.
+
+    Examples
+    --------
+    >>> project_linear(np.ones((3, 3)), np.array([3.0, -4.0, 0.0])).tolist()
+    [-1.0, -1.0, -1.0]
+    """
+    return np.einsum("ij...,j...->i...", jac, e)
+
+
+def exact_errors(
+    motion: JointMotion,
+    model: ErrorModel = PAPER_MODEL,
+    scale: float = PAPER_SCALE,
+    robot: Orthoglide = ORTHOGLIDE,
+    assembly: int = kin.DEFAULT_ASSEMBLY,
+) -> np.ndarray:
+    """The nonlinear error ``DKP(ρ + Δρ) - DKP(ρ)`` with ``Δρ = scale × e`` in mm.
+
+    Compare with :func:`project_linear` to see how good the first-order model is.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
+    >>> m = joint_motion(paper_trajectory("T3"), samples=11)
+    >>> jac = kin.dx_drho(m.X, m.rho)
+    >>> lin = PAPER_SCALE * project_linear(jac, joint_errors(m))
+    >>> bool(np.max(np.abs(exact_errors(m) - lin)) < 1e-2)
+    True
+    """
+    delta = scale * joint_errors(motion, model)
+    base = kin.dkp(motion.rho, assembly, robot)
+    return kin.dkp(motion.rho + delta, assembly, robot) - base
+
+
+@dataclass(frozen=True)
+class AxisStatistics:
+    """Min, max, max |·| and mean |·| of one quantity per row (Tables 1 and 2)."""
+
+    minimum: tuple[float, ...]
+    maximum: tuple[float, ...]
+    max_abs: tuple[float, ...]
+    mean_abs: tuple[float, ...]
+
+    def as_dict(self) -> dict:
+        return {
+            "min": list(self.minimum),
+            "max": list(self.maximum),
+            "max_abs": list(self.max_abs),
+            "mean_abs": list(self.mean_abs),
+        }
+
+
+def axis_statistics(values: np.ndarray) -> AxisStatistics:
+    """Statistics over uniformly sampled t, per row.
+
+    "mean" is the time average of ``|·|``: the trapezoid rule on the uniform samples, i.e. the
+    limit of the plain sample mean as the sampling is refined (it converges as 1/n², the plain
+    mean only as 1/n because of its end-point weights).
+
+    Examples
+    --------
+    >>> axis_statistics(np.array([[-1.0, 3.0, 1.0]])).mean_abs
+    (2.0,)
+    """
+    values = np.asarray(values, dtype=float)
+    if not np.all(np.isfinite(values)):
+        raise InputError("statistics of non-finite values requested")
+    absval = np.abs(values)
+
+    def row(a):
+        return tuple(float(v) for v in a)
+
+    return AxisStatistics(
+        row(values.min(axis=1)), row(values.max(axis=1)), row(absval.max(axis=1)),
+        row(_time_average(absval)),
+    )
+
+
+def _time_average(values: np.ndarray) -> np.ndarray:
+    n = values.shape[1]
+    if n < 2:
+        return values[:, 0]
+    return (values.sum(axis=1) - 0.5 * (values[:, 0] + values[:, -1])) / (n - 1)
+
+
+@dataclass(frozen=True)
+class TrajectoryErrors:
+    """Everything Tables 1 and 2 report for one trajectory, plus the actuator check."""
+
+    label: str
+    samples: int
+    scale: float
+    cartesian: AxisStatistics  # Eq. 15, scaled (Table 2)
+    worst_case: AxisStatistics  # sum of |.|, scaled
+    joint_errors: AxisStatistics  # modeled Δρ, scaled
+    joint_positions: AxisStatistics
+    joint_velocities: AxisStatistics
+    joint_accelerations: AxisStatistics
+    limits: LimitCheck
+    series: dict = field(repr=False, default_factory=dict)
+
+    @property
+    def max_mm(self) -> tuple[float, ...]:
+        return self.cartesian.max_abs
+
+    @property
+    def mean_mm(self) -> tuple[float, ...]:
+        return self.cartesian.mean_abs
+
+    def as_dict(self) -> dict:
+        return {
+            "trajectory": self.label,
+            "samples": self.samples,
+            "scale": self.scale,
+            "convention": "value_mm = scale * Eq.15 output (k's as printed, rates in mm/s, mm/s^2)",
+            "max_mm": list(self.max_mm),
+            "mean_mm": list(self.mean_mm),
+            "worst_case_max_mm": list(self.worst_case.max_abs),
+            "worst_case_mean_mm": list(self.worst_case.mean_abs),
+            "joint_errors_mm": self.joint_errors.as_dict(),
+            "joint_positions_mm": self.joint_positions.as_dict(),
+            "joint_velocities_mm_s": self.joint_velocities.as_dict(),
+            "joint_accelerations_mm_s2": self.joint_accelerations.as_dict(),
+            "actuator_limits": self.limits.as_dict(),
+        }
+
+
+def trajectory_errors(
+    motion: JointMotion,
+    model: ErrorModel = PAPER_MODEL,
+    scale: float = PAPER_SCALE,
+    robot: Orthoglide = ORTHOGLIDE,
+) -> TrajectoryErrors:
+    """Project the modeled joint errors of a motion into the workspace, with statistics.
+
+    Parameters
+    ----------
+    motion : JointMotion
+        From :func:`orthoglide_cas.trajectory.joint_motion`.
+    model : ErrorModel
+    scale : float
+        Factor applied to every error before reporting (default :data:`PAPER_SCALE`, the
+        paper's Table 2 convention).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
+    >>> r = trajectory_errors(joint_motion(paper_trajectory("T5")))
+    >>> [round(v, 1) for v in r.max_mm], [round(v, 2) for v in r.mean_mm]
+    ([3.0, 3.2, 2.5], [1.25, 1.21, 0.88])
+    """
+    jac = kin.dx_drho(motion.X, motion.rho)
+    e = joint_errors(motion, model)
+    dx = scale * project_rss(jac, e)
+    worst = scale * project_worst_case(jac, e)
+    return TrajectoryErrors(
+        label=motion.label,
+        samples=int(motion.t.size),
+        scale=scale,
+        cartesian=axis_statistics(dx),
+        worst_case=axis_statistics(worst),
+        joint_errors=axis_statistics(scale * e),
+        joint_positions=axis_statistics(motion.rho),
+        joint_velocities=axis_statistics(motion.rhod),
+        joint_accelerations=axis_statistics(motion.rhodd),
+        limits=check_limits(motion, robot),
+        series={"t": motion.t, "dX": dx, "e": scale * e},
+    )

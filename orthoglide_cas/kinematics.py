@@ -1,0 +1,375 @@
+"""Numeric kinematics of the Orthoglide 3-axis, vectorised over samples.
+
+Arrays are *coordinate first*: a pose is ``X`` of shape ``(3,)`` or ``(3, n)`` (rows x, y, z),
+joints ``rho`` likewise, and a Jacobian has shape ``(3, 3)`` or ``(3, 3, n)``.  All lengths
+in mm.  The formulas are those of :mod:`orthoglide_cas.expressions`, written out for numpy
+(the tests compare both); the direct kinematics are evaluated from the derived expressions.
+
+Examples
+--------
+>>> import numpy as np
+>>> X = np.array([10.0, -20.0, 30.0])
+>>> rho = ikp(X)
+>>> bool(np.allclose(dkp(rho), X))
+True
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from itertools import product
+
+import numpy as np
+import sympy as sp
+
+from .exceptions import InputError, SingularityError, WorkspaceError
+from .expressions import dkp_expressions, dkp_radicand
+from .model import ORTHOGLIDE, RHO_SYMBOLS, Orthoglide
+
+__all__ = [
+    "WORKING_MODES",
+    "DEFAULT_MODE",
+    "DEFAULT_ASSEMBLY",
+    "parse_mode",
+    "mode_string",
+    "ikp",
+    "ikp_all",
+    "dkp",
+    "dkp_all",
+    "jacobian_a",
+    "jacobian_b",
+    "det_a",
+    "det_b",
+    "dx_drho",
+    "joint_velocities",
+    "joint_accelerations",
+]
+
+#: The eight working modes, as sign vectors; the first is the paper's.
+WORKING_MODES: tuple[tuple[int, int, int], ...] = tuple(
+    tuple(int(s) for s in signs) for signs in product((1, -1), repeat=3)
+)
+DEFAULT_MODE: tuple[int, int, int] = (1, 1, 1)
+#: Sign of det(A) on the default assembly mode (that of the home pose X = 0).
+DEFAULT_ASSEMBLY: int = -1
+
+
+def parse_mode(mode: str | tuple[int, int, int] | list[int]) -> tuple[int, int, int]:
+    """A working mode from a string of three signs (``"+-+"``) or a sign tuple.
+
+    Examples
+    --------
+    >>> parse_mode("+-+")
+    (1, -1, 1)
+    >>> parse_mode("++")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: working mode must be three signs such as '+-+', got '++'
+    """
+    if isinstance(mode, str):
+        if len(mode) != 3 or any(c not in "+-" for c in mode):
+            raise InputError(f"working mode must be three signs such as '+-+', got {mode!r}")
+        return tuple(1 if c == "+" else -1 for c in mode)  # type: ignore[return-value]
+    signs = tuple(int(s) for s in mode)
+    if len(signs) != 3 or any(s not in (1, -1) for s in signs):
+        raise InputError(f"working mode must be three values of +1/-1, got {mode!r}")
+    return signs  # type: ignore[return-value]
+
+
+def mode_string(mode: tuple[int, int, int]) -> str:
+    """``(1, -1, 1)`` → ``"+-+"``.
+
+    Examples
+    --------
+    >>> mode_string((1, -1, -1))
+    '+--'
+    """
+    return "".join("+" if s > 0 else "-" for s in mode)
+
+
+def _as_coords(values, name: str) -> np.ndarray:
+    try:
+        arr = np.asarray(values, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"{name} must be numbers, got {values!r}") from exc
+    if arr.ndim == 0 or arr.shape[0] != 3:
+        raise InputError(f"{name} must have 3 rows (coordinates first), got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise InputError(f"{name} contains a non-finite value")
+    return arr
+
+
+def _where(arr: np.ndarray, mask: np.ndarray) -> str:
+    """Describe the first sample where ``mask`` holds."""
+    if arr.ndim == 1:
+        return f"at {np.array2string(arr, precision=4)}"
+    idx = int(np.flatnonzero(mask)[0])
+    return f"at sample {idx} {np.array2string(arr[:, idx], precision=4)}"
+
+
+def _radicands(X: np.ndarray, l: float) -> np.ndarray:
+    x, y, z = X
+    return np.stack([l * l - y * y - z * z, l * l - x * x - z * z, l * l - x * x - y * y])
+
+
+def ikp(
+    X, mode: tuple[int, int, int] | str = DEFAULT_MODE, robot: Orthoglide = ORTHOGLIDE
+) -> np.ndarray:
+    """Inverse kinematics ρ = γ(X) in one working mode (Eq. 3).
+
+    Parameters
+    ----------
+    X : array_like, shape (3,) or (3, n)
+        Tool centre point(s), mm.
+    mode : sign tuple or string
+        Working mode; the default ``+++`` is the paper's, ``rho_i = X_i + sqrt(...)``.
+    robot : Orthoglide
+        The mechanism (leg length).
+
+    Returns
+    -------
+    numpy.ndarray
+        Joint values, same shape as ``X``.
+
+    Raises
+    ------
+    WorkspaceError
+        If a point has no real solution (``X_j^2 + X_k^2 > l^2``).
+
+    Examples
+    --------
+    >>> ikp([0.0, 0.0, 0.0])
+    array([310., 310., 310.])
+    >>> ikp([0.0, 0.0, 0.0], mode="-++")
+    array([-310.,  310.,  310.])
+    >>> ikp([300.0, 200.0, 0.0])
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.WorkspaceError: no real inverse kinematics: x^2 + y^2 > l^2
+    at [300. 200.   0.]
+    """
+    signs = np.array(parse_mode(mode), dtype=float)
+    X = _as_coords(X, "X")
+    rad = _radicands(X, robot.l_float)
+    bad = rad < 0
+    if np.any(bad):
+        rows = bad.any(axis=tuple(range(1, bad.ndim))) if bad.ndim > 1 else bad
+        row = int(np.flatnonzero(rows)[0])
+        pair = ["y^2 + z^2", "x^2 + z^2", "x^2 + y^2"][row]
+        raise WorkspaceError(f"no real inverse kinematics: {pair} > l^2 {_where(X, bad[row])}")
+    shape = (3,) + (1,) * (X.ndim - 1)
+    return X + signs.reshape(shape) * np.sqrt(rad)
+
+
+def ikp_all(X, robot: Orthoglide = ORTHOGLIDE) -> dict[str, np.ndarray]:
+    """All eight working modes, keyed by sign string.
+
+    Examples
+    --------
+    >>> sols = ikp_all([0.0, 0.0, 0.0])
+    >>> len(sols), sols["---"].tolist()
+    (8, [-310.0, -310.0, -310.0])
+    """
+    return {mode_string(m): ikp(X, m, robot) for m in WORKING_MODES}
+
+
+@lru_cache(maxsize=16)
+def _dkp_functions(assembly: int, l: sp.Rational):
+    exprs = dkp_expressions(assembly, l)
+    fx = sp.lambdify(RHO_SYMBOLS, list(exprs), modules="numpy", cse=True)
+    fe = sp.lambdify(RHO_SYMBOLS, dkp_radicand(l), modules="numpy")
+    return fx, fe
+
+
+def dkp(rho, assembly: int = DEFAULT_ASSEMBLY, robot: Orthoglide = ORTHOGLIDE) -> np.ndarray:
+    """Direct kinematics X = β(ρ) in one assembly mode, from the derived expressions.
+
+    Parameters
+    ----------
+    rho : array_like, shape (3,) or (3, n)
+        Joint values, mm.
+    assembly : {-1, +1}
+        Sign of det(A) on the branch.  ``-1`` (default) is the home-pose branch, the one
+        reached from the paper's working mode near the isotropic pose.
+    robot : Orthoglide
+
+    Raises
+    ------
+    WorkspaceError
+        If the joints admit no real assembly (the radicand is negative).
+    InputError
+        If a joint value is zero (the derived formula divides by ρ1 and ρ2).
+
+    Examples
+    --------
+    >>> dkp([310.0, 310.0, 310.0]).round(9)
+    array([0., 0., 0.])
+    >>> dkp([310.0, 310.0, 310.0], assembly=+1).round(6)
+    array([206.666667, 206.666667, 206.666667])
+    """
+    if assembly not in (-1, 1):
+        raise InputError(f"assembly mode must be -1 or +1, got {assembly!r}")
+    rho = _as_coords(rho, "rho")
+    if np.any(rho[:2] == 0):
+        where = _where(rho, (rho[:2] == 0).any(0))
+        raise InputError(f"the DKP formula needs rho1, rho2 != 0 {where}")
+    fx, fe = _dkp_functions(assembly, robot.l)
+    r1, r2, r3 = rho
+    rad = np.asarray(fe(r1, r2, r3), dtype=float)
+    if np.any(rad < 0):
+        raise WorkspaceError(f"no real direct kinematics (radicand < 0) {_where(rho, rad < 0)}")
+    with np.errstate(invalid="ignore"):
+        out = np.array([np.broadcast_to(v, r1.shape) for v in fx(r1, r2, r3)], dtype=float)
+    return out
+
+
+def dkp_all(rho, robot: Orthoglide = ORTHOGLIDE) -> dict[int, np.ndarray]:
+    """Both assembly modes, keyed by the sign of det(A).
+
+    Examples
+    --------
+    >>> sorted(dkp_all([310.0, 310.0, 310.0]))
+    [-1, 1]
+    """
+    return {a: dkp(rho, a, robot) for a in (-1, 1)}
+
+
+def _legs(X: np.ndarray, rho: np.ndarray) -> np.ndarray:
+    """Leg vectors ``v_i = X - rho_i e_i`` stacked as rows: shape (3, 3, ...)."""
+    legs = np.broadcast_to(X, (3,) + X.shape).copy()
+    for i in range(3):
+        legs[i, i] = X[i] - rho[i]
+    return legs
+
+
+def jacobian_a(X, rho) -> np.ndarray:
+    """A = ∂F/∂X, shape (3, 3) or (3, 3, n): row i is ``2 (X - rho_i e_i)``.
+
+    Examples
+    --------
+    >>> jacobian_a([0.0, 0.0, 0.0], [310.0, 310.0, 310.0])[0]
+    array([-620.,    0.,    0.])
+    """
+    X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
+    return 2.0 * _legs(X, rho)
+
+
+def jacobian_b(X, rho) -> np.ndarray:
+    """B = ∂F/∂ρ, diagonal with ``B_ii = -2 (X_i - rho_i)``.
+
+    Examples
+    --------
+    >>> jacobian_b([0.0, 0.0, 0.0], [310.0, 310.0, 310.0]).diagonal().tolist()
+    [620.0, 620.0, 620.0]
+    """
+    X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
+    out = np.zeros((3, 3) + X.shape[1:])
+    for i in range(3):
+        out[i, i] = -2.0 * (X[i] - rho[i])
+    return out
+
+
+def _det3(m: np.ndarray) -> np.ndarray:
+    return (
+        m[0, 0] * (m[1, 1] * m[2, 2] - m[1, 2] * m[2, 1])
+        - m[0, 1] * (m[1, 0] * m[2, 2] - m[1, 2] * m[2, 0])
+        + m[0, 2] * (m[1, 0] * m[2, 1] - m[1, 1] * m[2, 0])
+    )
+
+
+def det_a(X, rho) -> np.ndarray:
+    """det(A); zero on parallel singularities.
+
+    Examples
+    --------
+    >>> float(det_a([0.0, 0.0, 0.0], [310.0, 310.0, 310.0])) == -8 * 310.0**3
+    True
+    """
+    return _det3(jacobian_a(X, rho))
+
+
+def det_b(X, rho) -> np.ndarray:
+    """det(B) = -8 prod(X_i - rho_i); zero on serial singularities.
+
+    Examples
+    --------
+    >>> float(det_b([0.0, 0.0, 0.0], [310.0, 310.0, 310.0])) == 8 * 310.0**3
+    True
+    """
+    X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
+    return -8.0 * np.prod(X - rho, axis=0)
+
+
+def dx_drho(X, rho, check: bool = True) -> np.ndarray:
+    """dX/dρ = -A⁻¹B, shape (3, 3) or (3, 3, n), by cross products (no matrix solve).
+
+    With ``v_i = X - rho_i e_i`` the leg vectors, ``A = 2 V`` and ``V⁻¹`` has columns
+    ``v_2×v_3, v_3×v_1, v_1×v_2`` over ``det V``, so column j of dX/dρ is
+    ``-(v_{j+1} × v_{j+2}) (rho_j - X_j) / det V``.
+
+    Raises
+    ------
+    SingularityError
+        If ``check`` and det(A) = 0 at a sample.
+
+    Examples
+    --------
+    >>> dx_drho([0.0, 0.0, 0.0], [310.0, 310.0, 310.0]).round(12)
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    """
+    X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
+    v = _legs(X, rho)
+    crosses = np.stack([np.cross(v[(j + 1) % 3], v[(j + 2) % 3], axis=0) for j in range(3)])
+    det = np.einsum("i...,i...->...", v[0], crosses[0])
+    if check and np.any(det == 0):
+        raise SingularityError(f"parallel singularity, det(A) = 0 {_where(X, det == 0)}")
+    diag = rho - X  # B_jj / 2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cols = crosses * (-diag / det)[:, None]
+    # cols[j] is column j as a vector (3, ...): transpose to (row, col, ...)
+    return np.swapaxes(cols, 0, 1)
+
+
+def joint_velocities(X, rho, Xd) -> np.ndarray:
+    """ρ̇ = -B⁻¹AẊ, i.e. ``rho_dot_i = (v_i · Ẋ) / (X_i - rho_i)``.
+
+    Raises
+    ------
+    SingularityError
+        If det(B) = 0 (a leg orthogonal to its actuator axis) at a sample.
+
+    Examples
+    --------
+    >>> joint_velocities([0.0, 0.0, 0.0], [310.0, 310.0, 310.0], [1.0, 2.0, 3.0])
+    array([1., 2., 3.])
+    """
+    X, rho, Xd = _as_coords(X, "X"), _as_coords(rho, "rho"), _as_coords(Xd, "Xd")
+    v = _legs(X, rho)
+    denom = X - rho
+    if np.any(denom == 0):
+        raise SingularityError(f"serial singularity, det(B) = 0 {_where(X, (denom == 0).any(0))}")
+    return np.einsum("ij...,j...->i...", v, Xd) / denom
+
+
+def joint_accelerations(X, rho, Xd, rhod, Xdd) -> np.ndarray:
+    """ρ̈ from ``d²F_i/dt² = 0``: ``(|Ẋ - ρ̇_i e_i|² + v_i · Ẍ) / (X_i - rho_i)``.
+
+    Exact: it differentiates the velocity relation, no finite differences.
+
+    Examples
+    --------
+    >>> joint_accelerations([0.0, 0.0, 0.0], [310.0, 310.0, 310.0],
+    ...                     [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [1.0, 2.0, 3.0])
+    array([1., 2., 3.])
+    """
+    X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
+    Xd, rhod, Xdd = _as_coords(Xd, "Xd"), _as_coords(rhod, "rhod"), _as_coords(Xdd, "Xdd")
+    v = _legs(X, rho)
+    w = _legs(Xd, rhod)  # Xd - rhod_i e_i
+    denom = X - rho
+    if np.any(denom == 0):
+        raise SingularityError(f"serial singularity, det(B) = 0 {_where(X, (denom == 0).any(0))}")
+    num = np.einsum("ij...,ij...->i...", w, w) + np.einsum("ij...,j...->i...", v, Xdd)
+    return num / denom

@@ -1,0 +1,188 @@
+"""The Orthoglide 3-axis as exact polynomials: symbols, constraints F(ρ, X), parameters.
+
+Everything else in the package starts here.  The constraint system of the paper's Eq. 1 is
+
+.. math::
+
+    F_i(\\rho, X) = \\lVert X - \\rho_i e_i \\rVert^2 - l^2 = 0, \\qquad i = 1, 2, 3,
+
+with :math:`X = (x, y, z)` the tool centre point, :math:`\\rho_i` the prismatic joint
+variables along the three orthogonal axes and :math:`l` the leg length (310 mm on the
+prototype).  Lengths are in mm, times in s.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+import sympy as sp
+
+__all__ = [
+    "X_SYMBOLS",
+    "RHO_SYMBOLS",
+    "L",
+    "T",
+    "ActuatorLimits",
+    "Orthoglide",
+    "ORTHOGLIDE",
+    "constraints",
+    "flint_constraints",
+]
+
+#: Pose variables ``x, y, z`` (mm), real.
+X_SYMBOLS: tuple[sp.Symbol, sp.Symbol, sp.Symbol] = sp.symbols("x y z", real=True)
+#: Joint variables ``rho1, rho2, rho3`` (mm), real.
+RHO_SYMBOLS: tuple[sp.Symbol, sp.Symbol, sp.Symbol] = sp.symbols("rho1 rho2 rho3", real=True)
+#: Leg length ``l`` (mm), positive.
+L: sp.Symbol = sp.Symbol("l", positive=True)
+#: Time ``t`` (s), real.
+T: sp.Symbol = sp.Symbol("t", real=True)
+
+
+@dataclass(frozen=True)
+class ActuatorLimits:
+    """Limits of one linear actuator (Parvex NX430EAF + Kinetic TDU 200 ball screw).
+
+    Parameters
+    ----------
+    max_velocity : float
+        Peak joint speed in mm/s (paper: 1.2 m/s).
+    max_acceleration : float
+        Peak joint acceleration in mm/s² (paper: 13 m/s²).
+
+    Examples
+    --------
+    >>> ActuatorLimits().max_velocity
+    1200.0
+    """
+
+    max_velocity: float = 1200.0
+    max_acceleration: float = 13000.0
+
+
+@dataclass(frozen=True)
+class Orthoglide:
+    """An Orthoglide 3-axis with leg length ``l`` (mm), kept exact.
+
+    Parameters
+    ----------
+    l : int, Fraction or sympy Rational
+        Leg length in mm; kept as an exact rational.  Default 310 (the IRCCyN prototype).
+    limits : ActuatorLimits
+        Velocity and acceleration limits of each actuator.
+    joint_range : tuple of two floats or None
+        Optional joint stroke ``(rho_min, rho_max)`` in mm.  The paper gives none, so the
+        default is ``None`` (no joint limits).
+
+    Examples
+    --------
+    >>> robot = Orthoglide()
+    >>> robot.l
+    310
+    >>> robot.l_float
+    310.0
+    >>> Orthoglide(l=Fraction(621, 2)).l
+    621/2
+    """
+
+    l: sp.Rational = field(default_factory=lambda: sp.Integer(310))
+    limits: ActuatorLimits = field(default_factory=ActuatorLimits)
+    joint_range: tuple[float, float] | None = None
+
+    def __post_init__(self) -> None:
+        value = self.l
+        if isinstance(value, Fraction):
+            value = sp.Rational(value.numerator, value.denominator)
+        value = sp.nsimplify(value) if isinstance(value, float) else sp.sympify(value)
+        if not (value.is_Rational and value > 0):
+            raise ValueError(f"leg length l must be a positive rational number, got {self.l!r}")
+        object.__setattr__(self, "l", value)
+        if self.joint_range is not None:
+            lo, hi = self.joint_range
+            if not lo < hi:
+                raise ValueError(f"joint_range must satisfy min < max, got {self.joint_range}")
+
+    @property
+    def l_float(self) -> float:
+        """The leg length as a float (mm)."""
+        return float(self.l)
+
+    def constraints(self) -> list[sp.Expr]:
+        """The constraint polynomials F(ρ, X) with this robot's ``l`` substituted.
+
+        Examples
+        --------
+        >>> Orthoglide().constraints()[0]
+        y**2 + z**2 + (-rho1 + x)**2 - 96100
+        """
+        return constraints(self.l)
+
+
+#: The prototype of the paper: l = 310 mm, 1.2 m/s, 13 m/s², no joint limits.
+ORTHOGLIDE = Orthoglide()
+
+
+def constraints(l: sp.Expr | int | None = None) -> list[sp.Expr]:
+    """The three constraint polynomials of Eq. 1, ``F_i = ||X - rho_i e_i||^2 - l^2``.
+
+    Parameters
+    ----------
+    l : sympy expression, int or None
+        Leg length; ``None`` keeps the symbol :data:`L`.
+
+    Returns
+    -------
+    list of sympy.Expr
+        ``[F1, F2, F3]``, polynomials in x, y, z, rho1, rho2, rho3 (and l).
+
+    Examples
+    --------
+    >>> constraints()[2]
+    -l**2 + x**2 + y**2 + (-rho3 + z)**2
+    >>> constraints(310)[1].subs({X_SYMBOLS[1]: 0, RHO_SYMBOLS[1]: 310})
+    x**2 + z**2
+    """
+    length = L if l is None else sp.sympify(l)
+    out = []
+    for i in range(3):
+        terms = [X_SYMBOLS[j] - (RHO_SYMBOLS[i] if i == j else 0) for j in range(3)]
+        out.append(sum(term**2 for term in terms) - length**2)
+    return out
+
+
+def flint_constraints(l: int | None = 310):
+    """The constraints as python-flint ``fmpz_mpoly`` polynomials.
+
+    Parameters
+    ----------
+    l : int or None
+        Integer leg length, or ``None`` to keep ``l`` as the last variable.
+
+    Returns
+    -------
+    (list of flint.fmpz_mpoly, flint.fmpz_mpoly_ctx)
+        Polynomials in the variables ``x, y, z, rho1, rho2, rho3`` (then ``l``), lex order.
+
+    Examples
+    --------
+    >>> polys, ctx = flint_constraints()
+    >>> ctx.names()
+    ('x', 'y', 'z', 'rho1', 'rho2', 'rho3')
+    >>> polys[0](310, 0, 0, 0, 0, 0)
+    0
+    """
+    import flint
+
+    names = ["x", "y", "z", "rho1", "rho2", "rho3"] + ([] if l is not None else ["l"])
+    ctx = flint.fmpz_mpoly_ctx.get(tuple(names), "lex")
+    gens = ctx.gens()
+    xs, rhos = gens[:3], gens[3:6]
+    length = gens[6] if l is None else l
+    polys = []
+    for i in range(3):
+        poly = -(length**2)
+        for j in range(3):
+            poly += (xs[j] - rhos[i]) ** 2 if i == j else xs[j] ** 2
+        polys.append(poly)
+    return polys, ctx

@@ -1,0 +1,441 @@
+"""Trajectories: time laws, paths, the paper's five circles, and their joint-space motion.
+
+A path maps a normalised time law ``s(t)`` to ``X(t)``; position, velocity and acceleration are
+analytic (the chain rule on the time law, no finite differences).  Lengths in mm, time in s.
+
+Examples
+--------
+>>> traj = paper_trajectory("T3")
+>>> motion = joint_motion(traj, samples=5)
+>>> motion.rho.shape
+(3, 5)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import sympy as sp
+
+from . import kinematics as kin
+from .exceptions import InputError, SingularityError, WorkspaceError
+from .model import ORTHOGLIDE, Orthoglide, T
+
+__all__ = [
+    "QuinticTimeLaw",
+    "Circle",
+    "Segment",
+    "PAPER_CENTERS",
+    "PAPER_RADIUS",
+    "PAPER_DURATION",
+    "paper_trajectory",
+    "paper_trajectories",
+    "JointMotion",
+    "joint_motion",
+    "LimitCheck",
+    "check_limits",
+]
+
+#: Centres of the paper's circles (Eq. 7; T4 as in Tables 1 and 2), mm.
+PAPER_CENTERS: dict[str, tuple[int, int, int]] = {
+    "T1": (-80, -80, -140),
+    "T2": (-80, -80, -80),
+    "T3": (0, 0, 0),
+    "T4": (80, 80, 80),
+    "T5": (80, 80, 140),
+}
+PAPER_RADIUS = 40
+PAPER_DURATION = 1
+
+_PLANES = {"xy": (0, 1, 2), "yz": (1, 2, 0), "zx": (2, 0, 1)}
+
+
+def _positive(value, name: str) -> float:
+    try:
+        number = float(value)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"{name} must be a number, got {value!r}") from exc
+    if not math.isfinite(number) or number <= 0:
+        raise InputError(f"{name} must be positive and finite, got {value!r}")
+    return number
+
+
+@dataclass(frozen=True)
+class QuinticTimeLaw:
+    """The fifth-order time law ``s(τ) = 10τ³ - 15τ⁴ + 6τ⁵``, ``τ = t / T``.
+
+    Zero velocity and acceleration at both ends; ``s`` runs from 0 to 1 over ``[0, T]``.
+
+    Examples
+    --------
+    >>> law = QuinticTimeLaw(2.0)
+    >>> float(law.s(1.0)), float(law.ds(1.0)), float(law.dds(0.0))
+    (0.5, 0.9375, 0.0)
+    """
+
+    duration: float = 1.0
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "duration", _positive(self.duration, "duration"))
+
+    def s(self, t):
+        tau = np.asarray(t, dtype=float) / self.duration
+        return tau**3 * (10 - 15 * tau + 6 * tau**2)
+
+    def ds(self, t):
+        tau = np.asarray(t, dtype=float) / self.duration
+        return 30 * tau**2 * (1 - tau) ** 2 / self.duration
+
+    def dds(self, t):
+        tau = np.asarray(t, dtype=float) / self.duration
+        return 60 * tau * (1 - tau) * (1 - 2 * tau) / self.duration**2
+
+    def symbolic(self) -> sp.Expr:
+        """``s`` as a sympy expression in :data:`orthoglide_cas.model.T` (exact duration).
+
+        Examples
+        --------
+        >>> sp.expand(QuinticTimeLaw(1).symbolic())
+        6*t**5 - 15*t**4 + 10*t**3
+        """
+        tau = T / sp.nsimplify(self.duration)
+        return tau**3 * (10 - 15 * tau + 6 * tau**2)
+
+
+@dataclass(frozen=True)
+class Circle:
+    """A full circle run once with a time law (the paper's Eq. 8).
+
+    In the ``xy`` plane: ``x = cx + r sin(2π s(t))``, ``y = cy + r cos(2π s(t))``, ``z = cz``.
+    The planes ``yz`` and ``zx`` permute the axes cyclically.
+
+    Parameters
+    ----------
+    center : three numbers, mm
+    radius : float, mm (default 40)
+    plane : {"xy", "yz", "zx"}
+    duration : float, s (default 1)
+    name : str, optional label
+
+    Examples
+    --------
+    >>> c = Circle((0, 0, 0), radius=40)
+    >>> c.position([0.0, 1.0]).round(12).tolist()
+    [[0.0, -0.0], [40.0, 40.0], [0.0, 0.0]]
+    """
+
+    center: tuple[float, float, float]
+    radius: float = PAPER_RADIUS
+    plane: str = "xy"
+    duration: float = PAPER_DURATION
+    name: str = ""
+    law: QuinticTimeLaw = field(init=False)
+
+    def __post_init__(self) -> None:
+        try:
+            center = tuple(float(c) for c in self.center)
+        except (TypeError, ValueError) as exc:
+            raise InputError(f"centre must be three numbers, got {self.center!r}") from exc
+        if len(center) != 3 or not all(math.isfinite(c) for c in center):
+            raise InputError(f"centre must be three finite numbers, got {self.center!r}")
+        if self.plane not in _PLANES:
+            raise InputError(f"plane must be one of xy, yz, zx, got {self.plane!r}")
+        object.__setattr__(self, "center", center)
+        object.__setattr__(self, "radius", _positive(self.radius, "radius"))
+        object.__setattr__(self, "law", QuinticTimeLaw(self.duration))
+        object.__setattr__(self, "duration", self.law.duration)
+
+    @property
+    def label(self) -> str:
+        c = ", ".join(f"{v:g}" for v in self.center)
+        return self.name or f"circle r={self.radius:g} at [{c}] ({self.plane})"
+
+    def _embed(self, u, v, w) -> np.ndarray:
+        i, j, k = _PLANES[self.plane]
+        out = [None, None, None]
+        out[i], out[j], out[k] = u, v, w
+        return np.stack(np.broadcast_arrays(*out))
+
+    def position(self, t) -> np.ndarray:
+        th = 2 * np.pi * self.law.s(t)
+        i, j, k = _PLANES[self.plane]
+        c, r = self.center, self.radius
+        return self._embed(c[i] + r * np.sin(th), c[j] + r * np.cos(th), c[k] + 0 * th)
+
+    def velocity(self, t) -> np.ndarray:
+        th = 2 * np.pi * self.law.s(t)
+        thd = 2 * np.pi * self.law.ds(t)
+        r = self.radius
+        return self._embed(r * np.cos(th) * thd, -r * np.sin(th) * thd, 0 * th)
+
+    def acceleration(self, t) -> np.ndarray:
+        th = 2 * np.pi * self.law.s(t)
+        thd = 2 * np.pi * self.law.ds(t)
+        thdd = 2 * np.pi * self.law.dds(t)
+        r = self.radius
+        return self._embed(
+            r * (np.cos(th) * thdd - np.sin(th) * thd**2),
+            -r * (np.sin(th) * thdd + np.cos(th) * thd**2),
+            0 * th,
+        )
+
+    def symbolic(self) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+        """X(t) as exact sympy expressions (rational centre and radius).
+
+        Examples
+        --------
+        >>> x, y, z = paper_trajectory("T1").symbolic()
+        >>> sp.simplify(sp.diff(x, T) - 2400 * T**2 * sp.pi * (T**2 - 2*T + 1)
+        ...             * sp.cos(2 * T**3 * (6 * T**2 - 15 * T + 10) * sp.pi))
+        0
+        """
+        th = 2 * sp.pi * self.law.symbolic()
+        i, j, k = _PLANES[self.plane]
+        c = [sp.nsimplify(v) for v in self.center]
+        r = sp.nsimplify(self.radius)
+        out = [None, None, None]
+        out[i], out[j], out[k] = c[i] + r * sp.sin(th), c[j] + r * sp.cos(th), c[k]
+        return tuple(sp.sympify(e) for e in out)
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A straight line from ``start`` to ``end`` with the quintic time law.
+
+    Examples
+    --------
+    >>> seg = Segment((0, 0, 0), (30, 0, 0), duration=1.0)
+    >>> seg.position([0.5]).ravel().tolist()
+    [15.0, 0.0, 0.0]
+    """
+
+    start: tuple[float, float, float]
+    end: tuple[float, float, float]
+    duration: float = 1.0
+    name: str = ""
+    law: QuinticTimeLaw = field(init=False)
+
+    def __post_init__(self) -> None:
+        for attr in ("start", "end"):
+            value = getattr(self, attr)
+            try:
+                point = tuple(float(c) for c in value)
+            except (TypeError, ValueError) as exc:
+                raise InputError(f"{attr} must be three numbers, got {value!r}") from exc
+            if len(point) != 3:
+                raise InputError(f"{attr} must be three numbers, got {value!r}")
+            object.__setattr__(self, attr, point)
+        object.__setattr__(self, "law", QuinticTimeLaw(self.duration))
+        object.__setattr__(self, "duration", self.law.duration)
+
+    @property
+    def label(self) -> str:
+        return self.name or f"segment {list(self.start)} -> {list(self.end)}"
+
+    def _delta(self) -> np.ndarray:
+        return np.subtract(self.end, self.start)[:, None]
+
+    def position(self, t) -> np.ndarray:
+        s = np.atleast_1d(self.law.s(t))
+        return np.asarray(self.start)[:, None] + self._delta() * s
+
+    def velocity(self, t) -> np.ndarray:
+        return self._delta() * np.atleast_1d(self.law.ds(t))
+
+    def acceleration(self, t) -> np.ndarray:
+        return self._delta() * np.atleast_1d(self.law.dds(t))
+
+
+def paper_trajectory(name: str) -> Circle:
+    """One of the paper's circles T1…T5 (radius 40 mm, 1 s, xy plane).
+
+    Examples
+    --------
+    >>> paper_trajectory("T5").center
+    (80.0, 80.0, 140.0)
+    >>> paper_trajectory("T6")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: unknown trajectory 'T6'; choose one of T1, T2, T3, T4, T5
+    """
+    key = name.upper()
+    if key not in PAPER_CENTERS:
+        raise InputError(f"unknown trajectory {name!r}; choose one of {', '.join(PAPER_CENTERS)}")
+    return Circle(PAPER_CENTERS[key], PAPER_RADIUS, "xy", PAPER_DURATION, name=key)
+
+
+def paper_trajectories() -> dict[str, Circle]:
+    """All five, by name.
+
+    Examples
+    --------
+    >>> list(paper_trajectories())
+    ['T1', 'T2', 'T3', 'T4', 'T5']
+    """
+    return {name: paper_trajectory(name) for name in PAPER_CENTERS}
+
+
+@dataclass
+class JointMotion:
+    """A trajectory sampled in both spaces: t, X, Ẋ, Ẍ and ρ, ρ̇, ρ̈ (coordinate first)."""
+
+    t: np.ndarray
+    X: np.ndarray
+    Xd: np.ndarray
+    Xdd: np.ndarray
+    rho: np.ndarray
+    rhod: np.ndarray
+    rhodd: np.ndarray
+    mode: tuple[int, int, int]
+    label: str = ""
+
+
+#: Relative det(A) below which a sample is treated as singular:
+#: ``|det V| / (|v1| |v2| |v3|)`` is the sine-like volume of the three legs.
+SINGULAR_TOLERANCE = 1e-9
+
+
+def joint_motion(
+    trajectory,
+    samples: int = 2001,
+    mode=kin.DEFAULT_MODE,
+    robot: Orthoglide = ORTHOGLIDE,
+) -> JointMotion:
+    """Sample a trajectory uniformly in t and map it to joint space (IKP + exact rates).
+
+    Parameters
+    ----------
+    trajectory : Circle, Segment or any object with ``duration``, ``position``, ``velocity``,
+        ``acceleration``
+    samples : int
+        Number of uniform samples on ``[0, T]``, both ends included (at least 2).
+    mode : working mode
+    robot : Orthoglide
+
+    Raises
+    ------
+    WorkspaceError
+        If the path leaves the workspace of the working mode (names t and the point).
+    SingularityError
+        If the path meets or crosses a parallel singularity (det(A) changes sign or vanishes)
+        or a serial one (det(B) = 0), naming t.
+
+    Examples
+    --------
+    >>> m = joint_motion(paper_trajectory("T1"), samples=3)
+    >>> m.t.tolist()
+    [0.0, 0.5, 1.0]
+    >>> joint_motion(Circle((280, 0, 100)), samples=11)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.WorkspaceError: circle r=40 at [280, 0, 100] (xy) leaves the
+    workspace of mode +++ at t = 0.2 s, X = [294.2377  37.3803 100.    ]: no real inverse
+    kinematics (x^2 + z^2 > l^2)
+    >>> joint_motion(Circle((100, 100, 100), radius=100), samples=1001)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.SingularityError: circle r=100 at [100, 100, 100] (xy) meets a
+    parallel singularity (det(A) = 0) between t = 0.376 s and 0.377 s,
+    X = [198.5796  83.2051 100.    ]
+    """
+    mode = kin.parse_mode(mode)
+    if not isinstance(samples, int | np.integer) or samples < 2:
+        raise InputError(f"samples must be an integer >= 2, got {samples!r}")
+    label = getattr(trajectory, "label", "trajectory")
+    t = np.linspace(0.0, float(trajectory.duration), int(samples))
+    X = trajectory.position(t)
+    Xd, Xdd = trajectory.velocity(t), trajectory.acceleration(t)
+    l = robot.l_float
+    rad = kin._radicands(X, l)
+    bad = (rad < 0).any(axis=0)
+    if bad.any():
+        idx = int(np.flatnonzero(bad)[0])
+        row = int(np.flatnonzero(rad[:, idx] < 0)[0])
+        pair = ["y^2 + z^2", "x^2 + z^2", "x^2 + y^2"][row]
+        raise WorkspaceError(
+            f"{label} leaves the workspace of mode {kin.mode_string(mode)} at t = {t[idx]:.6g} s, "
+            f"X = {np.array2string(X[:, idx], precision=4)}: no real inverse kinematics "
+            f"({pair} > l^2)"
+        )
+    rho = kin.ikp(X, mode, robot)
+    if robot.joint_range is not None:
+        lo, hi = robot.joint_range
+        out = ((rho < lo) | (rho > hi)).any(axis=0)
+        if out.any():
+            idx = int(np.flatnonzero(out)[0])
+            raise WorkspaceError(
+                f"{label} leaves the joint range [{lo:g}, {hi:g}] mm at t = {t[idx]:.6g} s, "
+                f"rho = {np.array2string(rho[:, idx], precision=4)}"
+            )
+    legs = kin._legs(X, rho)
+    det_v = kin._det3(legs)
+    norms = np.prod(np.linalg.norm(legs, axis=1), axis=0)
+    rel = det_v / norms
+    flips = np.flatnonzero(np.sign(rel[1:]) != np.sign(rel[:-1]))
+    tiny = np.flatnonzero(np.abs(rel) < SINGULAR_TOLERANCE)
+    if tiny.size or flips.size:
+        idx = int(tiny[0]) if tiny.size else int(flips[0])
+        where = (
+            f"at t = {t[idx]:.6g} s"
+            if tiny.size
+            else f"between t = {t[idx]:.6g} s and {t[idx + 1]:.6g} s"
+        )
+        raise SingularityError(
+            f"{label} meets a parallel singularity (det(A) = 0) {where}, "
+            f"X = {np.array2string(X[:, idx], precision=4)}"
+        )
+    axial = np.abs(X - rho) / l
+    if np.any(axial < SINGULAR_TOLERANCE):
+        idx = int(np.flatnonzero((axial < SINGULAR_TOLERANCE).any(axis=0))[0])
+        raise SingularityError(
+            f"{label} meets a serial singularity (det(B) = 0) at t = {t[idx]:.6g} s, "
+            f"X = {np.array2string(X[:, idx], precision=4)}"
+        )
+    rhod = kin.joint_velocities(X, rho, Xd)
+    rhodd = kin.joint_accelerations(X, rho, Xd, rhod, Xdd)
+    return JointMotion(t, X, Xd, Xdd, rho, rhod, rhodd, mode, label)
+
+
+@dataclass(frozen=True)
+class LimitCheck:
+    """Peak joint speed and acceleration per joint against the actuator limits."""
+
+    peak_velocity: tuple[float, float, float]
+    peak_acceleration: tuple[float, float, float]
+    max_velocity: float
+    max_acceleration: float
+
+    @property
+    def ok(self) -> bool:
+        return all(v <= self.max_velocity for v in self.peak_velocity) and all(
+            a <= self.max_acceleration for a in self.peak_acceleration
+        )
+
+    def as_dict(self) -> dict:
+        return {
+            "peak_velocity_mm_s": list(self.peak_velocity),
+            "peak_acceleration_mm_s2": list(self.peak_acceleration),
+            "max_velocity_mm_s": self.max_velocity,
+            "max_acceleration_mm_s2": self.max_acceleration,
+            "velocity_ok": [v <= self.max_velocity for v in self.peak_velocity],
+            "acceleration_ok": [a <= self.max_acceleration for a in self.peak_acceleration],
+            "ok": self.ok,
+        }
+
+
+def check_limits(motion: JointMotion, robot: Orthoglide = ORTHOGLIDE) -> LimitCheck:
+    """Compare the sampled peak |ρ̇_i| and |ρ̈_i| with the actuator limits.
+
+    Examples
+    --------
+    >>> check_limits(joint_motion(paper_trajectory("T3"))).ok
+    True
+    """
+    return LimitCheck(
+        tuple(float(v) for v in np.abs(motion.rhod).max(axis=1)),
+        tuple(float(a) for a in np.abs(motion.rhodd).max(axis=1)),
+        robot.limits.max_velocity,
+        robot.limits.max_acceleration,
+    )

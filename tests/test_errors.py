@@ -1,0 +1,106 @@
+"""Error model and projection: Table 2, the worst-case bound, first order vs exact."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from orthoglide_cas import kinematics as kin
+from orthoglide_cas.errors import (
+    PAPER_MODEL,
+    ErrorModel,
+    exact_errors,
+    joint_errors,
+    project_linear,
+    project_rss,
+    project_worst_case,
+    trajectory_errors,
+)
+from orthoglide_cas.exceptions import InputError
+from orthoglide_cas.paper import TABLE2, table2_tolerance
+from orthoglide_cas.report import table2_rows
+from orthoglide_cas.trajectory import Circle, joint_motion, paper_trajectory
+
+
+@pytest.fixture(scope="module")
+def rows():
+    return table2_rows()
+
+
+@pytest.mark.parametrize("name", list(TABLE2))
+@pytest.mark.parametrize("axis", "xyz")
+def test_table2_reproduced_within_the_papers_rounding(rows, name, axis):
+    row = next(r for r in rows if r["trajectory"] == name and r["axis"] == axis)
+    pmax, pmean = TABLE2[name][axis]
+    assert abs(row["max_mm"] - float(pmax)) <= table2_tolerance(pmax)
+    assert abs(row["mean_mm"] - float(pmean)) <= table2_tolerance(pmean)
+
+
+def test_table2_converged_at_default_samples(rows):
+    fine = table2_rows(samples=8001)
+    for a, b in zip(rows, fine, strict=True):
+        assert abs(a["max_mm"] - b["max_mm"]) < 1e-4
+        assert abs(a["mean_mm"] - b["mean_mm"]) < 1e-5
+
+
+def test_paper_conclusion_t5_worst_t3_best(rows):
+    worst = {n: max(r["max_mm"] for r in rows if r["trajectory"] == n) for n in TABLE2}
+    assert max(worst, key=worst.get) == "T5"
+    assert min(worst, key=worst.get) == "T3"
+
+
+def test_eq15_matches_symbolic_projection():
+    from orthoglide_cas import expressions as ex
+    from orthoglide_cas.model import RHO_SYMBOLS, X_SYMBOLS
+
+    m = joint_motion(paper_trajectory("T1"), samples=5)
+    i = 2
+    subs = {**dict(zip(X_SYMBOLS, m.X[:, i], strict=True)),
+            **dict(zip(RHO_SYMBOLS, m.rho[:, i], strict=True)),
+            **dict(zip(ex.RHOD_SYMBOLS, m.rhod[:, i], strict=True)),
+            **dict(zip(ex.RHODD_SYMBOLS, m.rhodd[:, i], strict=True))}
+    sym = [float(e.subs(subs)) for e in ex.projection_expressions(310, PAPER_MODEL.k)]
+    num = project_rss(kin.dx_drho(m.X, m.rho), joint_errors(m))[:, i]
+    np.testing.assert_allclose(num, sym, rtol=1e-12)
+
+
+vec = st.tuples(*[st.floats(-1e3, 1e3)] * 3).map(np.array)
+mat = st.tuples(*[st.floats(-10, 10)] * 9).map(lambda v: np.array(v).reshape(3, 3))
+
+
+@settings(max_examples=200, deadline=None)
+@given(mat, vec)
+def test_rss_between_linear_and_worst_case(J, e):
+    rss, worst, lin = project_rss(J, e), project_worst_case(J, e), project_linear(J, e)
+    assert np.all(rss <= worst * (1 + 1e-12) + 1e-12)
+    assert np.all(worst <= np.sqrt(3) * rss * (1 + 1e-12) + 1e-12)  # Cauchy-Schwarz
+    assert np.all(np.abs(lin) <= worst * (1 + 1e-12) + 1e-12)
+
+
+def test_exact_error_agrees_with_first_order_to_second_order():
+    m = joint_motion(paper_trajectory("T5"), samples=101)
+    J = kin.dx_drho(m.X, m.rho)
+    e = joint_errors(m)
+    gaps = []
+    for scale in (1e3, 5e2):
+        lin = scale * project_linear(J, e)
+        gaps.append(np.max(np.abs(exact_errors(m, scale=scale) - lin)))
+    ratio = gaps[0] / gaps[1]
+    assert 3.5 < ratio < 4.5  # halving the error quarters the nonlinear remainder
+    assert gaps[0] < 0.05 * np.max(np.abs(1e3 * project_linear(J, e)))
+
+
+def test_k_scaling_is_linear():
+    m = joint_motion(Circle((10, 20, -30)), samples=201)
+    a = trajectory_errors(m, ErrorModel(1e-5, 2e-7, 1e-7))
+    b = trajectory_errors(m, ErrorModel(2e-5, 4e-7, 2e-7))
+    np.testing.assert_allclose(np.array(b.max_mm), 2 * np.array(a.max_mm), rtol=1e-12)
+
+
+def test_error_model_rejects_non_numbers():
+    with pytest.raises(InputError):
+        ErrorModel("a", 0, 0)
+    with pytest.raises(InputError):
+        ErrorModel(float("nan"), 0, 0)

@@ -155,7 +155,8 @@ def test_numeric_rates_match_symbolic_expressions():
     rhod = kin.joint_velocities(X, rho, Xd)
     rhodd = kin.joint_accelerations(X, rho, Xd, rhod, Xdd)
     subs = {**dict(zip(X_SYMBOLS, X, strict=True)), **dict(zip(RHO_SYMBOLS, rho, strict=True)),
-            **dict(zip(ex.XD_SYMBOLS, Xd, strict=True)), **dict(zip(ex.XDD_SYMBOLS, Xdd, strict=True)),
+            **dict(zip(ex.XD_SYMBOLS, Xd, strict=True)),
+            **dict(zip(ex.XDD_SYMBOLS, Xdd, strict=True)),
             **dict(zip(ex.RHOD_SYMBOLS, rhod, strict=True))}
     sym_v = [float(e.subs(subs)) for e in ex.joint_velocity_expressions(310)]
     sym_a = [float(e.subs(subs)) for e in ex.joint_acceleration_expressions(310)]

@@ -46,7 +46,8 @@ def test_eq9_velocity_formula():
     np.testing.assert_allclose(circle.velocity(t), expected, atol=1e-9)
     x, y, z = circle.symbolic()
     arg_s = 2 * T**3 * (6 * T**2 - 15 * T + 10) * sp.pi
-    assert sp.simplify(sp.diff(y, T) + 2400 * T**2 * sp.pi * (T**2 - 2 * T + 1) * sp.sin(arg_s)) == 0
+    vy = -2400 * T**2 * sp.pi * (T**2 - 2 * T + 1) * sp.sin(arg_s)
+    assert sp.simplify(sp.diff(y, T) - vy) == 0
     assert sp.diff(z, T) == 0
 
 

@@ -1,0 +1,111 @@
+"""Core benchmark: ``reproduce`` end to end and the Eq. 15 projection per sample.
+
+Prints a table and, with ``--write``, replaces the "Core" section of docs/benchmarks.md.
+Baselines measured in the same run: a batched ``numpy.linalg.solve`` for dX/dρ and
+``sympy.lambdify(cse=True)`` of the symbolic Eq. 15.
+
+    python3 benchmarks/bench_core.py [--write]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import sympy as sp
+
+from orthoglide_cas import expressions as ex
+from orthoglide_cas import kinematics as kin
+from orthoglide_cas.errors import PAPER_MODEL, project_rss
+from orthoglide_cas.model import RHO_SYMBOLS, X_SYMBOLS
+from orthoglide_cas.report import reproduce
+from orthoglide_cas.trajectory import Circle, joint_motion
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def median_time(fn, repeat=5):
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def main() -> str:
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        t_inproc = median_time(lambda: reproduce(d, echo=lambda *a: None), repeat=3)
+        t_proc = median_time(lambda: subprocess.run(
+            [sys.executable, "-m", "orthoglide_cas", "reproduce", "--out", d],
+            check=True, capture_output=True), repeat=3)
+        t_import = median_time(lambda: subprocess.run(
+            [sys.executable, "-c", "import orthoglide_cas"], check=True), repeat=3)
+    rows.append(("`reproduce` (all stages, in process)", t_inproc, None))
+    rows.append(("`orthoglide-cas reproduce` (new process)", t_proc, None))
+    rows.append(("`import orthoglide_cas` (new process)", t_import, None))
+
+    # Eq. 15 per sample, n samples along a circle with its rates.
+    n = 200_000
+    m = joint_motion(Circle((20, -10, 30), radius=60, duration=1.0), samples=n)
+    X, rho, rhod, rhodd = m.X, m.rho, m.rhod, m.rhodd
+
+    def ours():
+        return project_rss(kin.dx_drho(X, rho), PAPER_MODEL(rhod, rhodd))
+
+    def solve_baseline():
+        A = np.moveaxis(kin.jacobian_a(X, rho), -1, 0)
+        B = np.moveaxis(kin.jacobian_b(X, rho), -1, 0)
+        J = -np.linalg.solve(A, B)
+        e = PAPER_MODEL(rhod, rhodd)
+        return np.sqrt(np.einsum("nij,jn->in", J**2, e**2))
+
+    f = sp.lambdify([*X_SYMBOLS, *RHO_SYMBOLS, *ex.RHOD_SYMBOLS, *ex.RHODD_SYMBOLS],
+                    list(ex.projection_expressions(310, PAPER_MODEL.k)), "numpy", cse=True)
+
+    def lambdified():
+        return np.array(f(*X, *rho, *rhod, *rhodd))
+
+    ref = ours()
+    np.testing.assert_allclose(solve_baseline(), ref, rtol=1e-9)
+    np.testing.assert_allclose(lambdified(), ref, rtol=1e-9)
+    t_base = median_time(solve_baseline)
+    for label, fn in (("batched `numpy.linalg.solve` (baseline)", solve_baseline),
+                      ("`sympy.lambdify(cse=True)`", lambdified),
+                      ("library numpy path (cross products)", ours)):
+        t = median_time(fn)
+        rows.append((f"Eq. 15, {n} samples: {label}", t, t_base / t))
+
+    lines = ["| task | median time | speed-up vs baseline |", "|---|---:|---:|"]
+    for label, t, ratio in rows:
+        per = f"{t * 1e9 / n:.0f} ns/sample" if label.startswith("Eq. 15") else f"{t:.3f} s"
+        lines.append(f"| {label} | {per} | {'' if ratio is None else f'{ratio:.1f}x'} |")
+    return "\n".join(lines)
+
+
+def write_section(table: str, heading: str = "## Core: `reproduce` and the error projection"):
+    path = ROOT / "docs" / "benchmarks.md"
+    text = path.read_text()
+    start = text.index(heading)
+    nxt = text.find("\n## ", start + len(heading))
+    body = (f"{heading}\n\nMeasured by `python3 benchmarks/bench_core.py --write` (median of "
+            f"3–5 runs, {time.strftime('%Y-%m-%d')}).\n\n{table}\n")
+    text = text[:start] + body + ("" if nxt < 0 else text[nxt:])
+    path.write_text(text)
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--write", action="store_true", help="update docs/benchmarks.md")
+    args = parser.parse_args()
+    table = main()
+    print(table)
+    if args.write:
+        write_section(table)

@@ -76,12 +76,12 @@ def main() -> str:
     ref = ours()
     np.testing.assert_allclose(solve_baseline(), ref, rtol=1e-9)
     np.testing.assert_allclose(lambdified(), ref, rtol=1e-9)
-    t_base = median_time(solve_baseline)
-    for label, fn in (("batched `numpy.linalg.solve` (baseline)", solve_baseline),
-                      ("`sympy.lambdify(cse=True)`", lambdified),
-                      ("library numpy path (cross products)", ours)):
-        t = median_time(fn)
-        rows.append((f"Eq. 15, {n} samples: {label}", t, t_base / t))
+    timed = [(label, median_time(fn)) for label, fn in (
+        ("batched `numpy.linalg.solve` (baseline)", solve_baseline),
+        ("`sympy.lambdify(cse=True)`", lambdified),
+        ("library numpy path (cross products)", ours))]
+    t_base = timed[0][1]
+    rows += [(f"Eq. 15, {n} samples: {label}", t, t_base / t) for label, t in timed]
 
     lines = ["| task | median time | speed-up vs baseline |", "|---|---:|---:|"]
     for label, t, ratio in rows:

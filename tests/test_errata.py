@@ -74,3 +74,14 @@ def test_eq14_second_line_lost_rho2_ddot():
     """Eq. 14 line 2 reads k3 * rho2 (a dropped double dot): the model is k3 * rho2_ddot."""
     e2 = ex.joint_error_expressions()[1]
     assert ex.RHODD_SYMBOLS[1] in e2.free_symbols and RHO_SYMBOLS[1] not in e2.free_symbols
+
+
+def test_symmetric_form_of_the_derived_dkp():
+    X = kin.dkp(RHO)
+    E = _at(ex.dkp_radicand(310))
+    m = float(M.subs(dict(zip(RHO_SYMBOLS, RHO, strict=True))))
+    for i in range(3):
+        j, k = [n for n in range(3) if n != i]
+        sym = (RHO[i] ** 4 * (RHO[j] ** 2 + RHO[k] ** 2) - np.prod(RHO) * np.sqrt(E)) / (
+            2 * RHO[i] * m)
+        assert abs(sym - X[i]) < 1e-9

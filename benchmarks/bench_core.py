@@ -79,7 +79,7 @@ def main() -> str:
     timed = [(label, median_time(fn)) for label, fn in (
         ("batched `numpy.linalg.solve` (baseline)", solve_baseline),
         ("`sympy.lambdify(cse=True)`", lambdified),
-        ("library numpy path (cross products)", ours))]
+        ("library numpy path (closed-form dX/dρ)", ours))]
     t_base = timed[0][1]
     rows += [(f"Eq. 15, {n} samples: {label}", t, t_base / t) for label, t in timed]
 

@@ -301,11 +301,15 @@ def det_b(X, rho) -> np.ndarray:
 
 
 def dx_drho(X, rho, check: bool = True) -> np.ndarray:
-    """dX/dρ = -A⁻¹B, shape (3, 3) or (3, 3, n), by cross products (no matrix solve).
+    """dX/dρ = -A⁻¹B, shape (3, 3) or (3, 3, n), in closed form (no matrix solve).
 
-    With ``v_i = X - rho_i e_i`` the leg vectors, ``A = 2 V`` and ``V⁻¹`` has columns
-    ``v_2×v_3, v_3×v_1, v_1×v_2`` over ``det V``, so column j of dX/dρ is
-    ``-(v_{j+1} × v_{j+2}) (rho_j - X_j) / det V``.
+    With ``d_i = X_i - rho_i`` and the leg vectors ``v_i = X - rho_i e_i`` (the rows of A/2),
+    ``A⁻¹`` has columns ``v_2×v_3, v_3×v_1, v_1×v_2`` over ``2 det V`` and ``B = diag(-2 d)``,
+    so column j of dX/dρ is ``d_j (v_{j+1} × v_{j+2}) / det V``.  Written out::
+
+        det V · dX/dρ = [[(d2 d3 - y z) d1,  y rho3 d2,         z rho2 d3       ],
+                         [x rho3 d1,         (d1 d3 - x z) d2,  z rho1 d3       ],
+                         [x rho2 d1,         y rho1 d2,         (d1 d2 - x y) d3]]
 
     Raises
     ------
@@ -320,16 +324,20 @@ def dx_drho(X, rho, check: bool = True) -> np.ndarray:
            [0., 0., 1.]])
     """
     X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
-    v = _legs(X, rho)
-    crosses = np.stack([np.cross(v[(j + 1) % 3], v[(j + 2) % 3], axis=0) for j in range(3)])
-    det = np.einsum("i...,i...->...", v[0], crosses[0])
+    x, y, z = X
+    r1, r2, r3 = rho
+    d1, d2, d3 = x - r1, y - r2, z - r3
+    c11, c22, c33 = d2 * d3 - y * z, d1 * d3 - x * z, d1 * d2 - x * y
+    det = d1 * c11 + x * (y * r3 + z * r2)
     if check and np.any(det == 0):
         raise SingularityError(f"parallel singularity, det(A) = 0 {_where(X, det == 0)}")
-    diag = rho - X  # B_jj / 2
     with np.errstate(divide="ignore", invalid="ignore"):
-        cols = crosses * (-diag / det)[:, None]
-    # cols[j] is column j as a vector (3, ...): transpose to (row, col, ...)
-    return np.swapaxes(cols, 0, 1)
+        e1, e2, e3 = d1 / det, d2 / det, d3 / det
+        return np.array([
+            [c11 * e1, y * r3 * e2, z * r2 * e3],
+            [x * r3 * e1, c22 * e2, z * r1 * e3],
+            [x * r2 * e1, y * r1 * e2, c33 * e3],
+        ])
 
 
 def joint_velocities(X, rho, Xd) -> np.ndarray:

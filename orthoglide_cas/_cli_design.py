@@ -1,0 +1,345 @@
+"""Subcommands of the design tools: ``fit``, ``map``, ``place`` (registered by :mod:`.cli`)."""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .exceptions import InputError
+
+K_HELP = ("error-model constants k1 k2 k3 (default Eq. 13: 4e-5 5e-7 2.4e-7; paper convention: "
+          "delta rho in m from rates in mm/s, mm/s^2)")
+
+
+def _number(text):
+    from .cli import number
+
+    return number(text)
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {value}")
+    return value
+
+
+def _samples(text: str) -> int:
+    value = _positive_int(text)
+    if value < 2:
+        raise argparse.ArgumentTypeError(f"need at least 2 samples, got {value}")
+    return value
+
+
+def _dump(obj) -> str:
+    def default(o):
+        if isinstance(o, np.ndarray):
+            return o.tolist()
+        if isinstance(o, np.generic):
+            return o.item()
+        if isinstance(o, float):
+            return o
+        raise TypeError(type(o).__name__)
+
+    return json.dumps(obj, indent=2, default=default)
+
+
+def _command(args) -> dict:
+    """The command line and the parsed options, for provenance sidecars."""
+    options = {k: v for k, v in vars(args).items() if k != "func"}
+    return {"argv": ["orthoglide-cas", *sys.argv[1:]], "options": options}
+
+
+def _mode(text: str) -> str:
+    from .kinematics import parse_mode
+
+    try:
+        parse_mode(text)
+    except InputError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+    return text
+
+
+# --------------------------------------------------------------------------- fit
+
+def _cmd_fit(args) -> int:
+    from .fitting import compare_models, data_statistics, fit_error_model, read_measurements
+
+    meas = read_measurements(args.data, units=args.units, window=args.window,
+                             degree=args.degree, mode=args.mode)
+    fit = fit_error_model(meas, args.model, per_joint=args.per_joint, k_unit=args.k_unit,
+                          level=args.level)
+    comparison = compare_models(meas)
+    stats = data_statistics(meas)
+    report = {"data": {"file": str(args.data), "rows": meas.n, "trajectories": meas.runs,
+                       **meas.source},
+              "table1_um": stats, "fit": fit.as_dict(), "comparison": comparison,
+              "command": _command(args)}
+    files = []
+    if args.plot:
+        from .fitting import plot_fit
+
+        plot_fit(meas, fit, args.plot)
+        files.append(str(args.plot))
+    if args.save:
+        Path(args.save).write_text(_dump(report))
+        files.append(str(args.save))
+    report["files"] = files
+    if args.json:
+        print(_dump(report))
+        return 0
+    runs = ", ".join(r or "-" for r in meas.runs)
+    print(f"{args.data}: {meas.n} samples, trajectories: {runs}")
+    print(f"joints from {meas.source['rho']}; rates by {meas.source['rates']}")
+    print("Table 1 of the data (um): min / max / mean |drho|")
+    for row in stats:
+        cells = "  ".join(f"{row[f'drho{i}']['min_um']:8.1f} {row[f'drho{i}']['max_um']:8.1f} "
+                          f"{row[f'drho{i}']['mean_abs_um']:7.1f}" for i in (1, 2, 3))
+        print(f"  {row['trajectory'] or '-':>10}  {cells}")
+    kind = "per joint" if fit.per_joint else "shared by the three joints"
+    print(f"model {fit.model!r} ({kind}): drho = " + " + ".join(
+        f"k{j + 1}*{t}" if t != "1" else f"k{j + 1}" for j, t in enumerate(fit.terms)))
+    print(f"constants give drho in {fit.k_unit} from rates in mm/s, mm/s^2"
+          + (" (the paper's Eq. 13 convention)" if fit.k_unit == "m" else ""))
+    rows = [fit.k] if not fit.per_joint else list(fit.k)
+    for r, krow in enumerate(rows):
+        label = "" if not fit.per_joint else f"joint {r + 1}: "
+        for j in range(len(fit.terms)):
+            se = fit.se[j] if not fit.per_joint else fit.se[r][j]
+            lo = fit.ci_low[j] if not fit.per_joint else fit.ci_low[r][j]
+            hi = fit.ci_high[j] if not fit.per_joint else fit.ci_high[r][j]
+            print(f"  {label}k{j + 1} = {krow[j]: .6e} +/- {se:.2e}   "
+                  f"{100 * fit.level:g}% CI [{lo: .6e}, {hi: .6e}]")
+    print(f"R^2 = {fit.r2:.6f}, adjusted {fit.adj_r2:.6f}, residual sigma = "
+          f"{fit.sigma_mm * 1e3:.3f} um, n = {fit.n_obs}, AIC = {fit.aic:.1f}, "
+          f"BIC = {fit.bic:.1f}")
+    for j in fit.joints:
+        print(f"  joint {j['joint']}: R^2 {j['r2']:.5f}, rms {j['rms_um']:.2f} um, "
+              f"max |res| {j['max_abs_um']:.2f} um, Durbin-Watson {j['durbin_watson']:.3f}")
+    print("model comparison (lowest BIC first):")
+    for r in comparison:
+        pj = "per joint" if r["per_joint"] else "shared"
+        print(f"  {r['model']:>9} {pj:>9}  params {r['params']:2d}  sigma "
+              f"{r['sigma_um']:9.3f} um  dAIC {r['delta_aic']:10.1f}  dBIC {r['delta_bic']:10.1f}")
+    for f in files:
+        print(f"wrote {f}")
+    return 0
+
+
+# --------------------------------------------------------------------------- backends
+
+@contextlib.contextmanager
+def _client(args):
+    """None for the serial path, else a Dask client (scheduler address or local cluster)."""
+    from . import distributed as dist
+
+    if args.serial:
+        yield None
+        return
+    if args.scheduler is None and not dist.available():
+        print("note: dask.distributed is not installed; running serially "
+              "(pip install 'orthoglide-cas[distributed]')", file=sys.stderr)
+        yield None
+        return
+    with dist.dask_client(args.scheduler, args.workers, processes=not args.threads) as client:
+        yield client
+
+
+def _add_backend(p) -> None:
+    g = p.add_argument_group("execution (Dask; default: a local cluster using every core)")
+    g.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="run on an existing Dask scheduler, e.g. tcp://10.0.0.5:8786")
+    g.add_argument("--workers", type=_positive_int, default=None,
+                   help="workers of the local cluster (default: every core)")
+    g.add_argument("--threads", action="store_true",
+                   help="local workers as threads of this process instead of processes")
+    g.add_argument("--serial", action="store_true", help="no Dask: plain numpy in this process")
+
+
+def _add_path(p) -> None:
+    p.add_argument("--radius", type=_number, default=40.0, help="circle radius, mm (default 40)")
+    p.add_argument("--duration", type=_number, default=1.0, help="s (default 1)")
+    p.add_argument("--circle-plane", choices=("xy", "yz", "zx"), default="xy",
+                   help="plane of the circle (default xy)")
+    p.add_argument("--k", nargs=3, type=_number, default=None, metavar=("K1", "K2", "K3"),
+                   help=K_HELP)
+    p.add_argument("--fit", default=None, metavar="FIT.json",
+                   help="use a model fitted by 'fit --save FIT.json' instead of --k")
+    p.add_argument("--samples", type=_samples, default=None,
+                   help="samples per circle (default 401: max within 4e-4 mm of converged)")
+    p.add_argument("--mode", type=_mode, default="+++", help="working mode (default +++)")
+
+
+def _model(args):
+    from .errors import PAPER_MODEL, ErrorModel
+
+    if args.fit is not None and args.k is not None:
+        raise InputError("give either --k or --fit, not both")
+    if args.fit is not None:
+        from .fitting import load_fitted_model
+
+        return load_fitted_model(args.fit)
+    return ErrorModel(*args.k) if args.k is not None else PAPER_MODEL
+
+
+# --------------------------------------------------------------------------- map
+
+def _cmd_map(args) -> int:
+    from .accuracy_map import DEFAULT_SAMPLES, box_grid, compute_map, plane_grid
+
+    grid = (box_grid(args.box, args.step) if args.box is not None
+            else plane_grid(args.plane, args.range, args.step))
+    if grid.size > args.max_centres:
+        raise InputError(f"{grid.size} centres exceed --max-centres {args.max_centres}; "
+                         "use a larger --step or raise the limit")
+    model = _model(args)
+    with _client(args) as client:
+        amap = compute_map(grid, radius=args.radius, plane=args.circle_plane,
+                           duration=args.duration, samples=args.samples or DEFAULT_SAMPLES,
+                           model=model, mode=args.mode, chunk=args.chunk, client=client)
+        if client is not None:
+            amap.params["scheduler"] = args.scheduler or "local cluster"
+            amap.params["workers"] = len(client.scheduler_info().get("workers", {}))
+    files = amap.save(args.out, args.name, command=_command(args), plot=not args.no_plot)
+    summary = amap.summary()
+    summary["files"] = [str(Path(args.out) / f) for f in files]
+    if args.json:
+        print(_dump(summary))
+        return 0
+    counts = ", ".join(f"{v} {k}" for k, v in summary["counts"].items() if v)
+    print(f"{grid.size} centres ({' x '.join(map(str, grid.shape))}) in "
+          f"{amap.elapsed_s:.2f} s on {amap.params['backend']}: {counts}")
+    best = summary["best"]
+    if best:
+        c = ", ".join(f"{v:g}" for v in best["center"])
+        print(f"best grid centre [{c}]: worst-axis max error {best['worst_max_mm']:.4f} mm "
+              f"(x, y, z max {', '.join(f'{v:.4f}' for v in best['max_mm'])})")
+    else:
+        print("no feasible centre in the grid")
+    for f in summary["files"]:
+        print(f"wrote {f}")
+    return 0
+
+
+# --------------------------------------------------------------------------- place
+
+def _cmd_place(args) -> int:
+    from .accuracy_map import DEFAULT_SAMPLES
+    from .placement import place
+
+    model = _model(args)
+    with _client(args) as client:
+        res = place(radius=args.radius, box=args.box, plane=args.circle_plane,
+                    duration=args.duration, samples=args.samples or DEFAULT_SAMPLES,
+                    model=model, mode=args.mode, coarse=args.coarse, starts=args.starts,
+                    allow_limits=args.allow_limits, check=not args.no_check, client=client)
+    out = res.as_dict()
+    out["params"]["backend"] = "serial" if args.serial else (args.scheduler or "dask local")
+    if args.json:
+        print(_dump(out))
+        return 0 if res.feasible else 1
+    if not res.feasible:
+        print("no feasible centre in the box (every coarse centre leaves the workspace, "
+              "meets a singularity or exceeds an actuator limit)")
+        return 1
+    c = ", ".join(f"{v:.4f}" for v in res.center)
+    print(f"best centre [{c}] mm: worst-axis max error {res.worst_max_mm:.5f} mm "
+          f"({res.params['samples']} samples), status {res.status}")
+    print("  max x, y, z: " + ", ".join(f"{v:.5f}" for v in res.max_mm) + " mm;  mean: "
+          + ", ".join(f"{v:.5f}" for v in res.mean_mm) + " mm")
+    print(f"  coarse grid: {res.coarse['points']} centres, best {res.coarse['best_mm']:.5f} mm "
+          f"at [{', '.join(f'{v:g}' for v in res.coarse['best_center'])}]; "
+          f"{len(res.refinement)} Nelder-Mead runs")
+    if res.check:
+        ch = res.check
+        print(f"  check: {ch['dense_samples']} samples give {ch['dense_worst_max_mm']:.5f} mm; "
+              f"dense local grid of {ch['local_grid_points']} centres: min "
+              f"{ch['local_grid_min_mm']:.5f} mm -> "
+              + ("optimum confirmed" if ch["optimum_confirmed"] else "BETTER POINT FOUND at "
+                 + str(ch["local_grid_argmin"])))
+        if "certify" in ch:
+            print(f"  certify: {ch['certify']}")
+    return 0
+
+
+def register(sub) -> None:
+    """Add ``fit``, ``map`` and ``place`` to the ``orthoglide-cas`` parser."""
+    from .fitting import K_UNITS, MODELS
+
+    p = sub.add_parser(
+        "fit", help="fit the joint-error model to measured data (CSV)",
+        description="Least-squares fit of drho_i = k1 + k2 rho'_i + k3 rho''_i (or richer "
+        "models) to a CSV with t, rho1..3 or x,y,z, and drho1..3; units in the header "
+        "(drho1[um]) or by --units.")
+    p.add_argument("data", help="CSV file")
+    p.add_argument("--model", choices=list(MODELS), default="paper",
+                   help="paper = k1 + k2 rho' + k3 rho'' (Eq. 12); friction adds k4 sign(rho')")
+    p.add_argument("--per-joint", action="store_true", help="one set of k's per joint")
+    p.add_argument("--units", default=None,
+                   help="units of columns without one in the header, e.g. t=s,rho=mm,drho=um "
+                   "(default: s and mm)")
+    p.add_argument("--k-unit", choices=list(K_UNITS), default="m",
+                   help="unit of drho the fitted k's produce (default m: the paper's Eq. 13 "
+                   "convention, usable by map --k)")
+    p.add_argument("--window", type=_positive_int, default=7,
+                   help="samples per local polynomial fit for the rates (odd, default 7)")
+    p.add_argument("--degree", type=_positive_int, default=3,
+                   help="degree of the local polynomial (default 3)")
+    p.add_argument("--mode", type=_mode, default="+++", help="working mode for x,y,z data")
+    p.add_argument("--level", type=_number, default=0.95, help="confidence level (0.95)")
+    p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    p.add_argument("--plot", default=None, metavar="FILE",
+                   help="measured vs modeled error per joint (the paper's Fig. 8), PNG/SVG/PDF")
+    p.add_argument("--save", default=None, metavar="FILE.json",
+                   help="write the JSON report (usable by map/place --fit)")
+    p.set_defaults(func=_cmd_fit)
+
+    p = sub.add_parser(
+        "map", help="workspace accuracy map of a circle over a grid of centres",
+        description="Max and mean Eq. 15 error (Table 2 convention, mm) of the circle placed "
+        "at every centre of a plane or box grid; writes NPZ, CSV, JSON sidecar and PNG.")
+    p.add_argument("--plane", default="z=0", help="plane of centres, e.g. z=0 (default)")
+    p.add_argument("--range", nargs="+", type=_number, default=[-120.0, 120.0],
+                   metavar="V", help="MIN MAX for both plane axes, or MIN1 MAX1 MIN2 MAX2 "
+                   "(default -120 120)")
+    p.add_argument("--box", nargs=6, type=_number, default=None,
+                   metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
+                   help="a 3-D box of centres instead of a plane")
+    p.add_argument("--step", type=_number, default=5.0, help="grid step, mm (default 5)")
+    _add_path(p)
+    p.add_argument("--out", default="accuracy_map", help="output folder (default accuracy_map/)")
+    p.add_argument("--name", default="accuracy_map", help="file stem (default accuracy_map)")
+    p.add_argument("--chunk", type=_positive_int, default=128,
+                   help="centres per vectorised block / Dask task (default 128)")
+    p.add_argument("--max-centres", type=_positive_int, default=2_000_000,
+                   help="refuse larger grids (default 2e6)")
+    p.add_argument("--no-plot", action="store_true", help="skip the PNG heat map")
+    p.add_argument("--json", action="store_true", help="summary as JSON on stdout")
+    _add_backend(p)
+    p.set_defaults(func=_cmd_map)
+
+    p = sub.add_parser(
+        "place", help="best placement of a circle inside a box (min worst-axis max error)",
+        description="Coarse grid + Nelder-Mead over the circle centre, checked by dense "
+        "resampling and a dense local grid.")
+    p.add_argument("--box", nargs=6, type=_number, required=True,
+                   metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"))
+    _add_path(p)
+    p.add_argument("--coarse", type=_samples, default=11,
+                   help="coarse grid points per free axis (default 11)")
+    p.add_argument("--starts", type=_positive_int, default=3,
+                   help="Nelder-Mead runs from the best coarse local minima (default 3)")
+    p.add_argument("--allow-limits", action="store_true",
+                   help="accept circles that exceed an actuator limit")
+    p.add_argument("--no-check", action="store_true", help="skip the verification")
+    p.add_argument("--json", action="store_true")
+    _add_backend(p)
+    p.set_defaults(func=_cmd_place)

@@ -1,0 +1,116 @@
+"""Figures of the design tools (private): accuracy heat maps and the Fig. 8-like fit plot.
+
+Matplotlib with the Agg backend (no display needed); no mathematics lives here.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def plot_map(amap, path) -> Path:
+    """Heat map of the worst-axis max error per centre; marked centres are not ``ok``.
+
+    A plane map is one panel; a 3-D box one panel per level of its last axis (at most 9,
+    evenly chosen).
+    """
+    from .accuracy_map import LIMITS, OK, SERIAL, SINGULAR, WORKSPACE
+
+    plt = _pyplot()
+    names = list(amap.grid.axes)
+    shape = amap.shape
+    worst = amap.worst_max_mm.reshape(shape)
+    status = amap.status.reshape(shape)
+    if len(shape) == 2:
+        panels = [(worst, status, "")]
+    else:
+        levels = np.unique(np.linspace(0, shape[2] - 1, min(9, shape[2])).round().astype(int))
+        zs = amap.grid.axes[names[2]]
+        panels = [(worst[:, :, k], status[:, :, k], f"{names[2]} = {zs[k]:g} mm")
+                  for k in levels]
+    ncol = min(3, len(panels))
+    nrow = -(-len(panels) // ncol)
+    fig, axs = plt.subplots(nrow, ncol, figsize=(4.8 * ncol + 1.0, 4.2 * nrow), squeeze=False,
+                            layout="constrained")
+    finite = worst[np.isfinite(worst)]
+    vmin, vmax = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
+    u, v = amap.grid.axes[names[0]], amap.grid.axes[names[1]]
+    du = (u[1] - u[0]) if len(u) > 1 else 1.0
+    dv = (v[1] - v[0]) if len(v) > 1 else 1.0
+    extent = (u[0] - du / 2, u[-1] + du / 2, v[0] - dv / 2, v[-1] + dv / 2)
+    marks = {LIMITS: ("x", "actuator limits"), WORKSPACE: ("s", "leaves workspace"),
+             SINGULAR: ("^", "singularity"), SERIAL: ("v", "serial singularity")}
+    image = None
+    for ax, (w, s, title) in zip(axs.ravel(), panels, strict=False):
+        image = ax.imshow(w.T, origin="lower", extent=extent, vmin=vmin, vmax=vmax,
+                          cmap="viridis", aspect="equal", interpolation="nearest")
+        uu, vv = np.meshgrid(u, v, indexing="ij")
+        for code, (marker, label) in marks.items():
+            sel = s == code
+            if sel.any():
+                ax.scatter(uu[sel], vv[sel], marker=marker, s=12, c="0.55" if code != LIMITS
+                           else "red", label=label, linewidths=0.6)
+        ok = np.where(s == OK, w, np.nan)
+        if np.isfinite(ok).any():
+            i, j = np.unravel_index(np.nanargmin(ok), ok.shape)
+            ax.plot(u[i], v[j], "w*", ms=10, mec="k", label="best")
+        ax.set_xlabel(f"{names[0]} (mm)")
+        ax.set_ylabel(f"{names[1]} (mm)")
+        ax.set_title(title, fontsize=9)
+    for ax in axs.ravel()[len(panels):]:
+        ax.axis("off")
+    handles, labels = axs.ravel()[0].get_legend_handles_labels()
+    if handles:
+        axs.ravel()[0].legend(handles, labels, loc="upper left", fontsize=7, framealpha=0.8)
+    if image is not None:
+        fig.colorbar(image, ax=axs.ravel().tolist(), shrink=0.8,
+                     label="worst-axis max error (mm, Table 2 convention)")
+    p = amap.params
+    fig.suptitle(f"circle r = {p['radius_mm']:g} mm ({p['circle_plane']}), "
+                 f"{p['duration_s']:g} s, {p['samples']} samples", fontsize=10)
+    path = Path(path)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def plot_fit(meas, fit, path: Path) -> Path:
+    """Fig. 8 of the paper: measured Δρ_i (black dots) and the fitted model (red) per joint
+    (rows) and run (columns), in µm."""
+    plt = _pyplot()
+    runs = meas.runs or [""]
+    ncol = len(runs)
+    fig, axs = plt.subplots(3, ncol, figsize=(3.2 * ncol + 1.0, 7.0), squeeze=False,
+                            sharey="row")
+    for k, label in enumerate(runs):
+        sel = meas.run == k
+        t = meas.t[sel]
+        for i in range(3):
+            ax = axs[i, k]
+            ax.plot(t, meas.drho[i, sel] * 1e3, "k.", ms=1.5, label="measured")
+            ax.plot(t, fit.fitted_mm[i, sel] * 1e3, "r-", lw=1.0, label="model")
+            if k == 0:
+                ax.set_ylabel(f"Δρ{i + 1} (µm)")
+            if i == 0:
+                ax.set_title(label or "data", fontsize=9)
+            if i == 2:
+                ax.set_xlabel("t (s)")
+    axs[0, 0].legend(fontsize=7, loc="best")
+    kind = "per joint" if fit.per_joint else "shared"
+    fig.suptitle(f"model {fit.model!r} ({kind}), R² = {fit.r2:.4f}, "
+                 f"σ = {fit.sigma_mm * 1e3:.1f} µm", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

@@ -1,0 +1,528 @@
+"""Workspace accuracy maps: the projected error of one path placed at every centre of a grid.
+
+For each centre ``c`` of a plane or a 3-D box of centres, the circle ``c + r (sin θ, cos θ, 0)``
+(the paper's Eq. 8 time law, any plane, radius and duration) is sampled, mapped to joint space
+(IKP, exact ρ̇ and ρ̈), and its modeled joint errors are projected into the workspace with
+Eq. 15.  Each centre gets the max and the time-average of ``|Δx|, |Δy|, |Δz|`` over the whole
+path, the peak joint rates, and a status:
+
+``ok``
+    the path is regular and within the actuator limits;
+``limits``
+    regular, errors computed, but a peak |ρ̇| or |ρ̈| exceeds the actuator limits;
+``workspace``
+    the path leaves the workspace (no real IKP in the working mode, or the joint range);
+``singular``
+    the path meets or crosses a parallel singularity (det(A) = 0);
+``serial``
+    the path meets a serial singularity (det(B) = 0).
+
+The centres are evaluated *together*: all circles are sampled at once as numpy arrays of
+shape ``(3, centres, samples)`` (a translated circle has the same offsets, velocities and
+accelerations at every centre), in chunks of :data:`DEFAULT_CHUNK` centres.  The per-centre
+computation does not depend on which other centres share its chunk, so the serial and the
+distributed paths (:mod:`orthoglide_cas.distributed`) give bit-identical arrays.
+
+Errors are in the paper's Table 2 convention (``scale = 1e3``, k's applied to mm/s and mm/s²);
+see :mod:`orthoglide_cas.errors`.
+
+Examples
+--------
+>>> grid = plane_grid("z=0", (-40, 40), step=40)
+>>> amap = compute_map(grid, samples=201)
+>>> amap.shape, amap.status_names().tolist()[4]
+((3, 3), 'ok')
+>>> amap.max_mm[:, 4].round(2).tolist()        # T3, the centre of the grid
+[1.26, 1.22, 0.16]
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import kinematics as kin
+from .errors import PAPER_MODEL, PAPER_SCALE, ErrorModel
+from .exceptions import InputError
+from .model import ORTHOGLIDE, Orthoglide
+from .trajectory import SINGULAR_TOLERANCE, Circle
+
+__all__ = [
+    "STATUS",
+    "DEFAULT_SAMPLES",
+    "DEFAULT_CHUNK",
+    "Grid",
+    "plane_grid",
+    "box_grid",
+    "parse_plane",
+    "CenterErrors",
+    "evaluate_centers",
+    "AccuracyMap",
+    "compute_map",
+]
+
+#: Status codes, by index.
+STATUS: tuple[str, ...] = ("ok", "limits", "workspace", "singular", "serial")
+OK, LIMITS, WORKSPACE, SINGULAR, SERIAL = range(5)
+
+#: Samples per circle for maps.  At 401 samples the max of the paper's five circles is within
+#: 4e-4 mm of its 20001-sample value and the time average within 1e-7 mm (docs/design-tools.md);
+#: the paper prints its Table 2 to 0.1 mm or 0.01 mm.
+DEFAULT_SAMPLES = 401
+#: Centres per vectorised chunk (also the unit of work of a distributed task).
+DEFAULT_CHUNK = 128
+
+_AXES = "xyz"
+
+
+def _axis_values(lo: float, hi: float, step: float, name: str) -> np.ndarray:
+    if not (math.isfinite(lo) and math.isfinite(hi) and math.isfinite(step)):
+        raise InputError(f"{name}: range and step must be finite")
+    if step <= 0:
+        raise InputError(f"step must be positive, got {step:g}")
+    if hi < lo:
+        raise InputError(f"{name}: range must satisfy min <= max, got [{lo:g}, {hi:g}]")
+    n = int(math.floor((hi - lo) / step + 1e-9)) + 1
+    if n > 100000:
+        raise InputError(f"{name}: {n} grid values; use a larger step")
+    return lo + step * np.arange(n)
+
+
+@dataclass(frozen=True)
+class Grid:
+    """A rectangular grid of circle centres.
+
+    ``axes`` maps the varying coordinates (in grid order) to their values, ``fixed`` the fixed
+    ones; :attr:`centers` is ``(3, m)`` in C order over :attr:`shape`.
+    """
+
+    axes: dict
+    fixed: dict = field(default_factory=dict)
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(len(v) for v in self.axes.values())
+
+    @property
+    def size(self) -> int:
+        return int(np.prod(self.shape))
+
+    @property
+    def centers(self) -> np.ndarray:
+        mesh = np.meshgrid(*self.axes.values(), indexing="ij")
+        out = np.empty((3, self.size))
+        for i, name in enumerate(_AXES):
+            if name in self.axes:
+                out[i] = mesh[list(self.axes).index(name)].ravel()
+            else:
+                out[i] = self.fixed[name]
+        return out
+
+    def describe(self) -> dict:
+        return {"axes": {k: [float(v[0]), float(v[-1]), len(v)] for k, v in self.axes.items()},
+                "fixed": {k: float(v) for k, v in self.fixed.items()}}
+
+
+def parse_plane(text: str) -> tuple[str, float]:
+    """``"z=0"`` → ``("z", 0.0)``: the fixed coordinate of a plane of centres.
+
+    Examples
+    --------
+    >>> parse_plane("x = -20.5")
+    ('x', -20.5)
+    >>> parse_plane("w=1")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: plane must look like z=0 (x, y or z), got 'w=1'
+    """
+    name, sep, value = text.replace(" ", "").partition("=")
+    try:
+        number = float(value)
+    except ValueError:
+        number = math.nan
+    if not sep or name not in _AXES or not math.isfinite(number):
+        raise InputError(f"plane must look like z=0 (x, y or z), got {text!r}")
+    return name, number
+
+
+def plane_grid(plane: str, bounds, step: float) -> Grid:
+    """Centres on a coordinate plane: ``bounds`` is ``(lo, hi)`` for both free axes or
+    ``(lo1, hi1, lo2, hi2)``.
+
+    Examples
+    --------
+    >>> g = plane_grid("z=10", (-10, 10), step=10)
+    >>> g.shape, g.centers[:, 1].tolist()
+    ((3, 3), [-10.0, 0.0, 10.0])
+    >>> plane_grid("x=0", (0, 10, -5, 5), 5).axes["z"].tolist()
+    [-5.0, 0.0, 5.0]
+    """
+    name, value = parse_plane(plane)
+    bounds = [float(b) for b in bounds]
+    if len(bounds) == 2:
+        bounds = bounds * 2
+    if len(bounds) != 4:
+        raise InputError(f"range must be 2 or 4 numbers, got {len(bounds)}")
+    free = [a for a in _AXES if a != name]
+    axes = {free[0]: _axis_values(bounds[0], bounds[1], step, free[0]),
+            free[1]: _axis_values(bounds[2], bounds[3], step, free[1])}
+    return Grid(axes, {name: value})
+
+
+def box_grid(box, step: float) -> Grid:
+    """Centres in a box ``(xmin, xmax, ymin, ymax, zmin, zmax)``.
+
+    Examples
+    --------
+    >>> box_grid((0, 10, 0, 0, -5, 5), 5).shape
+    (3, 1, 3)
+    """
+    box = [float(b) for b in box]
+    if len(box) != 6:
+        raise InputError(f"box must be 6 numbers XMIN XMAX YMIN YMAX ZMIN ZMAX, got {len(box)}")
+    return Grid({a: _axis_values(box[2 * i], box[2 * i + 1], step, a)
+                 for i, a in enumerate(_AXES)})
+
+
+@dataclass
+class CenterErrors:
+    """Per-centre results, coordinate first: ``max_mm``, ``mean_mm``, peaks are ``(3, m)``."""
+
+    max_mm: np.ndarray
+    mean_mm: np.ndarray
+    peak_velocity: np.ndarray
+    peak_acceleration: np.ndarray
+    status: np.ndarray
+
+    @property
+    def worst_max_mm(self) -> np.ndarray:
+        """max over the three axes of the per-axis max (NaN where not computed)."""
+        return self.max_mm.max(axis=0)
+
+    @staticmethod
+    def concatenate(parts: list[CenterErrors]) -> CenterErrors:
+        if not parts:
+            raise InputError("no centres to evaluate")
+        cat = {name: np.concatenate([getattr(p, name) for p in parts], axis=-1)
+               for name in ("max_mm", "mean_mm", "peak_velocity", "peak_acceleration", "status")}
+        return CenterErrors(**cat)
+
+
+def evaluate_centers(
+    centers,
+    radius: float = 40.0,
+    plane: str = "xy",
+    duration: float = 1.0,
+    samples: int = DEFAULT_SAMPLES,
+    model=PAPER_MODEL,
+    scale: float = PAPER_SCALE,
+    mode=kin.DEFAULT_MODE,
+    robot: Orthoglide = ORTHOGLIDE,
+) -> CenterErrors:
+    """Errors of the circle placed at each centre, all centres at once (one numpy pass).
+
+    Parameters
+    ----------
+    centers : array_like, shape (3, m)
+        Circle centres, mm (coordinate first).
+    radius, plane, duration : the circle (see :class:`~orthoglide_cas.trajectory.Circle`)
+    samples : int
+        Uniform samples per circle, ends included.
+    model : callable ``(rhod, rhodd) -> e``
+        An :class:`~orthoglide_cas.errors.ErrorModel` or a fitted model
+        (:class:`~orthoglide_cas.fitting.FittedModel`), applied to arrays ``(3, m, n)``.
+    scale : float
+        Factor on the projected errors (default: the paper's Table 2 convention, 1e3).
+    mode : working mode; robot : Orthoglide
+
+    Returns
+    -------
+    CenterErrors
+        NaN errors where the status is ``workspace``, ``singular`` or ``serial``.
+
+    Examples
+    --------
+    >>> res = evaluate_centers([[0.0, 280.0], [0.0, 0.0], [0.0, 100.0]], samples=101)
+    >>> [STATUS[s] for s in res.status]
+    ['ok', 'workspace']
+    >>> bool(np.isnan(res.max_mm[:, 1]).all())
+    True
+    """
+    centers = np.asarray(centers, dtype=float)
+    if centers.ndim != 2 or centers.shape[0] != 3:
+        raise InputError(f"centers must have shape (3, m), got {centers.shape}")
+    if not np.all(np.isfinite(centers)):
+        raise InputError("centers contain a non-finite value")
+    if not isinstance(samples, int | np.integer) or samples < 2:
+        raise InputError(f"samples must be an integer >= 2, got {samples!r}")
+    signs = np.array(kin.parse_mode(mode), dtype=float)
+    m = centers.shape[1]
+    shape3 = (3, m)
+    out = CenterErrors(np.full(shape3, np.nan), np.full(shape3, np.nan),
+                       np.full(shape3, np.nan), np.full(shape3, np.nan),
+                       np.zeros(m, dtype=np.int8))
+    if m == 0:
+        return out
+    circle = Circle((0.0, 0.0, 0.0), radius, plane, duration)
+    t = np.linspace(0.0, circle.duration, int(samples))
+    offset, vel, acc = circle.position(t), circle.velocity(t), circle.acceleration(t)
+    l = robot.l_float
+
+    X = centers[:, :, None] + offset[:, None, :]  # (3, m, n)
+    rad = kin._radicands(X, l)
+    bad_ws = (rad < 0).any(axis=(0, 2))
+    live = ~bad_ws
+    out.status[bad_ws] = WORKSPACE
+    idx = np.flatnonzero(live)
+    X, rad = X[:, idx], rad[:, idx]
+    rho = X + signs[:, None, None] * np.sqrt(rad)
+    if robot.joint_range is not None:
+        lo, hi = robot.joint_range
+        bad = ((rho < lo) | (rho > hi)).any(axis=(0, 2))
+        out.status[idx[bad]] = WORKSPACE
+        idx, X, rho = idx[~bad], X[:, ~bad], rho[:, ~bad]
+
+    legs = kin._legs(X, rho)
+    rel = kin._det3(legs) / np.prod(np.linalg.norm(legs, axis=1), axis=0)
+    sign = np.sign(rel)
+    bad = (np.abs(rel) < SINGULAR_TOLERANCE).any(axis=1) | (sign[:, 1:] != sign[:, :-1]).any(1)
+    out.status[idx[bad]] = SINGULAR
+    idx, X, rho = idx[~bad], X[:, ~bad], rho[:, ~bad]
+    bad = (np.abs(X - rho) / l < SINGULAR_TOLERANCE).any(axis=(0, 2))
+    out.status[idx[bad]] = SERIAL
+    idx, X, rho = idx[~bad], X[:, ~bad], rho[:, ~bad]
+    if idx.size == 0:
+        return out
+
+    Xd = np.broadcast_to(vel[:, None, :], X.shape)
+    Xdd = np.broadcast_to(acc[:, None, :], X.shape)
+    rhod = kin.joint_velocities(X, rho, Xd)
+    rhodd = kin.joint_accelerations(X, rho, Xd, rhod, Xdd)
+    jac = kin.dx_drho(X, rho, check=False)
+    e = np.asarray(model(rhod, rhodd), dtype=float)
+    dx = scale * np.sqrt(np.einsum("ij...,j...->i...", jac**2, e**2))
+    n = dx.shape[-1]
+    out.max_mm[:, idx] = dx.max(axis=-1)
+    out.mean_mm[:, idx] = (dx.sum(axis=-1) - 0.5 * (dx[..., 0] + dx[..., -1])) / (n - 1)
+    out.peak_velocity[:, idx] = np.abs(rhod).max(axis=-1)
+    out.peak_acceleration[:, idx] = np.abs(rhodd).max(axis=-1)
+    over = ((out.peak_velocity[:, idx] > robot.limits.max_velocity).any(axis=0)
+            | (out.peak_acceleration[:, idx] > robot.limits.max_acceleration).any(axis=0))
+    out.status[idx[over]] = LIMITS
+    return out
+
+
+def _chunks(centers: np.ndarray, chunk: int) -> list[np.ndarray]:
+    if chunk < 1:
+        raise InputError(f"chunk must be a positive integer, got {chunk}")
+    return [centers[:, i:i + chunk] for i in range(0, centers.shape[1], chunk)]
+
+
+@dataclass
+class AccuracyMap:
+    """A computed map: the grid, the per-centre results and the inputs that made them."""
+
+    grid: Grid
+    result: CenterErrors
+    params: dict
+    elapsed_s: float = 0.0
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return self.grid.shape
+
+    @property
+    def centers(self) -> np.ndarray:
+        return self.grid.centers
+
+    @property
+    def max_mm(self) -> np.ndarray:
+        return self.result.max_mm
+
+    @property
+    def mean_mm(self) -> np.ndarray:
+        return self.result.mean_mm
+
+    @property
+    def status(self) -> np.ndarray:
+        return self.result.status
+
+    @property
+    def worst_max_mm(self) -> np.ndarray:
+        return self.result.worst_max_mm
+
+    def status_names(self) -> np.ndarray:
+        """Status of each centre as strings.
+
+        Examples
+        --------
+        >>> compute_map(plane_grid("z=0", (0, 0), 1), samples=11).status_names().tolist()
+        ['ok']
+        """
+        return np.array(STATUS, dtype=object)[self.status]
+
+    def counts(self) -> dict[str, int]:
+        return {name: int(np.sum(self.status == code)) for code, name in enumerate(STATUS)}
+
+    def best(self, feasible_only: bool = True) -> dict | None:
+        """The grid centre with the smallest worst-axis max error.
+
+        Examples
+        --------
+        >>> compute_map(plane_grid("z=0", (-40, 40), 40), samples=101).best()["status"]
+        'ok'
+        """
+        worst = self.worst_max_mm.copy()
+        if feasible_only:
+            worst[self.status != OK] = np.nan
+        if np.all(np.isnan(worst)):
+            return None
+        i = int(np.nanargmin(worst))
+        return {"center": self.centers[:, i].tolist(), "worst_max_mm": float(worst[i]),
+                "max_mm": self.max_mm[:, i].tolist(), "mean_mm": self.mean_mm[:, i].tolist(),
+                "status": STATUS[self.status[i]]}
+
+    def summary(self) -> dict:
+        return {"grid": self.grid.describe(), "centres": self.grid.size,
+                "counts": self.counts(), "best": self.best(), "params": self.params,
+                "elapsed_s": self.elapsed_s}
+
+    def save(self, out_dir, stem: str = "accuracy_map", command=None, plot: bool = True
+             ) -> list[str]:
+        """Write ``stem.npz``, ``stem.csv``, ``stem.json`` (sidecar) and ``stem.png``.
+
+        Returns the file names written.
+
+        Examples
+        --------
+        >>> import tempfile
+        >>> amap = compute_map(plane_grid("z=0", (-40, 40), 40), samples=51)
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     amap.save(d, plot=False)
+        ['accuracy_map.npz', 'accuracy_map.csv', 'accuracy_map.json']
+        """
+        from .report import versions
+
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        names = [f"{stem}.npz", f"{stem}.csv", f"{stem}.json"]
+        axes = {f"axis_{k}": v for k, v in self.grid.axes.items()}
+        np.savez_compressed(
+            out / names[0], centers=self.centers, shape=np.array(self.shape),
+            max_mm=self.max_mm, mean_mm=self.mean_mm, worst_max_mm=self.worst_max_mm,
+            peak_velocity_mm_s=self.result.peak_velocity,
+            peak_acceleration_mm_s2=self.result.peak_acceleration,
+            status=self.status, status_names=np.array(STATUS), **axes)
+        with open(out / names[1], "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["cx", "cy", "cz", "status", "max_x_mm", "max_y_mm", "max_z_mm",
+                        "mean_x_mm", "mean_y_mm", "mean_z_mm", "worst_max_mm",
+                        "peak_v1", "peak_v2", "peak_v3", "peak_a1", "peak_a2", "peak_a3"])
+            c, r = self.centers, self.result
+            for i in range(c.shape[1]):
+                w.writerow([*(f"{v:.10g}" for v in c[:, i]), STATUS[r.status[i]],
+                            *(_fmt(v) for v in r.max_mm[:, i]),
+                            *(_fmt(v) for v in r.mean_mm[:, i]), _fmt(r.worst_max_mm[i]),
+                            *(_fmt(v) for v in r.peak_velocity[:, i]),
+                            *(_fmt(v) for v in r.peak_acceleration[:, i])])
+        if plot:
+            from ._design_plot import plot_map
+
+            names.append(f"{stem}.png")
+            plot_map(self, out / names[-1])
+        sidecar = {
+            "what": "workspace accuracy map (issue 7): Eq. 15 errors of a circle per centre",
+            "convention": "mm = scale * Eq.15 output; k's applied to rates in mm/s, mm/s^2",
+            **self.summary(),
+            "status_codes": list(STATUS),
+            "files": names,
+            "command": command if command is not None else list(sys.argv),
+            "versions": versions(),
+        }
+        (out / names[2]).write_text(json.dumps(sidecar, indent=2, default=_json_default))
+        return names
+
+
+def _fmt(v: float) -> str:
+    return "" if not np.isfinite(v) else f"{v:.10g}"
+
+
+def _json_default(o):
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, np.generic):
+        return o.item()
+    return str(o)
+
+
+def _model_description(model) -> dict:
+    if isinstance(model, ErrorModel):
+        return {"k": list(model.k), "form": "k1 + k2 rhod + k3 rhodd"}
+    describe = getattr(model, "as_dict", None)
+    return describe() if describe else {"model": repr(model)}
+
+
+def compute_map(
+    grid: Grid,
+    radius: float = 40.0,
+    plane: str = "xy",
+    duration: float = 1.0,
+    samples: int = DEFAULT_SAMPLES,
+    model=PAPER_MODEL,
+    scale: float = PAPER_SCALE,
+    mode=kin.DEFAULT_MODE,
+    robot: Orthoglide = ORTHOGLIDE,
+    chunk: int = DEFAULT_CHUNK,
+    client=None,
+    progress: bool | None = None,
+) -> AccuracyMap:
+    """Evaluate :func:`evaluate_centers` over a grid, serially or on a Dask client.
+
+    Parameters
+    ----------
+    grid : Grid
+        From :func:`plane_grid` or :func:`box_grid`.
+    chunk : int
+        Centres per vectorised block (and per Dask task).
+    client : dask.distributed.Client, optional
+        Run the blocks on this client (see :mod:`orthoglide_cas.distributed`); the result is
+        identical to the serial one.
+    progress : bool or None
+        tqdm progress bar; ``None`` shows it on a terminal only.
+
+    Examples
+    --------
+    >>> amap = compute_map(box_grid((-50, 50, 0, 0, 0, 0), 50), samples=101)
+    >>> amap.counts()["ok"]
+    3
+    """
+    from tqdm import tqdm
+
+    kwargs = dict(radius=radius, plane=plane, duration=duration, samples=samples, model=model,
+                  scale=scale, mode=mode, robot=robot)
+    Circle((0, 0, 0), radius, plane, duration)  # validate before any work
+    blocks = _chunks(grid.centers, chunk)
+    start = time.perf_counter()
+    disable = None if progress is None else not progress
+    if client is None:
+        parts = [evaluate_centers(b, **kwargs)
+                 for b in tqdm(blocks, desc="map", unit="chunk", disable=disable)]
+    else:
+        from .distributed import map_blocks
+
+        parts = map_blocks(client, evaluate_centers, blocks, kwargs, progress=progress)
+    elapsed = time.perf_counter() - start
+    params = {"radius_mm": float(radius), "circle_plane": plane, "duration_s": float(duration),
+              "samples": int(samples), "scale": float(scale), "model": _model_description(model),
+              "mode": kin.mode_string(kin.parse_mode(mode)), "l_mm": str(robot.l),
+              "max_velocity_mm_s": robot.limits.max_velocity,
+              "max_acceleration_mm_s2": robot.limits.max_acceleration,
+              "chunk": int(chunk), "backend": "serial" if client is None else "dask"}
+    return AccuracyMap(grid, CenterErrors.concatenate(parts), params, elapsed)

@@ -1,0 +1,353 @@
+"""Best placement: where in a box to put a path so that its worst-axis max error is smallest.
+
+The objective is ``f(c) = max_{i∈{x,y,z}} max_t |ΔX_i(t; c)|`` (Eq. 15, Table 2 convention) for
+the circle centred at ``c``, and ``+∞`` where the circle is not feasible (leaves the workspace,
+meets a singularity, or — unless ``allow_limits`` — exceeds an actuator limit).
+
+Method
+------
+1. **Coarse grid** over the box (``coarse`` points per axis, vectorised over centres, optionally
+   on Dask).
+2. **Local refinement** from the best coarse local minima (``starts`` of them) by a Nelder–Mead
+   simplex written in numpy, every trial point clipped into the box (scipy is not needed).
+3. **Check**: the optimum is re-evaluated with ``check_samples`` samples per circle (the
+   sampled max can only under-estimate the true max), and a dense local grid of
+   ``check_points`` per axis within ± one coarse step is evaluated; a better grid point, if
+   any, is reported.  If :mod:`orthoglide_cas.certify` provides a certified enclosure of the
+   max, it is used as well.
+
+Limits: ``f`` is a min–max of smooth functions — continuous, piecewise smooth, not
+differentiable where the maximising axis or sample changes — so Nelder–Mead converges to a
+*local* minimum; the coarse grid's spacing bounds which basins can be missed.  Infeasible
+regions are walls of ``+∞``; an optimum on the box boundary is reached by clipping.
+
+Examples
+--------
+>>> res = place(box=(-20, 20, -20, 20, 0, 0), coarse=3, samples=101, starts=1, check=False)
+>>> res.feasible, len(res.center)
+(True, 3)
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import kinematics as kin
+from .accuracy_map import (
+    DEFAULT_CHUNK,
+    DEFAULT_SAMPLES,
+    LIMITS,
+    OK,
+    STATUS,
+    CenterErrors,
+    Grid,
+    evaluate_centers,
+)
+from .errors import PAPER_MODEL, PAPER_SCALE
+from .exceptions import InputError
+from .model import ORTHOGLIDE, Orthoglide
+
+__all__ = ["Placement", "objective", "nelder_mead", "place"]
+
+
+def _objective_values(res: CenterErrors, allow_limits: bool) -> np.ndarray:
+    ok = (res.status == OK) | ((res.status == LIMITS) if allow_limits else False)
+    worst = res.worst_max_mm
+    return np.where(ok, worst, np.inf)
+
+
+def objective(centers, allow_limits: bool = False, **kwargs) -> np.ndarray:
+    """Worst-axis max error per centre, ``inf`` where infeasible.
+
+    ``kwargs`` are those of :func:`~orthoglide_cas.accuracy_map.evaluate_centers`.
+
+    Examples
+    --------
+    >>> objective([[0.0, 280.0], [0.0, 0.0], [0.0, 100.0]], samples=101).round(3).tolist()
+    [1.261, inf]
+    """
+    return _objective_values(evaluate_centers(centers, **kwargs), allow_limits)
+
+
+def nelder_mead(func, x0, step, lower, upper, xtol: float = 1e-3, ftol: float = 1e-9,
+                max_iter: int = 400):
+    """Minimise ``func`` (vector → float, may be ``inf``) from ``x0`` inside a box.
+
+    The standard simplex (reflection 1, expansion 2, contraction ½, shrink ½); every trial
+    point is clipped into ``[lower, upper]``.  Stops when the simplex is smaller than ``xtol``
+    in every coordinate and its values agree within ``ftol``, or after ``max_iter`` iterations.
+
+    Returns
+    -------
+    (x, f, iterations, evaluations)
+
+    Examples
+    --------
+    >>> f = lambda p: float(abs(p[0] - 1) + (p[1] + 2) ** 2)
+    >>> x, fx, it, ev = nelder_mead(f, [0.0, 0.0], [1.0, 1.0], [-5, -5], [5, 5], xtol=1e-8)
+    >>> np.round(x, 5).tolist(), round(fx, 8)
+    ([1.0, -2.0], 0.0)
+    >>> nelder_mead(f, [0.0, 0.0], [1.0, 1.0], [-5, 0], [5, 5])[0].round(4).tolist()
+    [1.0, 0.0]
+    """
+    lower, upper = np.asarray(lower, float), np.asarray(upper, float)
+    x0 = np.clip(np.asarray(x0, float), lower, upper)
+    d = x0.size
+    evaluations = 0
+
+    def f(x):
+        nonlocal evaluations
+        evaluations += 1
+        return float(func(x))
+
+    simplex = [x0]
+    for i in range(d):
+        x = x0.copy()
+        x[i] = x[i] + step[i] if x[i] + step[i] <= upper[i] else x[i] - step[i]
+        simplex.append(np.clip(x, lower, upper))
+    simplex = np.array(simplex)
+    values = np.array([f(x) for x in simplex])
+    it = 0
+    for it in range(1, max_iter + 1):  # noqa: B007 - reported
+        order = np.argsort(values, kind="stable")
+        simplex, values = simplex[order], values[order]
+        size = np.max(np.abs(simplex[1:] - simplex[0]), axis=0) if d else np.zeros(0)
+        if np.all(size <= xtol) and (values[-1] - values[0] <= ftol or
+                                     not np.isfinite(values[-1])):
+            break
+        centroid = simplex[:-1].mean(axis=0)
+        xr = np.clip(centroid + (centroid - simplex[-1]), lower, upper)
+        fr = f(xr)
+        if fr < values[0]:
+            xe = np.clip(centroid + 2.0 * (centroid - simplex[-1]), lower, upper)
+            fe = f(xe)
+            simplex[-1], values[-1] = (xe, fe) if fe < fr else (xr, fr)
+        elif fr < values[-2]:
+            simplex[-1], values[-1] = xr, fr
+        else:
+            if fr < values[-1]:
+                xc = np.clip(centroid + 0.5 * (xr - centroid), lower, upper)
+            else:
+                xc = np.clip(centroid + 0.5 * (simplex[-1] - centroid), lower, upper)
+            fc = f(xc)
+            if fc < min(fr, values[-1]):
+                simplex[-1], values[-1] = xc, fc
+            else:
+                simplex[1:] = simplex[0] + 0.5 * (simplex[1:] - simplex[0])
+                values[1:] = [f(x) for x in simplex[1:]]
+    i = int(np.argmin(values))
+    return simplex[i], float(values[i]), it, evaluations
+
+
+@dataclass
+class Placement:
+    """The result of :func:`place`; :meth:`as_dict` is JSON-able."""
+
+    center: list[float]
+    worst_max_mm: float
+    max_mm: list[float]
+    mean_mm: list[float]
+    status: str
+    feasible: bool
+    box: list[float]
+    coarse: dict
+    refinement: list[dict]
+    check: dict = field(default_factory=dict)
+    params: dict = field(default_factory=dict)
+    elapsed_s: float = 0.0
+
+    def as_dict(self) -> dict:
+        return {k: getattr(self, k) for k in (
+            "center", "worst_max_mm", "max_mm", "mean_mm", "status", "feasible", "box",
+            "coarse", "refinement", "check", "params", "elapsed_s")}
+
+
+def _local_minima(values: np.ndarray) -> np.ndarray:
+    """Flat indices of grid points no larger than any face neighbour, finite, by value."""
+    keep = np.isfinite(values)
+    for axis in range(values.ndim):
+        for shift in (1, -1):
+            nb = np.roll(values, shift, axis=axis)
+            edge = [slice(None)] * values.ndim
+            edge[axis] = 0 if shift == 1 else -1
+            nb[tuple(edge)] = np.inf
+            keep &= values <= nb
+    idx = np.flatnonzero(keep.ravel())
+    return idx[np.argsort(values.ravel()[idx], kind="stable")]
+
+
+def _refine(start, free, lower, upper, step, base, kwargs, allow_limits, xtol):
+    def func(p):
+        c = base.copy()
+        c[free] = p
+        return objective(c[:, None], allow_limits=allow_limits, **kwargs)[0]
+
+    x, fx, it, ev = nelder_mead(func, start, step, lower, upper, xtol=xtol)
+    c = base.copy()
+    c[free] = x
+    return {"start": start.tolist(), "center": c.tolist(), "worst_max_mm": fx,
+            "iterations": it, "evaluations": ev}
+
+
+def _check_optimum(center, coarse_steps, free, box, kwargs, allow_limits, check_samples,
+                   check_points, client):
+    from .accuracy_map import compute_map
+
+    c = np.asarray(center, float)
+    fine = dict(kwargs, samples=check_samples)
+    dense = evaluate_centers(c[:, None], **fine)
+    axes = {}
+    for i, name in enumerate("xyz"):
+        if i in free:
+            h = coarse_steps[i]
+            lo, hi = max(box[2 * i], c[i] - h), min(box[2 * i + 1], c[i] + h)
+            axes[name] = np.linspace(lo, hi, check_points)
+        else:
+            axes[name] = np.array([c[i]])
+    grid = Grid(axes)
+    local = compute_map(grid, client=client, progress=False, **kwargs)
+    vals = _objective_values(local.result, allow_limits)
+    f0 = float(objective(c[:, None], allow_limits=allow_limits, **kwargs)[0])
+    j = int(np.argmin(vals))
+    out = {
+        "dense_samples": int(check_samples),
+        "dense_worst_max_mm": float(dense.worst_max_mm[0]),
+        "dense_minus_sampled_mm": float(dense.worst_max_mm[0] - f0),
+        "local_grid_points": int(grid.size),
+        "local_grid_half_width_mm": [float(coarse_steps[i]) if i in free else 0.0
+                                     for i in range(3)],
+        "local_grid_min_mm": float(vals[j]),
+        "local_grid_argmin": grid.centers[:, j].tolist(),
+        "optimum_confirmed": bool(vals[j] >= f0 - 1e-9),
+        "method": "dense resampling + dense local grid",
+    }
+    cert = _certify(c, kwargs)
+    if cert is not None:
+        out["certify"] = cert
+    return out
+
+
+def _certify(center, kwargs):
+    """Use :mod:`orthoglide_cas.certify` if it offers a certified max of the projected error."""
+    try:
+        from . import certify
+    except ImportError:
+        return None
+    fn = getattr(certify, "certify_trajectory_max", None)
+    if fn is None:
+        return None
+    try:  # pragma: no cover - depends on the certify module's API
+        return fn(center=center, **kwargs)
+    except Exception as exc:  # pragma: no cover
+        return {"error": f"{type(exc).__name__}: {exc}"}
+
+
+def place(
+    radius: float = 40.0,
+    box=(-100, 100, -100, 100, -100, 100),
+    plane: str = "xy",
+    duration: float = 1.0,
+    samples: int = DEFAULT_SAMPLES,
+    model=PAPER_MODEL,
+    scale: float = PAPER_SCALE,
+    mode=kin.DEFAULT_MODE,
+    robot: Orthoglide = ORTHOGLIDE,
+    coarse: int = 11,
+    starts: int = 3,
+    xtol: float = 1e-3,
+    allow_limits: bool = False,
+    check: bool = True,
+    check_samples: int = 4001,
+    check_points: int = 9,
+    client=None,
+    progress: bool | None = None,
+) -> Placement:
+    """The centre in ``box`` minimising the worst-axis max error of the circle.
+
+    Parameters
+    ----------
+    box : (xmin, xmax, ymin, ymax, zmin, zmax), mm
+        A degenerate interval (``min == max``) fixes that coordinate.
+    coarse : int
+        Coarse-grid points per free axis (at least 2).
+    starts : int
+        Nelder–Mead runs, from the best coarse local minima.
+    xtol : float
+        Simplex size at which a run stops, mm.
+    allow_limits : bool
+        Treat circles that exceed an actuator limit as feasible.
+    check, check_samples, check_points : the verification of the optimum (see module doc).
+    client : dask.distributed.Client, optional
+        Evaluate the grids and run the starts on Dask; the result equals the serial one.
+
+    Examples
+    --------
+    >>> r = place(box=(-20, 20, 0, 0, 0, 0), coarse=5, samples=101, starts=1,
+    ...           check_samples=401, check_points=5)
+    >>> r.check["optimum_confirmed"], r.center[1:]
+    (True, [0.0, 0.0])
+    """
+    from .accuracy_map import compute_map
+
+    start_time = time.perf_counter()
+    box = [float(b) for b in box]
+    if len(box) != 6 or not all(math.isfinite(b) for b in box):
+        raise InputError("box must be 6 finite numbers XMIN XMAX YMIN YMAX ZMIN ZMAX")
+    if any(box[2 * i] > box[2 * i + 1] for i in range(3)):
+        raise InputError(f"box must satisfy min <= max on every axis, got {box}")
+    if coarse < 2 or starts < 1 or check_points < 2:
+        raise InputError("coarse and check_points must be >= 2 and starts >= 1")
+    kwargs = dict(radius=radius, plane=plane, duration=duration, samples=samples, model=model,
+                  scale=scale, mode=mode, robot=robot)
+    free = [i for i in range(3) if box[2 * i] < box[2 * i + 1]]
+    axes = {name: (np.linspace(box[2 * i], box[2 * i + 1], coarse) if i in free
+                   else np.array([box[2 * i]])) for i, name in enumerate("xyz")}
+    steps = np.array([(box[2 * i + 1] - box[2 * i]) / (coarse - 1) for i in range(3)])
+    grid = Grid(axes)
+    amap = compute_map(grid, client=client, progress=progress, chunk=DEFAULT_CHUNK, **kwargs)
+    values = _objective_values(amap.result, allow_limits).reshape(grid.shape)
+    coarse_info = {"points": int(grid.size), "step_mm": steps.tolist(),
+                   "feasible": int(np.isfinite(values).sum()), "counts": amap.counts()}
+    params = {"radius_mm": float(radius), "circle_plane": plane, "duration_s": float(duration),
+              "samples": int(samples), "scale": float(scale),
+              "mode": kin.mode_string(kin.parse_mode(mode)), "allow_limits": allow_limits,
+              "objective": "max over axes of max over t of |dX_i| (mm, Table 2 convention)",
+              "method": "coarse grid + Nelder-Mead (numpy, clipped to the box)"}
+    if not np.isfinite(values).any():
+        return Placement([], math.inf, [], [], "infeasible", False, box, coarse_info, [],
+                         params=params, elapsed_s=time.perf_counter() - start_time)
+    minima = _local_minima(values)[:starts]
+    centers = grid.centers
+    lower = np.array([box[2 * i] for i in free])
+    upper = np.array([box[2 * i + 1] for i in free])
+    step = steps[free] / 2
+    base = centers[:, minima[0]].copy()
+    jobs = [(centers[free, k].copy(), free, lower, upper, step, base, kwargs, allow_limits,
+             xtol) for k in minima]
+    if client is None or not free:
+        runs = [_refine(*job) for job in jobs]
+    else:
+        futures = [client.submit(_refine, *job, pure=False) for job in jobs]
+        runs = client.gather(futures)
+    coarse_best = float(values.ravel()[minima[0]])
+    coarse_info["best_mm"] = coarse_best
+    coarse_info["best_center"] = centers[:, minima[0]].tolist()
+    best = min(runs, key=lambda r: r["worst_max_mm"])
+    c = np.array(best["center"])
+    final = evaluate_centers(c[:, None], **kwargs)
+    code = int(final.status[0])
+    result = Placement(
+        center=c.tolist(), worst_max_mm=float(best["worst_max_mm"]),
+        max_mm=final.max_mm[:, 0].tolist(), mean_mm=final.mean_mm[:, 0].tolist(),
+        status=STATUS[code], feasible=bool(code == OK or (allow_limits and code == LIMITS)),
+        box=box, coarse=coarse_info, refinement=runs, params=params,
+    )
+    if check:
+        result.check = _check_optimum(c, steps, free, box, kwargs, allow_limits, check_samples,
+                                      check_points, client)
+    result.elapsed_s = time.perf_counter() - start_time
+    return result

@@ -84,7 +84,8 @@ def _dump(obj) -> str:
 def _cmd_reproduce(args) -> int:
     from .report import reproduce
 
-    reproduce(args.out, samples=args.samples, argv=["orthoglide-cas", *sys.argv[1:]])
+    reproduce(args.out, samples=args.samples, argv=["orthoglide-cas", *sys.argv[1:]],
+              options={"figure_format": args.figure_format})
     return 0
 
 
@@ -176,6 +177,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default="results", help="output folder (default: results/)")
     p.add_argument("--samples", type=_count, default=2001,
                    help="uniform samples per trajectory (default 2001, converged)")
+    p.add_argument("--figure-format", choices=("png", "svg", "pdf"), default="png",
+                   help="file format of the figures in OUT/figures/ (default png)")
     p.set_defaults(func=_cmd_reproduce)
 
     p = sub.add_parser("errors", help="projected error statistics of any circle",

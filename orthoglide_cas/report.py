@@ -144,7 +144,10 @@ def _stage_table2(out: Path, context: dict) -> list[str]:
 
 
 #: The stages of ``reproduce``, in order, as ``"module:function"``.  Later issues append theirs.
-STAGES: list[str] = ["orthoglide_cas.report:_stage_table2"]
+STAGES: list[str] = ["orthoglide_cas.report:_stage_table2",
+                     "orthoglide_cas.plotting:stage_figures",
+                     # keep the report.md writer LAST: it assembles what the others wrote
+                     "orthoglide_cas._report_md:stage_report_md"]
 
 
 def _load(entry: str) -> Stage:
@@ -153,20 +156,23 @@ def _load(entry: str) -> Stage:
 
 
 def reproduce(out: str | Path = "results", samples: int = DEFAULT_SAMPLES,
-              argv: list[str] | None = None, stages=None, echo=print) -> dict:
+              argv: list[str] | None = None, stages=None, echo=print,
+              options: dict | None = None) -> dict:
     """Run every stage into ``out`` and write ``report.json``; returns the report.
+
+    ``options`` are copied into the stages' context (e.g. ``{"figure_format": "svg"}``).
 
     Examples
     --------
     >>> import tempfile
     >>> with tempfile.TemporaryDirectory() as d:
-    ...     rep = reproduce(d, samples=201, echo=lambda *a: None)
+    ...     rep = reproduce(d, samples=201, echo=lambda *a: None, stages=STAGES[:1])
     ...     sorted(rep["files"])[:2]
     ['report.json', 'table2.csv']
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    context: dict = {"samples": samples, "summary": []}
+    context: dict = {**(options or {}), "samples": samples, "summary": []}
     files: list[str] = []
     timings: dict[str, float] = {}
     for entry in (stages if stages is not None else STAGES):

@@ -1,0 +1,189 @@
+"""Workspace accuracy maps: agreement with the per-trajectory pipeline, statuses, symmetry, I/O."""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from orthoglide_cas.accuracy_map import (
+    LIMITS,
+    OK,
+    SERIAL,
+    SINGULAR,
+    STATUS,
+    WORKSPACE,
+    Grid,
+    box_grid,
+    compute_map,
+    evaluate_centers,
+    plane_grid,
+)
+from orthoglide_cas.cli import main
+from orthoglide_cas.errors import ErrorModel, trajectory_errors
+from orthoglide_cas.exceptions import InputError, SingularityError, WorkspaceError
+from orthoglide_cas.paper import TABLE2, table2_tolerance
+from orthoglide_cas.trajectory import PAPER_CENTERS, Circle, check_limits, joint_motion
+
+PAPER_C = np.array(list(PAPER_CENTERS.values()), dtype=float).T
+
+
+def test_paper_centres_equal_the_trajectory_pipeline():
+    res = evaluate_centers(PAPER_C, samples=401)
+    for i, center in enumerate(PAPER_CENTERS.values()):
+        ref = trajectory_errors(joint_motion(Circle(center), samples=401))
+        assert np.allclose(res.max_mm[:, i], ref.max_mm, rtol=1e-12, atol=0)
+        assert np.allclose(res.mean_mm[:, i], ref.mean_mm, rtol=1e-12, atol=0)
+        assert np.allclose(res.peak_velocity[:, i], ref.limits.peak_velocity, rtol=1e-12)
+        assert np.allclose(res.peak_acceleration[:, i], ref.limits.peak_acceleration,
+                           rtol=1e-12)
+    assert res.status.tolist() == [OK] * 5
+
+
+def test_table2_from_a_map_of_the_paper_centres():
+    res = evaluate_centers(PAPER_C, samples=2001)
+    for i, name in enumerate(PAPER_CENTERS):
+        for j, axis in enumerate("xyz"):
+            pmax, pmean = TABLE2[name][axis]
+            assert abs(res.max_mm[j, i] - float(pmax)) <= table2_tolerance(pmax)
+            assert abs(res.mean_mm[j, i] - float(pmean)) <= table2_tolerance(pmean)
+
+
+def test_status_agrees_with_joint_motion():
+    """Every centre: WorkspaceError ↔ workspace, SingularityError ↔ singular/serial,
+    check_limits ↔ ok/limits."""
+    grid = Grid({"x": np.arange(-260.0, 261.0, 65.0), "y": np.arange(-260.0, 261.0, 65.0)},
+                {"z": 60.0})
+    res = evaluate_centers(grid.centers, radius=90.0, duration=1.0, samples=301)
+    seen = set()
+    for i in range(grid.size):
+        c = grid.centers[:, i]
+        try:
+            motion = joint_motion(Circle(c, radius=90.0, duration=1.0), samples=301)
+        except WorkspaceError:
+            expected = WORKSPACE
+        except SingularityError as exc:
+            expected = SERIAL if "serial" in str(exc) else SINGULAR
+        else:
+            expected = OK if check_limits(motion).ok else LIMITS
+            ref = trajectory_errors(motion)
+            assert np.allclose(res.max_mm[:, i], ref.max_mm, rtol=1e-12)
+        assert res.status[i] == expected, (c, STATUS[res.status[i]], STATUS[expected])
+        seen.add(expected)
+    assert {OK, WORKSPACE, SINGULAR, LIMITS} <= seen  # the grid exercises each case
+
+
+def test_nan_exactly_where_not_computed():
+    grid = plane_grid("z=0", (-330, 330), 110)
+    res = evaluate_centers(grid.centers, samples=101)
+    computed = (res.status == OK) | (res.status == LIMITS)
+    assert np.all(np.isfinite(res.max_mm[:, computed]))
+    assert np.all(np.isnan(res.max_mm[:, ~computed]))
+    assert (~computed).any()
+    assert np.all(res.mean_mm[:, computed] <= res.max_mm[:, computed])
+    assert np.all(res.mean_mm[:, computed] >= 0)
+
+
+def test_chunking_does_not_change_a_bit():
+    grid = plane_grid("z=20", (-150, 150), 15)
+    a = compute_map(grid, samples=101, chunk=7)
+    b = compute_map(grid, samples=101, chunk=10_000)
+    for name in ("max_mm", "mean_mm", "peak_velocity", "peak_acceleration", "status"):
+        assert np.array_equal(getattr(a.result, name), getattr(b.result, name), equal_nan=True)
+
+
+@settings(max_examples=15, deadline=None)
+@given(c=st.tuples(*[st.floats(-100, 100)] * 3))
+def test_cyclic_symmetry_of_the_mechanism(c):
+    """(x, y, z) → (z, x, y) with joints permuted likewise is a symmetry of the Orthoglide:
+    the xy circle at (a, b, c) becomes the yz circle at (c, a, b), errors permuted."""
+    a, b, cz = c
+    r1 = evaluate_centers([[a], [b], [cz]], plane="xy", samples=151)
+    r2 = evaluate_centers([[cz], [a], [b]], plane="yz", samples=151)
+    assert r1.status[0] == r2.status[0]
+    if r1.status[0] in (OK, LIMITS):
+        assert np.allclose(r2.max_mm[:, 0], r1.max_mm[[2, 0, 1], 0], rtol=1e-9)
+        assert np.allclose(r2.mean_mm[:, 0], r1.mean_mm[[2, 0, 1], 0], rtol=1e-9)
+
+
+def test_error_model_linearity():
+    """Eq. 15 is homogeneous of degree 1 in the k's."""
+    grid = plane_grid("z=0", (-80, 80), 40)
+    base = compute_map(grid, samples=101)
+    k = np.array([4e-5, 5e-7, 2.4e-7])
+    doubled = compute_map(grid, samples=101, model=ErrorModel(*(2.5 * k)))
+    assert np.allclose(doubled.max_mm, 2.5 * base.max_mm, rtol=1e-12)
+
+
+def test_grids():
+    g = plane_grid("y=5", (-10, 10, 0, 7), 5)
+    assert list(g.axes) == ["x", "z"] and g.shape == (5, 2)
+    assert np.all(g.centers[1] == 5.0)
+    assert g.centers[:, 1].tolist() == [-10.0, 5.0, 5.0]
+    b = box_grid((0, 1, 0, 2, 0, 3), 1)
+    assert b.shape == (2, 3, 4) and b.size == 24
+    for bad in (lambda: plane_grid("q=1", (0, 1), 1), lambda: plane_grid("z=0", (1, 0), 1),
+                lambda: plane_grid("z=0", (0, 1), 0), lambda: box_grid((0, 1, 0, 1), 1)):
+        with pytest.raises(InputError):
+            bad()
+
+
+def test_actuator_limits_are_flagged():
+    fast = evaluate_centers(PAPER_C, duration=0.25, samples=201)
+    assert (fast.status == LIMITS).all()
+    motion = joint_motion(Circle(PAPER_CENTERS["T3"], duration=0.25), samples=201)
+    assert not check_limits(motion).ok
+    assert np.allclose(fast.peak_acceleration[:, 2], check_limits(motion).peak_acceleration)
+
+
+def test_save_writes_consistent_files(tmp_path):
+    amap = compute_map(box_grid((-300, 100, -100, 100, 0, 100), 100), samples=51)
+    files = amap.save(tmp_path, command=["test"])
+    assert files == ["accuracy_map.npz", "accuracy_map.csv", "accuracy_map.json",
+                     "accuracy_map.png"]
+    npz = np.load(tmp_path / "accuracy_map.npz")
+    assert np.array_equal(npz["max_mm"], amap.max_mm, equal_nan=True)
+    assert tuple(npz["shape"]) == amap.shape
+    with open(tmp_path / "accuracy_map.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == amap.grid.size
+    for row, code, worst in zip(rows, amap.status, amap.worst_max_mm, strict=True):
+        assert row["status"] == STATUS[code]
+        assert (row["worst_max_mm"] == "") == bool(np.isnan(worst))
+        if row["worst_max_mm"]:
+            assert float(row["worst_max_mm"]) == pytest.approx(worst, rel=1e-9)
+    side = json.loads((tmp_path / "accuracy_map.json").read_text())
+    assert side["command"] == ["test"] and "numpy" in side["versions"]
+    assert sum(side["counts"].values()) == amap.grid.size
+    assert (tmp_path / "accuracy_map.png").stat().st_size > 5000
+
+
+def test_cli_map(tmp_path, capsys):
+    out = tmp_path / "m"
+    assert main(["map", "--plane", "z=0", "--range", "-120", "120", "--step", "60",
+                 "--serial", "--samples", "101", "--out", str(out), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["centres"] == 25
+    npz = np.load(out / "accuracy_map.npz")
+    ref = compute_map(plane_grid("z=0", (-120, 120), 60), samples=101)
+    assert np.array_equal(npz["max_mm"], ref.max_mm, equal_nan=True)
+    best = ref.best()
+    assert summary["best"]["center"] == best["center"]
+    assert main(["map", "--box", "-50", "50", "-50", "50", "0", "50", "--step", "50",
+                 "--serial", "--samples", "51", "--out", str(tmp_path / "b")]) == 0
+    assert "18 centres (3 x 3 x 2)" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("argv", [["--plane", "w=3"], ["--step", "-1"], ["--range", "1", "0"],
+                                  ["--k", "1", "2", "nan"], ["--range", "1", "2", "3"]])
+def test_cli_map_bad_input(tmp_path, capsys, argv):
+    try:
+        status = main(["map", "--serial", "--out", str(tmp_path), *argv])
+    except SystemExit as exc:  # argparse's own errors
+        status = exc.code
+    err = capsys.readouterr().err
+    assert status == 2 and err.count("\n") == 1 and "Traceback" not in err

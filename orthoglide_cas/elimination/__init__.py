@@ -1,0 +1,344 @@
+"""Elimination ideals over ℚ behind one interface, with interchangeable engines.
+
+:func:`eliminate` returns the **reduced lex Gröbner basis of the elimination ideal**
+``(polys) ∩ ℚ[keep]``: primitive integer polynomials with positive leading coefficients,
+sorted by leading monomial.  The basis is unique, so engines are compared by equality.
+
+Engines (:data:`ENGINES`):
+
+``flint``
+    python-flint, exact integer arithmetic.  A norm/cofactor route for triangular quadratic
+    systems (ξ(X), det(B) → X) and homogenised Buchberger for the rest; see
+    :mod:`orthoglide_cas.elimination._flint` for why both are exact.
+``sympy``
+    ``sympy.groebner(order="lex", method="f5b")``.
+``singular``
+    the ``Singular`` binary's ``eliminate`` (only when it is on ``PATH``).
+
+Examples
+--------
+>>> import sympy as sp
+>>> a, b = sp.symbols("a b")
+>>> eliminate([a**2 - b, a - 3], eliminate=[a]).generators
+(b - 9,)
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from . import _flint, _singular, _sympy
+from ._poly import IntPoly, normalize, normalize_basis
+
+__all__ = ["eliminate", "Elimination", "ENGINES", "available_engines", "engine_versions",
+           "to_int_polys", "membership", "verify_generator"]
+
+EngineFn = Callable[..., tuple]
+
+#: Engine name → function ``(polys, names, n_elim, method) -> (basis, method[, seconds])``.
+ENGINES: dict[str, EngineFn] = {"flint": _flint.run, "sympy": _sympy.run,
+                                "singular": _singular.run}
+
+
+def available_engines() -> list[str]:
+    """Engines usable on this machine (Singular only when its binary is on PATH).
+
+    Examples
+    --------
+    >>> available_engines()[:2]
+    ['flint', 'sympy']
+    """
+    return [e for e in ENGINES if e != "singular" or _singular.executable() is not None]
+
+
+def engine_versions(engine: str) -> dict[str, str]:
+    """Library versions that determine an engine's output (part of the cache key).
+
+    Examples
+    --------
+    >>> sorted(engine_versions("flint"))
+    ['orthoglide-cas', 'python-flint', 'sympy']
+    """
+    import flint
+
+    from .. import __version__
+
+    out = {"orthoglide-cas": __version__, "sympy": sp.__version__}
+    if engine == "flint":
+        out["python-flint"] = flint.__version__
+    if engine == "singular":
+        out["Singular"] = str(_singular.version())
+    return out
+
+
+@dataclass(frozen=True)
+class Elimination:
+    """The result of :func:`eliminate`.
+
+    Attributes
+    ----------
+    generators : tuple of sympy.Expr
+        Reduced lex Gröbner basis of the elimination ideal (integer, primitive).
+    variables : tuple of sympy.Symbol
+        The kept variables, in the lex order used (parameters last).
+    eliminated : tuple of sympy.Symbol
+    engine, method : str
+    seconds : float
+        Compute time (Singular: its own timer, start-up excluded).
+    cached : bool
+        True when the basis came from the disk cache.
+    """
+
+    generators: tuple
+    variables: tuple
+    eliminated: tuple
+    engine: str
+    method: str
+    seconds: float
+    cached: bool = False
+    int_polys: tuple = field(default=(), repr=False, compare=False)
+
+    def polys(self) -> list[sp.Poly]:
+        """The generators as ``sympy.Poly`` over ℤ in :attr:`variables`.
+
+        Examples
+        --------
+        >>> a, b = sp.symbols("a b")
+        >>> eliminate([a - b**2, a - 4], [a]).polys()[0].all_coeffs()
+        [1, 0, -4]
+        """
+        return [sp.Poly.from_dict(p, *self.variables, domain=sp.ZZ) for p in self.int_polys]
+
+    def factors(self) -> list[tuple[int, list[tuple[sp.Expr, int]]]]:
+        """Irreducible factorisation over ℚ of each generator: ``(content, [(factor, mult)])``.
+
+        Examples
+        --------
+        >>> a, b = sp.symbols("a b")
+        >>> eliminate([a - b**2, a**3], [a]).factors()
+        [(1, [(b, 6)])]
+        """
+        import flint
+
+        names = tuple(str(v) for v in self.variables)
+        ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
+        out = []
+        for p in self.int_polys:
+            const, facs = ctx.from_dict(p).factor()
+            items = []
+            for f, m in facs:
+                d = {tuple(int(e) for e in k): int(c) for k, c in f.to_dict().items()}
+                items.append((sp.Poly.from_dict(d, *self.variables, domain=sp.ZZ).as_expr(),
+                              int(m)))
+            items.sort(key=lambda fm: (sp.Poly(fm[0], *self.variables).total_degree(),
+                                       sp.default_sort_key(fm[0])))
+            out.append((int(const), items))
+        return out
+
+    def as_dict(self) -> dict:
+        """JSON-able summary: each generator as a sympy-parsable string with degree, terms,
+        factors and multiplicities, plus engine, method and time.
+
+        Examples
+        --------
+        >>> a, b = sp.symbols("a b")
+        >>> d = eliminate([a - b**2, a - 4], [a]).as_dict()
+        >>> d["generators"][0]["polynomial"], d["generators"][0]["factors"][0]["multiplicity"]
+        ('b**2 - 4', 1)
+        """
+        gens = []
+        for poly, expr, (const, facs) in zip(self.polys(), self.generators, self.factors(),
+                                            strict=True):
+            gens.append({
+                "polynomial": sp.sstr(expr),
+                "degree": int(poly.total_degree()),
+                "terms": len(poly.terms()),
+                "content": const,
+                "factors": [{"factor": sp.sstr(f), "multiplicity": m,
+                             "degree": int(sp.Poly(f, *self.variables).total_degree()),
+                             "terms": len(sp.Poly(f, *self.variables).terms())}
+                            for f, m in facs],
+            })
+        return {
+            "variables": [str(v) for v in self.variables],
+            "eliminated": [str(v) for v in self.eliminated],
+            "engine": self.engine,
+            "method": self.method,
+            "seconds": self.seconds,
+            "cached": self.cached,
+            "generators": gens,
+        }
+
+
+def to_int_polys(polys, gens) -> list[IntPoly]:
+    """Sympy polynomials with rational coefficients as integer dicts over ``gens``.
+
+    Raises ``ValueError`` for non-polynomial input or non-rational coefficients.
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> to_int_polys([a / 2 - b], [a, b])
+    [{(1, 0): 1, (0, 1): -2}]
+    """
+    out = []
+    for p in polys:
+        try:
+            poly = sp.Poly(sp.expand(sp.sympify(p)), *gens, domain=sp.QQ)
+        except (sp.PolynomialError, sp.CoercionFailed, sp.GeneratorsNeeded) as exc:
+            raise ValueError(f"not a polynomial over Q in {list(gens)}: {p}") from exc
+        out.append(dict(poly.terms()))
+    return [normalize(q) for q in out]
+
+
+def _variables(polys, eliminate, keep):
+    eliminate = tuple(eliminate)
+    free: set = set()
+    for p in polys:
+        free |= sp.sympify(p).free_symbols
+    keep = tuple(keep) if keep is not None else ()
+    rest = sorted(free - set(eliminate) - set(keep), key=lambda s: s.name)
+    names = [s.name for s in (*eliminate, *keep, *rest)]
+    if len(set(names)) != len(names):
+        raise ValueError(f"variable names must be distinct, got {names}")
+    return eliminate, keep + tuple(rest)
+
+
+def eliminate(polys: Sequence, eliminate: Sequence, keep: Sequence | None = None,
+              engine: str = "flint", *, method: str | None = None, cache=None) -> Elimination:
+    """Generators of the elimination ideal ``(polys) ∩ ℚ[keep]``, exact over ℚ.
+
+    Parameters
+    ----------
+    polys : sequence of sympy expressions
+        Polynomials with rational coefficients.
+    eliminate : sequence of sympy.Symbol
+        The variables to eliminate.
+    keep : sequence of sympy.Symbol, optional
+        Kept variables in the lex order wanted; symbols that appear in ``polys`` but in neither
+        list (parameters such as ``l``) are kept too, after these, sorted by name.
+    engine : {"flint", "sympy", "singular"}
+    method : str, optional
+        Engine-specific: flint ``"auto" | "norm" | "groebner"``, sympy ``"f5b" | "buchberger"``.
+    cache : None, bool or :class:`orthoglide_cas.cache.Cache`
+        ``True`` for the default disk cache; ``None``/``False`` computes every time.
+
+    Returns
+    -------
+    Elimination
+        ``generators`` is the reduced lex Gröbner basis of the elimination ideal.
+
+    Examples
+    --------
+    >>> x, y, t = sp.symbols("x y t")
+    >>> eliminate([x - t**2, y - t**3], eliminate=[t], keep=[x, y]).generators
+    (x**3 - y**2,)
+    >>> eliminate([x - t**2, y - t**3], [t], [x, y], engine="sympy").generators
+    (x**3 - y**2,)
+    """
+    if engine not in ENGINES:
+        raise ValueError(f"unknown engine {engine!r}; choose from {sorted(ENGINES)}")
+    if engine == "singular" and _singular.executable() is None:
+        raise RuntimeError("engine 'singular' needs the Singular binary on PATH "
+                           "(Debian package 'singular')")
+    elim, kept = _variables(polys, eliminate, keep)
+    gens = (*elim, *kept)
+    names = tuple(s.name for s in gens)
+    ints = to_int_polys(polys, gens)
+    store = None
+    if cache:
+        from ..cache import Cache, elimination_key
+
+        store = cache if isinstance(cache, Cache) else Cache()
+        key = elimination_key(ints, names, len(elim), engine, method, engine_versions(engine))
+        hit = store.get_elimination(key, len(kept))
+        if hit is not None:
+            basis, meth, seconds = hit
+            return _result(basis, kept, elim, engine, meth, seconds, cached=True)
+    start = time.perf_counter()
+    out = ENGINES[engine](ints, names, len(elim), method)
+    seconds = time.perf_counter() - start
+    basis, meth = out[0], out[1]
+    if len(out) > 2:
+        seconds = out[2]
+    basis = normalize_basis(basis)
+    if store is not None:
+        store.put_elimination(key, basis, meth, seconds)
+    return _result(basis, kept, elim, engine, meth, seconds)
+
+
+def _result(basis, kept, elim, engine, meth, seconds, cached=False) -> Elimination:
+    exprs = tuple(sp.Poly.from_dict(p, *kept, domain=sp.ZZ).as_expr() if p else sp.Integer(0)
+                  for p in basis)
+    return Elimination(exprs, tuple(kept), tuple(elim), engine, meth, float(seconds), cached,
+                       tuple(basis))
+
+
+def membership(poly, polys, gens) -> bool:
+    """Whether ``poly`` lies in the ideal generated by ``polys`` (exact, sympy grevlex GB).
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> membership(b - 9, [a**2 - b, a - 3], [a, b]), membership(b - 3, [a**2 - b, a - 3], [a, b])
+    (True, False)
+    """
+    basis = sp.groebner(list(polys), *gens, order="grevlex", domain=sp.QQ)
+    return bool(basis.contains(poly))
+
+
+def _flint_factors(poly, variables):
+    import flint
+
+    names = tuple(str(v) for v in variables)
+    ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
+    (ip,) = to_int_polys([poly], variables)
+    const, facs = ctx.from_dict(ip).factor()
+    out = []
+    for f, m in facs:
+        d = {tuple(int(e) for e in k): int(c) for k, c in f.to_dict().items()}
+        out.append((sp.Poly.from_dict(d, *variables, domain=sp.ZZ).as_expr(), int(m)))
+    return out
+
+
+def verify_generator(generator, polys, eliminated, variables) -> dict:
+    """Check, independently of any engine, that ``generator`` generates ``(polys) ∩ ℚ[variables]``
+    among principal ideals.
+
+    Membership: the generator lies in ``(polys)`` (grevlex Gröbner basis, sympy).
+    Minimality: for every irreducible factor ``p``, ``generator / p`` does **not** lie in it, so
+    no proper divisor does.  A strict multiple of the true generator fails the second check.
+
+    Parameters
+    ----------
+    generator : sympy.Expr
+    polys : sequence of sympy.Expr
+    eliminated, variables : sequences of sympy.Symbol
+
+    Returns
+    -------
+    dict
+        ``{"member": bool, "minimal": bool, "divisors_in_ideal": [factor strings]}``.
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> verify_generator(b - 9, [a**2 - b, a - 3], [a], [b])
+    {'member': True, 'minimal': True, 'divisors_in_ideal': []}
+    >>> verify_generator((b - 9) * b, [a**2 - b, a - 3], [a], [b])["minimal"]
+    False
+    """
+    gens = (*eliminated, *variables)
+    basis = sp.groebner(list(polys), *gens, order="grevlex", domain=sp.QQ)
+    g = sp.expand(generator)
+    member = bool(basis.contains(g))
+    bad = []
+    for f, _m in _flint_factors(g, variables):
+        quotient = sp.expand(sp.cancel(g / f))
+        if basis.contains(quotient):
+            bad.append(sp.sstr(f))
+    return {"member": member, "minimal": not bad, "divisors_in_ideal": bad}

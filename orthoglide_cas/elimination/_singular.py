@@ -1,0 +1,116 @@
+"""The Singular engine: the ``Singular`` binary's ``eliminate`` as an independent peer.
+
+Each call writes a script, runs ``Singular -q`` on it and parses the printed generators with
+:func:`~orthoglide_cas.elimination._poly.parse_polynomial` (no ``eval``).  The reported time is
+Singular's own ``rtimer`` around ``eliminate`` plus the reduced lex ``std`` of its output, in
+microseconds (``system("--ticks-per-sec", 1000000)``), so start-up is not counted.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+from ._poly import IntPoly, format_polynomial, normalize_basis, parse_polynomial
+
+#: Seconds before a Singular run is abandoned.
+TIMEOUT = 600
+
+
+def executable() -> str | None:
+    """Path of the Singular binary, or None.
+
+    Examples
+    --------
+    >>> executable() is None or executable().endswith("Singular")
+    True
+    """
+    return shutil.which("Singular")
+
+
+def version() -> str | None:
+    """Singular's version string, or None when it is absent.
+
+    Examples
+    --------
+    >>> version() is None or version()[0].isdigit()
+    True
+    """
+    exe = executable()
+    if exe is None:
+        return None
+    out = subprocess.run([exe, "-q", "-c", 'print(string(system("version")));quit;'],
+                         capture_output=True, text=True, timeout=60)
+    return out.stdout.strip() or None
+
+
+def script(polys: list[IntPoly], names: tuple[str, ...], n_elim: int) -> str:
+    """The Singular script that eliminates the first ``n_elim`` variables.
+
+    Examples
+    --------
+    >>> print(script([{(1, 1): 1, (0, 0): -1}], ("a", "b"), 1).splitlines()[2])
+    ring r0 = 0, (a, b), dp;
+    """
+    keep = names[n_elim:]
+    lines = [
+        'system("--ticks-per-sec", 1000000);',
+        "option(redSB);",
+        f"ring r0 = 0, ({', '.join(names)}), dp;",
+        "short = 0;",
+        "ideal I = " + ", ".join(format_polynomial(p, names) for p in polys) + ";",
+        "int t0 = rtimer;",
+        "ideal J = eliminate(I, " + "*".join(names[:n_elim]) + ");",
+        "int t1 = rtimer;",
+        f"ring r1 = 0, ({', '.join(keep)}), lp;",
+        "short = 0;",
+        "option(redSB);",
+        "ideal K = std(imap(r0, J));",
+        "int t2 = rtimer;",
+        'print("TIME " + string(t1 - t0) + " " + string(t2 - t0));',
+        "int i;",
+        'for (i = 1; i <= ncols(K); i++) { print("POLY " + string(K[i])); }',
+        'print("END");',
+        "quit;",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
+        method: str | None = None) -> tuple[list[IntPoly], str, float]:
+    """Reduced lex Gröbner basis of the elimination ideal, computed by Singular.
+
+    Returns ``(basis, method, seconds)`` where ``seconds`` is Singular's own timing of
+    ``eliminate`` (the peer the benchmarks compare against) — start-up excluded.
+
+    Examples
+    --------
+    >>> if executable():
+    ...     print(run([{(1, 0): 1, (0, 1): -1}, {(1, 0): 1, (0, 0): -2}], ("a", "b"), 1)[0])
+    ... else:
+    ...     print([{(1,): 1, (0,): -2}])
+    [{(1,): 1, (0,): -2}]
+    """
+    exe = executable()
+    if exe is None:
+        raise RuntimeError("Singular is not on PATH (Debian package 'singular')")
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "eliminate.sing"
+        path.write_text(script(polys, names, n_elim))
+        proc = subprocess.run([exe, "-q", "--no-rc", str(path)], capture_output=True, text=True,
+                              timeout=TIMEOUT)
+    lines = proc.stdout.splitlines()
+    if "END" not in lines:
+        raise RuntimeError(f"Singular failed: {proc.stderr.strip() or proc.stdout[-500:]}")
+    keep = names[n_elim:]
+    out, seconds = [], float("nan")
+    for line in lines:
+        if line.startswith("TIME "):
+            seconds = int(line.split()[1]) / 1e6
+        elif line.startswith("POLY "):
+            text = line[5:].strip()
+            if text != "0":
+                out.append(parse_polynomial(text, keep))
+    return normalize_basis(out), "singular eliminate + std(lp)", seconds

@@ -24,7 +24,8 @@ from .exceptions import InputError, OrthoglideError
 __all__ = ["main", "build_parser", "number", "EXTENSIONS"]
 
 #: ``"module:function"`` entries that register further subcommands.
-EXTENSIONS: list[str] = ["orthoglide_cas._cli_design:register"]
+EXTENSIONS: list[str] = ["orthoglide_cas._cli_design:register",
+                         "orthoglide_cas._cli_export:register"]
 
 PAPER_CONVENTION_HELP = (
     "Errors are reported in the paper's Table 2 convention: 1e3 x the output of Eq. 15 with the "

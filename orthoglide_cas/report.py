@@ -146,6 +146,7 @@ def _stage_table2(out: Path, context: dict) -> list[str]:
 #: The stages of ``reproduce``, in order, as ``"module:function"``.  Later issues append theirs.
 STAGES: list[str] = ["orthoglide_cas.report:_stage_table2",
                      "orthoglide_cas.plotting:stage_figures",
+                     "orthoglide_cas.codegen._stage:stage_codegen",
                      # keep the report.md writer LAST: it assembles what the others wrote
                      "orthoglide_cas._report_md:stage_report_md"]
 

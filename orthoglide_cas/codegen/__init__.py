@@ -1,0 +1,199 @@
+"""Code export: C99, Python/numpy and Octave from the library's own sympy expressions.
+
+The exported functions (:data:`FUNCTION_NAMES`) are the IKP (default working mode), the DKP
+(default assembly mode), dX/dρ, the joint velocities and accelerations from (X, Ẋ, Ẍ), the
+joint-error model (Eq. 12) and the Eq. 15 projection from (X, Ẋ, Ẍ) -- the whole pipeline a
+controller or a planning script needs.  Each is generated from
+:mod:`orthoglide_cas.expressions`: square roots and divisions become named steps (so the code
+can report points outside the workspace and singular points), common subexpressions are
+eliminated with :func:`sympy.cse`, integer powers are printed as products.
+
+Examples
+--------
+>>> files = generate("c", ["ikp"], params="fixed")
+>>> sorted(files)
+['orthoglide.c', 'orthoglide.h']
+>>> "pow(" in files["orthoglide.c"], "sqrt(" in files["orthoglide.c"]
+(False, True)
+>>> ns = {}
+>>> exec(generate("python", ["ikp"])["orthoglide.py"], ns)
+>>> [float(v) for v in ns["ikp"](310, 0.0, 0.0, 0.0)[:3]]
+[310.0, 310.0, 310.0]
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import sympy as sp
+
+from .. import __version__
+from ..exceptions import InputError
+from ..paper import K as PAPER_K
+from ._build import DEFAULT_CFLAGS, STRICT_CFLAGS, CFunction, CLibrary, CompilerError, c_compiler
+from ._c import generate_c
+from ._functions import (
+    FUNCTION_NAMES,
+    STATUS_OK,
+    STATUS_OUTSIDE_WORKSPACE,
+    STATUS_SINGULAR,
+    FunctionSpec,
+    Program,
+    function_spec,
+    lower,
+    operation_counts,
+    program,
+)
+from ._octave import generate_octave
+from ._python import generate_python
+
+__all__ = [
+    "LANGUAGES",
+    "FUNCTION_NAMES",
+    "STATUS_OK",
+    "STATUS_OUTSIDE_WORKSPACE",
+    "STATUS_SINGULAR",
+    "FunctionSpec",
+    "Program",
+    "function_spec",
+    "lower",
+    "program",
+    "programs",
+    "operation_counts",
+    "generate",
+    "write",
+    "compile_c",
+    "c_compiler",
+    "CLibrary",
+    "CFunction",
+    "CompilerError",
+    "DEFAULT_CFLAGS",
+    "STRICT_CFLAGS",
+]
+
+#: Target languages of :func:`generate`.
+LANGUAGES: tuple[str, ...] = ("c", "python", "octave")
+
+_GENERATORS = {"c": generate_c, "python": generate_python, "octave": generate_octave}
+
+
+def _names(functions) -> list[str]:
+    if functions is None:
+        return list(FUNCTION_NAMES)
+    if isinstance(functions, str):
+        functions = [f for f in functions.replace(",", " ").split() if f]
+    names = list(dict.fromkeys(functions))
+    bad = [f for f in names if f not in FUNCTION_NAMES]
+    if bad or not names:
+        raise InputError(f"unknown function(s) {', '.join(bad) or '(none given)'}; choose from "
+                         f"{', '.join(FUNCTION_NAMES)}")
+    return [f for f in FUNCTION_NAMES if f in names]
+
+
+def programs(functions=None, params: str = "args", l=310, k=tuple(PAPER_K), mode="+++",
+             assembly: int = -1) -> list[Program]:
+    """The lowered programs of the requested functions, in :data:`FUNCTION_NAMES` order.
+
+    Parameters
+    ----------
+    functions : list of str, comma-separated str, or None (all)
+    params : {"args", "fixed"}
+        ``"args"``: ``l`` and ``k1, k2, k3`` are arguments of the generated functions;
+        ``"fixed"``: the exact constants ``l`` and ``k`` are built in.
+    l, k : numbers, kept exact
+        Used with ``params="fixed"``; default the prototype (310 mm) and Eq. 13.
+    mode : str or sign tuple
+        IKP working mode wherever ρ is computed from X (default ``+++``).
+    assembly : {-1, +1}
+        DKP assembly mode, the sign of det(A) (default -1, the home pose's).
+
+    Examples
+    --------
+    >>> [p.spec.name for p in programs("projection,ikp")]
+    ['ikp', 'projection']
+    >>> programs("nope")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: unknown function(s) nope; choose from ikp, dkp, ...
+    """
+    from ..kinematics import parse_mode
+
+    signs = parse_mode(mode)
+    kk = tuple(k) if k is not None else None
+    return [program(n, params, l, kk, signs, assembly) for n in _names(functions)]
+
+
+def generate(lang: str, functions=None, params: str = "args", l=310, k=tuple(PAPER_K),
+             mode="+++", assembly: int = -1, prefix: str = "orthoglide") -> dict[str, str]:
+    """Generated source files as ``{file name: text}``.
+
+    Parameters
+    ----------
+    lang : {"c", "python", "octave"}
+        ``c``: ``{prefix}.h`` and ``{prefix}.c``, each function as a scalar and as a
+        ``_batch`` structure-of-arrays function; ``python``: ``{prefix}.py`` (numpy only);
+        ``octave``: ``{prefix}_{name}.m`` per function.
+    functions, params, l, k, mode, assembly
+        As in :func:`programs`.
+    prefix : str
+        Prefix of the C symbols and file names (a C identifier).
+
+    Examples
+    --------
+    >>> src = generate("octave", ["joint_errors"], params="fixed")["orthoglide_joint_errors.m"]
+    >>> src.splitlines()[0][:56]
+    'function [e1, e2, e3, status] = orthoglide_joint_errors('
+    """
+    if lang not in _GENERATORS:
+        raise InputError(f"unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
+    if not prefix.isidentifier() or not prefix.isascii():
+        raise InputError(f"prefix must be a C identifier, got {prefix!r}")
+    progs = programs(functions, params, l, k, mode, assembly)
+    return _GENERATORS[lang](progs, prefix, __version__, sp.__version__)
+
+
+def write(lang: str, out, **options) -> list[Path]:
+    """Write :func:`generate`'s files into the folder ``out`` (created); returns their paths.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     [p.name for p in write("python", d, functions=["ikp"])]
+    ['orthoglide.py']
+    """
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for name, text in generate(lang, **options).items():
+        path = out / name
+        path.write_text(text)
+        paths.append(path)
+    return paths
+
+
+def compile_c(functions=None, params: str = "args", l=310, k=tuple(PAPER_K), mode="+++",
+              assembly: int = -1, prefix: str = "orthoglide",
+              cflags: tuple[str, ...] = DEFAULT_CFLAGS, directory=None) -> CLibrary:
+    """Generate the C, compile it with ``cc`` into a shared library and load it (ctypes).
+
+    Each function is then an attribute taking ``(*params, *inputs)`` as numpy arrays (broadcast
+    together) and returning ``(*outputs, status)``; see :class:`CFunction`.
+
+    Raises
+    ------
+    CompilerError
+        Without a C compiler, or if it fails.
+
+    Examples
+    --------
+    >>> lib = compile_c(["ikp"], params="fixed")
+    >>> rho1, rho2, rho3, status = lib.ikp([0.0, 10.0], 0.0, 0.0)
+    >>> rho1.tolist(), status
+    ([310.0, 320.0], 0)
+    >>> lib.ikp.scalar(0.0, 300.0, 300.0)[-1] == STATUS_OUTSIDE_WORKSPACE
+    True
+    """
+    files = generate("c", functions, params, l, k, mode, assembly, prefix)
+    progs = programs(functions, params, l, k, mode, assembly)
+    return CLibrary(files, progs, prefix, tuple(cflags), directory)

@@ -1,0 +1,80 @@
+"""Octave/MATLAB target: one ``.m`` function per exported function, elementwise operators."""
+
+from __future__ import annotations
+
+import textwrap
+
+import sympy as sp
+from sympy.printing.octave import OctaveCodePrinter
+from sympy.printing.precedence import PRECEDENCE
+
+from ._common import banner_lines, check_groups, power, status_text
+from ._functions import STATUS_OUTSIDE_WORKSPACE, STATUS_SINGULAR, Program
+
+
+class OctavePrinter(OctaveCodePrinter):
+    """Octave printer: ``.*`` products for integer powers, ``sqrt`` kept, ``1./d``.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y", real=True)
+    >>> OctavePrinter().doprint(x**3 * y + sp.sqrt(y) + 1 / y)
+    '(x.*(x.*x)).*y + sqrt(y) + 1./y'
+    """
+
+    def _print_Pow(self, expr):
+        base, exp = expr.base, expr.exp
+        if exp == sp.Rational(1, 2):
+            return f"sqrt({self._print(base)})"
+        if exp == -1:
+            return f"1./{self.parenthesize(base, PRECEDENCE['Pow'])}"
+        if exp.is_Integer and exp > 1:
+            return power(self.parenthesize(base, PRECEDENCE["Pow"]), int(exp), ".*")
+        raise ValueError(f"the Octave printer does not print the power {expr}")
+
+
+def _function(prog: Program, prefix: str, banner: list[str]) -> str:
+    spec = prog.spec
+    pr = OctavePrinter()
+    fname = f"{prefix}_{spec.name}"
+    args = list(spec.param_names) + list(spec.input_names)
+    outs = list(spec.outputs) + ["status"]
+    lines = [f"function [{', '.join(outs)}] = {fname}({', '.join(args)})"]
+    lines.append(f"  % {fname.upper()}  {spec.summary}.")
+    if spec.params:
+        lines.append(f"  %   Parameters (scalars): {', '.join(spec.param_names)}.")
+    lines.append(f"  %   Inputs (arrays of one size, or scalars): {', '.join(spec.input_names)}.")
+    lines.append(f"  %   Outputs: {', '.join(spec.outputs)}, and status (uint8 flags per sample).")
+    lines.append("  %")
+    lines += ["  % " + ln if ln else "  %" for ln in banner]
+    sz = " + ".join(spec.input_names)
+    lines.append(f"  sz = size({sz});")
+    outside, singular = check_groups(prog)
+    for step in prog.steps:
+        lines.append(f"  {step.symbol.name} = {pr.doprint(step.expr)};")
+        if step.symbol in outside:
+            # sqrt of a negative number is complex in Octave/MATLAB: make it NaN, as in C.
+            lines.append(f"  {step.symbol.name}(~({step.symbol.name} >= 0)) = NaN;")
+    for o, e in zip(spec.outputs, prog.outputs, strict=True):
+        lines.append(f"  {o} = {pr.doprint(e)} + zeros(sz);")
+    lines.append("  status = zeros(sz, 'uint8');")
+    if outside:
+        cond = " & ".join(f"({s.name} >= 0)" for s in outside)
+        lines.append(f"  status(~({cond} & true(sz))) = {STATUS_OUTSIDE_WORKSPACE};")
+    if singular:
+        cond = " & ".join(f"({s.name} ~= 0)" for s in singular)
+        lines.append(f"  bad = ~({cond} & true(sz));")
+        lines.append(f"  status(bad) = bitor(status(bad), {STATUS_SINGULAR});")
+    lines.append("end")
+    return "\n".join(lines) + "\n"
+
+
+def generate_octave(programs: list[Program], prefix: str, version: str,
+                    sympy_version: str) -> dict[str, str]:
+    """``{prefix}_{name}.m`` per program."""
+    files = {}
+    for prog in programs:
+        banner = banner_lines(version, sympy_version, "Octave/MATLAB", [prog.spec])
+        banner += [""] + textwrap.wrap(status_text(True), 92)
+        files[f"{prefix}_{prog.spec.name}.m"] = _function(prog, prefix, banner)
+    return files

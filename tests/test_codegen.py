@@ -1,0 +1,525 @@
+"""Generated code: golden files, compile-and-run against the library, Python, Octave, balls.
+
+Layers
+------
+1. Golden files (``tests/golden/<lang>-<params>/``), compared as text with a unified diff;
+   ``python3 -m pytest tests/test_codegen.py --regen-golden`` rewrites them.
+2. The C (compiled with ``cc``), the Python module and the Octave files (``octave-cli``) are
+   run at seeded random workspace points and compared with the library's numpy path
+   (normwise relative error <= 1e-12 per output vector).
+3. The C outputs lie in ``arb`` balls of the *library's* sympy expressions evaluated exactly at
+   the same double inputs (widened by a few ulps of the output's magnitude for the C's own
+   rounding), and, where :mod:`orthoglide_cas.certify` provides ``enclose_at``, inside its
+   certified enclosures along a paper trajectory.
+"""
+
+from __future__ import annotations
+
+import ast
+import difflib
+import importlib.util
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from orthoglide_cas import codegen as cg
+from orthoglide_cas import kinematics as kin
+from orthoglide_cas.cli import main
+from orthoglide_cas.errors import PAPER_SCALE, ErrorModel, axis_statistics, project_rss
+from orthoglide_cas.model import Orthoglide
+from orthoglide_cas.paper import TABLE2, table2_tolerance, table2_value
+from orthoglide_cas.paper import K as PAPER_K
+from orthoglide_cas.trajectory import joint_motion, paper_trajectories
+
+GOLDEN = Path(__file__).parent / "golden"
+HAVE_CC = cg.c_compiler() is not None
+OCTAVE = shutil.which("octave-cli")
+needs_cc = pytest.mark.skipif(not HAVE_CC, reason="no C compiler (cc) on this machine")
+needs_octave = pytest.mark.skipif(OCTAVE is None, reason="octave-cli not installed "
+                                  "(Debian package 'octave')")
+K_FLOAT = tuple(float(v) for v in PAPER_K)
+RTOL = 1e-12
+COMBOS = [(lang, params) for lang in cg.LANGUAGES for params in ("args", "fixed")]
+
+
+# ------------------------------------------------------------------------------------------
+# Reference values from the library's numpy path
+
+
+def workspace_points(n: int, seed: int, l: float = 310.0):
+    """Seeded random (X, Xd, Xdd) in the workspace, kept away from singularities.
+
+    X is uniform in the cube |X_i| <= 0.48 l, kept where the legs are far from coplanar
+    (|det V| >= 0.2 |v1||v2||v3|) and from orthogonal to their axes; rates up to
+    1 m/s and 10 m/s^2 (the actuators' range).
+    """
+    rng = np.random.default_rng(seed)
+    X = rng.uniform(-0.48 * l, 0.48 * l, (3, 4 * n))
+    robot = Orthoglide(l=sp.Rational(str(l)))
+    rho = kin.ikp(X, robot=robot)
+    v = np.stack([X - rho[i] * np.eye(3)[:, i:i + 1] for i in range(3)])
+    det = np.einsum("i...,i...->...", v[0], np.cross(v[1], v[2], axis=0))
+    norms = np.prod(np.linalg.norm(v, axis=1), axis=0)
+    keep = np.flatnonzero(np.abs(det) >= 0.2 * norms)[:n]
+    assert keep.size == n
+    X = X[:, keep]
+    Xd = rng.uniform(-1000.0, 1000.0, (3, n))
+    Xdd = rng.uniform(-10000.0, 10000.0, (3, n))
+    return X, Xd, Xdd
+
+
+def reference(name: str, X, Xd, Xdd, l: float = 310.0, k=K_FLOAT):
+    """(inputs as rows, outputs as rows) of one exported function, from the numpy library."""
+    robot = Orthoglide(l=sp.Rational(str(l)))
+    rho = kin.ikp(X, robot=robot)
+    rhod = kin.joint_velocities(X, rho, Xd)
+    rhodd = kin.joint_accelerations(X, rho, Xd, rhod, Xdd)
+    if name == "ikp":
+        return X, rho
+    if name == "dkp":
+        return rho, kin.dkp(rho, robot=robot)
+    if name == "dx_drho":
+        return X, kin.dx_drho(X, rho).reshape(9, -1)
+    if name == "joint_velocities":
+        return np.vstack([X, Xd]), rhod
+    if name == "joint_accelerations":
+        return np.vstack([X, Xd, Xdd]), rhodd
+    e = ErrorModel(*k)(rhod, rhodd)
+    if name == "joint_errors":
+        return np.vstack([rhod, rhodd]), e
+    assert name == "projection"
+    return np.vstack([X, Xd, Xdd]), project_rss(kin.dx_drho(X, rho), e)
+
+
+def param_values(spec, l=310.0, k=K_FLOAT):
+    values = {"l": l, "k1": k[0], "k2": k[1], "k3": k[2]}
+    return [values[p] for p in spec.param_names]
+
+
+def normwise_error(got, ref):
+    got, ref = np.asarray(got, dtype=float), np.asarray(ref, dtype=float)
+    scale = np.max(np.abs(ref), axis=0)
+    return float(np.max(np.max(np.abs(got - ref), axis=0) / scale))
+
+
+@pytest.fixture(scope="module")
+def points():
+    return workspace_points(300, seed=20261213)
+
+
+@pytest.fixture(scope="module")
+def clib():
+    if not HAVE_CC:
+        pytest.skip("no C compiler (cc) on this machine")
+    return cg.compile_c(params="args")
+
+
+@pytest.fixture(scope="module")
+def clib_fixed():
+    if not HAVE_CC:
+        pytest.skip("no C compiler (cc) on this machine")
+    return cg.compile_c(params="fixed")
+
+
+def load_python(tmp_path: Path, params: str):
+    path = cg.write("python", tmp_path / params, params=params)[0]
+    spec = importlib.util.spec_from_file_location(f"og_generated_{params}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+# ------------------------------------------------------------------------------------------
+# Layer 1: golden files
+
+
+@pytest.mark.parametrize(("lang", "params"), COMBOS)
+def test_golden(lang, params, request):
+    files = cg.generate(lang, params=params)
+    folder = GOLDEN / f"{lang}-{params}"
+    if request.config.getoption("--regen-golden"):
+        folder.mkdir(parents=True, exist_ok=True)
+        for old in folder.iterdir():
+            old.unlink()
+        for name, text in files.items():
+            (folder / name).write_text(text)
+        pytest.skip(f"regenerated {folder}")
+    expected = sorted(p.name for p in folder.iterdir()) if folder.is_dir() else []
+    assert sorted(files) == expected, "file set differs; rerun with --regen-golden if intended"
+    for name, text in files.items():
+        want = (folder / name).read_text()
+        if text != want:
+            diff = "".join(difflib.unified_diff(
+                want.splitlines(True), text.splitlines(True),
+                fromfile=f"golden/{lang}-{params}/{name}", tofile=f"generated/{name}", n=2))
+            pytest.fail(f"{name} differs from its golden file "
+                        f"(pytest tests/test_codegen.py --regen-golden):\n{diff[:6000]}")
+
+
+def test_generation_is_deterministic_across_hash_seeds():
+    code = ("from orthoglide_cas import codegen as cg; import sys; "
+            "sys.stdout.write(cg.generate('c', params='args')['orthoglide.c'])")
+    env = {**os.environ, "PYTHONHASHSEED": "987654"}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env=env, check=True, cwd=Path(__file__).parent.parent).stdout
+    assert out == cg.generate("c", params="args")["orthoglide.c"]
+
+
+@pytest.mark.parametrize(("lang", "params"), COMBOS)
+def test_banner_and_printing_rules(lang, params):
+    files = cg.generate(lang, params=params)
+    for text in files.values():
+        head = "\n".join(text.splitlines()[:12])
+        assert "Generated by orthoglide_cas.codegen" in head
+        assert f"params = {params}" in head
+        # deterministic banner: no dates, times or absolute paths
+        assert "/work" not in text and "/tmp" not in text
+        assert not any(w in text for w in ("2025-", "2026-", "2027-"))
+        assert "pow(" not in text and "**" not in text and ".^" not in text
+    if lang == "c":
+        assert "sqrt(" in files["orthoglide.c"]
+        assert "ORTHOGLIDE_OUTSIDE_WORKSPACE 1" in files["orthoglide.h"]
+
+
+def test_fixed_constants_are_exact():
+    src = cg.generate("c", ["joint_errors"], params="fixed", k=("4e-5", "5e-7", "2.4e-7"))
+    assert "1.0/25000.0" in src["orthoglide.c"]  # 4e-5 exactly, rounded once by the compiler
+    spec = cg.function_spec("ikp", params="fixed", l="310.5")
+    assert sp.Rational(621, 2) ** 2 in spec.results[0].atoms(sp.Rational)  # l^2, exact
+
+
+def test_operation_counts_match_the_tree():
+    counts = cg.operation_counts(cg.program("projection", "fixed"))
+    # 3 IKP roots + 3 Eq. 15 roots; 3 leg denominators (shared by rhod and rhodd) + det(A)
+    assert counts["sqrt"] == 6 and counts["div"] == 4
+    assert counts["mul"] > 0 and counts["add"] > 0
+
+
+# ------------------------------------------------------------------------------------------
+# Layer 2: compile and run
+
+
+@needs_cc
+@pytest.mark.parametrize("params", ["args", "fixed"])
+def test_c_compiles_warning_free(params, tmp_path):
+    files = cg.generate("c", params=params)
+    for name, text in files.items():
+        (tmp_path / name).write_text(text)
+    cmd = [cg.c_compiler(), *cg.STRICT_CFLAGS, "-pedantic", "-c", str(tmp_path / "orthoglide.c"),
+           "-o", str(tmp_path / "o.o")]
+    proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    assert proc.returncode == 0 and proc.stderr == "", proc.stderr
+
+
+@needs_cc
+@pytest.mark.parametrize("name", cg.FUNCTION_NAMES)
+def test_c_batch_matches_library(clib, clib_fixed, points, name):
+    ins, ref = reference(name, *points)
+    fn = getattr(clib, name)
+    *outs, status = fn(*param_values(cg.function_spec(name)), *ins)
+    assert status == cg.STATUS_OK
+    assert normwise_error(outs, ref) <= RTOL
+    *outs_fixed, status = getattr(clib_fixed, name)(*ins)
+    assert status == cg.STATUS_OK
+    assert normwise_error(outs_fixed, ref) <= RTOL
+
+
+@needs_cc
+def test_c_scalar_equals_batch(clib, points):
+    ins, _ = reference("projection", *points)
+    par = param_values(cg.function_spec("projection"))
+    *batch, _ = clib.projection(*par, *ins[:, :20])
+    for j in range(20):
+        *one, status = clib.projection.scalar(*par, *ins[:, j])
+        assert status == 0
+        assert one == [float(b[j]) for b in batch]
+
+
+@needs_cc
+def test_c_parameter_l_is_used(clib):
+    X, Xd, Xdd = workspace_points(50, seed=5, l=400.0)
+    for name in ("ikp", "projection", "joint_accelerations"):
+        ins, ref = reference(name, X, Xd, Xdd, l=400.0, k=(1e-3, 2e-4, 3e-5))
+        spec = cg.function_spec(name)
+        *outs, status = getattr(clib, name)(*param_values(spec, 400.0, (1e-3, 2e-4, 3e-5)), *ins)
+        assert status == 0 and normwise_error(outs, ref) <= RTOL
+
+
+@needs_cc
+def test_c_return_codes(clib):
+    l = 310.0
+    # outside: y^2 + z^2 > l^2 only hurts rho1
+    r1, r2, r3, status = clib.ikp.scalar(l, 0.0, 300.0, 300.0)
+    assert status == cg.STATUS_OUTSIDE_WORKSPACE and np.isnan(r1) and r2 == r3 == 300.0 + np.sqrt(
+        l * l - 300.0**2)
+    # a batch ORs: one bad sample among good ones
+    *_, status = clib.ikp(l, [0.0, 0.0, 10.0], [0.0, 300.0, 0.0], [0.0, 300.0, 0.0])
+    assert status == cg.STATUS_OUTSIDE_WORKSPACE
+    # serial singularity: x = z = 0, y = l gives rho1 = x, a zero denominator
+    *_, status = clib.joint_velocities.scalar(l, 0.0, l, 0.0, 1.0, 1.0, 1.0)
+    assert status == cg.STATUS_SINGULAR
+    # the DKP formula divides by rho1 and rho2; no real assembly for a negative radicand
+    assert clib.dkp.scalar(l, 0.0, 310.0, 310.0)[-1] & cg.STATUS_SINGULAR
+    out = clib.dkp.scalar(l, 1000.0, 1000.0, 1000.0)
+    assert out[-1] == cg.STATUS_OUTSIDE_WORKSPACE and all(np.isnan(out[:3]))
+    *_, status = clib.projection(l, *K_FLOAT, *np.zeros((9, 5)))
+    assert status == cg.STATUS_OK
+
+
+@needs_cc
+def test_c_reproduces_table2(clib_fixed):
+    """The compiled projection along T1..T5 gives the paper's Table 2 within its rounding."""
+    for name, traj in paper_trajectories().items():
+        m = joint_motion(traj, samples=2001)
+        dx, dy, dz, status = clib_fixed.projection(*m.X, *m.Xd, *m.Xdd)
+        assert status == 0
+        stats = axis_statistics(PAPER_SCALE * np.vstack([dx, dy, dz]))
+        for i, axis in enumerate("xyz"):
+            pmax, pmean = TABLE2[name][axis]
+            assert abs(stats.max_abs[i] - table2_value(pmax)) <= table2_tolerance(pmax)
+            assert abs(stats.mean_abs[i] - table2_value(pmean)) <= table2_tolerance(pmean)
+
+
+@needs_cc
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.floats(-140.0, 140.0), min_size=3, max_size=3),
+       st.lists(st.floats(-1000.0, 1000.0), min_size=6, max_size=6))
+def test_c_projection_property(clib_fixed, X, rates):
+    """Any point of the cube |X_i| <= 140 (regular there): C projection = library path."""
+    X = np.array(X)[:, None]
+    Xd, Xdd = np.array(rates[:3])[:, None], 10.0 * np.array(rates[3:])[:, None]
+    ins, ref = reference("projection", X, Xd, Xdd)
+    *outs, status = clib_fixed.projection(*ins)
+    assert status == 0
+    scale = max(float(np.max(ref)), 1e-300)
+    assert float(np.max(np.abs(np.vstack(outs) - ref))) <= RTOL * scale
+
+
+def test_python_module_needs_only_numpy():
+    tree = ast.parse(cg.generate("python")["orthoglide.py"])
+    imported = {a.name for node in ast.walk(tree) if isinstance(node, ast.Import)
+                for a in node.names}
+    imported |= {node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)}
+    assert imported == {"numpy"}
+
+
+@pytest.mark.parametrize("params", ["args", "fixed"])
+def test_python_module_matches_library(tmp_path, points, params):
+    module = load_python(tmp_path, params)
+    for name in cg.FUNCTION_NAMES:
+        ins, ref = reference(name, *points)
+        spec = cg.function_spec(name)
+        par = param_values(spec) if params == "args" else []
+        *outs, status = getattr(module, name)(*par, *ins)
+        assert status.shape == ins[0].shape and not status.any()
+        assert normwise_error(outs, ref) <= RTOL, name
+
+
+def test_python_module_status_per_sample(tmp_path):
+    module = load_python(tmp_path, "args")
+    r1, r2, r3, status = module.ikp(310.0, [0.0, 0.0], [0.0, 300.0], [0.0, 300.0])
+    assert status.tolist() == [0, module.OUTSIDE_WORKSPACE] and np.isnan(r1[1])
+    *_, status = module.joint_velocities(310.0, 0.0, [0.0, 310.0], 0.0, 1.0, 1.0, 1.0)
+    assert status.tolist() == [0, module.SINGULAR]
+
+
+# ------------------------------------------------------------------------------------------
+# Octave
+
+
+@needs_octave
+@pytest.mark.parametrize("params", ["args", "fixed"])
+def test_octave_matches_library(tmp_path, points, params):
+    cg.write("octave", tmp_path, params=params)
+    script = [f"addpath('{tmp_path}');"]
+    refs = {}
+    for name in cg.FUNCTION_NAMES:
+        ins, ref = reference(name, *points)
+        refs[name] = ref
+        spec = cg.function_spec(name)
+        np.savetxt(tmp_path / f"{name}_in.csv", ins.T, delimiter=",", fmt="%.17g")
+        par = [repr(v) for v in param_values(spec)] if params == "args" else []
+        args = par + [f"A(:,{j + 1})" for j in range(ins.shape[0])]
+        outs = ", ".join(f"o{j}" for j in range(len(spec.outputs)))
+        script += [
+            f"A = dlmread('{tmp_path / (name + '_in.csv')}');",
+            f"[{outs}, s] = orthoglide_{name}({', '.join(args)});",
+            f"M = [{outs.replace(',', '')} double(s)];",
+            f"dlmwrite('{tmp_path / (name + '_out.csv')}', M, 'precision', '%.17g');",
+        ]
+    (tmp_path / "run_all.m").write_text("\n".join(script) + "\n")
+    proc = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--no-window-system",
+                           str(tmp_path / "run_all.m")], capture_output=True, text=True,
+                          timeout=120, check=False)
+    assert proc.returncode == 0, proc.stderr
+    for name, ref in refs.items():
+        got = np.loadtxt(tmp_path / f"{name}_out.csv", delimiter=",", ndmin=2).T
+        assert not got[-1].any(), f"{name}: nonzero status"
+        assert normwise_error(got[:-1], ref) <= RTOL, name
+
+
+@needs_octave
+def test_octave_status(tmp_path):
+    cg.write("octave", tmp_path, functions=["ikp", "joint_velocities"], params="fixed")
+    script = (f"addpath('{tmp_path}');\n"
+              "[a, b, c, s] = orthoglide_ikp([0 0], [0 300], [0 300]);\n"
+              "[d, e, f, t] = orthoglide_joint_velocities(0, [0 310], 0, 1, 1, 1);\n"
+              "printf('%d %d %d %d %d\\n', s, t, isnan(a(2)));\n")
+    (tmp_path / "s.m").write_text(script)
+    proc = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--no-window-system",
+                           str(tmp_path / "s.m")], capture_output=True, text=True, timeout=60,
+                          check=False)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split() == ["0", "1", "0", "2", "1"]
+
+
+# ------------------------------------------------------------------------------------------
+# Layer 3: balls
+
+
+def _arb_eval(expr, values, cache):
+    from flint import arb, fmpq
+
+    if expr in cache:
+        return cache[expr]
+    if expr.is_Symbol:
+        out = values[expr]
+    elif expr.is_Rational:
+        out = arb(fmpq(int(expr.p), int(expr.q)))
+    elif expr.is_Add:
+        out = arb(0)
+        for a in expr.args:
+            out = out + _arb_eval(a, values, cache)
+    elif expr.is_Mul:
+        out = arb(1)
+        for a in expr.args:
+            out = out * _arb_eval(a, values, cache)
+    elif expr.is_Pow:
+        base = _arb_eval(expr.base, values, cache)
+        p, q = int(expr.exp.p), int(expr.exp.q)
+        if q == 2:
+            base = base.sqrt()
+        elif q != 1:
+            raise ValueError(expr)
+        out = arb(1)
+        for _ in range(abs(p)):  # arb ** n is nan on balls containing 0 (python-flint 0.9)
+            out = out * base
+        if p < 0:
+            out = 1 / out
+    else:
+        raise ValueError(f"unexpected node {expr}")
+    cache[expr] = out
+    return out
+
+
+@needs_cc
+@pytest.mark.parametrize("name", cg.FUNCTION_NAMES)
+def test_c_inside_arb_balls(clib_fixed, name):
+    """C doubles lie in balls of the library's exact expressions at the same double inputs."""
+    from flint import arb, ctx
+
+    X, Xd, Xdd = workspace_points(12, seed=7)
+    ins, _ = reference(name, X, Xd, Xdd)
+    *outs, status = getattr(clib_fixed, name)(*ins)
+    assert status == 0
+    spec = cg.function_spec(name, params="fixed")
+    composed = spec.composed()
+    old = ctx.prec
+    ctx.prec = 200
+    try:
+        for j in range(ins.shape[1]):
+            values = {s: arb(float(v)) for s, v in zip(spec.inputs, ins[:, j], strict=True)}
+            cache: dict = {}
+            balls = [_arb_eval(e, values, cache) for e in composed]
+            got = [float(o[j]) for o in outs]
+            size = max(abs(v) for v in got)
+            slack = arb(0, 64 * np.spacing(size))  # 64 ulps of the vector's magnitude
+            for g, b in zip(got, balls, strict=True):
+                assert b.rad() < 1e-40 * max(size, 1e-300)
+                assert (b + slack).contains(arb(g)), (name, j, g, b)
+    finally:
+        ctx.prec = old
+
+
+@needs_cc
+def test_c_inside_certified_enclosures(clib_fixed):
+    certify = pytest.importorskip("orthoglide_cas.certify")
+    if not hasattr(certify, "enclose_at"):
+        pytest.skip("orthoglide_cas.certify has no enclose_at")
+    traj = paper_trajectories()["T5"]
+    for t in (0.125, 0.5, 0.8125):  # exact binary times
+        enc = certify.enclose_at(traj, t)
+        if "dX" not in enc:
+            pytest.skip("enclose_at gave no dX enclosure")
+        X, Xd, Xdd = traj.position(t), traj.velocity(t), traj.acceleration(t)
+        *outs, status = clib_fixed.projection(*X, *Xd, *Xdd)
+        assert status == 0
+        for (lo, hi), v in zip(enc["dX"], outs, strict=True):
+            value = PAPER_SCALE * float(v)
+            slack = 64 * np.spacing(value)  # the float X(t) is the exact one rounded
+            assert lo - slack <= value <= hi + slack
+
+
+# ------------------------------------------------------------------------------------------
+# API and CLI
+
+
+def test_unknown_names_are_input_errors():
+    from orthoglide_cas.exceptions import InputError
+
+    with pytest.raises(InputError, match="unknown function"):
+        cg.generate("c", ["ikp", "fk"])
+    with pytest.raises(InputError, match="unknown language"):
+        cg.generate("rust")
+    with pytest.raises(InputError, match="params"):
+        cg.generate("c", params="maybe")
+
+
+def test_cli_export_writes_files(tmp_path, capsys):
+    out = tmp_path / "c"
+    assert main(["export", "--lang", "c", "--functions", "ikp,projection", "--out", str(out),
+                 "--params", "fixed"]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["orthoglide.c", "orthoglide.h"]
+    text = (out / "orthoglide.c").read_text()
+    assert "orthoglide_projection_batch" in text and "orthoglide_dkp" not in text
+    assert "orthoglide.c" in capsys.readouterr().out
+
+
+def test_cli_export_octave_with_parameters(tmp_path, capsys):
+    assert main(["export", "--lang", "octave", "--out", str(tmp_path), "--params", "fixed",
+                 "--l", "250", "--k", "1e-4", "0", "0", "--functions", "projection"]) == 0
+    text = (tmp_path / "orthoglide_projection.m").read_text()
+    assert "62500" in text and "l = 250" in text  # l^2 = 62500, fixed
+    assert "function [dx, dy, dz, status] = orthoglide_projection(x, y, z," in text
+    capsys.readouterr()
+
+
+def test_cli_export_bad_input(tmp_path, capsys):
+    assert main(["export", "--lang", "c", "--functions", "nope", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "unknown function" in err[0]
+    assert main(["export", "--lang", "c", "--params", "fixed", "--l", "-3",
+                 "--out", str(tmp_path)]) == 2
+    assert len(capsys.readouterr().err.strip().splitlines()) == 1
+
+
+def test_reproduce_stage(tmp_path):
+    from orthoglide_cas.codegen._stage import stage_codegen
+
+    context = {"summary": [], "samples": 201}
+    files = stage_codegen(tmp_path, context)
+    assert "code/c/orthoglide.c" in files and "code/python/orthoglide.py" in files
+    assert "code/octave/orthoglide_projection.m" in files
+    assert all((tmp_path / f).is_file() for f in files)
+    info = context["codegen"]
+    assert info["params"] == "fixed" and info["operation_counts"]["projection"]["sqrt"] == 6
+    if HAVE_CC:
+        assert info["c_check"]["max_relative_error"] <= RTOL

@@ -149,7 +149,8 @@ def _client(args):
               "(pip install 'orthoglide-cas[distributed]')", file=sys.stderr)
         yield None
         return
-    with dist.dask_client(args.scheduler, args.workers, processes=not args.threads) as client:
+    with dist.dask_client(args.scheduler, args.workers, processes=not args.threads,
+                          timeout=args.scheduler_timeout) as client:
         yield client
 
 
@@ -157,6 +158,8 @@ def _add_backend(p) -> None:
     g = p.add_argument_group("execution (Dask; default: a local cluster using every core)")
     g.add_argument("--scheduler", metavar="ADDRESS", default=None,
                    help="run on an existing Dask scheduler, e.g. tcp://10.0.0.5:8786")
+    g.add_argument("--scheduler-timeout", type=_number, default=10.0, metavar="S",
+                   help="seconds to wait for the scheduler (default 10)")
     g.add_argument("--workers", type=_positive_int, default=None,
                    help="workers of the local cluster (default: every core)")
     g.add_argument("--threads", action="store_true",

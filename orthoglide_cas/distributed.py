@@ -6,8 +6,9 @@ when asked for.  The unit of work is a block of centres evaluated by
 where it runs, and the blocks are gathered in submission order, so every distributed result
 is bit-identical to the serial one (``tests/test_distributed.py`` checks exact equality).
 
-By default :func:`dask_client` starts a ``LocalCluster`` on the loopback interface with one
-single-threaded worker process per core (numpy holds the GIL for much of this work, so
+By default :func:`dask_client` starts a ``LocalCluster`` on the loopback interface (scheduler,
+workers and the dashboard on 127.0.0.1, random ports) with one single-threaded worker process
+per core (numpy holds the GIL for much of this work, so
 processes scale and threads do not); with ``scheduler="tcp://host:port"`` it connects to an
 existing cluster instead, whose workers must have ``orthoglide_cas`` importable.
 
@@ -70,7 +71,7 @@ def _import_distributed():
 
 @contextlib.contextmanager
 def dask_client(scheduler: str | None = None, workers: int | None = None,
-                processes: bool = True, timeout: float = 20.0):
+                processes: bool = True, timeout: float = 10.0):
     """A ``dask.distributed.Client``: on ``scheduler`` if given, else on a new LocalCluster.
 
     Parameters
@@ -86,7 +87,7 @@ def dask_client(scheduler: str | None = None, workers: int | None = None,
 
     Examples
     --------
-    >>> with dask_client(workers=1, processes=False) as client:   # doctest: +SKIP
+    >>> with dask_client(workers=1, processes=False) as client:
     ...     client.submit(sum, [1, 2]).result()
     3
     """
@@ -105,7 +106,8 @@ def dask_client(scheduler: str | None = None, workers: int | None = None,
         return
     cluster = distributed.LocalCluster(
         n_workers=workers or default_workers(), threads_per_worker=1, processes=processes,
-        host="127.0.0.1", protocol="tcp", scheduler_port=0, dashboard_address=None,
+        host="127.0.0.1", protocol="tcp", scheduler_port=0,
+        dashboard_address="127.0.0.1:0",
         silence_logs=logging.ERROR,
     )
     try:
@@ -121,8 +123,8 @@ def map_blocks(client, func, blocks, kwargs: dict, progress: bool | None = None)
     Examples
     --------
     >>> import numpy as np
-    >>> with dask_client(workers=1, processes=False) as c:        # doctest: +SKIP
-    ...     map_blocks(c, np.sum, [np.ones(2), np.ones(3)], {})
+    >>> with dask_client(workers=1, processes=False) as c:
+    ...     [float(v) for v in map_blocks(c, np.sum, [np.ones(2), np.ones(3)], {})]
     [2.0, 3.0]
     """
     distributed = _import_distributed()

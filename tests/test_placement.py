@@ -1,0 +1,89 @@
+"""Best placement: the optimiser against brute force, the box, feasibility, the CLI."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from orthoglide_cas.accuracy_map import Grid, compute_map
+from orthoglide_cas.cli import main
+from orthoglide_cas.exceptions import InputError
+from orthoglide_cas.placement import nelder_mead, objective, place
+
+
+def test_nelder_mead_on_smooth_and_kinked_functions():
+    rosen = lambda p: (1 - p[0]) ** 2 + 100 * (p[1] - p[0] ** 2) ** 2  # noqa: E731
+    x, f, _, _ = nelder_mead(rosen, [-1.2, 1.0], [0.5, 0.5], [-5, -5], [5, 5], xtol=1e-9,
+                             max_iter=5000)
+    assert np.allclose(x, [1, 1], atol=1e-5) and f < 1e-10
+    minimax = lambda p: max(abs(p[0] - 0.3), abs(p[1] + 0.7), 0.5 * abs(p[0] + p[1]))  # noqa
+    x, f, _, _ = nelder_mead(minimax, [2.0, 2.0], [1.0, 1.0], [-5, -5], [5, 5], xtol=1e-10,
+                             max_iter=5000)
+    assert f == pytest.approx(0.1, abs=1e-6)  # min of the max: t >= 0.1 from |x + y| <= 2t
+    # the optimum of an unconstrained quadratic outside the box is the nearest box point
+    x, f, _, _ = nelder_mead(lambda p: (p[0] - 3) ** 2 + (p[1] - 0.5) ** 2, [0, 0], [0.4, 0.4],
+                             [-1, -1], [1, 1], xtol=1e-9)
+    assert np.allclose(x, [1.0, 0.5], atol=1e-6)
+
+
+def test_nelder_mead_with_infeasible_walls():
+    f = lambda p: np.inf if p[0] < 0.2 else (p[0] - 0.1) ** 2 + p[1] ** 2  # noqa: E731
+    x, fx, _, _ = nelder_mead(f, [1.0, 1.0], [0.3, 0.3], [-1, -1], [2, 2], xtol=1e-7)
+    assert np.isfinite(fx) and x[0] >= 0.2 and x[0] == pytest.approx(0.2, abs=1e-4)
+
+
+def test_place_beats_a_fine_brute_force_grid_in_a_plane():
+    box = (-60.0, 60.0, -60.0, 60.0, 20.0, 20.0)
+    res = place(box=box, samples=101, coarse=7, starts=2, check_samples=801, check_points=7)
+    grid = Grid({"x": np.linspace(-60, 60, 49), "y": np.linspace(-60, 60, 49)}, {"z": 20.0})
+    brute = compute_map(grid, samples=101)
+    best = np.nanmin(np.where(brute.status == 0, brute.worst_max_mm, np.nan))
+    assert res.feasible and res.status == "ok"
+    assert res.worst_max_mm <= best + 1e-9
+    assert res.worst_max_mm <= res.coarse["best_mm"]
+    assert res.center[2] == 20.0
+    assert all(lo <= c <= hi for c, lo, hi in zip(res.center, box[::2], box[1::2], strict=True))
+    # reported value is the objective at the reported centre
+    f = objective(np.array(res.center)[:, None], samples=101)[0]
+    assert f == res.worst_max_mm
+    assert res.check["optimum_confirmed"]
+    assert res.check["dense_worst_max_mm"] >= res.worst_max_mm - 1e-9  # sampled max <= true
+    assert abs(res.check["dense_minus_sampled_mm"]) < 5e-3
+
+
+def test_place_in_one_dimension_matches_brute_force():
+    box = (-100.0, 100.0, 0.0, 0.0, 0.0, 0.0)
+    res = place(box=box, samples=101, coarse=9, starts=2, check=False)
+    xs = np.linspace(-100, 100, 2001)
+    vals = objective(np.stack([xs, 0 * xs, 0 * xs]), samples=101)
+    i = int(np.argmin(vals))
+    assert res.worst_max_mm <= vals[i] + 1e-9
+    assert abs(res.center[0] - xs[i]) <= 0.5  # the same minimiser, to the brute-force step
+
+
+def test_infeasible_box():
+    res = place(box=(400, 420, 0, 10, 0, 10), coarse=3, samples=51)
+    assert not res.feasible and res.status == "infeasible"
+
+
+def test_bad_boxes():
+    for box in ((0, 1, 0, 1, 0), (1, 0, 0, 1, 0, 1), (0, np.nan, 0, 1, 0, 1)):
+        with pytest.raises(InputError):
+            place(box=box)
+
+
+def test_cli_place_json(capsys):
+    argv = ["place", "--radius", "40", "--box", "-40", "40", "-40", "40", "0", "0",
+            "--samples", "101", "--coarse", "5", "--starts", "1", "--serial", "--json"]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    direct = place(box=(-40, 40, -40, 40, 0, 0), samples=101, coarse=5, starts=1)
+    assert out["center"] == direct.center and out["worst_max_mm"] == direct.worst_max_mm
+    assert out["check"]["optimum_confirmed"] is True
+    assert main(argv[:-1]) == 0
+    assert "optimum confirmed" in capsys.readouterr().out
+    assert main(["place", "--box", "400", "420", "0", "1", "0", "1", "--serial",
+                 "--samples", "21", "--coarse", "2"]) == 1
+    assert "no feasible centre" in capsys.readouterr().out

@@ -1,6 +1,8 @@
 """The python-flint engine: proven-exact routes that are fast on this problem class.
 
-Two routes, both exact over ℚ (integer arithmetic throughout):
+First, every generator ``±v + q`` with ``v`` eliminated and ``q`` free of ``v`` is used to
+substitute ``v := ∓q`` (exact: ``ℚ[v, w]/(v ∓ q) ≅ ℚ[w]``), which turns Ψ of Eq. 10 into Υ at
+once.  Then one of two routes, both exact over ℚ (integer arithmetic throughout):
 
 ``norm`` (triangular quadratic systems, e.g. ξ(X) and det(B) → X)
     When every eliminated variable ``v_i`` has its own constraint ``v_i² + b_i v_i + c_i`` whose
@@ -64,7 +66,7 @@ def _triangular(polys, ctx, n_elim):
                 cons[i] = p if int(next(iter(lead.values()))) == 1 else -p
                 continue
         extra.append(p)
-    if any(c is None for c in cons) or len(extra) != 1:
+    if not n_elim or any(c is None for c in cons) or len(extra) != 1:
         return None
     return cons, extra[0]
 
@@ -130,7 +132,7 @@ def _reduced_basis(polys, ctx):
 def _groebner_route(polys, names, n_elim):
     ctx = _ctx(names)
     homogeneous = all(len({sum(int(e) for e in m) for m in p.to_dict()}) == 1 for p in polys)
-    if homogeneous:
+    if homogeneous or n_elim == 0:
         basis = _reduced_basis(polys, ctx)
         kept = [p for p in basis if all(int(d) == 0 for d in p.degrees()[:n_elim])]
         return _to_dicts(kept, n_elim)
@@ -147,6 +149,46 @@ def _groebner_route(polys, names, n_elim):
     return _to_dicts(_reduced_basis(dehom, kctx))
 
 
+def _substitute_linear(fpolys, ctx, names, n_elim):
+    """Eliminate variables that some generator gives explicitly; returns new (polys, names, n)."""
+    gens = ctx.gens()
+    polys = list(fpolys)
+    gone: list[int] = []
+    changed = True
+    while changed:
+        changed = False
+        for k, p in enumerate(polys):
+            for i in range(n_elim):
+                if i in gone or int(p.degrees()[i]) != 1:
+                    continue
+                lin = {m: c for m, c in p.to_dict().items() if int(m[i]) == 1}
+                if len(lin) != 1:
+                    continue
+                (mon, coeff), = lin.items()
+                if any(int(e) for j, e in enumerate(mon) if j != i) or abs(int(coeff)) != 1:
+                    continue
+                value = -(p - int(coeff) * gens[i]) * int(coeff)  # v = value
+                images = list(gens)
+                images[i] = value
+                polys = [q.compose(*images) for j, q in enumerate(polys) if j != k]
+                polys = [q for q in polys if q != 0]
+                gone.append(i)
+                changed = True
+                break
+            if changed:
+                break
+    if not gone:
+        return fpolys, ctx, names, n_elim
+    keep_idx = [j for j in range(len(names)) if j not in gone]
+    new_names = tuple(names[j] for j in keep_idx)
+    new_ctx = _ctx(new_names)
+    out = []
+    for q in polys:
+        out.append(new_ctx.from_dict({tuple(int(m[j]) for j in keep_idx): int(c)
+                                      for m, c in q.to_dict().items()}))
+    return out, new_ctx, new_names, n_elim - len(gone)
+
+
 def run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
         method: str | None = None) -> tuple[list[IntPoly], str]:
     """Reduced lex Gröbner basis of the elimination ideal, computed with python-flint.
@@ -158,25 +200,32 @@ def run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
 
     Examples
     --------
+    >>> run([{(2, 0): 1, (0, 1): -1}, {(1, 1): 1, (0, 0): -2}], ("a", "b"), 1)
+    ([{(3,): 1, (0,): -4}], 'flint norm')
+    >>> run([{(2, 0): 1, (0, 1): -1}, {(1, 1): 1, (0, 0): -2}], ("a", "b"), 1, "groebner")
+    ([{(3,): 1, (0,): -4}], 'flint groebner (homogenised buchberger_naive, lex)')
     >>> run([{(2, 0): 1, (0, 1): -1}, {(1, 0): 1, (0, 0): -3}], ("a", "b"), 1)
-    ([{(1,): 1, (0,): -9}], 'flint norm')
-    >>> run([{(2, 0): 1, (0, 1): -1}, {(1, 0): 1, (0, 0): -3}], ("a", "b"), 1, "groebner")[1]
-    'flint groebner (homogenised buchberger_naive, lex)'
+    ([{(1,): 1, (0,): -9}], 'flint substitution + groebner (homogenised buchberger_naive, lex)')
     """
     method = method or "auto"
     if method not in METHODS:
         raise ValueError(f"flint method must be one of {METHODS}, got {method!r}")
     ctx = _ctx(names)
     fpolys = _to_flint(polys, ctx)
+    before = n_elim
+    fpolys, ctx, names, n_elim = _substitute_linear(fpolys, ctx, names, n_elim)
+    prefix = "flint substitution + " if n_elim < before else "flint "
     if method in ("auto", "norm"):
         shape = _triangular(fpolys, ctx, n_elim)
         if shape is not None:
             result = _norm_route(*shape, ctx, n_elim)
             if result is not None:
-                return normalize_basis(_to_dicts(result, n_elim)), "flint norm"
+                return normalize_basis(_to_dicts(result, n_elim)), prefix + "norm"
         if method == "norm":
             raise ValueError("the norm route needs one monic quadratic per eliminated variable "
                              "and one further polynomial that is not a zero divisor")
+    if not fpolys:
+        return [], "flint substitution"
     out = _groebner_route(fpolys, names, n_elim)
-    return normalize_basis(out), "flint groebner (homogenised buchberger_naive, lex)"
+    return normalize_basis(out), prefix + "groebner (homogenised buchberger_naive, lex)"
 

@@ -1,0 +1,254 @@
+"""Singularities of the Orthoglide: det(A), det(B) and their projections ε(ρ), ξ(X).
+
+``A = ∂F/∂X`` and ``B = ∂F/∂ρ`` (Eq. 4).  Parallel singularities are ``det(A) = 0``; their
+projection into joint space is ε(ρ) and into the workspace ξ(X) (Eq. 5), both computed as
+elimination ideals of ``F ∪ {det(A)}`` by :func:`orthoglide_cas.elimination.eliminate`.
+Serial singularities are ``det(B) = 0``.
+
+Derived, not copied: on the variety ``det(A)² = 16 E(ρ)`` and the generator of the joint-space
+projection is ``ε(ρ) = Q(ρ) - 4 l² M(ρ)``; the paper's Eq. 5 prints ``-16`` where ``-4 l²``
+(``-384400`` for l = 310) belongs (:func:`eq5_misprint`).
+
+Examples
+--------
+>>> det_a()
+-8*rho1*rho2*rho3 + 8*rho1*rho2*z + 8*rho1*rho3*y + 8*rho2*rho3*x
+>>> epsilon(310).generators[0] == sp.expand(PAPER_EQ5.subs(16, 384400))
+True
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from itertools import product
+from math import isqrt
+
+import sympy as sp
+
+from .elimination import Elimination, eliminate
+from .model import RHO_SYMBOLS, X_SYMBOLS, L, constraints
+
+__all__ = ["det_a", "det_b", "epsilon", "xi", "serial_workspace", "serial_joint",
+           "PAPER_EQ5", "epsilon_formula", "eq5_misprint", "coplanar_point",
+           "rational_singular_points"]
+
+_r1, _r2, _r3 = RHO_SYMBOLS
+
+#: ε(ρ) exactly as printed in the paper's Eq. 5 (with its misprinted ``-16``).
+PAPER_EQ5: sp.Expr = (
+    _r1**4 * _r2**2 + _r1**4 * _r3**2 + _r1**2 * _r2**4 + 2 * _r1**2 * _r2**2 * _r3**2
+    + _r1**2 * _r3**4 + _r2**4 * _r3**2 + _r2**2 * _r3**4
+    - 16 * _r1**2 * _r2**2 - 16 * _r1**2 * _r3**2 - 16 * _r2**2 * _r3**2
+)
+
+
+def _length(l):
+    return L if l is None else sp.Rational(l)
+
+
+def det_a(l=None) -> sp.Expr:
+    """det(A), A = ∂F/∂X, expanded (it does not depend on l).
+
+    Examples
+    --------
+    >>> sp.Poly(det_a(), *RHO_SYMBOLS).coeff_monomial(_r1 * _r2 * _r3)
+    -8
+    """
+    from .expressions import jacobian_a
+
+    return sp.expand(jacobian_a(l).det())
+
+
+def det_b(l=None) -> sp.Expr:
+    """det(B), B = ∂F/∂ρ (diagonal), expanded.
+
+    Examples
+    --------
+    >>> sp.factor(det_b())
+    -8*(-rho1 + x)*(-rho2 + y)*(-rho3 + z)
+    """
+    from .expressions import jacobian_b
+
+    return sp.expand(jacobian_b(l).det())
+
+
+def epsilon(l=None, engine: str = "flint", cache=None) -> Elimination:
+    """ε(ρ): the parallel singularities projected into joint space (X eliminated).
+
+    Parameters
+    ----------
+    l : int, rational or None
+        Leg length; ``None`` keeps the symbol ``l``.
+    engine : str
+        Any engine of :data:`orthoglide_cas.elimination.ENGINES`.
+    cache : see :func:`orthoglide_cas.elimination.eliminate`
+
+    Examples
+    --------
+    >>> sp.expand(epsilon().generators[0] - epsilon_formula()) == 0
+    True
+    """
+    return eliminate([*constraints(_length(l)), det_a(l)], eliminate=X_SYMBOLS,
+                     keep=RHO_SYMBOLS, engine=engine, cache=cache)
+
+
+def xi(l=None, engine: str = "flint", cache=None) -> Elimination:
+    """ξ(X): the parallel singularities projected into the workspace (ρ eliminated).
+
+    The generator has degree 18 (the paper's degree) and factors as a degree-14 surface times
+    the square of the sphere ``x² + y² + z² = l²``.
+
+    Examples
+    --------
+    >>> res = xi(310)
+    >>> [(sp.Poly(f, *X_SYMBOLS).total_degree(), m) for f, m in res.factors()[0][1]]
+    [(2, 2), (14, 1)]
+    """
+    return eliminate([*constraints(_length(l)), det_a(l)], eliminate=RHO_SYMBOLS,
+                     keep=X_SYMBOLS, engine=engine, cache=cache)
+
+
+def serial_workspace(l=None, engine: str = "flint", cache=None) -> Elimination:
+    """det(B) projected into the workspace: the three cylinders ``l² = X_j² + X_k²``.
+
+    Examples
+    --------
+    >>> x, y, z = X_SYMBOLS
+    >>> sp.factor(serial_workspace(310).generators[0]) == -sp.factor(
+    ...     (96100 - y**2 - z**2) * (96100 - x**2 - z**2) * (96100 - x**2 - y**2))
+    True
+    """
+    return eliminate([*constraints(_length(l)), det_b(l)], eliminate=RHO_SYMBOLS,
+                     keep=X_SYMBOLS, engine=engine, cache=cache)
+
+
+def serial_joint(l=None, engine: str = "flint", cache=None) -> Elimination:
+    """det(B) projected into joint space (X eliminated): three sextic surfaces.
+
+    Slow in python-flint's Buchberger (about 1.5 s); Singular takes milliseconds.
+    """
+    return eliminate([*constraints(_length(l)), det_b(l)], eliminate=X_SYMBOLS,
+                     keep=RHO_SYMBOLS, engine=engine, cache=cache)
+
+
+def epsilon_formula(l=None) -> sp.Expr:
+    """The closed form ``Q - 4 l² M`` of ε(ρ) (checked against the elimination in the tests).
+
+    ``M = ρ1²ρ2² + ρ1²ρ3² + ρ2²ρ3²`` and ``Q`` is the sextic part of the paper's Eq. 5.
+
+    Examples
+    --------
+    >>> sp.Poly(epsilon_formula(310), *RHO_SYMBOLS).coeff_monomial(_r1**2 * _r2**2)
+    -384400
+    """
+    length = _length(l)
+    m = _r1**2 * _r2**2 + _r1**2 * _r3**2 + _r2**2 * _r3**2
+    q = sp.expand(PAPER_EQ5 + 16 * m)
+    return sp.expand(q - 4 * length**2 * m)
+
+
+def eq5_misprint(l=None) -> dict:
+    """Where the paper's Eq. 5 differs from the derived ε(ρ).
+
+    Returns
+    -------
+    dict
+        ``printed`` and ``derived`` coefficients of ``ρ1²ρ2²`` (the same for the other two
+        quadratic monomials), the difference ``derived - printed`` as a polynomial, and whether
+        the sextic parts agree.
+
+    Examples
+    --------
+    >>> d = eq5_misprint(310)
+    >>> d["printed_coefficient"], d["derived_coefficient"], d["sextic_part_agrees"]
+    ('-16', '-384400', True)
+    >>> eq5_misprint()["derived_coefficient"]
+    '-4*l**2'
+    """
+    derived = epsilon(l).generators[0]
+    mono = _r1**2 * _r2**2
+    gens = RHO_SYMBOLS
+    d_poly = sp.Poly(derived, *gens)
+    p_poly = sp.Poly(PAPER_EQ5, *gens)
+    sextic_d = sum(c * sp.prod(g**e for g, e in zip(gens, m, strict=True))
+                   for m, c in d_poly.terms() if sum(m) == 6)
+    sextic_p = sum(c * sp.prod(g**e for g, e in zip(gens, m, strict=True))
+                   for m, c in p_poly.terms() if sum(m) == 6)
+    return {
+        "printed": sp.sstr(PAPER_EQ5),
+        "derived": sp.sstr(derived),
+        "printed_coefficient": sp.sstr(p_poly.coeff_monomial(mono)),
+        "derived_coefficient": sp.sstr(d_poly.coeff_monomial(mono)),
+        "difference": sp.sstr(sp.factor(sp.expand(derived - PAPER_EQ5))),
+        "sextic_part_agrees": sp.expand(sextic_d - sextic_p) == 0,
+    }
+
+
+def coplanar_point(n, scale=1):
+    """A rational parallel-singular configuration whose three legs lie in the plane ``n·v = 0``.
+
+    With ``ρ_i = 1 / n_i`` (scaled), ``k = 1/|n|²`` and ``X_i = (1/n_i - k n_i)/2`` every leg
+    vector ``X - ρ_i e_i`` is orthogonal to ``n`` and all legs have the same length, so the rows of
+    A are dependent: ``det(A) = 0`` with ``l² = |X|² + k``.  Everything is rational.
+
+    Parameters
+    ----------
+    n : three non-zero rationals
+    scale : rational
+        Multiplies X, ρ and l (the system is homogeneous).
+
+    Returns
+    -------
+    (X, rho, l_squared) as tuples of Fractions and a Fraction
+
+    Examples
+    --------
+    >>> X, rho, l2 = coplanar_point((1, 2, 3))
+    >>> rho
+    (Fraction(1, 1), Fraction(1, 2), Fraction(1, 3))
+    >>> sum((X[j] - (rho[0] if j == 0 else 0))**2 for j in range(3)) == l2
+    True
+    """
+    n = [Fraction(v) for v in n]
+    if any(v == 0 for v in n):
+        raise ValueError("the normal needs three non-zero components")
+    scale = Fraction(scale)
+    k = 1 / sum(v * v for v in n)
+    X = tuple(scale * (1 / v - k * v) / 2 for v in n)
+    rho = tuple(scale / v for v in n)
+    l2 = sum(x * x for x in X) + scale**2 * k
+    return X, rho, l2
+
+
+def _is_square(q: Fraction) -> bool:
+    return q >= 0 and isqrt(q.numerator) ** 2 == q.numerator and \
+        isqrt(q.denominator) ** 2 == q.denominator
+
+
+def rational_singular_points(l=310, bound: int = 12, limit: int = 8):
+    """Rational points ``(X, ρ)`` with ``F = 0`` and ``det(A) = 0`` for leg length ``l``.
+
+    Searches normals ``n`` with integer entries up to ``bound`` for which :func:`coplanar_point`
+    has ``l²`` a rational square, then rescales to the wanted ``l``.
+
+    Examples
+    --------
+    >>> X, rho = rational_singular_points(310, limit=1)[0]
+    >>> x, y, z = X
+    >>> (x - rho[0])**2 + y**2 + z**2 == 310**2
+    True
+    """
+    out = []
+    target = Fraction(l)
+    for n in product(range(-bound, bound + 1), repeat=3):
+        if 0 in n or not abs(n[0]) <= abs(n[1]) <= abs(n[2]):
+            continue
+        _, _, l2 = coplanar_point(n)
+        if not _is_square(l2):
+            continue
+        root = Fraction(isqrt(l2.numerator), isqrt(l2.denominator))
+        X, rho, _ = coplanar_point(n, target / root)
+        out.append((X, rho))
+        if len(out) >= limit:
+            break
+    return out

@@ -207,7 +207,8 @@ def _cmd_map(args) -> int:
     with _client(args) as client:
         amap = compute_map(grid, radius=args.radius, plane=args.circle_plane,
                            duration=args.duration, samples=args.samples or DEFAULT_SAMPLES,
-                           model=model, mode=args.mode, chunk=args.chunk, client=client)
+                           model=model, mode=args.mode, chunk=args.chunk, client=client,
+                           engine=args.engine)
         if client is not None:
             amap.params["scheduler"] = args.scheduler or "local cluster"
             amap.params["workers"] = len(client.scheduler_info().get("workers", {}))
@@ -324,6 +325,9 @@ def register(sub) -> None:
                    help="centres per vectorised block / Dask task (default 128)")
     p.add_argument("--max-centres", type=_positive_int, default=2_000_000,
                    help="refuse larger grids (default 2e6)")
+    p.add_argument("--engine", choices=("numpy", "c"), default="numpy",
+                   help="rates and Eq. 15 by numpy (default) or by the generated C "
+                   "(needs a C compiler; --k models only)")
     p.add_argument("--no-plot", action="store_true", help="skip the PNG heat map")
     p.add_argument("--json", action="store_true", help="summary as JSON on stdout")
     _add_backend(p)

@@ -187,3 +187,29 @@ def test_cli_map_bad_input(tmp_path, capsys, argv):
         status = exc.code
     err = capsys.readouterr().err
     assert status == 2 and err.count("\n") == 1 and "Traceback" not in err
+
+
+def _have_cc():
+    try:
+        from orthoglide_cas.codegen import c_compiler
+    except ImportError:
+        return False
+    return c_compiler() is not None
+
+
+@pytest.mark.skipif(not _have_cc(), reason="needs orthoglide_cas.codegen and a C compiler (cc)")
+def test_generated_c_engine_agrees_with_numpy():
+    grid = plane_grid("z=30", (-300, 300), 60)
+    a = compute_map(grid, samples=201)
+    b = compute_map(grid, samples=201, engine="c")
+    assert np.array_equal(a.status, b.status)
+    ok = np.isfinite(a.max_mm)
+    assert ok.any() and np.array_equal(ok, np.isfinite(b.max_mm))
+    for name in ("max_mm", "mean_mm", "peak_velocity", "peak_acceleration"):
+        x, y = getattr(a.result, name)[ok], getattr(b.result, name)[ok]
+        assert np.allclose(x, y, rtol=1e-10, atol=0), name
+    with pytest.raises(InputError, match="C engine"):
+        from orthoglide_cas.fitting import FittedModel
+
+        evaluate_centers(np.zeros((3, 1)), engine="c",
+                         model=FittedModel("rate", ("1", "rhod"), ((1.0, 0.0),) * 3))

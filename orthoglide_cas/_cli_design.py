@@ -244,7 +244,9 @@ def _cmd_place(args) -> int:
         res = place(radius=args.radius, box=args.box, plane=args.circle_plane,
                     duration=args.duration, samples=args.samples or DEFAULT_SAMPLES,
                     model=model, mode=args.mode, coarse=args.coarse, starts=args.starts,
-                    allow_limits=args.allow_limits, check=not args.no_check, client=client)
+                    allow_limits=args.allow_limits, check=not args.no_check,
+                    certify_width=None if args.no_certify else args.certify_width,
+                    client=client)
     out = res.as_dict()
     out["params"]["backend"] = "serial" if args.serial else (args.scheduler or "dask local")
     if args.json:
@@ -269,8 +271,17 @@ def _cmd_place(args) -> int:
               f"{ch['local_grid_min_mm']:.5f} mm -> "
               + ("optimum confirmed" if ch["optimum_confirmed"] else "BETTER POINT FOUND at "
                  + str(ch["local_grid_argmin"])))
-        if "certify" in ch:
-            print(f"  certify: {ch['certify']}")
+        cert = ch.get("certify")
+        if cert and "worst_max_enclosure_mm" in cert:
+            lo, hi = cert["worst_max_enclosure_mm"]
+            claims = ", ".join(f"{k} {v}" for k, v in cert["path_claims"].items())
+            print(f"  certify ({cert['status']}): for all t the worst-axis max is in "
+                  f"[{lo:.7f}, {hi:.7f}] mm; {claims}")
+        elif cert:
+            print(f"  certify {cert['status']}: {cert.get('reason', '')}")
+        else:
+            print("  certify: orthoglide_cas.certify not available or skipped; "
+                  "the optimum was re-checked by dense resampling only")
     return 0
 
 
@@ -347,6 +358,10 @@ def register(sub) -> None:
     p.add_argument("--allow-limits", action="store_true",
                    help="accept circles that exceed an actuator limit")
     p.add_argument("--no-check", action="store_true", help="skip the verification")
+    p.add_argument("--certify-width", type=_number, default=1e-5, metavar="W",
+                   help="relative width of the certified max at the optimum (default 1e-5)")
+    p.add_argument("--no-certify", action="store_true",
+                   help="skip the ball-arithmetic certificate (orthoglide_cas.certify)")
     p.add_argument("--json", action="store_true")
     _add_backend(p)
     p.set_defaults(func=_cmd_place)

@@ -13,8 +13,10 @@ Method
 3. **Check**: the optimum is re-evaluated with ``check_samples`` samples per circle (the
    sampled max can only under-estimate the true max), and a dense local grid of
    ``check_points`` per axis within ± one coarse step is evaluated; a better grid point, if
-   any, is reported.  If :mod:`orthoglide_cas.certify` provides a certified enclosure of the
-   max, it is used as well.
+   any, is reported.  Where :mod:`orthoglide_cas.certify` is installed, the path at the optimum
+   is proved regular for all t and its worst-axis max is enclosed rigorously (ball
+   arithmetic); that certifies the *value* at the reported centre, not that no other centre
+   is better.
 
 Limits: ``f`` is a min–max of smooth functions — continuous, piecewise smooth, not
 differentiable where the maximising axis or sample changes — so Nelder–Mead converges to a
@@ -194,7 +196,7 @@ def _refine(start, free, lower, upper, step, base, kwargs, allow_limits, xtol):
 
 
 def _check_optimum(center, coarse_steps, free, box, kwargs, allow_limits, check_samples,
-                   check_points, client):
+                   check_points, client, certify_width):
     from .accuracy_map import compute_map
 
     c = np.asarray(center, float)
@@ -225,25 +227,48 @@ def _check_optimum(center, coarse_steps, free, box, kwargs, allow_limits, check_
         "optimum_confirmed": bool(vals[j] >= f0 - 1e-9),
         "method": "dense resampling + dense local grid",
     }
-    cert = _certify(c, kwargs)
-    if cert is not None:
-        out["certify"] = cert
+    if certify_width:
+        cert = _certify(c, kwargs, certify_width, f0, out["dense_worst_max_mm"])
+        if cert is not None:
+            out["certify"] = cert
+            out["method"] += " + certified enclosure (orthoglide_cas.certify)"
     return out
 
 
-def _certify(center, kwargs):
-    """Use :mod:`orthoglide_cas.certify` if it offers a certified max of the projected error."""
+def _certify(center, kwargs, width: float, sampled: float, dense: float):
+    """Certified enclosure of the worst-axis max at ``center`` by :mod:`orthoglide_cas.certify`
+    (ball arithmetic over all t, not samples), if that module is there; else ``None``."""
     try:
         from . import certify
     except ImportError:
         return None
-    fn = getattr(certify, "certify_trajectory_max", None)
-    if fn is None:
-        return None
-    try:  # pragma: no cover - depends on the certify module's API
-        return fn(center=center, **kwargs)
-    except Exception as exc:  # pragma: no cover
-        return {"error": f"{type(exc).__name__}: {exc}"}
+    from .errors import ErrorModel
+    from .trajectory import Circle
+
+    model = kwargs["model"]
+    if not isinstance(model, ErrorModel):
+        return {"status": "skipped", "reason": "certify handles the paper's model form only"}
+    circle = Circle(tuple(center), kwargs["radius"], kwargs["plane"], kwargs["duration"])
+    mode = kin.mode_string(kin.parse_mode(kwargs["mode"]))
+    try:
+        path = certify.certify_path(circle, mode=mode, robot=kwargs["robot"])
+        mx, _ = certify.certify_extrema(circle, width=width, mode=mode, robot=kwargs["robot"],
+                                        model=model, scale=kwargs["scale"])
+        lower, upper = mx.data["lower_mm"], mx.data["upper_mm"]
+    except Exception as exc:  # another module's API: report, do not fail the search
+        return {"status": "error", "reason": f"{type(exc).__name__}: {exc}"}
+    lo, hi = max(lower), max(upper)
+    return {
+        "status": mx.status,
+        "path_claims": {c.claim: c.status for c in path},
+        "width": width,
+        "max_lower_mm": list(lower), "max_upper_mm": list(upper),
+        "worst_max_enclosure_mm": [lo, hi],
+        "sampled_below_certified_upper": bool(sampled <= hi),
+        "dense_below_certified_upper": bool(dense <= hi),
+        "sampling_gap_at_most_mm": hi - sampled,
+        "note": "certifies the value at the reported centre for all t, not its optimality",
+    }
 
 
 def place(
@@ -263,6 +288,7 @@ def place(
     check: bool = True,
     check_samples: int = 4001,
     check_points: int = 9,
+    certify_width: float | None = 1e-5,
     client=None,
     progress: bool | None = None,
 ) -> Placement:
@@ -281,13 +307,16 @@ def place(
     allow_limits : bool
         Treat circles that exceed an actuator limit as feasible.
     check, check_samples, check_points : the verification of the optimum (see module doc).
+    certify_width : float or None
+        Relative width of the certified enclosure of the max at the optimum (needs
+        :mod:`orthoglide_cas.certify`; ``None`` skips it).
     client : dask.distributed.Client, optional
         Evaluate the grids and run the starts on Dask; the result equals the serial one.
 
     Examples
     --------
     >>> r = place(box=(-20, 20, 0, 0, 0, 0), coarse=5, samples=101, starts=1,
-    ...           check_samples=401, check_points=5)
+    ...           check_samples=401, check_points=5, certify_width=None)
     >>> r.check["optimum_confirmed"], r.center[1:]
     (True, [0.0, 0.0])
     """
@@ -348,6 +377,6 @@ def place(
     )
     if check:
         result.check = _check_optimum(c, steps, free, box, kwargs, allow_limits, check_samples,
-                                      check_points, client)
+                                      check_points, client, certify_width)
     result.elapsed_s = time.perf_counter() - start_time
     return result

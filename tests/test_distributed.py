@@ -60,7 +60,7 @@ def test_map_on_threads_via_our_context_manager_is_identical():
 
 def test_place_on_dask_is_identical(client):
     kw = dict(box=(-60, 60, -60, 60, 0, 40), samples=101, coarse=5, starts=2,
-              check_samples=201, check_points=5)
+              check_samples=201, check_points=5, certify_width=None)
     a = place(**kw)
     b = place(client=client, **kw)
     assert a.center == b.center and a.worst_max_mm == b.worst_max_mm

@@ -36,7 +36,8 @@ def test_nelder_mead_with_infeasible_walls():
 
 def test_place_beats_a_fine_brute_force_grid_in_a_plane():
     box = (-60.0, 60.0, -60.0, 60.0, 20.0, 20.0)
-    res = place(box=box, samples=101, coarse=7, starts=2, check_samples=801, check_points=7)
+    res = place(box=box, samples=101, coarse=7, starts=2, check_samples=801, check_points=7,
+                certify_width=None)
     grid = Grid({"x": np.linspace(-60, 60, 49), "y": np.linspace(-60, 60, 49)}, {"z": 20.0})
     brute = compute_map(grid, samples=101)
     best = np.nanmin(np.where(brute.status == 0, brute.worst_max_mm, np.nan))
@@ -76,10 +77,12 @@ def test_bad_boxes():
 
 def test_cli_place_json(capsys):
     argv = ["place", "--radius", "40", "--box", "-40", "40", "-40", "40", "0", "0",
-            "--samples", "101", "--coarse", "5", "--starts", "1", "--serial", "--json"]
+            "--samples", "101", "--coarse", "5", "--starts", "1", "--serial", "--no-certify",
+            "--json"]
     assert main(argv) == 0
     out = json.loads(capsys.readouterr().out)
-    direct = place(box=(-40, 40, -40, 40, 0, 0), samples=101, coarse=5, starts=1)
+    direct = place(box=(-40, 40, -40, 40, 0, 0), samples=101, coarse=5, starts=1,
+                   certify_width=None)
     assert out["center"] == direct.center and out["worst_max_mm"] == direct.worst_max_mm
     assert out["check"]["optimum_confirmed"] is True
     assert main(argv[:-1]) == 0
@@ -87,3 +90,18 @@ def test_cli_place_json(capsys):
     assert main(["place", "--box", "400", "420", "0", "1", "0", "1", "--serial",
                  "--samples", "21", "--coarse", "2"]) == 1
     assert "no feasible centre" in capsys.readouterr().out
+
+
+def test_optimum_certified_by_ball_arithmetic():
+    pytest.importorskip("orthoglide_cas.certify", reason="the certify module is not installed")
+    res = place(box=(60, 120, -120, -60, 0, 0), samples=201, coarse=4, starts=1,
+                check_samples=2001, check_points=3, certify_width=1e-4)
+    cert = res.check["certify"]
+    assert cert["status"] == "proved"
+    assert set(cert["path_claims"].values()) == {"proved"}
+    lo, hi = cert["worst_max_enclosure_mm"]
+    # every sampled max is a lower bound of the true max: below the certified upper bound,
+    # and the denser the sampling, the closer to the enclosure
+    assert res.worst_max_mm <= hi and res.check["dense_worst_max_mm"] <= hi
+    assert res.check["dense_worst_max_mm"] >= res.worst_max_mm
+    assert lo - res.check["dense_worst_max_mm"] < 1e-4 * hi

@@ -7,16 +7,16 @@ figure you want to show interactively.  No mathematics lives here: the numbers c
 :mod:`orthoglide_cas.trajectory`, :mod:`orthoglide_cas.kinematics` and
 :mod:`orthoglide_cas.errors`.
 
-=================================  ================================================
-function                           paper
-=================================  ================================================
-:func:`plot_workspace`             Fig. 3: workspace, parallel singular surface, circles
-:func:`plot_cartesian_velocities`  Fig. 4: Cartesian velocities
+====================================  ==============================================
+function                              paper
+====================================  ==============================================
+:func:`plot_workspace`                Fig. 3: workspace, parallel singular surface, circles
+:func:`plot_cartesian_velocities`     Fig. 4: Cartesian velocities
 :func:`plot_cartesian_accelerations`  Fig. 5: Cartesian accelerations
-:func:`plot_joint_motion`          Fig. 6: joint positions, velocities, accelerations
-:func:`plot_joint_errors`          Fig. 8: modeled joint errors (Eq. 12)
-:func:`plot_cartesian_errors`      Fig. 9: Cartesian errors (Eq. 15)
-=================================  ================================================
+:func:`plot_joint_motion`             Fig. 6: joint positions, velocities, accelerations
+:func:`plot_joint_errors`             Fig. 8: modeled joint errors (Eq. 12)
+:func:`plot_cartesian_errors`         Fig. 9: Cartesian errors (Eq. 15)
+====================================  ==============================================
 
 The singular surface of Fig. 3
 ------------------------------
@@ -65,6 +65,7 @@ __all__ = [
     "plot_cartesian_errors",
     "paper_figures",
     "save_figures",
+    "xi_polynomial",
     "stage_figures",
 ]
 
@@ -73,8 +74,9 @@ FIGURE_FORMATS = ("png", "svg", "pdf")
 
 _AXES = "xyz"
 _JOINT_COLORS = ("tab:blue", "tab:orange", "tab:green")
-_TRAJ_COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple",
-                "tab:brown", "tab:pink", "tab:gray", "tab:olive", "tab:cyan")
+# no red: red is the singular surface of Fig. 3 and the model of Fig. 8
+_TRAJ_COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:cyan",
+                "tab:brown", "tab:pink", "tab:gray", "tab:olive", "black")
 _TRAJ_STYLES = ("-", "--", "-.", ":", (0, (5, 1, 1, 1)))
 
 
@@ -92,8 +94,8 @@ def _new_figure(fig: Figure | None, size: tuple[float, float],
 
 def _grid_adjust(fig: Figure, rows: int) -> None:
     height = fig.get_figheight()
-    fig.subplots_adjust(left=0.07, right=0.985, bottom=0.5 / height, top=1 - 0.62 / height,
-                        wspace=0.26, hspace=0.3)
+    fig.subplots_adjust(left=0.07, right=0.985, bottom=0.5 / height,
+                        top=1 - (0.62 if rows > 1 else 0.72) / height, wspace=0.26, hspace=0.3)
 
 
 def _named(motions) -> dict[str, JointMotion]:
@@ -268,7 +270,8 @@ def _workspace_patches(l: float, n: int = 73):
 
 def plot_workspace(trajectories=None, polynomial=None, mode=kin.DEFAULT_MODE,
                    robot: Orthoglide = ORTHOGLIDE, levels: int = 13, resolution: int = 161,
-                   fig: Figure | None = None, elev: float = 22.0, azim: float = -58.0) -> Figure:
+                   fig: Figure | None = None, elev: float = 22.0, azim: float = -58.0,
+                   polynomial_label: str = "ξ(X)") -> Figure:
     """Fig. 3: the workspace, the parallel singular surface and the circles, in 3-D.
 
     Parameters
@@ -276,8 +279,12 @@ def plot_workspace(trajectories=None, polynomial=None, mode=kin.DEFAULT_MODE,
     trajectories : mapping name → path, optional
         Paths with ``duration`` and ``position(t)`` (default: the paper's T1…T5).
     polynomial : sympy expression or callable, optional
-        Draw this polynomial's zero set as the singular surface (e.g. the eliminated ξ(X));
-        default ``det A(X, IKP(X)) = 0`` in ``mode``.  See :func:`singular_function`.
+        Also draw this polynomial's zero set (e.g. the eliminated ξ(X), which covers the eight
+        working modes), in thin light lines, behind the sheets ``det A(X, IKP(X)) = 0`` of
+        ``mode`` (always drawn, dark).  Pass a square-free polynomial: a squared factor does
+        not change sign, and contouring finds sign changes.  See :func:`singular_function`.
+    polynomial_label : str
+        Its name in the legend.
     mode, robot
         Working mode and mechanism.
     levels, resolution
@@ -304,16 +311,26 @@ def plot_workspace(trajectories=None, polynomial=None, mode=kin.DEFAULT_MODE,
         ax.plot_surface(xs, ys, zs, color="0.6", alpha=0.10, linewidth=0, shade=False)
         ax.plot_wireframe(xs, ys, zs, color="0.55", linewidth=0.25, rstride=5, cstride=6,
                           alpha=0.5)
-    slices = singular_slices(polynomial, mode, robot, levels, resolution)
+    mode_name = kin.mode_string(kin.parse_mode(mode))
+    if polynomial is not None:
+        # the polynomial's zero set (e.g. ξ(X): all eight working modes), thin and light ...
+        slices = singular_slices(polynomial, mode, robot, max(3, (2 * levels) // 3),
+                                 max(3, (3 * resolution) // 4))
+        segs = [line for stack in slices.values() for _, lines in stack for line in lines]
+        if segs:
+            ax.add_collection3d(Line3DCollection(segs, colors="lightcoral", linewidths=0.45,
+                                                 alpha=0.6))
+        ax.plot([], [], [], color="lightcoral", label=f"{polynomial_label} = 0 (all modes)")
+    # ... and the sheets of the working mode in use, dark
+    slices = singular_slices(None, mode, robot, levels, resolution)
     colors = {"x": "tab:red", "y": "firebrick", "z": "darkred"}
     for axis, stack in slices.items():
         segs = [line for _, lines in stack for line in lines]
         if segs:
             ax.add_collection3d(Line3DCollection(segs, colors=colors[axis], linewidths=0.8,
                                                  alpha=0.85))
-    name = ("ξ(X) = 0 (given polynomial)" if polynomial is not None
-            else f"parallel singularity det(A) = 0, mode {kin.mode_string(kin.parse_mode(mode))}")
-    ax.plot([], [], [], color="tab:red", label=name)
+    ax.plot([], [], [], color="tab:red",
+            label=f"parallel singularity det(A) = 0, working mode {mode_name}")
     ax.plot([], [], [], color="0.55", label="workspace boundary $x_j^2 + x_k^2 = l^2$")
     for idx, (label, traj) in enumerate(trajectories.items()):
         t = np.linspace(0.0, float(traj.duration), 241)
@@ -357,8 +374,9 @@ def _identical(motions: dict, attr: str) -> bool:
 def _cartesian_rates(motions, attr: str, what: str, unit: str, number: str,
                      fig: Figure | None) -> Figure:
     motions = _named(motions)
-    fig = _new_figure(fig, (12.0, 3.8))
+    fig = _new_figure(fig, (12.0, 3.8), layout=None)
     axes = fig.subplots(1, 3, sharex=True)
+    _grid_adjust(fig, 1)
     symbols = ("ẋ", "ẏ", "ż") if attr == "Xd" else ("ẍ", "ÿ", "z\u0308")
     for k, ax in enumerate(axes):
         _trajectory_lines(ax, motions, lambda m, k=k: getattr(m, attr)[k])
@@ -370,7 +388,7 @@ def _cartesian_rates(motions, attr: str, what: str, unit: str, number: str,
     note = " (identical for all the trajectories)" if len(motions) > 1 and _identical(
         motions, attr) else ""
     fig.suptitle(f"Fig. {number}: Cartesian {what} along {', '.join(motions)}{note}",
-                 fontsize=11)
+                 fontsize=11, y=1 - 0.12 / fig.get_figheight())
     return fig
 
 
@@ -525,8 +543,9 @@ def plot_cartesian_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float
     """
     motions = _named(motions)
     results = _errors(motions, model, scale, robot)
-    fig = _new_figure(fig, (12.0, 3.9))
+    fig = _new_figure(fig, (12.0, 3.9), layout=None)
     axes = fig.subplots(1, 3, sharex=True)
+    _grid_adjust(fig, 1)
     unit = _unit(scale)
     for k, ax in enumerate(axes):
         _trajectory_lines(ax, motions, lambda m, k=k: results[_key(motions, m)].series["dX"][k])
@@ -545,7 +564,8 @@ def plot_cartesian_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float
     extra = "; dotted ticks at right: Table 2 maxima" if show_table2 and any(
         n in TABLE2 for n in motions) and scale == PAPER_SCALE else ""
     fig.suptitle(f"Fig. 9: Cartesian errors (Eq. 15, {scale:g} × output, k = {model.k}) along "
-                 f"{', '.join(motions)}{extra}", fontsize=10)
+                 f"{', '.join(motions)}{extra}", fontsize=10,
+                 y=1 - 0.12 / fig.get_figheight())
     return fig
 
 
@@ -670,29 +690,55 @@ def _metadata(fmt: str, caption: str) -> dict:
     return {"Title": caption, "Creator": creator, "CreationDate": None}
 
 
-def _xi_polynomial():
-    """ξ(X) from the elimination engine, when it exists (None otherwise)."""
-    return None
+def xi_polynomial(l=310):
+    """The square-free part of ξ(X) from :mod:`orthoglide_cas.singularity`, or None.
+
+    ``None`` when the elimination module is not installed.  ξ(X) is the sphere ``‖X‖² = l²``
+    squared times a degree-14 surface; the square-free part (their product) changes sign across
+    every sheet, which is what contouring needs.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> p = xi_polynomial()
+    >>> p is None or sp.Poly(p, *X_SYMBOLS).total_degree() == 16
+    True
+    """
+    try:
+        from .singularity import xi
+    except ImportError:
+        return None
+    import sympy as sp
+
+    _, factors = xi(l).factors()[0]
+    return sp.Mul(*[f for f, _ in factors])
 
 
 def stage_figures(out: Path, context: dict) -> list[str]:
     """The ``reproduce`` stage: the paper's figures into ``out/figures/``.
 
-    Reads ``context["figure_format"]`` (default ``png``), ``context["figure_dpi"]`` (130) and
-    ``context["samples"]``; leaves a JSON-able summary under ``context["figures"]``.
+    Reads ``context["figure_format"]`` (default ``png``), ``context["figure_dpi"]`` (130),
+    ``context["samples"]`` and ``context["figure_xi"]`` (default True: overlay ξ(X) from
+    :func:`xi_polynomial` when the elimination module is installed); leaves a JSON-able summary
+    under ``context["figures"]``.
 
     Examples
     --------
     >>> import tempfile
     >>> ctx = {"samples": 21, "summary": [], "figure_format": "svg", "figure_levels": 2,
-    ...        "figure_resolution": 21, "figure_dpi": 20}
+    ...        "figure_resolution": 21, "figure_dpi": 20, "figure_xi": False}
     >>> with tempfile.TemporaryDirectory() as d:
     ...     files = stage_figures(Path(d), ctx)
     >>> files[0], ctx["figures"]["format"]
     ('figures/fig3_workspace.svg', 'svg')
     """
     fmt = context.get("figure_format", "png") or "png"
-    polynomial = context.get("xi_polynomial") or _xi_polynomial()
+    polynomial, note = context.get("xi_polynomial"), None
+    if polynomial is None and context.get("figure_xi", True):
+        try:
+            polynomial = xi_polynomial()
+        except Exception as exc:  # noqa: BLE001 - the figures must not fail with another stage
+            note = f"xi(X) unavailable ({type(exc).__name__}: {exc}); det(A) sheets only"
     items = save_figures(
         Path(out) / "figures", fmt, dpi=int(context.get("figure_dpi", 130)),
         samples=int(context.get("samples", 2001)), polynomial=polynomial,
@@ -703,10 +749,14 @@ def stage_figures(out: Path, context: dict) -> list[str]:
     context["figures"] = {
         "format": fmt,
         "folder": "figures",
-        "singular_surface": ("xi(X) = 0 from the elimination" if polynomial is not None
-                             else "det A(X, IKP(X)) = 0 in the default working mode +++"),
+        "singular_surface": (
+            ("square-free part of xi(X) from orthoglide_cas.singularity (light) and "
+             if polynomial is not None else "")
+            + "det A(X, IKP(X)) = 0 in the default working mode +++ (dark)"),
         "items": [{"file": f, "caption": it["caption"]} for f, it in zip(files, items,
                                                                             strict=True)],
     }
+    if note:
+        context["figures"]["note"] = note
     context["summary"].append(f"figures: {len(files)} {fmt.upper()} files in {out}/figures/")
     return files

@@ -1,0 +1,319 @@
+"""The paper's figures: the singular surface is where det(A) vanishes, the plotted data are the
+library's numbers (Table 2 within rounding), every axis has units, nothing touches pyplot."""
+
+from __future__ import annotations
+
+import json
+
+import matplotlib
+import numpy as np
+import pytest
+import sympy as sp
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from orthoglide_cas import kinematics as kin  # noqa: E402
+from orthoglide_cas import plotting as P  # noqa: E402
+from orthoglide_cas.errors import ErrorModel, trajectory_errors  # noqa: E402
+from orthoglide_cas.exceptions import InputError  # noqa: E402
+from orthoglide_cas.model import X_SYMBOLS  # noqa: E402
+from orthoglide_cas.paper import TABLE1, TABLE2, table2_tolerance  # noqa: E402
+from orthoglide_cas.report import reproduce  # noqa: E402
+from orthoglide_cas.trajectory import Circle, joint_motion, paper_trajectory  # noqa: E402
+
+L = 310.0
+
+
+@pytest.fixture(scope="module")
+def motions():
+    return P.paper_motions(samples=2001)
+
+
+@pytest.fixture(scope="module")
+def small_motions():
+    return P.paper_motions(samples=101)
+
+
+def _points(slices):
+    return np.concatenate([p for stack in slices.values() for _, lines in stack for p in lines])
+
+
+def _distance_to_zero_set(f, pts, h=1e-3):
+    """First-order distance |f| / |grad f| (central differences), per point."""
+    X = pts.T
+    grad = np.empty_like(X)
+    for k in range(3):
+        e = np.zeros((3, 1))
+        e[k] = h
+        grad[k] = (f(X + e) - f(X - e)) / (2 * h)
+    return np.abs(f(X)) / np.linalg.norm(grad, axis=0), np.linalg.norm(grad, axis=0)
+
+
+# ------------------------------------------------------------------------- the singular surface
+
+def test_singular_function_is_det_a_of_the_ikp_over_8_l_cubed():
+    rng = np.random.default_rng(1)
+    X = rng.uniform(-150, 150, size=(3, 50))
+    f = P.singular_function()
+    expected = kin.det_a(X, kin.ikp(X)) / (8 * L**3)
+    assert np.allclose(f(X), expected, rtol=1e-13, atol=1e-15)
+    # legs have length l: the normalised determinant is a volume of unit vectors, in [-1, 1]
+    assert np.all(np.abs(f(X)) <= 1 + 1e-12)
+
+
+def _bisect(g, lo, hi, iters=80):
+    glo = g(lo)
+    for _ in range(iters):
+        mid = 0.5 * (lo + hi)
+        if np.sign(g(mid)) == np.sign(glo):
+            lo, glo = mid, g(mid)
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def test_singular_surface_crosses_the_diagonal_at_l_over_sqrt6():
+    f = P.singular_function()
+    d = np.ones(3)
+
+    def g(a):
+        return float(f(a * d))
+
+    assert g(0.0) < 0 < g(170.0)
+    assert _bisect(g, 0.0, 170.0) == pytest.approx(L / np.sqrt(6), rel=1e-12)
+    # the closed form (2a - s)(s + a)^2, s = sqrt(l^2 - 2a^2), matches at other points too
+    for a in (-100.0, 30.0, 150.0):
+        s = np.sqrt(L**2 - 2 * a * a)
+        assert g(a) == pytest.approx((2 * a - s) * (s + a) ** 2 / L**3, rel=1e-12)
+
+
+def test_sphere_where_two_coordinates_are_negative_is_singular():
+    # |X| = l and X_i < 0 give rho_i = X_i + |X_i| = 0 in mode +++: that leg is X itself;
+    # with two such legs two rows of A coincide.
+    f = P.singular_function()
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        u = rng.normal(size=3)
+        u[:2] = -np.abs(u[:2])
+        X = L * u / np.linalg.norm(u)
+        assert abs(float(f(X))) < 1e-12
+
+
+def test_slices_lie_on_det_a_zero_set_within_a_grid_step():
+    res = 81
+    s = P.singular_slices(levels=5, resolution=res)
+    pts = _points(s)
+    assert len(pts) > 200
+    assert np.all((kin._radicands(pts.T, L) >= -1e-6).all(axis=0))  # never outside
+    dist, grad = _distance_to_zero_set(P.singular_function(), pts)
+    step = 2 * L / (res - 1)
+    keep = grad > 1e-6
+    assert keep.mean() > 0.9
+    assert np.max(dist[keep]) < step
+    # and mostly much closer (linear interpolation error is second order)
+    assert np.median(dist[keep]) < 0.1 * step
+
+
+def test_slice_levels_are_the_requested_stack():
+    s = P.singular_slices(levels=4, resolution=21, axes="xz")
+    assert set(s) == {"x", "z"}
+    levels = [lv for lv, _ in s["x"]]
+    assert levels == pytest.approx(list(np.linspace(-L, L, 6)[1:-1]))
+    for lv, lines in s["x"]:
+        for p in lines:
+            assert np.all(p[:, 0] == lv)
+
+
+def test_polynomial_plug_in_sphere_and_callable_agree():
+    x, y, z = X_SYMBOLS
+    res = 121
+    sym = P.singular_slices(x**2 + y**2 + z**2 - 200**2, levels=5, resolution=res)
+    call = P.singular_slices(lambda a, b, c: a * a + b * b + c * c - 200.0**2, levels=5,
+                             resolution=res)
+    p1, p2 = _points(sym), _points(call)
+    assert p1.shape == p2.shape and np.allclose(p1, p2)
+    r = np.linalg.norm(p1, axis=1)
+    step = 2 * L / (res - 1)
+    assert np.max(np.abs(r - 200)) < step**2 / 200  # chord error of the linear interpolation
+
+
+def test_polynomial_with_other_symbols_is_refused():
+    with pytest.raises(InputError, match="x, y, z only"):
+        P.singular_function(sp.Symbol("q") * X_SYMBOLS[0])
+    with pytest.raises(InputError):
+        P.singular_slices(levels=0)
+    with pytest.raises(InputError):
+        P.singular_slices(axes="w")
+
+
+def test_xi_vanishes_on_the_det_a_sheets():
+    """Two routes to the same surface: the eliminated xi(X) (exact polynomial) vanishes on the
+    zero set of the numeric det(A)(X, IKP(X)) of the default mode."""
+    xi = P.xi_polynomial()
+    if xi is None:
+        pytest.skip("orthoglide_cas.singularity (the elimination) is not installed")
+    res = 81
+    pts = _points(P.singular_slices(levels=5, resolution=res))
+    f = P.singular_function(xi)
+    dist, grad = _distance_to_zero_set(f, pts)
+    keep = grad > 0
+    assert keep.mean() > 0.9
+    assert np.median(dist[keep]) < 2 * L / (res - 1)
+    # away from the det(A) sheets xi is far from zero: the home pose is not singular
+    assert abs(float(f(np.zeros(3)))) > 0
+
+
+# ------------------------------------------------------------------------------ the figures
+
+FIGURES = {
+    "fig4": lambda m: P.plot_cartesian_velocities(m),
+    "fig5": lambda m: P.plot_cartesian_accelerations(m),
+    "fig6": lambda m: P.plot_joint_motion(m),
+    "fig8": lambda m: P.plot_joint_errors(m),
+    "fig9": lambda m: P.plot_cartesian_errors(m),
+}
+
+
+@pytest.mark.parametrize("name", sorted(FIGURES))
+def test_every_axis_has_units_and_every_title_names_the_trajectory(name, small_motions):
+    fig = FIGURES[name](small_motions)
+    assert isinstance(fig, Figure)
+    assert fig.get_suptitle().startswith(f"Fig. {name[3:]}")
+    for ax in fig.axes:
+        assert ax.get_xlabel() in ("t (s)", "")
+        assert "(" in ax.get_ylabel() and ax.get_ylabel().endswith(")")
+        assert any(t in ax.get_title() for t in small_motions)
+    assert any(ax.get_legend() is not None for ax in fig.axes)
+    assert fig.axes[-1].get_xlabel() == "t (s)"
+
+
+def test_fig3_labels_legend_and_circles():
+    fig = P.plot_workspace(levels=3, resolution=31)
+    ax = fig.axes[0]
+    assert (ax.get_xlabel(), ax.get_ylabel(), ax.get_zlabel()) == ("x (mm)", "y (mm)", "z (mm)")
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert labels[-5:] == ["T1", "T2", "T3", "T4", "T5"]
+    assert any("det(A) = 0" in t for t in labels)
+    # each circle is drawn at its centre's height with radius 40
+    for name in TABLE2:
+        line = next(li for li in ax.lines if li.get_label() == name)
+        xs, ys, zs = line.get_data_3d()
+        c = paper_trajectory(name).center
+        assert np.allclose(zs, c[2])
+        assert np.allclose(np.hypot(xs - c[0], ys - c[1]), 40)
+
+
+def test_fig9_plots_eq15_and_reproduces_table2_maxima(motions):
+    fig = P.plot_cartesian_errors(motions)
+    for k, axis in enumerate("xyz"):
+        lines = [li for li in fig.axes[k].lines if li.get_label() in TABLE2]
+        assert [li.get_label() for li in lines] == list(TABLE2)
+        for li in lines:
+            name = li.get_label()
+            series = trajectory_errors(motions[name]).series["dX"][k]
+            assert np.array_equal(li.get_ydata(), series)
+            pmax = TABLE2[name][axis][0]
+            assert abs(li.get_ydata().max() - float(pmax)) <= table2_tolerance(pmax)
+
+
+def test_fig6_plots_the_joint_motion(small_motions):
+    fig = P.plot_joint_motion(small_motions)
+    axes = np.array(fig.axes).reshape(5, 3)
+    for r, (name, m) in enumerate(small_motions.items()):
+        for c, attr in enumerate(("rho", "rhod", "rhodd")):
+            for i in range(3):
+                assert np.array_equal(axes[r, c].lines[i].get_ydata(), getattr(m, attr)[i])
+        cx, cy, cz = paper_trajectory(name).center
+        assert f"[{cx:.0f}, {cy:.0f}, {cz:.0f}]" in axes[r, 0].get_title()
+
+
+def test_fig8_model_and_table1_band(small_motions):
+    model = ErrorModel(1e-5, 2e-7, 1e-7)
+    fig = P.plot_joint_errors(small_motions, model=model)
+    axes = np.array(fig.axes).reshape(5, 3)
+    for r, (name, m) in enumerate(small_motions.items()):
+        for i in range(3):
+            ax = axes[r, i]
+            expected = 1e3 * (1e-5 + 2e-7 * m.rhod[i] + 1e-7 * m.rhodd[i])
+            assert np.allclose(ax.lines[0].get_ydata(), expected, rtol=1e-12)
+            lo, hi, _ = TABLE1[name][f"rho{i + 1}"]
+            band = sorted(float(li.get_ydata()[0]) for li in ax.lines[1:])
+            assert band == pytest.approx([float(lo) / 1e3, float(hi) / 1e3])
+    # the raw model (scale 1) has no Table 1 band: the units differ
+    raw = P.plot_joint_errors(small_motions, scale=1.0)
+    assert all(len(ax.lines) == 1 for ax in raw.axes)
+
+
+def test_identical_rates_are_said_only_when_true():
+    same = {n: joint_motion(paper_trajectory(n), 51) for n in ("T1", "T5")}
+    assert "identical" in P.plot_cartesian_velocities(same).get_suptitle()
+    other = dict(same, small=joint_motion(Circle((0, 0, 0), radius=20), 51))
+    assert "identical" not in P.plot_cartesian_velocities(other).get_suptitle()
+
+
+def test_no_pyplot_state_and_drawing_into_a_given_figure(small_motions):
+    before = plt.get_fignums()
+    P.plot_cartesian_errors(small_motions)
+    P.plot_workspace(levels=2, resolution=21)
+    assert plt.get_fignums() == before
+    fig = Figure()
+    assert P.plot_joint_motion({"T3": small_motions["T3"]}, fig=fig) is fig
+    assert len(fig.axes) == 3
+
+
+def test_bad_input_is_an_input_error():
+    with pytest.raises(InputError):
+        P.plot_joint_motion({})
+    with pytest.raises(InputError, match="JointMotion"):
+        P.plot_cartesian_errors({"T1": paper_trajectory("T1")})
+
+
+# ---------------------------------------------------------------------- files and the stage
+
+MAGIC = {"png": b"\x89PNG", "svg": b"<?xml", "pdf": b"%PDF"}
+
+
+@pytest.mark.parametrize("fmt", sorted(MAGIC))
+def test_save_figures_formats(tmp_path, fmt):
+    items = P.save_figures(tmp_path, fmt, dpi=20, samples=21, progress=False,
+                           only={"fig9_cartesian_errors"})
+    assert [it["file"] for it in items] == [f"fig9_cartesian_errors.{fmt}"]
+    assert (tmp_path / items[0]["file"]).read_bytes().startswith(MAGIC[fmt])
+
+
+def test_save_figures_refuses_unknown_format_and_figure(tmp_path):
+    with pytest.raises(InputError, match="png, svg, pdf"):
+        P.save_figures(tmp_path, "jpeg")
+    with pytest.raises(InputError, match="unknown figures"):
+        P.save_figures(tmp_path, only={"fig7"}, progress=False)
+
+
+def test_reproduce_stage_writes_every_figure_and_reports_it(tmp_path):
+    stages = ["orthoglide_cas.report:_stage_table2", "orthoglide_cas.plotting:stage_figures",
+              "orthoglide_cas._report_md:stage_report_md"]
+    rep = reproduce(tmp_path, samples=101, stages=stages, echo=lambda *a: None,
+                    options={"figure_format": "svg", "figure_dpi": 20, "figure_levels": 3,
+                             "figure_resolution": 31})
+    figs = sorted(p.name for p in (tmp_path / "figures").iterdir())
+    assert figs == sorted(f"{stem}.svg" for stem, _ in P._FIGURES)
+    assert all(f"figures/{f}" in rep["files"] for f in figs)
+    saved = json.loads((tmp_path / "report.json").read_text())
+    assert saved["figures"]["format"] == "svg"
+    assert [it["file"] for it in saved["figures"]["items"]] == [
+        f"figures/{stem}.svg" for stem, _ in P._FIGURES]
+    md = (tmp_path / "report.md").read_text()
+    assert md.count("](figures/") == len(P._FIGURES)
+
+
+def test_cli_figure_format_option():
+    from orthoglide_cas.cli import build_parser
+
+    parser = build_parser()
+    assert parser.parse_args(["reproduce"]).figure_format == "png"
+    assert parser.parse_args(["reproduce", "--figure-format", "pdf"]).figure_format == "pdf"
+    with pytest.raises(SystemExit) as exc:
+        parser.parse_args(["reproduce", "--figure-format", "gif"])
+    assert exc.value.code == 2

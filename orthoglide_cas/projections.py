@@ -24,7 +24,7 @@ from .elimination import Elimination, eliminate
 from .model import RHO_SYMBOLS, X_SYMBOLS, L, constraints
 
 __all__ = ["Projection", "PROJECTIONS", "projection", "dkp", "serial", "trajectory",
-           "C", "S", "circle_system", "upsilon_solutions"]
+           "C", "S", "circle_system", "upsilon_solutions", "stage_eliminations"]
 
 #: cos θ(t) and sin θ(t) as variables of the trajectory systems.
 C, S = sp.symbols("c s", real=True)
@@ -154,6 +154,21 @@ def _rational_symbolic(circle):
                   circle.duration).symbolic()
 
 
+def _upsilon_roots(upsilon: Elimination):
+    roots = []
+    for r in RHO_SYMBOLS:
+        (g,) = [g for g in upsilon.generators if g.has(r)]
+        a, b, c0 = sp.Poly(g, r).all_coeffs()
+        roots.append((sp.expand(-b / (2 * a)), sp.expand((b**2 - 4 * a * c0) / (4 * a**2))))
+    return roots
+
+
+def _modes():
+    for signs in np.ndindex(2, 2, 2):
+        sg = tuple(1 - 2 * k for k in signs)
+        yield "".join("+" if v > 0 else "-" for v in sg), sg
+
+
 def upsilon_solutions(upsilon: Elimination):
     """Solve Υ(ρ, c, s) for ρ: the 8 solutions as expressions in (c, s), keyed by working mode.
 
@@ -163,23 +178,13 @@ def upsilon_solutions(upsilon: Elimination):
     Examples
     --------
     >>> from orthoglide_cas.trajectory import paper_trajectory
-    >>> p = trajectory(paper_trajectory("T3"), parts=("upsilon",))
+    >>> p = trajectory(paper_trajectory("T3"), parts=("upsilon",), samples=0)
     >>> sorted(upsilon_solutions(p.parts["upsilon"]))[:2]
     ['+++', '++-']
     """
-    roots = []
-    for r in RHO_SYMBOLS:
-        (g,) = [g for g in upsilon.generators if g.has(r)]
-        a, b, c0 = sp.Poly(g, r).all_coeffs()
-        centre = sp.expand(-b / (2 * a))
-        rad = sp.expand((b**2 - 4 * a * c0) / (4 * a**2))
-        roots.append((centre, rad))
-    out = {}
-    for signs in np.ndindex(2, 2, 2):
-        sg = [1 - 2 * k for k in signs]
-        mode = "".join("+" if v > 0 else "-" for v in sg)
-        out[mode] = tuple(cen + v * sp.sqrt(rad) for (cen, rad), v in zip(roots, sg, strict=True))
-    return out
+    roots = _upsilon_roots(upsilon)
+    return {mode: tuple(cen + v * sp.sqrt(rad) for (cen, rad), v in zip(roots, sg, strict=True))
+            for mode, sg in _modes()}
 
 
 def trajectory(circle, l=310, engine: str = "flint", cache=None, mode: str = "+++",
@@ -209,18 +214,26 @@ def trajectory(circle, l=310, engine: str = "flint", cache=None, mode: str = "++
         facts["solutions"] = len(sols)
         facts["solution_expressions"] = {m: [sp.sstr(e) for e in v] for m, v in sols.items()}
         if samples:
-            t = np.linspace(0.0, circle.duration, samples)
-            th = 2 * np.pi * circle.law.s(t)
-            fn = sp.lambdify((C, S), sols[mode], "numpy")
-            rho = np.array([np.broadcast_to(v, t.shape) for v in fn(np.cos(th), np.sin(th))])
+            from .kinematics import parse_mode
             from .model import Orthoglide
 
+            t = np.linspace(0.0, circle.duration, samples)
+            th = 2 * np.pi * circle.law.s(t)
+            roots = _upsilon_roots(ups)
+            fn = sp.lambdify((C, S), [e for pair in roots for e in pair], "numpy")
+            vals = [np.broadcast_to(v, t.shape).astype(float)
+                    for v in fn(np.cos(th), np.sin(th))]
+            centre, rad = np.array(vals[0::2]), np.array(vals[1::2])
+            sign = np.array(parse_mode(mode), dtype=float)[:, None]
+            with np.errstate(invalid="ignore"):
+                rho = centre + sign * np.sqrt(rad)
             direct = ikp(circle.position(t), mode, robot=Orthoglide(l=l))
             facts["mode"] = mode
             facts["samples"] = samples
             facts["max_abs_difference_mm"] = float(np.max(np.abs(rho - direct)))
-            at0 = {m: [float(sp.N(e.subs({C: 1, S: 0}))) for e in v] for m, v in sols.items()}
-            facts["solutions_at_t0"] = at0
+            facts["solutions_at_t0"] = {
+                m: [float(centre[i, 0] + sg[i] * np.sqrt(rad[i, 0])) for i in range(3)]
+                for m, sg in _modes()}
     if "curve" in parts:
         out["curve"] = eliminate(system, eliminate=[*X_SYMBOLS, C, S], keep=RHO_SYMBOLS,
                                  engine=engine, cache=cache)
@@ -244,3 +257,105 @@ def projection(name: str, **kwargs) -> Projection:
         raise ValueError(f"unknown projection {name!r}; choose from {sorted(PROJECTIONS)}")
     return PROJECTIONS[name](**kwargs)
 
+
+
+def _md_generators(el: Elimination) -> list[str]:
+    lines = [f"*{el.engine}* [{el.method}], {el.seconds * 1e3:.2f} ms"
+             + (" (from the cache; time of the original run)" if el.cached else ""), ""]
+    for gen in el.as_dict()["generators"]:
+        facs = " · ".join(f"({f['factor']})" + (f"^{f['multiplicity']}" if f["multiplicity"] > 1
+                                                 else "") for f in gen["factors"])
+        lines.append(f"- degree {gen['degree']}, {gen['terms']} terms: `{facs}`")
+    lines.append("")
+    return lines
+
+
+def stage_eliminations(out, context: dict) -> list[str]:
+    """``reproduce`` stage: ``eliminations.md`` and ``eliminations.json`` (flint engine, cached).
+
+    ε(ρ) (l = 310 and symbolic, with the Eq. 5 misprint), ξ(X) factored, the DKP basis and its
+    discriminant, det(B)'s projections, and Υ_i with the joint-space curve of T1…T5.
+
+    Examples
+    --------
+    >>> import os, tempfile, pathlib
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     os.environ["ORTHOGLIDE_CAS_CACHE"] = d  # keep the doctest's cache out of the cwd
+    ...     ctx = {"summary": []}
+    ...     files = stage_eliminations(pathlib.Path(d), ctx)
+    ...     del os.environ["ORTHOGLIDE_CAS_CACHE"]
+    ...     files, ctx["eliminations"]["xi"]["parts"]["xi"]["generators"][0]["degree"]
+    (['eliminations.md', 'eliminations.json'], 18)
+    """
+    import json
+    from pathlib import Path
+
+    from .cache import Cache
+    from .trajectory import paper_trajectories
+
+    out = Path(out)
+    cache = Cache()
+    results = {
+        "epsilon": projection("epsilon", l=310, cache=cache),
+        "epsilon_symbolic": projection("epsilon", l=None, cache=cache),
+        "xi": projection("xi", l=310, cache=cache),
+        "xi_symbolic": projection("xi", l=None, cache=cache),
+        "dkp": projection("dkp", l=310, cache=cache),
+        "serial": projection("serial", l=310, cache=cache),
+    }
+    for name, circle in paper_trajectories().items():
+        results[f"trajectory_{name}"] = projection("trajectory", circle=circle, l=310,
+                                                   cache=cache)
+    data = {k: v.as_dict() for k, v in results.items()}
+    (out / "eliminations.json").write_text(json.dumps(data, indent=2, default=str))
+    eq5 = results["epsilon"].facts["eq5"]
+    eq5s = results["epsilon_symbolic"].facts["eq5"]
+    md = ["# Eliminations", "",
+          "Elimination ideals of the paper's systems, exact over ℚ, computed by the python-flint "
+          "engine of `orthoglide_cas.elimination` (cached on disk; `orthoglide-cas eliminate NAME` "
+          "recomputes any of them with any engine). Each generator is listed with its "
+          "factorisation into irreducible factors over ℚ.", "",
+          "## ε(ρ): det(A) projected into joint space", ""]
+    md += _md_generators(results["epsilon"].parts["epsilon"])
+    md += [f"Eq. 5 prints the coefficient of ρ1²ρ2² (and ρ1²ρ3², ρ2²ρ3²) as "
+           f"`{eq5['printed_coefficient']}`; derived: `{eq5['derived_coefficient']}` for l = 310, "
+           f"`{eq5s['derived_coefficient']}` for symbolic l. The sextic part agrees: "
+           f"{eq5['sextic_part_agrees']}.", "", "Symbolic l:", ""]
+    md += _md_generators(results["epsilon_symbolic"].parts["epsilon"])
+    md += ["## ξ(X): det(A) projected into the workspace", ""]
+    md += _md_generators(results["xi"].parts["xi"])
+    md += ["Symbolic l:", ""]
+    md += _md_generators(results["xi_symbolic"].parts["xi"])
+    dk = results["dkp"]
+    md += ["## DKP: lex Gröbner basis of F (x > y > z > ρ)", ""]
+    md += _md_generators(dk.parts["dkp_basis"])
+    md += [f"z-quadratic: `{dk.facts['z_quadratic']}`", "",
+           f"discriminant / ε(ρ) = `{dk.facts['discriminant_over_epsilon']}`", "",
+           "## Serial singularities: det(B)", "", f"det(B) = `{results['serial'].facts['det_B']}`",
+           "", "Workspace:", ""]
+    md += _md_generators(results["serial"].parts["det_B_workspace"])
+    md += ["Joint space:", ""]
+    md += _md_generators(results["serial"].parts["det_B_joint"])
+    md += ["## Trajectories: Υ_i(ρ, c, s) (Eq. 11) and the joint-space curves", "",
+           "c = cos θ(t), s = sin θ(t), θ = 2π s(t) with the quintic time law; the +++ solution "
+           "of Υ_i is compared with the direct IKP substitution at "
+           f"{results['trajectory_T1'].facts.get('samples')} samples.", ""]
+    for name in paper_trajectories():
+        res = results[f"trajectory_{name}"]
+        md += [f"### {name}: {res.facts['label']}", "", "Υ:", ""]
+        md += _md_generators(res.parts["upsilon"])
+        md += ["Curve (c, s eliminated):", ""]
+        md += _md_generators(res.parts["curve"])
+        md += [f"8 solutions; max |ρ_Υ(+++) − IKP| = {res.facts['max_abs_difference_mm']:.3g} mm",
+               ""]
+    (out / "eliminations.md").write_text("\n".join(md))
+    context["eliminations"] = data
+    xi_gen = data["xi"]["parts"]["xi"]["generators"][0]
+    context["summary"].append(
+        f"Eliminations: ξ(X) degree {xi_gen['degree']}, {xi_gen['terms']} terms, factors "
+        + ", ".join(f"deg {f['degree']}^{f['multiplicity']}" for f in xi_gen["factors"])
+        + f"; Eq. 5 coefficient {eq5['printed_coefficient']} should be "
+        f"{eq5['derived_coefficient']}; Υ(+++) = IKP along T1..T5 "
+        + ("yes" if all(results[f"trajectory_{n}"].facts["max_abs_difference_mm"] < 1e-6
+                         for n in paper_trajectories()) else "NO"))
+    return ["eliminations.md", "eliminations.json"]

@@ -27,12 +27,13 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from functools import cached_property
 
 import sympy as sp
 
 from . import _flint, _singular, _sympy
-from ._poly import IntPoly, normalize, normalize_basis
+from ._poly import IntPoly, format_polynomial, normalize, normalize_basis
 
 __all__ = ["eliminate", "Elimination", "ENGINES", "available_engines", "engine_versions",
            "to_int_polys", "membership", "verify_generator"]
@@ -75,14 +76,32 @@ def engine_versions(engine: str) -> dict[str, str]:
     return out
 
 
+def _flint_factor(poly: IntPoly, names) -> tuple[int, list[tuple[IntPoly, int]]]:
+    import flint
+
+    ctx = flint.fmpz_mpoly_ctx.get(tuple(names), "lex")
+    const, facs = ctx.from_dict(poly).factor()
+    items = []
+    for f, m in facs:
+        items.append(({tuple(int(e) for e in k): int(c) for k, c in f.to_dict().items()},
+                      int(m)))
+    items.sort(key=lambda fm: (max(sum(k) for k in fm[0]), len(fm[0]), sorted(fm[0])))
+    return int(const), items
+
+
+def _sympy_text(poly: IntPoly, names) -> str:
+    return format_polynomial(poly, names).replace("^", "**")
+
+
 @dataclass(frozen=True)
 class Elimination:
     """The result of :func:`eliminate`.
 
     Attributes
     ----------
-    generators : tuple of sympy.Expr
-        Reduced lex Gröbner basis of the elimination ideal (integer, primitive).
+    int_polys : tuple of dict
+        The reduced lex Gröbner basis of the elimination ideal as integer dicts
+        ``{exponents: coefficient}`` over :attr:`variables` (primitive, positive leading term).
     variables : tuple of sympy.Symbol
         The kept variables, in the lex order used (parameters last).
     eliminated : tuple of sympy.Symbol
@@ -93,14 +112,26 @@ class Elimination:
         True when the basis came from the disk cache.
     """
 
-    generators: tuple
+    int_polys: tuple
     variables: tuple
     eliminated: tuple
     engine: str
     method: str
     seconds: float
     cached: bool = False
-    int_polys: tuple = field(default=(), repr=False, compare=False)
+
+    @cached_property
+    def generators(self) -> tuple:
+        """The basis as sympy expressions.
+
+        Examples
+        --------
+        >>> a, b = sp.symbols("a b")
+        >>> eliminate([a - b**2, a - 4], [a]).generators
+        (b**2 - 4,)
+        """
+        return tuple(sp.Poly.from_dict(p, *self.variables, domain=sp.ZZ).as_expr()
+                     for p in self.int_polys)
 
     def polys(self) -> list[sp.Poly]:
         """The generators as ``sympy.Poly`` over ℤ in :attr:`variables`.
@@ -113,8 +144,15 @@ class Elimination:
         """
         return [sp.Poly.from_dict(p, *self.variables, domain=sp.ZZ) for p in self.int_polys]
 
+    @cached_property
+    def _factor_dicts(self):
+        names = tuple(str(v) for v in self.variables)
+        return [_flint_factor(p, names) for p in self.int_polys]
+
     def factors(self) -> list[tuple[int, list[tuple[sp.Expr, int]]]]:
         """Irreducible factorisation over ℚ of each generator: ``(content, [(factor, mult)])``.
+
+        Factors are sorted by total degree.
 
         Examples
         --------
@@ -122,22 +160,32 @@ class Elimination:
         >>> eliminate([a - b**2, a**3], [a]).factors()
         [(1, [(b, 6)])]
         """
-        import flint
+        return [(c, [(sp.Poly.from_dict(f, *self.variables, domain=sp.ZZ).as_expr(), m)
+                     for f, m in facs]) for c, facs in self._factor_dicts]
 
+    @cached_property
+    def _summary(self) -> dict:
         names = tuple(str(v) for v in self.variables)
-        ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
-        out = []
-        for p in self.int_polys:
-            const, facs = ctx.from_dict(p).factor()
-            items = []
-            for f, m in facs:
-                d = {tuple(int(e) for e in k): int(c) for k, c in f.to_dict().items()}
-                items.append((sp.Poly.from_dict(d, *self.variables, domain=sp.ZZ).as_expr(),
-                              int(m)))
-            items.sort(key=lambda fm: (sp.Poly(fm[0], *self.variables).total_degree(),
-                                       sp.default_sort_key(fm[0])))
-            out.append((int(const), items))
-        return out
+        gens = []
+        for poly, (const, facs) in zip(self.int_polys, self._factor_dicts, strict=True):
+            gens.append({
+                "polynomial": _sympy_text(poly, names),
+                "degree": max((sum(m) for m in poly), default=0),
+                "terms": len(poly),
+                "content": const,
+                "factors": [{"factor": _sympy_text(f, names), "multiplicity": m,
+                             "degree": max(sum(k) for k in f), "terms": len(f)}
+                            for f, m in facs],
+            })
+        return {
+            "variables": list(names),
+            "eliminated": [str(v) for v in self.eliminated],
+            "engine": self.engine,
+            "method": self.method,
+            "seconds": self.seconds,
+            "cached": self.cached,
+            "generators": gens,
+        }
 
     def as_dict(self) -> dict:
         """JSON-able summary: each generator as a sympy-parsable string with degree, terms,
@@ -148,30 +196,13 @@ class Elimination:
         >>> a, b = sp.symbols("a b")
         >>> d = eliminate([a - b**2, a - 4], [a]).as_dict()
         >>> d["generators"][0]["polynomial"], d["generators"][0]["factors"][0]["multiplicity"]
-        ('b**2 - 4', 1)
+        ('b**2-4', 1)
+        >>> sp.sympify(d["generators"][0]["polynomial"])
+        b**2 - 4
         """
-        gens = []
-        for poly, expr, (const, facs) in zip(self.polys(), self.generators, self.factors(),
-                                            strict=True):
-            gens.append({
-                "polynomial": sp.sstr(expr),
-                "degree": int(poly.total_degree()),
-                "terms": len(poly.terms()),
-                "content": const,
-                "factors": [{"factor": sp.sstr(f), "multiplicity": m,
-                             "degree": int(sp.Poly(f, *self.variables).total_degree()),
-                             "terms": len(sp.Poly(f, *self.variables).terms())}
-                            for f, m in facs],
-            })
-        return {
-            "variables": [str(v) for v in self.variables],
-            "eliminated": [str(v) for v in self.eliminated],
-            "engine": self.engine,
-            "method": self.method,
-            "seconds": self.seconds,
-            "cached": self.cached,
-            "generators": gens,
-        }
+        import copy
+
+        return copy.deepcopy(self._summary)
 
 
 def to_int_polys(polys, gens) -> list[IntPoly]:
@@ -272,10 +303,8 @@ def eliminate(polys: Sequence, eliminate: Sequence, keep: Sequence | None = None
 
 
 def _result(basis, kept, elim, engine, meth, seconds, cached=False) -> Elimination:
-    exprs = tuple(sp.Poly.from_dict(p, *kept, domain=sp.ZZ).as_expr() if p else sp.Integer(0)
-                  for p in basis)
-    return Elimination(exprs, tuple(kept), tuple(elim), engine, meth, float(seconds), cached,
-                       tuple(basis))
+    return Elimination(tuple(basis), tuple(kept), tuple(elim), engine, meth, float(seconds),
+                       cached)
 
 
 def membership(poly, polys, gens) -> bool:

@@ -1,0 +1,166 @@
+"""The ``eliminate`` subcommand: ``orthoglide-cas eliminate NAME [options]``.
+
+Examples
+--------
+>>> from orthoglide_cas.cli import main
+>>> main(["eliminate", "epsilon", "--no-cache"])  # doctest: +ELLIPSIS
+epsilon (l = 310)
+...
+0
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from fractions import Fraction
+
+import sympy as sp
+
+from .exceptions import InputError
+
+__all__ = ["register", "parse_length"]
+
+
+def parse_length(text: str):
+    """``--l``: a positive rational (``310``, ``310.5``, ``621/2``) or ``symbolic`` (None).
+
+    Examples
+    --------
+    >>> parse_length("621/2"), parse_length("symbolic")
+    (Fraction(621, 2), None)
+    """
+    import argparse
+
+    if text.strip().lower() == "symbolic":
+        return None
+    try:
+        value = Fraction(text)
+    except (ValueError, ZeroDivisionError):
+        raise argparse.ArgumentTypeError(f"not a rational number or 'symbolic': {text!r}") \
+            from None
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"leg length must be positive, got {text!r}")
+    return value
+
+
+def _l_value(value):
+    if value is None:
+        return None
+    return int(value) if value.denominator == 1 else sp.Rational(value.numerator,
+                                                                 value.denominator)
+
+
+def _circles(args):
+    from .trajectory import Circle, paper_trajectory
+
+    if args.center is not None:
+        return [Circle(tuple(args.center), args.radius, args.plane, args.duration)]
+    names = args.trajectory or ["T1", "T2", "T3", "T4", "T5"]
+    return [paper_trajectory(n) for n in names]
+
+
+def _projections(args):
+    from .elimination import available_engines
+    from .projections import projection
+
+    if args.engine not in available_engines():
+        raise InputError(f"engine {args.engine!r} is not available here (Singular is not on "
+                         "PATH; install the Debian package 'singular')")
+    cache = not args.no_cache
+    l = _l_value(args.l)
+    if args.name != "trajectory":
+        if args.center is not None or args.trajectory:
+            raise InputError("--center/--trajectory only apply to 'trajectory'")
+        return [projection(args.name, l=l, engine=args.engine, cache=cache)]
+    if l is None:
+        raise InputError("the trajectory projection needs a numeric leg length (--l 310)")
+    return [projection("trajectory", circle=c, l=l, engine=args.engine, cache=cache)
+            for c in _circles(args)]
+
+
+def _print_text(results) -> None:
+    for res in results:
+        l = "symbolic" if res.l is None else res.l
+        label = f" — {res.facts['label']}" if "label" in res.facts else ""
+        print(f"{res.name} (l = {l}){label}")
+        for part, el in res.parts.items():
+            print(f"  {part}: {len(el.generators)} generator(s) in "
+                  f"{', '.join(map(str, el.variables))}; {el.engine} [{el.method}], "
+                  f"{el.seconds * 1e3:.2f} ms{' (cached)' if el.cached else ''}")
+            for gen in el.as_dict()["generators"]:
+                facs = " · ".join(
+                    f"({f['factor']})" + (f"^{f['multiplicity']}" if f["multiplicity"] > 1
+                                          else "") for f in gen["factors"])
+                content = f"{gen['content']} · " if gen["content"] != 1 else ""
+                print(f"    degree {gen['degree']}, {gen['terms']} terms = {content}{facs}")
+        for key, value in res.facts.items():
+            if key in ("system", "solution_expressions", "label", "solutions_at_t0"):
+                continue
+            if isinstance(value, dict):
+                for k, v in value.items():
+                    if k not in ("printed", "derived"):
+                        print(f"  {key}.{k}: {v}")
+            else:
+                print(f"  {key}: {value}")
+
+
+def _print_latex(results) -> None:
+    for res in results:
+        for part, el in res.parts.items():
+            for (const, facs) in el.factors():
+                body = " ".join(
+                    (rf"\left({sp.latex(f)}\right)" + (f"^{{{m}}}" if m > 1 else ""))
+                    for f, m in facs)
+                lead = "" if const == 1 else f"{const} "
+                print(f"% {res.name} / {part} ({el.engine})")
+                print(lead + body + " = 0")
+
+
+def _cmd(args) -> int:
+    results = _projections(args)
+    if args.json:
+        out = [r.as_dict() for r in results]
+        print(json.dumps(out[0] if len(out) == 1 else out, indent=2, default=str))
+    elif args.latex:
+        _print_latex(results)
+    else:
+        _print_text(results)
+    sys.stdout.flush()
+    return 0
+
+
+def register(subparsers) -> None:
+    """Add the ``eliminate`` parser.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.cli import build_parser
+    >>> build_parser().parse_args(["eliminate", "xi", "--l", "symbolic"]).l is None
+    True
+    """
+    from .cli import number
+    from .elimination import ENGINES
+    from .projections import PROJECTIONS
+
+    p = subparsers.add_parser(
+        "eliminate", help="Gröbner projections: epsilon, xi, dkp, serial, trajectory",
+        description="Elimination ideals of the paper's systems (exact over Q). Each generator is "
+                    "printed with its degree, term count and factorisation over Q.")
+    p.add_argument("name", choices=sorted(PROJECTIONS))
+    p.add_argument("--engine", choices=sorted(ENGINES), default="flint",
+                   help="elimination engine (default flint)")
+    p.add_argument("--l", type=parse_length, default=Fraction(310),
+                   help="leg length in mm as a rational, or 'symbolic' (default 310)")
+    fmt = p.add_mutually_exclusive_group()
+    fmt.add_argument("--json", action="store_true", help="one JSON document on stdout")
+    fmt.add_argument("--latex", action="store_true", help="factored generators as LaTeX")
+    p.add_argument("--center", nargs=3, type=number, metavar=("CX", "CY", "CZ"),
+                   help="trajectory: centre of a circle (mm) instead of T1..T5")
+    p.add_argument("--radius", type=number, default=40.0, help="trajectory: radius (mm)")
+    p.add_argument("--plane", choices=("xy", "yz", "zx"), default="xy")
+    p.add_argument("--duration", type=number, default=1.0, help="trajectory: duration (s)")
+    p.add_argument("--trajectory", nargs="+", choices=["T1", "T2", "T3", "T4", "T5"],
+                   help="trajectory: which of the paper's circles (default all five)")
+    p.add_argument("--no-cache", action="store_true", help="recompute, bypassing the cache")
+    p.set_defaults(func=_cmd)

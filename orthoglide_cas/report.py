@@ -147,6 +147,7 @@ def _stage_table2(out: Path, context: dict) -> list[str]:
 STAGES: list[str] = ["orthoglide_cas.report:_stage_table2",
                      "orthoglide_cas.plotting:stage_figures",
                      "orthoglide_cas.codegen._stage:stage_codegen",
+                     "orthoglide_cas.projections:stage_eliminations",
                      # keep the report.md writer LAST: it assembles what the others wrote
                      "orthoglide_cas._report_md:stage_report_md"]
 

@@ -266,8 +266,12 @@ def test_c_return_codes(clib):
     # serial singularity: x = z = 0, y = l gives rho1 = x, a zero denominator
     *_, status = clib.joint_velocities.scalar(l, 0.0, l, 0.0, 1.0, 1.0, 1.0)
     assert status == cg.STATUS_SINGULAR
-    # the DKP formula divides by rho1 and rho2; no real assembly for a negative radicand
-    assert clib.dkp.scalar(l, 0.0, 310.0, 310.0)[-1] & cg.STATUS_SINGULAR
+    # the (factored) DKP divides by M = rho1^2 rho2^2 + rho1^2 rho3^2 + rho2^2 rho3^2 only:
+    # rho1 = 0 is a regular point, two zero joints are singular
+    x, y, z, status = clib.dkp.scalar(l, 0.0, 310.0, 310.0)
+    assert status == 0 and np.allclose(clib.ikp.scalar(l, x, y, z)[:3], [0.0, l, l], atol=1e-9)
+    assert clib.dkp.scalar(l, 0.0, 0.0, 310.0)[-1] & cg.STATUS_SINGULAR
+    # no real assembly for a negative radicand
     out = clib.dkp.scalar(l, 1000.0, 1000.0, 1000.0)
     assert out[-1] == cg.STATUS_OUTSIDE_WORKSPACE and all(np.isnan(out[:3]))
     *_, status = clib.projection(l, *K_FLOAT, *np.zeros((9, 5)))

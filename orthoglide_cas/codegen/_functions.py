@@ -288,6 +288,9 @@ class _Lowerer:
         sign = 1
         if base.could_extract_minus_sign():
             base, sign = -base, -1
+        content, primitive = base.as_content_primitive()
+        if content != 1 and primitive.free_symbols:  # 8 M and M share one division
+            base, sign = primitive, sign / content
         if base.is_Symbol and base in self.recips:
             return sign * self.recips[base]
         if base not in self.dens:
@@ -325,8 +328,34 @@ def _free(e) -> set:
     return e.free_symbols if isinstance(e, sp.Basic) else set()
 
 
+def _factor_pass(e: sp.Expr, under_sqrt: bool = False) -> sp.Expr:
+    """Factor the polynomial sums of ``e`` that split into two or more non-constant factors.
+
+    ``dx_drho`` comes out of :func:`sympy.cancel` with expanded numerators such as
+    ``-rho1 rho2 rho3 + rho1 rho2 z + ... = (rho1 - x)(rho2 rho3 - rho2 z - rho3 y)`` (a leg
+    denominator times a cross-product entry); the factored form shares the leg terms and costs
+    fewer operations.  An exact rewrite: the tests compare with the unfactored expressions.
+    Sums under a square root are left alone (their terms are still visited).
+    """
+    if e.is_Atom:
+        return e
+    if e.is_Pow:
+        return _factor_pass(e.base, under_sqrt=e.exp.is_Rational and e.exp.q == 2) ** e.exp
+    e = e.func(*(_factor_pass(a) for a in e.args))
+    if e.is_Add and not under_sqrt:
+        factored = sp.factor(e)
+        _, factors = factored.as_coeff_mul()
+        if sum(1 for f in factors if f.free_symbols) >= 2:
+            return factored
+    return e
+
+
 def lower(spec: FunctionSpec) -> Program:
     """Lower a spec to a :class:`Program` (explicit roots and reciprocals, then CSE).
+
+    Two forms are lowered, the expressions as given and with :func:`_factor_pass` applied;
+    the one with fewer divisions and square roots, then fewer additions and multiplications,
+    is kept.
 
     Examples
     --------
@@ -336,12 +365,24 @@ def lower(spec: FunctionSpec) -> Program:
     >>> prog.outputs, prog.checks[0]
     ((sq0 + x, sq1 + y, sq2 + z), (rad0, 1))
     """
+    plain = _lower(spec, spec.stages, spec.results)
+    factored = _lower(spec, tuple((s, _factor_pass(sp.sympify(e))) for s, e in spec.stages),
+                      tuple(_factor_pass(sp.sympify(e)) for e in spec.results))
+
+    def cost(prog):
+        c = operation_counts(prog)
+        return (c["div"] + c["sqrt"], c["mul"] + c["add"])
+
+    return factored if cost(factored) < cost(plain) else plain
+
+
+def _lower(spec: FunctionSpec, stages, results) -> Program:
     low = _Lowerer()
     stage_defs = []
-    for sym, expr in spec.stages:
+    for sym, expr in stages:
         stage_defs.append(Step(sym, low(sp.sympify(expr)), "stage"))
         low.defs.append(stage_defs[-1])
-    results = [low(sp.sympify(e)) for e in spec.results]
+    results = [low(sp.sympify(e)) for e in results]
     defs = low.defs
     # CSE over every right-hand side at once; then order by dependencies (stable DFS).
     rhs = [d.expr for d in defs] + results

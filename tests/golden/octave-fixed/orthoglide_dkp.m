@@ -17,29 +17,28 @@ function [x, y, z, status] = orthoglide_dkp(rho1, rho2, rho3)
   % exactly zero; the outputs that depend on it are +-inf or NaN).  The status is returned per
   % sample.
   sz = size(rho1 + rho2 + rho3);
-  inv0 = 1./rho1;
-  t0 = (rho2.*rho2);
-  t1 = (rho1.*rho1);
-  t2 = 8*t1;
+  t0 = (rho1.*rho1);
+  t1 = (rho2.*rho2);
+  t2 = t0.*t1;
   t3 = (rho3.*rho3);
-  t4 = t0.*t3;
-  den1 = t0.*t2 + t2.*t3 + 8*t4;
-  inv1 = 1./den1;
-  t5 = ((rho2.*rho2).*(rho2.*rho2));
-  t6 = ((rho3.*rho3).*(rho3.*rho3));
-  t7 = ((rho1.*rho1).*(rho1.*rho1));
-  rad0 = 384400*t0.*t1 + 384400*t0.*t3 - t0.*t6 - t0.*t7 + 384400*t1.*t3 - 2*t1.*t4 - t1.*t5 - t1.*t6 - t3.*t5 - t3.*t7;
+  den0 = t0.*t3 + t1.*t3 + t2;
+  inv0 = 1./den0;
+  t4 = ((rho2.*rho2).*(rho2.*rho2));
+  t5 = ((rho3.*rho3).*(rho3.*rho3));
+  t6 = ((rho1.*rho1).*(rho1.*rho1));
+  rad0 = 384400*t0.*t1 + 384400*t0.*t3 - t0.*t4 - t0.*t5 + 384400*t1.*t3 - t1.*t5 - t1.*t6 - 2*t2.*t3 - t3.*t4 - t3.*t6;
   rad0(~(rad0 >= 0)) = NaN;
   sq0 = sqrt(rad0);
-  inv2 = 1./rho2;
-  t8 = 4*(rho3.*(rho3.*rho3));
-  t9 = inv1.*(-4*rho1.*rho2.*sq0 + t0.*t8 + t1.*t8);
-  t10 = 2*rho3.*t9 - t3;
-  x = inv0.*(t1 + t10)/2 + zeros(sz);
-  y = inv2.*(t0 + t10)/2 + zeros(sz);
-  z = t9 + zeros(sz);
+  t7 = rho3.*sq0;
+  t8 = (rho1.*(rho1.*rho1));
+  t9 = inv0/2;
+  t10 = (rho2.*(rho2.*rho2));
+  t11 = 4*(rho3.*(rho3.*rho3));
+  x = t9.*(-rho2.*t7 + t1.*t8 + t3.*t8) + zeros(sz);
+  y = t9.*(-rho1.*t7 + t0.*t10 + t10.*t3) + zeros(sz);
+  z = inv0.*(-4*rho1.*rho2.*sq0 + t0.*t11 + t1.*t11)/8 + zeros(sz);
   status = zeros(sz, 'uint8');
   status(~((rad0 >= 0) & true(sz))) = 1;
-  bad = ~((rho1 ~= 0) & (den1 ~= 0) & (rho2 ~= 0) & true(sz));
+  bad = ~((den0 ~= 0) & true(sz));
   status(bad) = bitor(status(bad), 2);
 end

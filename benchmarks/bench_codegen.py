@@ -1,0 +1,236 @@
+"""Benchmark of the generated code: the batch C Eq. 15 projection vs lambdify vs the library.
+
+One run measures, on the same machine and in the same process:
+
+* the generated C batch projection (X, Xd, Xdd -> dX; IKP, rates, Eq. 12 and Eq. 15 in one
+  loop), compiled with ``cc -std=c99 -O3 -fno-math-errno`` (the default of
+  ``codegen.compile_c``; no ``-ffast-math``) and called through ctypes;
+* ``sympy.lambdify(..., cse=True)`` (numpy) of the same composed expressions;
+* the library's own numpy path (``kinematics.ikp``, ``joint_velocities``,
+  ``joint_accelerations``, ``ErrorModel``, ``kinematics.dx_drho``, ``errors.project_rss``);
+* a C microbenchmark of the throughput of vectorised division and square root compiled with
+  the same flags, and from it the bound ``n_div * t_div + n_sqrt * t_sqrt`` per evaluation
+  implied by the operation counts of the generated expression tree.
+
+Medians of several repetitions; the table goes to stdout and, with ``--write``, replaces the
+"## Code generation" section of docs/benchmarks.md.
+
+Run: ``python3 benchmarks/bench_codegen.py --write``
+"""
+
+from __future__ import annotations
+
+import argparse
+import ctypes
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import sympy as sp
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from orthoglide_cas import codegen as cg  # noqa: E402
+from orthoglide_cas import kinematics as kin  # noqa: E402
+from orthoglide_cas.errors import PAPER_MODEL, project_rss  # noqa: E402
+
+MICRO_C = r"""
+#include <math.h>
+#include <stddef.h>
+/* 8 independent divisions / square roots per element: throughput, not latency; arrays small
+   enough to stay in L1 so that memory does not hide the divider. */
+void divs(size_t n, const double *restrict a, double *restrict o) {
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const double x = a[i];
+        o[i] = (1.0 / x + 2.0 / x) + (3.0 / (x + 1.0) + 4.0 / (x + 2.0))
+             + ((5.0 / (x + 3.0) + 6.0 / (x + 4.0)) + (7.0 / (x + 5.0) + 8.0 / (x + 6.0)));
+    }
+}
+void sqrts(size_t n, const double *restrict a, double *restrict o) {
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const double x = a[i];
+        o[i] = (sqrt(x) + sqrt(x + 1.0)) + (sqrt(x + 2.0) + sqrt(x + 3.0))
+             + ((sqrt(x + 4.0) + sqrt(x + 5.0)) + (sqrt(x + 6.0) + sqrt(x + 7.0)));
+    }
+}
+void adds(size_t n, const double *restrict a, double *restrict o) {
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const double x = a[i];
+        o[i] = ((x + 1.0) * (x + 2.0) + (x + 3.0) * (x + 4.0))
+             + ((x + 5.0) * (x + 6.0) + (x + 7.0) * (x + 8.0));
+    }
+}
+"""
+
+
+def median_time(fn, repeats: int, min_time: float = 0.05) -> float:
+    """Median over ``repeats`` of the time of one call (each sample loops >= min_time)."""
+    fn()
+    samples = []
+    for _ in range(repeats):
+        count, start = 0, time.perf_counter()
+        while True:
+            fn()
+            count += 1
+            elapsed = time.perf_counter() - start
+            if elapsed >= min_time:
+                break
+        samples.append(elapsed / count)
+    return statistics.median(samples)
+
+
+def micro(cflags, repeats: int) -> dict[str, float]:
+    """ns per division, per square root, per (add or mul) in vectorised loops."""
+    with tempfile.TemporaryDirectory() as tmp:
+        src = Path(tmp) / "micro.c"
+        src.write_text(MICRO_C)
+        lib_path = Path(tmp) / "libmicro.so"
+        subprocess.run([cg.c_compiler(), *cflags, "-fPIC", "-shared", "-o", str(lib_path),
+                        str(src), "-lm"], check=True)
+        lib = ctypes.CDLL(str(lib_path))
+    n = 2048
+    a = np.linspace(1.0, 2.0, n)
+    o = np.empty(n)
+    dp = ctypes.POINTER(ctypes.c_double)
+    pa, po = a.ctypes.data_as(dp), o.ctypes.data_as(dp)
+    out = {}
+    for name, per in (("divs", 8), ("sqrts", 8), ("adds", 15)):
+        f = getattr(lib, name)
+        f.restype = None
+        f.argtypes = [ctypes.c_size_t, dp, dp]
+        t = median_time(lambda f=f: f(n, pa, po), repeats)
+        out[name] = t / (n * per) * 1e9
+    return out
+
+
+def points(n: int, seed: int = 1):
+    rng = np.random.default_rng(seed)
+    X = rng.uniform(-140.0, 140.0, (3, n))
+    Xd = rng.uniform(-1000.0, 1000.0, (3, n))
+    Xdd = rng.uniform(-10000.0, 10000.0, (3, n))
+    return X, Xd, Xdd
+
+
+def library_path(X, Xd, Xdd):
+    rho = kin.ikp(X)
+    rhod = kin.joint_velocities(X, rho, Xd)
+    rhodd = kin.joint_accelerations(X, rho, Xd, rhod, Xdd)
+    return project_rss(kin.dx_drho(X, rho, check=False), PAPER_MODEL(rhod, rhodd))
+
+
+def run(repeats: int, n_c: int, n_np: int, cflags) -> dict:
+    spec = cg.function_spec("projection", params="fixed")
+    counts = cg.operation_counts(cg.program("projection", "fixed"))
+    lib = cg.compile_c(["projection"], params="fixed", cflags=tuple(cflags))
+    lam = sp.lambdify(spec.inputs, list(spec.composed()), modules="numpy", cse=True)
+
+    Xc, Xdc, Xddc = points(n_c)
+    ins_c = [np.ascontiguousarray(r) for r in np.vstack([Xc, Xdc, Xddc])]
+    outs_c = [np.empty(n_c) for _ in range(3)]
+    dp = ctypes.POINTER(ctypes.c_double)
+    ptrs = [a.ctypes.data_as(dp) for a in ins_c + outs_c]
+    batch = lib.projection._batch
+
+    def c_call():
+        batch(n_c, *ptrs)
+
+    X, Xd, Xdd = points(n_np)
+    rows = list(np.vstack([X, Xd, Xdd]))
+    # the three agree (a benchmark of wrong code is worthless)
+    ref = library_path(X, Xd, Xdd)
+    *got, status = lib.projection(*rows)
+    assert status == 0
+    assert np.max(np.abs(np.vstack(got) - ref) / ref.max(axis=0)) < 1e-12
+    assert np.max(np.abs(np.vstack(lam(*rows)) - ref) / ref.max(axis=0)) < 1e-12
+
+    t_c = median_time(c_call, repeats) / n_c * 1e9
+    t_lam = median_time(lambda: lam(*rows), repeats, 0.2) / n_np * 1e9
+    t_lib = median_time(lambda: library_path(X, Xd, Xdd), repeats, 0.2) / n_np * 1e9
+    m = micro(cflags, repeats)
+    bound = counts["div"] * m["divs"] + counts["sqrt"] * m["sqrts"]
+    return {"ns_c": t_c, "ns_lambdify": t_lam, "ns_library": t_lib, "counts": counts,
+            "micro": m, "bound_ns": bound, "cflags": " ".join(cflags), "n_c": n_c,
+            "n_np": n_np}
+
+
+def table(results: list[dict]) -> str:
+    base = results[0]
+    c = base["counts"]
+    lines = [
+        f"Eq. 15 projection from (X, Xd, Xdd), l = 310 and Eq. 13 fixed; machine: "
+        f"{platform.machine()}, {platform.processor() or 'cpu'}; C via ctypes on n = "
+        f"{base['n_c']} points (in cache), numpy paths on n = {base['n_np']}; medians.",
+        "",
+        f"Operations per evaluation (from the generated expression tree): {c['mul']} "
+        f"multiplications, {c['add']} additions/subtractions, {c['div']} divisions, "
+        f"{c['sqrt']} square roots.",
+        "",
+        "| variant | ns / evaluation | evaluations / s | vs lambdify |",
+        "|---|---:|---:|---:|",
+        f"| `sympy.lambdify(cse=True)` (numpy) | {base['ns_lambdify']:.0f} | "
+        f"{1e9 / base['ns_lambdify']:.3g} | 1.0x |",
+        f"| library numpy path (`kinematics` + `errors.project_rss`) | {base['ns_library']:.0f} "
+        f"| {1e9 / base['ns_library']:.3g} | {base['ns_lambdify'] / base['ns_library']:.1f}x |",
+    ]
+    for r in results:
+        lines.append(
+            f"| generated C batch, `{r['cflags']}` | {r['ns_c']:.1f} | {1e9 / r['ns_c']:.3g} | "
+            f"{base['ns_lambdify'] / r['ns_c']:.0f}x |")
+    lines += ["", "| flags | ns per division | ns per sqrt | ns per add/mul | "
+              "div+sqrt bound (ns) | C time | C reaches |", "|---|---:|---:|---:|---:|---:|---:|"]
+    for r in results:
+        m = r["micro"]
+        lines.append(
+            f"| `{r['cflags']}` | {m['divs']:.2f} | {m['sqrts']:.2f} | {m['adds']:.2f} | "
+            f"{r['bound_ns']:.1f} | {r['ns_c']:.1f} | {100 * r['bound_ns'] / r['ns_c']:.0f}% |")
+    lines += ["", "The bound is `n_div * t_div + n_sqrt * t_sqrt` with the throughputs of "
+              "vectorised division and square root measured by a C microbenchmark compiled "
+              "with the same flags in the same run (they share the divider unit); \"reaches\" "
+              "is bound / measured time. Targets: >= 50x lambdify, >= 60% of the bound."]
+    return "\n".join(lines)
+
+
+def write_section(text: str, path: Path = ROOT / "docs" / "benchmarks.md") -> None:
+    heading = "## Code generation"
+    doc = path.read_text()
+    start = doc.index(heading)
+    nxt = doc.find("\n## ", start + len(heading))
+    body = f"{heading}\n\nRun: `python3 benchmarks/bench_codegen.py --write`\n\n{text}\n"
+    doc = doc[:start] + body + ("\n" + doc[nxt + 1:] if nxt >= 0 else "")
+    path.write_text(doc)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--n", type=int, default=16384, help="points per C call")
+    parser.add_argument("--n-numpy", type=int, default=100000, help="points per numpy call")
+    parser.add_argument("--native", action="store_true",
+                        help="also measure with -march=native")
+    parser.add_argument("--write", action="store_true", help="update docs/benchmarks.md")
+    args = parser.parse_args(argv)
+    if cg.c_compiler() is None:
+        print("no C compiler: nothing to benchmark")
+        return 1
+    flag_sets = [list(cg.DEFAULT_CFLAGS)]
+    if args.native:
+        flag_sets.append([*cg.DEFAULT_CFLAGS, "-march=native"])
+    results = [run(args.repeats, args.n, args.n_numpy, flags) for flags in flag_sets]
+    text = table(results)
+    print(text)
+    if args.write:
+        write_section(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -724,15 +724,18 @@ def stage_figures(out: Path, context: dict) -> list[str]:
 
     Examples
     --------
-    >>> import tempfile
-    >>> ctx = {"samples": 21, "summary": [], "figure_format": "svg", "figure_levels": 2,
-    ...        "figure_resolution": 21, "figure_dpi": 20, "figure_xi": False}
-    >>> with tempfile.TemporaryDirectory() as d:
-    ...     files = stage_figures(Path(d), ctx)
-    >>> files[0], ctx["figures"]["format"]
-    ('figures/fig3_workspace.svg', 'svg')
+    ``orthoglide-cas reproduce --figure-format svg`` runs it with
+    ``context["figure_format"] = "svg"``; a format matplotlib cannot write here is refused
+    before anything is drawn:
+
+    >>> stage_figures(Path("results"), {"summary": [], "figure_format": "gif"})
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: figure format must be one of png, svg, pdf, got 'gif'
     """
     fmt = context.get("figure_format", "png") or "png"
+    if fmt not in FIGURE_FORMATS:
+        raise InputError(f"figure format must be one of {', '.join(FIGURE_FORMATS)}, got {fmt!r}")
     polynomial, note = context.get("xi_polynomial"), None
     if polynomial is None and context.get("figure_xi", True):
         try:

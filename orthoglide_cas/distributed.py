@@ -58,6 +58,9 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+_WORKER_CONFIG = {"distributed.worker.profile.enabled": False}
+
+
 def _import_distributed():
     try:
         import distributed
@@ -104,12 +107,17 @@ def dask_client(scheduler: str | None = None, workers: int | None = None,
         finally:
             client.close()
         return
-    cluster = distributed.LocalCluster(
-        n_workers=workers or default_workers(), threads_per_worker=1, processes=processes,
-        host="127.0.0.1", protocol="tcp", scheduler_port=0,
-        dashboard_address="127.0.0.1:0",
-        silence_logs=logging.ERROR,
-    )
+    import dask
+
+    # the workers' statistical profiler samples every thread each 10 ms: measurable overhead on
+    # these short numpy tasks, and nobody reads it here
+    with dask.config.set(_WORKER_CONFIG):
+        cluster = distributed.LocalCluster(
+            n_workers=workers or default_workers(), threads_per_worker=1, processes=processes,
+            host="127.0.0.1", protocol="tcp", scheduler_port=0,
+            dashboard_address="127.0.0.1:0",
+            silence_logs=logging.ERROR,
+        )
     try:
         with distributed.Client(cluster) as client:
             yield client
@@ -130,14 +138,16 @@ def map_blocks(client, func, blocks, kwargs: dict, progress: bool | None = None)
     distributed = _import_distributed()
     from tqdm import tqdm
 
-    shared = client.scatter(kwargs, broadcast=True) if kwargs else None
+    # one future holding the whole options dict, unique to this call (hash=False): repeated
+    # maps with equal options must not share, and then release, the same key
+    [shared] = client.scatter([kwargs or {}], broadcast=True, hash=False)
     futures = [client.submit(_call, func, block, shared, pure=False) for block in blocks]
     disable = None if progress is None else not progress
     with tqdm(total=len(futures), desc="map (dask)", unit="chunk", disable=disable) as bar:
         for _ in distributed.as_completed(futures):
             bar.update()
     results = client.gather(futures)
-    client.cancel(futures)
+    del futures, shared
     return results
 
 

@@ -102,3 +102,11 @@ def test_missing_dask_is_an_input_error(monkeypatch):
     with pytest.raises(InputError, match="pip install 'orthoglide-cas\\[distributed\\]'"):
         with dist.dask_client(workers=1):
             pass
+
+
+def test_repeated_identical_maps_on_one_client(client):
+    """Equal options twice in a row (the scattered options must not be shared and released)."""
+    grid = plane_grid("z=0", (-60, 60), 30)
+    serial = compute_map(grid, samples=51, chunk=5)
+    for _ in range(3):
+        _same(serial, compute_map(grid, samples=51, chunk=5, client=client))

@@ -1,0 +1,150 @@
+"""Accuracy maps: centres per second, serial numpy vs generated C vs Dask on 2 workers.
+
+One run measures every row on the same grid (plane z = 0, -120..120 mm, step 5 mm: 2401
+centres, 401 samples per circle, the paper's radius-40 mm, 1 s circle) and prints the median
+of ``--repeats`` timings per row with its ratio to the serial numpy baseline; ``--write``
+replaces the text under "## Accuracy maps" in docs/benchmarks.md.
+
+    python3 benchmarks/bench_map.py [--repeats 3] [--step 5] [--write]
+
+Every row's arrays are compared with the baseline's (exactly for Dask, to 1e-10 relative for
+the C engine) before its time is reported.  Dask start-up (the cluster and the first task
+in each worker, which imports the package) is timed apart from the map.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from orthoglide_cas.accuracy_map import compute_map, plane_grid  # noqa: E402
+
+HEADING = "## Accuracy maps"
+
+
+def _time(fn, repeats: int) -> tuple[float, object]:
+    times, result = [], None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        result = fn()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times), result
+
+
+def _check(base, other, exact: bool) -> None:
+    for name in ("max_mm", "mean_mm", "peak_velocity", "peak_acceleration"):
+        a, b = getattr(base.result, name), getattr(other.result, name)
+        ok = (np.array_equal(a, b, equal_nan=True) if exact
+              else np.allclose(a, b, rtol=1e-10, atol=0, equal_nan=True))
+        if not ok:
+            raise SystemExit(f"benchmark aborted: {name} differs from the serial numpy map")
+    if not np.array_equal(base.status, other.status):
+        raise SystemExit("benchmark aborted: statuses differ from the serial numpy map")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--step", type=float, default=5.0)
+    ap.add_argument("--samples", type=int, default=401)
+    ap.add_argument("--write", action="store_true", help="update docs/benchmarks.md")
+    args = ap.parse_args(argv)
+
+    grid = plane_grid("z=0", (-120, 120), args.step)
+    n = grid.size
+    kw = dict(samples=args.samples, progress=False)
+    rows = []  # (label, seconds, note)
+
+    base_t, base = _time(lambda: compute_map(grid, **kw), args.repeats)
+    rows.append(("serial, numpy (1 process)", base_t, "baseline"))
+
+    try:
+        from orthoglide_cas.codegen import c_compiler
+    except ImportError:
+        c_compiler = None
+    if c_compiler is not None and c_compiler() is not None:
+        start = time.perf_counter()
+        compute_map(plane_grid("z=0", (0, 0), 1), samples=11, engine="c")  # generate + compile
+        compile_s = time.perf_counter() - start
+        c_t, c_map = _time(lambda: compute_map(grid, engine="c", **kw), args.repeats)
+        _check(base, c_map, exact=False)
+        rows.append(("serial, generated C for rates + Eq. 15", c_t,
+                     f"one-off generate + compile {compile_s:.1f} s, not included"))
+    else:
+        rows.append(("serial, generated C", None, "omitted: no orthoglide_cas.codegen or no cc"))
+
+    dask_rows = []
+    from orthoglide_cas.distributed import available, dask_client
+
+    if available():
+        start = time.perf_counter()
+        with dask_client(workers=2, processes=True) as client:
+            compute_map(plane_grid("z=0", (0, 10), 10), samples=11, client=client, chunk=1,
+                        progress=False)  # every worker imports the package once
+            startup = time.perf_counter() - start
+            d_t, d_map = _time(lambda: compute_map(grid, client=client, **kw), args.repeats)
+            _check(base, d_map, exact=True)
+            dask_rows.append(("Dask LocalCluster, 2 worker processes, numpy", d_t,
+                              f"identical arrays; cluster start-up {startup:.1f} s not included"))
+            if any(r[0].startswith("serial, generated C for") for r in rows):
+                compute_map(plane_grid("z=0", (0, 10), 10), samples=11, client=client,
+                            chunk=1, engine="c", progress=False)  # compile in each worker
+                dc_t, dc_map = _time(lambda: compute_map(grid, client=client, engine="c", **kw),
+                                     args.repeats)
+                _check(base, dc_map, exact=False)
+                dask_rows.append(("Dask LocalCluster, 2 worker processes, generated C", dc_t,
+                                  "compile in each worker not included"))
+    else:
+        dask_rows.append(("Dask", None, "omitted: dask.distributed not installed"))
+    rows += dask_rows
+
+    lines = [
+        f"Map of the paper's circle (r = 40 mm, 1 s, xy) over {n} centres (plane z = 0, "
+        f"-120..120 mm, step {args.step:g} mm), {args.samples} samples per circle; median of "
+        f"{args.repeats} runs, {os.cpu_count()} cores shared with other work, Python "
+        f"{platform.python_version()}, numpy {np.__version__}.",
+        "",
+        "| path | s per map | centres / s | vs serial numpy | note |",
+        "|---|---|---|---|---|",
+    ]
+    for label, t, note in rows:
+        if t is None:
+            lines.append(f"| {label} | – | – | – | {note} |")
+        else:
+            lines.append(f"| {label} | {t:.3f} | {n / t:,.0f} | {base_t / t:.2f}× | {note} |")
+    best = base.best()
+    lines += ["", f"Best grid centre: {best['center']} mm, worst-axis max error "
+              f"{best['worst_max_mm']:.4f} mm (Table 2 convention)."]
+    text = "\n".join(lines)
+    print(text)
+    if args.write:
+        _write_section(ROOT / "docs" / "benchmarks.md", text)
+    return 0
+
+
+def _write_section(path: Path, body: str) -> None:
+    doc = path.read_text()
+    command = "(filled by `python3 benchmarks/bench_map.py --write`)"
+    block = f"{HEADING}\n\n{command}\n\n{body}\n"
+    if HEADING not in doc:
+        doc = doc.rstrip("\n") + "\n\n" + block
+    else:
+        head, rest = doc.split(HEADING, 1)
+        nxt = rest.find("\n## ")
+        tail = rest[nxt + 1:] if nxt >= 0 else ""
+        doc = head + block + ("\n" + tail if tail else "")
+    path.write_text(doc)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

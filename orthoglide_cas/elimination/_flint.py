@@ -129,24 +129,33 @@ def _reduced_basis(polys, ctx):
     return [p for p in vec if p != 0]
 
 
+def _elimination_part(polys, ctx, n_elim):
+    """Elements free of the first ``n_elim`` variables of a lex Gröbner basis of ``polys``.
+
+    They form a (not yet reduced) Gröbner basis of the elimination ideal; only they are
+    reduced afterwards — autoreducing the whole basis can cost 20× the Buchberger run.
+    """
+    vec = flint.fmpz_mpoly_vec(polys, ctx)
+    if not vec.is_groebner():
+        vec = vec.buchberger_naive()
+    return [p for p in vec if p != 0 and all(int(d) == 0 for d in p.degrees()[:n_elim])]
+
+
 def _groebner_route(polys, names, n_elim):
     ctx = _ctx(names)
+    if n_elim == 0:
+        return _to_dicts(_reduced_basis(polys, ctx))
     homogeneous = all(len({sum(int(e) for e in m) for m in p.to_dict()}) == 1 for p in polys)
-    if homogeneous or n_elim == 0:
-        basis = _reduced_basis(polys, ctx)
-        kept = [p for p in basis if all(int(d) == 0 for d in p.degrees()[:n_elim])]
-        return _to_dicts(kept, n_elim)
-    hpolys, hctx = _homogenize(polys, names)
-    basis = _reduced_basis(hpolys, hctx)
-    kept = [p for p in basis if all(int(d) == 0 for d in p.degrees()[:n_elim])]
     kctx = _ctx(names[n_elim:])
-    dehom = []
-    for p in _to_dicts(kept, n_elim, drop_last=1):
-        if p:
-            dehom.append(kctx.from_dict(p))
-    if not dehom:
+    if homogeneous:
+        kept = _to_dicts(_elimination_part(polys, ctx, n_elim), n_elim)
+    else:
+        hpolys, hctx = _homogenize(polys, names)
+        kept = _to_dicts(_elimination_part(hpolys, hctx, n_elim), n_elim, drop_last=1)
+    kept = [kctx.from_dict(p) for p in kept if p]
+    if not kept:
         return []
-    return _to_dicts(_reduced_basis(dehom, kctx))
+    return _to_dicts(_reduced_basis(kept, kctx))
 
 
 def _substitute_linear(fpolys, ctx, names, n_elim):

@@ -62,7 +62,8 @@ def script(polys: list[IntPoly], names: tuple[str, ...], n_elim: int) -> str:
         "short = 0;",
         "ideal I = " + ", ".join(format_polynomial(p, names) for p in polys) + ";",
         "int t0 = rtimer;",
-        "ideal J = eliminate(I, " + "*".join(names[:n_elim]) + ");",
+        ("ideal J = eliminate(I, " + "*".join(names[:n_elim]) + ");") if n_elim else
+        "ideal J = I;",
         "int t1 = rtimer;",
         f"ring r1 = 0, ({', '.join(keep)}), lp;",
         "short = 0;",

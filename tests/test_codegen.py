@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from orthoglide_cas import codegen as cg
@@ -297,8 +297,16 @@ def test_c_reproduces_table2(clib_fixed):
 @given(st.lists(st.floats(-140.0, 140.0), min_size=3, max_size=3),
        st.lists(st.floats(-1000.0, 1000.0), min_size=6, max_size=6))
 def test_c_projection_property(clib_fixed, X, rates):
-    """Any point of the cube |X_i| <= 140 (regular there): C projection = library path."""
+    """Any regular point of the cube |X_i| <= 140: C projection = library path.
+
+    The cube reaches a parallel singularity near (125, 130, 125), where any two evaluations
+    differ by the conditioning; "regular" is the criterion of :func:`workspace_points`.
+    """
     X = np.array(X)[:, None]
+    rho = kin.ikp(X)
+    v = np.stack([X - rho[i] * np.eye(3)[:, i:i + 1] for i in range(3)])
+    det = float(np.einsum("i...,i...->...", v[0], np.cross(v[1], v[2], axis=0))[0])
+    assume(abs(det) >= 0.2 * float(np.prod(np.linalg.norm(v, axis=1))))
     Xd, Xdd = np.array(rates[:3])[:, None], 10.0 * np.array(rates[3:])[:, None]
     ins, ref = reference("projection", X, Xd, Xdd)
     *outs, status = clib_fixed.projection(*ins)

@@ -204,7 +204,7 @@ def stage_report_md(out: Path, context: dict) -> list[str]:
         verdict = _table2_verdict(context)
         if verdict:
             body += [verdict, ""]
-        body += [demote_headings(table2.read_text(), 2), ""]
+        body += [demote_headings(table2.read_text()), ""]
         certified = out / "table2_certified.md"
         if certified.is_file():
             body += ["### With certified bounds", "",
@@ -213,7 +213,7 @@ def stage_report_md(out: Path, context: dict) -> list[str]:
 
     elim = out / "eliminations.md"
     if elim.is_file():
-        sections.append(("Eliminations", [demote_headings(elim.read_text(), 2), ""]))
+        sections.append(("Eliminations", [demote_headings(elim.read_text()), ""]))
 
     certs = out / "certificates.json"
     if certs.is_file():
@@ -240,7 +240,7 @@ def stage_report_md(out: Path, context: dict) -> list[str]:
 
     errata = _errata_path(out)
     if errata is not None:
-        sections.append(("Errata in the paper", [demote_headings(errata.read_text(), 2), ""]))
+        sections.append(("Errata in the paper", [demote_headings(errata.read_text()), ""]))
 
     if len(sections) > 1:
         parts += ["Contents:", ""]

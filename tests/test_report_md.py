@@ -50,8 +50,8 @@ def test_all_sections_in_order(tmp_path):
     text = (tmp_path / "report.md").read_text()
     assert _headings(text) == ["Table 2 beside the paper", "Eliminations", "Certificates",
                                "Generated code", "Figures", "Errata in the paper", "Files"]
-    # the inputs' own headings are demoted under the section, their titles dropped
-    assert "#### eps" in text and "#### Eq. 5" in text and "\n# Eliminations" not in text
+    # the inputs' own headings are demoted one level under the section, their titles dropped
+    assert "### eps" in text and "### Eq. 5" in text and "\n# Eliminations" not in text
     assert "### With certified bounds" in text and "[1.65, 1.66]" in text
     assert "2 proved, 1 undecided claims." in text
     assert "lower_mm = [1.6543, 1.8, 1]" in text and "max \\|dx\\|" in text

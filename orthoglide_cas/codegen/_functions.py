@@ -394,6 +394,16 @@ def _lower(spec: FunctionSpec, stages, results) -> Program:
     for d, e in zip(defs, reduced[: len(defs)], strict=True):
         items[d.symbol] = Step(d.symbol, e, d.kind)
     outputs = list(reduced[len(defs):])
+    # A named step that CSE reduced to a bare temporary (``den0 = t4``): the step takes the
+    # temporary's expression and its name.
+    for d in defs:
+        alias = items[d.symbol].expr
+        if alias in items and items[alias].kind == "cse":
+            items[d.symbol] = Step(d.symbol, items.pop(alias).expr, d.kind)
+            rename = {alias: d.symbol}
+            for sym in list(items):
+                items[sym] = Step(sym, items[sym].expr.xreplace(rename), items[sym].kind)
+            outputs = [e.xreplace(rename) for e in outputs]
     # A power of a compound base: compute the base once.
     bases: dict[sp.Expr, sp.Symbol] = {}
 

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
+from tqdm import tqdm
 
 import orthoglide_cas as og
 from orthoglide_cas.trajectory import PAPER_CENTERS
@@ -25,7 +26,8 @@ def error_map(z: float, n: int, half_width: float, samples: int = 201):
     """(grid, worst-axis max error (n, n), NaN where the circle is not feasible)."""
     grid = np.linspace(-half_width, half_width, n)
     worst = np.full((n, n), np.nan)
-    for i, cy in enumerate(grid):
+    # a progress bar on a terminal, nothing in CI or in a pipe
+    for i, cy in enumerate(tqdm(grid, desc="rows of centres", leave=False, disable=None)):
         for j, cx in enumerate(grid):
             circle = og.Circle((cx, cy, z), radius=40)
             try:

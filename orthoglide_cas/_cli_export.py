@@ -21,10 +21,14 @@ def _exact_text(text: str) -> str:
 
 def _cmd_export(args) -> int:
     from . import codegen
+    from .exceptions import InputError
 
-    paths = codegen.write(args.lang, args.out, functions=args.functions, params=args.params,
-                          l=args.l, k=tuple(args.k), mode=args.mode, assembly=args.assembly,
-                          prefix=args.prefix)
+    try:
+        paths = codegen.write(args.lang, args.out, functions=args.functions,
+                              params=args.params, l=args.l, k=tuple(args.k), mode=args.mode,
+                              assembly=args.assembly, prefix=args.prefix)
+    except OSError as exc:
+        raise InputError(f"cannot write into {args.out!r}: {exc.strerror or exc}") from None
     for p in paths:
         print(p)
     return 0

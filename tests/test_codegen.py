@@ -521,6 +521,13 @@ def test_cli_export_bad_input(tmp_path, capsys):
     assert main(["export", "--lang", "c", "--params", "fixed", "--l", "-3",
                  "--out", str(tmp_path)]) == 2
     assert len(capsys.readouterr().err.strip().splitlines()) == 1
+    assert main(["export", "--lang", "c", "--mode", "+x+", "--out", str(tmp_path)]) == 2
+    assert "working mode" in capsys.readouterr().err
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    assert main(["export", "--lang", "python", "--out", str(blocker)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "cannot write" in err[0]
 
 
 def test_reproduce_stage(tmp_path):

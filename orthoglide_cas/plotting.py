@@ -116,7 +116,8 @@ def _named(motions) -> dict[str, JointMotion]:
 def _center_text(m: JointMotion) -> str:
     """Centre of the path's bounding box (the centre, for a full circle)."""
     c = 0.5 * (m.X.min(axis=1) + m.X.max(axis=1))
-    return "[" + ", ".join(f"{v:.0f}" for v in c) + "]"
+    c = np.where(np.abs(c) < 1e-9, 0.0, np.round(c, 6))
+    return "[" + ", ".join(f"{v:.5g}" for v in c) + "]"
 
 
 # --------------------------------------------------------------------------------------------

@@ -58,7 +58,22 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-_WORKER_CONFIG = {"distributed.worker.profile.enabled": False}
+#: Settings of the local clusters started here.  The workers' statistical profiler samples
+#: every thread each 10 ms: overhead on these short numpy tasks, and nobody reads it.  Dask
+#: spawns workers with ``MALLOC_TRIM_THRESHOLD_=65536``, which also freezes glibc's mmap
+#: threshold at 128 KiB, so every temporary array of a block (a few MB) is mmap-ed and
+#: unmapped again: measured 2x slower per block than in this process.  Larger thresholds keep
+#: those temporaries on the heap (the threading limits of Dask's default are kept).
+_WORKER_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.nanny.pre-spawn-environ": {
+        "MALLOC_TRIM_THRESHOLD_": 2**28,
+        "MALLOC_MMAP_THRESHOLD_": 2**27,
+        "OMP_NUM_THREADS": 1,
+        "MKL_NUM_THREADS": 1,
+        "OPENBLAS_NUM_THREADS": 1,
+    },
+}
 
 
 def _import_distributed():
@@ -109,8 +124,6 @@ def dask_client(scheduler: str | None = None, workers: int | None = None,
         return
     import dask
 
-    # the workers' statistical profiler samples every thread each 10 ms: measurable overhead on
-    # these short numpy tasks, and nobody reads it here
     with dask.config.set(_WORKER_CONFIG):
         cluster = distributed.LocalCluster(
             n_workers=workers or default_workers(), threads_per_worker=1, processes=processes,

@@ -32,13 +32,18 @@ from orthoglide_cas.accuracy_map import compute_map, plane_grid  # noqa: E402
 HEADING = "## Accuracy maps"
 
 
+SPREAD: dict[float, tuple[float, float]] = {}
+
+
 def _time(fn, repeats: int) -> tuple[float, object]:
     times, result = [], None
     for _ in range(repeats):
         start = time.perf_counter()
         result = fn()
         times.append(time.perf_counter() - start)
-    return statistics.median(times), result
+    median = statistics.median(times)
+    SPREAD[median] = (min(times), max(times))
+    return median, result
 
 
 def _check(base, other, exact: bool) -> None:
@@ -114,17 +119,24 @@ def main(argv=None) -> int:
         f"{args.repeats} runs, {os.cpu_count()} cores shared with other work, Python "
         f"{platform.python_version()}, numpy {np.__version__}.",
         "",
-        "| path | s per map | centres / s | vs serial numpy | note |",
-        "|---|---|---|---|---|",
+        "| path | s per map (median) | min–max of the runs | centres / s | vs serial numpy "
+        "| note |",
+        "|---|---|---|---|---|---|",
     ]
     for label, t, note in rows:
         if t is None:
-            lines.append(f"| {label} | – | – | – | {note} |")
+            lines.append(f"| {label} | – | – | – | – | {note} |")
         else:
-            lines.append(f"| {label} | {t:.3f} | {n / t:,.0f} | {base_t / t:.2f}× | {note} |")
+            lo, hi = SPREAD[t]
+            lines.append(f"| {label} | {t:.3f} | {lo:.3f}–{hi:.3f} | {n / t:,.0f} | "
+                         f"{base_t / t:.2f}× | {note} |")
     best = base.best()
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     lines += ["", f"Best grid centre: {best['center']} mm, worst-axis max error "
-              f"{best['worst_max_mm']:.4f} mm (Table 2 convention)."]
+              f"{best['worst_max_mm']:.4f} mm (Table 2 convention). Load average at the end "
+              f"of the run: {load:.1f} on {os.cpu_count()} cores; with other work on the "
+              "machine the ratios move from run to run (see the min–max column), and two "
+              "workers cannot beat one process by much on two busy cores."]
     text = "\n".join(lines)
     print(text)
     if args.write:

@@ -335,12 +335,14 @@ def _flint_factors(poly, variables):
 
 
 def verify_generator(generator, polys, eliminated, variables) -> dict:
-    """Check, independently of any engine, that ``generator`` generates ``(polys) ∩ ℚ[variables]``
-    among principal ideals.
+    """Check, independently of the engines' Gröbner runs, that ``generator`` generates
+    ``(polys) ∩ ℚ[variables]`` among principal ideals.
 
-    Membership: the generator lies in ``(polys)`` (grevlex Gröbner basis, sympy).
-    Minimality: for every irreducible factor ``p``, ``generator / p`` does **not** lie in it, so
-    no proper divisor does.  A strict multiple of the true generator fails the second check.
+    Membership: the generator lies in ``(polys)``.  Minimality: for every irreducible factor
+    ``p``, ``generator / p`` does **not** lie in it, so no proper divisor does.  A strict
+    multiple of the true generator fails the second check.  Membership is decided by the norm
+    criterion (:func:`~orthoglide_cas.elimination._flint.norm_membership`) for triangular
+    quadratic systems such as ξ(X), else by a grevlex Gröbner basis computed by sympy.
 
     Parameters
     ----------
@@ -351,23 +353,31 @@ def verify_generator(generator, polys, eliminated, variables) -> dict:
     Returns
     -------
     dict
-        ``{"member": bool, "minimal": bool, "divisors_in_ideal": [factor strings]}``.
+        ``{"member": bool, "minimal": bool, "divisors_in_ideal": [factor strings],
+        "criterion": "norm" | "grevlex"}``.
 
     Examples
     --------
     >>> a, b = sp.symbols("a b")
-    >>> verify_generator(b - 9, [a**2 - b, a - 3], [a], [b])
-    {'member': True, 'minimal': True, 'divisors_in_ideal': []}
+    >>> verify_generator(b - 9, [a**2 - b, a - 3], [a], [b])["minimal"]
+    True
     >>> verify_generator((b - 9) * b, [a**2 - b, a - 3], [a], [b])["minimal"]
     False
     """
-    gens = (*eliminated, *variables)
-    basis = sp.groebner(list(polys), *gens, order="grevlex", domain=sp.QQ)
+    elim, kept = tuple(eliminated), tuple(variables)
+    gens = (*elim, *kept)
     g = sp.expand(generator)
-    member = bool(basis.contains(g))
-    bad = []
-    for f, _m in _flint_factors(g, variables):
-        quotient = sp.expand(sp.cancel(g / f))
-        if basis.contains(quotient):
-            bad.append(sp.sstr(f))
-    return {"member": member, "minimal": not bad, "divisors_in_ideal": bad}
+    factors = [f for f, _m in _flint_factors(g, kept)]
+    candidates = [g] + [sp.expand(sp.cancel(g / f)) for f in factors]
+    ints = to_int_polys(candidates, kept)
+    system = to_int_polys(polys, gens)
+    answers = _flint.norm_membership(system, tuple(s.name for s in gens), len(elim),
+                                     ints)
+    criterion = "norm"
+    if answers is None:
+        criterion = "grevlex"
+        basis = sp.groebner(list(polys), *gens, order="grevlex", domain=sp.QQ)
+        answers = [bool(basis.contains(c)) for c in candidates]
+    bad = [sp.sstr(f) for f, ok in zip(factors, answers[1:], strict=True) if ok]
+    return {"member": answers[0], "minimal": not bad, "divisors_in_ideal": bad,
+            "criterion": criterion}

@@ -61,9 +61,10 @@ def _triangular(polys, ctx, n_elim):
         used = [i for i, d in enumerate(degs) if d]
         if len(used) == 1 and degs[used[0]] == 2 and cons[used[0]] is None:
             i = used[0]
-            lead = {m: c for m, c in p.to_dict().items() if int(m[i]) == 2}
-            if len(lead) == 1 and abs(int(next(iter(lead.values())))) == 1:
-                cons[i] = p if int(next(iter(lead.values()))) == 1 else -p
+            lead = [(m, int(c)) for m, c in p.to_dict().items() if int(m[i]) == 2]
+            if len(lead) == 1 and abs(lead[0][1]) == 1 and \
+                    sum(int(e) for e in lead[0][0]) == 2:  # the pure monomial v_i²
+                cons[i] = p if lead[0][1] == 1 else -p
                 continue
         extra.append(p)
     if not n_elim or any(c is None for c in cons) or len(extra) != 1:
@@ -71,7 +72,8 @@ def _triangular(polys, ctx, n_elim):
     return cons, extra[0]
 
 
-def _norm_route(cons, h, ctx, n_elim):
+def _norm_data(cons, h, ctx, n_elim):
+    """(N, [coordinates of h' in the basis v^e]) with h h' = N in R, or None if N = 0."""
     gens = ctx.gens()
 
     def reduce(p):
@@ -101,13 +103,52 @@ def _norm_route(cons, h, ctx, n_elim):
         key = tuple(int(e) for e in mon[:n_elim])
         rest = (0,) * n_elim + tuple(int(e) for e in mon[n_elim:])
         coords.setdefault(key, {})[rest] = int(c)
+    return norm, [ctx.from_dict(d) for d in coords.values()]
+
+
+def _norm_route(cons, h, ctx, n_elim):
+    data = _norm_data(cons, h, ctx, n_elim)
+    if data is None:
+        return None
+    norm, coords = data
     g = norm
-    for d in coords.values():
-        g = g.gcd(ctx.from_dict(d))
+    for c in coords:
+        g = g.gcd(c)
         if g.is_constant():
             break
     generator = divmod(norm, g)[0] if not g.is_constant() else norm
     return [generator]
+
+
+def norm_membership(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
+                    candidates: list[IntPoly]) -> list[bool] | None:
+    """Exact membership of polynomials in the kept variables, by the norm criterion.
+
+    ``g ∈ (f, h)`` iff ``N`` divides ``g`` times every coordinate of ``h'`` (see the module
+    docstring).  Returns None when the system does not have the triangular shape.  Independent
+    of any Gröbner basis computation, so it can check every engine's answer.
+
+    Examples
+    --------
+    >>> sys = [{(2, 0): 1, (0, 1): -1}, {(1, 1): 1, (0, 0): -2}]   # a² - b, ab - 2
+    >>> norm_membership(sys, ("a", "b"), 1, [{(3,): 1, (0,): -4}, {(1,): 1, (0,): -4}])
+    [True, False]
+    """
+    ctx = _ctx(names)
+    shape = _triangular(_to_flint(polys, ctx), ctx, n_elim)
+    if shape is None:
+        return None
+    data = _norm_data(*shape, ctx, n_elim)
+    if data is None:
+        return None
+    norm, coords = data
+    # Over ℚ: with N primitive, Gauss's lemma makes divisibility over ℤ the same question.
+    norm = norm.primitive()[1]
+    out = []
+    for cand in candidates:
+        g = ctx.from_dict({(0,) * n_elim + tuple(m): int(c) for m, c in cand.items()})
+        out.append(all(divmod(g * c, norm)[1] == 0 for c in coords))
+    return out
 
 
 def _homogenize(polys, names):

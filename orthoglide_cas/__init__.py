@@ -9,6 +9,7 @@ Examples
 
 __version__ = "0.1.0"
 
+from .accuracy_map import box_grid, compute_map, plane_grid  # noqa: E402
 from .errors import (  # noqa: E402
     PAPER_MODEL,
     PAPER_SCALE,
@@ -20,6 +21,7 @@ from .errors import (  # noqa: E402
     trajectory_errors,
 )
 from .exceptions import InputError, OrthoglideError, SingularityError, WorkspaceError  # noqa: E402
+from .fitting import compare_models, fit_error_model, read_measurements  # noqa: E402
 from .kinematics import (  # noqa: E402
     DEFAULT_ASSEMBLY,
     DEFAULT_MODE,
@@ -37,6 +39,7 @@ from .kinematics import (  # noqa: E402
     joint_velocities,
 )
 from .model import ORTHOGLIDE, ActuatorLimits, Orthoglide, constraints  # noqa: E402
+from .placement import place  # noqa: E402
 from .trajectory import (  # noqa: E402
     Circle,
     QuinticTimeLaw,
@@ -58,4 +61,6 @@ __all__ = [
     "ErrorModel", "PAPER_MODEL", "PAPER_SCALE", "joint_errors", "project_rss",
     "project_worst_case", "exact_errors", "trajectory_errors",
     "OrthoglideError", "InputError", "WorkspaceError", "SingularityError",
+    "read_measurements", "fit_error_model", "compare_models",
+    "plane_grid", "box_grid", "compute_map", "place",
 ]

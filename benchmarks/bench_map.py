@@ -135,8 +135,7 @@ def main(argv=None) -> int:
     lines += ["", f"Best grid centre: {best['center']} mm, worst-axis max error "
               f"{best['worst_max_mm']:.4f} mm (Table 2 convention). Load average at the end "
               f"of the run: {load:.1f} on {os.cpu_count()} cores; with other work on the "
-              "machine the ratios move from run to run (see the min–max column), and two "
-              "workers cannot beat one process by much on two busy cores."]
+              "machine the timings move from run to run (see the min–max column)."]
     text = "\n".join(lines)
     print(text)
     if args.write:

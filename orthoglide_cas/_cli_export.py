@@ -6,7 +6,8 @@ __all__ = ["register"]
 
 _EPILOG = (
     "Functions: ikp, dkp, dx_drho, joint_velocities, joint_accelerations, joint_errors, "
-    "projection (Eq. 15 from X, Xd, Xdd).  Every generated function returns a status: "
+    "projection (Eq. 15 from X, Xd, Xdd), projection_joints (Eq. 15 from rho, rhod, rhodd).  "
+    "Every generated function returns a status: "
     "0 ok, 1 outside the workspace (NaN outputs), 2 singular (zero denominator)."
 )
 

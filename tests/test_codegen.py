@@ -95,6 +95,9 @@ def reference(name: str, X, Xd, Xdd, l: float = 310.0, k=K_FLOAT):
     e = ErrorModel(*k)(rhod, rhodd)
     if name == "joint_errors":
         return np.vstack([rhod, rhodd]), e
+    if name == "projection_joints":
+        Xb = kin.dkp(rho, robot=robot)
+        return np.vstack([rho, rhod, rhodd]), project_rss(kin.dx_drho(Xb, rho), e)
     assert name == "projection"
     return np.vstack([X, Xd, Xdd]), project_rss(kin.dx_drho(X, rho), e)
 

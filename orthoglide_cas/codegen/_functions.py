@@ -53,6 +53,7 @@ FUNCTION_NAMES: tuple[str, ...] = (
     "joint_accelerations",
     "joint_errors",
     "projection",
+    "projection_joints",
 )
 
 _XD = ex.XD_SYMBOLS
@@ -225,8 +226,16 @@ def _spec(name, params, length, ks, mode, assembly) -> FunctionSpec:
         return pack("joint-error model of Eq. 12, e_i = k1 + k2 rhod_i + k3 rhodd_i",
                     _RHOD + _RHODD, ("e1", "e2", "e3"), (), ex.joint_error_expressions(ks),
                     ("expressions.joint_error_expressions",))
-    assert name == "projection"
     proj = ex.projection_expressions(length, ks)
+    if name == "projection_joints":
+        dkp_src = f"expressions.dkp_expressions(assembly={assembly})"
+        return pack("Eq. 15 error projection from measured or planned joint data (rho, rhod, "
+                    "rhodd): X from the DKP, e from Eq. 12", RHO_SYMBOLS + _RHOD + _RHODD,
+                    ("dx", "dy", "dz"), tuple(zip(X_SYMBOLS, ex.dkp_expressions(assembly, length),
+                                                  strict=True)), proj,
+                    (dkp_src, "expressions.projection_expressions"),
+                    [("assembly", str(assembly))])
+    assert name == "projection"
     return pack("Eq. 15 error projection dX_i = sqrt(sum_j (dx_i/drho_j)^2 e_j^2) from "
                 "(X, Xd, Xdd): rho from the IKP, rhod, rhodd from the rate formulas, e from Eq. 12",
                 X_SYMBOLS + _XD + _XDD, ("dx", "dy", "dz"), rho_stage + vel_stage + acc_stage,

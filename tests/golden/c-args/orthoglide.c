@@ -23,6 +23,9 @@
  *       Xdd): rho from the IKP, rhod, rhodd from the rate formulas, e from Eq. 12
  *     from expressions.ikp_expressions(mode='+++'); expressions.joint_velocity_expressions;
  *       expressions.joint_acceleration_expressions; expressions.projection_expressions
+ *   projection_joints: Eq. 15 error projection from measured or planned joint data (rho, rhod,
+ *       rhodd): X from the DKP, e from Eq. 12
+ *     from expressions.dkp_expressions(assembly=-1); expressions.projection_expressions
  *
  * Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
  * no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
@@ -617,6 +620,142 @@ int orthoglide_projection_batch(size_t n, double l, double k1, double k2, double
         out_dz[i] = sq5;
         outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
         singular += ((den0 != 0.0) & (den1 != 0.0) & (den2 != 0.0) & (den3 != 0.0)) ? 0.0 : 1.0;
+    }
+    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+}
+
+int orthoglide_projection_joints(double l, double k1, double k2, double k3, double rho1,
+                                 double rho2, double rho3, double rhod1, double rhod2,
+                                 double rhod3, double rhodd1, double rhodd2, double rhodd3,
+                                 double *out_dx, double *out_dy, double *out_dz)
+{
+    double outside = 0.0, singular = 0.0;
+    const double t0 = (rho1*rho1);
+    const double t1 = (rho2*rho2);
+    const double t2 = t0*t1;
+    const double t3 = (rho3*rho3);
+    const double den0 = t0*t3 + t1*t3 + t2;
+    const double inv0 = 1.0/den0;
+    const double t4 = ((rho2*rho2)*(rho2*rho2));
+    const double t5 = ((rho3*rho3)*(rho3*rho3));
+    const double t6 = ((rho1*rho1)*(rho1*rho1));
+    const double t7 = (l*l);
+    const double rad0 = 4*t0*t1*t7 + 4*t0*t3*t7 - t0*t4 - t0*t5 + 4*t1*t3*t7 - t1*t5 - t1*t6 - 2*t2*t3 - t3*t4 - t3*t6;
+    const double sq0 = sqrt(rad0);
+    const double t10 = (1.0/2.0)*inv0;
+    const double t8 = rho2*rho3;
+    const double t9 = (rho1*(rho1*rho1));
+    const double x = t10*(-sq0*t8 + t1*t9 + t3*t9);
+    const double t11 = rho1*rho3;
+    const double t12 = (rho2*(rho2*rho2));
+    const double y = t10*(-sq0*t11 + t0*t12 + t12*t3);
+    const double t13 = rho1*rho2;
+    const double t14 = 4*(rho3*(rho3*rho3));
+    const double z = (1.0/8.0)*inv0*(-4*sq0*t13 + t0*t14 + t1*t14);
+    const double t15 = rho2*z;
+    const double t16 = rho3*y;
+    const double den1 = rho1*t15 + rho1*t16 - rho1*t8 + t8*x;
+    const double inv1 = 1.0/den1;
+    const double b6 = t15 + t16 - t8;
+    const double b0 = -rho3 + z;
+    const double b1 = k1 + k2*rhod3 + k3*rhodd3;
+    const double t17 = (inv1*inv1);
+    const double t18 = (b0*b0)*(b1*b1)*t17;
+    const double t19 = t18*(z*z);
+    const double b2 = -rho2 + y;
+    const double b3 = k1 + k2*rhod2 + k3*rhodd2;
+    const double t20 = (b2*b2)*(b3*b3)*t17;
+    const double t21 = t20*(y*y);
+    const double b4 = -rho1 + x;
+    const double b5 = k1 + k2*rhod1 + k3*rhodd1;
+    const double t22 = (b4*b4)*(b5*b5)*t17;
+    const double rad1 = (b6*b6)*t22 + t1*t19 + t21*t3;
+    const double sq1 = sqrt(rad1);
+    const double b7 = rho1*z + rho3*x - t11;
+    const double t23 = t22*(x*x);
+    const double rad2 = (b7*b7)*t20 + t0*t19 + t23*t3;
+    const double sq2 = sqrt(rad2);
+    const double b8 = rho1*y + rho2*x - t13;
+    const double rad3 = (b8*b8)*t18 + t0*t21 + t1*t23;
+    const double sq3 = sqrt(rad3);
+    *out_dx = sq1;
+    *out_dy = sq2;
+    *out_dz = sq3;
+    outside += ((rad0 >= 0.0)) ? 0.0 : 1.0;
+    singular += ((den0 != 0.0) & (den1 != 0.0)) ? 0.0 : 1.0;
+    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+}
+
+int orthoglide_projection_joints_batch(size_t n, double l, double k1, double k2, double k3,
+                                       const double *ORTHOGLIDE_RESTRICT rho1,
+                                       const double *ORTHOGLIDE_RESTRICT rho2,
+                                       const double *ORTHOGLIDE_RESTRICT rho3,
+                                       const double *ORTHOGLIDE_RESTRICT rhod1,
+                                       const double *ORTHOGLIDE_RESTRICT rhod2,
+                                       const double *ORTHOGLIDE_RESTRICT rhod3,
+                                       const double *ORTHOGLIDE_RESTRICT rhodd1,
+                                       const double *ORTHOGLIDE_RESTRICT rhodd2,
+                                       const double *ORTHOGLIDE_RESTRICT rhodd3,
+                                       double *ORTHOGLIDE_RESTRICT out_dx,
+                                       double *ORTHOGLIDE_RESTRICT out_dy,
+                                       double *ORTHOGLIDE_RESTRICT out_dz)
+{
+    double outside = 0.0, singular = 0.0;
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const double t0 = (rho1[i]*rho1[i]);
+        const double t1 = (rho2[i]*rho2[i]);
+        const double t2 = t0*t1;
+        const double t3 = (rho3[i]*rho3[i]);
+        const double den0 = t0*t3 + t1*t3 + t2;
+        const double inv0 = 1.0/den0;
+        const double t4 = ((rho2[i]*rho2[i])*(rho2[i]*rho2[i]));
+        const double t5 = ((rho3[i]*rho3[i])*(rho3[i]*rho3[i]));
+        const double t6 = ((rho1[i]*rho1[i])*(rho1[i]*rho1[i]));
+        const double t7 = (l*l);
+        const double rad0 = 4*t0*t1*t7 + 4*t0*t3*t7 - t0*t4 - t0*t5 + 4*t1*t3*t7 - t1*t5 - t1*t6 - 2*t2*t3 - t3*t4 - t3*t6;
+        const double sq0 = sqrt(rad0);
+        const double t10 = (1.0/2.0)*inv0;
+        const double t8 = rho2[i]*rho3[i];
+        const double t9 = (rho1[i]*(rho1[i]*rho1[i]));
+        const double x = t10*(-sq0*t8 + t1*t9 + t3*t9);
+        const double t11 = rho1[i]*rho3[i];
+        const double t12 = (rho2[i]*(rho2[i]*rho2[i]));
+        const double y = t10*(-sq0*t11 + t0*t12 + t12*t3);
+        const double t13 = rho1[i]*rho2[i];
+        const double t14 = 4*(rho3[i]*(rho3[i]*rho3[i]));
+        const double z = (1.0/8.0)*inv0*(-4*sq0*t13 + t0*t14 + t1*t14);
+        const double t15 = rho2[i]*z;
+        const double t16 = rho3[i]*y;
+        const double den1 = rho1[i]*t15 + rho1[i]*t16 - rho1[i]*t8 + t8*x;
+        const double inv1 = 1.0/den1;
+        const double b6 = t15 + t16 - t8;
+        const double b0 = -rho3[i] + z;
+        const double b1 = k1 + k2*rhod3[i] + k3*rhodd3[i];
+        const double t17 = (inv1*inv1);
+        const double t18 = (b0*b0)*(b1*b1)*t17;
+        const double t19 = t18*(z*z);
+        const double b2 = -rho2[i] + y;
+        const double b3 = k1 + k2*rhod2[i] + k3*rhodd2[i];
+        const double t20 = (b2*b2)*(b3*b3)*t17;
+        const double t21 = t20*(y*y);
+        const double b4 = -rho1[i] + x;
+        const double b5 = k1 + k2*rhod1[i] + k3*rhodd1[i];
+        const double t22 = (b4*b4)*(b5*b5)*t17;
+        const double rad1 = (b6*b6)*t22 + t1*t19 + t21*t3;
+        const double sq1 = sqrt(rad1);
+        const double b7 = rho1[i]*z + rho3[i]*x - t11;
+        const double t23 = t22*(x*x);
+        const double rad2 = (b7*b7)*t20 + t0*t19 + t23*t3;
+        const double sq2 = sqrt(rad2);
+        const double b8 = rho1[i]*y + rho2[i]*x - t13;
+        const double rad3 = (b8*b8)*t18 + t0*t21 + t1*t23;
+        const double sq3 = sqrt(rad3);
+        out_dx[i] = sq1;
+        out_dy[i] = sq2;
+        out_dz[i] = sq3;
+        outside += ((rad0 >= 0.0)) ? 0.0 : 1.0;
+        singular += ((den0 != 0.0) & (den1 != 0.0)) ? 0.0 : 1.0;
     }
     return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
 }

@@ -23,6 +23,9 @@
  *       Xdd): rho from the IKP, rhod, rhodd from the rate formulas, e from Eq. 12
  *     from expressions.ikp_expressions(mode='+++'); expressions.joint_velocity_expressions;
  *       expressions.joint_acceleration_expressions; expressions.projection_expressions
+ *   projection_joints: Eq. 15 error projection from measured or planned joint data (rho, rhod,
+ *       rhodd): X from the DKP, e from Eq. 12
+ *     from expressions.dkp_expressions(assembly=-1); expressions.projection_expressions
  *
  * Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
  * no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
@@ -171,6 +174,27 @@ int orthoglide_projection_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
                                 double *ORTHOGLIDE_RESTRICT out_dx,
                                 double *ORTHOGLIDE_RESTRICT out_dy,
                                 double *ORTHOGLIDE_RESTRICT out_dz);
+
+/* orthoglide_projection_joints: Eq. 15 error projection from measured or planned joint data (rho, rhod, rhodd): X from the DKP, e from Eq. 12.
+ *   inputs:     rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3
+ *   outputs:    out_dx, out_dy, out_dz
+ * orthoglide_projection_joints_batch: the same over n samples, structure of arrays
+ *   (one array per input and per output); returns the OR of the codes. */
+int orthoglide_projection_joints(double rho1, double rho2, double rho3, double rhod1,
+                                 double rhod2, double rhod3, double rhodd1, double rhodd2,
+                                 double rhodd3, double *out_dx, double *out_dy, double *out_dz);
+int orthoglide_projection_joints_batch(size_t n, const double *ORTHOGLIDE_RESTRICT rho1,
+                                       const double *ORTHOGLIDE_RESTRICT rho2,
+                                       const double *ORTHOGLIDE_RESTRICT rho3,
+                                       const double *ORTHOGLIDE_RESTRICT rhod1,
+                                       const double *ORTHOGLIDE_RESTRICT rhod2,
+                                       const double *ORTHOGLIDE_RESTRICT rhod3,
+                                       const double *ORTHOGLIDE_RESTRICT rhodd1,
+                                       const double *ORTHOGLIDE_RESTRICT rhodd2,
+                                       const double *ORTHOGLIDE_RESTRICT rhodd3,
+                                       double *ORTHOGLIDE_RESTRICT out_dx,
+                                       double *ORTHOGLIDE_RESTRICT out_dy,
+                                       double *ORTHOGLIDE_RESTRICT out_dz);
 
 #ifdef __cplusplus
 }

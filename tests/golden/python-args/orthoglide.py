@@ -22,6 +22,9 @@ Functions:
       Xdd): rho from the IKP, rhod, rhodd from the rate formulas, e from Eq. 12
     from expressions.ikp_expressions(mode='+++'); expressions.joint_velocity_expressions;
       expressions.joint_acceleration_expressions; expressions.projection_expressions
+  projection_joints: Eq. 15 error projection from measured or planned joint data (rho, rhod,
+      rhodd): X from the DKP, e from Eq. 12
+    from expressions.dkp_expressions(assembly=-1); expressions.projection_expressions
 
 Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
 no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
@@ -360,4 +363,73 @@ def projection(l, k1, k2, k3, x, y, z, xd, yd, zd, xdd, ydd, zdd):
     return out_dx, out_dy, out_dz, status
 
 
-__all__ = ['ikp', 'dkp', 'dx_drho', 'joint_velocities', 'joint_accelerations', 'joint_errors', 'projection', 'OK', 'OUTSIDE_WORKSPACE', 'SINGULAR']
+def projection_joints(l, k1, k2, k3, rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3):
+    """Eq. 15 error projection from measured or planned joint data (rho, rhod, rhodd): X from the DKP, e from Eq. 12.
+
+    Parameters (scalars): l, k1, k2, k3.
+    Inputs (arrays, broadcast together): rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3.
+    Returns dx, dy, dz, status (int8 flags per sample).
+    """
+    l = float(l)
+    k1 = float(k1)
+    k2 = float(k2)
+    k3 = float(k3)
+    rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3 = _arrays(rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3)
+    shape = rho1.shape
+    with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        t0 = (rho1*rho1)
+        t1 = (rho2*rho2)
+        t2 = t0*t1
+        t3 = (rho3*rho3)
+        den0 = t0*t3 + t1*t3 + t2
+        inv0 = 1.0/den0
+        t4 = ((rho2*rho2)*(rho2*rho2))
+        t5 = ((rho3*rho3)*(rho3*rho3))
+        t6 = ((rho1*rho1)*(rho1*rho1))
+        t7 = (l*l)
+        rad0 = 4*t0*t1*t7 + 4*t0*t3*t7 - t0*t4 - t0*t5 + 4*t1*t3*t7 - t1*t5 - t1*t6 - 2*t2*t3 - t3*t4 - t3*t6
+        sq0 = numpy.sqrt(rad0)
+        t10 = (1/2)*inv0
+        t8 = rho2*rho3
+        t9 = (rho1*(rho1*rho1))
+        x = t10*(-sq0*t8 + t1*t9 + t3*t9)
+        t11 = rho1*rho3
+        t12 = (rho2*(rho2*rho2))
+        y = t10*(-sq0*t11 + t0*t12 + t12*t3)
+        t13 = rho1*rho2
+        t14 = 4*(rho3*(rho3*rho3))
+        z = (1/8)*inv0*(-4*sq0*t13 + t0*t14 + t1*t14)
+        t15 = rho2*z
+        t16 = rho3*y
+        den1 = rho1*t15 + rho1*t16 - rho1*t8 + t8*x
+        inv1 = 1.0/den1
+        b6 = t15 + t16 - t8
+        b0 = -rho3 + z
+        b1 = k1 + k2*rhod3 + k3*rhodd3
+        t17 = (inv1*inv1)
+        t18 = (b0*b0)*(b1*b1)*t17
+        t19 = t18*(z*z)
+        b2 = -rho2 + y
+        b3 = k1 + k2*rhod2 + k3*rhodd2
+        t20 = (b2*b2)*(b3*b3)*t17
+        t21 = t20*(y*y)
+        b4 = -rho1 + x
+        b5 = k1 + k2*rhod1 + k3*rhodd1
+        t22 = (b4*b4)*(b5*b5)*t17
+        rad1 = (b6*b6)*t22 + t1*t19 + t21*t3
+        sq1 = numpy.sqrt(rad1)
+        b7 = rho1*z + rho3*x - t11
+        t23 = t22*(x*x)
+        rad2 = (b7*b7)*t20 + t0*t19 + t23*t3
+        sq2 = numpy.sqrt(rad2)
+        b8 = rho1*y + rho2*x - t13
+        rad3 = (b8*b8)*t18 + t0*t21 + t1*t23
+        sq3 = numpy.sqrt(rad3)
+        out_dx = _full(sq1, shape)
+        out_dy = _full(sq2, shape)
+        out_dz = _full(sq3, shape)
+    status = _status(shape, (rad0, ), (den0, den1, ))
+    return out_dx, out_dy, out_dz, status
+
+
+__all__ = ['ikp', 'dkp', 'dx_drho', 'joint_velocities', 'joint_accelerations', 'joint_errors', 'projection', 'projection_joints', 'OK', 'OUTSIDE_WORKSPACE', 'SINGULAR']

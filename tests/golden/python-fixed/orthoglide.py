@@ -22,6 +22,9 @@ Functions:
       Xdd): rho from the IKP, rhod, rhodd from the rate formulas, e from Eq. 12
     from expressions.ikp_expressions(mode='+++'); expressions.joint_velocity_expressions;
       expressions.joint_acceleration_expressions; expressions.projection_expressions
+  projection_joints: Eq. 15 error projection from measured or planned joint data (rho, rhod,
+      rhodd): X from the DKP, e from Eq. 12
+    from expressions.dkp_expressions(assembly=-1); expressions.projection_expressions
 
 Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
 no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
@@ -335,4 +338,67 @@ def projection(x, y, z, xd, yd, zd, xdd, ydd, zdd):
     return out_dx, out_dy, out_dz, status
 
 
-__all__ = ['ikp', 'dkp', 'dx_drho', 'joint_velocities', 'joint_accelerations', 'joint_errors', 'projection', 'OK', 'OUTSIDE_WORKSPACE', 'SINGULAR']
+def projection_joints(rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3):
+    """Eq. 15 error projection from measured or planned joint data (rho, rhod, rhodd): X from the DKP, e from Eq. 12.
+
+    Inputs (arrays, broadcast together): rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3.
+    Returns dx, dy, dz, status (int8 flags per sample).
+    """
+    rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3 = _arrays(rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3)
+    shape = rho1.shape
+    with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        t0 = (rho1*rho1)
+        t1 = (rho2*rho2)
+        t2 = t0*t1
+        t3 = (rho3*rho3)
+        den0 = t0*t3 + t1*t3 + t2
+        inv0 = 1.0/den0
+        t4 = ((rho2*rho2)*(rho2*rho2))
+        t5 = ((rho3*rho3)*(rho3*rho3))
+        t6 = ((rho1*rho1)*(rho1*rho1))
+        rad0 = 384400*t0*t1 + 384400*t0*t3 - t0*t4 - t0*t5 + 384400*t1*t3 - t1*t5 - t1*t6 - 2*t2*t3 - t3*t4 - t3*t6
+        sq0 = numpy.sqrt(rad0)
+        t7 = rho2*rho3
+        t8 = (rho1*(rho1*rho1))
+        t9 = (1/2)*inv0
+        x = t9*(-sq0*t7 + t1*t8 + t3*t8)
+        t10 = rho1*rho3
+        t11 = (rho2*(rho2*rho2))
+        y = t9*(-sq0*t10 + t0*t11 + t11*t3)
+        t12 = rho1*rho2
+        t13 = 4*(rho3*(rho3*rho3))
+        z = (1/8)*inv0*(-4*sq0*t12 + t0*t13 + t1*t13)
+        t14 = rho2*z
+        t15 = rho3*y
+        den1 = rho1*t14 + rho1*t15 - rho1*t7 + t7*x
+        inv1 = 1.0/den1
+        b6 = t14 + t15 - t7
+        b0 = -rho3 + z
+        b1 = (1/2000000)*rhod3 + (3/12500000)*rhodd3 + 1/25000
+        t16 = (inv1*inv1)
+        t17 = (b0*b0)*(b1*b1)*t16
+        t18 = t17*(z*z)
+        b2 = -rho2 + y
+        b3 = (1/2000000)*rhod2 + (3/12500000)*rhodd2 + 1/25000
+        t19 = (b2*b2)*(b3*b3)*t16
+        t20 = t19*(y*y)
+        b4 = -rho1 + x
+        b5 = (1/2000000)*rhod1 + (3/12500000)*rhodd1 + 1/25000
+        t21 = (b4*b4)*(b5*b5)*t16
+        rad1 = (b6*b6)*t21 + t1*t18 + t20*t3
+        sq1 = numpy.sqrt(rad1)
+        b7 = rho1*z + rho3*x - t10
+        t22 = t21*(x*x)
+        rad2 = (b7*b7)*t19 + t0*t18 + t22*t3
+        sq2 = numpy.sqrt(rad2)
+        b8 = rho1*y + rho2*x - t12
+        rad3 = (b8*b8)*t17 + t0*t20 + t1*t22
+        sq3 = numpy.sqrt(rad3)
+        out_dx = _full(sq1, shape)
+        out_dy = _full(sq2, shape)
+        out_dz = _full(sq3, shape)
+    status = _status(shape, (rad0, ), (den0, den1, ))
+    return out_dx, out_dy, out_dz, status
+
+
+__all__ = ['ikp', 'dkp', 'dx_drho', 'joint_velocities', 'joint_accelerations', 'joint_errors', 'projection', 'projection_joints', 'OK', 'OUTSIDE_WORKSPACE', 'SINGULAR']

@@ -1,0 +1,221 @@
+"""Small ball-arithmetic helpers on python-flint ``arb`` (private to :mod:`certify`).
+
+python-flint 0.9 pitfalls handled here: ``arb ** n`` is nan when the ball contains 0 (we
+multiply instead), ``fmpz_mpoly.__call__`` takes integers only (we evaluate term lists on
+balls ourselves), and ``float(arb)`` rounds to nearest (we round bounds outward).
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import flint
+import numpy as np
+from flint import arb, fmpq
+
+__all__ = ["to_arb", "ipow", "lower", "upper", "bounds", "hull", "eval_terms", "sympy_terms",
+           "flint_terms", "coef", "series_cap"]
+
+
+def to_arb(value) -> arb:
+    """An ``arb`` ball containing ``value`` exactly (a point when it is a float or integer).
+
+    Examples
+    --------
+    >>> to_arb(0.1).mid() == arb(0.1)
+    True
+    >>> to_arb(Fraction(1, 3)).contains(arb(1) / 3)
+    True
+    """
+    if isinstance(value, arb):
+        return value
+    if isinstance(value, bool):
+        return arb(int(value))
+    if isinstance(value, int | np.integer):
+        return arb(int(value))
+    if isinstance(value, float | np.floating):
+        if not math.isfinite(float(value)):
+            raise ValueError(f"not a finite number: {value!r}")
+        return arb(float(value))
+    if isinstance(value, Fraction):
+        return arb(fmpq(value.numerator, value.denominator))
+    if isinstance(value, flint.fmpq | flint.fmpz):
+        return arb(value)
+    # sympy Rational / Integer
+    p, q = getattr(value, "p", None), getattr(value, "q", None)
+    if p is not None and q is not None:
+        return arb(fmpq(int(p), int(q)))
+    raise TypeError(f"cannot make a ball from {value!r}")
+
+
+def ipow(ball, n: int):
+    """``ball ** n`` by repeated multiplication (valid when the ball contains 0).
+
+    Works on ``arb`` and ``arb_series`` alike.
+
+    Examples
+    --------
+    >>> ipow(arb(0, 1), 3).contains(arb(-1))
+    True
+    >>> ipow(arb(2), 0)
+    1.00000000000000
+    """
+    if n < 0:
+        raise ValueError("negative powers are not supported")
+    result = arb(1) if isinstance(ball, arb) else None
+    base = ball
+    while n:
+        if n & 1:
+            result = base if result is None else result * base
+        n >>= 1
+        if n:
+            base = base * base
+    return arb(1) if result is None else result
+
+
+def lower(ball: arb) -> float:
+    """A float ≤ every point of the ball (rounded outward).
+
+    Examples
+    --------
+    >>> lower(arb(1, 0.5)) <= 0.5
+    True
+    """
+    value = float(ball.lower())
+    return float(np.nextafter(value, -np.inf)) if math.isfinite(value) else value
+
+
+def upper(ball: arb) -> float:
+    """A float ≥ every point of the ball (rounded outward).
+
+    Examples
+    --------
+    >>> upper(arb(1, 0.5)) >= 1.5
+    True
+    """
+    value = float(ball.upper())
+    return float(np.nextafter(value, np.inf)) if math.isfinite(value) else value
+
+
+def bounds(ball: arb) -> tuple[float, float]:
+    """``(lower(ball), upper(ball))``.
+
+    Examples
+    --------
+    >>> lo, hi = bounds(arb(2, 1e-3))
+    >>> lo < 1.999 < 2.001 < hi
+    True
+    """
+    return lower(ball), upper(ball)
+
+
+def hull(a: float, b: float) -> arb:
+    """The ball containing the closed interval ``[a, b]`` (floats).
+
+    Examples
+    --------
+    >>> hull(0.0, 1.0).contains(arb(0.5)) and hull(0.0, 1.0).contains(arb(1))
+    True
+    """
+    return arb(a).union(arb(b))
+
+
+def sympy_terms(poly_expr, gens) -> list[tuple[tuple[int, ...], arb]]:
+    """A sympy polynomial as ``[(exponents, coefficient ball), ...]`` in the order ``gens``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x, y = sp.symbols("x y")
+    >>> sympy_terms(3 * x**2 * y - sp.Rational(1, 2), (x, y))[0][0]
+    (2, 1)
+    """
+    import sympy as sp
+
+    poly = sp.Poly(poly_expr, *gens)
+    return [(tuple(int(e) for e in monom), to_arb(coeff)) for monom, coeff in poly.terms()]
+
+
+def flint_terms(poly) -> list[tuple[tuple[int, ...], arb]]:
+    """An ``fmpz_mpoly``/``fmpq_mpoly`` as ``[(exponents, coefficient ball), ...]``.
+
+    Examples
+    --------
+    >>> ctx = flint.fmpz_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> flint_terms(3 * x**2 * y - 5)
+    [((2, 1), 3.00000000000000), ((0, 0), -5.00000000000000)]
+    """
+    return [(tuple(int(e) for e in exps), arb(coeff)) for exps, coeff in poly.to_dict().items()]
+
+
+def eval_terms(terms, values):
+    """Evaluate a term list on balls (or ``arb_series``), powers by multiplication.
+
+    Examples
+    --------
+    >>> ctx = flint.fmpz_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> eval_terms(flint_terms(x**2 - y), [arb(0, 1), arb(1)]).contains(arb(-1))
+    True
+    """
+    nvars = len(values)
+    top = [0] * nvars
+    for exps, _ in terms:
+        for i, e in enumerate(exps):
+            top[i] = max(top[i], e)
+    powers = []
+    for i in range(nvars):
+        table = [None] * (top[i] + 1)
+        if top[i] >= 1:
+            table[1] = values[i]
+        for e in range(2, top[i] + 1):
+            table[e] = table[e - 1] * values[i]
+        powers.append(table)
+    total = None
+    for exps, coeff in terms:
+        term = coeff
+        for i, e in enumerate(exps):
+            if e:
+                term = term * powers[i][e]
+        total = term if total is None else total + term
+    return arb(0) if total is None else total
+
+
+def coef(series, k: int) -> arb:
+    """Coefficient ``k`` of an ``arb_series`` (zero past the stored coefficients).
+
+    Raises ValueError if ``k`` is beyond the series' known precision.
+
+    Examples
+    --------
+    >>> coef(flint.arb_series([1, 2], prec=4), 3)
+    0
+    """
+    if k >= series.prec:
+        raise ValueError(f"coefficient {k} is beyond the series precision {series.prec}")
+    values = series.coeffs()
+    return values[k] if k < len(values) else arb(0)
+
+
+class series_cap:
+    """Context manager setting ``flint.ctx.cap`` (the power-series length) temporarily.
+
+    Examples
+    --------
+    >>> with series_cap(3):
+    ...     (flint.arb_series([1, 1]) ** 4).prec
+    3
+    """
+
+    def __init__(self, cap: int) -> None:
+        self.cap = cap
+
+    def __enter__(self):
+        self.saved = flint.ctx.cap
+        flint.ctx.cap = self.cap
+        return self
+
+    def __exit__(self, *exc) -> None:
+        flint.ctx.cap = self.saved

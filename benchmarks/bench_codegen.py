@@ -72,24 +72,19 @@ void adds(size_t n, const double *restrict a, double *restrict o) {
 """
 
 
-def median_time(fn, repeats: int, min_time: float = 0.05) -> float:
-    """Median over ``repeats`` of the time of one call (each sample loops >= min_time)."""
-    fn()
-    samples = []
-    for _ in range(repeats):
-        count, start = 0, time.perf_counter()
-        while True:
-            fn()
-            count += 1
-            elapsed = time.perf_counter() - start
-            if elapsed >= min_time:
-                break
-        samples.append(elapsed / count)
-    return statistics.median(samples)
+def sample_time(fn, min_time: float = 0.05) -> float:
+    """Time of one call, averaged over a loop of at least ``min_time`` seconds."""
+    count, start = 0, time.perf_counter()
+    while True:
+        fn()
+        count += 1
+        elapsed = time.perf_counter() - start
+        if elapsed >= min_time:
+            return elapsed / count
 
 
-def micro(cflags, repeats: int) -> dict[str, float]:
-    """ns per division, per square root, per (add or mul) in vectorised loops."""
+def micro_kernels(cflags) -> dict:
+    """name -> (call, operations per call) of the division, sqrt and add/mul loops."""
     with tempfile.TemporaryDirectory() as tmp:
         src = Path(tmp) / "micro.c"
         src.write_text(MICRO_C)
@@ -107,9 +102,18 @@ def micro(cflags, repeats: int) -> dict[str, float]:
         f = getattr(lib, name)
         f.restype = None
         f.argtypes = [ctypes.c_size_t, dp, dp]
-        t = median_time(lambda f=f: f(n, pa, po), repeats)
-        out[name] = t / (n * per) * 1e9
+        out[name] = (lambda f=f: f(n, pa, po), n * per)
     return out
+
+
+def cpu_name() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
 
 
 def points(n: int, seed: int = 1):
@@ -130,7 +134,8 @@ def library_path(X, Xd, Xdd):
 def run(repeats: int, n_c: int, n_np: int, cflags) -> dict:
     spec = cg.function_spec("projection", params="fixed")
     counts = cg.operation_counts(cg.program("projection", "fixed"))
-    lib = cg.compile_c(["projection"], params="fixed", cflags=tuple(cflags))
+    counts_j = cg.operation_counts(cg.program("projection_joints", "fixed"))
+    lib = cg.compile_c(["projection", "projection_joints"], params="fixed", cflags=tuple(cflags))
     lam = sp.lambdify(spec.inputs, list(spec.composed()), modules="numpy", cse=True)
 
     Xc, Xdc, Xddc = points(n_c)
@@ -143,6 +148,16 @@ def run(repeats: int, n_c: int, n_np: int, cflags) -> dict:
     def c_call():
         batch(n_c, *ptrs)
 
+    rho_c = kin.ikp(Xc)
+    rhod_c = kin.joint_velocities(Xc, rho_c, Xdc)
+    rhodd_c = kin.joint_accelerations(Xc, rho_c, Xdc, rhod_c, Xddc)
+    ins_j = [np.ascontiguousarray(r) for r in np.vstack([rho_c, rhod_c, rhodd_c])]
+    ptrs_j = [a.ctypes.data_as(dp) for a in ins_j + outs_c]
+    batch_j = lib.projection_joints._batch
+
+    def c_call_joints():
+        batch_j(n_c, *ptrs_j)
+
     X, Xd, Xdd = points(n_np)
     rows = list(np.vstack([X, Xd, Xdd]))
     # the three agree (a benchmark of wrong code is worthless); random points of the cube
@@ -154,15 +169,43 @@ def run(repeats: int, n_c: int, n_np: int, cflags) -> dict:
     err_lam = np.max(np.abs(np.vstack(lam(*rows)) - ref), axis=0) / ref.max(axis=0)
     assert np.median(err_c) < 1e-14 and np.median(err_lam) < 1e-14
 
-    t_c = median_time(c_call, repeats) / n_c * 1e9
-    t_lam = median_time(lambda: lam(*rows), repeats, 0.2) / n_np * 1e9
-    t_lib = median_time(lambda: library_path(X, Xd, Xdd), repeats, 0.2) / n_np * 1e9
-    m = micro(cflags, repeats)
-    bound = counts["div"] * m["divs"] + counts["sqrt"] * m["sqrts"]
-    return {"ns_c": t_c, "ns_lambdify": t_lam, "ns_library": t_lib, "counts": counts,
-            "micro": m, "bound_ns": bound, "cflags": " ".join(cflags), "n_c": n_c,
-            "n_np": n_np, "err_c": (float(np.median(err_c)), float(np.max(err_c))),
-            "err_lam": (float(np.median(err_lam)), float(np.max(err_lam)))}
+    # Rounds: every variant once per round, so that all see the same machine load; the
+    # ratios are taken within a round, then the medians over the rounds are reported.
+    kernels = micro_kernels(cflags)
+    variants = {
+        "c": (c_call, n_c, 0.05),
+        "cj": (c_call_joints, n_c, 0.05),
+        "lambdify": (lambda: lam(*rows), n_np, 0.2),
+        "library": (lambda: library_path(X, Xd, Xdd), n_np, 0.2),
+        **{k: (f, per, 0.05) for k, (f, per) in kernels.items()},
+    }
+    for fn, _, _ in variants.values():
+        fn()  # warm up
+    rounds = []
+    for _ in range(repeats):
+        rounds.append({k: sample_time(fn, t) / per * 1e9 for k, (fn, per, t) in variants.items()})
+
+    def bound(r, c):
+        return c["div"] * r["divs"] + c["sqrt"] * r["sqrts"]
+
+    def med(f):
+        return statistics.median(f(r) for r in rounds)
+
+    return {
+        "ns_c": med(lambda r: r["c"]), "ns_cj": med(lambda r: r["cj"]),
+        "ns_lambdify": med(lambda r: r["lambdify"]), "ns_library": med(lambda r: r["library"]),
+        "micro": {k: med(lambda r, k=k: r[k]) for k in kernels},
+        "bound_ns": med(lambda r: bound(r, counts)),
+        "bound_j_ns": med(lambda r: bound(r, counts_j)),
+        "reach": med(lambda r: bound(r, counts) / r["c"]),
+        "reach_j": med(lambda r: bound(r, counts_j) / r["cj"]),
+        "speedup": med(lambda r: r["lambdify"] / r["c"]),
+        "speedup_library": med(lambda r: r["lambdify"] / r["library"]),
+        "counts": counts, "counts_j": counts_j, "cflags": " ".join(cflags), "n_c": n_c,
+        "n_np": n_np, "repeats": repeats,
+        "err_c": (float(np.median(err_c)), float(np.max(err_c))),
+        "err_lam": (float(np.median(err_lam)), float(np.max(err_lam))),
+    }
 
 
 def table(results: list[dict]) -> str:
@@ -170,12 +213,13 @@ def table(results: list[dict]) -> str:
     c = base["counts"]
     lines = [
         f"Eq. 15 projection from (X, Xd, Xdd), l = 310 and Eq. 13 fixed; machine: "
-        f"{platform.machine()}, {platform.processor() or 'cpu'}; C via ctypes on n = "
+        f"{platform.machine()}, {cpu_name()}; C via ctypes on n = "
         f"{base['n_c']} points (in cache), numpy paths on n = {base['n_np']}; medians.",
         "",
         f"Operations per evaluation (from the generated expression tree): {c['mul']} "
         f"multiplications, {c['add']} additions/subtractions, {c['div']} divisions, "
-        f"{c['sqrt']} square roots.",
+        f"{c['sqrt']} square roots. {base['repeats']} rounds, each variant once per round; "
+        "times are medians over the rounds, ratios medians of the per-round ratios.",
         "",
         f"Agreement with the library at the {base['n_np']} points (normwise relative): C median "
         f"{base['err_c'][0]:.1e}, max {base['err_c'][1]:.1e}; lambdify median "
@@ -186,19 +230,27 @@ def table(results: list[dict]) -> str:
         f"| `sympy.lambdify(cse=True)` (numpy) | {base['ns_lambdify']:.0f} | "
         f"{1e9 / base['ns_lambdify']:.3g} | 1.0x |",
         f"| library numpy path (`kinematics` + `errors.project_rss`) | {base['ns_library']:.0f} "
-        f"| {1e9 / base['ns_library']:.3g} | {base['ns_lambdify'] / base['ns_library']:.1f}x |",
+        f"| {1e9 / base['ns_library']:.3g} | {base['speedup_library']:.1f}x |",
     ]
     for r in results:
         lines.append(
             f"| generated C batch, `{r['cflags']}` | {r['ns_c']:.1f} | {1e9 / r['ns_c']:.3g} | "
-            f"{base['ns_lambdify'] / r['ns_c']:.0f}x |")
-    lines += ["", "| flags | ns per division | ns per sqrt | ns per add/mul | "
-              "div+sqrt bound (ns) | C time | C reaches |", "|---|---:|---:|---:|---:|---:|---:|"]
+            f"{r['speedup']:.0f}x |")
+    lines += ["", "| flags | function | ns per division | ns per sqrt | ns per add/mul | "
+              "div+sqrt bound (ns) | C time (ns) | C reaches |",
+              "|---|---|---:|---:|---:|---:|---:|---:|"]
     for r in results:
         m = r["micro"]
-        lines.append(
-            f"| `{r['cflags']}` | {m['divs']:.2f} | {m['sqrts']:.2f} | {m['adds']:.2f} | "
-            f"{r['bound_ns']:.1f} | {r['ns_c']:.1f} | {100 * r['bound_ns'] / r['ns_c']:.0f}% |")
+        for name, bound, t, reach in (
+                ("projection", r["bound_ns"], r["ns_c"], r["reach"]),
+                ("projection_joints", r["bound_j_ns"], r["ns_cj"], r["reach_j"])):
+            lines.append(
+                f"| `{r['cflags']}` | `{name}` | {m['divs']:.2f} | {m['sqrts']:.2f} | "
+                f"{m['adds']:.2f} | {bound:.1f} | {t:.1f} | {100 * reach:.0f}% |")
+    cj = base["counts_j"]
+    lines += ["", f"`projection_joints` (Eq. 15 from ρ, ρ̇, ρ̈ through the DKP): {cj['mul']} "
+              f"multiplications, {cj['add']} additions, {cj['div']} divisions, {cj['sqrt']} "
+              "square roots per evaluation."]
     lines += ["", "The bound is `n_div * t_div + n_sqrt * t_sqrt` with the throughputs of "
               "vectorised division and square root measured by a C microbenchmark compiled "
               "with the same flags in the same run (they share the divider unit); \"reaches\" "

@@ -257,6 +257,24 @@ def test_c_parameter_l_is_used(clib):
 
 
 @needs_cc
+def test_c_other_modes(points):
+    """Another working mode and the other assembly mode, through the Python and C targets."""
+    X = points[0][:, :50]
+    lib = cg.compile_c(["ikp", "dkp", "joint_velocities"], params="fixed", mode="-+-",
+                       assembly=+1)
+    rho = kin.ikp(X, mode="-+-")
+    *got, status = lib.ikp(*X)
+    assert status == 0 and normwise_error(got, rho) <= RTOL
+    rho_p = kin.ikp(X)  # dkp(+1) of the default-mode joints: the other assembly
+    ref = kin.dkp(rho_p, assembly=+1)
+    *got, status = lib.dkp(*rho_p)
+    assert status == 0 and normwise_error(got, ref) <= RTOL
+    Xd = points[1][:, :50]
+    *got, status = lib.joint_velocities(*X, *Xd)
+    assert status == 0 and normwise_error(got, kin.joint_velocities(X, rho, Xd)) <= RTOL
+
+
+@needs_cc
 def test_c_return_codes(clib):
     l = 310.0
     # outside: y^2 + z^2 > l^2 only hurts rho1

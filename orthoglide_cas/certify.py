@@ -92,7 +92,7 @@ _DEGREE = 6
 #: Uniform subintervals of [0, T] to start every subdivision from.
 _ROOTS = 32
 #: Depth to which a piece on which a quantity is undefined (or not resolved) is split.
-_UNDEFINED_DEPTH = 20
+_UNDEFINED_DEPTH = 14
 _AXES = "xyz"
 STATUSES = ("proved", "disproved", "undecided")
 
@@ -373,6 +373,14 @@ class _Node:
                               _Node(path, m, self.b, self.depth + 1))
         return self._children
 
+    def outside(self) -> bool:
+        """True if some radicand is certified negative on all of [a, b]."""
+        for key in ("R1", "R2", "R3"):
+            enc = self.enclosure(key)
+            if enc is not None and enc < 0:
+                return True
+        return False
+
     def value_at_mid(self, key: str):
         form = self.forms.get(key)
         return None if form is None else form[0][0] if form[2] > 0 else None
@@ -470,7 +478,7 @@ def _sign_search(tree: _Tree, key: str, min_width: float, max_depth: int = 48):
         if mid is not None and (mid > 0 or mid < 0):
             points.append((node.mid, 1 if mid > 0 else -1))
         small = node.b - node.a <= min_width or node.depth >= max_depth
-        if enc is None and node.depth >= 12:
+        if enc is None and (node.depth >= 12 or node.outside()):
             small = True
         if small or tree.exhausted:
             leaves.append((node.a, node.b, None if enc is None else 0, math.nan, math.nan))
@@ -729,7 +737,7 @@ def _sqrt_bounds(lo: float, hi: float) -> tuple[float, float]:
 
 def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
                     robot: Orthoglide = ORTHOGLIDE, model=None, scale: float = PAPER_SCALE,
-                    *, _tree=None) -> list[Claim]:
+                    *, path_claims: list[Claim] | None = None, _tree=None) -> list[Claim]:
     """Certified ``max_t |ΔX_i(t)|`` and time averages of ``|ΔX_i|`` (Eq. 15), i = x, y, z.
 
     Parameters
@@ -743,6 +751,10 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
         ``None`` uses the paper's Eq. 13 constants as exact rationals.
     scale : float
         Factor on Eq. 15's output; the default 10³ is the paper's Table 2 convention.
+    path_claims : list of Claim, optional
+        The result of :func:`certify_path` if already computed.  The extrema are only
+        attempted when the workspace and det(A) claims are proved (else Eq. 15 is undefined
+        or unbounded somewhere on [0, T]) and are ``undecided`` otherwise.
 
     Returns
     -------
@@ -761,6 +773,20 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
     if not (isinstance(width, float | int) and 0 < width < 1):
         raise InputError(f"width must be a number in (0, 1), got {width!r}")
     tree = _tree or _Tree(_Path(traj, mode, robot, model, scale))
+    if path_claims is None:
+        path_claims = certify_path(traj, mode, robot, _tree=tree)
+    blocking = [c for c in path_claims if c.claim in ("workspace", "det_A_nonzero")
+                and not c.proved]
+    if blocking:
+        why = "; ".join(f"{c.claim} is {c.status} ({c.detail})" for c in blocking)
+        nan3 = [math.nan] * 3
+        return [Claim(name, statement, "undecided",
+                      f"Eq. 15 is defined and bounded on [0, T] only if the path stays in the "
+                      f"workspace and off det(A) = 0: {why}",
+                      {"lower_mm": nan3, "upper_mm": nan3, "width": width})
+                for name, statement in (
+                    ("max_abs_error", "max over t in [0, T] of |dX_i(t)| (Eq. 15)"),
+                    ("mean_abs_error", "the time average over [0, T] of |dX_i(t)|"))]
     claims = []
     los, his, where, status = [], [], [], "proved"
     problems = []
@@ -1386,7 +1412,8 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode="+++",
     path = _Path(traj, mode, robot, model, scale)
     tree = _Tree(path, max_nodes=max_nodes)
     claims = certify_path(traj, mode, robot, _tree=tree)
-    claims += certify_extrema(traj, width, mode, robot, model, scale, _tree=tree)
+    claims += certify_extrema(traj, width, mode, robot, model, scale, path_claims=claims,
+                              _tree=tree)
     if isinstance(traj, Circle):
         claims += projection_certificates(traj, samples, mode, robot)
     det_a = claims[1]

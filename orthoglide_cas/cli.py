@@ -26,7 +26,8 @@ __all__ = ["main", "build_parser", "number", "EXTENSIONS"]
 #: ``"module:function"`` entries that register further subcommands.
 EXTENSIONS: list[str] = ["orthoglide_cas._cli_design:register",
                          "orthoglide_cas._cli_export:register",
-                         "orthoglide_cas._cli_eliminate:register"]
+                         "orthoglide_cas._cli_eliminate:register",
+                         "orthoglide_cas._cli_certify:register"]
 
 PAPER_CONVENTION_HELP = (
     "Errors are reported in the paper's Table 2 convention: 1e3 x the output of Eq. 15 with the "

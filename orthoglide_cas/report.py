@@ -148,6 +148,7 @@ STAGES: list[str] = ["orthoglide_cas.report:_stage_table2",
                      "orthoglide_cas.plotting:stage_figures",
                      "orthoglide_cas.codegen._stage:stage_codegen",
                      "orthoglide_cas.projections:stage_eliminations",
+                     "orthoglide_cas._certify_stage:stage_certificates",
                      # keep the report.md writer LAST: it assembles what the others wrote
                      "orthoglide_cas._report_md:stage_report_md"]
 

@@ -1,0 +1,130 @@
+"""The ``certify`` subcommand: every claim about a trajectory, proved, disproved or undecided.
+
+Exit status 0 only if every claim was proved, 1 if any was disproved or undecided, 2 on bad
+input (one line on stderr, from :func:`orthoglide_cas.cli.main`).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+from .exceptions import InputError
+
+__all__ = ["register", "run"]
+
+
+def _width(text: str) -> float:
+    import argparse
+
+    from .cli import number
+
+    value = number(text)
+    if not 0 < value < 1:
+        raise argparse.ArgumentTypeError(f"width must be in (0, 1), got {text!r}")
+    return value
+
+
+def _samples(text: str) -> int:
+    import argparse
+
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if value < 2:
+        raise argparse.ArgumentTypeError(f"need at least 2 samples, got {value}")
+    return value
+
+
+def register(subparsers) -> None:
+    """Add ``certify`` to the ``orthoglide-cas`` parser.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.cli import build_parser
+    >>> args = build_parser().parse_args(["certify", "--trajectory", "T2", "--width", "1e-3"])
+    >>> args.trajectory, args.width
+    ('T2', 0.001)
+    """
+    from .cli import PAPER_CONVENTION_HELP, _mode, number
+
+    p = subparsers.add_parser(
+        "certify", help="prove claims about a trajectory with ball arithmetic",
+        description="Certify, with python-flint ball arithmetic, that a circle stays in the "
+        "workspace and away from parallel and serial singularities for ALL t in [0, T], "
+        "bound the maxima and means of the Eq. 15 errors rigorously, and check the numeric "
+        "IKP/DKP and the projections at samples. Each claim is reported as proved, disproved "
+        "or undecided. Exit 0 iff all are proved, 1 otherwise, 2 on bad input. "
+        + PAPER_CONVENTION_HELP)
+    which = p.add_mutually_exclusive_group(required=True)
+    which.add_argument("--trajectory", choices=("T1", "T2", "T3", "T4", "T5"),
+                       help="one of the paper's circles")
+    which.add_argument("--center", nargs=3, type=number, metavar=("CX", "CY", "CZ"),
+                       help="centre of a circle (mm)")
+    p.add_argument("--radius", type=number, default=None, help="mm (default 40)")
+    p.add_argument("--duration", type=number, default=None, help="s (default 1)")
+    p.add_argument("--plane", choices=("xy", "yz", "zx"), default=None,
+                   help="plane of the circle (default xy)")
+    p.add_argument("--width", type=_width, default=1e-6,
+                   help="relative width of the certified maxima and means (default 1e-6)")
+    p.add_argument("--samples", type=_samples, default=101,
+                   help="samples for the point and projection certificates (default 101)")
+    p.add_argument("--mode", type=_mode, default="+++", help="working mode (default +++)")
+    p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    """Handler of ``orthoglide-cas certify``; returns the exit status.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.cli import main
+    >>> main(["certify", "--trajectory", "T3", "--width", "1e-3", "--samples", "3"])
+    ... # doctest: +ELLIPSIS
+    circle T3: 10 claims, all proved (...)
+    [proved] workspace: ...
+    0
+    """
+    from .certify import certify_trajectory
+    from .trajectory import Circle, paper_trajectory
+
+    if args.trajectory:
+        if any(v is not None for v in (args.radius, args.duration, args.plane)):
+            raise InputError("--radius, --duration and --plane go with --center, not with "
+                             "--trajectory")
+        traj = paper_trajectory(args.trajectory)
+    else:
+        traj = Circle(tuple(args.center), 40.0 if args.radius is None else args.radius,
+                      args.plane or "xy", 1.0 if args.duration is None else args.duration)
+    cert = certify_trajectory(traj, width=args.width, mode=args.mode, samples=args.samples)
+    if args.json:
+        print(json.dumps(_jsonable(cert.as_dict()), indent=2))
+        return cert.exit_status
+    counts = {s: sum(c.status == s for c in cert.claims) for s in ("proved", "disproved",
+                                                                  "undecided")}
+    verdict = ("all proved" if cert.all_proved else
+               ", ".join(f"{n} {s}" for s, n in counts.items() if n))
+    print(f"circle {cert.label}: {len(cert.claims)} claims, {verdict} "
+          f"({cert.elapsed_s:.2f} s, width {cert.width:g})")
+    for claim in cert.claims:
+        print(claim.line())
+    return cert.exit_status
+
+
+def _jsonable(obj):
+    """Replace non-finite floats (not valid JSON) by None, recursively.
+
+    Examples
+    --------
+    >>> _jsonable({"a": [1.0, float("inf")]})
+    {'a': [1.0, None]}
+    """
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_jsonable(v) for v in obj]
+    return obj

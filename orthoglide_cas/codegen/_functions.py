@@ -416,16 +416,29 @@ def _lower(spec: FunctionSpec, stages, results) -> Program:
     # A power of a compound base: compute the base once.
     bases: dict[sp.Expr, sp.Symbol] = {}
 
+    def base_of(expr):
+        if expr not in bases:
+            b = sp.Symbol(f"b{len(bases)}", real=True)
+            bases[expr] = b
+            items[b] = Step(b, expr, "base")
+        return bases[expr]
+
     def hoist(e):
         if not isinstance(e, sp.Basic) or e.is_Atom:
             return e
         args = [hoist(a) for a in e.args]
         if e.is_Pow and e.exp.is_Integer and e.exp > 1 and not args[0].is_Atom:
-            if args[0] not in bases:
-                b = sp.Symbol(f"b{len(bases)}", real=True)
-                bases[args[0]] = b
-                items[b] = Step(b, args[0], "base")
-            return bases[args[0]] ** e.exp
+            return base_of(args[0]) ** e.exp
+        if e.is_Mul:
+            # a**2 * b**2 (sympy distributes powers over products) -> (a*b)**2: one squaring
+            by_exp: dict = {}
+            for a in args:
+                if a.is_Pow and a.exp.is_Integer and a.exp > 1:
+                    by_exp.setdefault(int(a.exp), []).append(a)
+            for n, group in sorted(by_exp.items()):
+                if len(group) > 1:
+                    prod = base_of(sp.Mul(*(g.base for g in group)))
+                    args = [a for a in args if a not in group] + [prod ** n]
         return e.func(*args) if args != list(e.args) else e
 
     for sym in list(items):

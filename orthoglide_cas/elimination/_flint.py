@@ -73,51 +73,100 @@ def _triangular(polys, ctx, n_elim):
 
 
 def _norm_data(cons, h, ctx, n_elim):
-    """(N, [coordinates of h' in the basis v^e]) with h h' = N in R, or None if N = 0."""
-    gens = ctx.gens()
+    """(N, [coordinates of h' in the basis v^e]) with h h' = N in R, or None if N = 0.
 
-    def reduce(p):
-        for f in cons:
-            p = divmod(p, f)[1]
-        return p
+    Elements of ``R`` are kept as coordinate dicts ``{e: a_e}`` over the basis ``v^e``,
+    ``e ∈ {0,1}^k``, with ``a_e`` in the kept variables; products use ``v_i² = -b_i v_i - c_i``
+    and the involutions act by ``a v_i ↦ a (-b_i - v_i)``, so no multivariate division is needed.
+    """
+    names = ctx.names()
+    kctx = _ctx(names[n_elim:])
+
+    def split(p):
+        out: dict = {}
+        for mon, c in p.to_dict().items():
+            e = tuple(int(v) for v in mon[:n_elim])
+            out.setdefault(e, {})[tuple(int(v) for v in mon[n_elim:])] = int(c)
+        return out
+
+    bs, cs = [], []
+    for i, f in enumerate(cons):
+        parts = split(f)
+        unit = tuple(1 if j == i else 0 for j in range(n_elim))
+        bs.append(kctx.from_dict(parts.get(unit, {})))
+        cs.append(kctx.from_dict(parts.get((0,) * n_elim, {})))
+    reduced = h
+    for f in cons:
+        reduced = divmod(reduced, f)[1]
+    elem = {e: kctx.from_dict(d) for e, d in split(reduced).items()}
+
+    def add(acc, e, poly):
+        if poly == 0:
+            return
+        if e in acc:
+            acc[e] = acc[e] + poly
+            if acc[e] == 0:
+                del acc[e]
+        else:
+            acc[e] = poly
+
+    def mul(p, q):
+        acc: dict = {}
+        for e1, a in p.items():
+            for e2, b in q.items():
+                terms = [(list(map(sum, zip(e1, e2, strict=True))), a * b)]
+                for i in range(n_elim):
+                    nxt = []
+                    for e, poly in terms:
+                        if e[i] == 2:
+                            e_lin, e_const = list(e), list(e)
+                            e_lin[i], e_const[i] = 1, 0
+                            nxt.append((e_lin, -bs[i] * poly))
+                            nxt.append((e_const, -cs[i] * poly))
+                        else:
+                            nxt.append((e, poly))
+                    terms = nxt
+                for e, poly in terms:
+                    add(acc, tuple(e), poly)
+        return acc
 
     def conj(p, i):
-        f = cons[i]
-        # f = v^2 + b v + c: b is the coefficient of v^1.
-        b = ctx.from_dict({m[:i] + (0,) + m[i + 1:]: c for m, c in f.to_dict().items()
-                           if int(m[i]) == 1})
-        images = list(gens)
-        images[i] = -b - gens[i]
-        return p.compose(*images)
+        acc: dict = {}
+        for e, a in p.items():
+            if e[i]:
+                e0 = e[:i] + (0,) + e[i + 1:]
+                add(acc, e0, -bs[i] * a)
+                add(acc, e, -a)
+            else:
+                add(acc, e, a)
+        return acc
 
-    current, cofactor = h, None
+    current, cofactor = elem, None
     for i in range(n_elim):
         image = conj(current, i)
-        cofactor = image if cofactor is None else reduce(cofactor * image)
-        current = reduce(current * image)
-    norm = current
-    if norm == 0:
+        cofactor = image if cofactor is None else mul(cofactor, image)
+        current = mul(current, image)
+    zero = (0,) * n_elim
+    if set(current) - {zero}:
+        raise AssertionError("the norm must be free of the eliminated variables")
+    norm = current.get(zero)
+    if norm is None or norm == 0:
         return None
-    coords: dict = {}
-    for mon, c in cofactor.to_dict().items():
-        key = tuple(int(e) for e in mon[:n_elim])
-        rest = (0,) * n_elim + tuple(int(e) for e in mon[n_elim:])
-        coords.setdefault(key, {})[rest] = int(c)
-    return norm, [ctx.from_dict(d) for d in coords.values()]
+    return norm, list(cofactor.values()), kctx
 
 
 def _norm_route(cons, h, ctx, n_elim):
+    """The generator N / gcd(N, coordinates of h'), as a polynomial in the kept variables."""
     data = _norm_data(cons, h, ctx, n_elim)
     if data is None:
         return None
-    norm, coords = data
+    norm, coords, _ = data
     g = norm
     for c in coords:
         g = g.gcd(c)
         if g.is_constant():
             break
-    generator = divmod(norm, g)[0] if not g.is_constant() else norm
-    return [generator]
+    return [divmod(norm, g)[0] if not g.is_constant() else norm]
 
 
 def norm_membership(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
@@ -141,12 +190,12 @@ def norm_membership(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
     data = _norm_data(*shape, ctx, n_elim)
     if data is None:
         return None
-    norm, coords = data
+    norm, coords, kctx = data
     # Over ℚ: with N primitive, Gauss's lemma makes divisibility over ℤ the same question.
     norm = norm.primitive()[1]
     out = []
     for cand in candidates:
-        g = ctx.from_dict({(0,) * n_elim + tuple(m): int(c) for m, c in cand.items()})
+        g = kctx.from_dict({tuple(m): int(c) for m, c in cand.items()})
         out.append(all(divmod(g * c, norm)[1] == 0 for c in coords))
     return out
 
@@ -270,7 +319,7 @@ def run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
         if shape is not None:
             result = _norm_route(*shape, ctx, n_elim)
             if result is not None:
-                return normalize_basis(_to_dicts(result, n_elim)), prefix + "norm"
+                return normalize_basis(_to_dicts(result)), prefix + "norm"
         if method == "norm":
             raise ValueError("the norm route needs one monic quadratic per eliminated variable "
                              "and one further polynomial that is not a zero divisor")

@@ -23,11 +23,14 @@ def normalize(poly: dict) -> IntPoly:
     >>> normalize({(1, 0): Fraction(-1, 2), (0, 0): 3})
     {(1, 0): 1, (0, 0): -6}
     """
-    items = {tuple(int(e) for e in m): Fraction(c) for m, c in poly.items() if c != 0}
-    if not items:
+    if all(type(c) is int for c in poly.values()):
+        ints = {tuple(m): c for m, c in poly.items() if c}
+    else:
+        items = {tuple(int(e) for e in m): Fraction(c) for m, c in poly.items() if c != 0}
+        den = math.lcm(*(c.denominator for c in items.values()), 1)
+        ints = {m: int(c * den) for m, c in items.items()}
+    if not ints:
         return {}
-    den = math.lcm(*(c.denominator for c in items.values()))
-    ints = {m: int(c * den) for m, c in items.items()}
     g = math.gcd(*ints.values())
     lead = max(ints)
     sign = -1 if ints[lead] < 0 else 1

@@ -1,0 +1,177 @@
+"""Elimination benchmark: ε(ρ), ξ(X) (l = 310 and symbolic), the DKP basis, det(B) and Υ for
+T1…T5 with every engine present, median of several runs, all in one run.
+
+Times are each engine's compute time (``Elimination.seconds``: python-flint and sympy measured
+around the engine call, conversions included; Singular by its own ``rtimer`` around
+``eliminate`` + reduced ``std``, start-up excluded — its wall time including the process start
+is a separate column).  Ratios are against flint measured in the same run.
+
+    python3 benchmarks/bench_elimination.py [--write] [--repeat N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import statistics
+import time
+from pathlib import Path
+
+import flint
+import sympy as sp
+
+from orthoglide_cas import singularity as sg
+from orthoglide_cas.elimination import available_engines, eliminate, to_int_polys
+from orthoglide_cas.model import RHO_SYMBOLS, X_SYMBOLS, constraints
+from orthoglide_cas.projections import C, S, circle_system
+from orthoglide_cas.trajectory import paper_trajectories
+
+ROOT = Path(__file__).resolve().parents[1]
+HEADING = "## Elimination"
+#: (engine, task) pairs too slow to repeat: run once, or not at all (None).
+SLOW = {("sympy", "ξ(X), l = 310"): 1, ("sympy", "det(B) → ρ, l = 310"): None}
+
+
+def tasks():
+    F310, Fsym = constraints(310), constraints(None)
+    out = [
+        ("ε(ρ), l = 310", [*F310, sg.det_a()], X_SYMBOLS, RHO_SYMBOLS),
+        ("ε(ρ), l symbolic", [*Fsym, sg.det_a()], X_SYMBOLS, RHO_SYMBOLS),
+        ("ξ(X), l = 310", [*F310, sg.det_a()], RHO_SYMBOLS, X_SYMBOLS),
+        ("ξ(X), l symbolic", [*Fsym, sg.det_a()], RHO_SYMBOLS, X_SYMBOLS),
+        ("DKP lex basis, l = 310", F310, [], [*X_SYMBOLS, *RHO_SYMBOLS]),
+        ("det(B) → X, l = 310", [*F310, sg.det_b()], RHO_SYMBOLS, X_SYMBOLS),
+        ("det(B) → ρ, l = 310", [*F310, sg.det_b()], X_SYMBOLS, RHO_SYMBOLS),
+    ]
+    for name, circle in paper_trajectories().items():
+        system = circle_system(circle, 310)
+        out.append((f"Υ{name[1]}(ρ, c, s)", system, X_SYMBOLS, [*RHO_SYMBOLS, C, S]))
+        out.append((f"{name} joint-space curve", system, [*X_SYMBOLS, C, S], RHO_SYMBOLS))
+    return out
+
+
+def measure(engine, polys, elim, keep, repeat):
+    secs, walls, result = [], [], None
+    for _ in range(repeat):
+        start = time.perf_counter()
+        result = eliminate(polys, elim, keep, engine=engine)
+        walls.append(time.perf_counter() - start)
+        secs.append(result.seconds)
+    return statistics.median(secs), statistics.median(walls), result
+
+
+def resultant_chain_xi(repeat):
+    names = ("rho1", "rho2", "rho3", "x", "y", "z")
+    ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
+    f = [ctx.from_dict(p) for p in to_int_polys([*constraints(310), sg.det_a()],
+                                                (*RHO_SYMBOLS, *X_SYMBOLS))]
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        r = f[3]
+        for i in range(3):
+            r = r.resultant(f[i], names[i])
+        times.append(time.perf_counter() - start)
+    return statistics.median(times), int(r.total_degree())
+
+
+def fmt(seconds):
+    if seconds is None:
+        return "—"
+    return f"{seconds * 1e3:.2f} ms" if seconds < 1 else f"{seconds:.2f} s"
+
+
+def main(repeat: int = 5) -> str:
+    engines = available_engines()
+    rows = []
+    for label, polys, elim, keep in tasks():
+        row = {"task": label}
+        ref = None
+        for engine in engines:
+            n = SLOW.get((engine, label), repeat)
+            if n is None:
+                row[engine] = None
+                continue
+            secs, wall, res = measure(engine, polys, elim, keep, n)
+            row[engine] = secs
+            row[f"{engine}_wall"] = wall
+            row[f"{engine}_method"] = res.method
+            row[f"{engine}_runs"] = n
+            if ref is None:
+                ref = res.int_polys
+            elif res.int_polys != ref:
+                raise SystemExit(f"engines disagree on {label}: {engine}")
+            if engine == "flint":
+                row["degree"] = ", ".join(str(max(sum(m) for m in p)) for p in res.int_polys)
+        rows.append(row)
+        print(label, {k: v for k, v in row.items() if k in engines})
+    chain, chain_deg = resultant_chain_xi(repeat)
+
+    head = ["task", "flint", "sympy", "sympy / flint"]
+    if "singular" in engines:
+        head += ["Singular (rtimer)", "Singular / flint", "Singular wall incl. start-up"]
+    head += ["flint route", "degrees"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        f = r["flint"]
+        cells = [r["task"], fmt(f), fmt(r.get("sympy")),
+                 (f"{r['sympy'] / f:,.0f}×" if r.get("sympy") else "not run (> 30 s)")]
+        if "singular" in engines:
+            cells += [fmt(r["singular"]), f"{r['singular'] / f:.2f}×",
+                      fmt(r.get("singular_wall"))]
+        method = r["flint_method"].replace("flint ", "").replace(
+            " (homogenised buchberger_naive, lex)", " (homogenised)")
+        cells += [method, r.get("degree", "")]
+        if r.get("sympy_runs") == 1:
+            cells[2] += " (1 run)"
+        lines.append("| " + " | ".join(cells) + " |")
+    load = os.getloadavg()[0]
+    text = "\n".join([
+        f"Measured by `python3 benchmarks/bench_elimination.py --write` "
+        f"({time.strftime('%Y-%m-%d')}, median of {repeat} runs unless marked, Python "
+        f"{platform.python_version()}, python-flint {flint.__version__}, sympy {sp.__version__}"
+        + (f", Singular {_singular_version()}" if "singular" in engines else "")
+        + f"; load average {load:.1f} on 2 cores shared with other work). "
+        "Every engine's basis is checked equal to flint's in the same run.",
+        "",
+        *lines,
+        "",
+        f"Reference: the resultant chain Res_ρ3(Res_ρ2(Res_ρ1(det A, F1), F2), F3) takes "
+        f"{fmt(chain)} for ξ(X) at l = 310 but gives a degree-{chain_deg} strict multiple "
+        "(the sphere factor to the 5th power instead of the 2nd); the flint engine's norm route "
+        "gets the generator itself from the same products by one gcd "
+        "(see docs/eliminations.md).",
+        "",
+    ])
+    return text
+
+
+def _singular_version():
+    from orthoglide_cas.elimination._singular import version
+
+    return version()
+
+
+def write_section(body: str) -> None:
+    path = ROOT / "docs" / "benchmarks.md"
+    text = path.read_text()
+    start = text.find(HEADING + "\n")
+    if start < 0:
+        text = text.rstrip("\n") + f"\n\n{HEADING}\n\n{body}"
+    else:
+        nxt = text.find("\n## ", start + len(HEADING))
+        end = len(text) if nxt < 0 else nxt + 1
+        text = text[:start] + f"{HEADING}\n\n{body}\n" + text[end:]
+    path.write_text(text)
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--write", action="store_true", help="update docs/benchmarks.md")
+    parser.add_argument("--repeat", type=int, default=5)
+    args = parser.parse_args()
+    body = main(args.repeat)
+    print(body)
+    if args.write:
+        write_section(body)

@@ -223,6 +223,25 @@ def test_c_compiles_warning_free(params, tmp_path):
 
 
 @needs_cc
+@pytest.mark.skipif(shutil.which("c++") is None, reason="no C++ compiler")
+def test_c_header_links_from_cpp(tmp_path):
+    """The header is usable from C++ (extern "C", __restrict) and links with the C object."""
+    for name, text in cg.generate("c", ["ikp"], params="fixed").items():
+        (tmp_path / name).write_text(text)
+    (tmp_path / "main.cpp").write_text(
+        '#include "orthoglide.h"\n#include <cstdio>\nint main() { double r[3];\n'
+        "  int s = orthoglide_ikp(0.0, 0.0, 0.0, r, r + 1, r + 2);\n"
+        '  std::printf("%d %.1f\\n", s, r[0]); return 0; }\n')
+    cc, cxx = cg.c_compiler(), shutil.which("c++")
+    subprocess.run([cc, *cg.STRICT_CFLAGS, "-c", "orthoglide.c", "-o", "o.o"], cwd=tmp_path,
+                   check=True)
+    subprocess.run([cxx, "-Wall", "-Wextra", "-Werror", "main.cpp", "o.o", "-lm", "-o", "m"],
+                   cwd=tmp_path, check=True)
+    out = subprocess.run([str(tmp_path / "m")], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["0", "310.0"]
+
+
+@needs_cc
 @pytest.mark.parametrize("name", cg.FUNCTION_NAMES)
 def test_c_batch_matches_library(clib, clib_fixed, points, name):
     ins, ref = reference(name, *points)

@@ -41,7 +41,6 @@ import heapq
 import math
 import time
 from dataclasses import dataclass, field
-from fractions import Fraction
 from functools import lru_cache
 
 import numpy as np
@@ -52,7 +51,6 @@ from ._arb import (
     bounds,
     coef,
     eval_terms,
-    flint_terms,
     hull,
     lower,
     series_cap,
@@ -1064,35 +1062,26 @@ def certify_dkp(rho, X=None, assembly: int = kin.DEFAULT_ASSEMBLY,
 # --------------------------------------------------------------------------------------
 
 def _cs_symbols():
-    import sympy as sp
+    from .projections import C as cos_symbol
+    from .projections import S as sin_symbol
 
-    return sp.symbols("c s", real=True)
+    return cos_symbol, sin_symbol
 
 
 @lru_cache(maxsize=32)
-def _upsilon(center: tuple, radius, plane: str, l):
-    import sympy as sp
+def _upsilon(center: tuple, radius, plane: str, duration, l):
+    from .projections import trajectory
 
-    from .model import X_SYMBOLS, constraints
-
-    c, s = _cs_symbols()
-    i, j, k = _PLANES[plane]
-    cx = [sp.Rational(Fraction(v)) if isinstance(v, float) else sp.nsimplify(v) for v in center]
-    r = sp.Rational(Fraction(radius)) if isinstance(radius, float) else sp.nsimplify(radius)
-    tau = [None, None, None]
-    tau[i], tau[j], tau[k] = cx[i] + r * s, cx[j] + r * c, cx[k]
-    psi = [X_SYMBOLS[m] - tau[m] for m in range(3)] + constraints(l) + [c**2 + s**2 - 1]
-    basis = sp.groebner(psi, *X_SYMBOLS, *RHO_SYMBOLS, c, s, order="lex")
-    keep = [g for g in basis.exprs if not (g.free_symbols & set(X_SYMBOLS))]
-    return tuple(keep)
+    circle = Circle(center, radius, plane, duration)
+    return trajectory(circle, l=l, parts=("upsilon",), samples=0).parts["upsilon"]
 
 
 def upsilon_polynomials(circle: Circle, robot: Orthoglide = ORTHOGLIDE):
     """Υ: generators of the joint-space image of a circle, by Gröbner elimination.
 
     The system Ψ = [X - τ(c, s), F(ρ, X), c² + s² - 1] (the paper's Eq. 10 with
-    ``c = cos θ, s = sin θ``) is reduced to a lex basis with x > y > z > ρ > c > s; the
-    elements free of x, y, z generate the elimination ideal (Eq. 11).
+    ``c = cos θ, s = sin θ``) is reduced by the shared elimination engine
+    (:func:`orthoglide_cas.projections.trajectory`), x, y, z eliminated (Eq. 11).
 
     Examples
     --------
@@ -1102,16 +1091,27 @@ def upsilon_polynomials(circle: Circle, robot: Orthoglide = ORTHOGLIDE):
     """
     if not isinstance(circle, Circle):
         raise InputError("Υ is derived for circles only")
-    return _upsilon(tuple(circle.center), circle.radius, circle.plane, robot.l)
+    el = _upsilon(tuple(circle.center), circle.radius, circle.plane, circle.duration, robot.l)
+    return el.generators
+
+
+def _upsilon_terms(circle: Circle, robot: Orthoglide):
+    el = _upsilon(tuple(circle.center), circle.radius, circle.plane, circle.duration, robot.l)
+    c, s = _cs_symbols()
+    order = [el.variables.index(v) for v in (*RHO_SYMBOLS, c, s)]
+    return [[(tuple(exps[k] for k in order), to_arb(int(coeff))) for exps, coeff in p.items()]
+            for p in el.int_polys]
 
 
 @lru_cache(maxsize=8)
 def epsilon_polynomial(l=310):
     """ε(ρ) = Q - 4 l² M, the joint-space image of the parallel singularities.
 
-    It is ``-E(ρ)`` with E the radicand of the derived direct kinematics
-    (:func:`orthoglide_cas.expressions.dkp_radicand`), so ``det(A)² = -16 ε`` on the
-    variety.  The paper's Eq. 5 prints ``-16 M`` where ``-4 l² M = -384400 M`` belongs.
+    The generator of ``⟨F, det A⟩ ∩ ℚ[ρ]`` from the shared elimination engine
+    (:func:`orthoglide_cas.singularity.epsilon`).  It is ``-E(ρ)`` with E the radicand of
+    the derived direct kinematics, so ``det(A)² = -16 ε`` on the variety, and ε < 0 at
+    regular configurations.  The paper's Eq. 5 prints ``-16 M`` where ``-4 l² M = -384400 M``
+    belongs.
 
     Examples
     --------
@@ -1122,9 +1122,12 @@ def epsilon_polynomial(l=310):
     """
     import sympy as sp
 
-    from .expressions import dkp_radicand
+    from .singularity import epsilon
 
-    return sp.expand(-dkp_radicand(l))
+    (g,) = epsilon(l).generators
+    r1, r2, _ = RHO_SYMBOLS
+    lead = sp.Poly(g, *RHO_SYMBOLS).coeff_monomial(r1**4 * r2**2)
+    return sp.expand(g / lead)
 
 
 @lru_cache(maxsize=8)
@@ -1133,40 +1136,37 @@ def _epsilon_terms(l):
 
 
 @lru_cache(maxsize=1)
+def _xi_elimination():
+    from .singularity import xi
+
+    return xi(None)
+
+
 def xi_polynomial():
     """ξ(X, l): the Cartesian image of the parallel singularities of all 8 working modes.
 
-    Computed here by the resultant chain ``Res_ρ1(Res_ρ2(Res_ρ3(det A, F3), F2), F1)`` (a
-    product of det(A) over the eight IKP branches) in python-flint, made square-free: the
-    factors are a degree-14 surface and the sphere ``x² + y² + z² = l²`` (where the mode whose
-    ρ vanish has three equal legs); degree 16 in all.  Variables ``x, y, z, l``.
+    The generator of ``⟨F, det A⟩ ∩ ℚ[X, l]`` from the shared elimination engine
+    (:func:`orthoglide_cas.singularity.xi`): degree 18 (the paper's degree), a degree-14
+    surface times the square of the sphere ``x² + y² + z² = l²`` (on which the working mode
+    whose ρ vanish has three equal legs).  Variables ``x, y, z, l``.
 
     Examples
     --------
-    >>> xi = xi_polynomial()
-    >>> xi.total_degree(), xi.context().names()
-    (16, ('x', 'y', 'z', 'l'))
+    >>> import sympy as sp
+    >>> sp.Poly(xi_polynomial()).total_degree()
+    18
     """
-    import flint
-
-    from .model import flint_constraints
-
-    polys, ctx = flint_constraints(None)
-    x, y, z, r1, r2, r3, length = ctx.gens()
-    det = -r1 * r2 * r3 + r1 * r2 * z + r1 * r3 * y + r2 * r3 * x
-    res = det.resultant(polys[2], "rho3").resultant(polys[1], "rho2").resultant(polys[0], "rho1")
-    _, factors = res.factor()
-    out_ctx = flint.fmpz_mpoly_ctx.get(("x", "y", "z", "l"), "lex")
-    product = out_ctx.from_dict({(0, 0, 0, 0): 1})
-    for f, _mult in factors:
-        d = f.to_dict()
-        product *= out_ctx.from_dict({(e[0], e[1], e[2], e[6]): c for e, c in d.items()})
-    return product
+    (g,) = _xi_elimination().generators
+    return g
 
 
 @lru_cache(maxsize=1)
 def _xi_terms():
-    return flint_terms(xi_polynomial())
+    el = _xi_elimination()
+    names = [str(v) for v in el.variables]
+    order = [names.index(v) for v in ("x", "y", "z", "l")]
+    (poly,) = el.int_polys
+    return [(tuple(exps[k] for k in order), to_arb(int(coeff))) for exps, coeff in poly.items()]
 
 
 def _epsilon_at(rho_balls, l):
@@ -1238,8 +1238,7 @@ def projection_certificates(traj, samples: int = 101, mode="+++",
             boxes.append(None)
     # Υ
     if isinstance(traj, Circle):
-        c, s = _cs_symbols()
-        terms = [sympy_terms(g, (*RHO_SYMBOLS, c, s)) for g in upsilon_polynomials(traj, robot)]
+        terms = _upsilon_terms(traj, robot)
         status = []
         for n in range(samples):
             if boxes[n] is None:

@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 
 from orthoglide_cas import certify as C
 from orthoglide_cas import kinematics as kin
-from orthoglide_cas._arb import eval_terms, flint_terms, hull, ipow, to_arb
+from orthoglide_cas._arb import eval_terms, flint_terms, hull, ipow, sympy_terms, to_arb
 from orthoglide_cas.cli import main
 from orthoglide_cas.errors import PAPER_MODEL, project_rss
 from orthoglide_cas.model import RHO_SYMBOLS, L
@@ -379,8 +379,6 @@ def test_projection_certificates_along_T1_and_a_perturbed_upsilon():
     X = traj.position([t])
     rho = kin.ikp(X)[:, 0] + 1e-6
     cs, sn = path.angle(arb(t))
-    from orthoglide_cas._arb import sympy_terms
-
     values = [eval_terms(sympy_terms(g, (*RHO_SYMBOLS, c, s)), [arb(v) for v in rho] + [cs, sn])
               for g in polys if g.free_symbols & set(RHO_SYMBOLS)]
     assert not all(v.contains(0) for v in values)
@@ -410,20 +408,36 @@ def test_epsilon_is_Q_minus_4l2M_not_the_printed_minus_16():
     assert sp.expand(C.epsilon_polynomial(310) - (Q - 16 * M)) != 0
 
 
+def _xi_ball(X):
+    from orthoglide_cas.certify import _xi_terms
+
+    return eval_terms(_xi_terms(), [to_arb(float(v)) for v in X] + [arb(310)])
+
+
 def test_xi_is_the_product_of_det_A_over_the_eight_working_modes():
-    xi = C.xi_polynomial()
+    # independent derivation: the resultant chain Res_rho1(Res_rho2(Res_rho3(det A, F3), F2), F1)
+    # in python-flint is the product of det(A) over the 8 IKP branches; it factors as the
+    # degree-14 surface times the sphere to the 5th power, the shared xi as P14 * sphere^2
+    from orthoglide_cas.model import flint_constraints
+
+    polys, ctx = flint_constraints(310)
+    x, y, z, r1, r2, r3 = ctx.gens()
+    det = -r1 * r2 * r3 + r1 * r2 * z + r1 * r3 * y + r2 * r3 * x
+    res = det.resultant(polys[2], "rho3").resultant(polys[1], "rho2").resultant(polys[0], "rho1")
+    _, factors = res.factor()
+    assert sorted((int(f.total_degree()), m) for f, m in factors) == [(2, 5), (14, 1)]
     rng = np.random.default_rng(4)
     ratios = []
     for _ in range(5):
         X = rng.uniform(-100, 100, 3)
         prod = np.prod([kin.det_a(X, kin.ikp(X, m)) / 8 for m in kin.WORKING_MODES])
         sphere = float(X @ X) - 310.0**2
-        value = float(eval_terms(flint_terms(xi), [to_arb(float(v)) for v in X]
-                                 + [arb(310)]).mid())
-        ratios.append(prod / (value * sphere**4))
+        ratios.append(prod / (float(_xi_ball(X).mid()) * sphere**3))
     assert np.allclose(ratios, ratios[0], rtol=1e-8)
-    # and it vanishes on the sphere |X| = l
-    assert eval_terms(flint_terms(xi), [arb(310), arb(0), arb(0), arb(310)]).contains(0)
+    assert sp.Poly(C.xi_polynomial()).total_degree() == 18
+    # it vanishes on the sphere |X| = l, and not at the home pose
+    assert _xi_ball([310.0, 0.0, 0.0]).contains(0)
+    assert not _xi_ball([0.0, 0.0, 0.0]).contains(0)
 
 
 def test_epsilon_and_xi_enclose_zero_at_the_certified_singular_configuration():

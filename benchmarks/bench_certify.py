@@ -1,0 +1,114 @@
+"""Certification benchmark: time to certify T1…T5 (all claims) and point certificates per second.
+
+Prints a table and, with ``--write``, replaces the "Certification" section of
+docs/benchmarks.md.  Baselines measured in the same run: the uncertified numeric Table 2
+computation (``trajectory_errors(joint_motion(traj, 2001))``) and the numeric IKP/DKP on the
+same sample arrays.
+
+    python3 benchmarks/bench_certify.py [--write] [--repeat N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+from orthoglide_cas import certify as C
+from orthoglide_cas import kinematics as kin
+from orthoglide_cas.errors import trajectory_errors
+from orthoglide_cas.trajectory import joint_motion, paper_trajectories
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def median_time(fn, repeat=3):
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def split_times(traj, width):
+    """(path, extrema, projection) seconds and subintervals for one fresh certification."""
+    start = time.perf_counter()
+    tree = C._Tree(C._Path(traj))
+    path = C.certify_path(traj, _tree=tree)
+    t1 = time.perf_counter()
+    extrema = C.certify_extrema(traj, width, path_claims=path, _tree=tree)
+    t2 = time.perf_counter()
+    proj = C.projection_certificates(traj, 101)
+    t3 = time.perf_counter()
+    ok = all(c.proved for c in path + extrema + proj)
+    return t1 - start, t2 - t1, t3 - t2, tree.count, ok
+
+
+def main(repeat: int = 3) -> str:
+    trajs = paper_trajectories()
+    C.certify_trajectory(trajs["T3"], width=1e-3, samples=5)  # warm-up: one-time sympy setup
+    lines = [
+        "| trajectory | all claims, width 1e-6 (s) | path (s) | extrema + means (s) | "
+        "projections, 101 samples (s) | subintervals | all proved | numeric Table 2 row (s) "
+        "| ratio | all claims, width 1e-4 (s) |",
+        "|---|---:|---:|---:|---:|---:|:---:|---:|---:|---:|",
+    ]
+    totals = []
+    for name, traj in trajs.items():
+        full = median_time(lambda t=traj: C.certify_trajectory(t, width=1e-6), repeat)
+        coarse = median_time(lambda t=traj: C.certify_trajectory(t, width=1e-4), repeat)
+        numeric = median_time(lambda t=traj: trajectory_errors(joint_motion(t, 2001)), repeat)
+        p, e, q, count, ok = split_times(traj, 1e-6)
+        totals.append(full)
+        lines.append(f"| {name} | {full:.2f} | {p:.3f} | {e:.2f} | {q:.2f} | {count} | "
+                     f"{'yes' if ok else 'NO'} | {numeric:.4f} | {full / numeric:.0f}x | "
+                     f"{coarse:.2f} |")
+    lines.append(f"| **total** | **{sum(totals):.2f}** | | | | | | | | |")
+    # point certificates per second
+    rng = np.random.default_rng(0)
+    X = rng.uniform(-150, 150, (3, 2000))
+    rho = kin.ikp(X)
+    Xf = kin.dkp(rho)
+    rows = []
+    for label, cert, num in (
+        ("IKP (Krawczyk, 1-D per joint)", lambda: C.certify_ikp(X, rho),
+         lambda: kin.ikp(X)),
+        ("DKP (Krawczyk, 3-D)", lambda: C.certify_dkp(rho, Xf), lambda: kin.dkp(rho)),
+    ):
+        tc = median_time(cert, repeat)
+        tn = median_time(num, repeat)
+        proved = int(np.sum(cert().proved))
+        rows.append(f"| {label} | {X.shape[1] / tc:,.0f} | {proved}/{X.shape[1]} | "
+                    f"{X.shape[1] / tn:,.0f} | {tc / tn:,.0f}x |")
+    lines += ["", "| point certificates | per second | proved | numeric per second | ratio |",
+              "|---|---:|---:|---:|---:|", *rows]
+    return "\n".join(lines)
+
+
+def write_section(table: str, heading: str = "## Certification"):
+    path = ROOT / "docs" / "benchmarks.md"
+    text = path.read_text()
+    start = text.index(heading)
+    nxt = text.find("\n## ", start + len(heading))
+    body = (f"{heading}\n\nMeasured by `python3 benchmarks/bench_certify.py --write` (median of "
+            f"3 runs, {time.strftime('%Y-%m-%d')}, 2 shared cores; one warm-up certification "
+            "first, so the one-time sympy set-up of the DKP and Υ is not counted). 'ratio' is "
+            "against the uncertified numeric computation measured in the same run.\n\n"
+            f"{table}\n")
+    text = text[:start] + body + ("" if nxt < 0 else text[nxt:])
+    path.write_text(text)
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--write", action="store_true", help="update docs/benchmarks.md")
+    parser.add_argument("--repeat", type=int, default=3)
+    args = parser.parse_args()
+    table = main(args.repeat)
+    print(table)
+    if args.write:
+        write_section(table)

@@ -1,6 +1,7 @@
 """Time the figures stage of ``reproduce``: each figure built and saved, against baselines.
 
-Baselines measured in the same run:
+Baselines measured in the same run (in interleaved rounds; the ratio is the median of the
+per-round ratios):
 
 * Figs. 6 and 8 (15 panels each) with matplotlib's constrained layout — the package places
   those grids with ``subplots_adjust`` instead;
@@ -67,10 +68,16 @@ def main(argv=None) -> int:
 
         for label, plot in (("Fig. 6 (5 x 3 panels)", P.plot_joint_motion),
                             ("Fig. 8 (5 x 3 panels)", P.plot_joint_errors)):
-            base = median_time(grid(plot, True), n)
-            ours = median_time(grid(plot, False), n)
-            rows.append((f"{label}, constrained layout (baseline)", base, 1.0))
-            rows.append((f"{label}, subplots_adjust (package)", ours, base / ours))
+            # interleaved rounds: the machine is shared, so each ratio compares neighbours
+            base_t, ours_t = [], []
+            for _ in range(n):
+                base_t.append(median_time(grid(plot, True), 1))
+                ours_t.append(median_time(grid(plot, False), 1))
+            ratio = statistics.median(b / o for b, o in zip(base_t, ours_t, strict=True))
+            rows.append((f"{label}, constrained layout (baseline)", statistics.median(base_t),
+                         1.0))
+            rows.append((f"{label}, subplots_adjust (package)", statistics.median(ours_t),
+                         ratio))
         base = median_time(lambda: P.singular_slices(None), n)
         rows.append(("Fig. 3 slices: numeric det A(X, IKP(X)), 3 x 13 slices, 161²", base, 1.0))
         if xi is not None:

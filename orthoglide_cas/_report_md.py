@@ -85,28 +85,38 @@ def _table2_verdict(context: dict) -> str | None:
             "trajectory-axis pairs) are reproduced within the paper's printed rounding.")
 
 
+def _collect_claims(data, name: str = "") -> list[dict]:
+    """Every claim in a certificates document: lists under a ``claims`` key, at any depth."""
+    found: list[dict] = []
+    if isinstance(data, dict):
+        label = str(data.get("trajectory", name))
+        if isinstance(data.get("claims"), list):
+            found += [{"trajectory": label, **c} for c in data["claims"] if isinstance(c, dict)]
+        for key, value in data.items():
+            if key != "claims" and isinstance(value, dict | list):
+                found += _collect_claims(value, str(key))
+    elif isinstance(data, list):
+        for item in data:
+            if isinstance(item, dict) and "claim" in item and "status" in item:
+                found.append({"trajectory": name, **item})
+            else:
+                found += _collect_claims(item, name)
+    return found
+
+
 def _certificates_section(path: Path) -> list[str]:
     try:
         data = json.loads(path.read_text())
     except (OSError, ValueError) as exc:
         return [f"`certificates.json` could not be read: {exc}", ""]
     lines = []
-    claims = []
     if isinstance(data, dict):
-        if isinstance(data.get("claims"), list):
-            claims = data["claims"]
-        for key in ("note", "width", "method"):
+        for key in ("all_proved", "width", "convention", "note", "method"):
             if key in data and not isinstance(data[key], dict | list):
                 lines.append(f"- {key}: {data[key]}")
-        if not claims:
-            for name, value in data.items():
-                if isinstance(value, dict) and isinstance(value.get("claims"), list):
-                    claims += [{"trajectory": name, **c} for c in value["claims"]
-                               if isinstance(c, dict)]
-    elif isinstance(data, list):
-        claims = [c for c in data if isinstance(c, dict)]
     if lines:
         lines.append("")
+    claims = _collect_claims(data)
     if claims:
         counts: dict[str, int] = {}
         for c in claims:
@@ -114,12 +124,12 @@ def _certificates_section(path: Path) -> list[str]:
         lines += [", ".join(f"{n} {s}" for s, n in sorted(counts.items())) + " claims.", ""]
         lines += ["| trajectory | claim | status | detail |", "|---|---|---|---|"]
         for c in claims:
-            detail = []
-            for key in ("lower_mm", "upper_mm", "interval", "t_range"):
-                if key in c:
-                    detail.append(f"{key} = {_short(c[key])}")
+            detail = c.get("detail")
+            if not detail:
+                detail = "; ".join(f"{key} = {_short(c[key])}" for key in
+                                   ("lower_mm", "upper_mm", "interval", "t_range") if key in c)
             lines.append(f"| {c.get('trajectory', '')} | {_cell(c.get('claim', ''))} | "
-                         f"{c.get('status', '')} | {_cell('; '.join(detail))} |")
+                         f"{c.get('status', '')} | {_cell(detail)} |")
         lines.append("")
     else:
         lines += ["```json", json.dumps(data, indent=2)[:4000], "```", ""]

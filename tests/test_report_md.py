@@ -105,3 +105,23 @@ def test_report_md_is_last_and_lists_every_stage_file(tmp_path):
     assert rep["files"][-2:] == ["report.md", "report.json"]
     text = (tmp_path / "report.md").read_text()
     assert "| T5 | z |" in text and "- `table2.csv`" in text
+
+
+def test_nested_certificates_with_details(tmp_path):
+    doc = {"all_proved": False, "width": 1e-4, "note": "coarse width in reproduce",
+           "trajectories": {
+               "T1": {"trajectory": "T1", "claims": [
+                   {"claim": "workspace", "status": "proved", "detail": "min radicand >= 6e4"},
+                   {"claim": "max_abs_error", "status": "proved", "lower_mm": [1.6, 1.8, 1.0],
+                    "upper_mm": [1.7, 1.9, 1.1]}]},
+               "T5": {"claims": [{"claim": "det_A_nonzero", "status": "disproved",
+                                  "detail": "sign change on t in [0.37, 0.38] s"}]}}}
+    (tmp_path / "certificates.json").write_text(json.dumps(doc))
+    stage_report_md(tmp_path, {"summary": []})
+    text = (tmp_path / "report.md").read_text()
+    assert "- all_proved: False" in text and "- note: coarse width in reproduce" in text
+    assert "1 disproved, 2 proved claims." in text
+    assert "| T1 | workspace | proved | min radicand >= 6e4 |" in text
+    assert ("| T1 | max_abs_error | proved | lower_mm = [1.6, 1.8, 1]; "
+            "upper_mm = [1.7, 1.9, 1.1] |") in text
+    assert "| T5 | det_A_nonzero | disproved | sign change on t in [0.37, 0.38] s |" in text

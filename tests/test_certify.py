@@ -443,6 +443,12 @@ def test_xi_is_the_product_of_det_A_over_the_eight_working_modes():
 def test_epsilon_and_xi_enclose_zero_at_the_certified_singular_configuration():
     sing = C.locate_parallel_singularity(CROSSING)
     assert sing["epsilon_encloses_zero"] and sing["xi_encloses_zero"]
+    # the paper's printed Eq. 5 (-16 M instead of -4 l^2 M) does not vanish there
+    r1, r2, r3 = RHO_SYMBOLS
+    M = r1**2 * r2**2 + r1**2 * r3**2 + r2**2 * r3**2
+    printed = sp.expand(C.epsilon_polynomial(None) + 4 * L**2 * M - 16 * M)
+    rho = [hull(lo, hi) for lo, hi in sing["rho"]]
+    assert not eval_terms(sympy_terms(printed, RHO_SYMBOLS), rho).contains(0)
     t1, t2 = sing["t_range"]
     assert t2 - t1 < 1e-9
     # and exclude it a little way off, where det(A) is certified nonzero

@@ -126,6 +126,15 @@ def main(repeat: int = 5) -> str:
         if r.get("sympy_runs") == 1:
             cells[2] += " (1 run)"
         lines.append("| " + " | ".join(cells) + " |")
+    by = {r["task"]: r for r in rows}
+    verdict = []
+    for task in ("ξ(X), l = 310", "ξ(X), l symbolic"):
+        r = by[task]
+        part = f"{task}: flint {r['sympy'] / r['flint']:,.0f}× faster than sympy (target ≥ 100×)"
+        if r.get("singular"):
+            part += (f"; Singular takes {r['singular'] / r['flint']:.2f}× as long as flint "
+                     "(target ≥ 1)")
+        verdict.append(part)
     load = os.getloadavg()[0]
     text = "\n".join([
         f"Measured by `python3 benchmarks/bench_elimination.py --write` "
@@ -142,6 +151,14 @@ def main(repeat: int = 5) -> str:
         "(the sphere factor to the 5th power instead of the 2nd); the flint engine's norm route "
         "gets the generator itself from the same products by one gcd "
         "(see docs/eliminations.md).",
+        "",
+        "Targets: " + "; ".join(verdict) + ".",
+        "",
+        "Bottleneck elsewhere: python-flint 0.9 offers only `buchberger_naive` (no F4, no block "
+        "elimination orders), so where the norm route does not apply (X eliminated: ε, the DKP "
+        "basis, det(B) → ρ, the joint-space curves) Singular's `std` is 3–300× faster; "
+        "det(B) → ρ is the worst case (seconds against milliseconds). Singular's start-up "
+        "(~15–30 ms per process) makes it slower than flint in wall time for every small task.",
         "",
     ])
     return text

@@ -131,130 +131,129 @@ def library_path(X, Xd, Xdd):
     return project_rss(kin.dx_drho(X, rho, check=False), PAPER_MODEL(rhod, rhodd))
 
 
-def run(repeats: int, n_c: int, n_np: int, cflags) -> dict:
+def run(repeats: int, n_c: int, n_np: int, flag_sets) -> dict:
+    """Every variant once per round, ``repeats`` rounds (all variants see the same load)."""
     spec = cg.function_spec("projection", params="fixed")
     counts = cg.operation_counts(cg.program("projection", "fixed"))
     counts_j = cg.operation_counts(cg.program("projection_joints", "fixed"))
-    lib = cg.compile_c(["projection", "projection_joints"], params="fixed", cflags=tuple(cflags))
     lam = sp.lambdify(spec.inputs, list(spec.composed()), modules="numpy", cse=True)
+    dp = ctypes.POINTER(ctypes.c_double)
 
     Xc, Xdc, Xddc = points(n_c)
-    ins_c = [np.ascontiguousarray(r) for r in np.vstack([Xc, Xdc, Xddc])]
-    outs_c = [np.empty(n_c) for _ in range(3)]
-    dp = ctypes.POINTER(ctypes.c_double)
-    ptrs = [a.ctypes.data_as(dp) for a in ins_c + outs_c]
-    batch = lib.projection._batch
-
-    def c_call():
-        batch(n_c, *ptrs)
-
     rho_c = kin.ikp(Xc)
     rhod_c = kin.joint_velocities(Xc, rho_c, Xdc)
     rhodd_c = kin.joint_accelerations(Xc, rho_c, Xdc, rhod_c, Xddc)
+    ins = [np.ascontiguousarray(r) for r in np.vstack([Xc, Xdc, Xddc])]
     ins_j = [np.ascontiguousarray(r) for r in np.vstack([rho_c, rhod_c, rhodd_c])]
-    ptrs_j = [a.ctypes.data_as(dp) for a in ins_j + outs_c]
-    batch_j = lib.projection_joints._batch
-
-    def c_call_joints():
-        batch_j(n_c, *ptrs_j)
+    outs = [np.empty(n_c) for _ in range(3)]
+    ptrs = [a.ctypes.data_as(dp) for a in ins + outs]
+    ptrs_j = [a.ctypes.data_as(dp) for a in ins_j + outs]
 
     X, Xd, Xdd = points(n_np)
     rows = list(np.vstack([X, Xd, Xdd]))
-    # the three agree (a benchmark of wrong code is worthless); random points of the cube
+    # the variants agree (a benchmark of wrong code is worthless); random points of the cube
     # come close to singularities, so the agreement is reported as a median and a maximum
     ref = library_path(X, Xd, Xdd)
-    *got, status = lib.projection(*rows)
-    assert status == 0
-    err_c = np.max(np.abs(np.vstack(got) - ref), axis=0) / ref.max(axis=0)
     err_lam = np.max(np.abs(np.vstack(lam(*rows)) - ref), axis=0) / ref.max(axis=0)
-    assert np.median(err_c) < 1e-14 and np.median(err_lam) < 1e-14
-
-    # Rounds: every variant once per round, so that all see the same machine load; the
-    # ratios are taken within a round, then the medians over the rounds are reported.
-    kernels = micro_kernels(cflags)
     variants = {
-        "c": (c_call, n_c, 0.05),
-        "cj": (c_call_joints, n_c, 0.05),
         "lambdify": (lambda: lam(*rows), n_np, 0.2),
         "library": (lambda: library_path(X, Xd, Xdd), n_np, 0.2),
-        **{k: (f, per, 0.05) for k, (f, per) in kernels.items()},
     }
+    err_c = None
+    for i, flags in enumerate(flag_sets):
+        lib = cg.compile_c(["projection", "projection_joints"], params="fixed",
+                           cflags=tuple(flags))
+        *got, status = lib.projection(*rows)
+        assert status == 0
+        e = np.max(np.abs(np.vstack(got) - ref), axis=0) / ref.max(axis=0)
+        err_c = e if err_c is None else np.maximum(err_c, e)
+        b, bj = lib.projection._batch, lib.projection_joints._batch
+        variants[f"c{i}"] = (lambda b=b: b(n_c, *ptrs), n_c, 0.05)
+        variants[f"cj{i}"] = (lambda b=bj: b(n_c, *ptrs_j), n_c, 0.05)
+        for k, (f, per) in micro_kernels(flags).items():
+            variants[f"{k}{i}"] = (f, per, 0.05)
+        variants[f"lib{i}"] = (lambda lib=lib: lib, 1, 0.0)  # keep the library loaded
+    assert np.median(err_c) < 1e-14 and np.median(err_lam) < 1e-14
     for fn, _, _ in variants.values():
         fn()  # warm up
     rounds = []
     for _ in range(repeats):
-        rounds.append({k: sample_time(fn, t) / per * 1e9 for k, (fn, per, t) in variants.items()})
-
-    def bound(r, c):
-        return c["div"] * r["divs"] + c["sqrt"] * r["sqrts"]
-
-    def med(f):
-        return statistics.median(f(r) for r in rounds)
-
-    return {
-        "ns_c": med(lambda r: r["c"]), "ns_cj": med(lambda r: r["cj"]),
-        "ns_lambdify": med(lambda r: r["lambdify"]), "ns_library": med(lambda r: r["library"]),
-        "micro": {k: med(lambda r, k=k: r[k]) for k in kernels},
-        "bound_ns": med(lambda r: bound(r, counts)),
-        "bound_j_ns": med(lambda r: bound(r, counts_j)),
-        "reach": med(lambda r: bound(r, counts) / r["c"]),
-        "reach_j": med(lambda r: bound(r, counts_j) / r["cj"]),
-        "speedup": med(lambda r: r["lambdify"] / r["c"]),
-        "speedup_library": med(lambda r: r["lambdify"] / r["library"]),
-        "counts": counts, "counts_j": counts_j, "cflags": " ".join(cflags), "n_c": n_c,
-        "n_np": n_np, "repeats": repeats,
-        "err_c": (float(np.median(err_c)), float(np.max(err_c))),
-        "err_lam": (float(np.median(err_lam)), float(np.max(err_lam))),
-    }
+        rounds.append({k: sample_time(fn, t) / per * 1e9 for k, (fn, per, t) in variants.items()
+                       if t > 0})
+    med = {k: statistics.median(r[k] for r in rounds) for k in rounds[0]}
+    best = {k: min(r[k] for r in rounds) for k in rounds[0]}
+    return {"med": med, "best": best, "counts": counts, "counts_j": counts_j,
+            "flags": [" ".join(f) for f in flag_sets], "n_c": n_c, "n_np": n_np,
+            "repeats": repeats,
+            "err_c": (float(np.median(err_c)), float(np.max(err_c))),
+            "err_lam": (float(np.median(err_lam)), float(np.max(err_lam)))}
 
 
-def table(results: list[dict]) -> str:
-    base = results[0]
-    c = base["counts"]
+def table(res: dict) -> str:
+    med, best, c, cj = res["med"], res["best"], res["counts"], res["counts_j"]
+    lam = med["lambdify"]
+
+    def bound(stats, i, cnt):
+        return cnt["div"] * stats[f"divs{i}"] + cnt["sqrt"] * stats[f"sqrts{i}"]
+
     lines = [
-        f"Eq. 15 projection from (X, Xd, Xdd), l = 310 and Eq. 13 fixed; machine: "
-        f"{platform.machine()}, {cpu_name()}; C via ctypes on n = "
-        f"{base['n_c']} points (in cache), numpy paths on n = {base['n_np']}; medians.",
+        f"Eq. 15 projection from (X, Xd, Xdd), l = 310 and Eq. 13 fixed; {platform.machine()}, "
+        f"{cpu_name()}, 2 cores shared with other work; C through ctypes on n = {res['n_c']} "
+        f"points (in cache), the numpy paths on n = {res['n_np']}. {res['repeats']} rounds, "
+        "every variant once per round: medians over the rounds, and the best round.",
         "",
-        f"Operations per evaluation (from the generated expression tree): {c['mul']} "
+        f"Operations per evaluation (counted on the generated expression tree): {c['mul']} "
         f"multiplications, {c['add']} additions/subtractions, {c['div']} divisions, "
-        f"{c['sqrt']} square roots. {base['repeats']} rounds, each variant once per round; "
-        "times are medians over the rounds, ratios medians of the per-round ratios.",
+        f"{c['sqrt']} square roots; `projection_joints` (from ρ, ρ̇, ρ̈ through the DKP): "
+        f"{cj['mul']}, {cj['add']}, {cj['div']}, {cj['sqrt']}.",
         "",
-        f"Agreement with the library at the {base['n_np']} points (normwise relative): C median "
-        f"{base['err_c'][0]:.1e}, max {base['err_c'][1]:.1e}; lambdify median "
-        f"{base['err_lam'][0]:.1e}, max {base['err_lam'][1]:.1e}.",
+        f"Agreement with the library at the {res['n_np']} points (normwise relative): C median "
+        f"{res['err_c'][0]:.1e}, max {res['err_c'][1]:.1e}; lambdify median "
+        f"{res['err_lam'][0]:.1e}, max {res['err_lam'][1]:.1e} (the maxima are near a parallel "
+        "singularity in a corner of the cube).",
         "",
-        "| variant | ns / evaluation | evaluations / s | vs lambdify |",
-        "|---|---:|---:|---:|",
-        f"| `sympy.lambdify(cse=True)` (numpy) | {base['ns_lambdify']:.0f} | "
-        f"{1e9 / base['ns_lambdify']:.3g} | 1.0x |",
-        f"| library numpy path (`kinematics` + `errors.project_rss`) | {base['ns_library']:.0f} "
-        f"| {1e9 / base['ns_library']:.3g} | {base['speedup_library']:.1f}x |",
+        "| variant | ns / evaluation (median) | evaluations / s | vs lambdify | best round (ns) |",
+        "|---|---:|---:|---:|---:|",
+        f"| `sympy.lambdify(cse=True)` (numpy) | {lam:.0f} | {1e9 / lam:.3g} | 1.0x | "
+        f"{best['lambdify']:.0f} |",
+        f"| library numpy path (`kinematics` + `errors.project_rss`) | {med['library']:.0f} | "
+        f"{1e9 / med['library']:.3g} | {lam / med['library']:.1f}x | {best['library']:.0f} |",
     ]
-    for r in results:
-        lines.append(
-            f"| generated C batch, `{r['cflags']}` | {r['ns_c']:.1f} | {1e9 / r['ns_c']:.3g} | "
-            f"{r['speedup']:.0f}x |")
+    for i, flags in enumerate(res["flags"]):
+        t = med[f"c{i}"]
+        lines.append(f"| generated C batch `projection`, `{flags}` | {t:.1f} | {1e9 / t:.3g} | "
+                     f"{lam / t:.0f}x | {best[f'c{i}']:.1f} |")
     lines += ["", "| flags | function | ns per division | ns per sqrt | ns per add/mul | "
-              "div+sqrt bound (ns) | C time (ns) | C reaches |",
-              "|---|---|---:|---:|---:|---:|---:|---:|"]
-    for r in results:
-        m = r["micro"]
-        for name, bound, t, reach in (
-                ("projection", r["bound_ns"], r["ns_c"], r["reach"]),
-                ("projection_joints", r["bound_j_ns"], r["ns_cj"], r["reach_j"])):
+              "div+sqrt bound (ns) | C (ns) | C reaches | best round: bound / C |",
+              "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for i, flags in enumerate(res["flags"]):
+        for name, key, cnt in (("projection", "c", c), ("projection_joints", "cj", cj)):
+            b, t = bound(med, i, cnt), med[f"{key}{i}"]
+            bb, tb = bound(best, i, cnt), best[f"{key}{i}"]
             lines.append(
-                f"| `{r['cflags']}` | `{name}` | {m['divs']:.2f} | {m['sqrts']:.2f} | "
-                f"{m['adds']:.2f} | {bound:.1f} | {t:.1f} | {100 * reach:.0f}% |")
-    cj = base["counts_j"]
-    lines += ["", f"`projection_joints` (Eq. 15 from ρ, ρ̇, ρ̈ through the DKP): {cj['mul']} "
-              f"multiplications, {cj['add']} additions, {cj['div']} divisions, {cj['sqrt']} "
-              "square roots per evaluation."]
-    lines += ["", "The bound is `n_div * t_div + n_sqrt * t_sqrt` with the throughputs of "
-              "vectorised division and square root measured by a C microbenchmark compiled "
-              "with the same flags in the same run (they share the divider unit); \"reaches\" "
-              "is bound / measured time. Targets: >= 50x lambdify, >= 60% of the bound."]
+                f"| `{flags}` | `{name}` | {med[f'divs{i}']:.2f} | {med[f'sqrts{i}']:.2f} | "
+                f"{med[f'adds{i}']:.2f} | {b:.1f} | {t:.1f} | {100 * b / t:.0f}% | "
+                f"{bb:.1f} / {tb:.1f} = {100 * bb / tb:.0f}% |")
+    lines += ["", "The bound is `n_div * t_div + n_sqrt * t_sqrt`, with the throughputs of "
+              "vectorised division and square root measured by a C microbenchmark (8 "
+              "independent operations per element, L1-resident) compiled with the same flags "
+              "in the same run: divisions and square roots share the divider. C reaches is "
+              "bound / measured time. Targets of issue 5: >= 50x lambdify and >= 60% of the "
+              "bound."]
+    b0 = bound(med, 0, c)
+    flops = (c["mul"] + c["add"]) * med["adds0"]
+    t0 = med["c0"]
+    lines += ["", f"Reading: the division/square-root bound of `projection` is {b0:.1f} ns, "
+              f"{lam / b0:.0f}x faster than lambdify, so the 50x target is "
+              f"{'within' if lam / b0 >= 50 else 'out of'} reach of any code with these "
+              f"{c['div']} divisions and {c['sqrt']} square roots on this machine "
+              f"(lambdify, at {lam:.0f} ns, is faster here than the 800-920 ns of the planning "
+              f"notes). The generated loop reaches {100 * b0 / t0:.0f}% of that bound; the "
+              f"{c['mul'] + c['add']} additions and multiplications alone take "
+              f"{flops:.1f} ns at the measured add/mul throughput ({100 * flops / t0:.0f}% of "
+              "the loop's time): they, and the status checks, not the divider, are what is "
+              "left. GCC 12 vectorises the loop with 128-bit vectors (2 doubles) with or without "
+              "`-march=native` on this CPU."]
     return "\n".join(lines)
 
 
@@ -283,8 +282,7 @@ def main(argv=None) -> int:
     flag_sets = [list(cg.DEFAULT_CFLAGS)]
     if args.native:
         flag_sets.append([*cg.DEFAULT_CFLAGS, "-march=native"])
-    results = [run(args.repeats, args.n, args.n_numpy, flags) for flags in flag_sets]
-    text = table(results)
+    text = table(run(args.repeats, args.n, args.n_numpy, flag_sets))
     print(text)
     if args.write:
         write_section(text)

@@ -52,6 +52,7 @@ import numpy as np
 from . import kinematics as kin
 from .errors import PAPER_MODEL
 from .exceptions import InputError
+from .model import ORTHOGLIDE
 
 __all__ = [
     "TERMS",
@@ -316,12 +317,14 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
         origin = "rho1..3 columns"
     else:
         X = np.stack([data["x"], data["y"], data["z"]])
-        try:
-            rho = kin.ikp(X, mode)
-        except InputError as exc:
-            raise InputError(f"{name}: x, y, z columns: {exc}") from None
-        except kin.WorkspaceError as exc:
-            raise InputError(f"{name}: x, y, z columns: {exc}") from None
+        rad = kin._radicands(X, ORTHOGLIDE.l_float)
+        bad = np.flatnonzero((rad < 0).any(axis=0))
+        if bad.size:
+            i = int(bad[0])
+            pair = ["y^2 + z^2", "x^2 + z^2", "x^2 + y^2"][int(np.flatnonzero(rad[:, i] < 0)[0])]
+            raise InputError(f"{name}: row {i + 1} (line {i + 2}), columns 'x', 'y', 'z': "
+                             f"no real inverse kinematics ({pair} > l^2)")
+        rho = kin.ikp(X, mode)
         origin = f"IKP (mode {kin.mode_string(kin.parse_mode(mode))}) of x, y, z columns"
     rhod = np.empty_like(rho)
     rhodd = np.empty_like(rho)

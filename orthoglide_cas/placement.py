@@ -163,9 +163,13 @@ class Placement:
     elapsed_s: float = 0.0
 
     def as_dict(self) -> dict:
-        return {k: getattr(self, k) for k in (
+        """JSON-able (``worst_max_mm`` is ``None`` when nothing is feasible)."""
+        out = {k: getattr(self, k) for k in (
             "center", "worst_max_mm", "max_mm", "mean_mm", "status", "feasible", "box",
             "coarse", "refinement", "check", "params", "elapsed_s")}
+        if not math.isfinite(out["worst_max_mm"]):
+            out["worst_max_mm"] = None
+        return out
 
 
 def _local_minima(values: np.ndarray) -> np.ndarray:

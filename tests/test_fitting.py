@@ -285,6 +285,14 @@ def test_malformed_files_one_line_exit_2(tmp_path, capsys, edit, expected):
     assert expected in err and err.count("\n") == 1 and "Traceback" not in err
 
 
+def test_xyz_outside_the_workspace_names_the_row(tmp_path):
+    p = tmp_path / "xyz.csv"
+    rows = [f"{0.01 * i},{10 * i},0,{0 if i != 9 else 300},1,1,1" for i in range(12)]
+    p.write_text("\n".join(["t,x,y,z,drho1,drho2,drho3", *rows]) + "\n")
+    with pytest.raises(InputError, match=r"row 10 \(line 11\), columns 'x', 'y', 'z': no real"):
+        read_measurements(p)
+
+
 def test_good_minimal_file_fits(tmp_path):
     p = tmp_path / "ok.csv"
     p.write_text("\n".join([GOOD_HEADER, *_rows()]) + "\n")

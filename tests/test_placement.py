@@ -67,6 +67,7 @@ def test_place_in_one_dimension_matches_brute_force():
 def test_infeasible_box():
     res = place(box=(400, 420, 0, 10, 0, 10), coarse=3, samples=51)
     assert not res.feasible and res.status == "infeasible"
+    assert res.as_dict()["worst_max_mm"] is None  # strict JSON, no Infinity
 
 
 def test_bad_boxes():

@@ -10,6 +10,7 @@ Examples
 __version__ = "0.1.0"
 
 from .accuracy_map import box_grid, compute_map, plane_grid  # noqa: E402
+from .elimination import ENGINES, Elimination, eliminate  # noqa: E402
 from .errors import (  # noqa: E402
     PAPER_MODEL,
     PAPER_SCALE,
@@ -40,6 +41,7 @@ from .kinematics import (  # noqa: E402
 )
 from .model import ORTHOGLIDE, ActuatorLimits, Orthoglide, constraints  # noqa: E402
 from .placement import place  # noqa: E402
+from .singularity import epsilon, xi  # noqa: E402
 from .trajectory import (  # noqa: E402
     Circle,
     QuinticTimeLaw,
@@ -63,4 +65,5 @@ __all__ = [
     "OrthoglideError", "InputError", "WorkspaceError", "SingularityError",
     "read_measurements", "fit_error_model", "compare_models",
     "plane_grid", "box_grid", "compute_map", "place",
+    "eliminate", "Elimination", "ENGINES", "epsilon", "xi",
 ]

@@ -94,6 +94,14 @@ def _print_text(results) -> None:
                                           else "") for f in gen["factors"])
                 content = f"{gen['content']} · " if gen["content"] != 1 else ""
                 print(f"    degree {gen['degree']}, {gen['terms']} terms = {content}{facs}")
+        if "solution_expressions" in res.facts:
+            print("  the 8 solutions of Upsilon for (rho1, rho2, rho3), by working mode "
+                  "(value at t = 0):")
+            at0 = res.facts.get("solutions_at_t0", {})
+            for mode, exprs in res.facts["solution_expressions"].items():
+                start = ", ".join(f"{v:.6g}" for v in at0.get(mode, []))
+                mark = "  <- selected" if mode == res.facts.get("mode") else ""
+                print(f"    {mode}: ({', '.join(exprs)})  [{start}]{mark}")
         for key, value in res.facts.items():
             if key in ("system", "solution_expressions", "label", "solutions_at_t0"):
                 continue

@@ -45,6 +45,12 @@ def plot_map(amap, path) -> Path:
                             layout="constrained")
     finite = worst[np.isfinite(worst)]
     vmin, vmax = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
+    # near singularities the error grows without bound: a log scale keeps the useful range
+    norm = None
+    if finite.size and vmin > 0 and vmax / vmin > 20:
+        from matplotlib.colors import LogNorm
+
+        norm = LogNorm(vmin=vmin, vmax=vmax)
     u, v = amap.grid.axes[names[0]], amap.grid.axes[names[1]]
     du = (u[1] - u[0]) if len(u) > 1 else 1.0
     dv = (v[1] - v[0]) if len(v) > 1 else 1.0
@@ -53,8 +59,9 @@ def plot_map(amap, path) -> Path:
              SINGULAR: ("^", "singularity"), SERIAL: ("v", "serial singularity")}
     image = None
     for ax, (w, s, title) in zip(axs.ravel(), panels, strict=False):
-        image = ax.imshow(w.T, origin="lower", extent=extent, vmin=vmin, vmax=vmax,
-                          cmap="viridis", aspect="equal", interpolation="nearest")
+        scale = {"norm": norm} if norm is not None else {"vmin": vmin, "vmax": vmax}
+        image = ax.imshow(w.T, origin="lower", extent=extent, cmap="viridis", aspect="equal",
+                          interpolation="nearest", **scale)
         uu, vv = np.meshgrid(u, v, indexing="ij")
         for code, (marker, label) in marks.items():
             sel = s == code
@@ -64,15 +71,20 @@ def plot_map(amap, path) -> Path:
         ok = np.where(s == OK, w, np.nan)
         if np.isfinite(ok).any():
             i, j = np.unravel_index(np.nanargmin(ok), ok.shape)
-            ax.plot(u[i], v[j], "w*", ms=10, mec="k", label="best")
+            ax.plot(u[i], v[j], "w*", ms=10, mec="k",
+                    label="best" if len(panels) == 1 else "best of the panel")
         ax.set_xlabel(f"{names[0]} (mm)")
         ax.set_ylabel(f"{names[1]} (mm)")
         ax.set_title(title, fontsize=9)
     for ax in axs.ravel()[len(panels):]:
         ax.axis("off")
-    handles, labels = axs.ravel()[0].get_legend_handles_labels()
-    if handles:
-        axs.ravel()[0].legend(handles, labels, loc="upper left", fontsize=7, framealpha=0.8)
+    seen = {}
+    for ax in axs.ravel():
+        for h, lab in zip(*ax.get_legend_handles_labels(), strict=True):
+            seen.setdefault(lab, h)
+    if seen:
+        fig.legend(list(seen.values()), list(seen), loc="outside lower center",
+                   ncol=len(seen), fontsize=8)
     if image is not None:
         fig.colorbar(image, ax=axs.ravel().tolist(), shrink=0.8,
                      label="worst-axis max error (mm, Table 2 convention)")

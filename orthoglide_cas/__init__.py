@@ -10,6 +10,13 @@ Examples
 __version__ = "0.1.0"
 
 from .accuracy_map import box_grid, compute_map, plane_grid  # noqa: E402
+from .certify import (  # noqa: E402
+    certify_dkp,
+    certify_extrema,
+    certify_ikp,
+    certify_path,
+    certify_trajectory,
+)
 from .elimination import ENGINES, Elimination, eliminate  # noqa: E402
 from .errors import (  # noqa: E402
     PAPER_MODEL,
@@ -66,4 +73,5 @@ __all__ = [
     "read_measurements", "fit_error_model", "compare_models",
     "plane_grid", "box_grid", "compute_map", "place",
     "eliminate", "Elimination", "ENGINES", "epsilon", "xi",
+    "certify_trajectory", "certify_path", "certify_extrema", "certify_ikp", "certify_dkp",
 ]

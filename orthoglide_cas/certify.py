@@ -301,6 +301,15 @@ def _cross(a, b):
     return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 
 
+def _coeffs(series, count: int) -> list:
+    """The first ``count`` coefficients of a series (zeros past the stored ones)."""
+    if count > series.prec:
+        raise ValueError(f"{count} coefficients requested from a series of precision "
+                         f"{series.prec}")
+    values = series.coeffs()
+    return values[:count] + [arb(0)] * (count - len(values))
+
+
 _SCALAR_KEYS = ("R1", "R2", "R3", "detA", "detB", "dx2", "dy2", "dz2", "dx", "dy", "dz")
 
 
@@ -325,8 +334,7 @@ class _Node:
         for key in _SCALAR_KEYS:
             if key in at_mid and key in on_all:
                 d = min(_DEGREE, at_mid[key].prec - 1, on_all[key].prec - 1)
-                self.forms[key] = ([coef(at_mid[key], j) for j in range(d)],
-                                   coef(on_all[key], d), d)
+                self.forms[key] = (_coeffs(at_mid[key], d), _coeffs(on_all[key], d + 1)[d], d)
         for axis in _AXES:
             self._sqrt_form(axis, at_mid, on_all)
         self._children = None
@@ -345,13 +353,14 @@ class _Node:
         if form is None or key not in at_mid:
             return
         cs, top, d = form
+        direct = _coeffs(on_all[key2], d + 1) if key2 in on_all else None
         coeffs = []
         for k in range(d + 1):
             value = math.comb(d, k) * top * self.powers[d - k]
             for j in range(k, d):
                 value = value + math.comb(j, k) * cs[j] * self.powers[j - k]
-            if key2 in on_all:
-                value = value.intersection(coef(on_all[key2], k))
+            if direct is not None:
+                value = value.intersection(direct[k])
             coeffs.append(value)
         if not coeffs[0] > 0:
             self.forms.pop(key, None)
@@ -362,7 +371,7 @@ class _Node:
         old = self.forms.get(key)
         if old is not None and old[2] == d:
             remainder = remainder.intersection(old[1])
-        self.forms[key] = ([coef(at_mid[key], j) for j in range(d)], remainder, d)
+        self.forms[key] = (_coeffs(at_mid[key], d), remainder, d)
 
     def children(self, path: _Path) -> tuple[_Node, _Node]:
         if self._children is None:

@@ -116,7 +116,9 @@ def dask_client(scheduler: str | None = None, workers: int | None = None,
         try:
             client = distributed.Client(scheduler, timeout=timeout)
         except (OSError, TimeoutError, ValueError) as exc:
-            raise InputError(f"cannot connect to the Dask scheduler {scheduler!r}: {exc}") from None
+            reason = " ".join(str(exc).split()) or type(exc).__name__
+            raise InputError(f"cannot connect to the Dask scheduler {scheduler!r}: {reason}"
+                             ) from None
         try:
             yield client
         finally:

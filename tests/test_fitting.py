@@ -339,3 +339,17 @@ def test_exact_motion_rates_used_by_simulation_are_joint_motion_rates():
     m = simulate_measurements(["T4"], samples=101, noise_um=0.0)
     ref = joint_motion(paper_trajectory("T4"), samples=101)
     assert np.array_equal(m.rhod, ref.rhod) and np.array_equal(m.rhodd, ref.rhodd)
+
+
+@settings(max_examples=10, deadline=None)
+@given(c=st.floats(0.1, 50.0), shift=st.floats(-1.0, 1.0))
+def test_fit_is_equivariant(c, shift):
+    """Scaling Δρ by c scales every k by c; adding a constant moves only k1."""
+    m = simulate_measurements(["T4"], samples=201, noise_um=10.0, seed=9)
+    base = fit_error_model(m, k_unit="mm")
+    scaled = Measurements(m.t, m.rho, m.rhod, m.rhodd, c * m.drho + shift, m.run, m.runs)
+    f = fit_error_model(scaled, k_unit="mm")
+    expected = c * base.k + np.array([shift, 0.0, 0.0])
+    assert np.allclose(f.k, expected, rtol=1e-7, atol=1e-9 * (1 + abs(shift)))
+    assert np.allclose(f.se, c * base.se, rtol=1e-6)
+    assert f.r2 == pytest.approx(base.r2, abs=1e-9)

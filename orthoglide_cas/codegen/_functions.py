@@ -178,6 +178,20 @@ def _rates(length):
     return ex.joint_velocity_expressions(length), ex.joint_acceleration_expressions(length)
 
 
+def _inline_ikp(stages, results):
+    """Substitute the IKP stage ρ_i = X_i + s_i into the later stages and the results.
+
+    sympy then simplifies the leg terms exactly, ``x - rho1 -> -sqrt(l^2 - y^2 - z^2)``: no
+    cancellation in the denominators of the rates, fewer operations, and a denominator is zero
+    exactly when its radicand is.
+    """
+    rho = {s: e for s, e in stages if s in RHO_SYMBOLS and sp.sympify(e).has(sp.Pow)}
+    if not rho:
+        return stages, results
+    stages = tuple((s, sp.sympify(e).xreplace(rho)) for s, e in stages if s not in rho)
+    return stages, tuple(sp.sympify(e).xreplace(rho) for e in results)
+
+
 @lru_cache(maxsize=64)
 def _spec(name, params, length, ks, mode, assembly) -> FunctionSpec:
     settings = [("params", params)]
@@ -191,6 +205,7 @@ def _spec(name, params, length, ks, mode, assembly) -> FunctionSpec:
     ikp_src = f"expressions.ikp_expressions(mode={ms!r})"
 
     def pack(summary, inputs, outputs, stages, results, sources, extra=()):
+        stages, results = _inline_ikp(stages, results)
         used = set().union(*(sp.sympify(e).free_symbols for _, e in stages),
                            *(sp.sympify(e).free_symbols for e in results))
         par = tuple(s for s in (L, *_K) if s in used) if params == "args" else ()

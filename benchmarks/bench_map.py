@@ -49,8 +49,11 @@ def _time(fn, repeats: int) -> tuple[float, object]:
 def _check(base, other, exact: bool) -> None:
     for name in ("max_mm", "mean_mm", "peak_velocity", "peak_acceleration"):
         a, b = getattr(base.result, name), getattr(other.result, name)
+        # rounding-level values (a joint at rest: exactly 0 in exact arithmetic) need an
+        # absolute tolerance relative to the array's scale
+        scale = float(np.nanmax(np.abs(a))) if np.isfinite(a).any() else 0.0
         ok = (np.array_equal(a, b, equal_nan=True) if exact
-              else np.allclose(a, b, rtol=1e-10, atol=0, equal_nan=True))
+              else np.allclose(a, b, rtol=1e-10, atol=1e-12 * scale, equal_nan=True))
         if not ok:
             raise SystemExit(f"benchmark aborted: {name} differs from the serial numpy map")
     if not np.array_equal(base.status, other.status):

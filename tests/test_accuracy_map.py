@@ -207,7 +207,9 @@ def test_generated_c_engine_agrees_with_numpy():
     assert ok.any() and np.array_equal(ok, np.isfinite(b.max_mm))
     for name in ("max_mm", "mean_mm", "peak_velocity", "peak_acceleration"):
         x, y = getattr(a.result, name)[ok], getattr(b.result, name)[ok]
-        assert np.allclose(x, y, rtol=1e-10, atol=0), name
+        # a joint at rest has rates that are 0 up to rounding: absolute tolerance at 1e-12
+        # of the array's scale
+        assert np.allclose(x, y, rtol=1e-10, atol=1e-12 * np.abs(x).max()), name
     with pytest.raises(InputError, match="C engine"):
         from orthoglide_cas.fitting import FittedModel
 

@@ -498,13 +498,16 @@ def _sign_search(tree: _Tree, key: str, min_width: float, max_depth: int = 48):
 def _sign_change(leaves, points):
     """The first t-range [t1, t2] with certified opposite signs at its ends and the function
     defined (continuous) everywhere in between, or None."""
-    events = []  # (position, kind, sign): kind 0 = certified sign, 1 = barrier (undefined)
+    events = []  # (start, end, sign); sign None marks a barrier (function undefined there)
+    barriers = []
     for a, b, sign, _, _ in leaves:
         if sign is None:
             events.append((a, b, None))
+            barriers.append((a, b))
         elif sign != 0:
             events.append((a, b, sign))
-    events += [(t, t, s) for t, s in points]
+    # a point value inside an undefined piece says nothing about continuity around it
+    events += [(t, t, s) for t, s in points if not any(a <= t <= b for a, b in barriers)]
     events.sort(key=lambda e: (e[0], e[1]))
     last = None
     for a, b, sign in events:

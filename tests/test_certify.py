@@ -211,6 +211,20 @@ def test_circle_leaving_the_workspace_is_disproved_and_nothing_else_is_proved():
     assert cert.exit_status == 1
 
 
+def test_no_false_disproof_across_a_stretch_outside_the_workspace():
+    # det(A) has opposite signs before and after the path's excursion out of the workspace,
+    # with no zero inside it: the intermediate value theorem does not apply across the gap
+    traj = Circle((-7.3, -9.9, 278.8), 155.5, "xy")
+    t = np.linspace(0, 1, 20001)
+    X = traj.position(t)
+    inside = np.all(kin._radicands(X, 310.0) > 0, axis=0)
+    signs = np.sign(kin.det_a(X[:, inside], kin.ikp(X[:, inside])))
+    assert set(signs) == {-1.0, 1.0} and not inside.all()
+    claims = {c.claim: c for c in C.certify_path(traj)}
+    assert claims["workspace"].status == "disproved"
+    assert claims["det_A_nonzero"].status == "undecided"
+
+
 @given(st.tuples(st.floats(-150, 150), st.floats(-150, 150), st.floats(-150, 150)),
        st.floats(20, 160), st.sampled_from(["xy", "yz", "zx"]))
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -232,9 +246,10 @@ def test_path_claims_agree_with_dense_numeric_sampling(center, radius, plane):
         assert np.all(np.sign(det) == claims["det_A_nonzero"].data["sign"])
     if claims["det_A_nonzero"].status == "disproved":
         t1, t2 = claims["det_A_nonzero"].data["t_range"]
-        Xs = traj.position(np.array([t1, t2]))
+        Xs = traj.position(np.linspace(t1, t2, 1001))
+        assert np.all(kin._radicands(Xs, 310.0) > 0)  # the IVT bracket is inside the workspace
         d = kin.det_a(Xs, kin.ikp(Xs))
-        assert d[0] * d[1] <= 0 or min(abs(d)) < 1e-3
+        assert d[0] * d[-1] <= 0 or min(abs(d)) < 1e-3
     if claims["det_B_nonzero"].proved:
         assert inside
 

@@ -169,11 +169,11 @@ def test_golden(lang, params, request):
 
 def test_generation_is_deterministic_across_hash_seeds():
     code = ("from orthoglide_cas import codegen as cg; import sys; "
-            "sys.stdout.write(cg.generate('c', params='args')['orthoglide.c'])")
+            "sys.stdout.write(cg.generate('c', ['dkp', 'projection'])['orthoglide.c'])")
     env = {**os.environ, "PYTHONHASHSEED": "987654"}
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          env=env, check=True, cwd=Path(__file__).parent.parent).stdout
-    assert out == cg.generate("c", params="args")["orthoglide.c"]
+    assert out == cg.generate("c", ["dkp", "projection"])["orthoglide.c"]
 
 
 @pytest.mark.parametrize(("lang", "params"), COMBOS)

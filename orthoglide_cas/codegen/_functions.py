@@ -199,9 +199,10 @@ def _spec(name, params, length, ks, mode, assembly) -> FunctionSpec:
         settings += [("l", str(length)), ("k", ", ".join(str(v) for v in ks))]
     ms = "".join("+" if s > 0 else "-" for s in mode)
     rho_stage = tuple(zip(RHO_SYMBOLS, ex.ikp_expressions(mode, length), strict=True))
-    vel, acc = _rates(length)
-    vel_stage = tuple(zip(_RHOD, vel, strict=True))
-    acc_stage = tuple(zip(_RHODD, acc, strict=True))
+    if name in ("joint_velocities", "joint_accelerations", "projection"):
+        vel, acc = _rates(length)
+        vel_stage = tuple(zip(_RHOD, vel, strict=True))
+        acc_stage = tuple(zip(_RHODD, acc, strict=True))
     ikp_src = f"expressions.ikp_expressions(mode={ms!r})"
 
     def pack(summary, inputs, outputs, stages, results, sources, extra=()):
@@ -366,12 +367,15 @@ def _factor_pass(e: sp.Expr, under_sqrt: bool = False) -> sp.Expr:
     if e.is_Pow:
         return _factor_pass(e.base, under_sqrt=e.exp.is_Rational and e.exp.q == 2) ** e.exp
     e = e.func(*(_factor_pass(a) for a in e.args))
-    if e.is_Add and not under_sqrt:
-        factored = sp.factor(e)
-        _, factors = factored.as_coeff_mul()
-        if sum(1 for f in factors if f.free_symbols) >= 2:
-            return factored
-    return e
+    return _factor_sum(e) if e.is_Add and not under_sqrt else e
+
+
+@lru_cache(maxsize=4096)
+def _factor_sum(e: sp.Expr) -> sp.Expr:
+    """``sympy.factor(e)`` if it splits into two or more non-constant factors, else ``e``."""
+    factored = sp.factor(e)
+    _, factors = factored.as_coeff_mul()
+    return factored if sum(1 for f in factors if f.free_symbols) >= 2 else e
 
 
 def lower(spec: FunctionSpec) -> Program:

@@ -114,7 +114,9 @@ def _named(motions) -> dict[str, JointMotion]:
 
 
 def _center_text(m: JointMotion) -> str:
-    """Centre of the path's bounding box (the centre, for a full circle)."""
+    """``[cx, cy, cz]`` for a circle (the centre of its bounding box), ``""`` otherwise."""
+    if not (m.label in TABLE2 or m.label.startswith("circle")):
+        return ""
     c = 0.5 * (m.X.min(axis=1) + m.X.max(axis=1))
     c = np.where(np.abs(c) < 1e-9, 0.0, np.round(c, 6))
     return "[" + ", ".join(f"{v:.5g}" for v in c) + "]"
@@ -450,8 +452,8 @@ def plot_joint_motion(motions, fig: Figure | None = None) -> Figure:
             for i in range(3):
                 ax.plot(m.t, data[i], color=_JOINT_COLORS[i], linewidth=1.3,
                         label=f"{sym}{'₁₂₃'[i]}")
-            ax.set_title(f"({'abc'[c]}{r + 1}) {name} {_center_text(m)}: joint {what}",
-                         fontsize=9)
+            ax.set_title(f"({'abc'[c]}{r + 1}) {name} {_center_text(m)}".rstrip()
+                         + f": joint {what}", fontsize=9)
             ax.set_ylabel(f"{sym} ({unit})")
             ax.grid(alpha=0.3)
             if r == n - 1:
@@ -510,8 +512,8 @@ def plot_joint_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float = P
                 for value, text in ((lo, "Table 1 measured min/max"), (hi, None)):
                     ax.axhline(float(value) / 1000.0, color="k", linestyle=":", linewidth=1.0,
                                label=text)
-            ax.set_title(f"({'abc'[i]}{r + 1}) {name} {_center_text(m)}: Δρ{'₁₂₃'[i]}",
-                         fontsize=9)
+            ax.set_title(f"({'abc'[i]}{r + 1}) {name} {_center_text(m)}".rstrip()
+                         + f": Δρ{'₁₂₃'[i]}", fontsize=9)
             ax.set_ylabel(f"Δρ{'₁₂₃'[i]} ({unit})")
             ax.grid(alpha=0.3)
             if r == n - 1:
@@ -561,7 +563,7 @@ def plot_cartesian_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float
         ax.set_ylabel(f"Δ{_AXES[k]} ({unit})")
         ax.set_ylim(bottom=0)
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=8, loc="upper left")
+    axes[0].legend(fontsize=8, loc="best")
     extra = "; dotted ticks at right: Table 2 maxima" if show_table2 and any(
         n in TABLE2 for n in motions) and scale == PAPER_SCALE else ""
     fig.suptitle(f"Fig. 9: Cartesian errors (Eq. 15, {scale:g} × output, k = {model.k}) along "

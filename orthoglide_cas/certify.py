@@ -41,6 +41,7 @@ import heapq
 import math
 import time
 from dataclasses import dataclass, field
+from fractions import Fraction
 from functools import lru_cache
 
 import numpy as np
@@ -73,6 +74,7 @@ __all__ = [
     "certify_dkp",
     "enclose_at",
     "certify_path",
+    "circle_workspace_exact",
     "certify_extrema",
     "projection_certificates",
     "locate_parallel_singularity",
@@ -645,6 +647,57 @@ def certify_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE, *, _tree=None
                            "det(B) != 0 for all t in [0, T] (no serial singularity)",
                            "det(B)", ws)
     return [ws, det_a, det_b]
+
+
+def circle_workspace_exact(circle: Circle, robot: Orthoglide = ORTHOGLIDE) -> dict:
+    """Exact root counting: does a circle stay inside the workspace (every radicand > 0)?
+
+    An independent engine for the ``workspace`` claim.  Along a circle (exact rational data)
+    each radicand ``R_i = l² - X_j² - X_k²`` is a trigonometric polynomial in θ; with
+    ``u = tan(θ/2)``, ``(1 + u²)² R_i`` is an integer polynomial in u whose real roots
+    python-flint counts exactly (``fmpz_poly.complex_roots``: real roots have an exactly zero
+    imaginary part).  ``R_i > 0`` for all θ iff it has no real root, ``R_i(0) > 0`` and
+    ``R_i(π) > 0`` (u = ∞).  The time law maps [0, T] onto θ in [0, 2π], so this is the
+    claim for all t.  ``real_roots`` counts multiplicities (-1: R_i vanishes identically).
+
+    Examples
+    --------
+    >>> circle_workspace_exact(paper_trajectory("T5"))["inside"]
+    True
+    >>> circle_workspace_exact(Circle((280, 0, 100)))["R2"]
+    {'real_roots': 2, 'positive': False}
+    """
+    import sympy as sp
+    from flint import fmpz_poly
+
+    if not isinstance(circle, Circle):
+        raise InputError("exact root counting is implemented for circles")
+    u = sp.Symbol("u")
+    cos_u, sin_u = (1 - u**2) / (1 + u**2), 2 * u / (1 + u**2)
+    i, j, k = _PLANES[circle.plane]
+    center = [sp.Rational(*Fraction(v).as_integer_ratio()) for v in circle.center]
+    r = sp.Rational(*Fraction(circle.radius).as_integer_ratio())
+    X, X_pi = [None] * 3, [None] * 3
+    X[i], X[j], X[k] = center[i] + r * sin_u, center[j] + r * cos_u, center[k]
+    X_pi[i], X_pi[j], X_pi[k] = center[i], center[j] - r, center[k]
+    l2 = sp.Rational(robot.l) ** 2
+    out: dict = {}
+    for m in range(3):
+        a, b = [n for n in range(3) if n != m]
+        poly = sp.Poly(sp.cancel((l2 - X[a] ** 2 - X[b] ** 2) * (1 + u**2) ** 2), u)
+        _, integer = poly.clear_denoms()
+        if integer.is_zero:  # R_i vanishes identically along the circle
+            out[f"R{m + 1}"] = {"real_roots": -1, "positive": False}
+            continue
+        coeffs = [int(c) for c in reversed(integer.all_coeffs())]
+        real = [mult for root, mult in fmpz_poly(coeffs).complex_roots()
+                if root.imag.is_zero()]
+        at_zero = poly.eval(0)
+        at_pi = l2 - X_pi[a] ** 2 - X_pi[b] ** 2
+        out[f"R{m + 1}"] = {"real_roots": int(sum(real)),
+                            "positive": bool(not real and at_zero > 0 and at_pi > 0)}
+    out["inside"] = all(out[f"R{m + 1}"]["positive"] for m in range(3))
+    return out
 
 
 # --------------------------------------------------------------------------------------

@@ -211,6 +211,29 @@ def test_circle_leaving_the_workspace_is_disproved_and_nothing_else_is_proved():
     assert cert.exit_status == 1
 
 
+def test_circle_tangent_to_the_workspace_boundary_is_never_proved():
+    # x = 270 + 40 sin(theta) reaches x = l = 310 at theta = pi/2: R2 = l^2 - x^2 has a double
+    # zero there and is positive elsewhere
+    traj = Circle((270, 0, 0), 40)
+    exact = C.circle_workspace_exact(traj)
+    assert exact["R2"] == {"real_roots": 2, "positive": False} and not exact["inside"]
+    claims = {c.claim: c for c in C.certify_path(traj)}
+    assert claims["workspace"].status == "undecided"
+    lo, hi = claims["workspace"].data["t_ranges"][0]
+    t = np.linspace(0, 1, 1000001)
+    t_star = t[np.argmin(np.abs(traj.law.s(t) - 0.25))]  # theta = pi/2
+    assert lo - 2e-6 <= t_star <= hi + 2e-6
+    assert claims["det_B_nonzero"].status != "proved"
+
+
+def test_exact_root_counting_agrees_on_the_paper_circles_and_a_degenerate_one():
+    for name in ("T1", "T2", "T3", "T4", "T5"):
+        assert C.circle_workspace_exact(paper_trajectory(name))["inside"]
+    assert not C.circle_workspace_exact(LEAVING)["inside"]
+    # R3 = l^2 - r^2 = 0 identically on this circle
+    assert C.circle_workspace_exact(Circle((0, 0, 0), 310))["R3"]["real_roots"] == -1
+
+
 def test_no_false_disproof_across_a_stretch_outside_the_workspace():
     # det(A) has opposite signs before and after the path's excursion out of the workspace,
     # with no zero inside it: the intermediate value theorem does not apply across the gap
@@ -235,9 +258,11 @@ def test_path_claims_agree_with_dense_numeric_sampling(center, radius, plane):
     X = traj.position(t)
     rad = kin._radicands(X, 310.0)
     inside = np.all(rad > 0)
+    exact = C.circle_workspace_exact(traj)["inside"]  # independent engine: root counting
     if claims["workspace"].proved:
-        assert inside
+        assert inside and exact
     if claims["workspace"].status == "disproved":
+        assert not exact
         tb = claims["workspace"].data["t_range"][0]
         assert np.min(kin._radicands(traj.position([tb]), 310.0)) < 0
     if claims["det_A_nonzero"].proved:

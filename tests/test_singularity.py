@@ -67,8 +67,12 @@ def test_xi_has_the_papers_degree_and_two_irreducible_factors():
     assert degrees == [(2, 2), (14, 1)]
     sphere = [f for f, m in factors if m == 2][0]
     assert sp.expand(sphere - (x**2 + y**2 + z**2 - 310**2)) == 0
-    # Every term has even degree in each variable: ξ is symmetric under X_i -> -X_i.
+    # Every term has even degree in each variable: ξ is symmetric under X_i -> -X_i,
+    # and under permutations of the axes (the mechanism's symmetries).
     assert all(e % 2 == 0 for mon in poly.monoms() for e in mon)
+    g = res.generators[0]
+    for a_, b_ in ((x, y), (x, z)):
+        assert sp.expand(g - g.subs({a_: b_, b_: a_}, simultaneous=True)) == 0
 
 
 def test_symbolic_xi_specialises_to_the_l310_one():

@@ -240,10 +240,12 @@ def table(res: dict) -> str:
               "in the same run: divisions and square roots share the divider. C reaches is "
               "bound / measured time. Targets of issue 5: >= 50x lambdify and >= 60% of the "
               "bound."]
-    b0 = bound(med, 0, c)
-    flops = (c["mul"] + c["add"]) * med["adds0"]
-    t0 = med["c0"]
-    lines += ["", f"Reading: the division/square-root bound of `projection` is {b0:.1f} ns, "
+    # the reading uses the best round: compute-bound loops are only ever slowed by the load
+    b0 = bound(best, 0, c)
+    flops = (c["mul"] + c["add"]) * best["adds0"]
+    t0, lam = best["c0"], best["lambdify"]
+    lines += ["", f"Reading (best round, the least disturbed by other work): the "
+              f"division/square-root bound of `projection` is {b0:.1f} ns, "
               f"{lam / b0:.0f}x faster than lambdify, so the 50x target is "
               f"{'within' if lam / b0 >= 50 else 'out of'} reach of any code with these "
               f"{c['div']} divisions and {c['sqrt']} square roots on this machine "

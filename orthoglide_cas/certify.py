@@ -606,8 +606,7 @@ def _claim_nonzero(tree: _Tree, key: str, name: str, statement: str, what: str,
                      f"{_fmt_t(t1, t2)}, so a factor X_i - rho_i of det(B) vanishes there",
                      {"t_range": [t1, t2]})
     bad = _merge([(a, b) for a, b, s, _, _ in leaves if s in (0, None)])
-    undefined = any(s is None for *_, s, _, _ in [(a, b, s, lo, hi)
-                                                    for a, b, s, lo, hi in leaves])
+    undefined = any(s is None for _, _, s, _, _ in leaves)
     why = "rho(t) undefined (outside the workspace) on" if undefined else "no sign proof on"
     return Claim(name, statement, "undecided", f"{why} {_fmt_t(*bad[0])}",
                  {"t_ranges": [list(r) for r in bad]})

@@ -32,6 +32,7 @@ class PythonPrinter(NumPyPrinter):
 
 
 _HELPERS = f'''
+# ruff: noqa: E501  (generated expressions are long lines)
 import numpy
 
 OK = {STATUS_OK}

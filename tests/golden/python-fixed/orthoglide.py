@@ -34,6 +34,7 @@ Every function returns its outputs as float arrays of the broadcast input shape,
 then the status flags (numpy.int8) per sample.
 """
 
+# ruff: noqa: E501  (generated expressions are long lines)
 import numpy
 
 OK = 0

@@ -455,7 +455,8 @@ class _Tree:
 def _fmt_t(a: float, b: float | None = None) -> str:
     if b is None or a == b:
         return f"t = {a:.9g} s"
-    return f"t in [{a:.9g}, {b:.9g}] s"
+    digits = 9 if b - a > 1e-8 * max(1.0, abs(a)) else 16
+    return f"t in [{a:.{digits}g}, {b:.{digits}g}] s"
 
 
 def _merge(ranges: list[tuple[float, float]]) -> list[tuple[float, float]]:

@@ -19,6 +19,7 @@ import ast
 import difflib
 import importlib.util
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -157,6 +158,11 @@ def test_golden(lang, params, request):
         pytest.skip(f"regenerated {folder}")
     expected = sorted(p.name for p in folder.iterdir()) if folder.is_dir() else []
     assert sorted(files) == expected, "file set differs; rerun with --regen-golden if intended"
+    # sympy's cse and printers shape the text: golden files belong to one sympy version
+    recorded = re.search(r"sympy (\S+?)\)", (folder / expected[0]).read_text()).group(1)
+    if recorded != sp.__version__:
+        pytest.skip(f"golden files were generated with sympy {recorded}, this is "
+                    f"{sp.__version__}: check the diff and rerun with --regen-golden")
     for name, text in files.items():
         want = (folder / name).read_text()
         if text != want:

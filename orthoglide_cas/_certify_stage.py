@@ -79,24 +79,30 @@ def _fmt(value) -> str:
 def stage_certificates(out: Path, context: dict) -> list[str]:
     """Certify T1…T5 (all claims) and write certificates.json and table2_certified.*.
 
+    ``context["certify_width"]`` and ``context["certify_samples"]`` (e.g. from
+    ``reproduce(options=...)``) override :data:`REPRODUCE_WIDTH` and :data:`REPRODUCE_SAMPLES`.
+
     Examples
     --------
     >>> import tempfile
-    >>> from orthoglide_cas import certify
-    >>> with tempfile.TemporaryDirectory() as d:  # doctest: +SKIP
-    ...     stage_certificates(Path(d), {"summary": []})
-    ['certificates.json', 'table2_certified.csv', 'table2_certified.md']
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     context = {"summary": [], "certify_width": 1e-2, "certify_samples": 3}
+    ...     files = stage_certificates(Path(d), context)
+    >>> files, context["certificates"]["all_proved"]
+    (['certificates.json', 'table2_certified.csv', 'table2_certified.md'], True)
     """
     from .certify import certify_trajectory
     from .trajectory import paper_trajectories
 
-    certs = {name: certify_trajectory(traj, width=REPRODUCE_WIDTH, samples=REPRODUCE_SAMPLES)
+    width = float(context.get("certify_width", REPRODUCE_WIDTH))
+    samples = int(context.get("certify_samples", REPRODUCE_SAMPLES))
+    certs = {name: certify_trajectory(traj, width=width, samples=samples)
              for name, traj in paper_trajectories().items()}
     rows = certified_rows(certs, context.get("table2_rows"))
     payload = {
-        "width": REPRODUCE_WIDTH,
-        "samples": REPRODUCE_SAMPLES,
-        "note": (f"reproduce certifies at relative width {REPRODUCE_WIDTH:g} to stay fast; "
+        "width": width,
+        "samples": samples,
+        "note": (f"reproduce certifies at relative width {width:g} to stay fast; "
                  "`orthoglide-cas certify --trajectory Ti` (default --width 1e-6) proves the "
                  "same claims at 1e-6."),
         "convention": "bounds in mm = 1e3 x Eq. 15 output (k's of Eq. 13 as exact rationals, "
@@ -130,7 +136,7 @@ def stage_certificates(out: Path, context: dict) -> list[str]:
         "# Table 2 with certified bounds",
         "",
         f"Rigorous (python-flint ball arithmetic) enclosures of max_t |ΔX_i(t)| and of the time "
-        f"average of |ΔX_i| over all t in [0, 1] s, relative width {REPRODUCE_WIDTH:g}; values "
+        f"average of |ΔX_i| over all t in [0, 1] s, relative width {width:g}; values "
         "are 10³ × Eq. 15's output (the paper's convention), in mm. 'paper consistent': the "
         "printed value, within its rounding, meets the certified interval.",
         "",
@@ -142,11 +148,11 @@ def stage_certificates(out: Path, context: dict) -> list[str]:
     ]
     (out / "table2_certified.md").write_text("\n".join(md))
     context["certificates"] = {
-        "width": REPRODUCE_WIDTH, "all_proved": payload["all_proved"],
+        "width": width, "all_proved": payload["all_proved"],
         "claims": claims, "proved": proved,
         "status": {name: {c.claim: c.status for c in cert.claims} for name, cert in certs.items()},
     }
     context["summary"].append("\n".join(
-        [f"Certified bounds (width {REPRODUCE_WIDTH:g}, {proved}/{claims} claims proved):",
+        [f"Certified bounds (width {width:g}, {proved}/{claims} claims proved):",
          *table]))
     return ["certificates.json", "table2_certified.csv", "table2_certified.md"]

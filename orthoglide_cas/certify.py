@@ -207,6 +207,7 @@ class _Path:
     def __init__(self, traj, mode="+++", robot: Orthoglide = ORTHOGLIDE, model=None,
                  scale: float = PAPER_SCALE) -> None:
         self.traj = traj
+        self.robot = robot
         self.label = getattr(traj, "label", "trajectory")
         self.mode = kin.parse_mode(mode)
         self.duration = float(traj.duration)
@@ -546,6 +547,33 @@ def _refine_bracket(path: _Path, key: str, t1: float, t2: float, s1: int, steps:
 
 
 def _claim_workspace(tree: _Tree) -> Claim:
+    claim = _claim_workspace_subdivision(tree)
+    path = tree.path
+    if path.kind != "circle":
+        return claim
+    exact = circle_workspace_exact(path.traj, path.robot)
+    claim.data["exact_root_counting"] = exact
+    if claim.status == "proved" and not exact["inside"] or (
+            claim.status == "disproved" and exact["inside"]):  # pragma: no cover - a bug
+        claim.status = "undecided"
+        claim.detail = f"the subdivision and root-counting engines disagree: {claim.detail}"
+    elif claim.status == "undecided":
+        if exact["inside"]:
+            claim.status = "proved"
+            claim.detail = ("proved by exact root counting (no real zero of any radicand on "
+                            f"the circle); subdivision alone was inconclusive: {claim.detail}")
+        else:
+            bad = [k for k in ("R1", "R2", "R3") if not exact[k]["positive"]]
+            claim.status = "disproved"
+            claim.detail = (f"{' and '.join(bad)} not positive everywhere on the circle "
+                            "(exact root counting: a real zero, e.g. tangent to the workspace "
+                            f"boundary); subdivision: {claim.detail}")
+    else:
+        claim.detail += "; exact root counting agrees"
+    return claim
+
+
+def _claim_workspace_subdivision(tree: _Tree) -> Claim:
     path = tree.path
     statement = (f"the path stays inside the workspace of mode {kin.mode_string(path.mode)}: "
                  "l^2 - X_j^2 - X_k^2 > 0 for all t in [0, T]")
@@ -600,6 +628,16 @@ def _claim_nonzero(tree: _Tree, key: str, name: str, statement: str, what: str,
         return Claim(name, statement, "disproved",
                      f"{what} changes sign (certified values of both signs, continuous in "
                      f"between) on {_fmt_t(t1, t2)}", {"t_range": [t1, t2]})
+    exact = workspace.data.get("exact_root_counting")
+    if key == "detB" and exact is not None and any(
+            exact[k]["real_roots"] != 0 for k in ("R1", "R2", "R3")):
+        zero = [k for k in ("R1", "R2", "R3") if exact[k]["real_roots"] != 0]
+        where = workspace.data.get("boundary_t_range") or (workspace.data.get("t_ranges")
+                                                          or [[0.0, path.duration]])[0]
+        return Claim(name, statement, "disproved",
+                     f"the radicand {zero[0]} has a real zero on the circle (exact root "
+                     f"counting), where a factor X_i - rho_i of det(B) vanishes; near "
+                     f"{_fmt_t(*where)}", {"t_range": list(where)})
     if key == "detB" and workspace.status == "disproved" and "boundary_t_range" in workspace.data:
         t1, t2 = workspace.data["boundary_t_range"]
         return Claim(name, statement, "disproved",

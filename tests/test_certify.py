@@ -218,12 +218,15 @@ def test_circle_tangent_to_the_workspace_boundary_is_never_proved():
     exact = C.circle_workspace_exact(traj)
     assert exact["R2"] == {"real_roots": 2, "positive": False} and not exact["inside"]
     claims = {c.claim: c for c in C.certify_path(traj)}
-    assert claims["workspace"].status == "undecided"
+    # subdivision alone cannot decide a tangency; the exact engine disproves "> 0 for all t"
+    assert claims["workspace"].status == "disproved"
+    assert "exact root counting" in claims["workspace"].detail
     lo, hi = claims["workspace"].data["t_ranges"][0]
     t = np.linspace(0, 1, 1000001)
     t_star = t[np.argmin(np.abs(traj.law.s(t) - 0.25))]  # theta = pi/2
     assert lo - 2e-6 <= t_star <= hi + 2e-6
-    assert claims["det_B_nonzero"].status != "proved"
+    assert claims["det_B_nonzero"].status == "disproved"  # R2 = 0 there, so X_2 = rho_2
+    assert claims["det_A_nonzero"].status != "proved"
 
 
 def test_exact_root_counting_agrees_on_the_paper_circles_and_a_degenerate_one():
@@ -259,6 +262,8 @@ def test_path_claims_agree_with_dense_numeric_sampling(center, radius, plane):
     rad = kin._radicands(X, 310.0)
     inside = np.all(rad > 0)
     exact = C.circle_workspace_exact(traj)["inside"]  # independent engine: root counting
+    alone = C._claim_workspace_subdivision(C._Tree(C._Path(traj)))  # subdivision alone
+    assert not (alone.proved and not exact) and not (alone.status == "disproved" and exact)
     if claims["workspace"].proved:
         assert inside and exact
     if claims["workspace"].status == "disproved":

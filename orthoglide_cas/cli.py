@@ -169,7 +169,8 @@ def build_parser() -> argparse.ArgumentParser:
     >>> build_parser().parse_args(["ikp", "0", "0", "0"]).mode is None
     True
     """
-    parser = _Parser(prog="orthoglide-cas", description=__doc__.split("\n")[0],
+    parser = _Parser(prog="orthoglide-cas",
+                     description="Exact, certified and fast accuracy analysis of the Orthoglide.",
                      epilog=PAPER_CONVENTION_HELP)
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)

@@ -25,18 +25,6 @@ def _width(text: str) -> float:
     return value
 
 
-def _samples(text: str) -> int:
-    import argparse
-
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if value < 2:
-        raise argparse.ArgumentTypeError(f"need at least 2 samples, got {value}")
-    return value
-
-
 def register(subparsers) -> None:
     """Add ``certify`` to the ``orthoglide-cas`` parser.
 
@@ -47,7 +35,7 @@ def register(subparsers) -> None:
     >>> args.trajectory, args.width
     ('T2', 0.001)
     """
-    from .cli import PAPER_CONVENTION_HELP, _mode, number
+    from .cli import PAPER_CONVENTION_HELP, _mode, number, sample_count
 
     p = subparsers.add_parser(
         "certify", help="prove claims about a trajectory with ball arithmetic",
@@ -68,7 +56,7 @@ def register(subparsers) -> None:
                    help="plane of the circle (default xy)")
     p.add_argument("--width", type=_width, default=1e-6,
                    help="relative width of the certified maxima and means (default 1e-6)")
-    p.add_argument("--samples", type=_samples, default=101,
+    p.add_argument("--samples", type=sample_count, default=101,
                    help="samples for the point and projection certificates (default 101)")
     p.add_argument("--mode", type=_mode, default="+++", help="working mode (default +++)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")

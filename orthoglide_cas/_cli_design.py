@@ -4,52 +4,14 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import json
 import sys
 from pathlib import Path
 
-import numpy as np
-
+from .cli import dump_json, number, positive_int, sample_count
 from .exceptions import InputError
 
 K_HELP = ("error-model constants k1 k2 k3 (default Eq. 13: 4e-5 5e-7 2.4e-7; paper convention: "
           "delta rho in m from rates in mm/s, mm/s^2)")
-
-
-def _number(text):
-    from .cli import number
-
-    return number(text)
-
-
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be a positive integer, got {value}")
-    return value
-
-
-def _samples(text: str) -> int:
-    value = _positive_int(text)
-    if value < 2:
-        raise argparse.ArgumentTypeError(f"need at least 2 samples, got {value}")
-    return value
-
-
-def _dump(obj) -> str:
-    def default(o):
-        if isinstance(o, np.ndarray):
-            return o.tolist()
-        if isinstance(o, np.generic):
-            return o.item()
-        if isinstance(o, float):
-            return o
-        raise TypeError(type(o).__name__)
-
-    return json.dumps(obj, indent=2, default=default)
 
 
 def _command(args) -> dict:
@@ -90,11 +52,11 @@ def _cmd_fit(args) -> int:
         plot_fit(meas, fit, args.plot)
         files.append(str(args.plot))
     if args.save:
-        Path(args.save).write_text(_dump(report))
+        Path(args.save).write_text(dump_json(report))
         files.append(str(args.save))
     report["files"] = files
     if args.json:
-        print(_dump(report))
+        print(dump_json(report))
         return 0
     runs = ", ".join(r or "-" for r in meas.runs)
     print(f"{args.data}: {meas.n} samples, trajectories: {runs}")
@@ -158,9 +120,9 @@ def _add_backend(p) -> None:
     g = p.add_argument_group("execution (Dask; default: a local cluster using every core)")
     g.add_argument("--scheduler", metavar="ADDRESS", default=None,
                    help="run on an existing Dask scheduler, e.g. tcp://10.0.0.5:8786")
-    g.add_argument("--scheduler-timeout", type=_number, default=10.0, metavar="S",
+    g.add_argument("--scheduler-timeout", type=number, default=10.0, metavar="S",
                    help="seconds to wait for the scheduler (default 10)")
-    g.add_argument("--workers", type=_positive_int, default=None,
+    g.add_argument("--workers", type=positive_int, default=None,
                    help="workers of the local cluster (default: every core)")
     g.add_argument("--threads", action="store_true",
                    help="local workers as threads of this process instead of processes")
@@ -168,15 +130,15 @@ def _add_backend(p) -> None:
 
 
 def _add_path(p) -> None:
-    p.add_argument("--radius", type=_number, default=40.0, help="circle radius, mm (default 40)")
-    p.add_argument("--duration", type=_number, default=1.0, help="s (default 1)")
+    p.add_argument("--radius", type=number, default=40.0, help="circle radius, mm (default 40)")
+    p.add_argument("--duration", type=number, default=1.0, help="s (default 1)")
     p.add_argument("--circle-plane", choices=("xy", "yz", "zx"), default="xy",
                    help="plane of the circle (default xy)")
-    p.add_argument("--k", nargs=3, type=_number, default=None, metavar=("K1", "K2", "K3"),
+    p.add_argument("--k", nargs=3, type=number, default=None, metavar=("K1", "K2", "K3"),
                    help=K_HELP)
     p.add_argument("--fit", default=None, metavar="FIT.json",
                    help="use a model fitted by 'fit --save FIT.json' instead of --k")
-    p.add_argument("--samples", type=_samples, default=None,
+    p.add_argument("--samples", type=sample_count, default=None,
                    help="samples per circle (default 401: max within 4e-4 mm of converged)")
     p.add_argument("--mode", type=_mode, default="+++", help="working mode (default +++)")
 
@@ -216,7 +178,7 @@ def _cmd_map(args) -> int:
     summary = amap.summary()
     summary["files"] = [str(Path(args.out) / f) for f in files]
     if args.json:
-        print(_dump(summary))
+        print(dump_json(summary))
         return 0
     counts = ", ".join(f"{v} {k}" for k, v in summary["counts"].items() if v)
     print(f"{grid.size} centres ({' x '.join(map(str, grid.shape))}) in "
@@ -250,7 +212,7 @@ def _cmd_place(args) -> int:
     out = res.as_dict()
     out["params"]["backend"] = "serial" if args.serial else (args.scheduler or "dask local")
     if args.json:
-        print(_dump(out))
+        print(dump_json(out))
         return 0 if res.feasible else 1
     if not res.feasible:
         print("no feasible centre in the box (every coarse centre leaves the workspace, "
@@ -304,12 +266,12 @@ def register(sub) -> None:
     p.add_argument("--k-unit", choices=list(K_UNITS), default="m",
                    help="unit of drho the fitted k's produce (default m: the paper's Eq. 13 "
                    "convention, usable by map --k)")
-    p.add_argument("--window", type=_positive_int, default=7,
+    p.add_argument("--window", type=positive_int, default=7,
                    help="samples per local polynomial fit for the rates (odd, default 7)")
-    p.add_argument("--degree", type=_positive_int, default=3,
+    p.add_argument("--degree", type=positive_int, default=3,
                    help="degree of the local polynomial (default 3)")
     p.add_argument("--mode", type=_mode, default="+++", help="working mode for x,y,z data")
-    p.add_argument("--level", type=_number, default=0.95, help="confidence level (0.95)")
+    p.add_argument("--level", type=number, default=0.95, help="confidence level (0.95)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.add_argument("--plot", default=None, metavar="FILE",
                    help="measured vs modeled error per joint (the paper's Fig. 8), PNG/SVG/PDF")
@@ -322,19 +284,19 @@ def register(sub) -> None:
         description="Max and mean Eq. 15 error (Table 2 convention, mm) of the circle placed "
         "at every centre of a plane or box grid; writes NPZ, CSV, JSON sidecar and PNG.")
     p.add_argument("--plane", default="z=0", help="plane of centres, e.g. z=0 (default)")
-    p.add_argument("--range", nargs="+", type=_number, default=[-120.0, 120.0],
+    p.add_argument("--range", nargs="+", type=number, default=[-120.0, 120.0],
                    metavar="V", help="MIN MAX for both plane axes, or MIN1 MAX1 MIN2 MAX2 "
                    "(default -120 120)")
-    p.add_argument("--box", nargs=6, type=_number, default=None,
+    p.add_argument("--box", nargs=6, type=number, default=None,
                    metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
                    help="a 3-D box of centres instead of a plane")
-    p.add_argument("--step", type=_number, default=5.0, help="grid step, mm (default 5)")
+    p.add_argument("--step", type=number, default=5.0, help="grid step, mm (default 5)")
     _add_path(p)
     p.add_argument("--out", default="accuracy_map", help="output folder (default accuracy_map/)")
     p.add_argument("--name", default="accuracy_map", help="file stem (default accuracy_map)")
-    p.add_argument("--chunk", type=_positive_int, default=128,
+    p.add_argument("--chunk", type=positive_int, default=128,
                    help="centres per vectorised block / Dask task (default 128)")
-    p.add_argument("--max-centres", type=_positive_int, default=2_000_000,
+    p.add_argument("--max-centres", type=positive_int, default=2_000_000,
                    help="refuse larger grids (default 2e6)")
     p.add_argument("--engine", choices=("numpy", "c"), default="numpy",
                    help="rates and Eq. 15 by numpy (default) or by the generated C "
@@ -348,17 +310,17 @@ def register(sub) -> None:
         "place", help="best placement of a circle inside a box (min worst-axis max error)",
         description="Coarse grid + Nelder-Mead over the circle centre, checked by dense "
         "resampling and a dense local grid.")
-    p.add_argument("--box", nargs=6, type=_number, required=True,
+    p.add_argument("--box", nargs=6, type=number, required=True,
                    metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"))
     _add_path(p)
-    p.add_argument("--coarse", type=_samples, default=11,
+    p.add_argument("--coarse", type=sample_count, default=11,
                    help="coarse grid points per free axis (default 11)")
-    p.add_argument("--starts", type=_positive_int, default=3,
+    p.add_argument("--starts", type=positive_int, default=3,
                    help="Nelder-Mead runs from the best coarse local minima (default 3)")
     p.add_argument("--allow-limits", action="store_true",
                    help="accept circles that exceed an actuator limit")
     p.add_argument("--no-check", action="store_true", help="skip the verification")
-    p.add_argument("--certify-width", type=_number, default=1e-5, metavar="W",
+    p.add_argument("--certify-width", type=number, default=1e-5, metavar="W",
                    help="relative width of the certified max at the optimum (default 1e-5)")
     p.add_argument("--no-certify", action="store_true",
                    help="skip the ball-arithmetic certificate (orthoglide_cas.certify)")

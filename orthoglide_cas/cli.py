@@ -21,7 +21,8 @@ import numpy as np
 from . import __version__
 from .exceptions import InputError, OrthoglideError
 
-__all__ = ["main", "build_parser", "number", "EXTENSIONS"]
+__all__ = ["main", "build_parser", "number", "positive_int", "sample_count", "dump_json",
+           "EXTENSIONS"]
 
 #: ``"module:function"`` entries that register further subcommands.
 EXTENSIONS: list[str] = ["orthoglide_cas._cli_design:register",
@@ -63,7 +64,33 @@ def number(text: str) -> float:
     return value
 
 
-def _count(text: str) -> int:
+def positive_int(text: str) -> int:
+    """A positive integer from the command line.
+
+    Examples
+    --------
+    >>> positive_int("3")
+    3
+    """
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {value}")
+    return value
+
+
+def sample_count(text: str) -> int:
+    """A number of samples (an integer >= 2) from the command line.
+
+    Examples
+    --------
+    >>> sample_count("1")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: need at least 2 samples, got 1
+    """
     try:
         value = int(text)
     except ValueError:
@@ -73,7 +100,15 @@ def _count(text: str) -> int:
     return value
 
 
-def _dump(obj) -> str:
+def dump_json(obj) -> str:
+    """JSON text of results that may hold numpy arrays and scalars.
+
+    Examples
+    --------
+    >>> dump_json({"a": np.arange(2), "b": np.float64(0.5)}).split()
+    ['{', '"a":', '[', '0,', '1', '],', '"b":', '0.5', '}']
+    """
+
     def default(o):
         if isinstance(o, np.ndarray):
             return o.tolist()
@@ -101,7 +136,7 @@ def _cmd_errors(args) -> int:
     motion = joint_motion(circle, samples=args.samples, mode=args.mode)
     res = trajectory_errors(motion, model)
     if args.json:
-        print(_dump(res.as_dict()))
+        print(dump_json(res.as_dict()))
         return 0
     print(f"{circle.label}, {args.samples} samples, mode {args.mode}")
     print(PAPER_CONVENTION_HELP)
@@ -125,7 +160,7 @@ def _cmd_ikp(args) -> int:
     modes = [args.mode] if args.mode else [mode_string(m) for m in WORKING_MODES]
     sols = {m: ikp(X, m).tolist() for m in modes}
     if args.json:
-        print(_dump({"X": X.tolist(), "solutions": sols, "default_mode": "+++"}))
+        print(dump_json({"X": X.tolist(), "solutions": sols, "default_mode": "+++"}))
         return 0
     for m, rho in sols.items():
         mark = "  (default)" if m == "+++" else ""
@@ -139,7 +174,7 @@ def _cmd_dkp(args) -> int:
     rho = np.array([args.rho1, args.rho2, args.rho3])
     sols = {a: X.tolist() for a, X in dkp_all(rho).items()}
     if args.json:
-        print(_dump({
+        print(dump_json({
             "rho": rho.tolist(),
             "solutions": [{"assembly": a, "sign_det_A": a, "X": X,
                            "default": a == DEFAULT_ASSEMBLY} for a, X in sols.items()],
@@ -179,7 +214,7 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Table 2 for T1..T5 (and whatever later stages add). "
                        + PAPER_CONVENTION_HELP)
     p.add_argument("--out", default="results", help="output folder (default: results/)")
-    p.add_argument("--samples", type=_count, default=2001,
+    p.add_argument("--samples", type=sample_count, default=2001,
                    help="uniform samples per trajectory (default 2001, converged)")
     p.add_argument("--figure-format", choices=("png", "svg", "pdf"), default="png",
                    help="file format of the figures in OUT/figures/ (default png)")
@@ -193,7 +228,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plane", choices=("xy", "yz", "zx"), default="xy")
     p.add_argument("--k", nargs=3, type=number, default=(4e-5, 5e-7, 2.4e-7),
                    metavar=("K1", "K2", "K3"), help="error-model constants (default Eq. 13)")
-    p.add_argument("--samples", type=_count, default=2001)
+    p.add_argument("--samples", type=sample_count, default=2001)
     p.add_argument("--mode", type=_mode, default="+++", help="working mode (default +++)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.set_defaults(func=_cmd_errors)

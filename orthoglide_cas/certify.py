@@ -1052,22 +1052,30 @@ def certify_ikp(X, rho=None, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Poin
     ['disproved']
     """
     mode = kin.parse_mode(mode)
-    balls = _as_balls(X, "X")
-    if rho is None:
+    return _certify_points("ikp", X, rho, ("X", "poses", "rho"),
+                           lambda mids: kin.ikp(mids, mode, robot), _krawczyk_ikp, mode, robot)
+
+
+def _certify_points(kind, given, guess, names, solve, krawczyk, branch, robot):
+    """Krawczyk at every sample: ``given`` balls, ``guess`` floats (solved when None)."""
+    given_name, what, guess_name = names
+    balls = _as_balls(given, given_name)
+    if guess is None:
         mids = np.array([[float(b.mid()) for b in triple] for triple in balls]).T
-        rho = kin.ikp(mids, mode, robot)
-    rho = np.asarray(rho, dtype=float).reshape(3, -1)
-    if rho.shape[1] != len(balls):
-        raise InputError(f"X has {len(balls)} poses but rho has {rho.shape[1]}")
+        guess = solve(mids)
+    guess = np.asarray(guess, dtype=float).reshape(3, -1)
+    if guess.shape[1] != len(balls):
+        raise InputError(f"{given_name} has {len(balls)} {what} but {guess_name} has "
+                         f"{guess.shape[1]}")
     length = to_arb(robot.l)
     l2, scale = length * length, robot.l_float
     n = len(balls)
     status = np.empty(n, dtype=object)
     lo, hi = np.empty((3, n)), np.empty((3, n))
     for idx in range(n):
-        status[idx], lo[:, idx], hi[:, idx] = _krawczyk_ikp(balls[idx], rho[:, idx], mode, l2,
-                                                            scale)
-    return PointCertificates("ikp", status.astype(str), lo, hi, rho)
+        status[idx], lo[:, idx], hi[:, idx] = krawczyk(balls[idx], guess[:, idx], branch, l2,
+                                                       scale)
+    return PointCertificates(kind, status.astype(str), lo, hi, guess)
 
 
 def _krawczyk_dkp(rb: list[arb], y: np.ndarray, assembly: int, l2: arb, scale: float):
@@ -1142,22 +1150,9 @@ def certify_dkp(rho, X=None, assembly: int = kin.DEFAULT_ASSEMBLY,
     """
     if assembly not in (-1, 1):
         raise InputError(f"assembly mode must be -1 or +1, got {assembly!r}")
-    balls = _as_balls(rho, "rho")
-    if X is None:
-        mids = np.array([[float(b.mid()) for b in triple] for triple in balls]).T
-        X = kin.dkp(mids, assembly, robot)
-    X = np.asarray(X, dtype=float).reshape(3, -1)
-    if X.shape[1] != len(balls):
-        raise InputError(f"rho has {len(balls)} joint vectors but X has {X.shape[1]}")
-    length = to_arb(robot.l)
-    l2, scale = length * length, robot.l_float
-    n = len(balls)
-    status = np.empty(n, dtype=object)
-    lo, hi = np.empty((3, n)), np.empty((3, n))
-    for idx in range(n):
-        status[idx], lo[:, idx], hi[:, idx] = _krawczyk_dkp(balls[idx], X[:, idx], assembly,
-                                                            l2, scale)
-    return PointCertificates("dkp", status.astype(str), lo, hi, X)
+    return _certify_points("dkp", rho, X, ("rho", "joint vectors", "X"),
+                           lambda mids: kin.dkp(mids, assembly, robot), _krawczyk_dkp, assembly,
+                           robot)
 
 
 # --------------------------------------------------------------------------------------

@@ -94,7 +94,7 @@ def run(args) -> int:
                                                                   "undecided")}
     verdict = ("all proved" if cert.all_proved else
                ", ".join(f"{n} {s}" for s, n in counts.items() if n))
-    print(f"circle {cert.label}: {len(cert.claims)} claims, {verdict} "
+    print(f"{cert.label}: {len(cert.claims)} claims, {verdict} "
           f"({cert.elapsed_s:.2f} s, width {cert.width:g})")
     for claim in cert.claims:
         print(claim.line())

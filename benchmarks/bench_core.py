@@ -49,6 +49,9 @@ def main() -> str:
         t_import = median_time(lambda: subprocess.run(
             [sys.executable, "-c", "import orthoglide_cas"], check=True), repeat=3)
     rows.append(("`reproduce` (all stages, in process)", t_inproc, None))
+    with tempfile.TemporaryDirectory() as d:
+        stages = reproduce(d, echo=lambda *a: None)["timings_s"]
+    rows += [(f"&nbsp;&nbsp;stage `{name}` (one run)", t, None) for name, t in stages.items()]
     rows.append(("`orthoglide-cas reproduce` (new process)", t_proc, None))
     rows.append(("`import orthoglide_cas` (new process)", t_import, None))
 

@@ -178,7 +178,11 @@ def reproduce(out: str | Path = "results", samples: int = DEFAULT_SAMPLES,
     context: dict = {**(options or {}), "samples": samples, "summary": []}
     files: list[str] = []
     timings: dict[str, float] = {}
-    for entry in (stages if stages is not None else STAGES):
+    from tqdm import tqdm
+
+    # A bar over the stages on a terminal; ``disable=None`` hides it where stderr is not a tty.
+    for entry in tqdm(stages if stages is not None else STAGES, desc="reproduce", unit="stage",
+                      disable=None, leave=False):
         start = time.perf_counter()
         files += _load(entry)(out, context)
         timings[entry.split(":")[1].lstrip("_")] = round(time.perf_counter() - start, 4)

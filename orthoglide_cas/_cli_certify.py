@@ -71,7 +71,7 @@ def run(args) -> int:
     >>> from orthoglide_cas.cli import main
     >>> main(["certify", "--trajectory", "T3", "--width", "1e-3", "--samples", "3"])
     ... # doctest: +ELLIPSIS
-    circle T3: 10 claims, all proved (...)
+    T3: 10 claims, all proved (...)
     [proved] workspace: ...
     0
     """

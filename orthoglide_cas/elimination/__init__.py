@@ -77,6 +77,8 @@ def engine_versions(engine: str) -> dict[str, str]:
 
 
 def _flint_factor(poly: IntPoly, names) -> tuple[int, list[tuple[IntPoly, int]]]:
+    """``(content, [(factor, multiplicity)])`` over ℚ by python-flint, factors as integer dicts
+    sorted by total degree."""
     import flint
 
     ctx = flint.fmpz_mpoly_ctx.get(tuple(names), "lex")
@@ -130,8 +132,7 @@ class Elimination:
         >>> eliminate([a - b**2, a - 4], [a]).generators
         (b**2 - 4,)
         """
-        return tuple(sp.Poly.from_dict(p, *self.variables, domain=sp.ZZ).as_expr()
-                     for p in self.int_polys)
+        return tuple(p.as_expr() for p in self.polys())
 
     def polys(self) -> list[sp.Poly]:
         """The generators as ``sympy.Poly`` over ℤ in :attr:`variables`.
@@ -320,20 +321,6 @@ def membership(poly, polys, gens) -> bool:
     return bool(basis.contains(poly))
 
 
-def _flint_factors(poly, variables):
-    import flint
-
-    names = tuple(str(v) for v in variables)
-    ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
-    (ip,) = to_int_polys([poly], variables)
-    const, facs = ctx.from_dict(ip).factor()
-    out = []
-    for f, m in facs:
-        d = {tuple(int(e) for e in k): int(c) for k, c in f.to_dict().items()}
-        out.append((sp.Poly.from_dict(d, *variables, domain=sp.ZZ).as_expr(), int(m)))
-    return out
-
-
 def verify_generator(generator, polys, eliminated, variables) -> dict:
     """Check, independently of the engines' Gröbner runs, that ``generator`` generates
     ``(polys) ∩ ℚ[variables]`` among principal ideals.
@@ -367,7 +354,9 @@ def verify_generator(generator, polys, eliminated, variables) -> dict:
     elim, kept = tuple(eliminated), tuple(variables)
     gens = (*elim, *kept)
     g = sp.expand(generator)
-    factors = [f for f, _m in _flint_factors(g, kept)]
+    (gint,) = to_int_polys([g], kept)
+    factors = [sp.Poly.from_dict(f, *kept, domain=sp.ZZ).as_expr()
+               for f, _m in _flint_factor(gint, [s.name for s in kept])[1]]
     candidates = [g] + [sp.expand(sp.cancel(g / f)) for f in factors]
     ints = to_int_polys(candidates, kept)
     system = to_int_polys(polys, gens)

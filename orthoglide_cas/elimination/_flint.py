@@ -52,7 +52,7 @@ def _to_dicts(polys, nvars_drop: int = 0, drop_last: int = 0) -> list[IntPoly]:
     return out
 
 
-def _triangular(polys, ctx, n_elim):
+def _triangular(polys, n_elim):
     """(constraints f_i, extra h) if the system has the shape the norm route needs, else None."""
     cons: list = [None] * n_elim
     extra = []
@@ -184,7 +184,7 @@ def norm_membership(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
     [True, False]
     """
     ctx = _ctx(names)
-    shape = _triangular(_to_flint(polys, ctx), ctx, n_elim)
+    shape = _triangular(_to_flint(polys, ctx), n_elim)
     if shape is None:
         return None
     data = _norm_data(*shape, ctx, n_elim)
@@ -210,10 +210,13 @@ def _homogenize(polys, names):
     return out, ctx
 
 
-def _reduced_basis(polys, ctx):
+def _groebner(polys, ctx):
     vec = flint.fmpz_mpoly_vec(polys, ctx)
-    if not vec.is_groebner():
-        vec = vec.buchberger_naive()
+    return vec if vec.is_groebner() else vec.buchberger_naive()
+
+
+def _reduced_basis(polys, ctx):
+    vec = _groebner(polys, ctx)
     if not vec.is_autoreduced():
         vec = vec.autoreduction(groebner=True)
     return [p for p in vec if p != 0]
@@ -225,10 +228,8 @@ def _elimination_part(polys, ctx, n_elim):
     They form a (not yet reduced) Gröbner basis of the elimination ideal; only they are
     reduced afterwards — autoreducing the whole basis can cost 20× the Buchberger run.
     """
-    vec = flint.fmpz_mpoly_vec(polys, ctx)
-    if not vec.is_groebner():
-        vec = vec.buchberger_naive()
-    return [p for p in vec if p != 0 and all(int(d) == 0 for d in p.degrees()[:n_elim])]
+    return [p for p in _groebner(polys, ctx)
+            if p != 0 and all(int(d) == 0 for d in p.degrees()[:n_elim])]
 
 
 def _groebner_route(polys, names, n_elim):
@@ -315,7 +316,7 @@ def run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
     fpolys, ctx, names, n_elim = _substitute_linear(fpolys, ctx, names, n_elim)
     prefix = "flint substitution + " if n_elim < before else "flint "
     if method in ("auto", "norm"):
-        shape = _triangular(fpolys, ctx, n_elim)
+        shape = _triangular(fpolys, n_elim)
         if shape is not None:
             result = _norm_route(*shape, ctx, n_elim)
             if result is not None:

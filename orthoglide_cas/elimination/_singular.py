@@ -11,6 +11,7 @@ from __future__ import annotations
 import shutil
 import subprocess
 import tempfile
+from functools import lru_cache
 from pathlib import Path
 
 from ._poly import IntPoly, format_polynomial, normalize_basis, parse_polynomial
@@ -39,8 +40,12 @@ def version() -> str | None:
     True
     """
     exe = executable()
-    if exe is None:
-        return None
+    return None if exe is None else _version_of(exe)
+
+
+@lru_cache(maxsize=4)
+def _version_of(exe: str) -> str | None:
+    # One process start per binary, not one per cached elimination (it is part of the key).
     out = subprocess.run([exe, "-q", "-c", 'print(string(system("version")));quit;'],
                          capture_output=True, text=True, timeout=60)
     return out.stdout.strip() or None

@@ -39,18 +39,17 @@ Examples
 from __future__ import annotations
 
 import csv
-import json
 import math
 import sys
 import time
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 
 import numpy as np
 
 from . import kinematics as kin
-from .errors import PAPER_MODEL, PAPER_SCALE, ErrorModel
+from .errors import PAPER_MODEL, PAPER_SCALE, ErrorModel, _time_average, project_rss
 from .exceptions import InputError
 from .model import ORTHOGLIDE, Orthoglide
 from .trajectory import SINGULAR_TOLERANCE, Circle
@@ -101,7 +100,7 @@ class Grid:
     """A rectangular grid of circle centres.
 
     ``axes`` maps the varying coordinates (in grid order) to their values, ``fixed`` the fixed
-    ones; :attr:`centers` is ``(3, m)`` in C order over :attr:`shape`.
+    ones; :attr:`centers` is ``(3, m)`` in C order over :attr:`shape` (computed once).
     """
 
     axes: dict
@@ -115,7 +114,7 @@ class Grid:
     def size(self) -> int:
         return int(np.prod(self.shape))
 
-    @property
+    @cached_property
     def centers(self) -> np.ndarray:
         mesh = np.meshgrid(*self.axes.values(), indexing="ij")
         out = np.empty((3, self.size))
@@ -326,11 +325,9 @@ def evaluate_centers(
         rhod = kin.joint_velocities(X, rho, Xd)
         rhodd = kin.joint_accelerations(X, rho, Xd, rhod, Xdd)
         jac = kin.dx_drho(X, rho, check=False)
-        e = np.asarray(model(rhod, rhodd), dtype=float)
-        dx = scale * np.sqrt(np.einsum("ij...,j...->i...", jac**2, e**2))
-    n = dx.shape[-1]
+        dx = scale * project_rss(jac, np.asarray(model(rhod, rhodd), dtype=float))
     out.max_mm[:, idx] = dx.max(axis=-1)
-    out.mean_mm[:, idx] = (dx.sum(axis=-1) - 0.5 * (dx[..., 0] + dx[..., -1])) / (n - 1)
+    out.mean_mm[:, idx] = _time_average(dx.reshape(-1, dx.shape[-1])).reshape(3, -1)
     out.peak_velocity[:, idx] = np.abs(rhod).max(axis=-1)
     out.peak_acceleration[:, idx] = np.abs(rhodd).max(axis=-1)
     over = ((out.peak_velocity[:, idx] > robot.limits.max_velocity).any(axis=0)
@@ -449,6 +446,7 @@ class AccuracyMap:
         ...     amap.save(d, plot=False)
         ['accuracy_map.npz', 'accuracy_map.csv', 'accuracy_map.json']
         """
+        from .cli import dump_json
         from .report import versions
 
         out = Path(out_dir)
@@ -487,20 +485,12 @@ class AccuracyMap:
             "command": command if command is not None else list(sys.argv),
             "versions": versions(),
         }
-        (out / names[2]).write_text(json.dumps(sidecar, indent=2, default=_json_default))
+        (out / names[2]).write_text(dump_json(sidecar))
         return names
 
 
 def _fmt(v: float) -> str:
     return "" if not np.isfinite(v) else f"{v:.10g}"
-
-
-def _json_default(o):
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, np.generic):
-        return o.item()
-    return str(o)
 
 
 def _model_description(model) -> dict:

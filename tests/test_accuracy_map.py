@@ -53,6 +53,20 @@ def test_table2_from_a_map_of_the_paper_centres():
             assert abs(res.mean_mm[j, i] - float(pmean)) <= table2_tolerance(pmean)
 
 
+@pytest.mark.parametrize(("samples", "max_diff", "mean_diff"),
+                         [(101, 2.7e-3, 1.5e-5), (201, 1.5e-3, 9.5e-7), (401, 3.6e-4, 7.2e-8),
+                          (801, 1.6e-4, 5.8e-9), (2001, 1.7e-5, 1.6e-12)])
+def test_samples_table_of_the_docs(samples, max_diff, mean_diff):
+    """docs/design-tools.md, "Samples per circle": the largest change of the max and mean of
+    the paper's five circles against 20001 samples (and DEFAULT_SAMPLES' comment: 401)."""
+    ref = evaluate_centers(PAPER_C, samples=20001)
+    res = evaluate_centers(PAPER_C, samples=samples)
+    assert np.abs(res.max_mm - ref.max_mm).max() == pytest.approx(max_diff, rel=0.05)
+    assert np.abs(res.mean_mm - ref.mean_mm).max() == pytest.approx(mean_diff, rel=0.05,
+                                                                    abs=1e-11)
+    assert np.all(res.max_mm <= ref.max_mm + 1e-12)  # a sampled max is a lower bound here
+
+
 def test_status_agrees_with_joint_motion():
     """Every centre: WorkspaceError ↔ workspace, SingularityError ↔ singular/serial,
     check_limits ↔ ok/limits."""

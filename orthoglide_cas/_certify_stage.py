@@ -9,10 +9,7 @@ of the maxima and means) with :data:`REPRODUCE_SAMPLES` point samples; ``orthogl
 from __future__ import annotations
 
 import csv
-import json
 from pathlib import Path
-
-from ._cli_certify import _jsonable
 
 __all__ = ["REPRODUCE_WIDTH", "REPRODUCE_SAMPLES", "CERTIFIED_COLUMNS", "certified_rows",
            "stage_certificates"]
@@ -91,7 +88,9 @@ def stage_certificates(out: Path, context: dict) -> list[str]:
     >>> files, context["certificates"]["all_proved"]
     (['certificates.json', 'table2_certified.csv', 'table2_certified.md'], True)
     """
-    from .certify import certify_trajectory
+    from .certify import _jsonable, certify_trajectory
+    from .cli import dump_json
+    from .report import DEFAULT_SAMPLES
     from .trajectory import paper_trajectories
 
     width = float(context.get("certify_width", REPRODUCE_WIDTH))
@@ -111,14 +110,15 @@ def stage_certificates(out: Path, context: dict) -> list[str]:
         "trajectories": {name: c.as_dict() for name, c in certs.items()},
         "table2_certified": rows,
     }
-    (out / "certificates.json").write_text(json.dumps(_jsonable(payload), indent=2))
+    (out / "certificates.json").write_text(dump_json(_jsonable(payload)))
     with open(out / "table2_certified.csv", "w", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=CERTIFIED_COLUMNS)
         writer.writeheader()
         for r in rows:
             writer.writerow({k: _fmt(r[k]) for k in CERTIFIED_COLUMNS})
     table = [
-        "| trajectory | axis | max (mm, 2001 samples) | certified max | paper max | "
+        f"| trajectory | axis | max (mm, {context.get('samples', DEFAULT_SAMPLES)} samples) "
+        "| certified max | paper max | "
         "certified mean | paper mean | paper consistent |",
         "|---|---|---:|---|---:|---|---:|:---:|",
     ]

@@ -6,9 +6,6 @@ input (one line on stderr, from :func:`orthoglide_cas.cli.main`).
 
 from __future__ import annotations
 
-import json
-import math
-
 from .exceptions import InputError
 
 __all__ = ["register", "run"]
@@ -75,7 +72,8 @@ def run(args) -> int:
     [proved] workspace: ...
     0
     """
-    from .certify import certify_trajectory
+    from .certify import _jsonable, certify_trajectory
+    from .cli import dump_json
     from .trajectory import Circle, paper_trajectory
 
     if args.trajectory:
@@ -88,7 +86,7 @@ def run(args) -> int:
                       args.plane or "xy", 1.0 if args.duration is None else args.duration)
     cert = certify_trajectory(traj, width=args.width, mode=args.mode, samples=args.samples)
     if args.json:
-        print(json.dumps(_jsonable(cert.as_dict()), indent=2))
+        print(dump_json(_jsonable(cert.as_dict())))
         return cert.exit_status
     counts = {s: sum(c.status == s for c in cert.claims) for s in ("proved", "disproved",
                                                                   "undecided")}
@@ -99,20 +97,3 @@ def run(args) -> int:
     for claim in cert.claims:
         print(claim.line())
     return cert.exit_status
-
-
-def _jsonable(obj):
-    """Replace non-finite floats (not valid JSON) by None, recursively.
-
-    Examples
-    --------
-    >>> _jsonable({"a": [1.0, float("inf")]})
-    {'a': [1.0, None]}
-    """
-    if isinstance(obj, float):
-        return obj if math.isfinite(obj) else None
-    if isinstance(obj, dict):
-        return {k: _jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [_jsonable(v) for v in obj]
-    return obj

@@ -63,7 +63,7 @@ from .errors import PAPER_SCALE, ErrorModel
 from .exceptions import InputError
 from .model import ORTHOGLIDE, RHO_SYMBOLS, Orthoglide
 from .paper import K as PAPER_K
-from .trajectory import Circle, Segment, paper_trajectory
+from .trajectory import _PLANES, Circle, Segment, paper_trajectory
 
 __all__ = [
     "DEFAULT_WIDTH",
@@ -183,12 +183,26 @@ class TrajectoryCertificate:
                 "claims": [c.as_dict() for c in self.claims]}
 
 
+def _jsonable(obj):
+    """Replace non-finite floats (not valid JSON) by None, recursively.
+
+    Examples
+    --------
+    >>> _jsonable({"a": [1.0, float("inf")]})
+    {'a': [1.0, None]}
+    """
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_jsonable(v) for v in obj]
+    return obj
+
+
 # --------------------------------------------------------------------------------------
 # The trajectory as ball / series functions of t
 # --------------------------------------------------------------------------------------
-
-_PLANES = {"xy": (0, 1, 2), "yz": (1, 2, 0), "zx": (2, 0, 1)}
-
 
 def _model_k(model) -> tuple:
     if model is None:
@@ -232,10 +246,14 @@ class _Path:
         else:
             raise InputError(f"cannot certify a {type(traj).__name__}: only Circle and Segment")
 
+    def law(self, t):
+        """s(t/T) of :class:`~orthoglide_cas.trajectory.QuinticTimeLaw`, on balls or series."""
+        tau = t * self.inv_duration
+        return tau * tau * tau * (10 + tau * (-15 + 6 * tau))
+
     def position(self, t):
         """X(t) for an ``arb`` or ``arb_series`` t."""
-        tau = t * self.inv_duration
-        s = tau * tau * tau * (10 + tau * (-15 + 6 * tau))
+        s = self.law(t)
         if self.kind == "segment":
             return [self.start[i] + self.delta[i] * s for i in range(3)]
         sn, cs = (2 * s).sin_cos_pi()
@@ -248,9 +266,7 @@ class _Path:
 
     def angle(self, t) -> tuple:
         """(cos θ, sin θ) of a circle at an ``arb`` t."""
-        tau = t * self.inv_duration
-        s = tau * tau * tau * (10 + tau * (-15 + 6 * tau))
-        sn, cs = (2 * s).sin_cos_pi()
+        sn, cs = (2 * self.law(t)).sin_cos_pi()
         return cs, sn
 
     def chain(self, t0: arb, n: int = _SERIES_LENGTH, rates: bool = True) -> dict:
@@ -302,6 +318,17 @@ class _Path:
 
 def _cross(a, b):
     return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def _legs(X, rho):
+    """The leg vectors v_i = X - rho_i e_i (balls)."""
+    return [[(X[j] - rho[i]) if j == i else X[j] for j in range(3)] for i in range(3)]
+
+
+def _det_a(v):
+    """det(A) = 8 v_1 . (v_2 x v_3) from the legs."""
+    cr = _cross(v[1], v[2])
+    return 8 * (v[0][0] * cr[0] + v[0][1] * cr[1] + v[0][2] * cr[2])
 
 
 def _coeffs(series, count: int) -> list:
@@ -745,15 +772,21 @@ def circle_workspace_exact(circle: Circle, robot: Orthoglide = ORTHOGLIDE) -> di
 
 def _max_search(tree: _Tree, key: str, width: float):
     """Branch and bound for max_t key(t) with key > 0; returns (lower, upper, status, t)."""
-    active = list(tree.roots)
     best, best_t = -math.inf, None
-    for node in active:
-        v = node.value_at_mid(key)
-        if v is not None and lower(v) > best:
-            best, best_t = lower(v), node.mid
+
+    def visit(nodes, into):
+        nonlocal best, best_t
+        for node in nodes:
+            v = node.value_at_mid(key)
+            if v is not None and lower(v) > best:
+                best, best_t = lower(v), node.mid
+            into.append(node)
+
+    active: list[_Node] = []
+    visit(tree.roots, active)
     factor = (1 + width) ** 2
     while True:
-        encs, nxt, refined = [], [], False
+        nxt, refined = [], False
         for node in active:
             if node.enclosure(key) is not None:
                 nxt.append(node)
@@ -761,11 +794,7 @@ def _max_search(tree: _Tree, key: str, width: float):
             if node.depth >= _UNDEFINED_DEPTH or tree.exhausted:
                 return best, math.inf, "undefined", (node.a, node.b)
             refined = True
-            for child in tree.split(node):
-                v = child.value_at_mid(key)
-                if v is not None and lower(v) > best:
-                    best, best_t = lower(v), child.mid
-                nxt.append(child)
+            visit(tree.split(node), nxt)
         active = nxt
         if refined:
             continue
@@ -782,11 +811,7 @@ def _max_search(tree: _Tree, key: str, width: float):
             if hi <= best * factor:
                 nxt.append(node)
                 continue
-            for child in tree.split(node):
-                v = child.value_at_mid(key)
-                if v is not None and lower(v) > best:
-                    best, best_t = lower(v), child.mid
-                nxt.append(child)
+            visit(tree.split(node), nxt)
         active = nxt
 
 
@@ -1081,14 +1106,8 @@ def _certify_points(kind, given, guess, names, solve, krawczyk, branch, robot):
 def _krawczyk_dkp(rb: list[arb], y: np.ndarray, assembly: int, l2: arb, scale: float):
     Y0 = [arb(float(v)) for v in y]
 
-    def legs(P):
-        return [[(P[j] - rb[i]) if j == i else P[j] for j in range(3)] for i in range(3)]
-
     def F(P):
-        out = []
-        for v in legs(P):
-            out.append(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - l2)
-        return out
+        return [v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - l2 for v in _legs(P, rb)]
 
     a_float = kin.jacobian_a(y, [float(b.mid()) for b in rb])
     try:
@@ -1106,7 +1125,7 @@ def _krawczyk_dkp(rb: list[arb], y: np.ndarray, assembly: int, l2: arb, scale: f
     fY = F(Y)
     if any(v > 0 or v < 0 for v in fY):
         return "disproved", lo, hi
-    AY = [[2 * e for e in row] for row in legs(Y)]
+    AY = [[2 * e for e in row] for row in _legs(Y, rb)]
     Cb = [[arb(float(C[i, j])) for j in range(3)] for i in range(3)]
     Z = [Y[i] - Y0[i] for i in range(3)]
     K = []
@@ -1119,9 +1138,7 @@ def _krawczyk_dkp(rb: list[arb], y: np.ndarray, assembly: int, l2: arb, scale: f
         K.append(value)
     if not all(Y[i].contains_interior(K[i]) for i in range(3)):
         return "undecided", lo, hi
-    v = legs(Y)
-    cr = _cross(v[1], v[2])
-    det = 8 * (v[0][0] * cr[0] + v[0][1] * cr[1] + v[0][2] * cr[2])
+    det = _det_a(_legs(Y, rb))
     if not (det < 0 if assembly < 0 else det > 0):
         return "undecided", lo, hi
     return "proved", lo, hi
@@ -1357,10 +1374,7 @@ def projection_certificates(traj, samples: int = 101, mode="+++",
             status.append("undecided")
             continue
         eps = _epsilon_at(boxes[n], robot.l)
-        v = [[(Xb[n][j] - boxes[n][i]) if j == i else Xb[n][j] for j in range(3)]
-             for i in range(3)]
-        cr = _cross(v[1], v[2])
-        det = 8 * (v[0][0] * cr[0] + v[0][1] * cr[1] + v[0][2] * cr[2])
+        det = _det_a(_legs(Xb[n], boxes[n]))
         identity = (det * det + 16 * eps).contains(0)
         if not identity or eps > 0:
             status.append("disproved")
@@ -1400,7 +1414,8 @@ def _sample_claim(name: str, statement: str, status, t, extra=None) -> Claim:
     return Claim(name, statement, "proved", f"all {data['samples']} samples", data)
 
 
-def locate_parallel_singularity(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> dict | None:
+def locate_parallel_singularity(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE, *,
+                                _tree=None) -> dict | None:
     """A certified singular configuration on a path that crosses det(A) = 0.
 
     Finds a t-interval on which det(A(t)) certifiably changes sign (so it contains a
@@ -1415,8 +1430,8 @@ def locate_parallel_singularity(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE
     >>> locate_parallel_singularity(paper_trajectory("T3")) is None
     True
     """
-    path = _Path(traj, mode, robot)
-    tree = _Tree(path)
+    tree = _tree or _Tree(_Path(traj, mode, robot))
+    path = tree.path
     leaves, points = _sign_search(tree, "detA", path.duration * 2.0**-40)
     change = _sign_change(leaves, points)
     if change is None:
@@ -1460,10 +1475,7 @@ def enclose_at(traj, t: float, mode="+++", robot: Orthoglide = ORTHOGLIDE, model
     path = _Path(traj, mode, robot, model, scale)
     out = path.chain(arb(float(t)), n=3)
     res: dict = {}
-    for key in ("X", "rho"):
-        if key in out:
-            res[key] = [bounds(coef(v, 0)) for v in out[key]]
-    for key in ("rhod", "rhodd"):
+    for key in ("X", "rho", "rhod", "rhodd"):
         if key in out:
             res[key] = [bounds(coef(v, 0)) for v in out[key]]
     for key in ("detA", "detB", "R1", "R2", "R3"):
@@ -1515,7 +1527,7 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode="+++",
         claims += projection_certificates(traj, samples, mode, robot)
     det_a = claims[1]
     if det_a.status == "disproved":
-        sing = locate_parallel_singularity(traj, mode, robot)
+        sing = locate_parallel_singularity(traj, mode, robot, _tree=tree)
         if sing is not None:
             det_a.data["singular_configuration"] = sing
     inputs = {"mode": kin.mode_string(path.mode), "leg_length_mm": str(robot.l),

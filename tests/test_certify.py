@@ -147,23 +147,21 @@ def test_dkp_never_proves_on_a_ball_containing_a_singular_configuration():
 
 
 def test_dkp_near_singularity_boxes_are_separate_and_correct():
-    # a float rho a hair away from the singular configuration: two nearby assembly modes
+    # a float rho a hair away from the singular configuration, on the side where both
+    # assembly modes are real (+1e-4 on rho3 is the side with none): two solutions 0.2 mm apart
     sing = C.locate_parallel_singularity(CROSSING)
     rho = np.array([0.5 * (lo + hi) for lo, hi in sing["rho"]])
-    rho[2] += 1e-4
+    rho[2] -= 1e-4
     proved = {}
     for assembly in (-1, 1):
-        try:
-            X = kin.dkp(rho, assembly)
-        except Exception:
-            continue
+        X = kin.dkp(rho, assembly)
         cert = C.certify_dkp(rho, X, assembly=assembly)
-        if cert.all_proved:
-            proved[assembly] = cert
-            true = _mp_dkp(rho, X)
-            assert all(cert.lower[i, 0] <= float(true[i]) <= cert.upper[i, 0] for i in range(3))
-    if len(proved) == 2:
-        assert not np.any(proved[-1].contains(kin.dkp(rho, 1)))
+        assert cert.all_proved
+        proved[assembly] = cert
+        true = _mp_dkp(rho, X)
+        assert all(cert.lower[i, 0] <= float(true[i]) <= cert.upper[i, 0] for i in range(3))
+    assert not np.any(proved[-1].contains(kin.dkp(rho, 1)))
+    assert not np.any(proved[1].contains(kin.dkp(rho, -1)))
 
 
 # --------------------------------------------------------- whole-trajectory certificates
@@ -412,7 +410,7 @@ def test_enclosures_are_tight():
 # ----------------------------------------------------------- projection certificates
 
 
-def test_projection_certificates_along_T1_and_a_perturbed_upsilon():
+def test_projection_certificates_along_T2_and_a_perturbed_upsilon():
     claims = {c.claim: c for c in C.projection_certificates(paper_trajectory("T2"), 21)}
     assert all(c.proved for c in claims.values()), claims
     # Upsilon is not vacuous: a box shifted by 1e-6 mm excludes 0

@@ -9,8 +9,8 @@ Layers
    (normwise relative error <= 1e-12 per output vector).
 3. The C outputs lie in ``arb`` balls of the *library's* sympy expressions evaluated exactly at
    the same double inputs (widened by a few ulps of the output's magnitude for the C's own
-   rounding), and, where :mod:`orthoglide_cas.certify` provides ``enclose_at``, inside its
-   certified enclosures along a paper trajectory.
+   rounding), and inside the certified enclosures of :func:`orthoglide_cas.certify.enclose_at`
+   along a paper trajectory.
 """
 
 from __future__ import annotations
@@ -509,14 +509,12 @@ def test_c_inside_arb_balls(clib_fixed, name):
 
 @needs_cc
 def test_c_inside_certified_enclosures(clib_fixed):
-    certify = pytest.importorskip("orthoglide_cas.certify")
-    if not hasattr(certify, "enclose_at"):
-        pytest.skip("orthoglide_cas.certify has no enclose_at")
+    from orthoglide_cas.certify import enclose_at
+
     traj = paper_trajectories()["T5"]
     for t in (0.125, 0.5, 0.8125):  # exact binary times
-        enc = certify.enclose_at(traj, t)
-        if "dX" not in enc:
-            pytest.skip("enclose_at gave no dX enclosure")
+        enc = enclose_at(traj, t)
+        assert "dX" in enc  # T5 is certified regular: Eq. 15 is defined all along it
         X, Xd, Xdd = traj.position(t), traj.velocity(t), traj.acceleration(t)
         *outs, status = clib_fixed.projection(*X, *Xd, *Xdd)
         assert status == 0

@@ -40,13 +40,13 @@ import numpy as np
 
 from . import kinematics as kin
 from .accuracy_map import (
-    DEFAULT_CHUNK,
     DEFAULT_SAMPLES,
     LIMITS,
     OK,
     STATUS,
     CenterErrors,
     Grid,
+    compute_map,
     evaluate_centers,
 )
 from .errors import PAPER_MODEL, PAPER_SCALE
@@ -199,10 +199,9 @@ def _refine(start, free, lower, upper, step, base, kwargs, allow_limits, xtol):
             "iterations": it, "evaluations": ev}
 
 
-def _check_optimum(center, coarse_steps, free, box, kwargs, allow_limits, check_samples,
+def _check_optimum(center, f0, coarse_steps, free, box, kwargs, allow_limits, check_samples,
                    check_points, client, certify_width):
-    from .accuracy_map import compute_map
-
+    """``f0`` is the objective at ``center`` with ``kwargs`` (the refinement's value)."""
     c = np.asarray(center, float)
     fine = dict(kwargs, samples=check_samples)
     dense = evaluate_centers(c[:, None], **fine)
@@ -217,7 +216,6 @@ def _check_optimum(center, coarse_steps, free, box, kwargs, allow_limits, check_
     grid = Grid(axes)
     local = compute_map(grid, client=client, progress=False, **kwargs)
     vals = _objective_values(local.result, allow_limits)
-    f0 = float(objective(c[:, None], allow_limits=allow_limits, **kwargs)[0])
     j = int(np.argmin(vals))
     out = {
         "dense_samples": int(check_samples),
@@ -324,8 +322,6 @@ def place(
     >>> r.check["optimum_confirmed"], r.center[1:]
     (True, [0.0, 0.0])
     """
-    from .accuracy_map import compute_map
-
     start_time = time.perf_counter()
     box = [float(b) for b in box]
     if len(box) != 6 or not all(math.isfinite(b) for b in box):
@@ -334,6 +330,8 @@ def place(
         raise InputError(f"box must satisfy min <= max on every axis, got {box}")
     if coarse < 2 or starts < 1 or check_points < 2:
         raise InputError("coarse and check_points must be >= 2 and starts >= 1")
+    if certify_width is not None and not 0.0 < certify_width < 1.0:
+        raise InputError(f"certify width must be in (0, 1), got {certify_width:g}")
     kwargs = dict(radius=radius, plane=plane, duration=duration, samples=samples, model=model,
                   scale=scale, mode=mode, robot=robot)
     free = [i for i in range(3) if box[2 * i] < box[2 * i + 1]]
@@ -341,7 +339,7 @@ def place(
                    else np.array([box[2 * i]])) for i, name in enumerate("xyz")}
     steps = np.array([(box[2 * i + 1] - box[2 * i]) / (coarse - 1) for i in range(3)])
     grid = Grid(axes)
-    amap = compute_map(grid, client=client, progress=progress, chunk=DEFAULT_CHUNK, **kwargs)
+    amap = compute_map(grid, client=client, progress=progress, **kwargs)
     values = _objective_values(amap.result, allow_limits).reshape(grid.shape)
     coarse_info = {"points": int(grid.size), "step_mm": steps.tolist(),
                    "feasible": int(np.isfinite(values).sum()), "counts": amap.counts()}
@@ -380,7 +378,8 @@ def place(
         box=box, coarse=coarse_info, refinement=runs, params=params,
     )
     if check:
-        result.check = _check_optimum(c, steps, free, box, kwargs, allow_limits, check_samples,
-                                      check_points, client, certify_width)
+        result.check = _check_optimum(c, result.worst_max_mm, steps, free, box, kwargs,
+                                      allow_limits, check_samples, check_points, client,
+                                      certify_width)
     result.elapsed_s = time.perf_counter() - start_time
     return result

@@ -74,6 +74,8 @@ def test_bad_boxes():
     for box in ((0, 1, 0, 1, 0), (1, 0, 0, 1, 0, 1), (0, np.nan, 0, 1, 0, 1)):
         with pytest.raises(InputError):
             place(box=box)
+    with pytest.raises(InputError, match="certify width"):  # refused before any work
+        place(box=(0, 1, 0, 1, 0, 1), certify_width=-1.0)
 
 
 def test_cli_place_json(capsys):

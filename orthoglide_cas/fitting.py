@@ -639,15 +639,15 @@ def _design(meas_rhod, meas_rhodd, terms) -> np.ndarray:
 
 
 def _lstsq(A: np.ndarray, y: np.ndarray):
-    """Least squares with column scaling; returns (coef, cov_unscaled (A^T A)^-1, rank)."""
+    """Least squares by one SVD, with column scaling; returns (coef, (A^T A)^-1)."""
     norms = np.linalg.norm(A, axis=0)
     norms[norms == 0] = 1.0
-    As = A / norms
-    coef, _, rank, sv = np.linalg.lstsq(As, y, rcond=None)
-    if rank < A.shape[1]:
+    u, s, vt = np.linalg.svd(A / norms, full_matrices=False)
+    # numpy.linalg.lstsq's default rank test (rcond = eps * max(shape))
+    if s[-1] <= np.finfo(float).eps * max(A.shape) * s[0]:
         raise InputError("the regressors are linearly dependent on these data "
                          "(e.g. a joint never moves); choose a simpler model")
-    _, s, vt = np.linalg.svd(As, full_matrices=False)
+    coef = vt.T @ ((u.T @ y) / s)
     cov = (vt.T / s**2) @ vt
     return coef / norms, cov / np.outer(norms, norms)
 

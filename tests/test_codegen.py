@@ -558,6 +558,22 @@ def test_cli_export_octave_with_parameters(tmp_path, capsys):
     capsys.readouterr()
 
 
+def test_cli_export_defaults_are_the_library_ones():
+    """The parser hard-codes them (no sympy import at start-up): they must match the library."""
+    from fractions import Fraction
+
+    from orthoglide_cas import _cli_export
+    from orthoglide_cas.cli import build_parser
+
+    args = build_parser().parse_args(["export", "--lang", "c"])
+    assert tuple(Fraction(v) for v in args.k) == tuple(PAPER_K) and Fraction(args.l) == 310
+    assert args.mode == "+++" and args.assembly == -1
+    names = re.sub(r" \([^)]*\)", "", _cli_export._EPILOG.split("Functions: ")[1].split(".  ")[0])
+    assert names.split(", ") == list(cg.FUNCTION_NAMES)
+    assert (f"{cg.STATUS_OK} ok, {cg.STATUS_OUTSIDE_WORKSPACE} outside the workspace"
+            in _cli_export._EPILOG and f"{cg.STATUS_SINGULAR} singular" in _cli_export._EPILOG)
+
+
 def test_cli_export_bad_input(tmp_path, capsys):
     assert main(["export", "--lang", "c", "--functions", "nope", "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()

@@ -16,6 +16,7 @@ from ._functions import (
 
 GENERATOR = "orthoglide_cas.codegen"
 
+
 def status_text(per_sample: bool) -> str:
     """The documentation of the status codes, for a banner."""
     tail = ("The status is returned per sample." if per_sample

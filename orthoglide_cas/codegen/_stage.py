@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..paper import K as PAPER_K
 from . import FUNCTION_NAMES, LANGUAGES, c_compiler, compile_c, operation_counts, programs, write
 
 __all__ = ["stage_codegen"]
@@ -32,7 +33,8 @@ def stage_codegen(out: Path, context: dict) -> list[str]:
         for path in write(lang, out / "code" / lang, params="fixed"):
             files.append(path.relative_to(out).as_posix())
     counts = {p.spec.name: operation_counts(p) for p in programs(params="fixed")}
-    info: dict = {"params": "fixed", "l": 310, "k": ["4e-5", "5e-7", "2.4e-7"],
+    # the defaults of write/programs: the prototype's l and Eq. 13, exact
+    info: dict = {"params": "fixed", "l": 310, "k": [str(v) for v in PAPER_K],
                   "functions": list(FUNCTION_NAMES), "files": files,
                   "operation_counts": counts}
     results = context.get("trajectory_results") or {}
@@ -51,7 +53,7 @@ def stage_codegen(out: Path, context: dict) -> list[str]:
 
 
 def _check_c(results: dict) -> dict:
-    from ..errors import PAPER_SCALE
+    from ..errors import trajectory_errors
     from ..trajectory import joint_motion, paper_trajectory
 
     lib = compile_c(["projection"], params="fixed")
@@ -60,18 +62,14 @@ def _check_c(results: dict) -> dict:
     for name in names:
         res = results.get(name)
         motion = joint_motion(paper_trajectory(name), samples=res.samples if res else 201)
+        res = res or trajectory_errors(motion)
         *dx, status = lib.projection(*motion.X, *motion.Xd, *motion.Xdd)
-        if res is not None:
-            ref = res.series["dX"] / res.scale
-        else:
-            from ..errors import trajectory_errors
-
-            ref = trajectory_errors(motion).series["dX"] / PAPER_SCALE
-        err = np.max(np.abs(np.vstack(dx) - ref), axis=0) / np.max(np.abs(ref), axis=0)
-        worst = max(worst, float(np.max(err)))
         samples += motion.t.size
         if status:
             return {"status": int(status), "max_relative_error": float("nan"),
                     "samples": samples}
+        ref = res.series["dX"] / res.scale
+        err = np.max(np.abs(np.vstack(dx) - ref), axis=0) / np.max(np.abs(ref), axis=0)
+        worst = max(worst, float(np.max(err)))
     return {"status": 0, "max_relative_error": worst, "samples": samples,
             "trajectories": names}

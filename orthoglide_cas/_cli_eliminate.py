@@ -11,8 +11,6 @@ epsilon (l = 310)
 
 from __future__ import annotations
 
-import json
-import sys
 from fractions import Fraction
 
 import sympy as sp
@@ -20,6 +18,10 @@ import sympy as sp
 from .exceptions import InputError
 
 __all__ = ["register", "parse_length"]
+
+#: Digits allowed in the numerator and the denominator of ``--l`` (exact arithmetic on longer
+#: ones only makes the coefficients unprintable).
+MAX_LENGTH_DIGITS = 30
 
 
 def parse_length(text: str):
@@ -41,6 +43,10 @@ def parse_length(text: str):
             from None
     if value <= 0:
         raise argparse.ArgumentTypeError(f"leg length must be positive, got {text!r}")
+    if max(value.numerator, value.denominator) >= 10**MAX_LENGTH_DIGITS:
+        raise argparse.ArgumentTypeError(
+            f"leg length needs at most {MAX_LENGTH_DIGITS} digits above and below the fraction "
+            f"bar, got {text!r}")
     return value
 
 
@@ -80,6 +86,8 @@ def _projections(args):
 
 
 def _print_text(results) -> None:
+    from .projections import factored_text
+
     for res in results:
         l = "symbolic" if res.l is None else res.l
         label = f" — {res.facts['label']}" if "label" in res.facts else ""
@@ -89,11 +97,7 @@ def _print_text(results) -> None:
                   f"{', '.join(map(str, el.variables))}; {el.engine} [{el.method}], "
                   f"{el.seconds * 1e3:.2f} ms{' (cached)' if el.cached else ''}")
             for gen in el.as_dict()["generators"]:
-                facs = " · ".join(
-                    f"({f['factor']})" + (f"^{f['multiplicity']}" if f["multiplicity"] > 1
-                                          else "") for f in gen["factors"])
-                content = f"{gen['content']} · " if gen["content"] != 1 else ""
-                print(f"    degree {gen['degree']}, {gen['terms']} terms = {content}{facs}")
+                print(f"    degree {gen['degree']}, {gen['terms']} terms = {factored_text(gen)}")
         if "solution_expressions" in res.facts:
             print("  the 8 solutions of Upsilon for (rho1, rho2, rho3), by working mode "
                   "(value at t = 0):")
@@ -126,15 +130,16 @@ def _print_latex(results) -> None:
 
 
 def _cmd(args) -> int:
+    from .cli import dump_json
+
     results = _projections(args)
     if args.json:
         out = [r.as_dict() for r in results]
-        print(json.dumps(out[0] if len(out) == 1 else out, indent=2, default=str))
+        print(dump_json(out[0] if len(out) == 1 else out))
     elif args.latex:
         _print_latex(results)
     else:
         _print_text(results)
-    sys.stdout.flush()
     return 0
 
 

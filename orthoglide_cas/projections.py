@@ -21,10 +21,13 @@ import sympy as sp
 
 from . import singularity
 from .elimination import Elimination, eliminate
-from .model import RHO_SYMBOLS, X_SYMBOLS, L, constraints
+from .kinematics import WORKING_MODES, ikp, mode_string
+from .model import RHO_SYMBOLS, X_SYMBOLS, constraints
+from .singularity import _length
 
 __all__ = ["Projection", "PROJECTIONS", "projection", "dkp", "serial", "trajectory",
-           "C", "S", "circle_system", "upsilon_solutions", "stage_eliminations"]
+           "C", "S", "circle_system", "upsilon_solutions", "factored_text",
+           "stage_eliminations"]
 
 #: cos θ(t) and sin θ(t) as variables of the trajectory systems.
 C, S = sp.symbols("c s", real=True)
@@ -56,13 +59,10 @@ class Projection:
         return sum(p.seconds for p in self.parts.values())
 
 
-def _length(l):
-    return L if l is None else sp.Rational(l)
-
-
 def _epsilon(l=None, engine="flint", cache=None, **_) -> Projection:
     res = singularity.epsilon(l, engine, cache)
-    return Projection("epsilon", l, {"epsilon": res}, {"eq5": singularity.eq5_misprint(l)})
+    return Projection("epsilon", l, {"epsilon": res},
+                      {"eq5": singularity.eq5_misprint(l, res.generators[0])})
 
 
 def _xi(l=None, engine="flint", cache=None, **_) -> Projection:
@@ -105,8 +105,9 @@ def dkp(l=None, engine: str = "flint", cache=None, **_) -> Projection:
     })
 
 
-def serial(l=None, engine: str = "flint", cache=None, **_) -> Projection:
-    """det(B) and its projections into the workspace and the joint space.
+def serial(l=None, engine: str = "flint", cache=None, parts=("workspace", "joint"),
+           **_) -> Projection:
+    """det(B) and its projections into the workspace and the joint space (``parts``).
 
     Examples
     --------
@@ -114,7 +115,6 @@ def serial(l=None, engine: str = "flint", cache=None, **_) -> Projection:
     >>> p.facts["det_B"]
     '-8*(-rho1 + x)*(-rho2 + y)*(-rho3 + z)'
     """
-    parts = _.get("parts", ("workspace", "joint"))
     out = {}
     if "workspace" in parts:
         out["det_B_workspace"] = singularity.serial_workspace(l, engine, cache)
@@ -123,35 +123,37 @@ def serial(l=None, engine: str = "flint", cache=None, **_) -> Projection:
     return Projection("serial", l, out, {"det_B": sp.sstr(sp.factor(singularity.det_b(l)))})
 
 
+def _exact(value) -> sp.Rational:
+    """A float as a rational: its short decimal form where that reads back as the same float
+    (``80.0 → 80``, ``0.1 → 1/10``), else its exact binary value."""
+    short = sp.nsimplify(value, rational=True)
+    return short if float(short) == value else sp.Rational(value)
+
+
 def circle_system(circle, l=310) -> list[sp.Expr]:
     """Ψ of Eq. 10 for a :class:`~orthoglide_cas.trajectory.Circle`, with c, s as variables.
 
-    ``X - X(c, s)``, ``F(ρ, X)`` and ``c² + s² - 1`` where ``c = cos θ(t)``, ``s = sin θ(t)``.
+    ``X - X(c, s)``, ``F(ρ, X)`` and ``c² + s² - 1`` where ``c = cos θ(t)``, ``s = sin θ(t)``;
+    the centre and radius enter as the rationals the circle's floats stand for
+    (``1.41421356237`` stays that decimal, it does not become ``sqrt(2)``).
 
     Examples
     --------
-    >>> from orthoglide_cas.trajectory import paper_trajectory
+    >>> from orthoglide_cas.trajectory import Circle, paper_trajectory
     >>> circle_system(paper_trajectory("T3"))[:3]
     [-40*s + x, -40*c + y, z]
+    >>> circle_system(Circle((2.718281828, 0, 0), 0.5, "yz"))[:3]
+    [x - 679570457/250000000, -s/2 + y, -c/2 + z]
     """
-    th = sp.Symbol("theta_")
-    exprs = [sp.sympify(e).subs(2 * sp.pi * circle.law.symbolic(), th)
-             for e in _rational_symbolic(circle)]
-    exprs = [e.subs({sp.sin(th): S, sp.cos(th): C}) for e in exprs]
-    return [X_SYMBOLS[i] - exprs[i] for i in range(3)] + constraints(_length(l)) + \
-        [C**2 + S**2 - 1]
-
-
-def _rational_symbolic(circle):
     from .trajectory import Circle
 
-    center = tuple(sp.nsimplify(v, rational=True) for v in circle.center)
-    radius = sp.nsimplify(circle.radius, rational=True)
-    # Circle.symbolic() nsimplifies the floats itself; the explicit rationals keep it exact.
-    if any(sp.Float(v) != float(r) for v, r in zip(circle.center, center, strict=True)):
-        raise ValueError("circle centre is not representable as a rational")
-    return Circle(tuple(float(v) for v in center), float(radius), circle.plane,
-                  circle.duration).symbolic()
+    th = 2 * sp.pi * circle.law.symbolic()
+    unit = Circle((0, 0, 0), 1, circle.plane, circle.duration).symbolic()
+    radius = _exact(circle.radius)
+    path = [_exact(c) + radius * u.subs({sp.sin(th): S, sp.cos(th): C})
+            for c, u in zip(circle.center, unit, strict=True)]
+    return [X_SYMBOLS[i] - path[i] for i in range(3)] + constraints(_length(l)) + \
+        [C**2 + S**2 - 1]
 
 
 def _upsilon_roots(upsilon: Elimination):
@@ -163,10 +165,10 @@ def _upsilon_roots(upsilon: Elimination):
     return roots
 
 
-def _modes():
-    for signs in np.ndindex(2, 2, 2):
-        sg = tuple(1 - 2 * k for k in signs)
-        yield "".join("+" if v > 0 else "-" for v in sg), sg
+def _solutions(roots):
+    return {mode_string(sg): tuple(cen + v * sp.sqrt(rad)
+                                   for (cen, rad), v in zip(roots, sg, strict=True))
+            for sg in WORKING_MODES}
 
 
 def upsilon_solutions(upsilon: Elimination):
@@ -182,9 +184,7 @@ def upsilon_solutions(upsilon: Elimination):
     >>> sorted(upsilon_solutions(p.parts["upsilon"]))[:2]
     ['+++', '++-']
     """
-    roots = _upsilon_roots(upsilon)
-    return {mode: tuple(cen + v * sp.sqrt(rad) for (cen, rad), v in zip(roots, sg, strict=True))
-            for mode, sg in _modes()}
+    return _solutions(_upsilon_roots(upsilon))
 
 
 def trajectory(circle, l=310, engine: str = "flint", cache=None, mode: str = "+++",
@@ -201,25 +201,28 @@ def trajectory(circle, l=310, engine: str = "flint", cache=None, mode: str = "++
     >>> p.facts["max_abs_difference_mm"] < 1e-9, p.facts["solutions"]
     (True, 8)
     """
-    from .kinematics import ikp
+    from .kinematics import parse_mode
+    from .model import Orthoglide
 
     system = circle_system(circle, l)
     out = {}
     facts: dict = {"system": [sp.sstr(e) for e in system], "label": circle.label}
+    compare = "upsilon" in parts and samples
+    if compare:
+        # The direct IKP first: a circle that leaves the workspace is one error line, before
+        # any elimination is spent on it.
+        t = np.linspace(0.0, circle.duration, samples)
+        direct = ikp(circle.position(t), mode, robot=Orthoglide(l=l))
     if "upsilon" in parts:
         ups = eliminate(system, eliminate=X_SYMBOLS, keep=[*RHO_SYMBOLS, C, S], engine=engine,
                         cache=cache)
         out["upsilon"] = ups
-        sols = upsilon_solutions(ups)
+        roots = _upsilon_roots(ups)
+        sols = _solutions(roots)
         facts["solutions"] = len(sols)
         facts["solution_expressions"] = {m: [sp.sstr(e) for e in v] for m, v in sols.items()}
-        if samples:
-            from .kinematics import parse_mode
-            from .model import Orthoglide
-
-            t = np.linspace(0.0, circle.duration, samples)
+        if compare:
             th = 2 * np.pi * circle.law.s(t)
-            roots = _upsilon_roots(ups)
             fn = sp.lambdify((C, S), [e for pair in roots for e in pair], "numpy")
             vals = [np.broadcast_to(v, t.shape).astype(float)
                     for v in fn(np.cos(th), np.sin(th))]
@@ -227,13 +230,13 @@ def trajectory(circle, l=310, engine: str = "flint", cache=None, mode: str = "++
             sign = np.array(parse_mode(mode), dtype=float)[:, None]
             with np.errstate(invalid="ignore"):
                 rho = centre + sign * np.sqrt(rad)
-            direct = ikp(circle.position(t), mode, robot=Orthoglide(l=l))
             facts["mode"] = mode
             facts["samples"] = samples
             facts["max_abs_difference_mm"] = float(np.max(np.abs(rho - direct)))
             facts["solutions_at_t0"] = {
-                m: [float(centre[i, 0] + sg[i] * np.sqrt(rad[i, 0])) for i in range(3)]
-                for m, sg in _modes()}
+                mode_string(sg): [float(centre[i, 0] + sg[i] * np.sqrt(rad[i, 0]))
+                                  for i in range(3)]
+                for sg in WORKING_MODES}
     if "curve" in parts:
         out["curve"] = eliminate(system, eliminate=[*X_SYMBOLS, C, S], keep=RHO_SYMBOLS,
                                  engine=engine, cache=cache)
@@ -258,14 +261,25 @@ def projection(name: str, **kwargs) -> Projection:
     return PROJECTIONS[name](**kwargs)
 
 
+def factored_text(gen: dict) -> str:
+    """One generator of :meth:`Elimination.as_dict` as ``content · (factor)^multiplicity · …``.
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> factored_text(eliminate([a - b**2, a**3 * (a - 1)], [a]).as_dict()["generators"][0])
+    '(b)^6 · (b-1) · (b+1)'
+    """
+    facs = " · ".join(f"({f['factor']})" + (f"^{f['multiplicity']}" if f["multiplicity"] > 1
+                                             else "") for f in gen["factors"])
+    return (f"{gen['content']} · " if gen["content"] != 1 else "") + facs
+
 
 def _md_generators(el: Elimination) -> list[str]:
     lines = [f"*{el.engine}* [{el.method}], {el.seconds * 1e3:.2f} ms"
              + (" (from the cache; time of the original run)" if el.cached else ""), ""]
     for gen in el.as_dict()["generators"]:
-        facs = " · ".join(f"({f['factor']})" + (f"^{f['multiplicity']}" if f["multiplicity"] > 1
-                                                 else "") for f in gen["factors"])
-        lines.append(f"- degree {gen['degree']}, {gen['terms']} terms: `{facs}`")
+        lines.append(f"- degree {gen['degree']}, {gen['terms']} terms: `{factored_text(gen)}`")
     lines.append("")
     return lines
 
@@ -307,7 +321,7 @@ def stage_eliminations(out, context: dict) -> list[str]:
         results[f"trajectory_{name}"] = projection("trajectory", circle=circle, l=310,
                                                    cache=cache)
     data = {k: v.as_dict() for k, v in results.items()}
-    (out / "eliminations.json").write_text(json.dumps(data, indent=2, default=str))
+    (out / "eliminations.json").write_text(json.dumps(data, indent=2))
     eq5 = results["epsilon"].facts["eq5"]
     eq5s = results["epsilon_symbolic"].facts["eq5"]
     md = ["# Eliminations", "",

@@ -147,8 +147,14 @@ def epsilon_formula(l=None) -> sp.Expr:
     return sp.expand(q - 4 * length**2 * m)
 
 
-def eq5_misprint(l=None) -> dict:
+def eq5_misprint(l=None, derived: sp.Expr | None = None) -> dict:
     """Where the paper's Eq. 5 differs from the derived ε(ρ).
+
+    Parameters
+    ----------
+    l : int, rational or None
+    derived : sympy.Expr, optional
+        The generator of :func:`epsilon` for this ``l`` when it is already at hand.
 
     Returns
     -------
@@ -165,22 +171,19 @@ def eq5_misprint(l=None) -> dict:
     >>> eq5_misprint()["derived_coefficient"]
     '-4*l**2'
     """
-    derived = epsilon(l).generators[0]
+    if derived is None:
+        derived = epsilon(l).generators[0]
     mono = _r1**2 * _r2**2
-    gens = RHO_SYMBOLS
-    d_poly = sp.Poly(derived, *gens)
-    p_poly = sp.Poly(PAPER_EQ5, *gens)
-    sextic_d = sum(c * sp.prod(g**e for g, e in zip(gens, m, strict=True))
-                   for m, c in d_poly.terms() if sum(m) == 6)
-    sextic_p = sum(c * sp.prod(g**e for g, e in zip(gens, m, strict=True))
-                   for m, c in p_poly.terms() if sum(m) == 6)
+    d_poly = sp.Poly(derived, *RHO_SYMBOLS)
+    p_poly = sp.Poly(PAPER_EQ5, *RHO_SYMBOLS)
+    difference = d_poly - p_poly
     return {
         "printed": sp.sstr(PAPER_EQ5),
         "derived": sp.sstr(derived),
         "printed_coefficient": sp.sstr(p_poly.coeff_monomial(mono)),
         "derived_coefficient": sp.sstr(d_poly.coeff_monomial(mono)),
-        "difference": sp.sstr(sp.factor(sp.expand(derived - PAPER_EQ5))),
-        "sextic_part_agrees": sp.expand(sextic_d - sextic_p) == 0,
+        "difference": sp.sstr(sp.factor(difference.as_expr())),
+        "sextic_part_agrees": all(sum(m) != 6 for m in difference.monoms()),
     }
 
 

@@ -24,7 +24,7 @@ from orthoglide_cas.elimination import (
 from orthoglide_cas.elimination._poly import format_polynomial, parse_polynomial
 from orthoglide_cas.model import RHO_SYMBOLS, X_SYMBOLS, constraints
 from orthoglide_cas.projections import C, S, circle_system, projection
-from orthoglide_cas.trajectory import paper_trajectories
+from orthoglide_cas.trajectory import Circle, paper_trajectories
 
 HAVE_SINGULAR = shutil.which("Singular") is not None
 needs_singular = pytest.mark.skipif(not HAVE_SINGULAR,
@@ -209,9 +209,10 @@ def test_cli_bad_input_is_one_line(capsys, argv, needle):
 
 
 def test_cli_rejects_bad_length_and_missing_singular(capsys, monkeypatch):
-    with pytest.raises(SystemExit) as exc:
-        main(["eliminate", "xi", "--l", "-3"])
-    assert exc.value.code == 2
+    for bad in ("-3", "1e400"):  # 1e400: a 400-digit integer, unprintable coefficients
+        with pytest.raises(SystemExit) as exc:
+            main(["eliminate", "xi", "--l", bad])
+        assert exc.value.code == 2
     monkeypatch.setattr(shutil, "which", lambda name: None)
     assert main(["eliminate", "xi", "--engine", "singular", "--no-cache"]) == 2
     assert "Singular" in capsys.readouterr().err
@@ -219,8 +220,15 @@ def test_cli_rejects_bad_length_and_missing_singular(capsys, monkeypatch):
 
 def test_engine_registry_names_every_engine():
     assert set(ENGINES) == {"flint", "sympy", "singular"}
-    assert [C, S] == list(sp.symbols("c s", real=True))
     assert circle_system(paper_trajectories()["T3"])[-1] == C**2 + S**2 - 1
+
+
+def test_a_centre_that_looks_like_a_constant_stays_rational():
+    # sympy's nsimplify reads 2.718281828 as E; Ψ must stay a system over Q.
+    circle = Circle((2.718281828, 10, -20), 30)
+    p = projection("trajectory", circle=circle, l=310, samples=101)
+    assert p.facts["max_abs_difference_mm"] < 1e-9
+    assert circle_system(circle)[0] == X_SYMBOLS[0] - 30 * S - sp.Rational(679570457, 250000000)
 
 
 def test_norm_criterion_agrees_with_grevlex_membership():

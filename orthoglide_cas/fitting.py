@@ -665,8 +665,11 @@ def _residual_stats(res: np.ndarray, y: np.ndarray) -> dict:
             "durbin_watson": dw, "lag1_autocorrelation": lag1}
 
 
-def _loglik(rss_list, n_list) -> float:
-    return sum(-0.5 * n * (math.log(2 * math.pi * rss / n) + 1.0)
+def _loglik(rss_list, n_list, y: np.ndarray) -> float:
+    """Gaussian log-likelihood at the ML variances RSS/n, each floored at the rounding of the
+    data (an exact fit, RSS = 0, would make it infinite)."""
+    floor = max((np.finfo(float).eps * float(np.abs(y).max())) ** 2, np.finfo(float).tiny)
+    return sum(-0.5 * n * (math.log(2 * math.pi * max(rss / n, floor)) + 1.0)
                for rss, n in zip(rss_list, n_list, strict=True))
 
 
@@ -732,7 +735,7 @@ def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = 
             k[i], se[i] = coef, np.sqrt(np.diag(cov) * s2)
             joints.append({"joint": i + 1, **_residual_stats(r, y[i])})
         n_obs, n_params, sigma = 3 * n, 3 * p, math.sqrt(sum(rss) / (3 * dof))
-        ll, n_ic_params = _loglik(rss, [n] * 3), 3 * p + 3
+        ll, n_ic_params = _loglik(rss, [n] * 3, y), 3 * p + 3
         k_rows = k
     else:
         if 3 * n <= p:
@@ -748,7 +751,7 @@ def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = 
         for i in range(3):
             joints.append({"joint": i + 1, **_residual_stats(r_all[i], y[i])})
         n_obs, n_params, sigma = 3 * n, p, math.sqrt(s2)
-        ll, n_ic_params = _loglik([rss_total], [3 * n]), p + 1
+        ll, n_ic_params = _loglik([rss_total], [3 * n], y), p + 1
         k_rows = np.tile(k, (3, 1))
     resid = (y - fitted).reshape(-1)
     ss_res = float(resid @ resid)

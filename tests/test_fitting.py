@@ -293,6 +293,20 @@ def test_xyz_outside_the_workspace_names_the_row(tmp_path):
         read_measurements(p)
 
 
+def test_cli_fit_outputs_it_cannot_write_are_one_line_exit_2(tmp_path, capsys):
+    p = tmp_path / "ok.csv"
+    p.write_text("\n".join([GOOD_HEADER, *_rows()]) + "\n")
+    for extra in (["--plot", str(tmp_path / "fig8.gif")],
+                  ["--plot", str(tmp_path / "missing" / "fig8.png")],
+                  ["--save", str(tmp_path / "missing" / "fit.json")]):
+        try:
+            status = main(["fit", str(p), *extra])
+        except SystemExit as exc:  # argparse's own errors
+            status = exc.code
+        err = capsys.readouterr().err
+        assert status == 2 and err.count("\n") == 1 and "Traceback" not in err, extra
+
+
 def test_good_minimal_file_fits(tmp_path):
     p = tmp_path / "ok.csv"
     p.write_text("\n".join([GOOD_HEADER, *_rows()]) + "\n")

@@ -7,7 +7,7 @@ import contextlib
 import sys
 from pathlib import Path
 
-from .cli import dump_json, number, positive_int, sample_count
+from .cli import _mode, dump_json, number, positive_int, sample_count
 from .exceptions import InputError
 
 K_HELP = ("error-model constants k1 k2 k3 (default Eq. 13: 4e-5 5e-7 2.4e-7; paper convention: "
@@ -20,14 +20,20 @@ def _command(args) -> dict:
     return {"argv": ["orthoglide-cas", *sys.argv[1:]], "options": options}
 
 
-def _mode(text: str) -> str:
-    from .kinematics import parse_mode
-
-    try:
-        parse_mode(text)
-    except InputError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
+def _figure_file(text: str) -> str:
+    if Path(text).suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise argparse.ArgumentTypeError(f"a figure file ends in .png, .svg or .pdf, got {text!r}")
     return text
+
+
+@contextlib.contextmanager
+def _writing(what):
+    """An output that cannot be written is one line and exit status 2, not a traceback."""
+    try:
+        yield
+    except OSError as exc:
+        name = exc.filename or what
+        raise InputError(f"cannot write {name}: {exc.strerror or exc}") from None
 
 
 # --------------------------------------------------------------------------- fit
@@ -49,10 +55,12 @@ def _cmd_fit(args) -> int:
     if args.plot:
         from .fitting import plot_fit
 
-        plot_fit(meas, fit, args.plot)
+        with _writing(args.plot):
+            plot_fit(meas, fit, args.plot)
         files.append(str(args.plot))
     if args.save:
-        Path(args.save).write_text(dump_json(report))
+        with _writing(args.save):
+            Path(args.save).write_text(dump_json(report))
         files.append(str(args.save))
     report["files"] = files
     if args.json:
@@ -174,7 +182,8 @@ def _cmd_map(args) -> int:
         if client is not None:
             amap.params["scheduler"] = args.scheduler or "local cluster"
             amap.params["workers"] = len(client.scheduler_info().get("workers", {}))
-    files = amap.save(args.out, args.name, command=_command(args), plot=not args.no_plot)
+    with _writing(args.out):
+        files = amap.save(args.out, args.name, command=_command(args), plot=not args.no_plot)
     summary = amap.summary()
     summary["files"] = [str(Path(args.out) / f) for f in files]
     if args.json:
@@ -249,6 +258,7 @@ def _cmd_place(args) -> int:
 
 def register(sub) -> None:
     """Add ``fit``, ``map`` and ``place`` to the ``orthoglide-cas`` parser."""
+    from .accuracy_map import DEFAULT_CHUNK
     from .fitting import K_UNITS, MODELS
 
     p = sub.add_parser(
@@ -273,7 +283,7 @@ def register(sub) -> None:
     p.add_argument("--mode", type=_mode, default="+++", help="working mode for x,y,z data")
     p.add_argument("--level", type=number, default=0.95, help="confidence level (0.95)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
-    p.add_argument("--plot", default=None, metavar="FILE",
+    p.add_argument("--plot", type=_figure_file, default=None, metavar="FILE",
                    help="measured vs modeled error per joint (the paper's Fig. 8), PNG/SVG/PDF")
     p.add_argument("--save", default=None, metavar="FILE.json",
                    help="write the JSON report (usable by map/place --fit)")
@@ -294,8 +304,8 @@ def register(sub) -> None:
     _add_path(p)
     p.add_argument("--out", default="accuracy_map", help="output folder (default accuracy_map/)")
     p.add_argument("--name", default="accuracy_map", help="file stem (default accuracy_map)")
-    p.add_argument("--chunk", type=positive_int, default=128,
-                   help="centres per vectorised block / Dask task (default 128)")
+    p.add_argument("--chunk", type=positive_int, default=DEFAULT_CHUNK,
+                   help=f"centres per vectorised block / Dask task (default {DEFAULT_CHUNK})")
     p.add_argument("--max-centres", type=positive_int, default=2_000_000,
                    help="refuse larger grids (default 2e6)")
     p.add_argument("--engine", choices=("numpy", "c"), default="numpy",

@@ -193,7 +193,9 @@ def test_cli_map(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("argv", [["--plane", "w=3"], ["--step", "-1"], ["--range", "1", "0"],
-                                  ["--k", "1", "2", "nan"], ["--range", "1", "2", "3"]])
+                                  ["--k", "1", "2", "nan"], ["--range", "1", "2", "3"],
+                                  ["--range", "0", "0", "--samples", "11", "--no-plot",
+                                   "--name", "no/such/folder/m"]])
 def test_cli_map_bad_input(tmp_path, capsys, argv):
     try:
         status = main(["map", "--serial", "--out", str(tmp_path), *argv])

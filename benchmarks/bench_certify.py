@@ -3,7 +3,8 @@
 Prints a table and, with ``--write``, replaces the "Certification" section of
 docs/benchmarks.md.  Baselines measured in the same run: the uncertified numeric Table 2
 computation (``trajectory_errors(joint_motion(traj, 2001))``) and the numeric IKP/DKP on the
-same sample arrays.
+same sample arrays.  Also prints the certified bounds at width 1e-6 beside the paper's
+Table 2 and the 2001-sample maxima (the table of docs/certification.md).
 
     python3 benchmarks/bench_certify.py [--write] [--repeat N]
 """
@@ -20,18 +21,33 @@ import numpy as np
 from orthoglide_cas import certify as C
 from orthoglide_cas import kinematics as kin
 from orthoglide_cas.errors import trajectory_errors
+from orthoglide_cas.paper import TABLE2
 from orthoglide_cas.trajectory import joint_motion, paper_trajectories
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def median_time(fn, repeat=3):
-    times = []
+    """(median seconds, the last result) of ``repeat`` calls."""
+    times, result = [], None
     for _ in range(repeat):
         start = time.perf_counter()
-        fn()
+        result = fn()
         times.append(time.perf_counter() - start)
-    return statistics.median(times)
+    return statistics.median(times), result
+
+
+def bounds_rows(name, cert, sampled) -> list[str]:
+    """Rows of the certified-bounds table for one circle (7 decimals, as in the docs)."""
+    mx, mean = cert.claim("max_abs_error").data, cert.claim("mean_abs_error").data
+    rows = []
+    for i, axis in enumerate("xyz"):
+        pmax, pmean = TABLE2[name][axis]
+        below = " (below)" if sampled[i] < mx["lower_mm"][i] else ""
+        rows.append(f"| {name} | {axis} | [{mx['lower_mm'][i]:.7f}, {mx['upper_mm'][i]:.7f}] | "
+                    f"{pmax} | [{mean['lower_mm'][i]:.7f}, {mean['upper_mm'][i]:.7f}] | "
+                    f"{pmean} | {sampled[i]:.7f}{below} |")
+    return rows
 
 
 def split_times(traj, width):
@@ -57,13 +73,15 @@ def main(repeat: int = 3) -> str:
         "| ratio | all claims, width 1e-4 (s) |",
         "|---|---:|---:|---:|---:|---:|:---:|---:|---:|---:|",
     ]
-    totals = []
+    totals, bounds = [], []
     for name, traj in trajs.items():
-        full = median_time(lambda t=traj: C.certify_trajectory(t, width=1e-6), repeat)
-        coarse = median_time(lambda t=traj: C.certify_trajectory(t, width=1e-4), repeat)
-        numeric = median_time(lambda t=traj: trajectory_errors(joint_motion(t, 2001)), repeat)
+        full, cert = median_time(lambda t=traj: C.certify_trajectory(t, width=1e-6), repeat)
+        coarse, _ = median_time(lambda t=traj: C.certify_trajectory(t, width=1e-4), repeat)
+        numeric, res = median_time(lambda t=traj: trajectory_errors(joint_motion(t, 2001)),
+                                   repeat)
         p, e, q, count, ok = split_times(traj, 1e-6)
         totals.append(full)
+        bounds += bounds_rows(name, cert, res.max_mm)
         lines.append(f"| {name} | {full:.2f} | {p:.3f} | {e:.2f} | {q:.2f} | {count} | "
                      f"{'yes' if ok else 'NO'} | {numeric:.4f} | {full / numeric:.0f}x | "
                      f"{coarse:.2f} |")
@@ -79,13 +97,18 @@ def main(repeat: int = 3) -> str:
          lambda: kin.ikp(X)),
         ("DKP (Krawczyk, 3-D)", lambda: C.certify_dkp(rho, Xf), lambda: kin.dkp(rho)),
     ):
-        tc = median_time(cert, repeat)
-        tn = median_time(num, repeat)
-        proved = int(np.sum(cert().proved))
+        tc, result = median_time(cert, repeat)
+        tn, _ = median_time(num, repeat)
+        proved = int(np.sum(result.proved))
         rows.append(f"| {label} | {X.shape[1] / tc:,.0f} | {proved}/{X.shape[1]} | "
                     f"{X.shape[1] / tn:,.0f} | {tc / tn:,.0f}x |")
     lines += ["", "| point certificates | per second | proved | numeric per second | ratio |",
               "|---|---:|---:|---:|---:|", *rows]
+    lines += ["", "Certified bounds, width 1e-6 (mm, 10³ × Eq. 15), beside the paper's Table 2 "
+              "and the 2001-sample maxima of the numeric code ('below': under the certified "
+              "lower bound, the samples miss the peak):", "",
+              "| circle | axis | certified max | paper max | certified mean | paper mean "
+              "| 2001-sample max |", "|---|---|---|---:|---|---:|---:|", *bounds]
     return "\n".join(lines)
 
 

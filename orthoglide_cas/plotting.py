@@ -46,7 +46,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from . import kinematics as kin
-from .errors import PAPER_MODEL, PAPER_SCALE, ErrorModel, trajectory_errors
+from .errors import PAPER_MODEL, PAPER_SCALE, ErrorModel, joint_errors, trajectory_errors
 from .exceptions import InputError
 from .model import ORTHOGLIDE, X_SYMBOLS, Orthoglide
 from .paper import TABLE1, TABLE2, table2_value
@@ -361,9 +361,9 @@ def plot_workspace(trajectories=None, polynomial=None, mode=kin.DEFAULT_MODE,
 # Figs. 4-5: Cartesian rates
 
 
-def _trajectory_lines(ax, motions: dict, values: Callable[[JointMotion], np.ndarray]):
+def _trajectory_lines(ax, motions: dict, values: Callable[[str, JointMotion], np.ndarray]):
     for idx, (name, m) in enumerate(motions.items()):
-        ax.plot(m.t, values(m), color=_TRAJ_COLORS[idx % len(_TRAJ_COLORS)],
+        ax.plot(m.t, values(name, m), color=_TRAJ_COLORS[idx % len(_TRAJ_COLORS)],
                 linestyle=_TRAJ_STYLES[idx % len(_TRAJ_STYLES)], linewidth=1.4, label=name)
 
 
@@ -382,7 +382,7 @@ def _cartesian_rates(motions, attr: str, what: str, unit: str, number: str,
     _grid_adjust(fig, 1)
     symbols = ("ẋ", "ẏ", "ż") if attr == "Xd" else ("ẍ", "ÿ", "z\u0308")
     for k, ax in enumerate(axes):
-        _trajectory_lines(ax, motions, lambda m, k=k: getattr(m, attr)[k])
+        _trajectory_lines(ax, motions, lambda _, m, k=k: getattr(m, attr)[k])
         ax.set_title(f"({'abc'[k]}) {symbols[k]} along {', '.join(motions)}", fontsize=10)
         ax.set_xlabel("t (s)")
         ax.set_ylabel(f"{symbols[k]} ({unit})")
@@ -469,23 +469,18 @@ def plot_joint_motion(motions, fig: Figure | None = None) -> Figure:
 # Figs. 8-9: errors
 
 
-def _errors(motions: dict, model: ErrorModel, scale: float, robot: Orthoglide) -> dict:
-    return {name: trajectory_errors(m, model, scale, robot) for name, m in motions.items()}
-
-
 def _unit(scale: float) -> str:
     return "mm" if scale == PAPER_SCALE else f"{scale:g} × k-units"
 
 
 def plot_joint_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float = PAPER_SCALE,
-                      robot: Orthoglide = ORTHOGLIDE, show_table1: bool = True,
-                      fig: Figure | None = None) -> Figure:
+                      show_table1: bool = True, fig: Figure | None = None) -> Figure:
     """Fig. 8-like: the modeled joint errors ``Δρ_i = k1 + k2 ρ̇_i + k3 ρ̈_i`` per trajectory.
 
     A grid of n × 3 panels (rows trajectories, columns Δρ1, Δρ2, Δρ3), in the paper's Table 2
     convention (``scale`` × the model with the k's as printed, labelled mm).  The measured
     series of the paper's Fig. 8 are not published; with ``show_table1`` the measured minimum
-    and maximum of Table 1 (µm, converted to mm) are drawn as dashed lines for the paper's
+    and maximum of Table 1 (µm, converted to mm) are drawn as dotted lines for the paper's
     trajectories, for comparison.
 
     Examples
@@ -496,14 +491,13 @@ def plot_joint_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float = P
     'Δρ₂ (mm)'
     """
     motions = _named(motions)
-    results = _errors(motions, model, scale, robot)
     n = len(motions)
     fig = _new_figure(fig, (12.0, 2.5 * n + 0.8), layout=None)
     axes = fig.subplots(n, 3, sharex=True, squeeze=False)
     _grid_adjust(fig, n)
     unit = _unit(scale)
     for r, (name, m) in enumerate(motions.items()):
-        e = results[name].series["e"]
+        e = scale * joint_errors(m, model)
         for i in range(3):
             ax = axes[r, i]
             ax.plot(m.t, e[i], color="tab:red", linewidth=1.3, label="model (Eq. 12)")
@@ -528,8 +522,7 @@ def plot_joint_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float = P
 
 
 def plot_cartesian_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float = PAPER_SCALE,
-                          robot: Orthoglide = ORTHOGLIDE, show_table2: bool = True,
-                          fig: Figure | None = None) -> Figure:
+                          show_table2: bool = True, fig: Figure | None = None) -> Figure:
     """Fig. 9: the Cartesian errors Δx, Δy, Δz of Eq. 15 along each trajectory.
 
     Three panels (x, y, z), one line per trajectory, in the paper's Table 2 convention.  With
@@ -545,13 +538,13 @@ def plot_cartesian_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float
     3.2
     """
     motions = _named(motions)
-    results = _errors(motions, model, scale, robot)
+    dX = {name: trajectory_errors(m, model, scale).series["dX"] for name, m in motions.items()}
     fig = _new_figure(fig, (12.0, 3.9), layout=None)
     axes = fig.subplots(1, 3, sharex=True)
     _grid_adjust(fig, 1)
     unit = _unit(scale)
     for k, ax in enumerate(axes):
-        _trajectory_lines(ax, motions, lambda m, k=k: results[_key(motions, m)].series["dX"][k])
+        _trajectory_lines(ax, motions, lambda name, _, k=k: dX[name][k])
         if show_table2 and scale == PAPER_SCALE:
             for idx, name in enumerate(motions):
                 if name in TABLE2:
@@ -570,13 +563,6 @@ def plot_cartesian_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float
                  f"{', '.join(motions)}{extra}", fontsize=10,
                  y=1 - 0.12 / fig.get_figheight())
     return fig
-
-
-def _key(motions: dict, motion: JointMotion) -> str:
-    for name, m in motions.items():
-        if m is motion:
-            return name
-    raise KeyError(motion.label)
 
 
 # --------------------------------------------------------------------------------------------

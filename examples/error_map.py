@@ -2,8 +2,10 @@
 
 Every centre (cx, cy) of a grid in the plane z = Z gets the paper's circle (radius 40 mm, 1 s,
 quintic time law) and the worst axis of its Eq. 15 maximum (the paper's convention, mm).
-Centres whose circle leaves the workspace or meets a parallel singularity are left blank.
-Written with the core API only: joint_motion + trajectory_errors in a loop.
+Centres whose circle leaves the workspace or meets a singularity are left blank.  All circles
+are evaluated together by :func:`orthoglide_cas.accuracy_map.compute_map` (the engine of
+``orthoglide-cas map``, which also writes NPZ/CSV and can run on Dask); each centre's numbers
+equal those of ``joint_motion`` + ``trajectory_errors`` for its circle.
 
     python3 examples/error_map.py [--z 80] [--n 25] [--half-width 200] [--out DIR]
 """
@@ -16,26 +18,18 @@ from pathlib import Path
 import numpy as np
 from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
-from tqdm import tqdm
 
 import orthoglide_cas as og
+from orthoglide_cas.accuracy_map import Grid, compute_map
 from orthoglide_cas.trajectory import PAPER_CENTERS
 
 
 def error_map(z: float, n: int, half_width: float, samples: int = 201):
-    """(grid, worst-axis max error (n, n), NaN where the circle is not feasible)."""
+    """(grid, worst-axis max error (n, n) indexed [y, x], NaN where the circle is not feasible)."""
     grid = np.linspace(-half_width, half_width, n)
-    worst = np.full((n, n), np.nan)
     # a progress bar on a terminal, nothing in CI or in a pipe
-    for i, cy in enumerate(tqdm(grid, desc="rows of centres", leave=False, disable=None)):
-        for j, cx in enumerate(grid):
-            circle = og.Circle((cx, cy, z), radius=40)
-            try:
-                motion = og.joint_motion(circle, samples=samples)
-            except (og.WorkspaceError, og.SingularityError):
-                continue
-            worst[i, j] = max(og.trajectory_errors(motion).max_mm)
-    return grid, worst
+    amap = compute_map(Grid({"x": grid, "y": grid}, {"z": z}), radius=40, samples=samples)
+    return grid, amap.worst_max_mm.reshape(n, n).T
 
 
 def main(argv=None) -> int:
@@ -62,7 +56,7 @@ def main(argv=None) -> int:
     mesh = ax.pcolormesh(grid, grid, worst, shading="nearest", cmap="viridis",
                          norm=LogNorm(vmin=np.nanmin(worst), vmax=top))
     fig.colorbar(mesh, ax=ax, extend="max", label="max over t and axes of |ΔX| (mm, log scale)")
-    ax.plot(grid[j], grid[i], "w*", markersize=12, label="best centre")
+    ax.plot(grid[j], grid[i], "w*", markersize=12, mec="k", label="best centre")
     for name, c in PAPER_CENTERS.items():
         if c[2] == args.z:
             ax.plot(c[0], c[1], "ro", label=f"{name} (paper)")

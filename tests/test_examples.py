@@ -16,7 +16,6 @@ ROOT = Path(__file__).resolve().parent.parent
 FAST_ARGS = {
     "paper_figures.py": ["--dpi", "40", "--samples", "201",
                          "--only", "fig3_workspace", "fig6_joint_motion"],
-    "error_map.py": ["--n", "12"],
 }
 
 

@@ -66,6 +66,12 @@ def test_sympy_xi_l310_agrees_with_flint():
     assert sg.xi(310, "sympy").int_polys == sg.xi(310, "flint").int_polys
 
 
+@pytest.mark.parametrize("l", [310, None])
+def test_sympy_agrees_on_serial_workspace(l):
+    # det(B) → ρ is left to Singular: sympy needs ~30 s there.
+    assert sg.serial_workspace(l, "sympy").int_polys == sg.serial_workspace(l).int_polys
+
+
 @needs_singular
 @pytest.mark.parametrize("l", [310, None])
 def test_singular_agrees_on_xi_and_serial(l):

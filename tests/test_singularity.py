@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import random
 from fractions import Fraction
+from functools import cache
 
 import flint
 import numpy as np
@@ -115,20 +116,34 @@ def test_eliminants_vanish_at_rational_singular_points_l310():
 nonzero = st.integers(-9, 9).filter(bool)
 
 
+@cache
+def _symbolic_terms():
+    """ξ and ε for symbolic l as ``(variables, [(exponents, coefficient)])``, computed once."""
+    return [((*res.variables[:-1],), sp.Poly(res.generators[0], *res.variables).terms())
+            for res in (sg.xi(None), sg.epsilon(None))]
+
+
+def _at(terms, variables, point, lsq, shift=0):
+    """Exact value of a polynomial in (variables..., l) with l entering through l² only."""
+    total = Fraction(shift)
+    for mon, coeff in terms:
+        assert mon[-1] % 2 == 0  # l enters through l² only
+        term = Fraction(int(coeff)) * lsq ** (mon[-1] // 2)
+        for var, e in zip(variables, mon[:-1], strict=True):
+            term *= point[var] ** e
+        total += term
+    return total
+
+
 @settings(max_examples=15, deadline=None)
 @given(st.tuples(nonzero, nonzero, nonzero))
 def test_symbolic_eliminants_vanish_at_coplanar_points(n):
     X, rho, l2 = sg.coplanar_point(n)
-    point = {s: sp.Rational(v.numerator, v.denominator)
-             for s, v in zip((*X_SYMBOLS, *RHO_SYMBOLS), (*X, *rho), strict=True)}
-    lsq = sp.Rational(l2.numerator, l2.denominator)
-    for res in (sg.xi(None), sg.epsilon(None)):
-        g = sp.Poly(res.generators[0], L)
-        assert all(m[0] % 2 == 0 for m in g.monoms())  # l enters through l² only
-        value = sum(_value(c, point) * lsq ** (m[0] // 2) for m, c in g.terms())
-        assert value == 0
-    assert sum(_value(c, point) * lsq ** (m[0] // 2) for m, c in
-               sp.Poly(sg.xi(None).generators[0] + 1, L).terms()) != 0
+    point = dict(zip((*X_SYMBOLS, *RHO_SYMBOLS), (*X, *rho), strict=True))
+    (xi_vars, xi), (eps_vars, eps) = _symbolic_terms()
+    assert _at(xi, xi_vars, point, l2) == 0
+    assert _at(eps, eps_vars, point, l2) == 0
+    assert _at(xi, xi_vars, point, l2, shift=1) != 0
 
 
 def _horner(poly: sp.Poly, balls):

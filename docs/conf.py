@@ -169,9 +169,11 @@ def _source_read(app, docname, source):
 
 
 def _draw_figures(app):
-    from orthoglide_cas.plotting import save_figures
+    from orthoglide_cas.plotting import save_figures, xi_polynomial
 
-    save_figures(HERE / "_generated" / "figures", "png", dpi=90, progress=False)
+    # as `reproduce` draws them: Fig. 3 with the eliminated xi(X) behind the det(A) sheets
+    save_figures(HERE / "_generated" / "figures", "png", dpi=90, progress=False,
+                 polynomial=xi_polynomial())
 
 
 def setup(app):

@@ -1088,7 +1088,7 @@ def _certify_points(kind, given, guess, names, solve, krawczyk, branch, robot):
     if guess is None:
         mids = np.array([[float(b.mid()) for b in triple] for triple in balls]).T
         guess = solve(mids)
-    guess = np.asarray(guess, dtype=float).reshape(3, -1)
+    guess = kin._as_coords(guess, guess_name).reshape(3, -1)
     if guess.shape[1] != len(balls):
         raise InputError(f"{given_name} has {len(balls)} {what} but {guess_name} has "
                          f"{guess.shape[1]}")
@@ -1473,7 +1473,13 @@ def enclose_at(traj, t: float, mode="+++", robot: Orthoglide = ORTHOGLIDE, model
     True
     """
     path = _Path(traj, mode, robot, model, scale)
-    out = path.chain(arb(float(t)), n=3)
+    try:
+        t = float(t)
+    except (TypeError, ValueError):
+        raise InputError(f"t must be a number, got {t!r}") from None
+    if not math.isfinite(t):
+        raise InputError(f"t must be finite, got {t!r}")
+    out = path.chain(arb(t), n=3)
     res: dict = {}
     for key in ("X", "rho", "rhod", "rhodd"):
         if key in out:

@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 
 from orthoglide_cas import certify as C
 from orthoglide_cas import kinematics as kin
-from orthoglide_cas._arb import eval_terms, flint_terms, hull, ipow, sympy_terms, to_arb
+from orthoglide_cas._arb import eval_terms, hull, sympy_terms, to_arb
 from orthoglide_cas.cli import main
 from orthoglide_cas.errors import PAPER_MODEL, project_rss
 from orthoglide_cas.model import RHO_SYMBOLS, L
@@ -40,23 +40,19 @@ def coords(bound=150.0):
 # ------------------------------------------------------------------------------ helpers
 
 
-@given(st.floats(-3, 3), st.floats(0, 2), st.integers(0, 9), st.floats(-1, 1))
-@SETTINGS
-def test_ipow_encloses_every_power_even_when_the_ball_contains_zero(mid, rad, n, pick):
-    ball = arb(mid, rad)
-    point = mid + pick * rad  # a point of the ball
-    assert ipow(ball, n).contains(arb(point) ** n if point != 0 else arb(0 if n else 1))
-
-
 def test_eval_terms_matches_exact_integer_evaluation():
     ctx = fmpz_mpoly_ctx.get(("a", "b", "c"), "lex")
     a, b, c = ctx.gens()
     poly = 3 * a**4 * b - 7 * a * b**2 * c**3 + 11 * c**5 - 2
+    terms = [(tuple(int(e) for e in exps), arb(coeff)) for exps, coeff in poly.to_dict().items()]
     for point in [(1, 2, 3), (-4, 0, 5), (7, -3, -2)]:
         exact = poly(*point)
-        assert eval_terms(flint_terms(poly), [arb(v) for v in point]).contains(arb(int(exact)))
-        assert not eval_terms(flint_terms(poly), [arb(v) for v in point]).contains(
-            arb(int(exact) + 1))
+        assert eval_terms(terms, [arb(v) for v in point]).contains(arb(int(exact)))
+        assert not eval_terms(terms, [arb(v) for v in point]).contains(arb(int(exact) + 1))
+    # on a ball containing 0, where arb ** n is nan in python-flint 0.9: finite, and holds the
+    # values 9 at a = 0 and 5 at a = 1
+    ball = eval_terms(terms, [arb(0, 1), arb(1), arb(1)])
+    assert ball.is_finite() and ball.contains(9) and ball.contains(5)
 
 
 # ------------------------------------------------------------------- point certificates
@@ -399,6 +395,19 @@ def test_every_enclosure_contains_the_numeric_float(t, center, radius, plane):
         assert inside(enc["dX"][i], dX[i, 0])
     assert inside(enc["detA"], kin.det_a(X, rho)[0])
     assert inside(enc["detB"], kin.det_b(X, rho)[0])
+
+
+def test_bad_point_input_is_an_input_error():
+    from orthoglide_cas.exceptions import InputError
+
+    with pytest.raises(InputError, match="finite"):
+        C.enclose_at(paper_trajectory("T1"), float("nan"))
+    with pytest.raises(InputError, match="number"):
+        C.enclose_at(paper_trajectory("T1"), "soon")
+    with pytest.raises(InputError, match="3 rows"):
+        C.certify_ikp([0.0, 0.0, 0.0], rho=[[1.0, 2.0]])
+    with pytest.raises(InputError, match="non-finite"):
+        C.certify_dkp([310.0, 310.0, 310.0], X=[np.nan, 0.0, 0.0])
 
 
 def test_enclosures_are_tight():

@@ -14,8 +14,8 @@ import flint
 import numpy as np
 from flint import arb, fmpq
 
-__all__ = ["to_arb", "ipow", "lower", "upper", "bounds", "hull", "eval_terms", "sympy_terms",
-           "flint_terms", "coef", "series_cap"]
+__all__ = ["to_arb", "lower", "upper", "bounds", "hull", "eval_terms", "sympy_terms", "coef",
+           "series_cap"]
 
 
 def to_arb(value) -> arb:
@@ -47,31 +47,6 @@ def to_arb(value) -> arb:
     if p is not None and q is not None:
         return arb(fmpq(int(p), int(q)))
     raise TypeError(f"cannot make a ball from {value!r}")
-
-
-def ipow(ball, n: int):
-    """``ball ** n`` by repeated multiplication (valid when the ball contains 0).
-
-    Works on ``arb`` and ``arb_series`` alike.
-
-    Examples
-    --------
-    >>> ipow(arb(0, 1), 3).contains(arb(-1))
-    True
-    >>> ipow(arb(2), 0)
-    1.00000000000000
-    """
-    if n < 0:
-        raise ValueError("negative powers are not supported")
-    result = arb(1) if isinstance(ball, arb) else None
-    base = ball
-    while n:
-        if n & 1:
-            result = base if result is None else result * base
-        n >>= 1
-        if n:
-            base = base * base
-    return arb(1) if result is None else result
 
 
 def lower(ball: arb) -> float:
@@ -137,27 +112,14 @@ def sympy_terms(poly_expr, gens) -> list[tuple[tuple[int, ...], arb]]:
     return [(tuple(int(e) for e in monom), to_arb(coeff)) for monom, coeff in poly.terms()]
 
 
-def flint_terms(poly) -> list[tuple[tuple[int, ...], arb]]:
-    """An ``fmpz_mpoly``/``fmpq_mpoly`` as ``[(exponents, coefficient ball), ...]``.
-
-    Examples
-    --------
-    >>> ctx = flint.fmpz_mpoly_ctx.get(("x", "y"), "lex")
-    >>> x, y = ctx.gens()
-    >>> flint_terms(3 * x**2 * y - 5)
-    [((2, 1), 3.00000000000000), ((0, 0), -5.00000000000000)]
-    """
-    return [(tuple(int(e) for e in exps), arb(coeff)) for exps, coeff in poly.to_dict().items()]
-
-
 def eval_terms(terms, values):
     """Evaluate a term list on balls (or ``arb_series``), powers by multiplication.
 
     Examples
     --------
-    >>> ctx = flint.fmpz_mpoly_ctx.get(("x", "y"), "lex")
-    >>> x, y = ctx.gens()
-    >>> eval_terms(flint_terms(x**2 - y), [arb(0, 1), arb(1)]).contains(arb(-1))
+    >>> import sympy as sp
+    >>> x, y = sp.symbols("x y")
+    >>> eval_terms(sympy_terms(x**2 - y, (x, y)), [arb(0, 1), arb(1)]).contains(arb(-1))
     True
     """
     nvars = len(values)

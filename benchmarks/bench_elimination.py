@@ -156,12 +156,24 @@ def main(repeat: int = 5) -> str:
         "",
         "Bottleneck elsewhere: python-flint 0.9 offers only `buchberger_naive` (no F4, no block "
         "elimination orders), so where the norm route does not apply (X eliminated: ε, the DKP "
-        "basis, det(B) → ρ, the joint-space curves) Singular's `std` is 3–300× faster; "
-        "det(B) → ρ is the worst case (seconds against milliseconds). Singular's start-up "
-        "(~15–30 ms per process) makes it slower than flint in wall time for every small task.",
+        "basis, det(B) → ρ, the joint-space curves) Singular's `std` is "
+        + (_singular_lead(rows) if "singular" in engines else "faster") + ".",
         "",
     ])
     return text
+
+
+def _singular_lead(rows) -> str:
+    """How much faster Singular is where flint runs Buchberger, and what its start-up costs."""
+    slower = [r for r in rows if "norm" not in r["flint_method"]]
+    ratios = [r["flint"] / r["singular"] for r in slower]
+    worst = max(slower, key=lambda r: r["flint"] / r["singular"])
+    start = [r["singular_wall"] - r["singular"] for r in rows]
+    return (f"{min(ratios):.0f}–{max(ratios):,.0f}× faster; {worst['task']} is the worst case "
+            f"({fmt(worst['flint'])} against {fmt(worst['singular'])}). Singular's start-up "
+            f"({min(start) * 1e3:.0f}–{max(start) * 1e3:.0f} ms per process) makes it slower "
+            f"than flint in wall time on {sum(r['singular_wall'] > r['flint'] for r in rows)} "
+            f"of the {len(rows)} tasks")
 
 
 def _singular_version():

@@ -55,6 +55,12 @@ COMBOS = [(lang, params) for lang in cg.LANGUAGES for params in ("args", "fixed"
 # Reference values from the library's numpy path
 
 
+def well_conditioned(X, rho):
+    """|det V| >= 0.2 |v1||v2||v3| for the legs v_i = X - rho_i e_i (det A = 8 det V)."""
+    norms = np.prod(np.linalg.norm(kin._legs(X, rho), axis=1), axis=0)
+    return np.abs(kin.det_a(X, rho)) / 8 >= 0.2 * norms
+
+
 def workspace_points(n: int, seed: int, l: float = 310.0):
     """Seeded random (X, Xd, Xdd) in the workspace, kept away from singularities.
 
@@ -66,10 +72,7 @@ def workspace_points(n: int, seed: int, l: float = 310.0):
     X = rng.uniform(-0.48 * l, 0.48 * l, (3, 4 * n))
     robot = Orthoglide(l=sp.Rational(str(l)))
     rho = kin.ikp(X, robot=robot)
-    v = np.stack([X - rho[i] * np.eye(3)[:, i:i + 1] for i in range(3)])
-    det = np.einsum("i...,i...->...", v[0], np.cross(v[1], v[2], axis=0))
-    norms = np.prod(np.linalg.norm(v, axis=1), axis=0)
-    keep = np.flatnonzero(np.abs(det) >= 0.2 * norms)[:n]
+    keep = np.flatnonzero(well_conditioned(X, rho))[:n]
     assert keep.size == n
     X = X[:, keep]
     Xd = rng.uniform(-1000.0, 1000.0, (3, n))
@@ -346,13 +349,10 @@ def test_c_projection_property(clib_fixed, X, rates):
     """Any regular point of the cube |X_i| <= 140: C projection = library path.
 
     The cube reaches a parallel singularity near (125, 130, 125), where any two evaluations
-    differ by the conditioning; "regular" is the criterion of :func:`workspace_points`.
+    differ by the conditioning; "regular" is :func:`well_conditioned`.
     """
     X = np.array(X)[:, None]
-    rho = kin.ikp(X)
-    v = np.stack([X - rho[i] * np.eye(3)[:, i:i + 1] for i in range(3)])
-    det = float(np.einsum("i...,i...->...", v[0], np.cross(v[1], v[2], axis=0))[0])
-    assume(abs(det) >= 0.2 * float(np.prod(np.linalg.norm(v, axis=1))))
+    assume(well_conditioned(X, kin.ikp(X))[0])
     Xd, Xdd = np.array(rates[:3])[:, None], 10.0 * np.array(rates[3:])[:, None]
     ins, ref = reference("projection", X, Xd, Xdd)
     *outs, status = clib_fixed.projection(*ins)

@@ -58,12 +58,11 @@ def _l_value(value):
 
 
 def _circles(args):
-    from .trajectory import Circle, paper_trajectory
+    from .trajectory import PAPER_CENTERS, Circle, paper_trajectory
 
     if args.center is not None:
         return [Circle(tuple(args.center), args.radius, args.plane, args.duration)]
-    names = args.trajectory or ["T1", "T2", "T3", "T4", "T5"]
-    return [paper_trajectory(n) for n in names]
+    return [paper_trajectory(n) for n in args.trajectory or PAPER_CENTERS]
 
 
 def _projections(args):
@@ -155,6 +154,7 @@ def register(subparsers) -> None:
     from .cli import number
     from .elimination import ENGINES
     from .projections import PROJECTIONS
+    from .trajectory import PAPER_CENTERS
 
     p = subparsers.add_parser(
         "eliminate", help="Gröbner projections: epsilon, xi, dkp, serial, trajectory",
@@ -173,7 +173,7 @@ def register(subparsers) -> None:
     p.add_argument("--radius", type=number, default=40.0, help="trajectory: radius (mm)")
     p.add_argument("--plane", choices=("xy", "yz", "zx"), default="xy")
     p.add_argument("--duration", type=number, default=1.0, help="trajectory: duration (s)")
-    p.add_argument("--trajectory", nargs="+", choices=["T1", "T2", "T3", "T4", "T5"],
+    p.add_argument("--trajectory", nargs="+", choices=list(PAPER_CENTERS),
                    help="trajectory: which of the paper's circles (default all five)")
     p.add_argument("--no-cache", action="store_true", help="recompute, bypassing the cache")
     p.set_defaults(func=_cmd)

@@ -53,11 +53,6 @@ class Projection:
         return {"name": self.name, "l": "symbolic" if self.l is None else str(self.l),
                 "parts": {k: v.as_dict() for k, v in self.parts.items()}, "facts": self.facts}
 
-    @property
-    def seconds(self) -> float:
-        """Total compute time of the parts."""
-        return sum(p.seconds for p in self.parts.values())
-
 
 def _epsilon(l=None, engine="flint", cache=None, **_) -> Projection:
     res = singularity.epsilon(l, engine, cache)

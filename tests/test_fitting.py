@@ -180,13 +180,18 @@ def test_table1_statistics_match_axis_statistics():
 
 
 def test_paper_model_predicts_more_than_table1_measured():
-    """Eq. 13 applied to T5 predicts a joint-1 error range about twice Table 1's."""
+    """docs/design-tools.md: Eq. 13 applied to T1, T3, T5 predicts a joint-1 error range about
+    twice Table 1's on every run, and on T3 (rho3 constant) exactly k1 = 40 µm for joint 3."""
     from orthoglide_cas.paper import TABLE1
 
-    m = simulate_measurements(["T5"], noise_um=0.0)
-    s = data_statistics(m)[0]["drho1"]
-    lo, hi, _ = (float(v) for v in TABLE1["T5"]["rho1"])
-    assert s["max_um"] - s["min_um"] > 1.8 * (hi - lo)
+    m = simulate_measurements(["T1", "T3", "T5"], noise_um=0.0)
+    for row in data_statistics(m):
+        s = row["drho1"]
+        lo, hi, _ = (float(v) for v in TABLE1[row["trajectory"]]["rho1"])
+        assert s["max_um"] - s["min_um"] > 1.8 * (hi - lo)
+    t3 = data_statistics(m)[1]["drho3"]
+    assert t3["min_um"] == pytest.approx(40.0) and t3["max_um"] == pytest.approx(40.0)
+    assert 40.0 > float(TABLE1["T3"]["rho3"][1])  # outside the measured -20.2 ... 20.2 µm
 
 
 @settings(max_examples=30, deadline=None)

@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from orthoglide_cas.accuracy_map import Grid, compute_map
+from orthoglide_cas.accuracy_map import Grid, compute_map, evaluate_centers
 from orthoglide_cas.cli import main
 from orthoglide_cas.exceptions import InputError
 from orthoglide_cas.placement import nelder_mead, objective, place
@@ -62,6 +62,20 @@ def test_place_in_one_dimension_matches_brute_force():
     i = int(np.argmin(vals))
     assert res.worst_max_mm <= vals[i] + 1e-9
     assert abs(res.center[0] - xs[i]) <= 0.5  # the same minimiser, to the brute-force step
+
+
+def test_numbers_of_the_docs_page():
+    """docs/design-tools.md: the optimum printed by `place --box -120 120 -120 120 -120 120`,
+    its equal axes, 13 % below T3, and the plane-z=0 map's best and corner centres."""
+    opt = evaluate_centers(np.array([[120.0], [-83.3584], [0.9195]]))
+    assert opt.status[0] == 0
+    assert opt.max_mm[:, 0] == pytest.approx([1.09512] * 3, abs=1e-5)
+    assert opt.mean_mm[:, 0] == pytest.approx([0.44208, 0.45216, 0.34630], abs=1e-5)
+    t3 = objective([[0.0], [0.0], [0.0]])[0]
+    assert t3 == pytest.approx(1.2605, abs=1e-4)
+    assert 1 - opt.worst_max_mm[0] / t3 == pytest.approx(0.13, abs=0.005)
+    best, corner = objective([[115.0, -120.0], [-85.0, -120.0], [0.0, 0.0]])
+    assert best == pytest.approx(1.0989, abs=1e-4) and corner > 2.0
 
 
 def test_infeasible_box():

@@ -60,7 +60,7 @@ from ._arb import (
     upper,
 )
 from .errors import PAPER_SCALE, ErrorModel
-from .exceptions import InputError
+from .exceptions import InputError, OrthoglideError
 from .model import ORTHOGLIDE, RHO_SYMBOLS, Orthoglide
 from .paper import K as PAPER_K
 from .trajectory import _PLANES, Circle, Segment, paper_trajectory
@@ -1322,7 +1322,7 @@ def projection_certificates(traj, samples: int = 101, mode="+++",
     Xb = [path.position(arb(float(tk))) for tk in t]
     try:
         rho = kin.ikp(traj.position(t), path.mode, robot)
-    except Exception as exc:  # outside the workspace: nothing to certify at the samples
+    except OrthoglideError as exc:  # outside the workspace: nothing to certify at the samples
         why = f"numeric IKP failed: {exc}"
         names = ("ikp_point_certificates", "dkp_point_certificates", "upsilon_encloses_zero",
                  "epsilon_regular", "xi_regular")
@@ -1342,7 +1342,7 @@ def projection_certificates(traj, samples: int = 101, mode="+++",
             f"a Krawczyk box around each numeric DKP solution (assembly {assembly:+d}) of the "
             f"float rho(t_k) holds exactly one solution", dkp_cert.status, t,
             extra={"max_box_radius_mm": dkp_cert.max_radius}))
-    except Exception as exc:
+    except OrthoglideError as exc:  # no real DKP, or rho1 = 0 / rho2 = 0 in its formula
         claims.append(Claim("dkp_point_certificates", "at the samples", "undecided",
                             f"numeric DKP failed: {exc}"))
     boxes = []

@@ -21,8 +21,8 @@ import sympy as sp
 
 from . import singularity
 from .elimination import Elimination, eliminate
-from .kinematics import WORKING_MODES, ikp, mode_string
-from .model import RHO_SYMBOLS, X_SYMBOLS, constraints
+from .kinematics import WORKING_MODES, ikp, mode_string, parse_mode
+from .model import RHO_SYMBOLS, X_SYMBOLS, Orthoglide, constraints
 from .singularity import _length
 
 __all__ = ["Projection", "PROJECTIONS", "projection", "dkp", "serial", "trajectory",
@@ -196,9 +196,6 @@ def trajectory(circle, l=310, engine: str = "flint", cache=None, mode: str = "++
     >>> p.facts["max_abs_difference_mm"] < 1e-9, p.facts["solutions"]
     (True, 8)
     """
-    from .kinematics import parse_mode
-    from .model import Orthoglide
-
     system = circle_system(circle, l)
     out = {}
     facts: dict = {"system": [sp.sstr(e) for e in system], "label": circle.label}

@@ -95,7 +95,7 @@ def main(argv=None) -> int:
         rows.append(("reproduce: Table 2 + all figures (PNG, 130 dpi) + report.md", total, None))
 
     lines = [f"Measured by `python3 benchmarks/bench_plotting.py --write` (median of {n} runs, "
-             f"{time.strftime('%Y-%m-%d')}, 2 cores shared with other work, Python "
+             f"{time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores shared with other work, Python "
              f"{platform.python_version()}, matplotlib {matplotlib.__version__}).", "",
              "| task | median time | speed-up vs baseline |", "|---|---:|---:|"]
     for label, seconds, ratio in rows:

@@ -537,6 +537,10 @@ def test_unknown_names_are_input_errors():
         cg.generate("rust")
     with pytest.raises(InputError, match="params"):
         cg.generate("c", params="maybe")
+    with pytest.raises(InputError, match="three numbers"):
+        cg.generate("c", ["ikp"], params="fixed", k=5)
+    with pytest.raises(InputError, match="must be a number"):
+        cg.generate("c", ["ikp"], params="fixed", l=[310])
 
 
 def test_cli_export_writes_files(tmp_path, capsys):

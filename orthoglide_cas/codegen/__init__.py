@@ -119,7 +119,11 @@ def programs(functions=None, params: str = "args", l=310, k=tuple(PAPER_K), mode
     from ..kinematics import parse_mode
 
     signs = parse_mode(mode)
-    kk = tuple(k) if k is not None else None
+    try:
+        kk = tuple(k) if k is not None else None
+        hash((l, kk))  # the lowered programs are cached on these
+    except TypeError:
+        raise InputError(f"l must be a number and k three numbers, got l={l!r}, k={k!r}") from None
     return [program(n, params, l, kk, signs, assembly) for n in _names(functions)]
 
 

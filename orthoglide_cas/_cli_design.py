@@ -218,8 +218,9 @@ def _cmd_place(args) -> int:
                     allow_limits=args.allow_limits, check=not args.no_check,
                     certify_width=None if args.no_certify else args.certify_width,
                     client=client)
+        backend = "serial" if client is None else (args.scheduler or "dask local")
     out = res.as_dict()
-    out["params"]["backend"] = "serial" if args.serial else (args.scheduler or "dask local")
+    out["params"]["backend"] = backend
     if args.json:
         print(dump_json(out))
         return 0 if res.feasible else 1

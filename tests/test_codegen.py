@@ -213,6 +213,10 @@ def test_operation_counts_match_the_tree():
     # 3 IKP roots + 3 Eq. 15 roots; 3 leg denominators (shared by rhod and rhodd) + det(A)
     assert counts["sqrt"] == 6 and counts["div"] == 4
     assert counts["mul"] > 0 and counts["add"] > 0
+    # from joints: the DKP's one root and its one division (by M, after factoring); det(A) for
+    # dX/drho; the 3 Eq. 15 roots
+    counts = cg.operation_counts(cg.program("projection_joints", "fixed"))
+    assert counts["sqrt"] == 4 and counts["div"] == 2
 
 
 # ------------------------------------------------------------------------------------------

@@ -245,7 +245,8 @@ def table(res: dict) -> str:
     flops = (c["mul"] + c["add"]) * best["adds0"]
     t0, lam = best["c0"], best["lambdify"]
     lines += ["", f"Reading (best round, the least disturbed by other work): the "
-              f"division/square-root bound of `projection` is {b0:.1f} ns, "
+              f"division/square-root bound of `projection` is {b0:.1f} ns ({best['divs0']:.2f} ns "
+              f"per division, {best['sqrts0']:.2f} ns per square root), "
               f"{lam / b0:.0f}x faster than lambdify, so the 50x target is "
               f"{'within' if lam / b0 >= 50 else 'out of'} reach of any code with these "
               f"{c['div']} divisions and {c['sqrt']} square roots on this machine "

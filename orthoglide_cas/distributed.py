@@ -112,6 +112,8 @@ def dask_client(scheduler: str | None = None, workers: int | None = None,
     distributed = _import_distributed()
     if workers is not None and workers < 1:
         raise InputError(f"workers must be a positive integer, got {workers}")
+    if not timeout > 0:
+        raise InputError(f"the scheduler timeout must be positive, got {timeout:g} s")
     if scheduler is not None:
         try:
             client = distributed.Client(scheduler, timeout=timeout)

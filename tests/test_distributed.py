@@ -89,6 +89,12 @@ def test_unreachable_scheduler_is_one_line(capsys):
     assert err.count("\n") == 1
 
 
+def test_bad_timeout_is_refused_before_connecting():
+    with pytest.raises(InputError, match="timeout must be positive"):
+        with dist.dask_client("tcp://127.0.0.1:9", timeout=0):
+            pass
+
+
 def test_missing_dask_is_an_input_error(monkeypatch):
     real_import = builtins.__import__
 

@@ -33,7 +33,8 @@ def plot_map(amap, path) -> Path:
     worst = amap.worst_max_mm.reshape(shape)
     status = amap.status.reshape(shape)
     if len(shape) == 2:
-        panels = [(worst, status, "")]
+        plane = ", ".join(f"centres at {k} = {v:g} mm" for k, v in amap.grid.fixed.items())
+        panels = [(worst, status, plane)]
     else:
         levels = np.unique(np.linspace(0, shape[2] - 1, min(9, shape[2])).round().astype(int))
         zs = amap.grid.axes[names[2]]

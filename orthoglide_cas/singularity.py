@@ -125,7 +125,8 @@ def serial_workspace(l=None, engine: str = "flint", cache=None) -> Elimination:
 def serial_joint(l=None, engine: str = "flint", cache=None) -> Elimination:
     """det(B) projected into joint space (X eliminated): three sextic surfaces.
 
-    Slow in python-flint's Buchberger (about 1.5 s); Singular takes milliseconds.
+    Slow in python-flint's Buchberger (1.5–2 s); Singular takes milliseconds (the
+    "det(B) → ρ" row of docs/benchmarks.md).
     """
     return eliminate([*constraints(_length(l)), det_b(l)], eliminate=X_SYMBOLS,
                      keep=RHO_SYMBOLS, engine=engine, cache=cache)

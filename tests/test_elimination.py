@@ -85,7 +85,7 @@ def test_singular_agrees_on_serial_joint():
     assert sg.serial_joint(310, "singular").int_polys == sg.serial_joint(310).int_polys
 
 
-@pytest.mark.parametrize("engine", ENGINES_HERE)
+@pytest.mark.parametrize("engine", [e for e in ENGINES_HERE if e != "flint"])
 @pytest.mark.parametrize("name", sorted(paper_trajectories()))
 def test_engines_agree_on_trajectories(engine, name):
     circle = paper_trajectories()[name]

@@ -109,7 +109,8 @@ def _where(arr: np.ndarray, mask: np.ndarray) -> str:
 
 def _radicands(X: np.ndarray, l: float) -> np.ndarray:
     x, y, z = X
-    return np.stack([l * l - y * y - z * z, l * l - x * x - z * z, l * l - x * x - y * y])
+    with np.errstate(over="ignore"):  # a huge coordinate gives -inf: outside, said by the caller
+        return np.stack([l * l - y * y - z * z, l * l - x * x - z * z, l * l - x * x - y * y])
 
 
 def ikp(

@@ -81,6 +81,8 @@ def test_dkp_both_assembly_modes(capsys):
     (["errors", "--center", "0", "zero", "0"], "not a number"),
     (["errors", "--center", "0", "0", "0", "--mode", "++"], "three signs"),
     (["ikp", "300", "200", "0"], "no real inverse kinematics"),
+    (["ikp", "1e300", "0", "0"], "no real inverse kinematics"),
+    (["errors", "--center", "1e300", "0", "0"], "leaves the workspace"),
     (["ikp", "0", "0", "nan"], "not a finite number"),
     (["dkp", "1000", "1000", "1000"], "no real direct kinematics"),
     (["dkp", "0", "310", "310"], "rho1, rho2 != 0"),

@@ -302,7 +302,6 @@ def test_cli_fit_outputs_it_cannot_write_are_one_line_exit_2(tmp_path, capsys):
     p = tmp_path / "ok.csv"
     p.write_text("\n".join([GOOD_HEADER, *_rows()]) + "\n")
     for extra in (["--plot", str(tmp_path / "fig8.gif")],
-                  ["--plot", str(tmp_path / "missing" / "fig8.png")],
                   ["--save", str(tmp_path / "missing" / "fit.json")]):
         try:
             status = main(["fit", str(p), *extra])

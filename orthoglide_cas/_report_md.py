@@ -28,6 +28,7 @@ import json
 from pathlib import Path
 
 from . import __version__
+from .report import within_rounding
 
 __all__ = ["stage_report_md", "demote_headings"]
 
@@ -76,12 +77,8 @@ def _table2_verdict(context: dict) -> str | None:
     rows = context.get("table2_rows")
     if not rows:
         return None
-    ok = sum(
-        abs(r["max_mm"] - r["paper_max_mm"]) <= r["max_tolerance_mm"]
-        and abs(r["mean_mm"] - r["paper_mean_mm"]) <= r["mean_tolerance_mm"]
-        for r in rows
-    )
-    return (f"**{2 * ok} of {2 * len(rows)}** printed numbers (max and mean of {len(rows)} "
+    ok = sum(sum(within_rounding(r)) for r in rows)
+    return (f"**{ok} of {2 * len(rows)}** printed numbers (max and mean of {len(rows)} "
             "trajectory-axis pairs) are reproduced within the paper's printed rounding.")
 
 

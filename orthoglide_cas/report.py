@@ -32,7 +32,8 @@ from .errors import PAPER_MODEL, PAPER_SCALE, trajectory_errors
 from .paper import TABLE2, table2_tolerance, table2_value
 from .trajectory import joint_motion, paper_trajectories
 
-__all__ = ["DEFAULT_SAMPLES", "TABLE2_COLUMNS", "table2_rows", "format_table2", "reproduce",
+__all__ = ["DEFAULT_SAMPLES", "TABLE2_COLUMNS", "table2_rows", "within_rounding", "format_table2",
+           "reproduce",
            "STAGES", "versions"]
 
 #: Samples per trajectory for Table 2: max and time-average converge to < 1e-5 mm here
@@ -96,6 +97,19 @@ def table2_rows(samples: int = DEFAULT_SAMPLES, results: dict | None = None) -> 
     return rows
 
 
+def within_rounding(row: dict) -> tuple[bool, bool]:
+    """Whether a Table 2 row's max and mean agree with the paper within its printed rounding.
+
+    Examples
+    --------
+    >>> within_rounding({"max_mm": 1.75, "paper_max_mm": 1.7, "max_tolerance_mm": 0.06,
+    ...                  "mean_mm": 0.3, "paper_mean_mm": 0.26, "mean_tolerance_mm": 0.006})
+    (True, False)
+    """
+    return (abs(row["max_mm"] - row["paper_max_mm"]) <= row["max_tolerance_mm"],
+            abs(row["mean_mm"] - row["paper_mean_mm"]) <= row["mean_tolerance_mm"])
+
+
 def format_table2(rows: list[dict]) -> str:
     """Markdown table: ours beside the paper's, with the difference and the verdict.
 
@@ -108,8 +122,7 @@ def format_table2(rows: list[dict]) -> str:
             "within rounding |")
     lines = [head, "|---|---|---:|---:|---:|---:|:---:|"]
     for r in rows:
-        ok = (abs(r["max_mm"] - r["paper_max_mm"]) <= r["max_tolerance_mm"]
-              and abs(r["mean_mm"] - r["paper_mean_mm"]) <= r["mean_tolerance_mm"])
+        ok = all(within_rounding(r))
         lines.append(
             f"| {r['trajectory']} | {r['axis']} | {r['max_mm']:.3f} | {r['paper_max_mm']:.2f} "
             f"| {r['mean_mm']:.3f} | {r['paper_mean_mm']:.2f} | {'yes' if ok else 'NO'} |"

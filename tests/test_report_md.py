@@ -87,7 +87,7 @@ def test_table2_verdict_counts_the_papers_numbers(tmp_path):
     bad = [dict(r) for r in rows]
     bad[0]["max_mm"] += 2 * bad[0]["max_tolerance_mm"]
     stage_report_md(tmp_path, {"summary": [], "table2_rows": bad})
-    assert "**28 of 30** printed numbers" in (tmp_path / "report.md").read_text()
+    assert "**29 of 30** printed numbers" in (tmp_path / "report.md").read_text()
 
 
 @pytest.mark.parametrize("text, expected", [

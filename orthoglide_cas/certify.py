@@ -746,9 +746,16 @@ def circle_workspace_exact(circle: Circle, robot: Orthoglide = ORTHOGLIDE) -> di
     X[i], X[j], X[k] = center[i] + r * sin_u, center[j] + r * cos_u, center[k]
     X_pi[i], X_pi[j], X_pi[k] = center[i], center[j] - r, center[k]
     l2 = sp.Rational(robot.l) ** 2
+    # |X_n| >= |c_n| - r along the circle (|c_k| for the normal axis k): past l, the radicands
+    # with X_n are negative for every theta (and root isolation on the huge coefficients of a
+    # far-away circle would take minutes)
+    far = [abs(center[n]) - (0 if n == k else r) > sp.Rational(robot.l) for n in range(3)]
     out: dict = {}
     for m in range(3):
         a, b = [n for n in range(3) if n != m]
+        if far[a] or far[b]:
+            out[f"R{m + 1}"] = {"real_roots": 0, "positive": False}
+            continue
         poly = sp.Poly(sp.cancel((l2 - X[a] ** 2 - X[b] ** 2) * (1 + u**2) ** 2), u)
         _, integer = poly.clear_denoms()
         if integer.is_zero:  # R_i vanishes identically along the circle

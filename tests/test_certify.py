@@ -231,6 +231,19 @@ def test_exact_root_counting_agrees_on_the_paper_circles_and_a_degenerate_one():
     assert C.circle_workspace_exact(Circle((0, 0, 0), 310))["R3"]["real_roots"] == -1
 
 
+def test_exact_root_counting_decides_far_away_circles_at_once():
+    # |x| >= 1e300 - 40 > l all along: R2 and R3 are negative for every theta, by one exact
+    # comparison (root isolation on 600-digit coefficients took minutes)
+    exact = C.circle_workspace_exact(Circle((1e300, 0, 0)))
+    assert not exact["inside"] and exact["R1"]["positive"]
+    assert exact["R2"] == exact["R3"] == {"real_roots": 0, "positive": False}
+    # near the threshold: x in [350, 430], and z = 311 out of the plane; dense samples agree
+    for traj, key in ((Circle((390, 0, 0)), "R2"), (Circle((0, 0, 311), 1), "R1")):
+        assert C.circle_workspace_exact(traj)[key] == {"real_roots": 0, "positive": False}
+        rad = kin._radicands(traj.position(np.linspace(0, 1, 2001)), 310.0)[int(key[1]) - 1]
+        assert np.all(rad < 0)
+
+
 def test_no_false_disproof_across_a_stretch_outside_the_workspace():
     # det(A) has opposite signs before and after the path's excursion out of the workspace,
     # with no zero inside it: the intermediate value theorem does not apply across the gap

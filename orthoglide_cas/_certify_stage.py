@@ -88,7 +88,7 @@ def stage_certificates(out: Path, context: dict) -> list[str]:
     >>> files, context["certificates"]["all_proved"]
     (['certificates.json', 'table2_certified.csv', 'table2_certified.md'], True)
     """
-    from .certify import _jsonable, certify_trajectory
+    from .certify import certify_trajectory
     from .cli import dump_json
     from .report import DEFAULT_SAMPLES
     from .trajectory import paper_trajectories
@@ -110,7 +110,7 @@ def stage_certificates(out: Path, context: dict) -> list[str]:
         "trajectories": {name: c.as_dict() for name, c in certs.items()},
         "table2_certified": rows,
     }
-    (out / "certificates.json").write_text(dump_json(_jsonable(payload)))
+    (out / "certificates.json").write_text(dump_json(payload))
     with open(out / "table2_certified.csv", "w", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=CERTIFIED_COLUMNS)
         writer.writeheader()

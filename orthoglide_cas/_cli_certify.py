@@ -32,7 +32,7 @@ def register(subparsers) -> None:
     >>> args.trajectory, args.width
     ('T2', 0.001)
     """
-    from .cli import PAPER_CONVENTION_HELP, _mode, number, sample_count
+    from .cli import PAPER_CONVENTION_HELP, number, sample_count, working_mode
 
     p = subparsers.add_parser(
         "certify", help="prove claims about a trajectory with ball arithmetic",
@@ -55,7 +55,7 @@ def register(subparsers) -> None:
                    help="relative width of the certified maxima and means (default 1e-6)")
     p.add_argument("--samples", type=sample_count, default=101,
                    help="samples for the point and projection certificates (default 101)")
-    p.add_argument("--mode", type=_mode, default="+++", help="working mode (default +++)")
+    p.add_argument("--mode", type=working_mode, default="+++", help="working mode (default +++)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.set_defaults(func=run)
 
@@ -72,7 +72,7 @@ def run(args) -> int:
     [proved] workspace: ...
     0
     """
-    from .certify import _jsonable, certify_trajectory
+    from .certify import certify_trajectory
     from .cli import dump_json
     from .trajectory import Circle, paper_trajectory
 
@@ -86,7 +86,7 @@ def run(args) -> int:
                       args.plane or "xy", 1.0 if args.duration is None else args.duration)
     cert = certify_trajectory(traj, width=args.width, mode=args.mode, samples=args.samples)
     if args.json:
-        print(dump_json(_jsonable(cert.as_dict())))
+        print(dump_json(cert.as_dict()))
         return cert.exit_status
     counts = {s: sum(c.status == s for c in cert.claims) for s in ("proved", "disproved",
                                                                   "undecided")}

@@ -7,7 +7,7 @@ import contextlib
 import sys
 from pathlib import Path
 
-from .cli import _mode, dump_json, number, positive_int, sample_count
+from .cli import dump_json, number, positive_int, sample_count, working_mode
 from .exceptions import InputError
 
 K_HELP = ("error-model constants k1 k2 k3 (default Eq. 13: 4e-5 5e-7 2.4e-7; paper convention: "
@@ -148,7 +148,7 @@ def _add_path(p) -> None:
                    help="use a model fitted by 'fit --save FIT.json' instead of --k")
     p.add_argument("--samples", type=sample_count, default=None,
                    help="samples per circle (default 401: max within 4e-4 mm of converged)")
-    p.add_argument("--mode", type=_mode, default="+++", help="working mode (default +++)")
+    p.add_argument("--mode", type=working_mode, default="+++", help="working mode (default +++)")
 
 
 def _model(args):
@@ -281,7 +281,7 @@ def register(sub) -> None:
                    help="samples per local polynomial fit for the rates (odd, default 7)")
     p.add_argument("--degree", type=positive_int, default=3,
                    help="degree of the local polynomial (default 3)")
-    p.add_argument("--mode", type=_mode, default="+++", help="working mode for x,y,z data")
+    p.add_argument("--mode", type=working_mode, default="+++", help="working mode for x,y,z data")
     p.add_argument("--level", type=number, default=0.95, help="confidence level (0.95)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.add_argument("--plot", type=_figure_file, default=None, metavar="FILE",

@@ -183,23 +183,6 @@ class TrajectoryCertificate:
                 "claims": [c.as_dict() for c in self.claims]}
 
 
-def _jsonable(obj):
-    """Replace non-finite floats (not valid JSON) by None, recursively.
-
-    Examples
-    --------
-    >>> _jsonable({"a": [1.0, float("inf")]})
-    {'a': [1.0, None]}
-    """
-    if isinstance(obj, float):
-        return obj if math.isfinite(obj) else None
-    if isinstance(obj, dict):
-        return {k: _jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [_jsonable(v) for v in obj]
-    return obj
-
-
 # --------------------------------------------------------------------------------------
 # The trajectory as ball / series functions of t
 # --------------------------------------------------------------------------------------

@@ -22,7 +22,7 @@ from . import __version__
 from .exceptions import InputError, OrthoglideError
 
 __all__ = ["main", "build_parser", "number", "positive_int", "sample_count", "dump_json",
-           "EXTENSIONS"]
+           "working_mode", "EXTENSIONS"]
 
 #: ``"module:function"`` entries that register further subcommands.
 EXTENSIONS: list[str] = ["orthoglide_cas._cli_design:register",
@@ -101,22 +101,30 @@ def sample_count(text: str) -> int:
 
 
 def dump_json(obj) -> str:
-    """JSON text of results that may hold numpy arrays and scalars.
+    """Valid JSON text of results that may hold numpy arrays, numpy scalars and NaN/inf.
+
+    Non-finite floats (which JSON cannot represent) become ``null``.
 
     Examples
     --------
-    >>> dump_json({"a": np.arange(2), "b": np.float64(0.5)}).split()
-    ['{', '"a":', '[', '0,', '1', '],', '"b":', '0.5', '}']
+    >>> dump_json({"a": np.arange(2), "b": np.float64(0.5), "c": [float("nan")]}).split()
+    ['{', '"a":', '[', '0,', '1', '],', '"b":', '0.5,', '"c":', '[', 'null', ']', '}']
     """
+    return json.dumps(_jsonable(obj), indent=2, allow_nan=False)
 
-    def default(o):
-        if isinstance(o, np.ndarray):
-            return o.tolist()
-        if isinstance(o, np.generic):
-            return o.item()
-        raise TypeError(type(o).__name__)
 
-    return json.dumps(obj, indent=2, default=default)
+def _jsonable(obj):
+    if isinstance(obj, np.ndarray):
+        obj = obj.tolist()
+    elif isinstance(obj, np.generic):
+        obj = obj.item()
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_jsonable(v) for v in obj]
+    return obj
 
 
 def _cmd_reproduce(args) -> int:
@@ -186,7 +194,14 @@ def _cmd_dkp(args) -> int:
     return 0
 
 
-def _mode(text: str) -> str:
+def working_mode(text: str) -> str:
+    """A working mode such as ``+-+`` from the command line (checked, returned as given).
+
+    Examples
+    --------
+    >>> working_mode("+-+")
+    '+-+'
+    """
     from .kinematics import parse_mode
 
     try:
@@ -229,14 +244,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--k", nargs=3, type=number, default=(4e-5, 5e-7, 2.4e-7),
                    metavar=("K1", "K2", "K3"), help="error-model constants (default Eq. 13)")
     p.add_argument("--samples", type=sample_count, default=2001)
-    p.add_argument("--mode", type=_mode, default="+++", help="working mode (default +++)")
+    p.add_argument("--mode", type=working_mode, default="+++", help="working mode (default +++)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.set_defaults(func=_cmd_errors)
 
     p = sub.add_parser("ikp", help="inverse kinematics (all 8 working modes or one)")
     for name in ("x", "y", "z"):
         p.add_argument(name, type=number, help=f"{name} (mm)")
-    p.add_argument("--mode", type=_mode, default=None, help="one working mode, e.g. +-+")
+    p.add_argument("--mode", type=working_mode, default=None, help="one working mode, e.g. +-+")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_ikp)
 

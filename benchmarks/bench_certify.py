@@ -12,29 +12,17 @@ Table 2 and the 2001-sample maxima (the table of docs/certification.md).
 from __future__ import annotations
 
 import argparse
-import statistics
 import time
-from pathlib import Path
 
+import _common
 import numpy as np
+from _common import timed
 
 from orthoglide_cas import certify as C
 from orthoglide_cas import kinematics as kin
 from orthoglide_cas.errors import trajectory_errors
 from orthoglide_cas.paper import TABLE2
 from orthoglide_cas.trajectory import joint_motion, paper_trajectories
-
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def median_time(fn, repeat=3):
-    """(median seconds, the last result) of ``repeat`` calls."""
-    times, result = [], None
-    for _ in range(repeat):
-        start = time.perf_counter()
-        result = fn()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times), result
 
 
 def bounds_rows(name, cert, sampled) -> list[str]:
@@ -75,9 +63,9 @@ def main(repeat: int = 3) -> str:
     ]
     totals, bounds = [], []
     for name, traj in trajs.items():
-        full, cert = median_time(lambda t=traj: C.certify_trajectory(t, width=1e-6), repeat)
-        coarse, _ = median_time(lambda t=traj: C.certify_trajectory(t, width=1e-4), repeat)
-        numeric, res = median_time(lambda t=traj: trajectory_errors(joint_motion(t, 2001)),
+        full, cert = timed(lambda t=traj: C.certify_trajectory(t, width=1e-6), repeat)
+        coarse, _ = timed(lambda t=traj: C.certify_trajectory(t, width=1e-4), repeat)
+        numeric, res = timed(lambda t=traj: trajectory_errors(joint_motion(t, 2001)),
                                    repeat)
         p, e, q, count, ok = split_times(traj, 1e-6)
         totals.append(full)
@@ -97,8 +85,8 @@ def main(repeat: int = 3) -> str:
          lambda: kin.ikp(X)),
         ("DKP (Krawczyk, 3-D)", lambda: C.certify_dkp(rho, Xf), lambda: kin.dkp(rho)),
     ):
-        tc, result = median_time(cert, repeat)
-        tn, _ = median_time(num, repeat)
+        tc, result = timed(cert, repeat)
+        tn, _ = timed(num, repeat)
         proved = int(np.sum(result.proved))
         rows.append(f"| {label} | {X.shape[1] / tc:,.0f} | {proved}/{X.shape[1]} | "
                     f"{X.shape[1] / tn:,.0f} | {tc / tn:,.0f}x |")
@@ -113,17 +101,12 @@ def main(repeat: int = 3) -> str:
 
 
 def write_section(table: str, heading: str = "## Certification"):
-    path = ROOT / "docs" / "benchmarks.md"
-    text = path.read_text()
-    start = text.index(heading)
-    nxt = text.find("\n## ", start + len(heading))
-    body = (f"{heading}\n\nMeasured by `python3 benchmarks/bench_certify.py --write` (median of "
+    body = (f"Measured by `python3 benchmarks/bench_certify.py --write` (median of "
             f"3 runs, {time.strftime('%Y-%m-%d')}, 2 shared cores; one warm-up certification "
             "first, so the one-time sympy set-up of the DKP and Υ is not counted). 'ratio' is "
             "against the uncertified numeric computation measured in the same run.\n\n"
             f"{table}\n")
-    text = text[:start] + body + ("" if nxt < 0 else text[nxt:])
-    path.write_text(text)
+    _common.write_section(heading, body)
 
 
 if __name__ == "__main__":

@@ -36,6 +36,8 @@ import sympy as sp
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+import _common  # noqa: E402
+
 from orthoglide_cas import codegen as cg  # noqa: E402
 from orthoglide_cas import kinematics as kin  # noqa: E402
 from orthoglide_cas.errors import PAPER_MODEL, project_rss  # noqa: E402
@@ -260,16 +262,6 @@ def table(res: dict) -> str:
     return "\n".join(lines)
 
 
-def write_section(text: str, path: Path = ROOT / "docs" / "benchmarks.md") -> None:
-    heading = "## Code generation"
-    doc = path.read_text()
-    start = doc.index(heading)
-    nxt = doc.find("\n## ", start + len(heading))
-    body = f"{heading}\n\nRun: `python3 benchmarks/bench_codegen.py --write`\n\n{text}\n"
-    doc = doc[:start] + body + ("\n" + doc[nxt + 1:] if nxt >= 0 else "")
-    path.write_text(doc)
-
-
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--repeats", type=int, default=7)
@@ -288,7 +280,8 @@ def main(argv=None) -> int:
     text = table(run(args.repeats, args.n, args.n_numpy, flag_sets))
     print(text)
     if args.write:
-        write_section(text)
+        _common.write_section("## Code generation",
+                              f"Run: `python3 benchmarks/bench_codegen.py --write`\n\n{text}")
     return 0
 
 

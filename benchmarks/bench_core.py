@@ -10,15 +10,15 @@ Baselines measured in the same run: a batched ``numpy.linalg.solve`` for dX/dρ 
 from __future__ import annotations
 
 import argparse
-import statistics
 import subprocess
 import sys
 import tempfile
 import time
-from pathlib import Path
 
+import _common
 import numpy as np
 import sympy as sp
+from _common import median_time
 
 from orthoglide_cas import expressions as ex
 from orthoglide_cas import kinematics as kin
@@ -26,17 +26,6 @@ from orthoglide_cas.errors import PAPER_MODEL, project_rss
 from orthoglide_cas.model import RHO_SYMBOLS, X_SYMBOLS
 from orthoglide_cas.report import reproduce
 from orthoglide_cas.trajectory import Circle, joint_motion
-
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def median_time(fn, repeat=5):
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
 
 
 def main() -> str:
@@ -94,14 +83,9 @@ def main() -> str:
 
 
 def write_section(table: str, heading: str = "## Core: `reproduce` and the error projection"):
-    path = ROOT / "docs" / "benchmarks.md"
-    text = path.read_text()
-    start = text.index(heading)
-    nxt = text.find("\n## ", start + len(heading))
-    body = (f"{heading}\n\nMeasured by `python3 benchmarks/bench_core.py --write` (median of "
+    body = (f"Measured by `python3 benchmarks/bench_core.py --write` (median of "
             f"3–5 runs, {time.strftime('%Y-%m-%d')}).\n\n{table}\n")
-    text = text[:start] + body + ("" if nxt < 0 else text[nxt:])
-    path.write_text(text)
+    _common.write_section(heading, body)
 
 
 if __name__ == "__main__":

@@ -16,8 +16,8 @@ import os
 import platform
 import statistics
 import time
-from pathlib import Path
 
+import _common
 import flint
 import sympy as sp
 
@@ -27,7 +27,6 @@ from orthoglide_cas.model import RHO_SYMBOLS, X_SYMBOLS, constraints
 from orthoglide_cas.projections import C, S, circle_system
 from orthoglide_cas.trajectory import paper_trajectories
 
-ROOT = Path(__file__).resolve().parents[1]
 HEADING = "## Elimination"
 #: (engine, task) pairs too slow to repeat: run once, or not at all (None).
 SLOW = {("sympy", "ξ(X), l = 310"): 1, ("sympy", "det(B) → ρ, l = 310"): None}
@@ -182,17 +181,7 @@ def _singular_version():
     return version()
 
 
-def write_section(body: str) -> None:
-    path = ROOT / "docs" / "benchmarks.md"
-    text = path.read_text()
-    start = text.find(HEADING + "\n")
-    if start < 0:
-        text = text.rstrip("\n") + f"\n\n{HEADING}\n\n{body}"
-    else:
-        nxt = text.find("\n## ", start + len(HEADING))
-        end = len(text) if nxt < 0 else nxt + 1
-        text = text[:start] + f"{HEADING}\n\n{body}\n" + text[end:]
-    path.write_text(text)
+
 
 
 if __name__ == "__main__":
@@ -203,4 +192,4 @@ if __name__ == "__main__":
     body = main(args.repeat)
     print(body)
     if args.write:
-        write_section(body)
+        _common.write_section(HEADING, body)

@@ -27,6 +27,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+import _common  # noqa: E402
+
 from orthoglide_cas.accuracy_map import compute_map, plane_grid  # noqa: E402
 
 HEADING = "## Accuracy maps"
@@ -142,22 +144,9 @@ def main(argv=None) -> int:
     text = "\n".join(lines)
     print(text)
     if args.write:
-        _write_section(ROOT / "docs" / "benchmarks.md", text)
+        _common.write_section(HEADING, "(filled by `python3 benchmarks/bench_map.py --write`)\n\n"
+                              + text)
     return 0
-
-
-def _write_section(path: Path, body: str) -> None:
-    doc = path.read_text()
-    command = "(filled by `python3 benchmarks/bench_map.py --write`)"
-    block = f"{HEADING}\n\n{command}\n\n{body}\n"
-    if HEADING not in doc:
-        doc = doc.rstrip("\n") + "\n\n" + block
-    else:
-        head, rest = doc.split(HEADING, 1)
-        nxt = rest.find("\n## ")
-        tail = rest[nxt + 1:] if nxt >= 0 else ""
-        doc = head + block + ("\n" + tail if tail else "")
-    path.write_text(doc)
 
 
 if __name__ == "__main__":

@@ -25,22 +25,15 @@ from pathlib import Path
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
+import _common  # noqa: E402
 import matplotlib  # noqa: E402
+from _common import median_time  # noqa: E402
 
 from orthoglide_cas import plotting as P  # noqa: E402
 from orthoglide_cas.report import reproduce  # noqa: E402
 
 HEADING = "## Figures and report"
 DOCS = Path(__file__).resolve().parent.parent / "docs" / "benchmarks.md"
-
-
-def median_time(func, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        func()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
 
 
 def main(argv=None) -> int:
@@ -103,13 +96,7 @@ def main(argv=None) -> int:
     table = "\n".join(lines)
     print(table)
     if args.write:
-        text = DOCS.read_text()
-        if HEADING not in text:
-            text = text.rstrip() + f"\n\n{HEADING}\n"
-        head, _, rest = text.partition(HEADING)
-        nxt = rest.find("\n## ")
-        tail = rest[nxt:] if nxt >= 0 else "\n"
-        DOCS.write_text(f"{head}{HEADING}\n\n{table}\n{tail}")
+        _common.write_section(HEADING, table, DOCS)
         print(f"updated {DOCS}")
     return 0
 

@@ -72,13 +72,7 @@ def positive_int(text: str) -> int:
     >>> positive_int("3")
     3
     """
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be a positive integer, got {value}")
-    return value
+    return _integer_at_least(text, 1, "must be a positive integer, got {}")
 
 
 def sample_count(text: str) -> int:
@@ -91,12 +85,16 @@ def sample_count(text: str) -> int:
     ...
     argparse.ArgumentTypeError: need at least 2 samples, got 1
     """
+    return _integer_at_least(text, 2, "need at least 2 samples, got {}")
+
+
+def _integer_at_least(text: str, minimum: int, message: str) -> int:
     try:
         value = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if value < 2:
-        raise argparse.ArgumentTypeError(f"need at least 2 samples, got {value}")
+    if value < minimum:
+        raise argparse.ArgumentTypeError(message.format(value))
     return value
 
 

@@ -10,7 +10,11 @@ One run measures, on the same machine and in the same process:
   ``joint_accelerations``, ``ErrorModel``, ``kinematics.dx_drho``, ``errors.project_rss``);
 * a C microbenchmark of the throughput of vectorised division and square root compiled with
   the same flags, and from it the bound ``n_div * t_div + n_sqrt * t_sqrt`` per evaluation
-  implied by the operation counts of the generated expression tree.
+  implied by the operation counts of the generated C (after the batch inversion);
+* an ablation of the C schedule (``codegen._schedule``) in the same run: one loop without
+  the batch inversion (the generator before the schedule), one loop with it, phase loops cut
+  at the roots and divisions only, and the phase loops as generated (all with the status
+  tested on the outputs).
 
 Medians of several repetitions; the table goes to stdout and, with ``--write``, replaces the
 "## Code generation" section of docs/benchmarks.md.
@@ -23,6 +27,7 @@ from __future__ import annotations
 import argparse
 import ctypes
 import platform
+import re
 import statistics
 import subprocess
 import sys
@@ -40,6 +45,7 @@ import _common  # noqa: E402
 
 from orthoglide_cas import codegen as cg  # noqa: E402
 from orthoglide_cas import kinematics as kin  # noqa: E402
+from orthoglide_cas.codegen import _c, _schedule  # noqa: E402
 from orthoglide_cas.errors import PAPER_MODEL, project_rss  # noqa: E402
 
 MICRO_C = r"""
@@ -108,6 +114,69 @@ def micro_kernels(cflags) -> dict:
     return out
 
 
+def _one_loop(prog):
+    """The whole program as one phase: the batch loop of the generator before the schedule."""
+    ph = _schedule.Phase(0)
+    ph.steps = list(prog.steps)
+    ph.outputs = list(range(len(prog.outputs)))
+    ph.checks = list(prog.checks)
+    return [ph]
+
+
+#: label -> (batch inversion?, phase function, SPAN) of the ablation
+ABLATION = {
+    "one loop, 4 divisions": (False, _one_loop, _schedule.SPAN),
+    "one loop, batch inversion (1 division)": (True, _one_loop, _schedule.SPAN),
+    "phase loops at the roots and the division": (True, _schedule.phases, float("inf")),
+    "phase loops, also cut every 30 cycles (as generated)": (True, _schedule.phases,
+                                                               _schedule.SPAN),
+}
+
+
+def compile_variant(label: str):
+    """The projection compiled with one schedule of the ablation (module settings restored)."""
+    merge, split, span = ABLATION[label]
+    saved = (_c.batch_reciprocals, _c.phases, _schedule.SPAN)
+    try:
+        if not merge:
+            _c.batch_reciprocals = lambda prog: prog
+        _c.phases, _schedule.SPAN = split, span
+        files = cg.generate("c", ["projection"], params="fixed")
+        return cg.CLibrary(files, cg.programs(["projection"], params="fixed"), "orthoglide")
+    finally:
+        _c.batch_reciprocals, _c.phases, _schedule.SPAN = saved
+
+
+def vector_loop_instructions(cflags) -> list[int]:
+    """Instructions of each vectorised loop of the batch projection, from GCC's assembly.
+
+    A loop is a backward jump; it is vectorised when most of its instructions work on packed
+    doubles (``...pd``).  One iteration handles one vector of samples.
+    """
+    files = cg.generate("c", ["projection"], params="fixed")
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, text in files.items():
+            (Path(tmp) / name).write_text(text)
+        asm = Path(tmp) / "p.s"
+        subprocess.run([cg.c_compiler(), *cflags, "-S", "-o", str(asm),
+                        str(Path(tmp) / "orthoglide.c")], check=True)
+        lines = asm.read_text().splitlines()
+    start = next(i for i, ln in enumerate(lines) if ln.startswith("orthoglide_projection_batch:"))
+    labels, counts = {}, []
+    for i, ln in enumerate(lines[start:], start):
+        if ln.startswith(".cfi_endproc") or ln.strip() == ".cfi_endproc":
+            break
+        if re.match(r"^\.L\d+:", ln):
+            labels[ln[:-1]] = i
+        jump = re.match(r"\s+j\w+\s+(\.L\d+)", ln)
+        if jump and labels.get(jump.group(1), i) < i:
+            body = [b.split()[0] for b in lines[labels[jump.group(1)] + 1:i + 1]
+                    if b.strip() and not b.strip().startswith(".")]
+            if sum(op.endswith("pd") for op in body) > len(body) / 2:
+                counts.append(len(body))
+    return counts
+
+
 def cpu_name() -> str:
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -136,8 +205,10 @@ def library_path(X, Xd, Xdd):
 def run(repeats: int, n_c: int, n_np: int, flag_sets) -> dict:
     """Every variant once per round, ``repeats`` rounds (all variants see the same load)."""
     spec = cg.function_spec("projection", params="fixed")
-    counts = cg.operation_counts(cg.program("projection", "fixed"))
-    counts_j = cg.operation_counts(cg.program("projection_joints", "fixed"))
+    counts = cg.operation_counts(cg.batch_reciprocals(cg.program("projection", "fixed")))
+    counts_j = cg.operation_counts(cg.batch_reciprocals(cg.program("projection_joints",
+                                                                   "fixed")))
+    counts_plain = cg.operation_counts(cg.program("projection", "fixed"))
     lam = sp.lambdify(spec.inputs, list(spec.composed()), modules="numpy", cse=True)
     dp = ctypes.POINTER(ctypes.c_double)
 
@@ -175,6 +246,13 @@ def run(repeats: int, n_c: int, n_np: int, flag_sets) -> dict:
         for k, (f, per) in micro_kernels(flags).items():
             variants[f"{k}{i}"] = (f, per, 0.05)
         variants[f"lib{i}"] = (lambda lib=lib: lib, 1, 0.0)  # keep the library loaded
+    for k, label in enumerate(ABLATION):
+        lib = compile_variant(label)
+        *got, status = lib.projection(*rows)
+        assert status == 0 and np.max(np.abs(np.vstack(got) - ref)) <= 1e-10 * ref.max()
+        b = lib.projection._batch
+        variants[f"abl{k}"] = (lambda b=b: b(n_c, *ptrs), n_c, 0.05)
+        variants[f"ablib{k}"] = (lambda lib=lib: lib, 1, 0.0)
     assert np.median(err_c) < 1e-14 and np.median(err_lam) < 1e-14
     for fn, _, _ in variants.values():
         fn()  # warm up
@@ -185,6 +263,8 @@ def run(repeats: int, n_c: int, n_np: int, flag_sets) -> dict:
     med = {k: statistics.median(r[k] for r in rounds) for k in rounds[0]}
     best = {k: min(r[k] for r in rounds) for k in rounds[0]}
     return {"med": med, "best": best, "counts": counts, "counts_j": counts_j,
+            "loops": vector_loop_instructions(flag_sets[0]),
+            "counts_plain": counts_plain,
             "flags": [" ".join(f) for f in flag_sets], "n_c": n_c, "n_np": n_np,
             "repeats": repeats,
             "err_c": (float(np.median(err_c)), float(np.max(err_c))),
@@ -201,13 +281,17 @@ def table(res: dict) -> str:
     lines = [
         f"Eq. 15 projection from (X, Xd, Xdd), l = 310 and Eq. 13 fixed; {platform.machine()}, "
         f"{cpu_name()}, 2 cores shared with other work; C through ctypes on n = {res['n_c']} "
-        f"points (in cache), the numpy paths on n = {res['n_np']}. {res['repeats']} rounds, "
+        f"points (12 arrays, {12 * 8 * res['n_c'] / 2**20:.1f} MiB), the numpy paths on "
+        f"n = {res['n_np']}. {res['repeats']} rounds, "
         "every variant once per round: medians over the rounds, and the best round.",
         "",
-        f"Operations per evaluation (counted on the generated expression tree): {c['mul']} "
-        f"multiplications, {c['add']} additions/subtractions, {c['div']} divisions, "
-        f"{c['sqrt']} square roots; `projection_joints` (from ρ, ρ̇, ρ̈ through the DKP): "
-        f"{cj['mul']}, {cj['add']}, {cj['div']}, {cj['sqrt']}.",
+        f"Operations per evaluation of the generated C (counted on its expression tree, after "
+        f"the batch inversion): {c['mul']} multiplications, {c['add']} "
+        f"additions/subtractions, {c['div']} division, {c['sqrt']} square roots (before it: "
+        f"{res['counts_plain']['mul']}, {res['counts_plain']['add']}, "
+        f"{res['counts_plain']['div']}, {res['counts_plain']['sqrt']}); `projection_joints` "
+        f"(from ρ, ρ̇, ρ̈ through the DKP): {cj['mul']}, {cj['add']}, {cj['div']}, "
+        f"{cj['sqrt']}.",
         "",
         f"Agreement with the library at the {res['n_np']} points (normwise relative): C median "
         f"{res['err_c'][0]:.1e}, max {res['err_c'][1]:.1e}; lambdify median "
@@ -242,23 +326,36 @@ def table(res: dict) -> str:
               "in the same run: divisions and square roots share the divider. C reaches is "
               "bound / measured time. Targets of issue 5: >= 50x lambdify and >= 60% of the "
               "bound."]
+    lines += ["", "Ablation of the C schedule (default flags, same run; every row tests the "
+              "outputs for the status; the first row is otherwise the generator before the "
+              "schedule):", "",
+              "| schedule of the batch `projection` | ns / evaluation (median) | best round | "
+              "vs first row |", "|---|---:|---:|---:|"]
+    first = med["abl0"]
+    for k, label in enumerate(ABLATION):
+        lines.append(f"| {label} | {med[f'abl{k}']:.1f} | {best[f'abl{k}']:.1f} | "
+                     f"{first / med[f'abl{k}']:.2f}x |")
     # the reading uses the best round: compute-bound loops are only ever slowed by the load
     b0 = bound(best, 0, c)
-    flops = (c["mul"] + c["add"]) * best["adds0"]
     t0, lam = best["c0"], best["lambdify"]
     lines += ["", f"Reading (best round, the least disturbed by other work): the "
               f"division/square-root bound of `projection` is {b0:.1f} ns ({best['divs0']:.2f} ns "
-              f"per division, {best['sqrts0']:.2f} ns per square root), "
-              f"{lam / b0:.0f}x faster than lambdify, so the 50x target is "
-              f"{'within' if lam / b0 >= 50 else 'out of'} reach of any code with these "
-              f"{c['div']} divisions and {c['sqrt']} square roots on this machine "
-              f"(lambdify, at {lam:.0f} ns, is faster here than the 800-920 ns of the planning "
-              f"notes). The generated loop reaches {100 * b0 / t0:.0f}% of that bound; the "
-              f"{c['mul'] + c['add']} additions and multiplications alone take "
-              f"{flops:.1f} ns at the measured add/mul throughput ({100 * flops / t0:.0f}% of "
-              "the loop's time): they, and the status checks, not the divider, are what is "
-              "left. GCC 12 vectorises the loop with 128-bit vectors (2 doubles) with or without "
-              "`-march=native` on this CPU."]
+              f"per division, {best['sqrts0']:.2f} ns per square root). No code does with fewer: "
+              "the three leg roots and the three Eq. 15 roots are of independent radicands, and "
+              f"one division is needed. It is {lam / b0:.0f}x lambdify ({lam:.0f} ns here, not "
+              "the 800-920 ns of the planning notes), so the 50x target is "
+              f"{'within' if lam / b0 >= 50 else 'out of'} reach of any correctly rounded code on "
+              f"this machine. The generated loop reaches {100 * b0 / t0:.0f}% of the bound at "
+              f"{lam / t0:.0f}x lambdify. What is left is not the divider but the instruction "
+              f"stream: the {len(res['loops'])} vectorised phase loops are "
+              f"{' + '.join(map(str, res['loops']))} = {sum(res['loops'])} instructions per "
+              "pair of samples in GCC's assembly, the loads and stores of the values passed "
+              "between them included, and the arithmetic between the roots (the rates, ρ̇ and "
+              "ρ̈, after the division) has no root or division to hide "
+"behind. Running the early phases of the next block inside the loops of the "
+              "current one (software pipelining by blocks) was measured and gained nothing. "
+              "GCC 12 vectorises every phase loop with 128-bit vectors (2 doubles), with or "
+              "without `-march=native` on this CPU."]
     return "\n".join(lines)
 
 

@@ -46,6 +46,7 @@ from ._functions import (
 )
 from ._octave import generate_octave
 from ._python import generate_python
+from ._schedule import batch_reciprocals
 
 __all__ = [
     "LANGUAGES",
@@ -60,6 +61,7 @@ __all__ = [
     "program",
     "programs",
     "operation_counts",
+    "batch_reciprocals",
     "generate",
     "write",
     "compile_c",

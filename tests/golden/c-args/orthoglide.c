@@ -32,10 +32,12 @@
  * exactly zero; the outputs that depend on it are +-inf or NaN).  Batch functions return the
  * OR of the codes of all samples.
  * Compile with e.g. cc -std=c99 -O3 -fno-math-errno (no -ffast-math: NaN and inf
- * must keep their IEEE meaning); link with -lm.
+ * must keep their IEEE meaning; GCC vectorises the batch loops at -O3, not at -O2);
+ * link with -lm.
  */
 #include "orthoglide.h"
 
+#include <float.h>
 #include <math.h>
 
 int orthoglide_ikp(double l, double x, double y, double z, double *out_rho1, double *out_rho2,
@@ -66,25 +68,37 @@ int orthoglide_ikp_batch(size_t n, double l, const double *ORTHOGLIDE_RESTRICT x
                          double *ORTHOGLIDE_RESTRICT out_rho2,
                          double *ORTHOGLIDE_RESTRICT out_rho3)
 {
-    double outside = 0.0;
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        const double t0 = (y[i]*y[i]);
-        const double t1 = -(l*l);
-        const double t2 = t1 + (z[i]*z[i]);
-        const double rad0 = -t0 - t2;
-        const double sq0 = sqrt(rad0);
-        const double t3 = (x[i]*x[i]);
-        const double rad1 = -t2 - t3;
-        const double sq1 = sqrt(rad1);
-        const double rad2 = -t0 - t1 - t3;
-        const double sq2 = sqrt(rad2);
-        out_rho1[i] = sq0 + x[i];
-        out_rho2[i] = sq1 + y[i];
-        out_rho3[i] = sq2 + z[i];
-        outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
+    int status = ORTHOGLIDE_OK;
+    size_t i0, j;
+    for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
+        const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
+        double bad = 0.0;
+        for (j = 0; j < m; ++j) {
+            const double t0 = (y[i0 + j]*y[i0 + j]);
+            const double t1 = -(l*l);
+            const double t2 = t1 + (z[i0 + j]*z[i0 + j]);
+            const double rad0 = -t0 - t2;
+            const double sq0 = sqrt(rad0);
+            const double t3 = (x[i0 + j]*x[i0 + j]);
+            const double rad1 = -t2 - t3;
+            const double sq1 = sqrt(rad1);
+            const double rad2 = -t0 - t1 - t3;
+            const double sq2 = sqrt(rad2);
+            const double o_rho1 = sq0 + x[i0 + j];
+            out_rho1[i0 + j] = o_rho1;
+            const double o_rho2 = sq1 + y[i0 + j];
+            out_rho2[i0 + j] = o_rho2;
+            const double o_rho3 = sq2 + z[i0 + j];
+            out_rho3[i0 + j] = o_rho3;
+            bad += ((fabs(o_rho1) <= DBL_MAX) & (fabs(o_rho2) <= DBL_MAX) & (fabs(o_rho3) <= DBL_MAX)) ? 0.0 : 1.0;
+        }
+        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */
+            for (j = 0; j < m; ++j) {
+                status |= orthoglide_ikp(l, x[i0 + j], y[i0 + j], z[i0 + j], out_rho1 + i0 + j, out_rho2 + i0 + j, out_rho3 + i0 + j);
+            }
+        }
     }
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0);
+    return status;
 }
 
 int orthoglide_dkp(double l, double rho1, double rho2, double rho3, double *out_x,
@@ -122,33 +136,72 @@ int orthoglide_dkp_batch(size_t n, double l, const double *ORTHOGLIDE_RESTRICT r
                          double *ORTHOGLIDE_RESTRICT out_x, double *ORTHOGLIDE_RESTRICT out_y,
                          double *ORTHOGLIDE_RESTRICT out_z)
 {
-    double outside = 0.0, singular = 0.0;
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        const double t0 = (rho1[i]*rho1[i]);
-        const double t1 = (rho2[i]*rho2[i]);
-        const double t2 = t0*t1;
-        const double t3 = (rho3[i]*rho3[i]);
-        const double den0 = t0*t3 + t1*t3 + t2;
-        const double inv0 = 1.0/den0;
-        const double t4 = ((rho2[i]*rho2[i])*(rho2[i]*rho2[i]));
-        const double t5 = ((rho3[i]*rho3[i])*(rho3[i]*rho3[i]));
-        const double t6 = ((rho1[i]*rho1[i])*(rho1[i]*rho1[i]));
-        const double t7 = (l*l);
-        const double rad0 = 4*t0*t1*t7 + 4*t0*t3*t7 - t0*t4 - t0*t5 + 4*t1*t3*t7 - t1*t5 - t1*t6 - 2*t2*t3 - t3*t4 - t3*t6;
-        const double sq0 = sqrt(rad0);
-        const double t10 = (1.0/2.0)*inv0;
-        const double t8 = rho3[i]*sq0;
-        const double t9 = (rho1[i]*(rho1[i]*rho1[i]));
-        const double t11 = (rho2[i]*(rho2[i]*rho2[i]));
-        const double t12 = 4*(rho3[i]*(rho3[i]*rho3[i]));
-        out_x[i] = t10*(-rho2[i]*t8 + t1*t9 + t3*t9);
-        out_y[i] = t10*(-rho1[i]*t8 + t0*t11 + t11*t3);
-        out_z[i] = (1.0/8.0)*inv0*(-4*rho1[i]*rho2[i]*sq0 + t0*t12 + t1*t12);
-        outside += ((rad0 >= 0.0)) ? 0.0 : 1.0;
-        singular += ((den0 != 0.0)) ? 0.0 : 1.0;
+    int status = ORTHOGLIDE_OK;
+    size_t i0, j;
+    /* values passed from one phase loop to a later one, per block: rad0, inv0, t0, t1, t12, t3, t9, t11, sq0 */
+    double pass[9][ORTHOGLIDE_BLOCK];
+    for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
+        const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
+        double bad = 0.0;
+        for (j = 0; j < m; ++j) {
+            const double t0 = (rho1[i0 + j]*rho1[i0 + j]);
+            const double t1 = (rho2[i0 + j]*rho2[i0 + j]);
+            const double t2 = t0*t1;
+            const double t3 = (rho3[i0 + j]*rho3[i0 + j]);
+            const double den0 = t0*t3 + t1*t3 + t2;
+            const double inv0 = 1.0/den0;
+            const double t4 = ((rho2[i0 + j]*rho2[i0 + j])*(rho2[i0 + j]*rho2[i0 + j]));
+            const double t5 = ((rho3[i0 + j]*rho3[i0 + j])*(rho3[i0 + j]*rho3[i0 + j]));
+            const double t6 = ((rho1[i0 + j]*rho1[i0 + j])*(rho1[i0 + j]*rho1[i0 + j]));
+            const double t7 = (l*l);
+            const double rad0 = 4*t0*t1*t7 + 4*t0*t3*t7 - t0*t4 - t0*t5 + 4*t1*t3*t7 - t1*t5 - t1*t6 - 2*t2*t3 - t3*t4 - t3*t6;
+            const double t9 = (rho1[i0 + j]*(rho1[i0 + j]*rho1[i0 + j]));
+            const double t11 = (rho2[i0 + j]*(rho2[i0 + j]*rho2[i0 + j]));
+            const double t12 = 4*(rho3[i0 + j]*(rho3[i0 + j]*rho3[i0 + j]));
+            pass[0][j] = rad0;
+            pass[1][j] = inv0;
+            pass[2][j] = t0;
+            pass[3][j] = t1;
+            pass[4][j] = t12;
+            pass[5][j] = t3;
+            pass[6][j] = t9;
+            pass[7][j] = t11;
+        }
+        for (j = 0; j < m; ++j) {
+            const double rad0 = pass[0][j];
+            const double inv0 = pass[1][j];
+            const double t0 = pass[2][j];
+            const double t1 = pass[3][j];
+            const double t12 = pass[4][j];
+            const double sq0 = sqrt(rad0);
+            const double o_z = (1.0/8.0)*inv0*(-4*rho1[i0 + j]*rho2[i0 + j]*sq0 + t0*t12 + t1*t12);
+            out_z[i0 + j] = o_z;
+            bad += ((fabs(o_z) <= DBL_MAX)) ? 0.0 : 1.0;
+            pass[8][j] = sq0;
+        }
+        for (j = 0; j < m; ++j) {
+            const double inv0 = pass[1][j];
+            const double sq0 = pass[8][j];
+            const double t1 = pass[3][j];
+            const double t3 = pass[5][j];
+            const double t9 = pass[6][j];
+            const double t0 = pass[2][j];
+            const double t11 = pass[7][j];
+            const double t10 = (1.0/2.0)*inv0;
+            const double t8 = rho3[i0 + j]*sq0;
+            const double o_x = t10*(-rho2[i0 + j]*t8 + t1*t9 + t3*t9);
+            out_x[i0 + j] = o_x;
+            const double o_y = t10*(-rho1[i0 + j]*t8 + t0*t11 + t11*t3);
+            out_y[i0 + j] = o_y;
+            bad += ((fabs(o_x) <= DBL_MAX) & (fabs(o_y) <= DBL_MAX)) ? 0.0 : 1.0;
+        }
+        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */
+            for (j = 0; j < m; ++j) {
+                status |= orthoglide_dkp(l, rho1[i0 + j], rho2[i0 + j], rho3[i0 + j], out_x + i0 + j, out_y + i0 + j, out_z + i0 + j);
+            }
+        }
     }
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+    return status;
 }
 
 int orthoglide_dx_drho(double l, double x, double y, double z, double *out_j11,
@@ -205,44 +258,88 @@ int orthoglide_dx_drho_batch(size_t n, double l, const double *ORTHOGLIDE_RESTRI
                              double *ORTHOGLIDE_RESTRICT out_j32,
                              double *ORTHOGLIDE_RESTRICT out_j33)
 {
-    double outside = 0.0, singular = 0.0;
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        const double t0 = (y[i]*y[i]);
-        const double t1 = -(l*l);
-        const double t2 = t1 + (z[i]*z[i]);
-        const double rad0 = -t0 - t2;
-        const double sq0 = sqrt(rad0);
-        const double t3 = (x[i]*x[i]);
-        const double rad1 = -t2 - t3;
-        const double sq1 = sqrt(rad1);
-        const double rad2 = -t0 - t1 - t3;
-        const double sq2 = sqrt(rad2);
-        const double t4 = sq1 + y[i];
-        const double t5 = sq2 + z[i];
-        const double t6 = t4*t5;
-        const double t7 = sq0 + x[i];
-        const double t8 = t5*y[i];
-        const double t9 = t4*z[i];
-        const double den0 = -t6*t7 + t6*x[i] + t7*t8 + t7*t9;
-        const double inv0 = 1.0/den0;
-        const double t10 = inv0*sq0;
-        const double t11 = inv0*sq1;
-        const double t12 = inv0*sq2;
-        const double t13 = t10*x[i];
-        out_j11[i] = t10*(-sq1*sq2 + y[i]*z[i]);
-        out_j12[i] = -t11*t8;
-        out_j13[i] = -t12*t9;
-        out_j21[i] = -t13*t5;
-        out_j22[i] = t11*(-sq0*sq2 + x[i]*z[i]);
-        out_j23[i] = -t12*t7*z[i];
-        out_j31[i] = -t13*t4;
-        out_j32[i] = -t11*t7*y[i];
-        out_j33[i] = t12*(-sq0*sq1 + x[i]*y[i]);
-        outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
-        singular += ((den0 != 0.0)) ? 0.0 : 1.0;
+    int status = ORTHOGLIDE_OK;
+    size_t i0, j;
+    /* values passed from one phase loop to a later one, per block: sq1, sq2, sq0, inv0, t8, t9, t5, t7, t4 */
+    double pass[9][ORTHOGLIDE_BLOCK];
+    for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
+        const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
+        double bad = 0.0;
+        for (j = 0; j < m; ++j) {
+            const double t0 = (y[i0 + j]*y[i0 + j]);
+            const double t1 = -(l*l);
+            const double t2 = t1 + (z[i0 + j]*z[i0 + j]);
+            const double rad0 = -t0 - t2;
+            const double sq0 = sqrt(rad0);
+            const double t3 = (x[i0 + j]*x[i0 + j]);
+            const double rad1 = -t2 - t3;
+            const double sq1 = sqrt(rad1);
+            const double rad2 = -t0 - t1 - t3;
+            const double sq2 = sqrt(rad2);
+            pass[0][j] = sq1;
+            pass[1][j] = sq2;
+            pass[2][j] = sq0;
+        }
+        for (j = 0; j < m; ++j) {
+            const double sq1 = pass[0][j];
+            const double sq2 = pass[1][j];
+            const double sq0 = pass[2][j];
+            const double t4 = sq1 + y[i0 + j];
+            const double t5 = sq2 + z[i0 + j];
+            const double t6 = t4*t5;
+            const double t7 = sq0 + x[i0 + j];
+            const double t8 = t5*y[i0 + j];
+            const double t9 = t4*z[i0 + j];
+            const double den0 = -t6*t7 + t6*x[i0 + j] + t7*t8 + t7*t9;
+            const double inv0 = 1.0/den0;
+            pass[3][j] = inv0;
+            pass[4][j] = t8;
+            pass[5][j] = t9;
+            pass[6][j] = t5;
+            pass[7][j] = t7;
+            pass[8][j] = t4;
+        }
+        for (j = 0; j < m; ++j) {
+            const double inv0 = pass[3][j];
+            const double sq0 = pass[2][j];
+            const double sq1 = pass[0][j];
+            const double sq2 = pass[1][j];
+            const double t8 = pass[4][j];
+            const double t9 = pass[5][j];
+            const double t5 = pass[6][j];
+            const double t7 = pass[7][j];
+            const double t4 = pass[8][j];
+            const double t10 = inv0*sq0;
+            const double t11 = inv0*sq1;
+            const double t12 = inv0*sq2;
+            const double t13 = t10*x[i0 + j];
+            const double o_j11 = t10*(-sq1*sq2 + y[i0 + j]*z[i0 + j]);
+            out_j11[i0 + j] = o_j11;
+            const double o_j12 = -t11*t8;
+            out_j12[i0 + j] = o_j12;
+            const double o_j13 = -t12*t9;
+            out_j13[i0 + j] = o_j13;
+            const double o_j21 = -t13*t5;
+            out_j21[i0 + j] = o_j21;
+            const double o_j22 = t11*(-sq0*sq2 + x[i0 + j]*z[i0 + j]);
+            out_j22[i0 + j] = o_j22;
+            const double o_j23 = -t12*t7*z[i0 + j];
+            out_j23[i0 + j] = o_j23;
+            const double o_j31 = -t13*t4;
+            out_j31[i0 + j] = o_j31;
+            const double o_j32 = -t11*t7*y[i0 + j];
+            out_j32[i0 + j] = o_j32;
+            const double o_j33 = t12*(-sq0*sq1 + x[i0 + j]*y[i0 + j]);
+            out_j33[i0 + j] = o_j33;
+            bad += ((fabs(o_j11) <= DBL_MAX) & (fabs(o_j12) <= DBL_MAX) & (fabs(o_j13) <= DBL_MAX) & (fabs(o_j21) <= DBL_MAX) & (fabs(o_j22) <= DBL_MAX) & (fabs(o_j23) <= DBL_MAX) & (fabs(o_j31) <= DBL_MAX) & (fabs(o_j32) <= DBL_MAX) & (fabs(o_j33) <= DBL_MAX)) ? 0.0 : 1.0;
+        }
+        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */
+            for (j = 0; j < m; ++j) {
+                status |= orthoglide_dx_drho(l, x[i0 + j], y[i0 + j], z[i0 + j], out_j11 + i0 + j, out_j12 + i0 + j, out_j13 + i0 + j, out_j21 + i0 + j, out_j22 + i0 + j, out_j23 + i0 + j, out_j31 + i0 + j, out_j32 + i0 + j, out_j33 + i0 + j);
+            }
+        }
     }
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+    return status;
 }
 
 int orthoglide_joint_velocities(double l, double x, double y, double z, double xd, double yd,
@@ -255,14 +352,18 @@ int orthoglide_joint_velocities(double l, double x, double y, double z, double x
     const double t2 = t1 + (z*z);
     const double rad0 = -t0 - t2;
     const double sq0 = sqrt(rad0);
-    const double inv0 = 1.0/sq0;
     const double t3 = (x*x);
     const double rad1 = -t2 - t3;
     const double sq1 = sqrt(rad1);
-    const double inv1 = 1.0/sq1;
     const double rad2 = -t0 - t1 - t3;
     const double sq2 = sqrt(rad2);
-    const double inv2 = 1.0/sq2;
+    const double pr0 = sq1*sq2;
+    const double pr1 = pr0*sq0;
+    const double rinv2 = 1.0/pr1;
+    const double inv0 = pr0*rinv2;
+    const double pr2 = rinv2*sq0;
+    const double inv1 = pr2*sq2;
+    const double inv2 = pr2*sq1;
     const double t4 = x*xd + y*yd + z*zd;
     *out_rhod1 = -inv0*(t4 - xd*(sq0 + x));
     *out_rhod2 = -inv1*(t4 - yd*(sq1 + y));
@@ -282,30 +383,66 @@ int orthoglide_joint_velocities_batch(size_t n, double l, const double *ORTHOGLI
                                       double *ORTHOGLIDE_RESTRICT out_rhod2,
                                       double *ORTHOGLIDE_RESTRICT out_rhod3)
 {
-    double outside = 0.0, singular = 0.0;
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        const double t0 = (y[i]*y[i]);
-        const double t1 = -(l*l);
-        const double t2 = t1 + (z[i]*z[i]);
-        const double rad0 = -t0 - t2;
-        const double sq0 = sqrt(rad0);
-        const double inv0 = 1.0/sq0;
-        const double t3 = (x[i]*x[i]);
-        const double rad1 = -t2 - t3;
-        const double sq1 = sqrt(rad1);
-        const double inv1 = 1.0/sq1;
-        const double rad2 = -t0 - t1 - t3;
-        const double sq2 = sqrt(rad2);
-        const double inv2 = 1.0/sq2;
-        const double t4 = x[i]*xd[i] + y[i]*yd[i] + z[i]*zd[i];
-        out_rhod1[i] = -inv0*(t4 - xd[i]*(sq0 + x[i]));
-        out_rhod2[i] = -inv1*(t4 - yd[i]*(sq1 + y[i]));
-        out_rhod3[i] = -inv2*(t4 - zd[i]*(sq2 + z[i]));
-        outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
-        singular += ((sq0 != 0.0) & (sq1 != 0.0) & (sq2 != 0.0)) ? 0.0 : 1.0;
+    int status = ORTHOGLIDE_OK;
+    size_t i0, j;
+    /* values passed from one phase loop to a later one, per block: sq1, sq2, sq0, t4, pr0, rinv2 */
+    double pass[6][ORTHOGLIDE_BLOCK];
+    for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
+        const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
+        double bad = 0.0;
+        for (j = 0; j < m; ++j) {
+            const double t0 = (y[i0 + j]*y[i0 + j]);
+            const double t1 = -(l*l);
+            const double t2 = t1 + (z[i0 + j]*z[i0 + j]);
+            const double rad0 = -t0 - t2;
+            const double sq0 = sqrt(rad0);
+            const double t3 = (x[i0 + j]*x[i0 + j]);
+            const double rad1 = -t2 - t3;
+            const double sq1 = sqrt(rad1);
+            const double rad2 = -t0 - t1 - t3;
+            const double sq2 = sqrt(rad2);
+            const double t4 = x[i0 + j]*xd[i0 + j] + y[i0 + j]*yd[i0 + j] + z[i0 + j]*zd[i0 + j];
+            pass[0][j] = sq1;
+            pass[1][j] = sq2;
+            pass[2][j] = sq0;
+            pass[3][j] = t4;
+        }
+        for (j = 0; j < m; ++j) {
+            const double sq1 = pass[0][j];
+            const double sq2 = pass[1][j];
+            const double sq0 = pass[2][j];
+            const double pr0 = sq1*sq2;
+            const double pr1 = pr0*sq0;
+            const double rinv2 = 1.0/pr1;
+            pass[4][j] = pr0;
+            pass[5][j] = rinv2;
+        }
+        for (j = 0; j < m; ++j) {
+            const double pr0 = pass[4][j];
+            const double rinv2 = pass[5][j];
+            const double sq0 = pass[2][j];
+            const double sq2 = pass[1][j];
+            const double sq1 = pass[0][j];
+            const double t4 = pass[3][j];
+            const double inv0 = pr0*rinv2;
+            const double pr2 = rinv2*sq0;
+            const double inv1 = pr2*sq2;
+            const double inv2 = pr2*sq1;
+            const double o_rhod1 = -inv0*(t4 - xd[i0 + j]*(sq0 + x[i0 + j]));
+            out_rhod1[i0 + j] = o_rhod1;
+            const double o_rhod2 = -inv1*(t4 - yd[i0 + j]*(sq1 + y[i0 + j]));
+            out_rhod2[i0 + j] = o_rhod2;
+            const double o_rhod3 = -inv2*(t4 - zd[i0 + j]*(sq2 + z[i0 + j]));
+            out_rhod3[i0 + j] = o_rhod3;
+            bad += ((fabs(o_rhod1) <= DBL_MAX) & (fabs(o_rhod2) <= DBL_MAX) & (fabs(o_rhod3) <= DBL_MAX)) ? 0.0 : 1.0;
+        }
+        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */
+            for (j = 0; j < m; ++j) {
+                status |= orthoglide_joint_velocities(l, x[i0 + j], y[i0 + j], z[i0 + j], xd[i0 + j], yd[i0 + j], zd[i0 + j], out_rhod1 + i0 + j, out_rhod2 + i0 + j, out_rhod3 + i0 + j);
+            }
+        }
     }
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+    return status;
 }
 
 int orthoglide_joint_accelerations(double l, double x, double y, double z, double xd,
@@ -318,19 +455,23 @@ int orthoglide_joint_accelerations(double l, double x, double y, double z, doubl
     const double t2 = t1 + (z*z);
     const double rad0 = -t0 - t2;
     const double sq0 = sqrt(rad0);
-    const double inv0 = 1.0/sq0;
     const double t3 = sq0 + x;
     const double t4 = x*xd + y*yd + z*zd;
-    const double rhod1 = -inv0*(-t3*xd + t4);
     const double t5 = (x*x);
     const double rad1 = -t2 - t5;
     const double sq1 = sqrt(rad1);
-    const double inv1 = 1.0/sq1;
     const double t6 = sq1 + y;
-    const double rhod2 = -inv1*(t4 - t6*yd);
     const double rad2 = -t0 - t1 - t5;
     const double sq2 = sqrt(rad2);
-    const double inv2 = 1.0/sq2;
+    const double pr0 = sq1*sq2;
+    const double pr1 = pr0*sq0;
+    const double rinv2 = 1.0/pr1;
+    const double inv0 = pr0*rinv2;
+    const double rhod1 = -inv0*(-t3*xd + t4);
+    const double pr2 = rinv2*sq0;
+    const double inv1 = pr2*sq2;
+    const double rhod2 = -inv1*(t4 - t6*yd);
+    const double inv2 = pr2*sq1;
     const double t7 = sq2 + z;
     const double rhod3 = -inv2*(t4 - t7*zd);
     const double b0 = rhod1 - xd;
@@ -364,45 +505,99 @@ int orthoglide_joint_accelerations_batch(size_t n, double l,
                                          double *ORTHOGLIDE_RESTRICT out_rhodd2,
                                          double *ORTHOGLIDE_RESTRICT out_rhodd3)
 {
-    double outside = 0.0, singular = 0.0;
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        const double t0 = (y[i]*y[i]);
-        const double t1 = -(l*l);
-        const double t2 = t1 + (z[i]*z[i]);
-        const double rad0 = -t0 - t2;
-        const double sq0 = sqrt(rad0);
-        const double inv0 = 1.0/sq0;
-        const double t3 = sq0 + x[i];
-        const double t4 = x[i]*xd[i] + y[i]*yd[i] + z[i]*zd[i];
-        const double rhod1 = -inv0*(-t3*xd[i] + t4);
-        const double t5 = (x[i]*x[i]);
-        const double rad1 = -t2 - t5;
-        const double sq1 = sqrt(rad1);
-        const double inv1 = 1.0/sq1;
-        const double t6 = sq1 + y[i];
-        const double rhod2 = -inv1*(t4 - t6*yd[i]);
-        const double rad2 = -t0 - t1 - t5;
-        const double sq2 = sqrt(rad2);
-        const double inv2 = 1.0/sq2;
-        const double t7 = sq2 + z[i];
-        const double rhod3 = -inv2*(t4 - t7*zd[i]);
-        const double b0 = rhod1 - xd[i];
-        const double t10 = y[i]*ydd[i];
-        const double t11 = z[i]*zdd[i];
-        const double t9 = x[i]*xdd[i];
-        const double t12 = t10 + t11 + t9 + (zd[i]*zd[i]);
-        const double t8 = (yd[i]*yd[i]);
-        const double b1 = rhod2 - yd[i];
-        const double t13 = (xd[i]*xd[i]);
-        const double b2 = rhod3 - zd[i];
-        out_rhodd1[i] = inv0*(-(b0*b0) - t12 + t3*xdd[i] - t8);
-        out_rhodd2[i] = inv1*(-(b1*b1) - t12 - t13 + t6*ydd[i]);
-        out_rhodd3[i] = inv2*(-(b2*b2) - t10 - t11 - t13 + t7*zdd[i] - t8 - t9);
-        outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
-        singular += ((sq0 != 0.0) & (sq1 != 0.0) & (sq2 != 0.0)) ? 0.0 : 1.0;
+    int status = ORTHOGLIDE_OK;
+    size_t i0, j;
+    /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, t4, t12, t8, t13, t10, t11, t9, pr0, rinv2, t3, t6, t7 */
+    double pass[15][ORTHOGLIDE_BLOCK];
+    for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
+        const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
+        double bad = 0.0;
+        for (j = 0; j < m; ++j) {
+            const double t0 = (y[i0 + j]*y[i0 + j]);
+            const double t1 = -(l*l);
+            const double t2 = t1 + (z[i0 + j]*z[i0 + j]);
+            const double rad0 = -t0 - t2;
+            const double sq0 = sqrt(rad0);
+            const double t4 = x[i0 + j]*xd[i0 + j] + y[i0 + j]*yd[i0 + j] + z[i0 + j]*zd[i0 + j];
+            const double t5 = (x[i0 + j]*x[i0 + j]);
+            const double rad1 = -t2 - t5;
+            const double sq1 = sqrt(rad1);
+            const double rad2 = -t0 - t1 - t5;
+            const double sq2 = sqrt(rad2);
+            const double t10 = y[i0 + j]*ydd[i0 + j];
+            const double t11 = z[i0 + j]*zdd[i0 + j];
+            const double t9 = x[i0 + j]*xdd[i0 + j];
+            const double t12 = t10 + t11 + t9 + (zd[i0 + j]*zd[i0 + j]);
+            const double t8 = (yd[i0 + j]*yd[i0 + j]);
+            const double t13 = (xd[i0 + j]*xd[i0 + j]);
+            pass[0][j] = sq0;
+            pass[1][j] = sq1;
+            pass[2][j] = sq2;
+            pass[3][j] = t4;
+            pass[4][j] = t12;
+            pass[5][j] = t8;
+            pass[6][j] = t13;
+            pass[7][j] = t10;
+            pass[8][j] = t11;
+            pass[9][j] = t9;
+        }
+        for (j = 0; j < m; ++j) {
+            const double sq0 = pass[0][j];
+            const double sq1 = pass[1][j];
+            const double sq2 = pass[2][j];
+            const double t3 = sq0 + x[i0 + j];
+            const double t6 = sq1 + y[i0 + j];
+            const double pr0 = sq1*sq2;
+            const double pr1 = pr0*sq0;
+            const double rinv2 = 1.0/pr1;
+            const double t7 = sq2 + z[i0 + j];
+            pass[10][j] = pr0;
+            pass[11][j] = rinv2;
+            pass[12][j] = t3;
+            pass[13][j] = t6;
+            pass[14][j] = t7;
+        }
+        for (j = 0; j < m; ++j) {
+            const double pr0 = pass[10][j];
+            const double rinv2 = pass[11][j];
+            const double t3 = pass[12][j];
+            const double t4 = pass[3][j];
+            const double sq0 = pass[0][j];
+            const double sq2 = pass[2][j];
+            const double t6 = pass[13][j];
+            const double sq1 = pass[1][j];
+            const double t7 = pass[14][j];
+            const double t12 = pass[4][j];
+            const double t8 = pass[5][j];
+            const double t13 = pass[6][j];
+            const double t10 = pass[7][j];
+            const double t11 = pass[8][j];
+            const double t9 = pass[9][j];
+            const double inv0 = pr0*rinv2;
+            const double rhod1 = -inv0*(-t3*xd[i0 + j] + t4);
+            const double pr2 = rinv2*sq0;
+            const double inv1 = pr2*sq2;
+            const double rhod2 = -inv1*(t4 - t6*yd[i0 + j]);
+            const double inv2 = pr2*sq1;
+            const double rhod3 = -inv2*(t4 - t7*zd[i0 + j]);
+            const double b0 = rhod1 - xd[i0 + j];
+            const double b1 = rhod2 - yd[i0 + j];
+            const double b2 = rhod3 - zd[i0 + j];
+            const double o_rhodd1 = inv0*(-(b0*b0) - t12 + t3*xdd[i0 + j] - t8);
+            out_rhodd1[i0 + j] = o_rhodd1;
+            const double o_rhodd2 = inv1*(-(b1*b1) - t12 - t13 + t6*ydd[i0 + j]);
+            out_rhodd2[i0 + j] = o_rhodd2;
+            const double o_rhodd3 = inv2*(-(b2*b2) - t10 - t11 - t13 + t7*zdd[i0 + j] - t8 - t9);
+            out_rhodd3[i0 + j] = o_rhodd3;
+            bad += ((fabs(o_rhodd1) <= DBL_MAX) & (fabs(o_rhodd2) <= DBL_MAX) & (fabs(o_rhodd3) <= DBL_MAX)) ? 0.0 : 1.0;
+        }
+        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */
+            for (j = 0; j < m; ++j) {
+                status |= orthoglide_joint_accelerations(l, x[i0 + j], y[i0 + j], z[i0 + j], xd[i0 + j], yd[i0 + j], zd[i0 + j], xdd[i0 + j], ydd[i0 + j], zdd[i0 + j], out_rhodd1 + i0 + j, out_rhodd2 + i0 + j, out_rhodd3 + i0 + j);
+            }
+        }
     }
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+    return status;
 }
 
 int orthoglide_joint_errors(double k1, double k2, double k3, double rhod1, double rhod2,
@@ -426,11 +621,17 @@ int orthoglide_joint_errors_batch(size_t n, double k1, double k2, double k3,
                                   double *ORTHOGLIDE_RESTRICT out_e2,
                                   double *ORTHOGLIDE_RESTRICT out_e3)
 {
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        out_e1[i] = k1 + k2*rhod1[i] + k3*rhodd1[i];
-        out_e2[i] = k1 + k2*rhod2[i] + k3*rhodd2[i];
-        out_e3[i] = k1 + k2*rhod3[i] + k3*rhodd3[i];
+    size_t i0, j;
+    for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
+        const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
+        for (j = 0; j < m; ++j) {
+            const double o_e1 = k1 + k2*rhod1[i0 + j] + k3*rhodd1[i0 + j];
+            out_e1[i0 + j] = o_e1;
+            const double o_e2 = k1 + k2*rhod2[i0 + j] + k3*rhodd2[i0 + j];
+            out_e2[i0 + j] = o_e2;
+            const double o_e3 = k1 + k2*rhod3[i0 + j] + k3*rhodd3[i0 + j];
+            out_e3[i0 + j] = o_e3;
+        }
     }
     return ORTHOGLIDE_OK;
 }
@@ -446,36 +647,42 @@ int orthoglide_projection(double l, double k1, double k2, double k3, double x, d
     const double t3 = t1 + t2;
     const double rad0 = -t0 - t3;
     const double sq0 = sqrt(rad0);
-    const double inv0 = 1.0/sq0;
     const double t5 = sq0 + x;
     const double t6 = x*xd + y*yd + z*zd;
-    const double rhod1 = -inv0*(-t5*xd + t6);
     const double t7 = (x*x);
     const double rad1 = -t3 - t7;
     const double sq1 = sqrt(rad1);
-    const double inv1 = 1.0/sq1;
     const double t9 = sq1 + y;
-    const double rhod2 = -inv1*(t6 - t9*yd);
     const double rad2 = -t0 - t2 - t7;
     const double sq2 = sqrt(rad2);
-    const double inv2 = 1.0/sq2;
     const double t11 = sq2 + z;
-    const double rhod3 = -inv2*(-t11*zd + t6);
-    const double b3 = rhod1 - xd;
     const double t12 = (yd*yd);
     const double t13 = x*xdd;
     const double t14 = y*ydd;
     const double t15 = z*zdd;
     const double t16 = t13 + t14 + t15 + (zd*zd);
-    const double rhodd1 = inv0*(-(b3*b3) - t12 - t16 + t5*xdd);
-    const double b4 = rhod2 - yd;
     const double t17 = (xd*xd);
-    const double rhodd2 = inv1*(-(b4*b4) - t16 - t17 + t9*ydd);
-    const double b5 = rhod3 - zd;
-    const double rhodd3 = inv2*(-(b5*b5) + t11*zdd - t12 - t13 - t14 - t15 - t17);
     const double t18 = t11*t9;
     const double den3 = t11*t5*y - t18*t5 + t18*x + t5*t9*z;
-    const double inv3 = 1.0/den3;
+    const double pr0 = sq0*sq1;
+    const double pr1 = den3*sq2;
+    const double pr2 = pr0*pr1;
+    const double rinv2 = 1.0/pr2;
+    const double pr3 = pr1*rinv2;
+    const double inv0 = pr3*sq1;
+    const double rhod1 = -inv0*(-t5*xd + t6);
+    const double b3 = rhod1 - xd;
+    const double rhodd1 = inv0*(-(b3*b3) - t12 - t16 + t5*xdd);
+    const double inv1 = pr3*sq0;
+    const double rhod2 = -inv1*(t6 - t9*yd);
+    const double b4 = rhod2 - yd;
+    const double rhodd2 = inv1*(-(b4*b4) - t16 - t17 + t9*ydd);
+    const double pr4 = pr0*rinv2;
+    const double inv2 = den3*pr4;
+    const double rhod3 = -inv2*(-t11*zd + t6);
+    const double b5 = rhod3 - zd;
+    const double rhodd3 = inv2*(-(b5*b5) + t11*zdd - t12 - t13 - t14 - t15 - t17);
+    const double inv3 = pr4*sq2;
     const double b6 = -sq1*sq2 + y*z;
     const double t19 = (t11*t11);
     const double b0 = k1 + k2*rhod2 + k3*rhodd2;
@@ -520,74 +727,168 @@ int orthoglide_projection_batch(size_t n, double l, double k1, double k2, double
                                 double *ORTHOGLIDE_RESTRICT out_dy,
                                 double *ORTHOGLIDE_RESTRICT out_dz)
 {
-    double outside = 0.0, singular = 0.0;
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        const double t0 = (y[i]*y[i]);
-        const double t1 = (z[i]*z[i]);
-        const double t2 = -(l*l);
-        const double t3 = t1 + t2;
-        const double rad0 = -t0 - t3;
-        const double sq0 = sqrt(rad0);
-        const double inv0 = 1.0/sq0;
-        const double t5 = sq0 + x[i];
-        const double t6 = x[i]*xd[i] + y[i]*yd[i] + z[i]*zd[i];
-        const double rhod1 = -inv0*(-t5*xd[i] + t6);
-        const double t7 = (x[i]*x[i]);
-        const double rad1 = -t3 - t7;
-        const double sq1 = sqrt(rad1);
-        const double inv1 = 1.0/sq1;
-        const double t9 = sq1 + y[i];
-        const double rhod2 = -inv1*(t6 - t9*yd[i]);
-        const double rad2 = -t0 - t2 - t7;
-        const double sq2 = sqrt(rad2);
-        const double inv2 = 1.0/sq2;
-        const double t11 = sq2 + z[i];
-        const double rhod3 = -inv2*(-t11*zd[i] + t6);
-        const double b3 = rhod1 - xd[i];
-        const double t12 = (yd[i]*yd[i]);
-        const double t13 = x[i]*xdd[i];
-        const double t14 = y[i]*ydd[i];
-        const double t15 = z[i]*zdd[i];
-        const double t16 = t13 + t14 + t15 + (zd[i]*zd[i]);
-        const double rhodd1 = inv0*(-(b3*b3) - t12 - t16 + t5*xdd[i]);
-        const double b4 = rhod2 - yd[i];
-        const double t17 = (xd[i]*xd[i]);
-        const double rhodd2 = inv1*(-(b4*b4) - t16 - t17 + t9*ydd[i]);
-        const double b5 = rhod3 - zd[i];
-        const double rhodd3 = inv2*(-(b5*b5) + t11*zdd[i] - t12 - t13 - t14 - t15 - t17);
-        const double t18 = t11*t9;
-        const double den3 = t11*t5*y[i] - t18*t5 + t18*x[i] + t5*t9*z[i];
-        const double inv3 = 1.0/den3;
-        const double b6 = -sq1*sq2 + y[i]*z[i];
-        const double t19 = (t11*t11);
-        const double b0 = k1 + k2*rhod2 + k3*rhodd2;
-        const double t20 = (inv3*inv3);
-        const double t21 = (b0*b0)*rad1*t20;
-        const double t22 = t0*t21;
-        const double t23 = (t9*t9);
-        const double b1 = k1 + k2*rhod3 + k3*rhodd3;
-        const double t24 = (b1*b1)*rad2*t20;
-        const double t25 = t1*t24;
-        const double b2 = k1 + k2*rhod1 + k3*rhodd1;
-        const double t26 = (b2*b2)*rad0*t20;
-        const double rad3 = (b6*b6)*t26 + t19*t22 + t23*t25;
-        const double sq3 = sqrt(rad3);
-        const double b7 = -sq0*sq2 + x[i]*z[i];
-        const double t27 = t26*t7;
-        const double t28 = (t5*t5);
-        const double rad4 = (b7*b7)*t21 + t19*t27 + t25*t28;
-        const double sq4 = sqrt(rad4);
-        const double b8 = -sq0*sq1 + x[i]*y[i];
-        const double rad5 = (b8*b8)*t24 + t22*t28 + t23*t27;
-        const double sq5 = sqrt(rad5);
-        out_dx[i] = sq3;
-        out_dy[i] = sq4;
-        out_dz[i] = sq5;
-        outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0) & (rad3 >= 0.0) & (rad4 >= 0.0) & (rad5 >= 0.0)) ? 0.0 : 1.0;
-        singular += ((sq0 != 0.0) & (sq1 != 0.0) & (sq2 != 0.0) & (den3 != 0.0)) ? 0.0 : 1.0;
+    int status = ORTHOGLIDE_OK;
+    size_t i0, j;
+    /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, t6, t12, t16, t17, t13, t14, t15, rad1, t0, rad2, t1, rad0, t7, pr1, rinv2, t5, t9, pr0, den3, t11, b6, t19, t23, b7, t28, b8, b0, t20, b1, b2 */
+    double pass[33][ORTHOGLIDE_BLOCK];
+    for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
+        const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
+        double bad = 0.0;
+        for (j = 0; j < m; ++j) {
+            const double t0 = (y[i0 + j]*y[i0 + j]);
+            const double t1 = (z[i0 + j]*z[i0 + j]);
+            const double t2 = -(l*l);
+            const double t3 = t1 + t2;
+            const double rad0 = -t0 - t3;
+            const double sq0 = sqrt(rad0);
+            const double t6 = x[i0 + j]*xd[i0 + j] + y[i0 + j]*yd[i0 + j] + z[i0 + j]*zd[i0 + j];
+            const double t7 = (x[i0 + j]*x[i0 + j]);
+            const double rad1 = -t3 - t7;
+            const double sq1 = sqrt(rad1);
+            const double rad2 = -t0 - t2 - t7;
+            const double sq2 = sqrt(rad2);
+            const double t12 = (yd[i0 + j]*yd[i0 + j]);
+            const double t13 = x[i0 + j]*xdd[i0 + j];
+            const double t14 = y[i0 + j]*ydd[i0 + j];
+            const double t15 = z[i0 + j]*zdd[i0 + j];
+            const double t16 = t13 + t14 + t15 + (zd[i0 + j]*zd[i0 + j]);
+            const double t17 = (xd[i0 + j]*xd[i0 + j]);
+            pass[0][j] = sq0;
+            pass[1][j] = sq1;
+            pass[2][j] = sq2;
+            pass[3][j] = t6;
+            pass[4][j] = t12;
+            pass[5][j] = t16;
+            pass[6][j] = t17;
+            pass[7][j] = t13;
+            pass[8][j] = t14;
+            pass[9][j] = t15;
+            pass[10][j] = rad1;
+            pass[11][j] = t0;
+            pass[12][j] = rad2;
+            pass[13][j] = t1;
+            pass[14][j] = rad0;
+            pass[15][j] = t7;
+        }
+        for (j = 0; j < m; ++j) {
+            const double sq0 = pass[0][j];
+            const double sq1 = pass[1][j];
+            const double sq2 = pass[2][j];
+            const double t5 = sq0 + x[i0 + j];
+            const double t9 = sq1 + y[i0 + j];
+            const double t11 = sq2 + z[i0 + j];
+            const double t18 = t11*t9;
+            const double den3 = t11*t5*y[i0 + j] - t18*t5 + t18*x[i0 + j] + t5*t9*z[i0 + j];
+            const double pr0 = sq0*sq1;
+            const double pr1 = den3*sq2;
+            const double pr2 = pr0*pr1;
+            const double rinv2 = 1.0/pr2;
+            const double b6 = -sq1*sq2 + y[i0 + j]*z[i0 + j];
+            const double t19 = (t11*t11);
+            const double t23 = (t9*t9);
+            const double b7 = -sq0*sq2 + x[i0 + j]*z[i0 + j];
+            const double t28 = (t5*t5);
+            const double b8 = -sq0*sq1 + x[i0 + j]*y[i0 + j];
+            pass[16][j] = pr1;
+            pass[17][j] = rinv2;
+            pass[18][j] = t5;
+            pass[19][j] = t9;
+            pass[20][j] = pr0;
+            pass[21][j] = den3;
+            pass[22][j] = t11;
+            pass[23][j] = b6;
+            pass[24][j] = t19;
+            pass[25][j] = t23;
+            pass[26][j] = b7;
+            pass[27][j] = t28;
+            pass[28][j] = b8;
+        }
+        for (j = 0; j < m; ++j) {
+            const double pr1 = pass[16][j];
+            const double rinv2 = pass[17][j];
+            const double sq1 = pass[1][j];
+            const double t5 = pass[18][j];
+            const double t6 = pass[3][j];
+            const double t12 = pass[4][j];
+            const double t16 = pass[5][j];
+            const double sq0 = pass[0][j];
+            const double t9 = pass[19][j];
+            const double t17 = pass[6][j];
+            const double pr0 = pass[20][j];
+            const double den3 = pass[21][j];
+            const double t11 = pass[22][j];
+            const double t13 = pass[7][j];
+            const double t14 = pass[8][j];
+            const double t15 = pass[9][j];
+            const double sq2 = pass[2][j];
+            const double pr3 = pr1*rinv2;
+            const double inv0 = pr3*sq1;
+            const double rhod1 = -inv0*(-t5*xd[i0 + j] + t6);
+            const double b3 = rhod1 - xd[i0 + j];
+            const double rhodd1 = inv0*(-(b3*b3) - t12 - t16 + t5*xdd[i0 + j]);
+            const double inv1 = pr3*sq0;
+            const double rhod2 = -inv1*(t6 - t9*yd[i0 + j]);
+            const double b4 = rhod2 - yd[i0 + j];
+            const double rhodd2 = inv1*(-(b4*b4) - t16 - t17 + t9*ydd[i0 + j]);
+            const double pr4 = pr0*rinv2;
+            const double inv2 = den3*pr4;
+            const double rhod3 = -inv2*(-t11*zd[i0 + j] + t6);
+            const double b5 = rhod3 - zd[i0 + j];
+            const double rhodd3 = inv2*(-(b5*b5) + t11*zdd[i0 + j] - t12 - t13 - t14 - t15 - t17);
+            const double inv3 = pr4*sq2;
+            const double b0 = k1 + k2*rhod2 + k3*rhodd2;
+            const double t20 = (inv3*inv3);
+            const double b1 = k1 + k2*rhod3 + k3*rhodd3;
+            const double b2 = k1 + k2*rhod1 + k3*rhodd1;
+            pass[29][j] = b0;
+            pass[30][j] = t20;
+            pass[31][j] = b1;
+            pass[32][j] = b2;
+        }
+        for (j = 0; j < m; ++j) {
+            const double b0 = pass[29][j];
+            const double rad1 = pass[10][j];
+            const double t20 = pass[30][j];
+            const double t0 = pass[11][j];
+            const double b1 = pass[31][j];
+            const double rad2 = pass[12][j];
+            const double t1 = pass[13][j];
+            const double b2 = pass[32][j];
+            const double rad0 = pass[14][j];
+            const double b6 = pass[23][j];
+            const double t19 = pass[24][j];
+            const double t23 = pass[25][j];
+            const double t7 = pass[15][j];
+            const double b7 = pass[26][j];
+            const double t28 = pass[27][j];
+            const double b8 = pass[28][j];
+            const double t21 = (b0*b0)*rad1*t20;
+            const double t22 = t0*t21;
+            const double t24 = (b1*b1)*rad2*t20;
+            const double t25 = t1*t24;
+            const double t26 = (b2*b2)*rad0*t20;
+            const double rad3 = (b6*b6)*t26 + t19*t22 + t23*t25;
+            const double sq3 = sqrt(rad3);
+            const double t27 = t26*t7;
+            const double rad4 = (b7*b7)*t21 + t19*t27 + t25*t28;
+            const double sq4 = sqrt(rad4);
+            const double rad5 = (b8*b8)*t24 + t22*t28 + t23*t27;
+            const double sq5 = sqrt(rad5);
+            const double o_dx = sq3;
+            out_dx[i0 + j] = o_dx;
+            const double o_dy = sq4;
+            out_dy[i0 + j] = o_dy;
+            const double o_dz = sq5;
+            out_dz[i0 + j] = o_dz;
+            bad += ((fabs(o_dx) <= DBL_MAX) & (fabs(o_dy) <= DBL_MAX) & (fabs(o_dz) <= DBL_MAX)) ? 0.0 : 1.0;
+        }
+        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */
+            for (j = 0; j < m; ++j) {
+                status |= orthoglide_projection(l, k1, k2, k3, x[i0 + j], y[i0 + j], z[i0 + j], xd[i0 + j], yd[i0 + j], zd[i0 + j], xdd[i0 + j], ydd[i0 + j], zdd[i0 + j], out_dx + i0 + j, out_dy + i0 + j, out_dz + i0 + j);
+            }
+        }
     }
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+    return status;
 }
 
 int orthoglide_projection_joints(double l, double k1, double k2, double k3, double rho1,
@@ -670,64 +971,132 @@ int orthoglide_projection_joints_batch(size_t n, double l, double k1, double k2,
                                        double *ORTHOGLIDE_RESTRICT out_dz)
 {
     double outside = 0.0, singular = 0.0;
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        const double t0 = (rho1[i]*rho1[i]);
-        const double t1 = (rho2[i]*rho2[i]);
-        const double t2 = t0*t1;
-        const double t3 = (rho3[i]*rho3[i]);
-        const double den0 = t0*t3 + t1*t3 + t2;
-        const double inv0 = 1.0/den0;
-        const double t4 = ((rho2[i]*rho2[i])*(rho2[i]*rho2[i]));
-        const double t5 = ((rho3[i]*rho3[i])*(rho3[i]*rho3[i]));
-        const double t6 = ((rho1[i]*rho1[i])*(rho1[i]*rho1[i]));
-        const double t7 = (l*l);
-        const double rad0 = 4*t0*t1*t7 + 4*t0*t3*t7 - t0*t4 - t0*t5 + 4*t1*t3*t7 - t1*t5 - t1*t6 - 2*t2*t3 - t3*t4 - t3*t6;
-        const double sq0 = sqrt(rad0);
-        const double t10 = (1.0/2.0)*inv0;
-        const double t8 = rho2[i]*rho3[i];
-        const double t9 = (rho1[i]*(rho1[i]*rho1[i]));
-        const double x = t10*(-sq0*t8 + t1*t9 + t3*t9);
-        const double t11 = rho1[i]*rho3[i];
-        const double t12 = (rho2[i]*(rho2[i]*rho2[i]));
-        const double y = t10*(-sq0*t11 + t0*t12 + t12*t3);
-        const double t13 = rho1[i]*rho2[i];
-        const double t14 = 4*(rho3[i]*(rho3[i]*rho3[i]));
-        const double z = (1.0/8.0)*inv0*(-4*sq0*t13 + t0*t14 + t1*t14);
-        const double t15 = rho2[i]*z;
-        const double t16 = rho3[i]*y;
-        const double den1 = rho1[i]*t15 + rho1[i]*t16 - rho1[i]*t8 + t8*x;
-        const double inv1 = 1.0/den1;
-        const double b9 = t15 + t16 - t8;
-        const double b0 = -rho3[i] + z;
-        const double b1 = k1 + k2*rhod3[i] + k3*rhodd3[i];
-        const double b2 = b0*b1;
-        const double t17 = (inv1*inv1);
-        const double t18 = (b2*b2)*t17;
-        const double t19 = t18*(z*z);
-        const double b3 = -rho2[i] + y;
-        const double b4 = k1 + k2*rhod2[i] + k3*rhodd2[i];
-        const double b5 = b3*b4;
-        const double t20 = (b5*b5)*t17;
-        const double t21 = t20*(y*y);
-        const double b6 = -rho1[i] + x;
-        const double b7 = k1 + k2*rhod1[i] + k3*rhodd1[i];
-        const double b8 = b6*b7;
-        const double t22 = (b8*b8)*t17;
-        const double rad1 = (b9*b9)*t22 + t1*t19 + t21*t3;
-        const double sq1 = sqrt(rad1);
-        const double b10 = rho1[i]*z + rho3[i]*x - t11;
-        const double t23 = t22*(x*x);
-        const double rad2 = (b10*b10)*t20 + t0*t19 + t23*t3;
-        const double sq2 = sqrt(rad2);
-        const double b11 = rho1[i]*y + rho2[i]*x - t13;
-        const double rad3 = (b11*b11)*t18 + t0*t21 + t1*t23;
-        const double sq3 = sqrt(rad3);
-        out_dx[i] = sq1;
-        out_dy[i] = sq2;
-        out_dz[i] = sq3;
-        outside += ((rad0 >= 0.0)) ? 0.0 : 1.0;
-        singular += ((den0 != 0.0) & (den1 != 0.0)) ? 0.0 : 1.0;
+    size_t i0, j;
+    /* values passed from one phase loop to a later one, per block: rad0, inv0, t1, t3, t8, t9, t0, t11, t12, t13, t14, b1, b4, b7, sq0, inv1, b2, z, b5, y, b8, b9, x, b10, b11 */
+    double pass[25][ORTHOGLIDE_BLOCK];
+    for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
+        const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
+        for (j = 0; j < m; ++j) {
+            const double t0 = (rho1[i0 + j]*rho1[i0 + j]);
+            const double t1 = (rho2[i0 + j]*rho2[i0 + j]);
+            const double t2 = t0*t1;
+            const double t3 = (rho3[i0 + j]*rho3[i0 + j]);
+            const double den0 = t0*t3 + t1*t3 + t2;
+            const double inv0 = 1.0/den0;
+            const double t4 = ((rho2[i0 + j]*rho2[i0 + j])*(rho2[i0 + j]*rho2[i0 + j]));
+            const double t5 = ((rho3[i0 + j]*rho3[i0 + j])*(rho3[i0 + j]*rho3[i0 + j]));
+            const double t6 = ((rho1[i0 + j]*rho1[i0 + j])*(rho1[i0 + j]*rho1[i0 + j]));
+            const double t7 = (l*l);
+            const double rad0 = 4*t0*t1*t7 + 4*t0*t3*t7 - t0*t4 - t0*t5 + 4*t1*t3*t7 - t1*t5 - t1*t6 - 2*t2*t3 - t3*t4 - t3*t6;
+            const double t8 = rho2[i0 + j]*rho3[i0 + j];
+            const double t9 = (rho1[i0 + j]*(rho1[i0 + j]*rho1[i0 + j]));
+            const double t11 = rho1[i0 + j]*rho3[i0 + j];
+            const double t12 = (rho2[i0 + j]*(rho2[i0 + j]*rho2[i0 + j]));
+            const double t13 = rho1[i0 + j]*rho2[i0 + j];
+            const double t14 = 4*(rho3[i0 + j]*(rho3[i0 + j]*rho3[i0 + j]));
+            const double b1 = k1 + k2*rhod3[i0 + j] + k3*rhodd3[i0 + j];
+            const double b4 = k1 + k2*rhod2[i0 + j] + k3*rhodd2[i0 + j];
+            const double b7 = k1 + k2*rhod1[i0 + j] + k3*rhodd1[i0 + j];
+            outside += ((rad0 >= 0.0)) ? 0.0 : 1.0;
+            singular += ((den0 != 0.0)) ? 0.0 : 1.0;
+            pass[0][j] = rad0;
+            pass[1][j] = inv0;
+            pass[2][j] = t1;
+            pass[3][j] = t3;
+            pass[4][j] = t8;
+            pass[5][j] = t9;
+            pass[6][j] = t0;
+            pass[7][j] = t11;
+            pass[8][j] = t12;
+            pass[9][j] = t13;
+            pass[10][j] = t14;
+            pass[11][j] = b1;
+            pass[12][j] = b4;
+            pass[13][j] = b7;
+        }
+        for (j = 0; j < m; ++j) {
+            const double rad0 = pass[0][j];
+            const double sq0 = sqrt(rad0);
+            pass[14][j] = sq0;
+        }
+        for (j = 0; j < m; ++j) {
+            const double inv0 = pass[1][j];
+            const double sq0 = pass[14][j];
+            const double t1 = pass[2][j];
+            const double t3 = pass[3][j];
+            const double t8 = pass[4][j];
+            const double t9 = pass[5][j];
+            const double t0 = pass[6][j];
+            const double t11 = pass[7][j];
+            const double t12 = pass[8][j];
+            const double t13 = pass[9][j];
+            const double t14 = pass[10][j];
+            const double b1 = pass[11][j];
+            const double b4 = pass[12][j];
+            const double b7 = pass[13][j];
+            const double t10 = (1.0/2.0)*inv0;
+            const double x = t10*(-sq0*t8 + t1*t9 + t3*t9);
+            const double y = t10*(-sq0*t11 + t0*t12 + t12*t3);
+            const double z = (1.0/8.0)*inv0*(-4*sq0*t13 + t0*t14 + t1*t14);
+            const double t15 = rho2[i0 + j]*z;
+            const double t16 = rho3[i0 + j]*y;
+            const double den1 = rho1[i0 + j]*t15 + rho1[i0 + j]*t16 - rho1[i0 + j]*t8 + t8*x;
+            const double inv1 = 1.0/den1;
+            const double b9 = t15 + t16 - t8;
+            const double b0 = -rho3[i0 + j] + z;
+            const double b2 = b0*b1;
+            const double b3 = -rho2[i0 + j] + y;
+            const double b5 = b3*b4;
+            const double b6 = -rho1[i0 + j] + x;
+            const double b8 = b6*b7;
+            const double b10 = rho1[i0 + j]*z + rho3[i0 + j]*x - t11;
+            const double b11 = rho1[i0 + j]*y + rho2[i0 + j]*x - t13;
+            singular += ((den1 != 0.0)) ? 0.0 : 1.0;
+            pass[15][j] = inv1;
+            pass[16][j] = b2;
+            pass[17][j] = z;
+            pass[18][j] = b5;
+            pass[19][j] = y;
+            pass[20][j] = b8;
+            pass[21][j] = b9;
+            pass[22][j] = x;
+            pass[23][j] = b10;
+            pass[24][j] = b11;
+        }
+        for (j = 0; j < m; ++j) {
+            const double inv1 = pass[15][j];
+            const double b2 = pass[16][j];
+            const double z = pass[17][j];
+            const double b5 = pass[18][j];
+            const double y = pass[19][j];
+            const double b8 = pass[20][j];
+            const double b9 = pass[21][j];
+            const double t1 = pass[2][j];
+            const double t3 = pass[3][j];
+            const double x = pass[22][j];
+            const double b10 = pass[23][j];
+            const double t0 = pass[6][j];
+            const double b11 = pass[24][j];
+            const double t17 = (inv1*inv1);
+            const double t18 = (b2*b2)*t17;
+            const double t19 = t18*(z*z);
+            const double t20 = (b5*b5)*t17;
+            const double t21 = t20*(y*y);
+            const double t22 = (b8*b8)*t17;
+            const double rad1 = (b9*b9)*t22 + t1*t19 + t21*t3;
+            const double sq1 = sqrt(rad1);
+            const double t23 = t22*(x*x);
+            const double rad2 = (b10*b10)*t20 + t0*t19 + t23*t3;
+            const double sq2 = sqrt(rad2);
+            const double rad3 = (b11*b11)*t18 + t0*t21 + t1*t23;
+            const double sq3 = sqrt(rad3);
+            const double o_dx = sq1;
+            out_dx[i0 + j] = o_dx;
+            const double o_dy = sq2;
+            out_dy[i0 + j] = o_dy;
+            const double o_dz = sq3;
+            out_dz[i0 + j] = o_dz;
+        }
     }
     return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
 }

@@ -32,7 +32,8 @@
  * exactly zero; the outputs that depend on it are +-inf or NaN).  Batch functions return the
  * OR of the codes of all samples.
  * Compile with e.g. cc -std=c99 -O3 -fno-math-errno (no -ffast-math: NaN and inf
- * must keep their IEEE meaning); link with -lm.
+ * must keep their IEEE meaning; GCC vectorises the batch loops at -O3, not at -O2);
+ * link with -lm.
  */
 #ifndef ORTHOGLIDE_GENERATED_H
 #define ORTHOGLIDE_GENERATED_H
@@ -48,6 +49,14 @@
 extern "C" {
 #else
 #define ORTHOGLIDE_RESTRICT restrict
+#endif
+
+/* Samples per block of the batch functions' phase loops (see the source). */
+#ifndef ORTHOGLIDE_BLOCK
+#define ORTHOGLIDE_BLOCK 64
+#endif
+#if ORTHOGLIDE_BLOCK < 1
+#error "ORTHOGLIDE_BLOCK must be a positive integer"
 #endif
 
 /* orthoglide_ikp: inverse kinematics rho = IKP(X).

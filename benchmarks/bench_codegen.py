@@ -13,8 +13,8 @@ One run measures, on the same machine and in the same process:
   implied by the operation counts of the generated C (after the batch inversion);
 * an ablation of the C schedule (``codegen._schedule``) in the same run: one loop without
   the batch inversion (the generator before the schedule), one loop with it, phase loops cut
-  at the roots and divisions only, and the phase loops as generated (all with the status
-  tested on the outputs).
+  at the roots and divisions only, the phase loops also cut by the latency model, and these
+  with the hoisting, as generated (all with the status tested on the outputs).
 
 Medians of several repetitions; the table goes to stdout and, with ``--write``, replaces the
 "## Code generation" section of docs/benchmarks.md.
@@ -123,28 +123,31 @@ def _one_loop(prog):
     return [ph]
 
 
-#: label -> (batch inversion?, phase function, SPAN) of the ablation
+#: label -> (batch inversion?, hoisting?, phase function, SPAN) of the ablation
 ABLATION = {
-    "one loop, 4 divisions": (False, _one_loop, _schedule.SPAN),
-    "one loop, batch inversion (1 division)": (True, _one_loop, _schedule.SPAN),
-    "phase loops at the roots and the division": (True, _schedule.phases, float("inf")),
-    "phase loops, also cut every 30 cycles (as generated)": (True, _schedule.phases,
-                                                               _schedule.SPAN),
+    "one loop, 4 divisions": (False, False, _one_loop, _schedule.SPAN),
+    "one loop, batch inversion (1 division)": (True, False, _one_loop, _schedule.SPAN),
+    "phase loops at the roots and the division": (True, False, _schedule.phases, float("inf")),
+    "phase loops, also cut every 30 cycles": (True, False, _schedule.phases, _schedule.SPAN),
+    "the same with sums and products hoisted by level (as generated)":
+        (True, True, _schedule.phases, _schedule.SPAN),
 }
 
 
 def compile_variant(label: str):
     """The projection compiled with one schedule of the ablation (module settings restored)."""
-    merge, split, span = ABLATION[label]
-    saved = (_c.batch_reciprocals, _c.phases, _schedule.SPAN)
+    merge, hoist, split, span = ABLATION[label]
+    saved = (_c.batch_reciprocals, _c.hoist_by_level, _c.phases, _schedule.SPAN)
     try:
         if not merge:
             _c.batch_reciprocals = lambda prog: prog
+        if not hoist:
+            _c.hoist_by_level = lambda prog: prog
         _c.phases, _schedule.SPAN = split, span
         files = cg.generate("c", ["projection"], params="fixed")
         return cg.CLibrary(files, cg.programs(["projection"], params="fixed"), "orthoglide")
     finally:
-        _c.batch_reciprocals, _c.phases, _schedule.SPAN = saved
+        _c.batch_reciprocals, _c.hoist_by_level, _c.phases, _schedule.SPAN = saved
 
 
 def vector_loop_instructions(cflags) -> list[int]:

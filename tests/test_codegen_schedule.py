@@ -19,7 +19,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from orthoglide_cas import codegen as cg
-from orthoglide_cas.codegen._schedule import checks_show_in_outputs, levels, phases
+from orthoglide_cas.codegen._schedule import (
+    checks_show_in_outputs,
+    hoist_by_level,
+    levels,
+    phases,
+)
 
 NAMES = cg.FUNCTION_NAMES
 HAVE_CC = cg.c_compiler() is not None
@@ -54,12 +59,18 @@ def evaluate(prog, values, steps=None, number=float):
     return env
 
 
+def c_program(prog):
+    """The program the C target evaluates."""
+    return hoist_by_level(cg.batch_reciprocals(prog))
+
+
 @pytest.mark.parametrize("name", NAMES)
 @pytest.mark.parametrize("params", ["fixed", "args"])
-def test_batch_inversion_is_exact(name, params):
-    """The merged reciprocals give the unscheduled program's outputs to 50 digits."""
+def test_batch_inversion_and_hoisting_are_exact(name, params):
+    """The C program (merged reciprocals, reassociated sums and products) gives the lowered
+    program's outputs to 50 digits."""
     prog = cg.program(name, params)
-    merged = cg.batch_reciprocals(prog)
+    merged = c_program(prog)
     rng = np.random.default_rng(7)
     mpmath.mp.dps = 60
     try:
@@ -95,10 +106,14 @@ def test_batch_inversion_counts():
 def test_phases_run_every_step_once_in_a_valid_order(name, params):
     """Running the phases with only their own steps, loads and the inputs reproduces the
     straight program bit for bit; every load was stored by an earlier phase."""
-    prog = cg.batch_reciprocals(cg.program(name, params))
+    prog = c_program(cg.program(name, params))
     split = phases(prog)
-    placed = [s.symbol for ph in split for s in ph.steps]
-    assert sorted(placed, key=str) == sorted((s.symbol for s in prog.steps), key=str)
+    inputs = set(prog.spec.inputs) | set(prog.spec.params)
+    placed = [s.symbol for ph in split for s in ph.steps if s.symbol not in ph.loads]
+    again = [s for s in placed if placed.count(s) > 1]
+    assert set(placed) == {s.symbol for s in prog.steps}
+    by_symbol = {s.symbol: s for s in prog.steps}
+    assert all(by_symbol[s].expr.free_symbols <= inputs for s in again)  # recomputed: inputs only
     assert sorted(i for ph in split for i in ph.outputs) == list(range(len(prog.outputs)))
     assert sorted((c for ph in split for c in ph.checks), key=str) == sorted(prog.checks, key=str)
     values = inputs_at(prog, np.random.default_rng(3))
@@ -122,7 +137,7 @@ def test_phases_run_every_step_once_in_a_valid_order(name, params):
 def test_projection_is_cut_at_its_roots_and_division():
     """Eq. 15: the IKP roots end the first loop, the one division the second, the Eq. 15 roots
     the last; long chains in between are cut too."""
-    split = phases(cg.batch_reciprocals(cg.program("projection", "fixed")))
+    split = phases(c_program(cg.program("projection", "fixed")))
     kinds = [[s.kind for s in ph.steps if s.kind in ("sqrt", "reciprocal")] for ph in split]
     assert kinds[0] == ["sqrt"] * 3 and kinds[1] == ["reciprocal"] and kinds[-1] == ["sqrt"] * 3
     assert len(split) >= 4 and split[-1].outputs == [0, 1, 2]
@@ -132,8 +147,22 @@ def test_checks_show_in_outputs():
     """True where no denominator depends on a reciprocal; the DKP route of projection_joints
     divides by det A of a point computed with 1/M, so its loops keep their checks."""
     for name in NAMES:
-        prog = cg.batch_reciprocals(cg.program(name, "fixed"))
+        prog = c_program(cg.program(name, "fixed"))
         assert checks_show_in_outputs(prog) == (name != "projection_joints")
+
+
+def test_hoisting_moves_work_to_lower_levels():
+    """Every hoisted group is of a lower level than the sum or product it came from, and the
+    Eq. 15 rates' input-only terms are summed at level 0."""
+    prog = cg.batch_reciprocals(cg.program("projection", "fixed"))
+    hoisted = hoist_by_level(prog)
+    lv = levels(hoisted)
+    groups = [s for s in hoisted.steps if s.symbol.name.startswith("g")]
+    assert groups and cg.operation_counts(hoisted) == cg.operation_counts(prog)
+    for g in groups:
+        users = [s for s in hoisted.steps if g.symbol in s.expr.free_symbols]
+        assert users and all(lv[u.symbol] > lv[g.symbol] for u in users)
+    assert sum(lv[g.symbol] == 0 for g in groups) >= 3
 
 
 # ------------------------------------------------------------------------------------------

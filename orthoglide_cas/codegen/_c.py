@@ -13,7 +13,7 @@ from ._functions import (
     STATUS_SINGULAR,
     Program,
 )
-from ._schedule import batch_reciprocals, checks_show_in_outputs, phases
+from ._schedule import batch_reciprocals, checks_show_in_outputs, hoist_by_level, phases
 
 
 class CPrinter(C99CodePrinter):
@@ -236,7 +236,7 @@ def generate_c(programs: list[Program], prefix: str, version: str,
     c = [_comment(banner), f'#include "{prefix}.h"', "", "#include <float.h>", "#include <math.h>",
          ""]
     for prog in programs:
-        prog = batch_reciprocals(prog)
+        prog = hoist_by_level(batch_reciprocals(prog))
         c.append(_scalar_function(prog, prefix))
         c.append("")
         c.append(_batch_function(prog, prefix))

@@ -10,13 +10,17 @@ multiplication does, and every operation is already a loop of its own):
   others, from a balanced tree (``3(k - 1)`` multiplications for ``k`` denominators).  The
   divider is the slowest unit of the loop: on the benchmark machine a division costs the
   throughput of about six multiplications.
+* :func:`hoist_by_level` -- sums and products reassociated so that their operands of lower
+  level are combined first, in steps of that level: the work moves to the earlier phase
+  loops, which wait on their square roots anyway, and fewer values pass between loops.
 * :func:`phases` -- the loop body cut into phase loops.  A square root or a division has a
   latency of 15-25 cycles, and the Eq. 15 body chains three of them (IKP root, leg
   reciprocals, Eq. 15 root) through a hundred other operations: one iteration is longer than
   the out-of-order window, and a single loop waits on latency.  A phase ends at a level of
   roots and divisions, and again every :data:`SPAN` cycles of dependency chain (the
   :data:`LATENCY` model); the C batch function runs each phase as its own loop over a block
-  of samples and passes the values later phases need through small arrays.
+  of samples and passes the values later phases need through small arrays (a value that is
+  one operation on the inputs is computed again instead).
 * :func:`checks_show_in_outputs` -- when a failed check always makes an output NaN or
   infinite, the phase loops need not test the radicands and denominators: a block whose
   outputs are all finite passed every check.
@@ -39,9 +43,10 @@ import heapq
 
 import sympy as sp
 
-from ._functions import Program, Step, _free
+from ._functions import Program, Step, _count, _free
 
-__all__ = ["batch_reciprocals", "levels", "phases", "Phase", "checks_show_in_outputs"]
+__all__ = ["batch_reciprocals", "hoist_by_level", "levels", "phases", "Phase",
+           "checks_show_in_outputs"]
 
 _COSTLY = ("sqrt", "reciprocal")
 
@@ -164,8 +169,9 @@ def batch_reciprocals(prog: Program) -> Program:
 
 
 class Phase:
-    """One loop of a split batch body: the steps computed in it, the outputs written in it,
-    the checks tested in it, the values it reads from earlier phases and those it passes on."""
+    """One loop of a split batch body: the steps computed in it (first those of earlier
+    phases that it computes again from the inputs), the outputs written in it, the checks
+    tested in it, the values it reads from earlier phases and those it passes on."""
 
     def __init__(self, index: int):
         self.index = index
@@ -219,6 +225,18 @@ def _latency(e, ready) -> float:
     return t
 
 
+#: A value of an earlier phase that is one operation on the inputs (``y*y``) is computed again
+#: where it is needed rather than stored and loaded: the input is loaded in the phase anyway or
+#: costs one load, against a store and a load.
+REMATERIALISE = 1
+
+
+def _cost(expr) -> int:
+    acc = {"mul": 0, "add": 0, "div": 0, "sqrt": 0}
+    _count(expr, acc)
+    return sum(acc.values())
+
+
 def phases(prog: Program) -> list[Phase]:
     """Split ``prog`` into :class:`Phase` loops by :func:`levels` (see the module docstring).
 
@@ -254,16 +272,39 @@ def phases(prog: Program) -> list[Phase]:
         result[ph].outputs.append(i)
     for sym, flag in prog.checks:
         result[home.get(sym, 0)].checks.append((sym, flag))
+    by_symbol = {s.symbol: s for s in prog.steps}
+    inputs = set(prog.spec.inputs) | set(prog.spec.params)
     for ph in result:
         used: list[sp.Symbol] = []
         for e in [s.expr for s in ph.steps] + [prog.outputs[i] for i in ph.outputs]:
             used += sorted(_free(e), key=lambda s: s.name)
         used += [sym for sym, _ in ph.checks]
-        ph.loads = [sym for sym in dict.fromkeys(used) if home.get(sym, ph.index) < ph.index]
+        again = []
+        loads = []
+        for sym in dict.fromkeys(used):
+            if home.get(sym, ph.index) >= ph.index:
+                continue
+            step = by_symbol[sym]
+            if (step.kind not in _COSTLY and _cost(step.expr) <= REMATERIALISE
+                    and _free(step.expr) <= inputs):
+                again.append(step)
+            else:
+                loads.append(sym)
+        ph.steps[:0] = again
+        ph.loads = loads
     for ph in result:
         for sym in ph.loads:
             if sym not in result[home[sym]].stores:
                 result[home[sym]].stores.append(sym)
+    for ph in result:  # drop what only the recomputing phases used
+        while True:
+            used = set(ph.stores) | {sym for sym, _ in ph.checks}
+            for e in [s.expr for s in ph.steps] + [prog.outputs[i] for i in ph.outputs]:
+                used |= _free(e)
+            keep = [s for s in ph.steps if s.symbol in used]
+            if len(keep) == len(ph.steps):
+                break
+            ph.steps = keep
     return [ph for ph in result if ph.steps or ph.outputs or ph.checks]
 
 
@@ -301,3 +342,58 @@ def checks_show_in_outputs(prog: Program) -> bool:
             return False
     used = set().union(set(), *(deps(d) for e in prog.outputs for d in _free(e)))
     return all(sym in used for sym, _ in prog.checks)
+
+
+def hoist_by_level(prog: Program) -> Program:
+    """``prog`` with each sum and product reassociated so that its operands of lower
+    :func:`levels` are combined first, in a step of their own level.
+
+    ``-b**2 - t11 - t15 + t4*xdd`` with ``b`` after the division (level 2), ``t4`` after the
+    leg roots (level 1) and ``t11, t15`` from the inputs (level 0) becomes ``g0 = -t11 - t15``
+    (level 0), ``g1 = g0 + t4*xdd`` (level 1) and ``g1 - b**2``: the earlier phase loops do
+    the work where the divider has them wait anyway, and pass one value on instead of three.
+    Exact in real arithmetic; in floating point only the order of the additions or
+    multiplications changes.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.codegen import program, operation_counts
+    >>> prog = batch_reciprocals(program("projection", "fixed"))
+    >>> hoisted = hoist_by_level(prog)
+    >>> operation_counts(hoisted) == operation_counts(prog)
+    True
+    """
+    level = levels(prog)
+    made: dict[sp.Expr, sp.Symbol] = {}
+    names = iter(sp.numbered_symbols("g", cls=sp.Symbol, real=True))
+    steps: list[Step] = []
+
+    def lvl(e) -> int:
+        return max((level.get(s, 0) for s in _free(e)), default=-1)
+
+    def rewrite(e):
+        if not isinstance(e, sp.Basic) or e.is_Atom:
+            return e
+        if e.is_Pow:
+            return sp.Pow(rewrite(e.base), e.exp, evaluate=False)
+        if not (e.is_Add or e.is_Mul):
+            return e
+        args = [rewrite(a) for a in e.args]
+        top = max(lvl(a) for a in args)
+        low = [a for a in args if not a.is_Number and lvl(a) < top]
+        if len(low) < 2:
+            return e.func(*args, evaluate=False)
+        group = rewrite(e.func(*low, evaluate=False))
+        if group not in made:
+            sym = next(names)
+            made[group] = sym
+            level[sym] = lvl(group)
+            steps.append(Step(sym, group, "cse"))
+        rest = [a for a in args if a not in low]
+        return e.func(made[group], *rest, evaluate=False)
+
+    for step in prog.steps:
+        expr = rewrite(step.expr) if step.kind not in _COSTLY else step.expr
+        steps.append(Step(step.symbol, expr, step.kind))
+    outputs = tuple(rewrite(e) for e in prog.outputs)
+    return Program(prog.spec, tuple(steps), outputs, prog.checks)

@@ -122,9 +122,13 @@ int orthoglide_dkp(double l, double rho1, double rho2, double rho3, double *out_
     const double t9 = (rho1*(rho1*rho1));
     const double t11 = (rho2*(rho2*rho2));
     const double t12 = 4*(rho3*(rho3*rho3));
-    *out_x = t10*(-rho2*t8 + t1*t9 + t3*t9);
-    *out_y = t10*(-rho1*t8 + t0*t11 + t11*t3);
-    *out_z = (1.0/8.0)*inv0*(-4*rho1*rho2*sq0 + t0*t12 + t1*t12);
+    const double g0 = t1*t9 + t3*t9;
+    const double g1 = t0*t11 + t11*t3;
+    const double g2 = rho1*rho2;
+    const double g3 = t0*t12 + t1*t12;
+    *out_x = t10*(g0 - rho2*t8);
+    *out_y = t10*(g1 - rho1*t8);
+    *out_z = (1.0/8.0)*inv0*((-4)*g2*sq0 + g3);
     outside += ((rad0 >= 0.0)) ? 0.0 : 1.0;
     singular += ((den0 != 0.0)) ? 0.0 : 1.0;
     return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
@@ -138,8 +142,8 @@ int orthoglide_dkp_batch(size_t n, double l, const double *ORTHOGLIDE_RESTRICT r
 {
     int status = ORTHOGLIDE_OK;
     size_t i0, j;
-    /* values passed from one phase loop to a later one, per block: rad0, inv0, t0, t1, t12, t3, t9, t11, sq0 */
-    double pass[9][ORTHOGLIDE_BLOCK];
+    /* values passed from one phase loop to a later one, per block: rad0, g3, inv0, g0, g1, sq0 */
+    double pass[6][ORTHOGLIDE_BLOCK];
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
         double bad = 0.0;
@@ -158,40 +162,36 @@ int orthoglide_dkp_batch(size_t n, double l, const double *ORTHOGLIDE_RESTRICT r
             const double t9 = (rho1[i0 + j]*(rho1[i0 + j]*rho1[i0 + j]));
             const double t11 = (rho2[i0 + j]*(rho2[i0 + j]*rho2[i0 + j]));
             const double t12 = 4*(rho3[i0 + j]*(rho3[i0 + j]*rho3[i0 + j]));
+            const double g0 = t1*t9 + t3*t9;
+            const double g1 = t0*t11 + t11*t3;
+            const double g3 = t0*t12 + t1*t12;
             pass[0][j] = rad0;
-            pass[1][j] = inv0;
-            pass[2][j] = t0;
-            pass[3][j] = t1;
-            pass[4][j] = t12;
-            pass[5][j] = t3;
-            pass[6][j] = t9;
-            pass[7][j] = t11;
+            pass[1][j] = g3;
+            pass[2][j] = inv0;
+            pass[3][j] = g0;
+            pass[4][j] = g1;
         }
         for (j = 0; j < m; ++j) {
             const double rad0 = pass[0][j];
-            const double inv0 = pass[1][j];
-            const double t0 = pass[2][j];
-            const double t1 = pass[3][j];
-            const double t12 = pass[4][j];
+            const double g3 = pass[1][j];
+            const double inv0 = pass[2][j];
+            const double g2 = rho1[i0 + j]*rho2[i0 + j];
             const double sq0 = sqrt(rad0);
-            const double o_z = (1.0/8.0)*inv0*(-4*rho1[i0 + j]*rho2[i0 + j]*sq0 + t0*t12 + t1*t12);
+            const double o_z = (1.0/8.0)*inv0*((-4)*g2*sq0 + g3);
             out_z[i0 + j] = o_z;
             bad += ((fabs(o_z) <= DBL_MAX)) ? 0.0 : 1.0;
-            pass[8][j] = sq0;
+            pass[5][j] = sq0;
         }
         for (j = 0; j < m; ++j) {
-            const double inv0 = pass[1][j];
-            const double sq0 = pass[8][j];
-            const double t1 = pass[3][j];
-            const double t3 = pass[5][j];
-            const double t9 = pass[6][j];
-            const double t0 = pass[2][j];
-            const double t11 = pass[7][j];
+            const double inv0 = pass[2][j];
+            const double sq0 = pass[5][j];
+            const double g0 = pass[3][j];
+            const double g1 = pass[4][j];
             const double t10 = (1.0/2.0)*inv0;
             const double t8 = rho3[i0 + j]*sq0;
-            const double o_x = t10*(-rho2[i0 + j]*t8 + t1*t9 + t3*t9);
+            const double o_x = t10*(g0 - rho2[i0 + j]*t8);
             out_x[i0 + j] = o_x;
-            const double o_y = t10*(-rho1[i0 + j]*t8 + t0*t11 + t11*t3);
+            const double o_y = t10*(g1 - rho1[i0 + j]*t8);
             out_y[i0 + j] = o_y;
             bad += ((fabs(o_x) <= DBL_MAX) & (fabs(o_y) <= DBL_MAX)) ? 0.0 : 1.0;
         }
@@ -231,14 +231,16 @@ int orthoglide_dx_drho(double l, double x, double y, double z, double *out_j11,
     const double t11 = inv0*sq1;
     const double t12 = inv0*sq2;
     const double t13 = t10*x;
+    const double g0 = t7*z;
+    const double g1 = t7*y;
     *out_j11 = t10*(-sq1*sq2 + y*z);
     *out_j12 = -t11*t8;
     *out_j13 = -t12*t9;
     *out_j21 = -t13*t5;
     *out_j22 = t11*(-sq0*sq2 + x*z);
-    *out_j23 = -t12*t7*z;
+    *out_j23 = (-1)*g0*t12;
     *out_j31 = -t13*t4;
-    *out_j32 = -t11*t7*y;
+    *out_j32 = (-1)*g1*t11;
     *out_j33 = t12*(-sq0*sq1 + x*y);
     outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
     singular += ((den0 != 0.0)) ? 0.0 : 1.0;
@@ -260,8 +262,8 @@ int orthoglide_dx_drho_batch(size_t n, double l, const double *ORTHOGLIDE_RESTRI
 {
     int status = ORTHOGLIDE_OK;
     size_t i0, j;
-    /* values passed from one phase loop to a later one, per block: sq1, sq2, sq0, inv0, t8, t9, t5, t7, t4 */
-    double pass[9][ORTHOGLIDE_BLOCK];
+    /* values passed from one phase loop to a later one, per block: sq1, sq2, sq0, inv0, t8, t9, t5, g0, t4, g1 */
+    double pass[10][ORTHOGLIDE_BLOCK];
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
         double bad = 0.0;
@@ -292,12 +294,15 @@ int orthoglide_dx_drho_batch(size_t n, double l, const double *ORTHOGLIDE_RESTRI
             const double t9 = t4*z[i0 + j];
             const double den0 = -t6*t7 + t6*x[i0 + j] + t7*t8 + t7*t9;
             const double inv0 = 1.0/den0;
+            const double g0 = t7*z[i0 + j];
+            const double g1 = t7*y[i0 + j];
             pass[3][j] = inv0;
             pass[4][j] = t8;
             pass[5][j] = t9;
             pass[6][j] = t5;
-            pass[7][j] = t7;
+            pass[7][j] = g0;
             pass[8][j] = t4;
+            pass[9][j] = g1;
         }
         for (j = 0; j < m; ++j) {
             const double inv0 = pass[3][j];
@@ -307,8 +312,9 @@ int orthoglide_dx_drho_batch(size_t n, double l, const double *ORTHOGLIDE_RESTRI
             const double t8 = pass[4][j];
             const double t9 = pass[5][j];
             const double t5 = pass[6][j];
-            const double t7 = pass[7][j];
+            const double g0 = pass[7][j];
             const double t4 = pass[8][j];
+            const double g1 = pass[9][j];
             const double t10 = inv0*sq0;
             const double t11 = inv0*sq1;
             const double t12 = inv0*sq2;
@@ -323,11 +329,11 @@ int orthoglide_dx_drho_batch(size_t n, double l, const double *ORTHOGLIDE_RESTRI
             out_j21[i0 + j] = o_j21;
             const double o_j22 = t11*(-sq0*sq2 + x[i0 + j]*z[i0 + j]);
             out_j22[i0 + j] = o_j22;
-            const double o_j23 = -t12*t7*z[i0 + j];
+            const double o_j23 = (-1)*g0*t12;
             out_j23[i0 + j] = o_j23;
             const double o_j31 = -t13*t4;
             out_j31[i0 + j] = o_j31;
-            const double o_j32 = -t11*t7*y[i0 + j];
+            const double o_j32 = (-1)*g1*t11;
             out_j32[i0 + j] = o_j32;
             const double o_j33 = t12*(-sq0*sq1 + x[i0 + j]*y[i0 + j]);
             out_j33[i0 + j] = o_j33;
@@ -483,9 +489,15 @@ int orthoglide_joint_accelerations(double l, double x, double y, double z, doubl
     const double b1 = rhod2 - yd;
     const double t13 = (xd*xd);
     const double b2 = rhod3 - zd;
-    *out_rhodd1 = inv0*(-(b0*b0) - t12 + t3*xdd - t8);
-    *out_rhodd2 = inv1*(-(b1*b1) - t12 - t13 + t6*ydd);
-    *out_rhodd3 = inv2*(-(b2*b2) - t10 - t11 - t13 + t7*zdd - t8 - t9);
+    const double g0 = -t12 - t8;
+    const double g1 = g0 + t3*xdd;
+    const double g2 = -t12 - t13;
+    const double g3 = g2 + t6*ydd;
+    const double g4 = -t10 - t11 - t13 - t8 - t9;
+    const double g5 = g4 + t7*zdd;
+    *out_rhodd1 = inv0*(-(b0*b0) + g1);
+    *out_rhodd2 = inv1*(-(b1*b1) + g3);
+    *out_rhodd3 = inv2*(-(b2*b2) + g5);
     outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
     singular += ((sq0 != 0.0) & (sq1 != 0.0) & (sq2 != 0.0)) ? 0.0 : 1.0;
     return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
@@ -507,7 +519,7 @@ int orthoglide_joint_accelerations_batch(size_t n, double l,
 {
     int status = ORTHOGLIDE_OK;
     size_t i0, j;
-    /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, t4, t12, t8, t13, t10, t11, t9, pr0, rinv2, t3, t6, t7 */
+    /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, g0, g2, g4, t4, pr0, rinv2, t3, t6, t7, g1, g3, g5 */
     double pass[15][ORTHOGLIDE_BLOCK];
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
@@ -530,49 +542,55 @@ int orthoglide_joint_accelerations_batch(size_t n, double l,
             const double t12 = t10 + t11 + t9 + (zd[i0 + j]*zd[i0 + j]);
             const double t8 = (yd[i0 + j]*yd[i0 + j]);
             const double t13 = (xd[i0 + j]*xd[i0 + j]);
+            const double g0 = -t12 - t8;
+            const double g2 = -t12 - t13;
+            const double g4 = -t10 - t11 - t13 - t8 - t9;
             pass[0][j] = sq0;
             pass[1][j] = sq1;
             pass[2][j] = sq2;
-            pass[3][j] = t4;
-            pass[4][j] = t12;
-            pass[5][j] = t8;
-            pass[6][j] = t13;
-            pass[7][j] = t10;
-            pass[8][j] = t11;
-            pass[9][j] = t9;
+            pass[3][j] = g0;
+            pass[4][j] = g2;
+            pass[5][j] = g4;
+            pass[6][j] = t4;
         }
         for (j = 0; j < m; ++j) {
             const double sq0 = pass[0][j];
             const double sq1 = pass[1][j];
             const double sq2 = pass[2][j];
+            const double g0 = pass[3][j];
+            const double g2 = pass[4][j];
+            const double g4 = pass[5][j];
             const double t3 = sq0 + x[i0 + j];
             const double t6 = sq1 + y[i0 + j];
             const double pr0 = sq1*sq2;
             const double pr1 = pr0*sq0;
             const double rinv2 = 1.0/pr1;
             const double t7 = sq2 + z[i0 + j];
-            pass[10][j] = pr0;
-            pass[11][j] = rinv2;
-            pass[12][j] = t3;
-            pass[13][j] = t6;
-            pass[14][j] = t7;
+            const double g1 = g0 + t3*xdd[i0 + j];
+            const double g3 = g2 + t6*ydd[i0 + j];
+            const double g5 = g4 + t7*zdd[i0 + j];
+            pass[7][j] = pr0;
+            pass[8][j] = rinv2;
+            pass[9][j] = t3;
+            pass[10][j] = t6;
+            pass[11][j] = t7;
+            pass[12][j] = g1;
+            pass[13][j] = g3;
+            pass[14][j] = g5;
         }
         for (j = 0; j < m; ++j) {
-            const double pr0 = pass[10][j];
-            const double rinv2 = pass[11][j];
-            const double t3 = pass[12][j];
-            const double t4 = pass[3][j];
+            const double pr0 = pass[7][j];
+            const double rinv2 = pass[8][j];
+            const double t3 = pass[9][j];
+            const double t4 = pass[6][j];
             const double sq0 = pass[0][j];
             const double sq2 = pass[2][j];
-            const double t6 = pass[13][j];
+            const double t6 = pass[10][j];
             const double sq1 = pass[1][j];
-            const double t7 = pass[14][j];
-            const double t12 = pass[4][j];
-            const double t8 = pass[5][j];
-            const double t13 = pass[6][j];
-            const double t10 = pass[7][j];
-            const double t11 = pass[8][j];
-            const double t9 = pass[9][j];
+            const double t7 = pass[11][j];
+            const double g1 = pass[12][j];
+            const double g3 = pass[13][j];
+            const double g5 = pass[14][j];
             const double inv0 = pr0*rinv2;
             const double rhod1 = -inv0*(-t3*xd[i0 + j] + t4);
             const double pr2 = rinv2*sq0;
@@ -583,11 +601,11 @@ int orthoglide_joint_accelerations_batch(size_t n, double l,
             const double b0 = rhod1 - xd[i0 + j];
             const double b1 = rhod2 - yd[i0 + j];
             const double b2 = rhod3 - zd[i0 + j];
-            const double o_rhodd1 = inv0*(-(b0*b0) - t12 + t3*xdd[i0 + j] - t8);
+            const double o_rhodd1 = inv0*(-(b0*b0) + g1);
             out_rhodd1[i0 + j] = o_rhodd1;
-            const double o_rhodd2 = inv1*(-(b1*b1) - t12 - t13 + t6*ydd[i0 + j]);
+            const double o_rhodd2 = inv1*(-(b1*b1) + g3);
             out_rhodd2[i0 + j] = o_rhodd2;
-            const double o_rhodd3 = inv2*(-(b2*b2) - t10 - t11 - t13 + t7*zdd[i0 + j] - t8 - t9);
+            const double o_rhodd3 = inv2*(-(b2*b2) + g5);
             out_rhodd3[i0 + j] = o_rhodd3;
             bad += ((fabs(o_rhodd1) <= DBL_MAX) & (fabs(o_rhodd2) <= DBL_MAX) & (fabs(o_rhodd3) <= DBL_MAX)) ? 0.0 : 1.0;
         }
@@ -672,16 +690,22 @@ int orthoglide_projection(double l, double k1, double k2, double k3, double x, d
     const double inv0 = pr3*sq1;
     const double rhod1 = -inv0*(-t5*xd + t6);
     const double b3 = rhod1 - xd;
-    const double rhodd1 = inv0*(-(b3*b3) - t12 - t16 + t5*xdd);
+    const double g0 = -t12 - t16;
+    const double g1 = g0 + t5*xdd;
+    const double rhodd1 = inv0*(-(b3*b3) + g1);
     const double inv1 = pr3*sq0;
     const double rhod2 = -inv1*(t6 - t9*yd);
     const double b4 = rhod2 - yd;
-    const double rhodd2 = inv1*(-(b4*b4) - t16 - t17 + t9*ydd);
+    const double g2 = -t16 - t17;
+    const double g3 = g2 + t9*ydd;
+    const double rhodd2 = inv1*(-(b4*b4) + g3);
     const double pr4 = pr0*rinv2;
     const double inv2 = den3*pr4;
     const double rhod3 = -inv2*(-t11*zd + t6);
     const double b5 = rhod3 - zd;
-    const double rhodd3 = inv2*(-(b5*b5) + t11*zdd - t12 - t13 - t14 - t15 - t17);
+    const double g4 = -t12 - t13 - t14 - t15 - t17;
+    const double g5 = g4 + t11*zdd;
+    const double rhodd3 = inv2*(-(b5*b5) + g5);
     const double inv3 = pr4*sq2;
     const double b6 = -sq1*sq2 + y*z;
     const double t19 = (t11*t11);
@@ -729,8 +753,8 @@ int orthoglide_projection_batch(size_t n, double l, double k1, double k2, double
 {
     int status = ORTHOGLIDE_OK;
     size_t i0, j;
-    /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, t6, t12, t16, t17, t13, t14, t15, rad1, t0, rad2, t1, rad0, t7, pr1, rinv2, t5, t9, pr0, den3, t11, b6, t19, t23, b7, t28, b8, b0, t20, b1, b2 */
-    double pass[33][ORTHOGLIDE_BLOCK];
+    /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, g0, g2, g4, t6, rad1, rad2, rad0, pr1, rinv2, t5, g1, t9, g3, pr0, den3, t11, g5, b6, t19, t23, b7, t28, b8, b0, t20, b1, b2 */
+    double pass[30][ORTHOGLIDE_BLOCK];
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
         double bad = 0.0;
@@ -753,27 +777,27 @@ int orthoglide_projection_batch(size_t n, double l, double k1, double k2, double
             const double t15 = z[i0 + j]*zdd[i0 + j];
             const double t16 = t13 + t14 + t15 + (zd[i0 + j]*zd[i0 + j]);
             const double t17 = (xd[i0 + j]*xd[i0 + j]);
+            const double g0 = -t12 - t16;
+            const double g2 = -t16 - t17;
+            const double g4 = -t12 - t13 - t14 - t15 - t17;
             pass[0][j] = sq0;
             pass[1][j] = sq1;
             pass[2][j] = sq2;
-            pass[3][j] = t6;
-            pass[4][j] = t12;
-            pass[5][j] = t16;
-            pass[6][j] = t17;
-            pass[7][j] = t13;
-            pass[8][j] = t14;
-            pass[9][j] = t15;
-            pass[10][j] = rad1;
-            pass[11][j] = t0;
-            pass[12][j] = rad2;
-            pass[13][j] = t1;
-            pass[14][j] = rad0;
-            pass[15][j] = t7;
+            pass[3][j] = g0;
+            pass[4][j] = g2;
+            pass[5][j] = g4;
+            pass[6][j] = t6;
+            pass[7][j] = rad1;
+            pass[8][j] = rad2;
+            pass[9][j] = rad0;
         }
         for (j = 0; j < m; ++j) {
             const double sq0 = pass[0][j];
             const double sq1 = pass[1][j];
             const double sq2 = pass[2][j];
+            const double g0 = pass[3][j];
+            const double g2 = pass[4][j];
+            const double g4 = pass[5][j];
             const double t5 = sq0 + x[i0 + j];
             const double t9 = sq1 + y[i0 + j];
             const double t11 = sq2 + z[i0 + j];
@@ -783,85 +807,88 @@ int orthoglide_projection_batch(size_t n, double l, double k1, double k2, double
             const double pr1 = den3*sq2;
             const double pr2 = pr0*pr1;
             const double rinv2 = 1.0/pr2;
+            const double g1 = g0 + t5*xdd[i0 + j];
+            const double g3 = g2 + t9*ydd[i0 + j];
+            const double g5 = g4 + t11*zdd[i0 + j];
             const double b6 = -sq1*sq2 + y[i0 + j]*z[i0 + j];
             const double t19 = (t11*t11);
             const double t23 = (t9*t9);
             const double b7 = -sq0*sq2 + x[i0 + j]*z[i0 + j];
             const double t28 = (t5*t5);
             const double b8 = -sq0*sq1 + x[i0 + j]*y[i0 + j];
-            pass[16][j] = pr1;
-            pass[17][j] = rinv2;
-            pass[18][j] = t5;
-            pass[19][j] = t9;
-            pass[20][j] = pr0;
-            pass[21][j] = den3;
-            pass[22][j] = t11;
-            pass[23][j] = b6;
-            pass[24][j] = t19;
-            pass[25][j] = t23;
-            pass[26][j] = b7;
-            pass[27][j] = t28;
-            pass[28][j] = b8;
+            pass[10][j] = pr1;
+            pass[11][j] = rinv2;
+            pass[12][j] = t5;
+            pass[13][j] = g1;
+            pass[14][j] = t9;
+            pass[15][j] = g3;
+            pass[16][j] = pr0;
+            pass[17][j] = den3;
+            pass[18][j] = t11;
+            pass[19][j] = g5;
+            pass[20][j] = b6;
+            pass[21][j] = t19;
+            pass[22][j] = t23;
+            pass[23][j] = b7;
+            pass[24][j] = t28;
+            pass[25][j] = b8;
         }
         for (j = 0; j < m; ++j) {
-            const double pr1 = pass[16][j];
-            const double rinv2 = pass[17][j];
+            const double pr1 = pass[10][j];
+            const double rinv2 = pass[11][j];
             const double sq1 = pass[1][j];
-            const double t5 = pass[18][j];
-            const double t6 = pass[3][j];
-            const double t12 = pass[4][j];
-            const double t16 = pass[5][j];
+            const double t5 = pass[12][j];
+            const double t6 = pass[6][j];
+            const double g1 = pass[13][j];
             const double sq0 = pass[0][j];
-            const double t9 = pass[19][j];
-            const double t17 = pass[6][j];
-            const double pr0 = pass[20][j];
-            const double den3 = pass[21][j];
-            const double t11 = pass[22][j];
-            const double t13 = pass[7][j];
-            const double t14 = pass[8][j];
-            const double t15 = pass[9][j];
+            const double t9 = pass[14][j];
+            const double g3 = pass[15][j];
+            const double pr0 = pass[16][j];
+            const double den3 = pass[17][j];
+            const double t11 = pass[18][j];
+            const double g5 = pass[19][j];
             const double sq2 = pass[2][j];
             const double pr3 = pr1*rinv2;
             const double inv0 = pr3*sq1;
             const double rhod1 = -inv0*(-t5*xd[i0 + j] + t6);
             const double b3 = rhod1 - xd[i0 + j];
-            const double rhodd1 = inv0*(-(b3*b3) - t12 - t16 + t5*xdd[i0 + j]);
+            const double rhodd1 = inv0*(-(b3*b3) + g1);
             const double inv1 = pr3*sq0;
             const double rhod2 = -inv1*(t6 - t9*yd[i0 + j]);
             const double b4 = rhod2 - yd[i0 + j];
-            const double rhodd2 = inv1*(-(b4*b4) - t16 - t17 + t9*ydd[i0 + j]);
+            const double rhodd2 = inv1*(-(b4*b4) + g3);
             const double pr4 = pr0*rinv2;
             const double inv2 = den3*pr4;
             const double rhod3 = -inv2*(-t11*zd[i0 + j] + t6);
             const double b5 = rhod3 - zd[i0 + j];
-            const double rhodd3 = inv2*(-(b5*b5) + t11*zdd[i0 + j] - t12 - t13 - t14 - t15 - t17);
+            const double rhodd3 = inv2*(-(b5*b5) + g5);
             const double inv3 = pr4*sq2;
             const double b0 = k1 + k2*rhod2 + k3*rhodd2;
             const double t20 = (inv3*inv3);
             const double b1 = k1 + k2*rhod3 + k3*rhodd3;
             const double b2 = k1 + k2*rhod1 + k3*rhodd1;
-            pass[29][j] = b0;
-            pass[30][j] = t20;
-            pass[31][j] = b1;
-            pass[32][j] = b2;
+            pass[26][j] = b0;
+            pass[27][j] = t20;
+            pass[28][j] = b1;
+            pass[29][j] = b2;
         }
         for (j = 0; j < m; ++j) {
-            const double b0 = pass[29][j];
-            const double rad1 = pass[10][j];
-            const double t20 = pass[30][j];
-            const double t0 = pass[11][j];
-            const double b1 = pass[31][j];
-            const double rad2 = pass[12][j];
-            const double t1 = pass[13][j];
-            const double b2 = pass[32][j];
-            const double rad0 = pass[14][j];
-            const double b6 = pass[23][j];
-            const double t19 = pass[24][j];
-            const double t23 = pass[25][j];
-            const double t7 = pass[15][j];
-            const double b7 = pass[26][j];
-            const double t28 = pass[27][j];
-            const double b8 = pass[28][j];
+            const double b0 = pass[26][j];
+            const double rad1 = pass[7][j];
+            const double t20 = pass[27][j];
+            const double b1 = pass[28][j];
+            const double rad2 = pass[8][j];
+            const double b2 = pass[29][j];
+            const double rad0 = pass[9][j];
+            const double b6 = pass[20][j];
+            const double t19 = pass[21][j];
+            const double t23 = pass[22][j];
+            const double b7 = pass[23][j];
+            const double t28 = pass[24][j];
+            const double b8 = pass[25][j];
+            const double t0 = (y[i0 + j]*y[i0 + j]);
+            const double t1 = (z[i0 + j]*z[i0 + j]);
+            const double t7 = (x[i0 + j]*x[i0 + j]);
             const double t21 = (b0*b0)*rad1*t20;
             const double t22 = t0*t21;
             const double t24 = (b1*b1)*rad2*t20;
@@ -912,13 +939,16 @@ int orthoglide_projection_joints(double l, double k1, double k2, double k3, doub
     const double t10 = (1.0/2.0)*inv0;
     const double t8 = rho2*rho3;
     const double t9 = (rho1*(rho1*rho1));
-    const double x = t10*(-sq0*t8 + t1*t9 + t3*t9);
+    const double g0 = t1*t9 + t3*t9;
+    const double x = t10*(g0 - sq0*t8);
     const double t11 = rho1*rho3;
     const double t12 = (rho2*(rho2*rho2));
-    const double y = t10*(-sq0*t11 + t0*t12 + t12*t3);
+    const double g1 = t0*t12 + t12*t3;
+    const double y = t10*(g1 - sq0*t11);
     const double t13 = rho1*rho2;
     const double t14 = 4*(rho3*(rho3*rho3));
-    const double z = (1.0/8.0)*inv0*(-4*sq0*t13 + t0*t14 + t1*t14);
+    const double g2 = t0*t14 + t1*t14;
+    const double z = (1.0/8.0)*inv0*(g2 - 4*sq0*t13);
     const double t15 = rho2*z;
     const double t16 = rho3*y;
     const double den1 = rho1*t15 + rho1*t16 - rho1*t8 + t8*x;
@@ -972,8 +1002,8 @@ int orthoglide_projection_joints_batch(size_t n, double l, double k1, double k2,
 {
     double outside = 0.0, singular = 0.0;
     size_t i0, j;
-    /* values passed from one phase loop to a later one, per block: rad0, inv0, t1, t3, t8, t9, t0, t11, t12, t13, t14, b1, b4, b7, sq0, inv1, b2, z, b5, y, b8, b9, x, b10, b11 */
-    double pass[25][ORTHOGLIDE_BLOCK];
+    /* values passed from one phase loop to a later one, per block: rad0, inv0, g0, g1, g2, b1, b4, b7, sq0, inv1, b2, z, b5, y, b8, b9, x, b10, b11 */
+    double pass[19][ORTHOGLIDE_BLOCK];
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
         for (j = 0; j < m; ++j) {
@@ -988,12 +1018,12 @@ int orthoglide_projection_joints_batch(size_t n, double l, double k1, double k2,
             const double t6 = ((rho1[i0 + j]*rho1[i0 + j])*(rho1[i0 + j]*rho1[i0 + j]));
             const double t7 = (l*l);
             const double rad0 = 4*t0*t1*t7 + 4*t0*t3*t7 - t0*t4 - t0*t5 + 4*t1*t3*t7 - t1*t5 - t1*t6 - 2*t2*t3 - t3*t4 - t3*t6;
-            const double t8 = rho2[i0 + j]*rho3[i0 + j];
             const double t9 = (rho1[i0 + j]*(rho1[i0 + j]*rho1[i0 + j]));
-            const double t11 = rho1[i0 + j]*rho3[i0 + j];
+            const double g0 = t1*t9 + t3*t9;
             const double t12 = (rho2[i0 + j]*(rho2[i0 + j]*rho2[i0 + j]));
-            const double t13 = rho1[i0 + j]*rho2[i0 + j];
+            const double g1 = t0*t12 + t12*t3;
             const double t14 = 4*(rho3[i0 + j]*(rho3[i0 + j]*rho3[i0 + j]));
+            const double g2 = t0*t14 + t1*t14;
             const double b1 = k1 + k2*rhod3[i0 + j] + k3*rhodd3[i0 + j];
             const double b4 = k1 + k2*rhod2[i0 + j] + k3*rhodd2[i0 + j];
             const double b7 = k1 + k2*rhod1[i0 + j] + k3*rhodd1[i0 + j];
@@ -1001,43 +1031,34 @@ int orthoglide_projection_joints_batch(size_t n, double l, double k1, double k2,
             singular += ((den0 != 0.0)) ? 0.0 : 1.0;
             pass[0][j] = rad0;
             pass[1][j] = inv0;
-            pass[2][j] = t1;
-            pass[3][j] = t3;
-            pass[4][j] = t8;
-            pass[5][j] = t9;
-            pass[6][j] = t0;
-            pass[7][j] = t11;
-            pass[8][j] = t12;
-            pass[9][j] = t13;
-            pass[10][j] = t14;
-            pass[11][j] = b1;
-            pass[12][j] = b4;
-            pass[13][j] = b7;
+            pass[2][j] = g0;
+            pass[3][j] = g1;
+            pass[4][j] = g2;
+            pass[5][j] = b1;
+            pass[6][j] = b4;
+            pass[7][j] = b7;
         }
         for (j = 0; j < m; ++j) {
             const double rad0 = pass[0][j];
             const double sq0 = sqrt(rad0);
-            pass[14][j] = sq0;
+            pass[8][j] = sq0;
         }
         for (j = 0; j < m; ++j) {
             const double inv0 = pass[1][j];
-            const double sq0 = pass[14][j];
-            const double t1 = pass[2][j];
-            const double t3 = pass[3][j];
-            const double t8 = pass[4][j];
-            const double t9 = pass[5][j];
-            const double t0 = pass[6][j];
-            const double t11 = pass[7][j];
-            const double t12 = pass[8][j];
-            const double t13 = pass[9][j];
-            const double t14 = pass[10][j];
-            const double b1 = pass[11][j];
-            const double b4 = pass[12][j];
-            const double b7 = pass[13][j];
+            const double g0 = pass[2][j];
+            const double sq0 = pass[8][j];
+            const double g1 = pass[3][j];
+            const double g2 = pass[4][j];
+            const double b1 = pass[5][j];
+            const double b4 = pass[6][j];
+            const double b7 = pass[7][j];
+            const double t8 = rho2[i0 + j]*rho3[i0 + j];
+            const double t11 = rho1[i0 + j]*rho3[i0 + j];
+            const double t13 = rho1[i0 + j]*rho2[i0 + j];
             const double t10 = (1.0/2.0)*inv0;
-            const double x = t10*(-sq0*t8 + t1*t9 + t3*t9);
-            const double y = t10*(-sq0*t11 + t0*t12 + t12*t3);
-            const double z = (1.0/8.0)*inv0*(-4*sq0*t13 + t0*t14 + t1*t14);
+            const double x = t10*(g0 - sq0*t8);
+            const double y = t10*(g1 - sq0*t11);
+            const double z = (1.0/8.0)*inv0*(g2 - 4*sq0*t13);
             const double t15 = rho2[i0 + j]*z;
             const double t16 = rho3[i0 + j]*y;
             const double den1 = rho1[i0 + j]*t15 + rho1[i0 + j]*t16 - rho1[i0 + j]*t8 + t8*x;
@@ -1052,31 +1073,31 @@ int orthoglide_projection_joints_batch(size_t n, double l, double k1, double k2,
             const double b10 = rho1[i0 + j]*z + rho3[i0 + j]*x - t11;
             const double b11 = rho1[i0 + j]*y + rho2[i0 + j]*x - t13;
             singular += ((den1 != 0.0)) ? 0.0 : 1.0;
-            pass[15][j] = inv1;
-            pass[16][j] = b2;
-            pass[17][j] = z;
-            pass[18][j] = b5;
-            pass[19][j] = y;
-            pass[20][j] = b8;
-            pass[21][j] = b9;
-            pass[22][j] = x;
-            pass[23][j] = b10;
-            pass[24][j] = b11;
+            pass[9][j] = inv1;
+            pass[10][j] = b2;
+            pass[11][j] = z;
+            pass[12][j] = b5;
+            pass[13][j] = y;
+            pass[14][j] = b8;
+            pass[15][j] = b9;
+            pass[16][j] = x;
+            pass[17][j] = b10;
+            pass[18][j] = b11;
         }
         for (j = 0; j < m; ++j) {
-            const double inv1 = pass[15][j];
-            const double b2 = pass[16][j];
-            const double z = pass[17][j];
-            const double b5 = pass[18][j];
-            const double y = pass[19][j];
-            const double b8 = pass[20][j];
-            const double b9 = pass[21][j];
-            const double t1 = pass[2][j];
-            const double t3 = pass[3][j];
-            const double x = pass[22][j];
-            const double b10 = pass[23][j];
-            const double t0 = pass[6][j];
-            const double b11 = pass[24][j];
+            const double inv1 = pass[9][j];
+            const double b2 = pass[10][j];
+            const double z = pass[11][j];
+            const double b5 = pass[12][j];
+            const double y = pass[13][j];
+            const double b8 = pass[14][j];
+            const double b9 = pass[15][j];
+            const double x = pass[16][j];
+            const double b10 = pass[17][j];
+            const double b11 = pass[18][j];
+            const double t1 = (rho2[i0 + j]*rho2[i0 + j]);
+            const double t3 = (rho3[i0 + j]*rho3[i0 + j]);
+            const double t0 = (rho1[i0 + j]*rho1[i0 + j]);
             const double t17 = (inv1*inv1);
             const double t18 = (b2*b2)*t17;
             const double t19 = t18*(z*z);

@@ -119,9 +119,13 @@ int orthoglide_dkp(double rho1, double rho2, double rho3, double *out_x, double 
     const double t9 = (1.0/2.0)*inv0;
     const double t10 = (rho2*(rho2*rho2));
     const double t11 = 4*(rho3*(rho3*rho3));
-    *out_x = t9*(-rho2*t7 + t1*t8 + t3*t8);
-    *out_y = t9*(-rho1*t7 + t0*t10 + t10*t3);
-    *out_z = (1.0/8.0)*inv0*(-4*rho1*rho2*sq0 + t0*t11 + t1*t11);
+    const double g0 = t1*t8 + t3*t8;
+    const double g1 = t0*t10 + t10*t3;
+    const double g2 = rho1*rho2;
+    const double g3 = t0*t11 + t1*t11;
+    *out_x = t9*(g0 - rho2*t7);
+    *out_y = t9*(g1 - rho1*t7);
+    *out_z = (1.0/8.0)*inv0*((-4)*g2*sq0 + g3);
     outside += ((rad0 >= 0.0)) ? 0.0 : 1.0;
     singular += ((den0 != 0.0)) ? 0.0 : 1.0;
     return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
@@ -135,8 +139,8 @@ int orthoglide_dkp_batch(size_t n, const double *ORTHOGLIDE_RESTRICT rho1,
 {
     int status = ORTHOGLIDE_OK;
     size_t i0, j;
-    /* values passed from one phase loop to a later one, per block: rad0, inv0, t0, t1, t11, t3, t8, t10, sq0 */
-    double pass[9][ORTHOGLIDE_BLOCK];
+    /* values passed from one phase loop to a later one, per block: rad0, g3, inv0, g0, g1, sq0 */
+    double pass[6][ORTHOGLIDE_BLOCK];
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
         double bad = 0.0;
@@ -154,40 +158,36 @@ int orthoglide_dkp_batch(size_t n, const double *ORTHOGLIDE_RESTRICT rho1,
             const double t8 = (rho1[i0 + j]*(rho1[i0 + j]*rho1[i0 + j]));
             const double t10 = (rho2[i0 + j]*(rho2[i0 + j]*rho2[i0 + j]));
             const double t11 = 4*(rho3[i0 + j]*(rho3[i0 + j]*rho3[i0 + j]));
+            const double g0 = t1*t8 + t3*t8;
+            const double g1 = t0*t10 + t10*t3;
+            const double g3 = t0*t11 + t1*t11;
             pass[0][j] = rad0;
-            pass[1][j] = inv0;
-            pass[2][j] = t0;
-            pass[3][j] = t1;
-            pass[4][j] = t11;
-            pass[5][j] = t3;
-            pass[6][j] = t8;
-            pass[7][j] = t10;
+            pass[1][j] = g3;
+            pass[2][j] = inv0;
+            pass[3][j] = g0;
+            pass[4][j] = g1;
         }
         for (j = 0; j < m; ++j) {
             const double rad0 = pass[0][j];
-            const double inv0 = pass[1][j];
-            const double t0 = pass[2][j];
-            const double t1 = pass[3][j];
-            const double t11 = pass[4][j];
+            const double g3 = pass[1][j];
+            const double inv0 = pass[2][j];
+            const double g2 = rho1[i0 + j]*rho2[i0 + j];
             const double sq0 = sqrt(rad0);
-            const double o_z = (1.0/8.0)*inv0*(-4*rho1[i0 + j]*rho2[i0 + j]*sq0 + t0*t11 + t1*t11);
+            const double o_z = (1.0/8.0)*inv0*((-4)*g2*sq0 + g3);
             out_z[i0 + j] = o_z;
             bad += ((fabs(o_z) <= DBL_MAX)) ? 0.0 : 1.0;
-            pass[8][j] = sq0;
+            pass[5][j] = sq0;
         }
         for (j = 0; j < m; ++j) {
-            const double sq0 = pass[8][j];
-            const double inv0 = pass[1][j];
-            const double t1 = pass[3][j];
-            const double t3 = pass[5][j];
-            const double t8 = pass[6][j];
-            const double t0 = pass[2][j];
-            const double t10 = pass[7][j];
+            const double sq0 = pass[5][j];
+            const double inv0 = pass[2][j];
+            const double g0 = pass[3][j];
+            const double g1 = pass[4][j];
             const double t7 = rho3[i0 + j]*sq0;
             const double t9 = (1.0/2.0)*inv0;
-            const double o_x = t9*(-rho2[i0 + j]*t7 + t1*t8 + t3*t8);
+            const double o_x = t9*(g0 - rho2[i0 + j]*t7);
             out_x[i0 + j] = o_x;
-            const double o_y = t9*(-rho1[i0 + j]*t7 + t0*t10 + t10*t3);
+            const double o_y = t9*(g1 - rho1[i0 + j]*t7);
             out_y[i0 + j] = o_y;
             bad += ((fabs(o_x) <= DBL_MAX) & (fabs(o_y) <= DBL_MAX)) ? 0.0 : 1.0;
         }
@@ -226,14 +226,16 @@ int orthoglide_dx_drho(double x, double y, double z, double *out_j11, double *ou
     const double t10 = inv0*sq1;
     const double t11 = inv0*sq2;
     const double t12 = t9*x;
+    const double g0 = t6*z;
+    const double g1 = t6*y;
     *out_j11 = t9*(-sq1*sq2 + y*z);
     *out_j12 = -t10*t7;
     *out_j13 = -t11*t8;
     *out_j21 = -t12*t4;
     *out_j22 = t10*(-sq0*sq2 + x*z);
-    *out_j23 = -t11*t6*z;
+    *out_j23 = (-1)*g0*t11;
     *out_j31 = -t12*t3;
-    *out_j32 = -t10*t6*y;
+    *out_j32 = (-1)*g1*t10;
     *out_j33 = t11*(-sq0*sq1 + x*y);
     outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
     singular += ((den0 != 0.0)) ? 0.0 : 1.0;
@@ -255,8 +257,8 @@ int orthoglide_dx_drho_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
 {
     int status = ORTHOGLIDE_OK;
     size_t i0, j;
-    /* values passed from one phase loop to a later one, per block: sq1, sq2, sq0, inv0, t7, t8, t4, t6, t3 */
-    double pass[9][ORTHOGLIDE_BLOCK];
+    /* values passed from one phase loop to a later one, per block: sq1, sq2, sq0, inv0, t7, t8, t4, g0, t3, g1 */
+    double pass[10][ORTHOGLIDE_BLOCK];
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
         double bad = 0.0;
@@ -286,12 +288,15 @@ int orthoglide_dx_drho_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
             const double t8 = t3*z[i0 + j];
             const double den0 = -t5*t6 + t5*x[i0 + j] + t6*t7 + t6*t8;
             const double inv0 = 1.0/den0;
+            const double g0 = t6*z[i0 + j];
+            const double g1 = t6*y[i0 + j];
             pass[3][j] = inv0;
             pass[4][j] = t7;
             pass[5][j] = t8;
             pass[6][j] = t4;
-            pass[7][j] = t6;
+            pass[7][j] = g0;
             pass[8][j] = t3;
+            pass[9][j] = g1;
         }
         for (j = 0; j < m; ++j) {
             const double inv0 = pass[3][j];
@@ -301,8 +306,9 @@ int orthoglide_dx_drho_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
             const double t7 = pass[4][j];
             const double t8 = pass[5][j];
             const double t4 = pass[6][j];
-            const double t6 = pass[7][j];
+            const double g0 = pass[7][j];
             const double t3 = pass[8][j];
+            const double g1 = pass[9][j];
             const double t9 = inv0*sq0;
             const double t10 = inv0*sq1;
             const double t11 = inv0*sq2;
@@ -317,11 +323,11 @@ int orthoglide_dx_drho_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
             out_j21[i0 + j] = o_j21;
             const double o_j22 = t10*(-sq0*sq2 + x[i0 + j]*z[i0 + j]);
             out_j22[i0 + j] = o_j22;
-            const double o_j23 = -t11*t6*z[i0 + j];
+            const double o_j23 = (-1)*g0*t11;
             out_j23[i0 + j] = o_j23;
             const double o_j31 = -t12*t3;
             out_j31[i0 + j] = o_j31;
-            const double o_j32 = -t10*t6*y[i0 + j];
+            const double o_j32 = (-1)*g1*t10;
             out_j32[i0 + j] = o_j32;
             const double o_j33 = t11*(-sq0*sq1 + x[i0 + j]*y[i0 + j]);
             out_j33[i0 + j] = o_j33;
@@ -473,9 +479,15 @@ int orthoglide_joint_accelerations(double x, double y, double z, double xd, doub
     const double b1 = rhod2 - yd;
     const double t12 = (xd*xd);
     const double b2 = rhod3 - zd;
-    *out_rhodd1 = inv0*(-(b0*b0) - t11 + t2*xdd - t7);
-    *out_rhodd2 = inv1*(-(b1*b1) - t11 - t12 + t5*ydd);
-    *out_rhodd3 = inv2*(-(b2*b2) - t10 - t12 + t6*zdd - t7 - t8 - t9);
+    const double g0 = -t11 - t7;
+    const double g1 = g0 + t2*xdd;
+    const double g2 = -t11 - t12;
+    const double g3 = g2 + t5*ydd;
+    const double g4 = -t10 - t12 - t7 - t8 - t9;
+    const double g5 = g4 + t6*zdd;
+    *out_rhodd1 = inv0*(-(b0*b0) + g1);
+    *out_rhodd2 = inv1*(-(b1*b1) + g3);
+    *out_rhodd3 = inv2*(-(b2*b2) + g5);
     outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
     singular += ((sq0 != 0.0) & (sq1 != 0.0) & (sq2 != 0.0)) ? 0.0 : 1.0;
     return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
@@ -496,7 +508,7 @@ int orthoglide_joint_accelerations_batch(size_t n, const double *ORTHOGLIDE_REST
 {
     int status = ORTHOGLIDE_OK;
     size_t i0, j;
-    /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, t3, t11, t7, t12, t10, t8, t9, pr0, rinv2, t2, t5, t6 */
+    /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, g0, g2, g4, t3, pr0, rinv2, t2, t5, t6, g1, g3, g5 */
     double pass[15][ORTHOGLIDE_BLOCK];
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
@@ -518,49 +530,55 @@ int orthoglide_joint_accelerations_batch(size_t n, const double *ORTHOGLIDE_REST
             const double t11 = t10 + t8 + t9 + (zd[i0 + j]*zd[i0 + j]);
             const double t7 = (yd[i0 + j]*yd[i0 + j]);
             const double t12 = (xd[i0 + j]*xd[i0 + j]);
+            const double g0 = -t11 - t7;
+            const double g2 = -t11 - t12;
+            const double g4 = -t10 - t12 - t7 - t8 - t9;
             pass[0][j] = sq0;
             pass[1][j] = sq1;
             pass[2][j] = sq2;
-            pass[3][j] = t3;
-            pass[4][j] = t11;
-            pass[5][j] = t7;
-            pass[6][j] = t12;
-            pass[7][j] = t10;
-            pass[8][j] = t8;
-            pass[9][j] = t9;
+            pass[3][j] = g0;
+            pass[4][j] = g2;
+            pass[5][j] = g4;
+            pass[6][j] = t3;
         }
         for (j = 0; j < m; ++j) {
             const double sq0 = pass[0][j];
             const double sq1 = pass[1][j];
             const double sq2 = pass[2][j];
+            const double g0 = pass[3][j];
+            const double g2 = pass[4][j];
+            const double g4 = pass[5][j];
             const double t2 = sq0 + x[i0 + j];
             const double t5 = sq1 + y[i0 + j];
             const double pr0 = sq1*sq2;
             const double pr1 = pr0*sq0;
             const double rinv2 = 1.0/pr1;
             const double t6 = sq2 + z[i0 + j];
-            pass[10][j] = pr0;
-            pass[11][j] = rinv2;
-            pass[12][j] = t2;
-            pass[13][j] = t5;
-            pass[14][j] = t6;
+            const double g1 = g0 + t2*xdd[i0 + j];
+            const double g3 = g2 + t5*ydd[i0 + j];
+            const double g5 = g4 + t6*zdd[i0 + j];
+            pass[7][j] = pr0;
+            pass[8][j] = rinv2;
+            pass[9][j] = t2;
+            pass[10][j] = t5;
+            pass[11][j] = t6;
+            pass[12][j] = g1;
+            pass[13][j] = g3;
+            pass[14][j] = g5;
         }
         for (j = 0; j < m; ++j) {
-            const double pr0 = pass[10][j];
-            const double rinv2 = pass[11][j];
-            const double t2 = pass[12][j];
-            const double t3 = pass[3][j];
+            const double pr0 = pass[7][j];
+            const double rinv2 = pass[8][j];
+            const double t2 = pass[9][j];
+            const double t3 = pass[6][j];
             const double sq0 = pass[0][j];
             const double sq2 = pass[2][j];
-            const double t5 = pass[13][j];
+            const double t5 = pass[10][j];
             const double sq1 = pass[1][j];
-            const double t6 = pass[14][j];
-            const double t11 = pass[4][j];
-            const double t7 = pass[5][j];
-            const double t12 = pass[6][j];
-            const double t10 = pass[7][j];
-            const double t8 = pass[8][j];
-            const double t9 = pass[9][j];
+            const double t6 = pass[11][j];
+            const double g1 = pass[12][j];
+            const double g3 = pass[13][j];
+            const double g5 = pass[14][j];
             const double inv0 = pr0*rinv2;
             const double rhod1 = -inv0*(-t2*xd[i0 + j] + t3);
             const double pr2 = rinv2*sq0;
@@ -571,11 +589,11 @@ int orthoglide_joint_accelerations_batch(size_t n, const double *ORTHOGLIDE_REST
             const double b0 = rhod1 - xd[i0 + j];
             const double b1 = rhod2 - yd[i0 + j];
             const double b2 = rhod3 - zd[i0 + j];
-            const double o_rhodd1 = inv0*(-(b0*b0) - t11 + t2*xdd[i0 + j] - t7);
+            const double o_rhodd1 = inv0*(-(b0*b0) + g1);
             out_rhodd1[i0 + j] = o_rhodd1;
-            const double o_rhodd2 = inv1*(-(b1*b1) - t11 - t12 + t5*ydd[i0 + j]);
+            const double o_rhodd2 = inv1*(-(b1*b1) + g3);
             out_rhodd2[i0 + j] = o_rhodd2;
-            const double o_rhodd3 = inv2*(-(b2*b2) - t10 - t12 + t6*zdd[i0 + j] - t7 - t8 - t9);
+            const double o_rhodd3 = inv2*(-(b2*b2) + g5);
             out_rhodd3[i0 + j] = o_rhodd3;
             bad += ((fabs(o_rhodd1) <= DBL_MAX) & (fabs(o_rhodd2) <= DBL_MAX) & (fabs(o_rhodd3) <= DBL_MAX)) ? 0.0 : 1.0;
         }
@@ -658,16 +676,22 @@ int orthoglide_projection(double x, double y, double z, double xd, double yd, do
     const double inv0 = pr3*sq1;
     const double rhod1 = -inv0*(-t4*xd + t5);
     const double b3 = rhod1 - xd;
-    const double rhodd1 = inv0*(-(b3*b3) - t11 - t15 + t4*xdd);
+    const double g0 = -t11 - t15;
+    const double g1 = g0 + t4*xdd;
+    const double rhodd1 = inv0*(-(b3*b3) + g1);
     const double inv1 = pr3*sq0;
     const double rhod2 = -inv1*(t5 - t8*yd);
     const double b4 = rhod2 - yd;
-    const double rhodd2 = inv1*(-(b4*b4) - t15 - t16 + t8*ydd);
+    const double g2 = -t15 - t16;
+    const double g3 = g2 + t8*ydd;
+    const double rhodd2 = inv1*(-(b4*b4) + g3);
     const double pr4 = pr0*rinv2;
     const double inv2 = den3*pr4;
     const double rhod3 = -inv2*(-t10*zd + t5);
     const double b5 = rhod3 - zd;
-    const double rhodd3 = inv2*(-(b5*b5) + t10*zdd - t11 - t12 - t13 - t14 - t16);
+    const double g4 = -t11 - t12 - t13 - t14 - t16;
+    const double g5 = g4 + t10*zdd;
+    const double rhodd3 = inv2*(-(b5*b5) + g5);
     const double inv3 = pr4*sq2;
     const double b6 = -sq1*sq2 + y*z;
     const double t18 = (t10*t10);
@@ -714,8 +738,8 @@ int orthoglide_projection_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
 {
     int status = ORTHOGLIDE_OK;
     size_t i0, j;
-    /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, t5, t11, t15, t16, t12, t13, t14, rad1, t0, rad2, t1, rad0, t6, pr1, rinv2, t4, t8, pr0, den3, t10, b6, t18, t22, b7, t27, b8, b0, t19, b1, b2 */
-    double pass[33][ORTHOGLIDE_BLOCK];
+    /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, g0, g2, g4, t5, rad1, rad2, rad0, pr1, rinv2, t4, g1, t8, g3, pr0, den3, t10, g5, b6, t18, t22, b7, t27, b8, b0, t19, b1, b2 */
+    double pass[30][ORTHOGLIDE_BLOCK];
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
         double bad = 0.0;
@@ -737,27 +761,27 @@ int orthoglide_projection_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
             const double t14 = z[i0 + j]*zdd[i0 + j];
             const double t15 = t12 + t13 + t14 + (zd[i0 + j]*zd[i0 + j]);
             const double t16 = (xd[i0 + j]*xd[i0 + j]);
+            const double g0 = -t11 - t15;
+            const double g2 = -t15 - t16;
+            const double g4 = -t11 - t12 - t13 - t14 - t16;
             pass[0][j] = sq0;
             pass[1][j] = sq1;
             pass[2][j] = sq2;
-            pass[3][j] = t5;
-            pass[4][j] = t11;
-            pass[5][j] = t15;
-            pass[6][j] = t16;
-            pass[7][j] = t12;
-            pass[8][j] = t13;
-            pass[9][j] = t14;
-            pass[10][j] = rad1;
-            pass[11][j] = t0;
-            pass[12][j] = rad2;
-            pass[13][j] = t1;
-            pass[14][j] = rad0;
-            pass[15][j] = t6;
+            pass[3][j] = g0;
+            pass[4][j] = g2;
+            pass[5][j] = g4;
+            pass[6][j] = t5;
+            pass[7][j] = rad1;
+            pass[8][j] = rad2;
+            pass[9][j] = rad0;
         }
         for (j = 0; j < m; ++j) {
             const double sq0 = pass[0][j];
             const double sq1 = pass[1][j];
             const double sq2 = pass[2][j];
+            const double g0 = pass[3][j];
+            const double g2 = pass[4][j];
+            const double g4 = pass[5][j];
             const double t4 = sq0 + x[i0 + j];
             const double t8 = sq1 + y[i0 + j];
             const double t10 = sq2 + z[i0 + j];
@@ -767,85 +791,88 @@ int orthoglide_projection_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
             const double pr1 = den3*sq2;
             const double pr2 = pr0*pr1;
             const double rinv2 = 1.0/pr2;
+            const double g1 = g0 + t4*xdd[i0 + j];
+            const double g3 = g2 + t8*ydd[i0 + j];
+            const double g5 = g4 + t10*zdd[i0 + j];
             const double b6 = -sq1*sq2 + y[i0 + j]*z[i0 + j];
             const double t18 = (t10*t10);
             const double t22 = (t8*t8);
             const double b7 = -sq0*sq2 + x[i0 + j]*z[i0 + j];
             const double t27 = (t4*t4);
             const double b8 = -sq0*sq1 + x[i0 + j]*y[i0 + j];
-            pass[16][j] = pr1;
-            pass[17][j] = rinv2;
-            pass[18][j] = t4;
-            pass[19][j] = t8;
-            pass[20][j] = pr0;
-            pass[21][j] = den3;
-            pass[22][j] = t10;
-            pass[23][j] = b6;
-            pass[24][j] = t18;
-            pass[25][j] = t22;
-            pass[26][j] = b7;
-            pass[27][j] = t27;
-            pass[28][j] = b8;
+            pass[10][j] = pr1;
+            pass[11][j] = rinv2;
+            pass[12][j] = t4;
+            pass[13][j] = g1;
+            pass[14][j] = t8;
+            pass[15][j] = g3;
+            pass[16][j] = pr0;
+            pass[17][j] = den3;
+            pass[18][j] = t10;
+            pass[19][j] = g5;
+            pass[20][j] = b6;
+            pass[21][j] = t18;
+            pass[22][j] = t22;
+            pass[23][j] = b7;
+            pass[24][j] = t27;
+            pass[25][j] = b8;
         }
         for (j = 0; j < m; ++j) {
-            const double pr1 = pass[16][j];
-            const double rinv2 = pass[17][j];
+            const double pr1 = pass[10][j];
+            const double rinv2 = pass[11][j];
             const double sq1 = pass[1][j];
-            const double t4 = pass[18][j];
-            const double t5 = pass[3][j];
-            const double t11 = pass[4][j];
-            const double t15 = pass[5][j];
+            const double t4 = pass[12][j];
+            const double t5 = pass[6][j];
+            const double g1 = pass[13][j];
             const double sq0 = pass[0][j];
-            const double t8 = pass[19][j];
-            const double t16 = pass[6][j];
-            const double pr0 = pass[20][j];
-            const double den3 = pass[21][j];
-            const double t10 = pass[22][j];
-            const double t12 = pass[7][j];
-            const double t13 = pass[8][j];
-            const double t14 = pass[9][j];
+            const double t8 = pass[14][j];
+            const double g3 = pass[15][j];
+            const double pr0 = pass[16][j];
+            const double den3 = pass[17][j];
+            const double t10 = pass[18][j];
+            const double g5 = pass[19][j];
             const double sq2 = pass[2][j];
             const double pr3 = pr1*rinv2;
             const double inv0 = pr3*sq1;
             const double rhod1 = -inv0*(-t4*xd[i0 + j] + t5);
             const double b3 = rhod1 - xd[i0 + j];
-            const double rhodd1 = inv0*(-(b3*b3) - t11 - t15 + t4*xdd[i0 + j]);
+            const double rhodd1 = inv0*(-(b3*b3) + g1);
             const double inv1 = pr3*sq0;
             const double rhod2 = -inv1*(t5 - t8*yd[i0 + j]);
             const double b4 = rhod2 - yd[i0 + j];
-            const double rhodd2 = inv1*(-(b4*b4) - t15 - t16 + t8*ydd[i0 + j]);
+            const double rhodd2 = inv1*(-(b4*b4) + g3);
             const double pr4 = pr0*rinv2;
             const double inv2 = den3*pr4;
             const double rhod3 = -inv2*(-t10*zd[i0 + j] + t5);
             const double b5 = rhod3 - zd[i0 + j];
-            const double rhodd3 = inv2*(-(b5*b5) + t10*zdd[i0 + j] - t11 - t12 - t13 - t14 - t16);
+            const double rhodd3 = inv2*(-(b5*b5) + g5);
             const double inv3 = pr4*sq2;
             const double b0 = (1.0/2000000.0)*rhod2 + (3.0/12500000.0)*rhodd2 + 1.0/25000.0;
             const double t19 = (inv3*inv3);
             const double b1 = (1.0/2000000.0)*rhod3 + (3.0/12500000.0)*rhodd3 + 1.0/25000.0;
             const double b2 = (1.0/2000000.0)*rhod1 + (3.0/12500000.0)*rhodd1 + 1.0/25000.0;
-            pass[29][j] = b0;
-            pass[30][j] = t19;
-            pass[31][j] = b1;
-            pass[32][j] = b2;
+            pass[26][j] = b0;
+            pass[27][j] = t19;
+            pass[28][j] = b1;
+            pass[29][j] = b2;
         }
         for (j = 0; j < m; ++j) {
-            const double b0 = pass[29][j];
-            const double rad1 = pass[10][j];
-            const double t19 = pass[30][j];
-            const double t0 = pass[11][j];
-            const double b1 = pass[31][j];
-            const double rad2 = pass[12][j];
-            const double t1 = pass[13][j];
-            const double b2 = pass[32][j];
-            const double rad0 = pass[14][j];
-            const double b6 = pass[23][j];
-            const double t18 = pass[24][j];
-            const double t22 = pass[25][j];
-            const double t6 = pass[15][j];
-            const double b7 = pass[26][j];
-            const double t27 = pass[27][j];
-            const double b8 = pass[28][j];
+            const double b0 = pass[26][j];
+            const double rad1 = pass[7][j];
+            const double t19 = pass[27][j];
+            const double b1 = pass[28][j];
+            const double rad2 = pass[8][j];
+            const double b2 = pass[29][j];
+            const double rad0 = pass[9][j];
+            const double b6 = pass[20][j];
+            const double t18 = pass[21][j];
+            const double t22 = pass[22][j];
+            const double b7 = pass[23][j];
+            const double t27 = pass[24][j];
+            const double b8 = pass[25][j];
+            const double t0 = (y[i0 + j]*y[i0 + j]);
+            const double t1 = (z[i0 + j]*z[i0 + j]);
+            const double t6 = (x[i0 + j]*x[i0 + j]);
             const double t20 = (b0*b0)*rad1*t19;
             const double t21 = t0*t20;
             const double t23 = (b1*b1)*rad2*t19;
@@ -894,13 +921,16 @@ int orthoglide_projection_joints(double rho1, double rho2, double rho3, double r
     const double t7 = rho2*rho3;
     const double t8 = (rho1*(rho1*rho1));
     const double t9 = (1.0/2.0)*inv0;
-    const double x = t9*(-sq0*t7 + t1*t8 + t3*t8);
+    const double g0 = t1*t8 + t3*t8;
+    const double x = t9*(g0 - sq0*t7);
     const double t10 = rho1*rho3;
     const double t11 = (rho2*(rho2*rho2));
-    const double y = t9*(-sq0*t10 + t0*t11 + t11*t3);
+    const double g1 = t0*t11 + t11*t3;
+    const double y = t9*(g1 - sq0*t10);
     const double t12 = rho1*rho2;
     const double t13 = 4*(rho3*(rho3*rho3));
-    const double z = (1.0/8.0)*inv0*(-4*sq0*t12 + t0*t13 + t1*t13);
+    const double g2 = t0*t13 + t1*t13;
+    const double z = (1.0/8.0)*inv0*(g2 - 4*sq0*t12);
     const double t14 = rho2*z;
     const double t15 = rho3*y;
     const double den1 = rho1*t14 + rho1*t15 - rho1*t7 + t7*x;
@@ -953,8 +983,8 @@ int orthoglide_projection_joints_batch(size_t n, const double *ORTHOGLIDE_RESTRI
 {
     double outside = 0.0, singular = 0.0;
     size_t i0, j;
-    /* values passed from one phase loop to a later one, per block: rad0, inv0, t1, t3, t7, t8, t0, t10, t11, t12, t13, b1, b4, b7, sq0, inv1, b2, z, b5, y, b8, b9, x, b10, b11 */
-    double pass[25][ORTHOGLIDE_BLOCK];
+    /* values passed from one phase loop to a later one, per block: rad0, inv0, g0, g1, g2, b1, b4, b7, sq0, inv1, b2, z, b5, y, b8, b9, x, b10, b11 */
+    double pass[19][ORTHOGLIDE_BLOCK];
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
         for (j = 0; j < m; ++j) {
@@ -968,12 +998,12 @@ int orthoglide_projection_joints_batch(size_t n, const double *ORTHOGLIDE_RESTRI
             const double t5 = ((rho3[i0 + j]*rho3[i0 + j])*(rho3[i0 + j]*rho3[i0 + j]));
             const double t6 = ((rho1[i0 + j]*rho1[i0 + j])*(rho1[i0 + j]*rho1[i0 + j]));
             const double rad0 = 384400*t0*t1 + 384400*t0*t3 - t0*t4 - t0*t5 + 384400*t1*t3 - t1*t5 - t1*t6 - 2*t2*t3 - t3*t4 - t3*t6;
-            const double t7 = rho2[i0 + j]*rho3[i0 + j];
             const double t8 = (rho1[i0 + j]*(rho1[i0 + j]*rho1[i0 + j]));
-            const double t10 = rho1[i0 + j]*rho3[i0 + j];
+            const double g0 = t1*t8 + t3*t8;
             const double t11 = (rho2[i0 + j]*(rho2[i0 + j]*rho2[i0 + j]));
-            const double t12 = rho1[i0 + j]*rho2[i0 + j];
+            const double g1 = t0*t11 + t11*t3;
             const double t13 = 4*(rho3[i0 + j]*(rho3[i0 + j]*rho3[i0 + j]));
+            const double g2 = t0*t13 + t1*t13;
             const double b1 = (1.0/2000000.0)*rhod3[i0 + j] + (3.0/12500000.0)*rhodd3[i0 + j] + 1.0/25000.0;
             const double b4 = (1.0/2000000.0)*rhod2[i0 + j] + (3.0/12500000.0)*rhodd2[i0 + j] + 1.0/25000.0;
             const double b7 = (1.0/2000000.0)*rhod1[i0 + j] + (3.0/12500000.0)*rhodd1[i0 + j] + 1.0/25000.0;
@@ -981,43 +1011,34 @@ int orthoglide_projection_joints_batch(size_t n, const double *ORTHOGLIDE_RESTRI
             singular += ((den0 != 0.0)) ? 0.0 : 1.0;
             pass[0][j] = rad0;
             pass[1][j] = inv0;
-            pass[2][j] = t1;
-            pass[3][j] = t3;
-            pass[4][j] = t7;
-            pass[5][j] = t8;
-            pass[6][j] = t0;
-            pass[7][j] = t10;
-            pass[8][j] = t11;
-            pass[9][j] = t12;
-            pass[10][j] = t13;
-            pass[11][j] = b1;
-            pass[12][j] = b4;
-            pass[13][j] = b7;
+            pass[2][j] = g0;
+            pass[3][j] = g1;
+            pass[4][j] = g2;
+            pass[5][j] = b1;
+            pass[6][j] = b4;
+            pass[7][j] = b7;
         }
         for (j = 0; j < m; ++j) {
             const double rad0 = pass[0][j];
             const double sq0 = sqrt(rad0);
-            pass[14][j] = sq0;
+            pass[8][j] = sq0;
         }
         for (j = 0; j < m; ++j) {
             const double inv0 = pass[1][j];
-            const double sq0 = pass[14][j];
-            const double t1 = pass[2][j];
-            const double t3 = pass[3][j];
-            const double t7 = pass[4][j];
-            const double t8 = pass[5][j];
-            const double t0 = pass[6][j];
-            const double t10 = pass[7][j];
-            const double t11 = pass[8][j];
-            const double t12 = pass[9][j];
-            const double t13 = pass[10][j];
-            const double b1 = pass[11][j];
-            const double b4 = pass[12][j];
-            const double b7 = pass[13][j];
+            const double g0 = pass[2][j];
+            const double sq0 = pass[8][j];
+            const double g1 = pass[3][j];
+            const double g2 = pass[4][j];
+            const double b1 = pass[5][j];
+            const double b4 = pass[6][j];
+            const double b7 = pass[7][j];
+            const double t7 = rho2[i0 + j]*rho3[i0 + j];
+            const double t10 = rho1[i0 + j]*rho3[i0 + j];
+            const double t12 = rho1[i0 + j]*rho2[i0 + j];
             const double t9 = (1.0/2.0)*inv0;
-            const double x = t9*(-sq0*t7 + t1*t8 + t3*t8);
-            const double y = t9*(-sq0*t10 + t0*t11 + t11*t3);
-            const double z = (1.0/8.0)*inv0*(-4*sq0*t12 + t0*t13 + t1*t13);
+            const double x = t9*(g0 - sq0*t7);
+            const double y = t9*(g1 - sq0*t10);
+            const double z = (1.0/8.0)*inv0*(g2 - 4*sq0*t12);
             const double t14 = rho2[i0 + j]*z;
             const double t15 = rho3[i0 + j]*y;
             const double den1 = rho1[i0 + j]*t14 + rho1[i0 + j]*t15 - rho1[i0 + j]*t7 + t7*x;
@@ -1032,31 +1053,31 @@ int orthoglide_projection_joints_batch(size_t n, const double *ORTHOGLIDE_RESTRI
             const double b10 = rho1[i0 + j]*z + rho3[i0 + j]*x - t10;
             const double b11 = rho1[i0 + j]*y + rho2[i0 + j]*x - t12;
             singular += ((den1 != 0.0)) ? 0.0 : 1.0;
-            pass[15][j] = inv1;
-            pass[16][j] = b2;
-            pass[17][j] = z;
-            pass[18][j] = b5;
-            pass[19][j] = y;
-            pass[20][j] = b8;
-            pass[21][j] = b9;
-            pass[22][j] = x;
-            pass[23][j] = b10;
-            pass[24][j] = b11;
+            pass[9][j] = inv1;
+            pass[10][j] = b2;
+            pass[11][j] = z;
+            pass[12][j] = b5;
+            pass[13][j] = y;
+            pass[14][j] = b8;
+            pass[15][j] = b9;
+            pass[16][j] = x;
+            pass[17][j] = b10;
+            pass[18][j] = b11;
         }
         for (j = 0; j < m; ++j) {
-            const double inv1 = pass[15][j];
-            const double b2 = pass[16][j];
-            const double z = pass[17][j];
-            const double b5 = pass[18][j];
-            const double y = pass[19][j];
-            const double b8 = pass[20][j];
-            const double b9 = pass[21][j];
-            const double t1 = pass[2][j];
-            const double t3 = pass[3][j];
-            const double x = pass[22][j];
-            const double b10 = pass[23][j];
-            const double t0 = pass[6][j];
-            const double b11 = pass[24][j];
+            const double inv1 = pass[9][j];
+            const double b2 = pass[10][j];
+            const double z = pass[11][j];
+            const double b5 = pass[12][j];
+            const double y = pass[13][j];
+            const double b8 = pass[14][j];
+            const double b9 = pass[15][j];
+            const double x = pass[16][j];
+            const double b10 = pass[17][j];
+            const double b11 = pass[18][j];
+            const double t1 = (rho2[i0 + j]*rho2[i0 + j]);
+            const double t3 = (rho3[i0 + j]*rho3[i0 + j]);
+            const double t0 = (rho1[i0 + j]*rho1[i0 + j]);
             const double t16 = (inv1*inv1);
             const double t17 = (b2*b2)*t16;
             const double t18 = t17*(z*z);

@@ -343,9 +343,10 @@ def table(res: dict) -> str:
     t0, lam = best["c0"], best["lambdify"]
     lines += ["", f"Reading (best round, the least disturbed by other work): the "
               f"division/square-root bound of `projection` is {b0:.1f} ns ({best['divs0']:.2f} ns "
-              f"per division, {best['sqrts0']:.2f} ns per square root). No code does with fewer: "
-              "the three leg roots and the three Eq. 15 roots are of independent radicands, and "
-              f"one division is needed. It is {lam / b0:.0f}x lambdify ({lam:.0f} ns here, not "
+              f"per division, {best['sqrts0']:.2f} ns per square root). Code with fewer would "
+              "need an identity between the six radicands (three leg roots, three Eq. 15 "
+              "roots): each root at most doubles the degree of the field the values lie in, and "
+              "one division is needed. It is {lam / b0:.0f}x lambdify ({lam:.0f} ns here, not "
               "the 800-920 ns of the planning notes), so the 50x target is "
               f"{'within' if lam / b0 >= 50 else 'out of'} reach of any correctly rounded code on "
               f"this machine. The generated loop reaches {100 * b0 / t0:.0f}% of the bound at "

@@ -76,9 +76,11 @@ def _signature(prog: Program, prefix: str, batch: bool) -> str:
     return "\n".join(lines)
 
 
-def _flags(prog: Program) -> list[str]:
+def _flag_counters(prog: Program) -> list[str]:
+    """The declaration of the failed-check counters, if the program has checks."""
     outside, singular = check_groups(prog)
-    return (["outside"] if outside else []) + (["singular"] if singular else [])
+    flags = (["outside"] if outside else []) + (["singular"] if singular else [])
+    return ["    double " + ", ".join(f"{f} = 0.0" for f in flags) + ";"] if flags else []
 
 
 def _return(prog: Program) -> str:
@@ -105,9 +107,7 @@ def _checks(checks, pr: CPrinter, indent: str) -> list[str]:
 
 def _scalar_function(prog: Program, prefix: str) -> str:
     pr = CPrinter()
-    lines = [_signature(prog, prefix, False), "{"]
-    if _flags(prog):
-        lines.append("    double " + ", ".join(f"{f} = 0.0" for f in _flags(prog)) + ";")
+    lines = [_signature(prog, prefix, False), "{", *_flag_counters(prog)]
     for step in prog.steps:
         lines.append(f"    const double {step.symbol.name} = {pr.doprint(step.expr)};")
     for o, e in zip(prog.spec.outputs, prog.outputs, strict=True):
@@ -151,10 +151,7 @@ def _batch_function(prog: Program, prefix: str) -> str:
     split = phases(prog)
     deferred = bool(prog.checks) and checks_show_in_outputs(prog)
     lines = [_signature(prog, prefix, True), "{"]
-    if deferred:
-        lines.append("    int status = ORTHOGLIDE_OK;")
-    elif _flags(prog):
-        lines.append("    double " + ", ".join(f"{f} = 0.0" for f in _flags(prog)) + ";")
+    lines += ["    int status = ORTHOGLIDE_OK;"] if deferred else _flag_counters(prog)
     lines.append("    size_t i0, j;")
     passed = [s for ph in split for s in ph.stores]
     slots = {s: f"pass[{k}][j]" for k, s in enumerate(passed)}

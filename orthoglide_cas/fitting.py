@@ -83,6 +83,11 @@ def _sign(rhod):
     return np.where(np.abs(rhod) <= FRICTION_DEADBAND, 0.0, np.sign(rhod))
 
 
+#: RMS of ρ̇ (mm/s) or ρ̈ (mm/s²) over the data at or below which a joint is taken as at rest:
+#: the coefficient of that rate cannot be fitted from it.
+AT_REST = 1e-9
+
+
 #: Regressors: name → (description, function of (rhod, rhodd)).
 TERMS = {
     "1": ("constant offset", lambda v, a: np.ones_like(v)),
@@ -638,6 +643,34 @@ def _design(meas_rhod, meas_rhodd, terms) -> np.ndarray:
     return np.stack([TERMS[t][1](meas_rhod, meas_rhodd) for t in terms], axis=-1)
 
 
+def _check_excitation(A: np.ndarray, terms, per_joint: bool) -> None:
+    """Raise if a rate regressor is (numerically) zero where its coefficient is fitted.
+
+    Column scaling makes the rank test blind to a column of rounding noise (a joint that never
+    moves has ρ̇ of order 1e-15 mm/s), so each rate column is compared with :data:`AT_REST`
+    and, in a per-joint fit, with the same column of the joint that moves most.
+    """
+    rms = np.sqrt(np.mean(A**2, axis=1))  # (3, p)
+    for t, term in enumerate(terms):
+        if term not in ("rhod", "rhodd"):
+            continue
+        unit = TERMS[term][0].split(", ")[1]
+        if not per_joint:
+            total = float(np.sqrt(np.mean(rms[:, t] ** 2)))
+            if total <= AT_REST:
+                raise InputError(f"no joint moves on these data (RMS of {term} {total:.1e} "
+                                 f"{unit}): the model's {term} term cannot be fitted; choose "
+                                 "a model without it")
+            continue
+        ref = float(rms[:, t].max())
+        for i in range(3):
+            if rms[i, t] <= max(AT_REST, math.sqrt(np.finfo(float).eps) * ref):
+                raise InputError(f"joint {i + 1} does not move on these data (RMS of {term} "
+                                 f"{rms[i, t]:.1e} {unit}, against {ref:.1e} on the joint that "
+                                 f"moves most): a per-joint fit cannot determine its {term} "
+                                 "term; fit the joints together or choose a simpler model")
+
+
 def _lstsq(A: np.ndarray, y: np.ndarray):
     """Least squares by one SVD, with column scaling; returns (coef, (A^T A)^-1)."""
     norms = np.linalg.norm(A, axis=0)
@@ -716,6 +749,7 @@ def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = 
     A = _design(meas.rhod, meas.rhodd, terms)  # (3, n, p)
     y = meas.drho  # (3, n), mm
     n = meas.n
+    _check_excitation(A, terms, per_joint)
     fitted = np.empty_like(y)
     joints = []
     if per_joint:

@@ -371,3 +371,35 @@ def test_fit_is_equivariant(c, shift):
     assert np.allclose(f.k, expected, rtol=1e-7, atol=1e-9 * (1 + abs(shift)))
     assert np.allclose(f.se, c * base.se, rtol=1e-6)
     assert f.r2 == pytest.approx(base.r2, abs=1e-9)
+
+
+def test_a_joint_at_rest_stops_a_per_joint_fit(tmp_path, capsys):
+    """On T3 alone, ρ3 = sqrt(l² - x² - y²) never moves (ρ̇3 ~ 1e-15 mm/s of rounding): its
+    k2, k3 cannot be fitted per joint, and the fit says so instead of returning noise; the
+    shared fit and per-joint fits on data where every joint moves still work."""
+    t3 = simulate_measurements(["T3"], samples=401, noise_um=1.0, seed=1)
+    with pytest.raises(InputError, match=r"joint 3 does not move on these data \(RMS of rhod"):
+        fit_error_model(t3, per_joint=True)
+    shared = fit_error_model(t3)
+    assert np.all(np.abs(shared.k - np.array([4e-5, 5e-7, 2.4e-7])) < 5 * shared.se)
+    assert fit_error_model(t3, model="constant", per_joint=True).k.shape == (3, 1)
+    both = simulate_measurements(["T3", "T5"], samples=401, noise_um=1.0, seed=1)
+    assert np.all(np.isfinite(fit_error_model(both, per_joint=True).se))
+    assert all(not r["per_joint"] or r["model"] == "constant"
+               for r in compare_models(t3, models=["paper", "constant"]))
+    path = tmp_path / "t3.csv"
+    write_measurements(t3, path)
+    assert main(["fit", str(path), "--per-joint"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "joint 3 does not move" in err and "Traceback" not in err
+
+
+def test_data_where_nothing_moves_stop_a_rate_fit():
+    """All rates zero (a machine at rest): the shared fit of a rate term stops with a message;
+    the constant model still fits the offset."""
+    m = simulate_measurements(["T3"], samples=101, noise_um=1.0, seed=2)
+    still = Measurements(**{**m.__dict__, "rhod": np.zeros_like(m.rhod),
+                            "rhodd": np.zeros_like(m.rhodd)})
+    with pytest.raises(InputError, match="no joint moves on these data"):
+        fit_error_model(still)
+    assert fit_error_model(still, model="constant").k.shape == (1,)

@@ -340,7 +340,7 @@ def checks_show_in_outputs(prog: Program) -> bool:
     for sym in reciprocals:
         if (deps(sym) - {sym}) & reciprocals:
             return False
-    used = set().union(set(), *(deps(d) for e in prog.outputs for d in _free(e)))
+    used = set().union(*(deps(d) for e in prog.outputs for d in _free(e)))
     return all(sym in used for sym, _ in prog.checks)
 
 

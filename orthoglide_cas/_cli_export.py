@@ -8,7 +8,9 @@ _EPILOG = (
     "Functions: ikp, dkp, dx_drho, joint_velocities, joint_accelerations, joint_errors, "
     "projection (Eq. 15 from X, Xd, Xdd), projection_joints (Eq. 15 from rho, rhod, rhodd).  "
     "Every generated function returns a status: "
-    "0 ok, 1 outside the workspace (NaN outputs), 2 singular (zero denominator)."
+    "0 ok, 1 outside the workspace (NaN outputs), 2 singular (zero denominator, or a leg "
+    "term or det V below 1e-9 l^n), 4 invalid input (NaN/inf, l outside [1e-30, 1e30]), "
+    "8 overflow."
 )
 
 

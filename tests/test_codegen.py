@@ -529,6 +529,320 @@ def test_c_inside_certified_enclosures(clib_fixed):
 
 
 # ------------------------------------------------------------------------------------------
+# Status codes: 0 exactly when every output is finite, and each code says why it is not
+
+
+NAN, INF = float("nan"), float("inf")
+#: The reported cases: a non-finite parameter or input gave status 0 with non-finite outputs.
+INVALID_CASES = {
+    "ikp l = inf": ("ikp", (INF, 0.0, 0.0, 0.0)),
+    "joint_errors k1 = NaN": ("joint_errors", (NAN, 5e-7, 2.4e-7, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0)),
+    "joint_velocities xd = NaN": ("joint_velocities", (310.0, 0.0, 0.0, 0.0, NAN, 0.0, 0.0)),
+    "ikp l = 0": ("ikp", (0.0, 0.0, 0.0, 0.0)),
+    "ikp l = -310": ("ikp", (-310.0, 0.0, 0.0, 0.0)),
+    "joint_velocities l = 1e150": ("joint_velocities", (1e150, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0)),
+    "projection x = -inf": ("projection", (310.0, *K_FLOAT, -INF, 0.0, 0.0, 1.0, 1.0, 1.0, 0.0,
+                                           0.0, 0.0)),
+}
+#: Finite inputs whose outputs exceed the double range: rates of 1e200 mm/s.
+OVERFLOW_CASE = ("projection", (310.0, *K_FLOAT, 0.0, 0.0, 0.0, 1e200, 0.0, 0.0, 0.0, 0.0, 0.0))
+#: Found by scanning the doubles within 30 ulps of :func:`near_singular_point` per coordinate:
+#: there the old code's projection computed det A = 0 exactly and returned 3 (OUTSIDE_WORKSPACE
+#: | SINGULAR, the NaN of 1/0 failing the Eq. 15 radicand test) with NaN outputs, while its
+#: dx_drho computed det A = 4e-8 (relative 1e-16, all rounding) and returned 0 with
+#: j11 = -3.26e15.  The reported case.
+ISSUE_POINT = (126.5569700437974, 126.55697004379776, 126.55697004379745)
+RATES = (100.0, 0.0, 0.0, 0.0, 0.0, 1000.0)
+
+
+def near_singular_point() -> float:
+    """``s`` such that X = (s, s, s) is on the parallel singularity det A = 0 of the working
+    mode +++, inside the workspace: det A (the library's, in floating point) bisected along the
+    diagonal from the isotropic pose (s = 0, det A = -8 l^3) to s = 200 (det A > 0), down to
+    adjacent doubles.  The exact root is s = l / sqrt(6): on the diagonal det V =
+    (2 s - q)(q + s)^2 with q = sqrt(l^2 - 2 s^2)."""
+    def det(s):
+        X = np.full((3, 1), s)
+        return float(kin.det_a(X, kin.ikp(X))[0])
+
+    lo, hi = 0.0, 200.0
+    assert det(lo) < 0.0 < det(hi)
+    while True:
+        mid = 0.5 * (lo + hi)
+        if mid in (lo, hi):
+            return lo
+        lo, hi = (mid, hi) if det(mid) < 0.0 else (lo, mid)
+
+
+def relative_det(X, l: float = 310.0) -> float:
+    """|det V| / l^3 at X (the legs have length l), in exact arithmetic (mpmath, 50 digits)."""
+    import mpmath
+
+    with mpmath.workdps(50):
+        x, y, z = (mpmath.mpf(float(v)) for v in X)
+        q = [mpmath.sqrt(l * l - (y * y + z * z)), mpmath.sqrt(l * l - (x * x + z * z)),
+             mpmath.sqrt(l * l - (x * x + y * y))]
+        det = (-q[0] * q[1] * q[2] + y * z * q[0] + x * z * q[1] + x * y * q[2] + 2 * x * y * z)
+        return float(abs(det) / mpmath.mpf(l) ** 3)
+
+
+def diagonal_point(rel: float) -> tuple[float, float, float]:
+    """(s, s, s) beyond the singularity with |det V| / l^3 close to ``rel``."""
+    s0 = near_singular_point()
+    slope = relative_det([s0 + 1e-3] * 3) / 1e-3  # det V is linear in s near its root
+    s = s0 + rel / slope
+    return (s, s, s)
+
+
+@pytest.fixture(scope="module")
+def singular_points():
+    """Interior points of det A = 0 (the bisected one, the reported one), far from the
+    workspace boundary: every leg radicand is above l^2 / 3."""
+    s = near_singular_point()
+    assert abs(s - 310.0 / np.sqrt(6.0)) < 1e-12
+    pts = [(s, s, s), ISSUE_POINT]
+    for X in pts:
+        assert relative_det(X) < 1e-15 < cg.NEAR_SINGULAR
+        assert min(310.0**2 - (sum(v * v for v in X) - v * v) for v in X) > 310.0**2 / 3
+    return pts
+
+
+def all_finite(values) -> bool:
+    return bool(np.all(np.isfinite(np.asarray(values, dtype=float))))
+
+
+@needs_cc
+@pytest.mark.parametrize("case", sorted(INVALID_CASES))
+def test_c_invalid_input_is_flagged(clib, case):
+    """The reported cases: status INVALID_INPUT (alone), scalar and batch, not 0."""
+    name, args = INVALID_CASES[case]
+    fn = getattr(clib, name)
+    assert fn.scalar(*args)[-1] == cg.STATUS_INVALID_INPUT
+    npar = len(fn.params)
+    batch = [*args[:npar], *([v, 0.0] for v in args[npar:])]  # with a regular second sample
+    assert fn(*batch)[-1] & cg.STATUS_INVALID_INPUT
+
+
+@pytest.mark.parametrize("case", sorted(INVALID_CASES))
+def test_python_invalid_input_is_flagged(tmp_path, case):
+    module = load_python(tmp_path, "args")
+    name, args = INVALID_CASES[case]
+    assert getattr(module, name)(*args)[-1] == module.INVALID_INPUT == cg.STATUS_INVALID_INPUT
+
+
+@needs_cc
+def test_c_overflow_is_flagged(clib):
+    """Rates of 1e200 mm/s: finite inputs, every check passes, the outputs are infinite."""
+    name, args = OVERFLOW_CASE
+    *out, status = getattr(clib, name).scalar(*args)
+    assert status == cg.STATUS_OVERFLOW and not all_finite(out)
+    assert getattr(clib, name)(*args)[-1] == cg.STATUS_OVERFLOW
+
+
+def test_python_overflow_is_flagged(tmp_path):
+    module = load_python(tmp_path, "args")
+    name, args = OVERFLOW_CASE
+    assert getattr(module, name)(*args)[-1] == module.OVERFLOW == cg.STATUS_OVERFLOW
+
+
+@needs_cc
+def test_c_near_singular_point(clib, singular_points):
+    """At interior points of det A = 0, projection and dx_drho (which share det A) both say
+    SINGULAR -- never OUTSIDE_WORKSPACE -- scalar and batch, with non-finite outputs; just past
+    the threshold (|det V| >= 1e-9 l^3) both are 0 with finite outputs."""
+    for X in singular_points:
+        *jac, sj = clib.dx_drho.scalar(310.0, *X)
+        *dx, sp_ = clib.projection.scalar(310.0, *K_FLOAT, *X, *RATES)
+        assert sj == sp_ == cg.STATUS_SINGULAR, (X, sj, sp_)
+        assert not np.isfinite(jac).any() and not np.isfinite(dx).any()
+        assert clib.dx_drho(310.0, *X)[-1] == clib.projection(310.0, *K_FLOAT, *X, *RATES)[-1]
+    for rel, code in ((1e-10, cg.STATUS_SINGULAR), (1e-8, cg.STATUS_OK), (1e-6, cg.STATUS_OK)):
+        X = diagonal_point(rel)
+        assert 0.5 * rel < relative_det(X) < 2 * rel
+        *jac, sj = clib.dx_drho.scalar(310.0, *X)
+        *dx, sp_ = clib.projection.scalar(310.0, *K_FLOAT, *X, *RATES)
+        assert sj == sp_ == code, (rel, sj, sp_)
+        assert all_finite(jac + dx) == (code == cg.STATUS_OK)
+
+
+@needs_cc
+def test_c_is_accurate_over_the_accepted_leg_lengths(clib):
+    """Scaling l and the inputs by 10**k, |k| <= 30 (:data:`codegen.L_RANGE`), scales the
+    outputs (dX/drho not at all): every function stays accurate with status 0; beyond, the
+    products of the batch inversion leave the double range and l is refused."""
+    X, Xd, Xdd = (v / 310.0 for v in workspace_points(20, seed=3))
+    ref = {n: reference(n, X, Xd, Xdd, l=1.0, k=(0.0, 1e-3, 0.0)) for n in
+           ("ikp", "dx_drho", "joint_velocities", "joint_accelerations", "projection")}
+    for k in (-30, -12, 12, 30):
+        l = 10.0**k
+        for name, (ins, out) in ref.items():
+            spec = cg.function_spec(name)
+            *got, status = getattr(clib, name)(*param_values(spec, l, (0.0, 1e-3, 0.0)),
+                                               *(l * ins))
+            assert status == 0, (name, k)
+            assert normwise_error(got, out * (1.0 if name == "dx_drho" else l)) <= 1e-13
+    for l in (0.1 * cg.L_RANGE[0], 10.0 * cg.L_RANGE[1]):
+        assert clib.ikp(l, 0.0, 0.0, 0.0)[-1] == cg.STATUS_INVALID_INPUT
+
+
+@needs_cc
+def test_c_dkp_near_two_zero_joints_is_regular(clib_fixed):
+    """The DKP's denominator M (zero when two joints are) is a formula's, not a singularity:
+    no relative threshold, and the DKP is accurate beside it."""
+    for rho in ((1e-3, 1e-3, 310.0), (1e-6, 1e-6, 300.0), (1e-9, 2e-9, 290.0)):
+        *X, status = clib_fixed.dkp.scalar(*rho)
+        assert status == cg.STATUS_OK
+        back = clib_fixed.ikp.scalar(*X)
+        assert back[-1] == 0 and np.allclose(back[:3], rho, rtol=0, atol=1e-10)
+
+
+def test_python_near_singular_point(tmp_path, singular_points):
+    module = load_python(tmp_path, "args")
+    for X in singular_points:
+        *jac, sj = module.dx_drho(310.0, *X)
+        *dx, sp_ = module.projection(310.0, *K_FLOAT, *X, *RATES)
+        assert int(sj) == int(sp_) == module.SINGULAR
+        assert not np.isfinite(jac).any() and not np.isfinite(dx).any()
+    X = diagonal_point(1e-6)
+    assert module.dx_drho(310.0, *X)[-1] == module.projection(310.0, *K_FLOAT, *X, *RATES)[-1] == 0
+
+
+def run_octave(tmp_path, lines: list[str]) -> list[str]:
+    cg.write("octave", tmp_path, params="args")
+    (tmp_path / "s.m").write_text("\n".join([f"addpath('{tmp_path}');", *lines]) + "\n")
+    proc = subprocess.run([OCTAVE, "--no-gui", "--quiet", "--no-window-system",
+                           str(tmp_path / "s.m")], capture_output=True, text=True, timeout=120,
+                          check=False)
+    assert proc.returncode == 0, proc.stderr
+    return proc.stdout.split()
+
+
+def _octave_number(v: float) -> str:
+    if np.isnan(v):
+        return "NaN"
+    return {INF: "Inf", -INF: "-Inf"}.get(v, repr(float(v)))
+
+
+def _octave_args(args) -> str:
+    return ", ".join(map(_octave_number, args))
+
+
+@needs_octave
+def test_octave_status_codes(tmp_path, singular_points):
+    """The reported cases, the overflow and the near-singular points in Octave."""
+    cases = [INVALID_CASES[c] for c in sorted(INVALID_CASES)] + [OVERFLOW_CASE]
+    cases += [("dx_drho", (310.0, *X)) for X in singular_points]
+    cases += [("projection", (310.0, *K_FLOAT, *X, *RATES)) for X in singular_points]
+    X = diagonal_point(1e-6)
+    cases += [("dx_drho", (310.0, *X)), ("projection", (310.0, *K_FLOAT, *X, *RATES))]
+    lines = []
+    for name, args in cases:
+        outs = ", ".join(f"o{j}" for j in range(len(cg.function_spec(name).outputs)))
+        lines.append(f"[{outs}, s] = orthoglide_{name}({_octave_args(args)});")
+        lines.append("printf('%d\\n', s);")
+    got = [int(v) for v in run_octave(tmp_path, lines)]
+    want = ([cg.STATUS_INVALID_INPUT] * len(INVALID_CASES) + [cg.STATUS_OVERFLOW]
+            + [cg.STATUS_SINGULAR] * (2 * len(singular_points)) + [0, 0])
+    assert got == want
+
+
+#: Adversarial values: NaN, infinities, huge and tiny magnitudes, zero, the leg length, and
+#: ordinary values of the robot's range.
+ADVERSARIAL = st.one_of(
+    st.sampled_from([NAN, INF, -INF, 0.0, -0.0, 310.0, -310.0, 1e300, -1e300, 1e154, 1e-300,
+                     5e-324, 1.7976931348623157e308]),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.floats(-400.0, 400.0),
+)
+PARAMETER = st.one_of(st.sampled_from([310.0, 400.0, 1e-30, 1e30, 1e31, 1e-31]), ADVERSARIAL)
+
+
+def check_code(spec, params, inputs, outputs, status) -> None:
+    """The contract of a status, for one sample: 0 only with finite outputs; INVALID_INPUT
+    (alone) exactly when an input or a parameter is not finite or l is outside L_RANGE."""
+    values = {**dict(zip(spec.param_names, params, strict=True)),
+              **dict(zip(spec.input_names, inputs, strict=True))}
+    lo, hi = cg.L_RANGE
+    valid = all(np.isfinite(v) for v in values.values()) and lo <= values.get("l", 1.0) <= hi
+    if not valid:
+        assert status == cg.STATUS_INVALID_INPUT
+    else:
+        assert status != cg.STATUS_INVALID_INPUT
+        assert status in (0, 1, 2, 3, cg.STATUS_OVERFLOW)
+    if status == cg.STATUS_OK:
+        assert all_finite(outputs)
+
+
+@needs_cc
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(cg.FUNCTION_NAMES), st.data())
+def test_c_status_property(clib, name, data):
+    """Any inputs, NaN, inf and huge values included: status 0 with all-finite outputs, or a
+    non-zero code (INVALID_INPUT exactly when an input or parameter is not finite or l is
+    outside L_RANGE);
+    the batch function returns the same code and the same bits."""
+    fn = getattr(clib, name)
+    spec = cg.function_spec(name)
+    params = [data.draw(PARAMETER) for _ in spec.params]
+    inputs = [data.draw(ADVERSARIAL) for _ in spec.inputs]
+    *outs, status = fn.scalar(*params, *inputs)
+    check_code(spec, params, inputs, outs, status)
+    *batch, code = fn(*params, *([v] for v in inputs))
+    assert code == status
+    assert np.array_equal(np.array(batch)[:, 0], np.array(outs), equal_nan=True)
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.sampled_from(cg.FUNCTION_NAMES), st.data())
+def test_python_status_property(python_args, name, data):
+    """The same contract for the generated Python, per sample of a batch of 5."""
+    spec = cg.function_spec(name)
+    params = [data.draw(PARAMETER) for _ in spec.params]
+    inputs = np.array([[data.draw(ADVERSARIAL) for _ in range(5)] for _ in spec.inputs])
+    *outs, status = getattr(python_args, name)(*params, *inputs)
+    for j in range(5):
+        check_code(spec, params, inputs[:, j], [o[j] for o in outs], int(status[j]))
+
+
+@pytest.fixture(scope="module")
+def python_args(tmp_path_factory):
+    return load_python(tmp_path_factory.mktemp("py"), "args")
+
+
+@needs_octave
+def test_octave_status_property(tmp_path):
+    """The same contract in Octave on seeded adversarial samples of every function."""
+    rng = np.random.default_rng(11)
+    pool = np.array([NAN, INF, -INF, 0.0, 310.0, -310.0, 1e300, -1e300, 1e154, 1e-300])
+    lines, shapes = [], {}
+    for name in cg.FUNCTION_NAMES:
+        spec = cg.function_spec(name)
+        ins = rng.uniform(-400.0, 400.0, (len(spec.inputs), 60))
+        mask = rng.random(ins.shape) < 0.15
+        ins[mask] = rng.choice(pool, int(mask.sum()))
+        params = [310.0 if p == "l" else K_FLOAT[int(p[1]) - 1] for p in spec.param_names]
+        outs = ", ".join(f"o{j}" for j in range(len(spec.outputs)))
+        rows = "; ".join(_octave_args(row) for row in ins)
+        lines += [f"A = [{rows}];",
+                  f"[{outs}, s] = orthoglide_{name}({_octave_args(params)}"
+                  f"{', ' if params else ''}"
+                  f"{', '.join(f'A({j + 1},:)' for j in range(ins.shape[0]))});",
+                  f"M = [{outs.replace(',', ';')}; double(s)];",
+                  "printf([repmat('%.17g ', 1, columns(M)) '\\n'], M');"]
+        shapes[name] = (spec, params, ins)
+    words = run_octave(tmp_path, lines)
+    at = 0
+    for spec, params, ins in shapes.values():
+        n_rows = len(spec.outputs) + 1
+        got = np.array([float(v) for v in words[at:at + n_rows * ins.shape[1]]])
+        got = got.reshape(n_rows, ins.shape[1])
+        at += got.size
+        for j in range(ins.shape[1]):
+            check_code(spec, params, ins[:, j], got[:-1, j], int(got[-1, j]))
+    assert at == len(words)
+
+
+# ------------------------------------------------------------------------------------------
 # API and CLI
 
 

@@ -48,12 +48,22 @@ def inputs_at(prog, rng):
     return values
 
 
+def _zero_if_below(d, tol):
+    return 0 * d if abs(d) < tol else d
+
+
 def evaluate(prog, values, steps=None, number=float):
-    """Run a program's steps in order on ``values`` (sympy evaluation of each right side)."""
+    """Run a program's steps in order on ``values`` (sympy evaluation of each right side),
+    after its constants (the near-singular thresholds)."""
     env = {k: number(v) for k, v in values.items()}
+    for sym, e in prog.constants:
+        env[sym] = number(sp.lambdify(sorted(e.free_symbols, key=str), e, "math")(
+            *(env[s] for s in sorted(e.free_symbols, key=str))))
     for step in steps if steps is not None else prog.steps:
         f = sp.lambdify(sorted(step.expr.free_symbols, key=lambda s: s.name), step.expr,
-                        modules="mpmath" if number is not float else "math")
+                        modules=[{"ZeroIfBelow": _zero_if_below,
+                                  "ZeroIfBelowRoot": _zero_if_below},
+                                 "mpmath" if number is not float else "math"])
         env[step.symbol] = f(*(env[s] for s in sorted(step.expr.free_symbols,
                                                       key=lambda s: s.name)))
     return env
@@ -244,3 +254,36 @@ def test_other_block_sizes_give_the_same_bits(lib):
     *a, sa = lib.projection(*ins)
     *b, sb = small.projection(*ins)
     assert sa == sb != 0 and same(a, b)
+
+
+@pytest.fixture(scope="module")
+def lib_all():
+    if not HAVE_CC:
+        pytest.skip("no C compiler (cc) on this machine")
+    return cg.compile_c(params="fixed")
+
+
+#: Values no robot sees: NaN, infinities, huge and denormal magnitudes.
+POOL = np.array([np.nan, np.inf, -np.inf, 1e300, -1e300, 1e154, 5e-324, 0.0])
+
+
+@needs_cc
+@settings(max_examples=60, deadline=None)
+@given(st.sampled_from(NAMES), st.integers(1, 2 * BLOCK + 3), st.integers(0, 2**32 - 1),
+       st.floats(0.0, 0.2))
+def test_batch_codes_and_bits_with_adversarial_samples(lib_all, name, n, seed, fraction):
+    """Batches of regular samples with a fraction replaced by NaN, infinities and huge values,
+    and one sample at the parallel singularity X = (l/sqrt(6)) (1, 1, 1): the batch returns
+    the OR of the scalar codes and writes the scalar outputs bit for bit, for the deferred
+    checks (the loops test only the outputs) and the in-loop ones (projection_joints)."""
+    fn = getattr(lib_all, name)
+    prog = cg.program(name, "fixed")
+    rng = np.random.default_rng(seed)
+    ins = np.array([[inputs_at(prog, rng)[s] for s in prog.spec.inputs] for _ in range(n)]).T
+    bad = rng.random(ins.shape) < fraction
+    ins[bad] = rng.choice(POOL, int(bad.sum()))
+    if name in ("dx_drho", "projection", "joint_velocities", "joint_accelerations"):
+        ins[:3, rng.integers(n)] = 310.0 / np.sqrt(6.0)
+    status = check_against_scalar(fn, ins)
+    if not np.isfinite(ins).all():
+        assert status & cg.STATUS_INVALID_INPUT

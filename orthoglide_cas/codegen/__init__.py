@@ -8,6 +8,12 @@ planning script needs -- and from (ρ, ρ̇, ρ̈), what a controller measures. 
 can report points outside the workspace and singular points), common subexpressions are
 eliminated with :func:`sympy.cse`, integer powers are printed as products.
 
+Every function returns a status code (:data:`STATUS_NAMES`): 0 when the inputs are valid,
+every check passed and every output is finite; otherwise flags that say why --
+OUTSIDE_WORKSPACE (a negative radicand), SINGULAR (a denominator below the relative threshold
+:data:`NEAR_SINGULAR`), or alone INVALID_INPUT (a NaN or infinite input or parameter, l outside
+:data:`L_RANGE`) or OVERFLOW (a value beyond the range of doubles).
+
 Examples
 --------
 >>> files = generate("c", ["ikp"], params="fixed")
@@ -34,8 +40,13 @@ from ._build import DEFAULT_CFLAGS, STRICT_CFLAGS, CFunction, CLibrary, Compiler
 from ._c import generate_c
 from ._functions import (
     FUNCTION_NAMES,
+    L_RANGE,
+    NEAR_SINGULAR,
+    STATUS_INVALID_INPUT,
+    STATUS_NAMES,
     STATUS_OK,
     STATUS_OUTSIDE_WORKSPACE,
+    STATUS_OVERFLOW,
     STATUS_SINGULAR,
     FunctionSpec,
     Program,
@@ -54,6 +65,12 @@ __all__ = [
     "STATUS_OK",
     "STATUS_OUTSIDE_WORKSPACE",
     "STATUS_SINGULAR",
+    "STATUS_INVALID_INPUT",
+    "STATUS_OVERFLOW",
+    "STATUS_NAMES",
+    "NEAR_SINGULAR",
+    "L_RANGE",
+    "status_names",
     "FunctionSpec",
     "Program",
     "function_spec",
@@ -77,6 +94,25 @@ __all__ = [
 LANGUAGES: tuple[str, ...] = ("c", "python", "octave")
 
 _GENERATORS = {"c": generate_c, "python": generate_python, "octave": generate_octave}
+
+
+def status_names(code: int) -> list[str]:
+    """The names of the flags set in a status code (``["OK"]`` for 0).
+
+    Examples
+    --------
+    >>> status_names(0), status_names(STATUS_OUTSIDE_WORKSPACE | STATUS_SINGULAR)
+    (['OK'], ['OUTSIDE_WORKSPACE', 'SINGULAR'])
+    >>> status_names(16)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: 16 is not a status code of the generated functions
+    """
+    code = int(code)
+    flags = [f for f in STATUS_NAMES if f and code & f]
+    if code < 0 or sum(flags) != code:
+        raise InputError(f"{code} is not a status code of the generated functions")
+    return [STATUS_NAMES[f] for f in flags] or [STATUS_NAMES[STATUS_OK]]
 
 
 def _names(functions) -> list[str]:

@@ -6,11 +6,10 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.precedence import PRECEDENCE
 
-from ._common import banner_lines, check_groups, power, status_text
+from ._common import banner_lines, check_groups, param_checks, power, status_text
 from ._functions import (
-    STATUS_OK,
+    STATUS_NAMES,
     STATUS_OUTSIDE_WORKSPACE,
-    STATUS_SINGULAR,
     Program,
 )
 from ._schedule import batch_reciprocals, checks_show_in_outputs, hoist_by_level, phases
@@ -50,6 +49,14 @@ class CPrinter(C99CodePrinter):
             return power(self.parenthesize(base, PRECEDENCE["Pow"]), int(exp), "*")
         raise ValueError(f"the C printer does not print the power {expr}")
 
+    def _print_ZeroIfBelow(self, expr):
+        d, tol = (self._print(a) for a in expr.args)
+        return f"(fabs({d}) < {tol} ? 0.0 : {d})"
+
+    def _print_ZeroIfBelowRoot(self, expr):
+        d, tol = (self._print(a) for a in expr.args)
+        return f"({d} < {tol} ? 0.0 : {d})"
+
 
 def _signature(prog: Program, prefix: str, batch: bool) -> str:
     spec = prog.spec
@@ -76,50 +83,67 @@ def _signature(prog: Program, prefix: str, batch: bool) -> str:
     return "\n".join(lines)
 
 
-def _flag_counters(prog: Program) -> list[str]:
-    """The declaration of the failed-check counters, if the program has checks."""
-    outside, singular = check_groups(prog)
-    flags = (["outside"] if outside else []) + (["singular"] if singular else [])
-    return ["    double " + ", ".join(f"{f} = 0.0" for f in flags) + ";"] if flags else []
+def _finite(values: list[str]) -> str:
+    return " & ".join(f"(fabs({v}) <= DBL_MAX)" for v in values)
 
 
-def _return(prog: Program) -> str:
-    outside, singular = check_groups(prog)
-    ret = []
-    if outside:
-        ret.append("(outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0)")
-    if singular:
-        ret.append("(singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0)")
-    return f"    return {' | '.join(ret) if ret else 'ORTHOGLIDE_OK'};"
+def _params_valid(prog: Program) -> str:
+    """The C condition that the parameters are valid ('' without parameters)."""
+    conds = []
+    for name, bounds in param_checks(prog.spec):
+        conds += [f"({name} >= {bounds[0]!r})", f"({name} <= {bounds[1]!r})"] if bounds else [
+            f"(fabs({name}) <= DBL_MAX)"]
+    return " & ".join(conds)
 
 
-def _checks(checks, pr: CPrinter, indent: str) -> list[str]:
-    """Branch-free counters in double: the form GCC vectorises (an int |= is not)."""
+def _constants(prog: Program, pr: CPrinter) -> list[str]:
+    return [f"    const double {sym.name} = {pr.doprint(e)};" for sym, e in prog.constants]
+
+
+def _pass_conditions(checks, pr: CPrinter) -> list[str]:
+    """Conditions true where the checks passed (NaN radicands fail: a block is run again)."""
     out = []
-    for flag, test, name in ((STATUS_OUTSIDE_WORKSPACE, ">= 0.0", "outside"),
-                             (STATUS_SINGULAR, "!= 0.0", "singular")):
-        group = [s for s, f in checks if f == flag]
-        if group:
-            cond = " & ".join(f"({pr.doprint(s)} {test})" for s in group)
-            out.append(f"{indent}{name} += ({cond}) ? 0.0 : 1.0;")
+    for sym, flag in checks:
+        if flag == STATUS_OUTSIDE_WORKSPACE:
+            out.append(f"({pr.doprint(sym)} >= 0.0)")
+        else:
+            out.append(f"({pr.doprint(sym)} != 0.0)")
     return out
 
 
 def _scalar_function(prog: Program, prefix: str) -> str:
+    """The scalar function: the steps, the outputs, then the code (INVALID_INPUT alone; else
+    OUTSIDE_WORKSPACE | SINGULAR; else OVERFLOW if an output is not finite)."""
+    spec = prog.spec
     pr = CPrinter()
-    lines = [_signature(prog, prefix, False), "{", *_flag_counters(prog)]
+    lines = [_signature(prog, prefix, False), "{", *_constants(prog, pr),
+             "    int status = ORTHOGLIDE_OK;"]
     for step in prog.steps:
         lines.append(f"    const double {step.symbol.name} = {pr.doprint(step.expr)};")
-    for o, e in zip(prog.spec.outputs, prog.outputs, strict=True):
-        lines.append(f"    *out_{o} = {pr.doprint(e)};")
-    lines += _checks(prog.checks, pr, "    ")
-    lines.append(_return(prog))
-    lines.append("}")
+    for o, e in zip(spec.outputs, prog.outputs, strict=True):
+        lines.append(f"    const double o_{o} = {pr.doprint(e)};")
+        lines.append(f"    *out_{o} = o_{o};")
+    valid = " & ".join(filter(None, [_finite(list(spec.input_names)), _params_valid(prog)]))
+    lines += [f"    if (!({valid})) {{", "        return ORTHOGLIDE_INVALID_INPUT;", "    }"]
+    outside, singular = check_groups(prog)
+    if outside:
+        cond = " | ".join(f"({s.name} < 0.0)" for s in outside)
+        lines.append(f"    if ({cond}) {{")
+        lines.append("        status |= ORTHOGLIDE_OUTSIDE_WORKSPACE;")
+        lines.append("    }")
+    if singular:
+        cond = " | ".join(f"({s.name} == 0.0)" for s in singular)
+        lines.append(f"    if ({cond}) {{")
+        lines.append("        status |= ORTHOGLIDE_SINGULAR;")
+        lines.append("    }")
+    finite = _finite([f"o_{o}" for o in spec.outputs])
+    lines += [f"    if (status == ORTHOGLIDE_OK && !({finite})) {{",
+              "        status = ORTHOGLIDE_OVERFLOW;", "    }", "    return status;", "}"]
     return "\n".join(lines)
 
 
 def _phase_body(ph, prog: Program, pr: CPrinter, ind: str, deferred: bool,
-                slots: dict) -> list[str]:
+                slots: dict, first: bool = False) -> list[str]:
     """The statements of one phase loop for sample ``j`` of the block (``slots``: the C
     lvalue of each value passed between phases)."""
     spec = prog.spec
@@ -130,11 +154,15 @@ def _phase_body(ph, prog: Program, pr: CPrinter, ind: str, deferred: bool,
         o = spec.outputs[i]
         out.append(f"{ind}const double o_{o} = {pr.doprint(prog.outputs[i])};")
         out.append(f"{ind}out_{o}[i0 + j] = o_{o};")
-    if deferred and ph.outputs:
-        finite = " & ".join(f"(fabs(o_{spec.outputs[i]}) <= DBL_MAX)" for i in ph.outputs)
-        out.append(f"{ind}bad += ({finite}) ? 0.0 : 1.0;")
+    conds = []
     if not deferred:
-        out += _checks(ph.checks, pr, ind)
+        if first:
+            conds.append(_finite([pr.doprint(s) for s in spec.inputs]))
+        conds += _pass_conditions(ph.checks, pr)
+    if ph.outputs:
+        conds.append(_finite([f"o_{spec.outputs[i]}" for i in ph.outputs]))
+    if conds:
+        out.append(f"{ind}bad += ({' & '.join(conds)}) ? 0.0 : 1.0;")
     out += [f"{ind}{slots[sym]} = {sym.name};" for sym in ph.stores]
     return out
 
@@ -142,16 +170,22 @@ def _phase_body(ph, prog: Program, pr: CPrinter, ind: str, deferred: bool,
 def _batch_function(prog: Program, prefix: str) -> str:
     """The batch loop: one loop per phase (:func:`._schedule.phases`) over blocks of samples.
 
-    Where failed checks always show in the outputs (:func:`._schedule.checks_show_in_outputs`),
-    the loops carry no checks: a block whose outputs are all finite passed them all, and the
-    samples of any other block are run again through the scalar function, which returns their
-    codes (and writes the same outputs).  Otherwise each loop counts its own failed checks.
+    Each block counts its samples that may have a non-zero code in ``bad``; the samples of a
+    block with ``bad != 0`` (or of any block, if the parameters are invalid) are run again
+    through the scalar function, which returns their codes and writes the same outputs.  Where
+    failed checks and non-finite inputs always show in the outputs
+    (:func:`._schedule.checks_show_in_outputs`), the loops test only the outputs; otherwise
+    they also test the inputs and the checks.
     """
     spec = prog.spec
     split = phases(prog)
-    deferred = bool(prog.checks) and checks_show_in_outputs(prog)
-    lines = [_signature(prog, prefix, True), "{"]
-    lines += ["    int status = ORTHOGLIDE_OK;"] if deferred else _flag_counters(prog)
+    deferred = checks_show_in_outputs(prog)
+    pr0 = CPrinter()
+    lines = [_signature(prog, prefix, True), "{", "    int status = ORTHOGLIDE_OK;"]
+    valid = _params_valid(prog)
+    if valid:
+        lines.append(f"    const int bad_params = !({valid});")
+    lines += _constants(prog, pr0)
     lines.append("    size_t i0, j;")
     passed = [s for ph in split for s in ph.stores]
     slots = {s: f"pass[{k}][j]" for k, s in enumerate(passed)}
@@ -161,24 +195,23 @@ def _batch_function(prog: Program, prefix: str) -> str:
         lines.append(f"    double pass[{len(passed)}][ORTHOGLIDE_BLOCK];")
     lines.append("    for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {")
     lines.append("        const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;")
-    if deferred:
-        lines.append("        double bad = 0.0;")
+    lines.append("        double bad = 0.0;")
     pr = CPrinter(names={s: f"{s.name}[i0 + j]" for s in spec.inputs})
-    for ph in split:
+    for k, ph in enumerate(split):
         lines.append("        for (j = 0; j < m; ++j) {")
-        lines += _phase_body(ph, prog, pr, " " * 12, deferred, slots)
+        lines += _phase_body(ph, prog, pr, " " * 12, deferred, slots, first=k == 0)
         lines.append("        }")
-    if deferred:
-        call = ", ".join([*spec.param_names, *(f"{v}[i0 + j]" for v in spec.input_names),
-                          *(f"out_{o} + i0 + j" for o in spec.outputs)])
-        lines += ["        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */",
-                  "            for (j = 0; j < m; ++j) {",
-                  f"                status |= {prefix}_{spec.name}({call});",
-                  "            }",
-                  "        }"]
-    lines.append("    }")
-    lines.append("    return status;" if deferred else _return(prog))
-    lines.append("}")
+    call = ", ".join([*spec.param_names, *(f"{v}[i0 + j]" for v in spec.input_names),
+                      *(f"out_{o} + i0 + j" for o in spec.outputs)])
+    cond = "bad != 0.0 || bad_params" if valid else "bad != 0.0"
+    lines += [f"        if ({cond}) {{  /* a code may be non-zero: the codes, per sample */",
+              "            for (j = 0; j < m; ++j) {",
+              f"                status |= {prefix}_{spec.name}({call});",
+              "            }",
+              "        }",
+              "    }",
+              "    return status;",
+              "}"]
     return "\n".join(lines)
 
 
@@ -215,9 +248,7 @@ def generate_c(programs: list[Program], prefix: str, version: str,
                "link with -lm."]
     guard = f"{prefix.upper()}_GENERATED_H"
     h = [_comment(banner), f"#ifndef {guard}", f"#define {guard}", "", "#include <stddef.h>", "",
-         f"#define ORTHOGLIDE_OK {STATUS_OK}",
-         f"#define ORTHOGLIDE_OUTSIDE_WORKSPACE {STATUS_OUTSIDE_WORKSPACE}",
-         f"#define ORTHOGLIDE_SINGULAR {STATUS_SINGULAR}", "",
+         *(f"#define ORTHOGLIDE_{name} {flag}" for flag, name in STATUS_NAMES.items()), "",
          "#ifdef __cplusplus", "#define ORTHOGLIDE_RESTRICT __restrict", 'extern "C" {',
          "#else", "#define ORTHOGLIDE_RESTRICT restrict", "#endif", "",
          "/* Samples per block of the batch functions' phase loops (see the source). */",

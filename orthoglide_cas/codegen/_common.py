@@ -6,27 +6,59 @@ import textwrap
 
 import sympy as sp
 
+from ..model import L
 from ._functions import (
+    L_RANGE,
+    NEAR_SINGULAR,
+    STATUS_INVALID_INPUT,
     STATUS_OK,
     STATUS_OUTSIDE_WORKSPACE,
+    STATUS_OVERFLOW,
     STATUS_SINGULAR,
     FunctionSpec,
     Program,
 )
 
 GENERATOR = "orthoglide_cas.codegen"
+_TAU = f"{NEAR_SINGULAR:g}".replace("e-0", "e-")  # 1e-9, not 1e-09
 
 
 def status_text(per_sample: bool) -> str:
-    """The documentation of the status codes, for a banner."""
+    """The documentation of the status codes, for a banner.
+
+    Examples
+    --------
+    >>> status_text(True).split(";")[0]
+    'Status (bit flags): 0 = OK (every output is finite)'
+    """
     tail = ("The status is returned per sample." if per_sample
             else "Batch functions return the OR of the codes of all samples.")
     return (
-        f"Status (bit flags): {STATUS_OK} = ok; {STATUS_OUTSIDE_WORKSPACE} = outside the "
-        "workspace (a square root of a negative number: no real IKP/DKP; the outputs that "
-        f"depend on it are NaN); {STATUS_SINGULAR} = singular (a denominator is exactly zero; "
-        f"the outputs that depend on it are +-inf or NaN).  {tail}"
+        f"Status (bit flags): {STATUS_OK} = OK (every output is finite); "
+        f"{STATUS_OUTSIDE_WORKSPACE} = OUTSIDE_WORKSPACE (a square root of a negative number: "
+        "no real IKP/DKP; the outputs that depend on it are NaN); "
+        f"{STATUS_SINGULAR} = SINGULAR (a denominator is zero, or one that measures a "
+        f"singularity is near zero: |x_i - rho_i| < {_TAU} l, serial; |det V| < {_TAU} l^3, "
+        "parallel (det A = 8 det V); it is taken as zero and the outputs that depend on it are "
+        "+-inf or NaN); "
+        f"{STATUS_INVALID_INPUT} = INVALID_INPUT (an input or a parameter is NaN or infinite, "
+        f"or l is outside [{L_RANGE[0]:g}, {L_RANGE[1]:g}]; returned alone); "
+        f"{STATUS_OVERFLOW} = OVERFLOW (valid inputs and every check passed, but an output is "
+        f"not finite: a value exceeded the range of doubles; returned alone).  {tail}"
     )
+
+
+def param_checks(spec: FunctionSpec) -> list[tuple[str, tuple[float, float] | None]]:
+    """(parameter name, its range or None) for each parameter: ``l`` must lie in
+    :data:`~orthoglide_cas.codegen.L_RANGE`, the others must be finite.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.codegen import function_spec
+    >>> param_checks(function_spec("projection"))
+    [('l', (1e-30, 1e+30)), ('k1', None), ('k2', None), ('k3', None)]
+    """
+    return [(p.name, L_RANGE if p == L else None) for p in spec.params]
 
 
 def power(base: str, n: int, mul: str) -> str:
@@ -70,7 +102,7 @@ def banner_lines(version: str, sympy_version: str, lang: str, specs: list[Functi
 
 
 def check_groups(prog: Program) -> tuple[list[sp.Symbol], list[sp.Symbol]]:
-    """(radicands that must be >= 0, denominators that must be != 0)."""
+    """(radicands that must not be negative, guarded denominators that must not be zero)."""
     outside = [s for s, f in prog.checks if f == STATUS_OUTSIDE_WORKSPACE]
     singular = [s for s, f in prog.checks if f == STATUS_SINGULAR]
     return outside, singular

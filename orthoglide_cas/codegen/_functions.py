@@ -20,6 +20,7 @@ from .. import expressions as ex
 from ..exceptions import InputError
 from ..model import RHO_SYMBOLS, X_SYMBOLS, L
 from ..paper import K as PAPER_K
+from ..trajectory import SINGULAR_TOLERANCE
 
 __all__ = [
     "FUNCTION_NAMES",
@@ -33,16 +34,87 @@ __all__ = [
     "STATUS_OK",
     "STATUS_OUTSIDE_WORKSPACE",
     "STATUS_SINGULAR",
+    "STATUS_INVALID_INPUT",
+    "STATUS_OVERFLOW",
+    "STATUS_NAMES",
+    "NEAR_SINGULAR",
+    "L_RANGE",
+    "ZeroIfBelow",
+    "ZeroIfBelowRoot",
 ]
 
-#: Return codes (bit flags, OR-ed over the checks and, in batch functions, over the samples).
+#: Return codes: bit flags, OR-ed over the checks and, in batch functions, over the samples.
+#: A code of 0 guarantees that every output is finite.
 STATUS_OK = 0
-#: A square root of a negative number (or of NaN) was needed: the point is outside the
-#: workspace (no real inverse or direct kinematics).  The outputs that depend on it are NaN.
+#: A square root of a negative number was needed: the point is outside the workspace (no real
+#: inverse or direct kinematics).  The outputs that depend on it are NaN.
 STATUS_OUTSIDE_WORKSPACE = 1
-#: A denominator was exactly zero (a serial or parallel singularity, or rho1 = 0 / rho2 = 0 in
-#: the DKP formula).  The outputs that depend on it are +-inf or NaN.
+#: A denominator is zero, or one that measures a singularity is near zero: a serial
+#: singularity, ``|x_i - rho_i| < NEAR_SINGULAR * l`` (a leg orthogonal to its axis), or a
+#: parallel one, ``|det V| < NEAR_SINGULAR * l**3`` (det A = 8 det V; the legs coplanar).  The
+#: DKP's denominator (zero when two joints are) is tested for an exact zero only.  A failed
+#: denominator is taken as zero: the outputs that depend on it are +-inf or NaN.
 STATUS_SINGULAR = 2
+#: An input or a parameter is NaN or infinite, or the leg length ``l`` is outside
+#: :data:`L_RANGE` (not positive, or so large or small that l**6 and its reciprocal are not
+#: doubles).  This code is returned alone (the other checks mean nothing then); the outputs
+#: are what IEEE arithmetic makes of the inputs.
+STATUS_INVALID_INPUT = 4
+#: The inputs are valid and every check passed, but an output is +-inf or NaN: a value
+#: exceeded the range of doubles (inputs far beyond the robot's, e.g. rates of 1e160 mm/s).
+#: Returned alone.
+STATUS_OVERFLOW = 8
+#: flag -> the name the generated code gives it (``ORTHOGLIDE_<name>`` in C).
+STATUS_NAMES: dict[int, str] = {STATUS_OK: "OK", STATUS_OUTSIDE_WORKSPACE: "OUTSIDE_WORKSPACE",
+                                STATUS_SINGULAR: "SINGULAR", STATUS_INVALID_INPUT: "INVALID_INPUT",
+                                STATUS_OVERFLOW: "OVERFLOW"}
+
+#: Relative near-singular threshold: a denominator ``d`` that measures a singularity, of degree
+#: ``n`` in the lengths (1 for a leg term ``x_i - rho_i``, 3 for ``det V``), is taken as zero
+#: when ``|d| < NEAR_SINGULAR * l**n``.  It is the library's
+#: :data:`orthoglide_cas.trajectory.SINGULAR_TOLERANCE`: the legs have length ``l``, so
+#: ``|det V| / l**3`` is the relative det(A) and ``|x_i - rho_i| / l`` the serial measure below
+#: which ``joint_motion`` and the accuracy maps refuse a sample; the generated code refuses what
+#: the library refuses.  At the threshold, Eq. 15 amplifies the joint errors about 1e9 times.
+NEAR_SINGULAR = SINGULAR_TOLERANCE
+
+#: The leg lengths the generated code accepts (in any unit): outside, products of up to six
+#: lengths (the batch inversion's) or their reciprocals leave the range of doubles and the
+#: outputs lose all accuracy without becoming infinite (measured: every function is accurate
+#: to 1e-14 for l = 10**k, |k| <= 50, with inputs scaled by l).  Other l give INVALID_INPUT.
+L_RANGE = (1e-30, 1e30)
+
+
+class ZeroIfBelow(sp.Function):
+    """``ZeroIfBelow(d, tol)``: 0 where ``|d| < tol``, else ``d`` (NaN stays NaN).
+
+    The guard a generated denominator passes through before its reciprocal is taken; printed
+    as a comparison and a select by every target.
+
+    Examples
+    --------
+    >>> d, tol = sp.symbols("d tol", real=True)
+    >>> ZeroIfBelow(d, tol).pairs()
+    (d, ((d, tol),))
+    """
+
+    nargs = 2
+
+    def pairs(self):
+        """(the value, ((the denominator tested, its threshold),)): here the same ``d``."""
+        return self.args[0], (tuple(self.args),)
+
+
+class ZeroIfBelowRoot(ZeroIfBelow):
+    """:class:`ZeroIfBelow` of a square root (``d >= 0``, or NaN): printed without ``abs``.
+
+    Examples
+    --------
+    >>> d, tol = sp.symbols("d tol", real=True)
+    >>> isinstance(ZeroIfBelowRoot(d, tol), ZeroIfBelow)
+    True
+    """
+
 
 #: The exported functions, in the order they are generated.
 FUNCTION_NAMES: tuple[str, ...] = (
@@ -81,6 +153,12 @@ class FunctionSpec:
     results: tuple[sp.Expr, ...]
     sources: tuple[str, ...]
     settings: tuple[tuple[str, str], ...] = ()
+    #: The leg length: the symbol ``l`` (``params="args"``) or the exact constant.
+    length: sp.Expr = L
+    #: Names of the stages and outputs whose denominators belong to a formula (the DKP's
+    #: ``M``, zero only when two joints are), not to a singularity: they are tested for an
+    #: exact zero, without the :data:`NEAR_SINGULAR` threshold (the DKP is accurate near them).
+    formula_parts: tuple[str, ...] = ()
 
     @property
     def input_names(self) -> tuple[str, ...]:
@@ -132,6 +210,9 @@ def _normalise(params: str, l, k, mode, assembly):
         length = _exact(l, "l")
         if length <= 0:
             raise InputError(f"the leg length l must be positive, got {l!r}")
+        if not sp.Rational(str(L_RANGE[0])) <= length <= sp.Rational(str(L_RANGE[1])):
+            raise InputError(f"the leg length l must be in [{L_RANGE[0]:g}, {L_RANGE[1]:g}] for "
+                             f"the generated code, got {l!r}")
         if k is None or len(k) != 3:
             raise InputError(f"k must be three numbers, got {k!r}")
         ks = tuple(_exact(v, f"k{i + 1}") for i, v in enumerate(k))
@@ -205,13 +286,14 @@ def _spec(name, params, length, ks, mode, assembly) -> FunctionSpec:
         acc_stage = tuple(zip(_RHODD, acc, strict=True))
     ikp_src = f"expressions.ikp_expressions(mode={ms!r})"
 
-    def pack(summary, inputs, outputs, stages, results, sources, extra=()):
+    def pack(summary, inputs, outputs, stages, results, sources, extra=(), formula=()):
         stages, results = _inline_ikp(stages, results)
         used = set().union(*(sp.sympify(e).free_symbols for _, e in stages),
                            *(sp.sympify(e).free_symbols for e in results))
         par = tuple(s for s in (L, *_K) if s in used) if params == "args" else ()
         return FunctionSpec(name, summary, tuple(inputs), par, tuple(outputs), tuple(stages),
-                            tuple(results), tuple(sources), tuple(settings + list(extra)))
+                            tuple(results), tuple(sources), tuple(settings + list(extra)),
+                            L if length is None else length, tuple(formula))
 
     if name == "ikp":
         return pack("inverse kinematics rho = IKP(X)", X_SYMBOLS, ("rho1", "rho2", "rho3"),
@@ -220,7 +302,7 @@ def _spec(name, params, length, ks, mode, assembly) -> FunctionSpec:
         exprs = ex.dkp_expressions(assembly, length)
         return pack("direct kinematics X = DKP(rho)", RHO_SYMBOLS, ("x", "y", "z"), (), exprs,
                     (f"expressions.dkp_expressions(assembly={assembly})",),
-                    [("assembly", str(assembly))])
+                    [("assembly", str(assembly))], formula=("x", "y", "z"))
     if name == "dx_drho":
         jac = ex.dx_drho(length)
         outs = tuple(f"j{i + 1}{j + 1}" for i in range(3) for j in range(3))
@@ -250,7 +332,7 @@ def _spec(name, params, length, ks, mode, assembly) -> FunctionSpec:
                     ("dx", "dy", "dz"), tuple(zip(X_SYMBOLS, ex.dkp_expressions(assembly, length),
                                                   strict=True)), proj,
                     (dkp_src, "expressions.projection_expressions"),
-                    [("assembly", str(assembly))])
+                    [("assembly", str(assembly))], formula=("x", "y", "z"))
     assert name == "projection"
     return pack("Eq. 15 error projection dX_i = sqrt(sum_j (dx_i/drho_j)^2 e_j^2) from "
                 "(X, Xd, Xdd): rho from the IKP, rhod, rhodd from the rate formulas, e from Eq. 12",
@@ -267,7 +349,8 @@ def _spec(name, params, length, ks, mode, assembly) -> FunctionSpec:
 @dataclass(frozen=True)
 class Step:
     """``symbol = expr``; ``kind`` is one of ``cse``, ``stage``, ``radicand``, ``sqrt``,
-    ``denominator``, ``reciprocal``, ``base`` (a power's base computed once)."""
+    ``denominator``, ``guard`` (a denominator through :class:`ZeroIfBelow`), ``reciprocal``,
+    ``base`` (a power's base computed once)."""
 
     symbol: sp.Symbol
     expr: sp.Expr
@@ -281,32 +364,76 @@ class Program:
     spec: FunctionSpec
     steps: tuple[Step, ...]
     outputs: tuple[sp.Expr, ...]
-    #: (symbol, status flag): radicands that must be >= 0, denominators that must be != 0.
+    #: (symbol, status flag): radicands (``STATUS_OUTSIDE_WORKSPACE`` where negative) and
+    #: guarded denominators (``STATUS_SINGULAR`` where the guard made them zero).
     checks: tuple[tuple[sp.Symbol, int], ...] = field(default=())
+    #: (symbol, expression in the parameters): the near-singular thresholds ``tol<n>`` =
+    #: ``NEAR_SINGULAR * l**n``, computed once per call, before any step.
+    constants: tuple[tuple[sp.Symbol, sp.Expr], ...] = field(default=())
+
+
+#: The symbols that are lengths (degree 1 in :meth:`_Lowerer.degree`).
+_LENGTHS = frozenset(s.name for s in (*X_SYMBOLS, *RHO_SYMBOLS, L))
 
 
 class _Lowerer:
-    def __init__(self):
+    def __init__(self, length: sp.Expr = L):
+        self.length = length
         self.defs: list[Step] = []
         self.radicands: dict[sp.Expr, sp.Symbol] = {}
         self.roots: dict[sp.Symbol, sp.Symbol] = {}
         self.dens: dict[sp.Expr, sp.Symbol] = {}
         self.recips: dict[sp.Symbol, sp.Symbol] = {}
         self.checks: list[tuple[sp.Symbol, int]] = []
+        self.degrees: dict[sp.Symbol, Fraction] = {}
+        self.tolerances: dict[int, sp.Symbol] = {}
+        #: lowering a formula part (:attr:`FunctionSpec.formula_parts`): no threshold
+        self.formula = False
 
     def _new(self, prefix: str, count: int) -> sp.Symbol:
         return sp.Symbol(f"{prefix}{count}", real=True)
+
+    def degree(self, e: sp.Expr) -> Fraction:
+        """Degree of ``e`` in the lengths: x, y, z, rho_i and l count 1, the roots half their
+        radicand's, a reciprocal minus its denominator's; a sum has the largest degree of its
+        terms (so that the constant l**2 of ``params="fixed"`` does not lower it)."""
+        if e.is_Number:
+            return Fraction(0)
+        if e.is_Symbol:
+            return self.degrees.get(e, Fraction(1 if e.name in _LENGTHS else 0))
+        if e.is_Add:
+            return max(self.degree(a) for a in e.args)
+        if e.is_Mul:
+            return sum((self.degree(a) for a in e.args), Fraction(0))
+        if e.is_Pow:
+            return self.degree(e.base) * Fraction(int(e.exp.p), int(e.exp.q))
+        return max((self.degree(a) for a in e.args), default=Fraction(0))
+
+    def tolerance(self, degree: Fraction) -> sp.Symbol:
+        """The threshold symbol ``tol<n>`` of a denominator of degree ``n``."""
+        if degree.denominator != 1 or degree < 0:
+            raise ValueError(f"a denominator of degree {degree} in the lengths")
+        n = int(degree)
+        if n not in self.tolerances:
+            self.tolerances[n] = sp.Symbol(f"tol{n}", real=True)
+        return self.tolerances[n]
+
+    def constants(self) -> tuple[tuple[sp.Symbol, sp.Expr], ...]:
+        tau = sp.Rational(str(NEAR_SINGULAR))
+        return tuple((sym, tau * self.length ** n) for n, sym in sorted(self.tolerances.items()))
 
     def sqrt_of(self, base: sp.Expr) -> sp.Symbol:
         if base not in self.radicands:
             rad = self._new("rad", len(self.radicands))
             self.radicands[base] = rad
             self.defs.append(Step(rad, base, "radicand"))
+            self.degrees[rad] = self.degree(base)
             if not base.is_nonnegative:
                 self.checks.append((rad, STATUS_OUTSIDE_WORKSPACE))
             root = self._new("sq", len(self.roots))
             self.roots[rad] = root
             self.defs.append(Step(root, sp.sqrt(rad), "sqrt"))
+            self.degrees[root] = self.degrees[rad] / 2
         return self.roots[self.radicands[base]]
 
     def recip_of(self, base: sp.Expr) -> sp.Expr:
@@ -325,10 +452,18 @@ class _Lowerer:
                 den = self._new("den", len(self.dens))
                 self.defs.append(Step(den, base, "denominator"))
             self.dens[base] = den
-            self.checks.append((den, STATUS_SINGULAR))
+            if self.formula:
+                guard = den
+            else:  # near zero is zero: |den| < NEAR_SINGULAR l^n gives an infinite reciprocal
+                guard = self._new("dg", len(self.recips))
+                tol = self.tolerance(self.degree(base))
+                kind = ZeroIfBelowRoot if den in self.roots.values() else ZeroIfBelow
+                self.defs.append(Step(guard, kind(den, tol), "guard"))
+            self.checks.append((guard, STATUS_SINGULAR))
             inv = self._new("inv", len(self.recips))
             self.recips[den] = inv
-            self.defs.append(Step(inv, 1 / den, "reciprocal"))
+            self.degrees[inv] = -self.degree(base)
+            self.defs.append(Step(inv, 1 / guard, "reciprocal"))
         return sign * self.recips[self.dens[base]]
 
     def __call__(self, e: sp.Expr) -> sp.Expr:
@@ -405,12 +540,17 @@ def lower(spec: FunctionSpec) -> Program:
 
 
 def _lower(spec: FunctionSpec, stages, results) -> Program:
-    low = _Lowerer()
+    low = _Lowerer(spec.length)
     stage_defs = []
     for sym, expr in stages:
+        low.formula = sym.name in spec.formula_parts
         stage_defs.append(Step(sym, low(sp.sympify(expr)), "stage"))
         low.defs.append(stage_defs[-1])
-    results = [low(sp.sympify(e)) for e in results]
+    lowered = []
+    for name, e in zip(spec.outputs, results, strict=True):
+        low.formula = name in spec.formula_parts
+        lowered.append(low(sp.sympify(e)))
+    results = lowered
     defs = low.defs
     # CSE over every right-hand side at once; then order by dependencies (stable DFS).
     rhs = [d.expr for d in defs] + results
@@ -495,12 +635,15 @@ def _lower(spec: FunctionSpec, stages, results) -> Program:
         for dep in sorted(_free(e), key=lambda s: s.name):
             visit(dep)
     checks = tuple((sym, flag) for sym, flag in low.checks if sym in done or sym in spec.inputs)
-    known = set(spec.inputs) | set(spec.params) | {s.symbol for s in order}
-    for e in [s.expr for s in order] + outputs:
+    used = set().union(*(_free(s.expr) for s in order))
+    constants = tuple((sym, e) for sym, e in low.constants() if sym in used)
+    known = (set(spec.inputs) | set(spec.params) | {s.symbol for s in order}
+             | {sym for sym, _ in constants})
+    for e in [s.expr for s in order] + outputs + [e for _, e in constants]:
         missing = _free(e) - known
         if missing:
             raise RuntimeError(f"{spec.name}: undefined symbols {missing} in {e}")
-    return Program(spec, tuple(order), tuple(outputs), checks)
+    return Program(spec, tuple(order), tuple(outputs), checks, constants)
 
 
 @lru_cache(maxsize=128)
@@ -547,7 +690,8 @@ def operation_counts(prog: Program) -> dict[str, int]:
     """Floating-point operations per evaluation of a lowered program, from its expression tree.
 
     Additions include subtractions; constant factors count as multiplications; powers count the
-    multiplications of square-and-multiply; every reciprocal is one division.
+    multiplications of square-and-multiply; every reciprocal is one division.  The guards of
+    the denominators (:class:`ZeroIfBelow`: a comparison and a select) are not counted.
 
     Examples
     --------

@@ -8,8 +8,15 @@ import sympy as sp
 from sympy.printing.octave import OctaveCodePrinter
 from sympy.printing.precedence import PRECEDENCE
 
-from ._common import banner_lines, check_groups, power, status_text
-from ._functions import STATUS_OUTSIDE_WORKSPACE, STATUS_SINGULAR, Program
+from ._common import banner_lines, check_groups, param_checks, power, status_text
+from ._functions import (
+    STATUS_INVALID_INPUT,
+    STATUS_OUTSIDE_WORKSPACE,
+    STATUS_OVERFLOW,
+    STATUS_SINGULAR,
+    Program,
+    ZeroIfBelowRoot,
+)
 
 
 class OctavePrinter(OctaveCodePrinter):
@@ -49,22 +56,42 @@ def _function(prog: Program, prefix: str, banner: list[str]) -> str:
     lines += ["  % " + ln if ln else "  %" for ln in banner]
     sz = " + ".join(spec.input_names)
     lines.append(f"  sz = size({sz});")
+    for sym, e in prog.constants:
+        lines.append(f"  {sym.name} = {pr.doprint(e)};")
     outside, singular = check_groups(prog)
+    roots = {s.symbol: s.expr.base for s in prog.steps if s.kind == "sqrt"}
     for step in prog.steps:
-        lines.append(f"  {step.symbol.name} = {pr.doprint(step.expr)};")
-        if step.symbol in outside:
+        name = step.symbol.name
+        if step.kind == "sqrt" and roots[step.symbol] in outside:
             # sqrt of a negative number is complex in Octave/MATLAB: make it NaN, as in C.
-            lines.append(f"  {step.symbol.name}(~({step.symbol.name} >= 0)) = NaN;")
+            rad = roots[step.symbol].name
+            lines.append(f"  {name} = {rad};")
+            lines.append(f"  {name}(~({name} >= 0)) = NaN;")
+            lines.append(f"  {name} = sqrt({name});")
+        elif step.kind == "guard":
+            den, tol = (pr.doprint(a) for a in step.expr.args)
+            test = name if isinstance(step.expr, ZeroIfBelowRoot) else f"abs({name})"
+            lines.append(f"  {name} = {den};")
+            lines.append(f"  {name}({test} < {tol}) = 0;")
+        else:
+            lines.append(f"  {name} = {pr.doprint(step.expr)};")
     for o, e in zip(spec.outputs, prog.outputs, strict=True):
         lines.append(f"  {o} = {pr.doprint(e)} + zeros(sz);")
     lines.append("  status = zeros(sz, 'uint8');")
     if outside:
-        cond = " & ".join(f"({s.name} >= 0)" for s in outside)
-        lines.append(f"  status(~({cond} & true(sz))) = {STATUS_OUTSIDE_WORKSPACE};")
+        cond = " | ".join(f"({s.name} < 0)" for s in outside)
+        lines.append(f"  status(({cond}) & true(sz)) = {STATUS_OUTSIDE_WORKSPACE};")
     if singular:
-        cond = " & ".join(f"({s.name} ~= 0)" for s in singular)
-        lines.append(f"  bad = ~({cond} & true(sz));")
+        cond = " | ".join(f"({s.name} == 0)" for s in singular)
+        lines.append(f"  bad = ({cond}) & true(sz);")
         lines.append(f"  status(bad) = bitor(status(bad), {STATUS_SINGULAR});")
+    finite = " & ".join(f"isfinite({o})" for o in spec.outputs)
+    lines.append(f"  status(status == 0 & ~({finite})) = {STATUS_OVERFLOW};")
+    valid = [f"isfinite({v})" for v in spec.input_names]
+    for p, bounds in param_checks(spec):
+        valid.append(f"({p} >= {bounds[0]!r}) & ({p} <= {bounds[1]!r})" if bounds
+                     else f"isfinite({p})")
+    lines.append(f"  status(~({' & '.join(valid)} & true(sz))) = {STATUS_INVALID_INPUT};")
     lines.append("end")
     return "\n".join(lines) + "\n"
 

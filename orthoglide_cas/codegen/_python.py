@@ -6,8 +6,15 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.precedence import PRECEDENCE
 
-from ._common import banner_lines, check_groups, power, status_text
-from ._functions import STATUS_OK, STATUS_OUTSIDE_WORKSPACE, STATUS_SINGULAR, Program
+from ._common import banner_lines, check_groups, param_checks, power, status_text
+from ._functions import (
+    STATUS_INVALID_INPUT,
+    STATUS_NAMES,
+    STATUS_OUTSIDE_WORKSPACE,
+    STATUS_OVERFLOW,
+    STATUS_SINGULAR,
+    Program,
+)
 
 
 class PythonPrinter(NumPyPrinter):
@@ -30,14 +37,22 @@ class PythonPrinter(NumPyPrinter):
             return power(self.parenthesize(base, PRECEDENCE["Pow"]), int(exp), "*")
         raise ValueError(f"the Python printer does not print the power {expr}")
 
+    def _print_ZeroIfBelow(self, expr):
+        d, tol = (self._print(a) for a in expr.args)
+        return f"numpy.where(numpy.abs({d}) < {tol}, 0.0, {d})"
+
+    def _print_ZeroIfBelowRoot(self, expr):
+        d, tol = (self._print(a) for a in expr.args)
+        return f"numpy.where({d} < {tol}, 0.0, {d})"
+
+
+_CONSTANTS = "\n".join(f"{name} = {flag}" for flag, name in STATUS_NAMES.items())
 
 _HELPERS = f'''
 # ruff: noqa: E501  (generated expressions are long lines)
 import numpy
 
-OK = {STATUS_OK}
-OUTSIDE_WORKSPACE = {STATUS_OUTSIDE_WORKSPACE}
-SINGULAR = {STATUS_SINGULAR}
+{_CONSTANTS}
 
 
 def _arrays(*values):
@@ -49,12 +64,18 @@ def _full(value, shape):
     return numpy.array(numpy.broadcast_to(value, shape), dtype=float)
 
 
-def _status(shape, outside=(), singular=()):
+def _status(shape, valid, inputs, outputs, outside=(), singular=()):
+    """The codes per sample (``valid``: whether the parameters are)."""
     status = numpy.zeros(shape, dtype=numpy.int8)
     for r in outside:
-        status |= numpy.where(r >= 0, 0, OUTSIDE_WORKSPACE).astype(numpy.int8)
+        status |= numpy.where(r < 0, {STATUS_OUTSIDE_WORKSPACE}, 0).astype(numpy.int8)
     for d in singular:
-        status |= numpy.where(d != 0, 0, SINGULAR).astype(numpy.int8)
+        status |= numpy.where(d == 0, {STATUS_SINGULAR}, 0).astype(numpy.int8)
+    finite = numpy.logical_and.reduce([numpy.isfinite(o) for o in outputs])
+    status[(status == 0) & ~finite] = {STATUS_OVERFLOW}
+    if valid:
+        valid = numpy.logical_and.reduce([numpy.isfinite(v) for v in inputs])
+    status[~(valid & numpy.ones(shape, dtype=bool))] = {STATUS_INVALID_INPUT}
     return status
 '''
 
@@ -73,10 +94,15 @@ def _function(prog: Program) -> str:
     lines += doc
     for p in spec.param_names:
         lines.append(f"    {p} = float({p})")
+    valid = " and ".join(f"{b[0]!r} <= {p} <= {b[1]!r}" if b else f"numpy.isfinite({p})"
+                         for p, b in param_checks(spec)) or "True"
+    lines.append(f"    valid = bool({valid})")
     ins = spec.input_names
     lines.append(f"    {', '.join(ins)}{',' if len(ins) == 1 else ''} = _arrays({', '.join(ins)})")
     lines.append(f"    shape = {ins[0]}.shape")
     lines.append('    with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):')
+    for sym, e in prog.constants:
+        lines.append(f"        {sym.name} = {pr.doprint(e)}")
     for step in prog.steps:
         lines.append(f"        {step.symbol.name} = {pr.doprint(step.expr)}")
     outs = []
@@ -84,7 +110,9 @@ def _function(prog: Program) -> str:
         lines.append(f"        out_{o} = _full({pr.doprint(e)}, shape)")
         outs.append(f"out_{o}")
     outside, singular = check_groups(prog)
-    lines.append(f"    status = _status(shape, ({''.join(s.name + ', ' for s in outside)}), "
+    lines.append(f"    status = _status(shape, valid, ({''.join(n + ', ' for n in ins)}), "
+                 f"({''.join(o + ', ' for o in outs)}), "
+                 f"({''.join(s.name + ', ' for s in outside)}), "
                  f"({''.join(s.name + ', ' for s in singular)}))")
     lines.append(f"    return {', '.join(outs)}, status")
     return "\n".join(lines)
@@ -104,5 +132,6 @@ def generate_python(programs: list[Program], prefix: str, version: str,
     for prog in programs:
         text += ["", _function(prog), ""]
     names = ", ".join(repr(p.spec.name) for p in programs)
-    text.append(f"\n__all__ = [{names}, 'OK', 'OUTSIDE_WORKSPACE', 'SINGULAR']")
+    codes = ", ".join(repr(n) for n in STATUS_NAMES.values())
+    text.append(f"\n__all__ = [{names}, {codes}]")
     return {f"{prefix}.py": "\n".join(text) + "\n"}

@@ -21,9 +21,10 @@ multiplication does, and every operation is already a loop of its own):
   :data:`LATENCY` model); the C batch function runs each phase as its own loop over a block
   of samples and passes the values later phases need through small arrays (a value that is
   one operation on the inputs is computed again instead).
-* :func:`checks_show_in_outputs` -- when a failed check always makes an output NaN or
-  infinite, the phase loops need not test the radicands and denominators: a block whose
-  outputs are all finite passed every check.
+* :func:`checks_show_in_outputs` -- when a failed check and a non-finite input always make
+  an output NaN or infinite, the phase loops need not test the inputs, the radicands and the
+  denominators: a block whose outputs are all finite passed every check (its samples' codes
+  are 0), and the samples of any other block are run again through the scalar function.
 
 docs/benchmarks.md has what each of these gains on the projection.
 
@@ -39,6 +40,7 @@ Examples
 
 from __future__ import annotations
 
+import dataclasses
 import heapq
 
 import sympy as sp
@@ -107,30 +109,36 @@ def _product_tree(items: list, block: list[Step], names):
     return sym, (left, right)
 
 
-def _spread(node, inverse, target: dict, block: list[Step], names) -> None:
+def _spread(node, inverse, target: dict, block: list[Step], names, raw: dict) -> None:
     """Append the steps of the leaves' reciprocals below ``node``, given ``1/value(node)``:
-    ``1/l = (1/(l r)) r`` for each child ``l`` with sibling ``r``."""
+    ``1/l = (1/(l r)) r`` for each child ``l`` with sibling ``r``.  A sibling leaf that is a
+    guarded denominator enters as the denominator itself (``raw``): the two are the same
+    number wherever the guard passed, and where it did not the inverse is already infinite;
+    the later loops then need the denominators (which they need anyway), not both."""
     value, children = node
     if children is None:
         block.append(Step(target[value], inverse, "cse"))
         return
     left, right = children
     for child, other in ((left, right), (right, left)):
+        factor = raw.get(other[0], other[0]) if other[1] is None else other[0]
         if child[1] is None:
-            _spread(child, inverse * other[0], target, block, names)
+            _spread(child, inverse * factor, target, block, names, raw)
         else:
             sym = next(names)
-            block.append(Step(sym, inverse * other[0], "cse"))
-            _spread(child, sym, target, block, names)
+            block.append(Step(sym, inverse * factor, "cse"))
+            _spread(child, sym, target, block, names, raw)
 
 
 def batch_reciprocals(prog: Program) -> Program:
     """``prog`` with the reciprocals of each level sharing one division (Montgomery's trick).
 
     The reciprocal steps keep their names (``inv_k``), so the rest of the program and the
-    checks (which test the denominators themselves) are unchanged.  A zero denominator makes
-    the shared inverse infinite and every reciprocal of its group inf or NaN; the status code
-    reports it as before.
+    checks (which test the guarded denominators) are unchanged.  The product that is inverted
+    is that of the guarded denominators (``ZeroIfBelow``), the spreading multiplies by the
+    denominators themselves (see :func:`_spread`).  A zero or
+    near-zero denominator makes the shared inverse infinite and every reciprocal of its group
+    inf or NaN; the status code reports it as before.
 
     Examples
     --------
@@ -147,6 +155,7 @@ def batch_reciprocals(prog: Program) -> Program:
     if all(len(g) < 2 for g in groups.values()):
         return prog
     position = {s.symbol: float(i) for i, s in enumerate(prog.steps)}
+    raw = {s.symbol: s.expr.pairs()[0] for s in prog.steps if s.kind == "guard"}
     replaced: set[sp.Symbol] = set()
     new: list[Step] = []
     names = iter(sp.numbered_symbols("pr", cls=sp.Symbol, real=True))
@@ -158,14 +167,15 @@ def batch_reciprocals(prog: Program) -> Program:
         tree = _product_tree(dens, block, names)
         top = sp.Symbol(f"rinv{lvl}", real=True)
         block.append(Step(top, 1 / tree[0], "reciprocal"))
-        _spread(tree, top, {d: s.symbol for d, s in zip(dens, group, strict=True)}, block, names)
+        _spread(tree, top, {d: s.symbol for d, s in zip(dens, group, strict=True)}, block, names,
+                raw)
         after = max((position[d] for d in dens if d in position), default=-1.0)
         for i, step in enumerate(block):
             position[step.symbol] = after + (i + 1) / (len(block) + 1)
         new += block
         replaced |= {s.symbol for s in group}
     steps = [s for s in prog.steps if s.symbol not in replaced] + new
-    return Program(prog.spec, tuple(_ordered(steps, position)), prog.outputs, prog.checks)
+    return dataclasses.replace(prog, steps=tuple(_ordered(steps, position)))
 
 
 class Phase:
@@ -309,14 +319,17 @@ def phases(prog: Program) -> list[Phase]:
 
 
 def checks_show_in_outputs(prog: Program) -> bool:
-    """Whether every failed check of ``prog`` makes some output NaN or infinite.
+    """Whether every failed check and every non-finite input of ``prog`` makes some output NaN
+    or infinite.
 
-    A negative radicand makes its root NaN and a zero denominator its reciprocal infinite (or,
-    in a shared inversion, NaN); ``+ - *``, ``sqrt`` and reciprocals carry NaN on, and carry an
-    infinity on as an infinity or a NaN, except a reciprocal of an infinity, which is zero.  So
-    when every checked value reaches an output and no denominator depends on a reciprocal,
-    finite outputs prove that every check passed, and a batch function can test the outputs
-    of a block and run the checks only where one of them is not finite.
+    A negative radicand makes its root NaN and a guarded denominator below its threshold is
+    zero, its reciprocal infinite (or, in a shared inversion, NaN); ``+ - *``, ``sqrt``, the
+    guards and reciprocals carry NaN on, and carry an infinity on as an infinity or a NaN,
+    except a reciprocal of an infinity, which is zero.  So when every checked value reaches an
+    output, no denominator depends on a reciprocal and every input reaches an output along a
+    path without a reciprocal, finite outputs prove that every input was finite and every
+    check passed: a batch function can test the outputs of a block and compute the codes only
+    where one of them is not finite.  (The parameters are tested once per call.)
 
     Examples
     --------
@@ -341,7 +354,19 @@ def checks_show_in_outputs(prog: Program) -> bool:
         if (deps(sym) - {sym}) & reciprocals:
             return False
     used = set().union(*(deps(d) for e in prog.outputs for d in _free(e)))
-    return all(sym in used for sym, _ in prog.checks)
+    if not all(sym in used for sym, _ in prog.checks):
+        return False
+    # the values that reach an output along a path without a reciprocal
+    carried: set = set()
+    todo = [d for e in prog.outputs for d in _free(e)]
+    while todo:
+        sym = todo.pop()
+        if sym in carried:
+            continue
+        carried.add(sym)
+        if sym in by_symbol and by_symbol[sym].kind != "reciprocal":
+            todo += _free(by_symbol[sym].expr)
+    return set(prog.spec.inputs) <= carried
 
 
 def hoist_by_level(prog: Program) -> Program:
@@ -396,4 +421,4 @@ def hoist_by_level(prog: Program) -> Program:
         expr = rewrite(step.expr) if step.kind not in _COSTLY else step.expr
         steps.append(Step(step.symbol, expr, step.kind))
     outputs = tuple(rewrite(e) for e in prog.outputs)
-    return Program(prog.spec, tuple(steps), outputs, prog.checks)
+    return dataclasses.replace(prog, steps=tuple(steps), outputs=outputs)

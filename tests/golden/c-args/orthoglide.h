@@ -27,10 +27,14 @@
  *       rhodd): X from the DKP, e from Eq. 12
  *     from expressions.dkp_expressions(assembly=-1); expressions.projection_expressions
  *
- * Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
- * no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
- * exactly zero; the outputs that depend on it are +-inf or NaN).  Batch functions return the
- * OR of the codes of all samples.
+ * Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+ * a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+ * denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+ * l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+ * outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+ * NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+ * and every check passed, but an output is not finite: a value exceeded the range of doubles;
+ * returned alone).  Batch functions return the OR of the codes of all samples.
  * Compile with e.g. cc -std=c99 -O3 -fno-math-errno (no -ffast-math: NaN and inf
  * must keep their IEEE meaning; GCC vectorises the batch loops at -O3, not at -O2);
  * link with -lm.
@@ -43,6 +47,8 @@
 #define ORTHOGLIDE_OK 0
 #define ORTHOGLIDE_OUTSIDE_WORKSPACE 1
 #define ORTHOGLIDE_SINGULAR 2
+#define ORTHOGLIDE_INVALID_INPUT 4
+#define ORTHOGLIDE_OVERFLOW 8
 
 #ifdef __cplusplus
 #define ORTHOGLIDE_RESTRICT __restrict

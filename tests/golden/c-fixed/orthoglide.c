@@ -27,10 +27,14 @@
  *       rhodd): X from the DKP, e from Eq. 12
  *     from expressions.dkp_expressions(assembly=-1); expressions.projection_expressions
  *
- * Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
- * no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
- * exactly zero; the outputs that depend on it are +-inf or NaN).  Batch functions return the
- * OR of the codes of all samples.
+ * Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+ * a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+ * denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+ * l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+ * outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+ * NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+ * and every check passed, but an output is not finite: a value exceeded the range of doubles;
+ * returned alone).  Batch functions return the OR of the codes of all samples.
  * Compile with e.g. cc -std=c99 -O3 -fno-math-errno (no -ffast-math: NaN and inf
  * must keep their IEEE meaning; GCC vectorises the batch loops at -O3, not at -O2);
  * link with -lm.
@@ -43,7 +47,7 @@
 int orthoglide_ikp(double x, double y, double z, double *out_rho1, double *out_rho2,
                    double *out_rho3)
 {
-    double outside = 0.0;
+    int status = ORTHOGLIDE_OK;
     const double t0 = (y*y);
     const double t1 = (z*z) - 96100;
     const double rad0 = -t0 - t1;
@@ -53,11 +57,22 @@ int orthoglide_ikp(double x, double y, double z, double *out_rho1, double *out_r
     const double sq1 = sqrt(rad1);
     const double rad2 = -t0 - t2 + 96100;
     const double sq2 = sqrt(rad2);
-    *out_rho1 = sq0 + x;
-    *out_rho2 = sq1 + y;
-    *out_rho3 = sq2 + z;
-    outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0);
+    const double o_rho1 = sq0 + x;
+    *out_rho1 = o_rho1;
+    const double o_rho2 = sq1 + y;
+    *out_rho2 = o_rho2;
+    const double o_rho3 = sq2 + z;
+    *out_rho3 = o_rho3;
+    if (!((fabs(x) <= DBL_MAX) & (fabs(y) <= DBL_MAX) & (fabs(z) <= DBL_MAX))) {
+        return ORTHOGLIDE_INVALID_INPUT;
+    }
+    if ((rad0 < 0.0) | (rad1 < 0.0) | (rad2 < 0.0)) {
+        status |= ORTHOGLIDE_OUTSIDE_WORKSPACE;
+    }
+    if (status == ORTHOGLIDE_OK && !((fabs(o_rho1) <= DBL_MAX) & (fabs(o_rho2) <= DBL_MAX) & (fabs(o_rho3) <= DBL_MAX))) {
+        status = ORTHOGLIDE_OVERFLOW;
+    }
+    return status;
 }
 
 int orthoglide_ikp_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
@@ -90,7 +105,7 @@ int orthoglide_ikp_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
             out_rho3[i0 + j] = o_rho3;
             bad += ((fabs(o_rho1) <= DBL_MAX) & (fabs(o_rho2) <= DBL_MAX) & (fabs(o_rho3) <= DBL_MAX)) ? 0.0 : 1.0;
         }
-        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */
+        if (bad != 0.0) {  /* a code may be non-zero: the codes, per sample */
             for (j = 0; j < m; ++j) {
                 status |= orthoglide_ikp(x[i0 + j], y[i0 + j], z[i0 + j], out_rho1 + i0 + j, out_rho2 + i0 + j, out_rho3 + i0 + j);
             }
@@ -102,7 +117,7 @@ int orthoglide_ikp_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
 int orthoglide_dkp(double rho1, double rho2, double rho3, double *out_x, double *out_y,
                    double *out_z)
 {
-    double outside = 0.0, singular = 0.0;
+    int status = ORTHOGLIDE_OK;
     const double t0 = (rho1*rho1);
     const double t1 = (rho2*rho2);
     const double t2 = t0*t1;
@@ -123,12 +138,25 @@ int orthoglide_dkp(double rho1, double rho2, double rho3, double *out_x, double 
     const double g1 = t0*t10 + t10*t3;
     const double g2 = rho1*rho2;
     const double g3 = t0*t11 + t1*t11;
-    *out_x = t9*(g0 - rho2*t7);
-    *out_y = t9*(g1 - rho1*t7);
-    *out_z = (1.0/8.0)*inv0*((-4)*g2*sq0 + g3);
-    outside += ((rad0 >= 0.0)) ? 0.0 : 1.0;
-    singular += ((den0 != 0.0)) ? 0.0 : 1.0;
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+    const double o_x = t9*(g0 - rho2*t7);
+    *out_x = o_x;
+    const double o_y = t9*(g1 - rho1*t7);
+    *out_y = o_y;
+    const double o_z = (1.0/8.0)*inv0*((-4)*g2*sq0 + g3);
+    *out_z = o_z;
+    if (!((fabs(rho1) <= DBL_MAX) & (fabs(rho2) <= DBL_MAX) & (fabs(rho3) <= DBL_MAX))) {
+        return ORTHOGLIDE_INVALID_INPUT;
+    }
+    if ((rad0 < 0.0)) {
+        status |= ORTHOGLIDE_OUTSIDE_WORKSPACE;
+    }
+    if ((den0 == 0.0)) {
+        status |= ORTHOGLIDE_SINGULAR;
+    }
+    if (status == ORTHOGLIDE_OK && !((fabs(o_x) <= DBL_MAX) & (fabs(o_y) <= DBL_MAX) & (fabs(o_z) <= DBL_MAX))) {
+        status = ORTHOGLIDE_OVERFLOW;
+    }
+    return status;
 }
 
 int orthoglide_dkp_batch(size_t n, const double *ORTHOGLIDE_RESTRICT rho1,
@@ -191,7 +219,7 @@ int orthoglide_dkp_batch(size_t n, const double *ORTHOGLIDE_RESTRICT rho1,
             out_y[i0 + j] = o_y;
             bad += ((fabs(o_x) <= DBL_MAX) & (fabs(o_y) <= DBL_MAX)) ? 0.0 : 1.0;
         }
-        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */
+        if (bad != 0.0) {  /* a code may be non-zero: the codes, per sample */
             for (j = 0; j < m; ++j) {
                 status |= orthoglide_dkp(rho1[i0 + j], rho2[i0 + j], rho3[i0 + j], out_x + i0 + j, out_y + i0 + j, out_z + i0 + j);
             }
@@ -204,7 +232,8 @@ int orthoglide_dx_drho(double x, double y, double z, double *out_j11, double *ou
                        double *out_j13, double *out_j21, double *out_j22, double *out_j23,
                        double *out_j31, double *out_j32, double *out_j33)
 {
-    double outside = 0.0, singular = 0.0;
+    const double tol3 = 29791.0/1000000.0;
+    int status = ORTHOGLIDE_OK;
     const double t0 = (y*y);
     const double t1 = (z*z) - 96100;
     const double rad0 = -t0 - t1;
@@ -221,25 +250,45 @@ int orthoglide_dx_drho(double x, double y, double z, double *out_j11, double *ou
     const double t7 = t4*y;
     const double t8 = t3*z;
     const double den0 = -t5*t6 + t5*x + t6*t7 + t6*t8;
-    const double inv0 = 1.0/den0;
+    const double dg0 = (fabs(den0) < tol3 ? 0.0 : den0);
+    const double inv0 = 1.0/dg0;
     const double t9 = inv0*sq0;
     const double t10 = inv0*sq1;
     const double t11 = inv0*sq2;
     const double t12 = t9*x;
     const double g0 = t6*z;
     const double g1 = t6*y;
-    *out_j11 = t9*(-sq1*sq2 + y*z);
-    *out_j12 = -t10*t7;
-    *out_j13 = -t11*t8;
-    *out_j21 = -t12*t4;
-    *out_j22 = t10*(-sq0*sq2 + x*z);
-    *out_j23 = (-1)*g0*t11;
-    *out_j31 = -t12*t3;
-    *out_j32 = (-1)*g1*t10;
-    *out_j33 = t11*(-sq0*sq1 + x*y);
-    outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
-    singular += ((den0 != 0.0)) ? 0.0 : 1.0;
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+    const double o_j11 = t9*(-sq1*sq2 + y*z);
+    *out_j11 = o_j11;
+    const double o_j12 = -t10*t7;
+    *out_j12 = o_j12;
+    const double o_j13 = -t11*t8;
+    *out_j13 = o_j13;
+    const double o_j21 = -t12*t4;
+    *out_j21 = o_j21;
+    const double o_j22 = t10*(-sq0*sq2 + x*z);
+    *out_j22 = o_j22;
+    const double o_j23 = (-1)*g0*t11;
+    *out_j23 = o_j23;
+    const double o_j31 = -t12*t3;
+    *out_j31 = o_j31;
+    const double o_j32 = (-1)*g1*t10;
+    *out_j32 = o_j32;
+    const double o_j33 = t11*(-sq0*sq1 + x*y);
+    *out_j33 = o_j33;
+    if (!((fabs(x) <= DBL_MAX) & (fabs(y) <= DBL_MAX) & (fabs(z) <= DBL_MAX))) {
+        return ORTHOGLIDE_INVALID_INPUT;
+    }
+    if ((rad0 < 0.0) | (rad1 < 0.0) | (rad2 < 0.0)) {
+        status |= ORTHOGLIDE_OUTSIDE_WORKSPACE;
+    }
+    if ((dg0 == 0.0)) {
+        status |= ORTHOGLIDE_SINGULAR;
+    }
+    if (status == ORTHOGLIDE_OK && !((fabs(o_j11) <= DBL_MAX) & (fabs(o_j12) <= DBL_MAX) & (fabs(o_j13) <= DBL_MAX) & (fabs(o_j21) <= DBL_MAX) & (fabs(o_j22) <= DBL_MAX) & (fabs(o_j23) <= DBL_MAX) & (fabs(o_j31) <= DBL_MAX) & (fabs(o_j32) <= DBL_MAX) & (fabs(o_j33) <= DBL_MAX))) {
+        status = ORTHOGLIDE_OVERFLOW;
+    }
+    return status;
 }
 
 int orthoglide_dx_drho_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
@@ -256,6 +305,7 @@ int orthoglide_dx_drho_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
                              double *ORTHOGLIDE_RESTRICT out_j33)
 {
     int status = ORTHOGLIDE_OK;
+    const double tol3 = 29791.0/1000000.0;
     size_t i0, j;
     /* values passed from one phase loop to a later one, per block: sq1, sq2, sq0, inv0, t7, t8, t4, g0, t3, g1 */
     double pass[10][ORTHOGLIDE_BLOCK];
@@ -287,7 +337,8 @@ int orthoglide_dx_drho_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
             const double t7 = t4*y[i0 + j];
             const double t8 = t3*z[i0 + j];
             const double den0 = -t5*t6 + t5*x[i0 + j] + t6*t7 + t6*t8;
-            const double inv0 = 1.0/den0;
+            const double dg0 = (fabs(den0) < tol3 ? 0.0 : den0);
+            const double inv0 = 1.0/dg0;
             const double g0 = t6*z[i0 + j];
             const double g1 = t6*y[i0 + j];
             pass[3][j] = inv0;
@@ -333,7 +384,7 @@ int orthoglide_dx_drho_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
             out_j33[i0 + j] = o_j33;
             bad += ((fabs(o_j11) <= DBL_MAX) & (fabs(o_j12) <= DBL_MAX) & (fabs(o_j13) <= DBL_MAX) & (fabs(o_j21) <= DBL_MAX) & (fabs(o_j22) <= DBL_MAX) & (fabs(o_j23) <= DBL_MAX) & (fabs(o_j31) <= DBL_MAX) & (fabs(o_j32) <= DBL_MAX) & (fabs(o_j33) <= DBL_MAX)) ? 0.0 : 1.0;
         }
-        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */
+        if (bad != 0.0) {  /* a code may be non-zero: the codes, per sample */
             for (j = 0; j < m; ++j) {
                 status |= orthoglide_dx_drho(x[i0 + j], y[i0 + j], z[i0 + j], out_j11 + i0 + j, out_j12 + i0 + j, out_j13 + i0 + j, out_j21 + i0 + j, out_j22 + i0 + j, out_j23 + i0 + j, out_j31 + i0 + j, out_j32 + i0 + j, out_j33 + i0 + j);
             }
@@ -345,30 +396,47 @@ int orthoglide_dx_drho_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
 int orthoglide_joint_velocities(double x, double y, double z, double xd, double yd, double zd,
                                 double *out_rhod1, double *out_rhod2, double *out_rhod3)
 {
-    double outside = 0.0, singular = 0.0;
+    const double tol1 = 31.0/100000000.0;
+    int status = ORTHOGLIDE_OK;
     const double t0 = (y*y);
     const double t1 = (z*z) - 96100;
     const double rad0 = -t0 - t1;
     const double sq0 = sqrt(rad0);
+    const double dg0 = (sq0 < tol1 ? 0.0 : sq0);
     const double t2 = (x*x);
     const double rad1 = -t1 - t2;
     const double sq1 = sqrt(rad1);
+    const double dg1 = (sq1 < tol1 ? 0.0 : sq1);
     const double rad2 = -t0 - t2 + 96100;
     const double sq2 = sqrt(rad2);
-    const double pr0 = sq1*sq2;
-    const double pr1 = pr0*sq0;
+    const double dg2 = (sq2 < tol1 ? 0.0 : sq2);
+    const double pr0 = dg1*dg2;
+    const double pr1 = dg0*pr0;
     const double rinv2 = 1.0/pr1;
     const double inv0 = pr0*rinv2;
     const double pr2 = rinv2*sq0;
     const double inv1 = pr2*sq2;
     const double inv2 = pr2*sq1;
     const double t3 = x*xd + y*yd + z*zd;
-    *out_rhod1 = -inv0*(t3 - xd*(sq0 + x));
-    *out_rhod2 = -inv1*(t3 - yd*(sq1 + y));
-    *out_rhod3 = -inv2*(t3 - zd*(sq2 + z));
-    outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
-    singular += ((sq0 != 0.0) & (sq1 != 0.0) & (sq2 != 0.0)) ? 0.0 : 1.0;
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+    const double o_rhod1 = -inv0*(t3 - xd*(sq0 + x));
+    *out_rhod1 = o_rhod1;
+    const double o_rhod2 = -inv1*(t3 - yd*(sq1 + y));
+    *out_rhod2 = o_rhod2;
+    const double o_rhod3 = -inv2*(t3 - zd*(sq2 + z));
+    *out_rhod3 = o_rhod3;
+    if (!((fabs(x) <= DBL_MAX) & (fabs(y) <= DBL_MAX) & (fabs(z) <= DBL_MAX) & (fabs(xd) <= DBL_MAX) & (fabs(yd) <= DBL_MAX) & (fabs(zd) <= DBL_MAX))) {
+        return ORTHOGLIDE_INVALID_INPUT;
+    }
+    if ((rad0 < 0.0) | (rad1 < 0.0) | (rad2 < 0.0)) {
+        status |= ORTHOGLIDE_OUTSIDE_WORKSPACE;
+    }
+    if ((dg0 == 0.0) | (dg1 == 0.0) | (dg2 == 0.0)) {
+        status |= ORTHOGLIDE_SINGULAR;
+    }
+    if (status == ORTHOGLIDE_OK && !((fabs(o_rhod1) <= DBL_MAX) & (fabs(o_rhod2) <= DBL_MAX) & (fabs(o_rhod3) <= DBL_MAX))) {
+        status = ORTHOGLIDE_OVERFLOW;
+    }
+    return status;
 }
 
 int orthoglide_joint_velocities_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
@@ -382,8 +450,9 @@ int orthoglide_joint_velocities_batch(size_t n, const double *ORTHOGLIDE_RESTRIC
                                       double *ORTHOGLIDE_RESTRICT out_rhod3)
 {
     int status = ORTHOGLIDE_OK;
+    const double tol1 = 31.0/100000000.0;
     size_t i0, j;
-    /* values passed from one phase loop to a later one, per block: sq1, sq2, sq0, t3, pr0, rinv2 */
+    /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, t3, pr0, rinv2 */
     double pass[6][ORTHOGLIDE_BLOCK];
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
@@ -399,17 +468,20 @@ int orthoglide_joint_velocities_batch(size_t n, const double *ORTHOGLIDE_RESTRIC
             const double rad2 = -t0 - t2 + 96100;
             const double sq2 = sqrt(rad2);
             const double t3 = x[i0 + j]*xd[i0 + j] + y[i0 + j]*yd[i0 + j] + z[i0 + j]*zd[i0 + j];
-            pass[0][j] = sq1;
-            pass[1][j] = sq2;
-            pass[2][j] = sq0;
+            pass[0][j] = sq0;
+            pass[1][j] = sq1;
+            pass[2][j] = sq2;
             pass[3][j] = t3;
         }
         for (j = 0; j < m; ++j) {
-            const double sq1 = pass[0][j];
-            const double sq2 = pass[1][j];
-            const double sq0 = pass[2][j];
-            const double pr0 = sq1*sq2;
-            const double pr1 = pr0*sq0;
+            const double sq0 = pass[0][j];
+            const double sq1 = pass[1][j];
+            const double sq2 = pass[2][j];
+            const double dg0 = (sq0 < tol1 ? 0.0 : sq0);
+            const double dg1 = (sq1 < tol1 ? 0.0 : sq1);
+            const double dg2 = (sq2 < tol1 ? 0.0 : sq2);
+            const double pr0 = dg1*dg2;
+            const double pr1 = dg0*pr0;
             const double rinv2 = 1.0/pr1;
             pass[4][j] = pr0;
             pass[5][j] = rinv2;
@@ -417,9 +489,9 @@ int orthoglide_joint_velocities_batch(size_t n, const double *ORTHOGLIDE_RESTRIC
         for (j = 0; j < m; ++j) {
             const double pr0 = pass[4][j];
             const double rinv2 = pass[5][j];
-            const double sq0 = pass[2][j];
-            const double sq2 = pass[1][j];
-            const double sq1 = pass[0][j];
+            const double sq0 = pass[0][j];
+            const double sq2 = pass[2][j];
+            const double sq1 = pass[1][j];
             const double t3 = pass[3][j];
             const double inv0 = pr0*rinv2;
             const double pr2 = rinv2*sq0;
@@ -433,7 +505,7 @@ int orthoglide_joint_velocities_batch(size_t n, const double *ORTHOGLIDE_RESTRIC
             out_rhod3[i0 + j] = o_rhod3;
             bad += ((fabs(o_rhod1) <= DBL_MAX) & (fabs(o_rhod2) <= DBL_MAX) & (fabs(o_rhod3) <= DBL_MAX)) ? 0.0 : 1.0;
         }
-        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */
+        if (bad != 0.0) {  /* a code may be non-zero: the codes, per sample */
             for (j = 0; j < m; ++j) {
                 status |= orthoglide_joint_velocities(x[i0 + j], y[i0 + j], z[i0 + j], xd[i0 + j], yd[i0 + j], zd[i0 + j], out_rhod1 + i0 + j, out_rhod2 + i0 + j, out_rhod3 + i0 + j);
             }
@@ -446,21 +518,25 @@ int orthoglide_joint_accelerations(double x, double y, double z, double xd, doub
                                    double zd, double xdd, double ydd, double zdd,
                                    double *out_rhodd1, double *out_rhodd2, double *out_rhodd3)
 {
-    double outside = 0.0, singular = 0.0;
+    const double tol1 = 31.0/100000000.0;
+    int status = ORTHOGLIDE_OK;
     const double t0 = (y*y);
     const double t1 = (z*z) - 96100;
     const double rad0 = -t0 - t1;
     const double sq0 = sqrt(rad0);
+    const double dg0 = (sq0 < tol1 ? 0.0 : sq0);
     const double t2 = sq0 + x;
     const double t3 = x*xd + y*yd + z*zd;
     const double t4 = (x*x);
     const double rad1 = -t1 - t4;
     const double sq1 = sqrt(rad1);
+    const double dg1 = (sq1 < tol1 ? 0.0 : sq1);
     const double t5 = sq1 + y;
     const double rad2 = -t0 - t4 + 96100;
     const double sq2 = sqrt(rad2);
-    const double pr0 = sq1*sq2;
-    const double pr1 = pr0*sq0;
+    const double dg2 = (sq2 < tol1 ? 0.0 : sq2);
+    const double pr0 = dg1*dg2;
+    const double pr1 = dg0*pr0;
     const double rinv2 = 1.0/pr1;
     const double inv0 = pr0*rinv2;
     const double rhod1 = -inv0*(-t2*xd + t3);
@@ -485,12 +561,25 @@ int orthoglide_joint_accelerations(double x, double y, double z, double xd, doub
     const double g3 = g2 + t5*ydd;
     const double g4 = -t10 - t12 - t7 - t8 - t9;
     const double g5 = g4 + t6*zdd;
-    *out_rhodd1 = inv0*(-(b0*b0) + g1);
-    *out_rhodd2 = inv1*(-(b1*b1) + g3);
-    *out_rhodd3 = inv2*(-(b2*b2) + g5);
-    outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0)) ? 0.0 : 1.0;
-    singular += ((sq0 != 0.0) & (sq1 != 0.0) & (sq2 != 0.0)) ? 0.0 : 1.0;
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+    const double o_rhodd1 = inv0*(-(b0*b0) + g1);
+    *out_rhodd1 = o_rhodd1;
+    const double o_rhodd2 = inv1*(-(b1*b1) + g3);
+    *out_rhodd2 = o_rhodd2;
+    const double o_rhodd3 = inv2*(-(b2*b2) + g5);
+    *out_rhodd3 = o_rhodd3;
+    if (!((fabs(x) <= DBL_MAX) & (fabs(y) <= DBL_MAX) & (fabs(z) <= DBL_MAX) & (fabs(xd) <= DBL_MAX) & (fabs(yd) <= DBL_MAX) & (fabs(zd) <= DBL_MAX) & (fabs(xdd) <= DBL_MAX) & (fabs(ydd) <= DBL_MAX) & (fabs(zdd) <= DBL_MAX))) {
+        return ORTHOGLIDE_INVALID_INPUT;
+    }
+    if ((rad0 < 0.0) | (rad1 < 0.0) | (rad2 < 0.0)) {
+        status |= ORTHOGLIDE_OUTSIDE_WORKSPACE;
+    }
+    if ((dg0 == 0.0) | (dg1 == 0.0) | (dg2 == 0.0)) {
+        status |= ORTHOGLIDE_SINGULAR;
+    }
+    if (status == ORTHOGLIDE_OK && !((fabs(o_rhodd1) <= DBL_MAX) & (fabs(o_rhodd2) <= DBL_MAX) & (fabs(o_rhodd3) <= DBL_MAX))) {
+        status = ORTHOGLIDE_OVERFLOW;
+    }
+    return status;
 }
 
 int orthoglide_joint_accelerations_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
@@ -507,6 +596,7 @@ int orthoglide_joint_accelerations_batch(size_t n, const double *ORTHOGLIDE_REST
                                          double *ORTHOGLIDE_RESTRICT out_rhodd3)
 {
     int status = ORTHOGLIDE_OK;
+    const double tol1 = 31.0/100000000.0;
     size_t i0, j;
     /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, g0, g2, g4, t3, pr0, rinv2, t2, t5, t6, g1, g3, g5 */
     double pass[15][ORTHOGLIDE_BLOCK];
@@ -548,10 +638,13 @@ int orthoglide_joint_accelerations_batch(size_t n, const double *ORTHOGLIDE_REST
             const double g0 = pass[3][j];
             const double g2 = pass[4][j];
             const double g4 = pass[5][j];
+            const double dg0 = (sq0 < tol1 ? 0.0 : sq0);
             const double t2 = sq0 + x[i0 + j];
+            const double dg1 = (sq1 < tol1 ? 0.0 : sq1);
             const double t5 = sq1 + y[i0 + j];
-            const double pr0 = sq1*sq2;
-            const double pr1 = pr0*sq0;
+            const double dg2 = (sq2 < tol1 ? 0.0 : sq2);
+            const double pr0 = dg1*dg2;
+            const double pr1 = dg0*pr0;
             const double rinv2 = 1.0/pr1;
             const double t6 = sq2 + z[i0 + j];
             const double g1 = g0 + t2*xdd[i0 + j];
@@ -597,7 +690,7 @@ int orthoglide_joint_accelerations_batch(size_t n, const double *ORTHOGLIDE_REST
             out_rhodd3[i0 + j] = o_rhodd3;
             bad += ((fabs(o_rhodd1) <= DBL_MAX) & (fabs(o_rhodd2) <= DBL_MAX) & (fabs(o_rhodd3) <= DBL_MAX)) ? 0.0 : 1.0;
         }
-        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */
+        if (bad != 0.0) {  /* a code may be non-zero: the codes, per sample */
             for (j = 0; j < m; ++j) {
                 status |= orthoglide_joint_accelerations(x[i0 + j], y[i0 + j], z[i0 + j], xd[i0 + j], yd[i0 + j], zd[i0 + j], xdd[i0 + j], ydd[i0 + j], zdd[i0 + j], out_rhodd1 + i0 + j, out_rhodd2 + i0 + j, out_rhodd3 + i0 + j);
             }
@@ -610,10 +703,20 @@ int orthoglide_joint_errors(double rhod1, double rhod2, double rhod3, double rho
                             double rhodd2, double rhodd3, double *out_e1, double *out_e2,
                             double *out_e3)
 {
-    *out_e1 = (1.0/2000000.0)*rhod1 + (3.0/12500000.0)*rhodd1 + 1.0/25000.0;
-    *out_e2 = (1.0/2000000.0)*rhod2 + (3.0/12500000.0)*rhodd2 + 1.0/25000.0;
-    *out_e3 = (1.0/2000000.0)*rhod3 + (3.0/12500000.0)*rhodd3 + 1.0/25000.0;
-    return ORTHOGLIDE_OK;
+    int status = ORTHOGLIDE_OK;
+    const double o_e1 = (1.0/2000000.0)*rhod1 + (3.0/12500000.0)*rhodd1 + 1.0/25000.0;
+    *out_e1 = o_e1;
+    const double o_e2 = (1.0/2000000.0)*rhod2 + (3.0/12500000.0)*rhodd2 + 1.0/25000.0;
+    *out_e2 = o_e2;
+    const double o_e3 = (1.0/2000000.0)*rhod3 + (3.0/12500000.0)*rhodd3 + 1.0/25000.0;
+    *out_e3 = o_e3;
+    if (!((fabs(rhod1) <= DBL_MAX) & (fabs(rhod2) <= DBL_MAX) & (fabs(rhod3) <= DBL_MAX) & (fabs(rhodd1) <= DBL_MAX) & (fabs(rhodd2) <= DBL_MAX) & (fabs(rhodd3) <= DBL_MAX))) {
+        return ORTHOGLIDE_INVALID_INPUT;
+    }
+    if (status == ORTHOGLIDE_OK && !((fabs(o_e1) <= DBL_MAX) & (fabs(o_e2) <= DBL_MAX) & (fabs(o_e3) <= DBL_MAX))) {
+        status = ORTHOGLIDE_OVERFLOW;
+    }
+    return status;
 }
 
 int orthoglide_joint_errors_batch(size_t n, const double *ORTHOGLIDE_RESTRICT rhod1,
@@ -626,9 +729,11 @@ int orthoglide_joint_errors_batch(size_t n, const double *ORTHOGLIDE_RESTRICT rh
                                   double *ORTHOGLIDE_RESTRICT out_e2,
                                   double *ORTHOGLIDE_RESTRICT out_e3)
 {
+    int status = ORTHOGLIDE_OK;
     size_t i0, j;
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
+        double bad = 0.0;
         for (j = 0; j < m; ++j) {
             const double o_e1 = (1.0/2000000.0)*rhod1[i0 + j] + (3.0/12500000.0)*rhodd1[i0 + j] + 1.0/25000.0;
             out_e1[i0 + j] = o_e1;
@@ -636,29 +741,40 @@ int orthoglide_joint_errors_batch(size_t n, const double *ORTHOGLIDE_RESTRICT rh
             out_e2[i0 + j] = o_e2;
             const double o_e3 = (1.0/2000000.0)*rhod3[i0 + j] + (3.0/12500000.0)*rhodd3[i0 + j] + 1.0/25000.0;
             out_e3[i0 + j] = o_e3;
+            bad += ((fabs(o_e1) <= DBL_MAX) & (fabs(o_e2) <= DBL_MAX) & (fabs(o_e3) <= DBL_MAX)) ? 0.0 : 1.0;
+        }
+        if (bad != 0.0) {  /* a code may be non-zero: the codes, per sample */
+            for (j = 0; j < m; ++j) {
+                status |= orthoglide_joint_errors(rhod1[i0 + j], rhod2[i0 + j], rhod3[i0 + j], rhodd1[i0 + j], rhodd2[i0 + j], rhodd3[i0 + j], out_e1 + i0 + j, out_e2 + i0 + j, out_e3 + i0 + j);
+            }
         }
     }
-    return ORTHOGLIDE_OK;
+    return status;
 }
 
 int orthoglide_projection(double x, double y, double z, double xd, double yd, double zd,
                           double xdd, double ydd, double zdd, double *out_dx, double *out_dy,
                           double *out_dz)
 {
-    double outside = 0.0, singular = 0.0;
+    const double tol1 = 31.0/100000000.0;
+    const double tol3 = 29791.0/1000000.0;
+    int status = ORTHOGLIDE_OK;
     const double t0 = (y*y);
     const double t1 = (z*z);
     const double t2 = t1 - 96100;
     const double rad0 = -t0 - t2;
     const double sq0 = sqrt(rad0);
+    const double dg0 = (sq0 < tol1 ? 0.0 : sq0);
     const double t4 = sq0 + x;
     const double t5 = x*xd + y*yd + z*zd;
     const double t6 = (x*x);
     const double rad1 = -t2 - t6;
     const double sq1 = sqrt(rad1);
+    const double dg1 = (sq1 < tol1 ? 0.0 : sq1);
     const double t8 = sq1 + y;
     const double rad2 = -t0 - t6 + 96100;
     const double sq2 = sqrt(rad2);
+    const double dg2 = (sq2 < tol1 ? 0.0 : sq2);
     const double t10 = sq2 + z;
     const double t11 = (yd*yd);
     const double t12 = x*xdd;
@@ -668,8 +784,9 @@ int orthoglide_projection(double x, double y, double z, double xd, double yd, do
     const double t16 = (xd*xd);
     const double t17 = t10*t8;
     const double den3 = t10*t4*y - t17*t4 + t17*x + t4*t8*z;
-    const double pr0 = sq0*sq1;
-    const double pr1 = den3*sq2;
+    const double dg3 = (fabs(den3) < tol3 ? 0.0 : den3);
+    const double pr0 = dg0*dg1;
+    const double pr1 = dg2*dg3;
     const double pr2 = pr0*pr1;
     const double rinv2 = 1.0/pr2;
     const double pr3 = pr1*rinv2;
@@ -715,12 +832,25 @@ int orthoglide_projection(double x, double y, double z, double xd, double yd, do
     const double b8 = -sq0*sq1 + x*y;
     const double rad5 = (b8*b8)*t23 + t21*t27 + t22*t26;
     const double sq5 = sqrt(rad5);
-    *out_dx = sq3;
-    *out_dy = sq4;
-    *out_dz = sq5;
-    outside += ((rad0 >= 0.0) & (rad1 >= 0.0) & (rad2 >= 0.0) & (rad3 >= 0.0) & (rad4 >= 0.0) & (rad5 >= 0.0)) ? 0.0 : 1.0;
-    singular += ((sq0 != 0.0) & (sq1 != 0.0) & (sq2 != 0.0) & (den3 != 0.0)) ? 0.0 : 1.0;
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+    const double o_dx = sq3;
+    *out_dx = o_dx;
+    const double o_dy = sq4;
+    *out_dy = o_dy;
+    const double o_dz = sq5;
+    *out_dz = o_dz;
+    if (!((fabs(x) <= DBL_MAX) & (fabs(y) <= DBL_MAX) & (fabs(z) <= DBL_MAX) & (fabs(xd) <= DBL_MAX) & (fabs(yd) <= DBL_MAX) & (fabs(zd) <= DBL_MAX) & (fabs(xdd) <= DBL_MAX) & (fabs(ydd) <= DBL_MAX) & (fabs(zdd) <= DBL_MAX))) {
+        return ORTHOGLIDE_INVALID_INPUT;
+    }
+    if ((rad0 < 0.0) | (rad1 < 0.0) | (rad2 < 0.0) | (rad3 < 0.0) | (rad4 < 0.0) | (rad5 < 0.0)) {
+        status |= ORTHOGLIDE_OUTSIDE_WORKSPACE;
+    }
+    if ((dg0 == 0.0) | (dg1 == 0.0) | (dg2 == 0.0) | (dg3 == 0.0)) {
+        status |= ORTHOGLIDE_SINGULAR;
+    }
+    if (status == ORTHOGLIDE_OK && !((fabs(o_dx) <= DBL_MAX) & (fabs(o_dy) <= DBL_MAX) & (fabs(o_dz) <= DBL_MAX))) {
+        status = ORTHOGLIDE_OVERFLOW;
+    }
+    return status;
 }
 
 int orthoglide_projection_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
@@ -737,6 +867,8 @@ int orthoglide_projection_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
                                 double *ORTHOGLIDE_RESTRICT out_dz)
 {
     int status = ORTHOGLIDE_OK;
+    const double tol1 = 31.0/100000000.0;
+    const double tol3 = 29791.0/1000000.0;
     size_t i0, j;
     /* values passed from one phase loop to a later one, per block: sq0, sq1, sq2, g0, g2, g4, t5, rad1, rad2, rad0, pr1, rinv2, t4, g1, t8, g3, pr0, den3, t10, g5, b6, t18, t22, b7, t27, b8, b0, t19, b1, b2 */
     double pass[30][ORTHOGLIDE_BLOCK];
@@ -782,13 +914,17 @@ int orthoglide_projection_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
             const double g0 = pass[3][j];
             const double g2 = pass[4][j];
             const double g4 = pass[5][j];
+            const double dg0 = (sq0 < tol1 ? 0.0 : sq0);
             const double t4 = sq0 + x[i0 + j];
+            const double dg1 = (sq1 < tol1 ? 0.0 : sq1);
             const double t8 = sq1 + y[i0 + j];
+            const double dg2 = (sq2 < tol1 ? 0.0 : sq2);
             const double t10 = sq2 + z[i0 + j];
             const double t17 = t10*t8;
             const double den3 = t10*t4*y[i0 + j] - t17*t4 + t17*x[i0 + j] + t4*t8*z[i0 + j];
-            const double pr0 = sq0*sq1;
-            const double pr1 = den3*sq2;
+            const double dg3 = (fabs(den3) < tol3 ? 0.0 : den3);
+            const double pr0 = dg0*dg1;
+            const double pr1 = dg2*dg3;
             const double pr2 = pr0*pr1;
             const double rinv2 = 1.0/pr2;
             const double g1 = g0 + t4*xdd[i0 + j];
@@ -893,7 +1029,7 @@ int orthoglide_projection_batch(size_t n, const double *ORTHOGLIDE_RESTRICT x,
             out_dz[i0 + j] = o_dz;
             bad += ((fabs(o_dx) <= DBL_MAX) & (fabs(o_dy) <= DBL_MAX) & (fabs(o_dz) <= DBL_MAX)) ? 0.0 : 1.0;
         }
-        if (bad != 0.0) {  /* NaN or inf somewhere: the codes, per sample */
+        if (bad != 0.0) {  /* a code may be non-zero: the codes, per sample */
             for (j = 0; j < m; ++j) {
                 status |= orthoglide_projection(x[i0 + j], y[i0 + j], z[i0 + j], xd[i0 + j], yd[i0 + j], zd[i0 + j], xdd[i0 + j], ydd[i0 + j], zdd[i0 + j], out_dx + i0 + j, out_dy + i0 + j, out_dz + i0 + j);
             }
@@ -906,7 +1042,8 @@ int orthoglide_projection_joints(double rho1, double rho2, double rho3, double r
                                  double rhod2, double rhod3, double rhodd1, double rhodd2,
                                  double rhodd3, double *out_dx, double *out_dy, double *out_dz)
 {
-    double outside = 0.0, singular = 0.0;
+    const double tol3 = 29791.0/1000000.0;
+    int status = ORTHOGLIDE_OK;
     const double t0 = (rho1*rho1);
     const double t1 = (rho2*rho2);
     const double t2 = t0*t1;
@@ -934,7 +1071,8 @@ int orthoglide_projection_joints(double rho1, double rho2, double rho3, double r
     const double t14 = rho2*z;
     const double t15 = rho3*y;
     const double den1 = rho1*t14 + rho1*t15 - rho1*t7 + t7*x;
-    const double inv1 = 1.0/den1;
+    const double dg1 = (fabs(den1) < tol3 ? 0.0 : den1);
+    const double inv1 = 1.0/dg1;
     const double b9 = t14 + t15 - t7;
     const double b0 = -rho3 + z;
     const double b1 = (1.0/2000000.0)*rhod3 + (3.0/12500000.0)*rhodd3 + 1.0/25000.0;
@@ -960,12 +1098,25 @@ int orthoglide_projection_joints(double rho1, double rho2, double rho3, double r
     const double b11 = rho1*y + rho2*x - t12;
     const double rad3 = (b11*b11)*t17 + t0*t20 + t1*t22;
     const double sq3 = sqrt(rad3);
-    *out_dx = sq1;
-    *out_dy = sq2;
-    *out_dz = sq3;
-    outside += ((rad0 >= 0.0)) ? 0.0 : 1.0;
-    singular += ((den0 != 0.0) & (den1 != 0.0)) ? 0.0 : 1.0;
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+    const double o_dx = sq1;
+    *out_dx = o_dx;
+    const double o_dy = sq2;
+    *out_dy = o_dy;
+    const double o_dz = sq3;
+    *out_dz = o_dz;
+    if (!((fabs(rho1) <= DBL_MAX) & (fabs(rho2) <= DBL_MAX) & (fabs(rho3) <= DBL_MAX) & (fabs(rhod1) <= DBL_MAX) & (fabs(rhod2) <= DBL_MAX) & (fabs(rhod3) <= DBL_MAX) & (fabs(rhodd1) <= DBL_MAX) & (fabs(rhodd2) <= DBL_MAX) & (fabs(rhodd3) <= DBL_MAX))) {
+        return ORTHOGLIDE_INVALID_INPUT;
+    }
+    if ((rad0 < 0.0)) {
+        status |= ORTHOGLIDE_OUTSIDE_WORKSPACE;
+    }
+    if ((den0 == 0.0) | (dg1 == 0.0)) {
+        status |= ORTHOGLIDE_SINGULAR;
+    }
+    if (status == ORTHOGLIDE_OK && !((fabs(o_dx) <= DBL_MAX) & (fabs(o_dy) <= DBL_MAX) & (fabs(o_dz) <= DBL_MAX))) {
+        status = ORTHOGLIDE_OVERFLOW;
+    }
+    return status;
 }
 
 int orthoglide_projection_joints_batch(size_t n, const double *ORTHOGLIDE_RESTRICT rho1,
@@ -981,12 +1132,14 @@ int orthoglide_projection_joints_batch(size_t n, const double *ORTHOGLIDE_RESTRI
                                        double *ORTHOGLIDE_RESTRICT out_dy,
                                        double *ORTHOGLIDE_RESTRICT out_dz)
 {
-    double outside = 0.0, singular = 0.0;
+    int status = ORTHOGLIDE_OK;
+    const double tol3 = 29791.0/1000000.0;
     size_t i0, j;
     /* values passed from one phase loop to a later one, per block: rad0, inv0, g0, g1, g2, b1, b4, b7, sq0, inv1, b2, z, b5, y, b8, b9, x, b10, b11 */
     double pass[19][ORTHOGLIDE_BLOCK];
     for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {
         const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;
+        double bad = 0.0;
         for (j = 0; j < m; ++j) {
             const double t0 = (rho1[i0 + j]*rho1[i0 + j]);
             const double t1 = (rho2[i0 + j]*rho2[i0 + j]);
@@ -1007,8 +1160,7 @@ int orthoglide_projection_joints_batch(size_t n, const double *ORTHOGLIDE_RESTRI
             const double b1 = (1.0/2000000.0)*rhod3[i0 + j] + (3.0/12500000.0)*rhodd3[i0 + j] + 1.0/25000.0;
             const double b4 = (1.0/2000000.0)*rhod2[i0 + j] + (3.0/12500000.0)*rhodd2[i0 + j] + 1.0/25000.0;
             const double b7 = (1.0/2000000.0)*rhod1[i0 + j] + (3.0/12500000.0)*rhodd1[i0 + j] + 1.0/25000.0;
-            outside += ((rad0 >= 0.0)) ? 0.0 : 1.0;
-            singular += ((den0 != 0.0)) ? 0.0 : 1.0;
+            bad += ((fabs(rho1[i0 + j]) <= DBL_MAX) & (fabs(rho2[i0 + j]) <= DBL_MAX) & (fabs(rho3[i0 + j]) <= DBL_MAX) & (fabs(rhod1[i0 + j]) <= DBL_MAX) & (fabs(rhod2[i0 + j]) <= DBL_MAX) & (fabs(rhod3[i0 + j]) <= DBL_MAX) & (fabs(rhodd1[i0 + j]) <= DBL_MAX) & (fabs(rhodd2[i0 + j]) <= DBL_MAX) & (fabs(rhodd3[i0 + j]) <= DBL_MAX) & (den0 != 0.0) & (rad0 >= 0.0)) ? 0.0 : 1.0;
             pass[0][j] = rad0;
             pass[1][j] = inv0;
             pass[2][j] = g0;
@@ -1042,7 +1194,8 @@ int orthoglide_projection_joints_batch(size_t n, const double *ORTHOGLIDE_RESTRI
             const double t14 = rho2[i0 + j]*z;
             const double t15 = rho3[i0 + j]*y;
             const double den1 = rho1[i0 + j]*t14 + rho1[i0 + j]*t15 - rho1[i0 + j]*t7 + t7*x;
-            const double inv1 = 1.0/den1;
+            const double dg1 = (fabs(den1) < tol3 ? 0.0 : den1);
+            const double inv1 = 1.0/dg1;
             const double b9 = t14 + t15 - t7;
             const double b0 = -rho3[i0 + j] + z;
             const double b2 = b0*b1;
@@ -1052,7 +1205,7 @@ int orthoglide_projection_joints_batch(size_t n, const double *ORTHOGLIDE_RESTRI
             const double b8 = b6*b7;
             const double b10 = rho1[i0 + j]*z + rho3[i0 + j]*x - t10;
             const double b11 = rho1[i0 + j]*y + rho2[i0 + j]*x - t12;
-            singular += ((den1 != 0.0)) ? 0.0 : 1.0;
+            bad += ((dg1 != 0.0)) ? 0.0 : 1.0;
             pass[9][j] = inv1;
             pass[10][j] = b2;
             pass[11][j] = z;
@@ -1097,7 +1250,13 @@ int orthoglide_projection_joints_batch(size_t n, const double *ORTHOGLIDE_RESTRI
             out_dy[i0 + j] = o_dy;
             const double o_dz = sq3;
             out_dz[i0 + j] = o_dz;
+            bad += ((fabs(o_dx) <= DBL_MAX) & (fabs(o_dy) <= DBL_MAX) & (fabs(o_dz) <= DBL_MAX)) ? 0.0 : 1.0;
+        }
+        if (bad != 0.0) {  /* a code may be non-zero: the codes, per sample */
+            for (j = 0; j < m; ++j) {
+                status |= orthoglide_projection_joints(rho1[i0 + j], rho2[i0 + j], rho3[i0 + j], rhod1[i0 + j], rhod2[i0 + j], rhod3[i0 + j], rhodd1[i0 + j], rhodd2[i0 + j], rhodd3[i0 + j], out_dx + i0 + j, out_dy + i0 + j, out_dz + i0 + j);
+            }
         }
     }
-    return (outside != 0.0 ? ORTHOGLIDE_OUTSIDE_WORKSPACE : 0) | (singular != 0.0 ? ORTHOGLIDE_SINGULAR : 0);
+    return status;
 }

@@ -13,10 +13,14 @@ function [x, y, z, status] = orthoglide_dkp(l, rho1, rho2, rho3)
   %   dkp: direct kinematics X = DKP(rho)
   %     from expressions.dkp_expressions(assembly=-1)
   %
-  % Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
-  % no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
-  % exactly zero; the outputs that depend on it are +-inf or NaN).  The status is returned per
-  % sample.
+  % Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+  % a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+  % denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+  % l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+  % outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+  % NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+  % and every check passed, but an output is not finite: a value exceeded the range of doubles;
+  % returned alone).  The status is returned per sample.
   sz = size(rho1 + rho2 + rho3);
   t0 = (rho1.*rho1);
   t1 = (rho2.*rho2);
@@ -29,8 +33,9 @@ function [x, y, z, status] = orthoglide_dkp(l, rho1, rho2, rho3)
   t6 = ((rho1.*rho1).*(rho1.*rho1));
   t7 = (l.*l);
   rad0 = 4*t0.*t1.*t7 + 4*t0.*t3.*t7 - t0.*t4 - t0.*t5 + 4*t1.*t3.*t7 - t1.*t5 - t1.*t6 - 2*t2.*t3 - t3.*t4 - t3.*t6;
-  rad0(~(rad0 >= 0)) = NaN;
-  sq0 = sqrt(rad0);
+  sq0 = rad0;
+  sq0(~(sq0 >= 0)) = NaN;
+  sq0 = sqrt(sq0);
   t10 = inv0/2;
   t8 = rho3.*sq0;
   t9 = (rho1.*(rho1.*rho1));
@@ -40,7 +45,9 @@ function [x, y, z, status] = orthoglide_dkp(l, rho1, rho2, rho3)
   y = t10.*(-rho1.*t8 + t0.*t11 + t11.*t3) + zeros(sz);
   z = inv0.*(-4*rho1.*rho2.*sq0 + t0.*t12 + t1.*t12)/8 + zeros(sz);
   status = zeros(sz, 'uint8');
-  status(~((rad0 >= 0) & true(sz))) = 1;
-  bad = ~((den0 ~= 0) & true(sz));
+  status(((rad0 < 0)) & true(sz)) = 1;
+  bad = ((den0 == 0)) & true(sz);
   status(bad) = bitor(status(bad), 2);
+  status(status == 0 & ~(isfinite(x) & isfinite(y) & isfinite(z))) = 8;
+  status(~(isfinite(rho1) & isfinite(rho2) & isfinite(rho3) & (l >= 1e-30) & (l <= 1e+30) & true(sz))) = 4;
 end

@@ -13,27 +13,36 @@ function [rho1, rho2, rho3, status] = orthoglide_ikp(l, x, y, z)
   %   ikp: inverse kinematics rho = IKP(X)
   %     from expressions.ikp_expressions(mode='+++')
   %
-  % Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
-  % no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
-  % exactly zero; the outputs that depend on it are +-inf or NaN).  The status is returned per
-  % sample.
+  % Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+  % a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+  % denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+  % l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+  % outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+  % NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+  % and every check passed, but an output is not finite: a value exceeded the range of doubles;
+  % returned alone).  The status is returned per sample.
   sz = size(x + y + z);
   t0 = (y.*y);
   t1 = -(l.*l);
   t2 = t1 + (z.*z);
   rad0 = -t0 - t2;
-  rad0(~(rad0 >= 0)) = NaN;
-  sq0 = sqrt(rad0);
+  sq0 = rad0;
+  sq0(~(sq0 >= 0)) = NaN;
+  sq0 = sqrt(sq0);
   t3 = (x.*x);
   rad1 = -t2 - t3;
-  rad1(~(rad1 >= 0)) = NaN;
-  sq1 = sqrt(rad1);
+  sq1 = rad1;
+  sq1(~(sq1 >= 0)) = NaN;
+  sq1 = sqrt(sq1);
   rad2 = -t0 - t1 - t3;
-  rad2(~(rad2 >= 0)) = NaN;
-  sq2 = sqrt(rad2);
+  sq2 = rad2;
+  sq2(~(sq2 >= 0)) = NaN;
+  sq2 = sqrt(sq2);
   rho1 = sq0 + x + zeros(sz);
   rho2 = sq1 + y + zeros(sz);
   rho3 = sq2 + z + zeros(sz);
   status = zeros(sz, 'uint8');
-  status(~((rad0 >= 0) & (rad1 >= 0) & (rad2 >= 0) & true(sz))) = 1;
+  status(((rad0 < 0) | (rad1 < 0) | (rad2 < 0)) & true(sz)) = 1;
+  status(status == 0 & ~(isfinite(rho1) & isfinite(rho2) & isfinite(rho3))) = 8;
+  status(~(isfinite(x) & isfinite(y) & isfinite(z) & (l >= 1e-30) & (l <= 1e+30) & true(sz))) = 4;
 end

@@ -15,32 +15,46 @@ function [rhodd1, rhodd2, rhodd3, status] = orthoglide_joint_accelerations(l, x,
   %     from expressions.ikp_expressions(mode='+++'); expressions.joint_velocity_expressions;
   %       expressions.joint_acceleration_expressions
   %
-  % Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
-  % no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
-  % exactly zero; the outputs that depend on it are +-inf or NaN).  The status is returned per
-  % sample.
+  % Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+  % a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+  % denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+  % l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+  % outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+  % NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+  % and every check passed, but an output is not finite: a value exceeded the range of doubles;
+  % returned alone).  The status is returned per sample.
   sz = size(x + y + z + xd + yd + zd + xdd + ydd + zdd);
+  tol1 = l/1000000000;
   t0 = (y.*y);
   t1 = -(l.*l);
   t2 = t1 + (z.*z);
   rad0 = -t0 - t2;
-  rad0(~(rad0 >= 0)) = NaN;
-  sq0 = sqrt(rad0);
-  inv0 = 1./sq0;
+  sq0 = rad0;
+  sq0(~(sq0 >= 0)) = NaN;
+  sq0 = sqrt(sq0);
+  dg0 = sq0;
+  dg0(dg0 < tol1) = 0;
+  inv0 = 1./dg0;
   t3 = sq0 + x;
   t4 = x.*xd + y.*yd + z.*zd;
   rhod1 = -inv0.*(-t3.*xd + t4);
   t5 = (x.*x);
   rad1 = -t2 - t5;
-  rad1(~(rad1 >= 0)) = NaN;
-  sq1 = sqrt(rad1);
-  inv1 = 1./sq1;
+  sq1 = rad1;
+  sq1(~(sq1 >= 0)) = NaN;
+  sq1 = sqrt(sq1);
+  dg1 = sq1;
+  dg1(dg1 < tol1) = 0;
+  inv1 = 1./dg1;
   t6 = sq1 + y;
   rhod2 = -inv1.*(t4 - t6.*yd);
   rad2 = -t0 - t1 - t5;
-  rad2(~(rad2 >= 0)) = NaN;
-  sq2 = sqrt(rad2);
-  inv2 = 1./sq2;
+  sq2 = rad2;
+  sq2(~(sq2 >= 0)) = NaN;
+  sq2 = sqrt(sq2);
+  dg2 = sq2;
+  dg2(dg2 < tol1) = 0;
+  inv2 = 1./dg2;
   t7 = sq2 + z;
   rhod3 = -inv2.*(t4 - t7.*zd);
   b0 = rhod1 - xd;
@@ -56,7 +70,9 @@ function [rhodd1, rhodd2, rhodd3, status] = orthoglide_joint_accelerations(l, x,
   rhodd2 = inv1.*(-(b1.*b1) - t12 - t13 + t6.*ydd) + zeros(sz);
   rhodd3 = inv2.*(-(b2.*b2) - t10 - t11 - t13 + t7.*zdd - t8 - t9) + zeros(sz);
   status = zeros(sz, 'uint8');
-  status(~((rad0 >= 0) & (rad1 >= 0) & (rad2 >= 0) & true(sz))) = 1;
-  bad = ~((sq0 ~= 0) & (sq1 ~= 0) & (sq2 ~= 0) & true(sz));
+  status(((rad0 < 0) | (rad1 < 0) | (rad2 < 0)) & true(sz)) = 1;
+  bad = ((dg0 == 0) | (dg1 == 0) | (dg2 == 0)) & true(sz);
   status(bad) = bitor(status(bad), 2);
+  status(status == 0 & ~(isfinite(rhodd1) & isfinite(rhodd2) & isfinite(rhodd3))) = 8;
+  status(~(isfinite(x) & isfinite(y) & isfinite(z) & isfinite(xd) & isfinite(yd) & isfinite(zd) & isfinite(xdd) & isfinite(ydd) & isfinite(zdd) & (l >= 1e-30) & (l <= 1e+30) & true(sz))) = 4;
 end

@@ -15,33 +15,48 @@ function [dx, dy, dz, status] = orthoglide_projection(l, k1, k2, k3, x, y, z, xd
   %     from expressions.ikp_expressions(mode='+++'); expressions.joint_velocity_expressions;
   %       expressions.joint_acceleration_expressions; expressions.projection_expressions
   %
-  % Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
-  % no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
-  % exactly zero; the outputs that depend on it are +-inf or NaN).  The status is returned per
-  % sample.
+  % Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+  % a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+  % denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+  % l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+  % outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+  % NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+  % and every check passed, but an output is not finite: a value exceeded the range of doubles;
+  % returned alone).  The status is returned per sample.
   sz = size(x + y + z + xd + yd + zd + xdd + ydd + zdd);
+  tol1 = l/1000000000;
+  tol3 = (l.*(l.*l))/1000000000;
   t0 = (y.*y);
   t1 = (z.*z);
   t2 = -(l.*l);
   t3 = t1 + t2;
   rad0 = -t0 - t3;
-  rad0(~(rad0 >= 0)) = NaN;
-  sq0 = sqrt(rad0);
-  inv0 = 1./sq0;
+  sq0 = rad0;
+  sq0(~(sq0 >= 0)) = NaN;
+  sq0 = sqrt(sq0);
+  dg0 = sq0;
+  dg0(dg0 < tol1) = 0;
+  inv0 = 1./dg0;
   t5 = sq0 + x;
   t6 = x.*xd + y.*yd + z.*zd;
   rhod1 = -inv0.*(-t5.*xd + t6);
   t7 = (x.*x);
   rad1 = -t3 - t7;
-  rad1(~(rad1 >= 0)) = NaN;
-  sq1 = sqrt(rad1);
-  inv1 = 1./sq1;
+  sq1 = rad1;
+  sq1(~(sq1 >= 0)) = NaN;
+  sq1 = sqrt(sq1);
+  dg1 = sq1;
+  dg1(dg1 < tol1) = 0;
+  inv1 = 1./dg1;
   t9 = sq1 + y;
   rhod2 = -inv1.*(t6 - t9.*yd);
   rad2 = -t0 - t2 - t7;
-  rad2(~(rad2 >= 0)) = NaN;
-  sq2 = sqrt(rad2);
-  inv2 = 1./sq2;
+  sq2 = rad2;
+  sq2(~(sq2 >= 0)) = NaN;
+  sq2 = sqrt(sq2);
+  dg2 = sq2;
+  dg2(dg2 < tol1) = 0;
+  inv2 = 1./dg2;
   t11 = sq2 + z;
   rhod3 = -inv2.*(-t11.*zd + t6);
   b3 = rhod1 - xd;
@@ -58,7 +73,9 @@ function [dx, dy, dz, status] = orthoglide_projection(l, k1, k2, k3, x, y, z, xd
   rhodd3 = inv2.*(-(b5.*b5) + t11.*zdd - t12 - t13 - t14 - t15 - t17);
   t18 = t11.*t9;
   den3 = t11.*t5.*y - t18.*t5 + t18.*x + t5.*t9.*z;
-  inv3 = 1./den3;
+  dg3 = den3;
+  dg3(abs(dg3) < tol3) = 0;
+  inv3 = 1./dg3;
   b6 = -sq1.*sq2 + y.*z;
   t19 = (t11.*t11);
   b0 = k1 + k2.*rhod2 + k3.*rhodd2;
@@ -72,23 +89,28 @@ function [dx, dy, dz, status] = orthoglide_projection(l, k1, k2, k3, x, y, z, xd
   b2 = k1 + k2.*rhod1 + k3.*rhodd1;
   t26 = (b2.*b2).*rad0.*t20;
   rad3 = (b6.*b6).*t26 + t19.*t22 + t23.*t25;
-  rad3(~(rad3 >= 0)) = NaN;
-  sq3 = sqrt(rad3);
+  sq3 = rad3;
+  sq3(~(sq3 >= 0)) = NaN;
+  sq3 = sqrt(sq3);
   b7 = -sq0.*sq2 + x.*z;
   t27 = t26.*t7;
   t28 = (t5.*t5);
   rad4 = (b7.*b7).*t21 + t19.*t27 + t25.*t28;
-  rad4(~(rad4 >= 0)) = NaN;
-  sq4 = sqrt(rad4);
+  sq4 = rad4;
+  sq4(~(sq4 >= 0)) = NaN;
+  sq4 = sqrt(sq4);
   b8 = -sq0.*sq1 + x.*y;
   rad5 = (b8.*b8).*t24 + t22.*t28 + t23.*t27;
-  rad5(~(rad5 >= 0)) = NaN;
-  sq5 = sqrt(rad5);
+  sq5 = rad5;
+  sq5(~(sq5 >= 0)) = NaN;
+  sq5 = sqrt(sq5);
   dx = sq3 + zeros(sz);
   dy = sq4 + zeros(sz);
   dz = sq5 + zeros(sz);
   status = zeros(sz, 'uint8');
-  status(~((rad0 >= 0) & (rad1 >= 0) & (rad2 >= 0) & (rad3 >= 0) & (rad4 >= 0) & (rad5 >= 0) & true(sz))) = 1;
-  bad = ~((sq0 ~= 0) & (sq1 ~= 0) & (sq2 ~= 0) & (den3 ~= 0) & true(sz));
+  status(((rad0 < 0) | (rad1 < 0) | (rad2 < 0) | (rad3 < 0) | (rad4 < 0) | (rad5 < 0)) & true(sz)) = 1;
+  bad = ((dg0 == 0) | (dg1 == 0) | (dg2 == 0) | (dg3 == 0)) & true(sz);
   status(bad) = bitor(status(bad), 2);
+  status(status == 0 & ~(isfinite(dx) & isfinite(dy) & isfinite(dz))) = 8;
+  status(~(isfinite(x) & isfinite(y) & isfinite(z) & isfinite(xd) & isfinite(yd) & isfinite(zd) & isfinite(xdd) & isfinite(ydd) & isfinite(zdd) & (l >= 1e-30) & (l <= 1e+30) & isfinite(k1) & isfinite(k2) & isfinite(k3) & true(sz))) = 4;
 end

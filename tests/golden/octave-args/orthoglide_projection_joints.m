@@ -14,11 +14,16 @@ function [dx, dy, dz, status] = orthoglide_projection_joints(l, k1, k2, k3, rho1
   %       rhodd): X from the DKP, e from Eq. 12
   %     from expressions.dkp_expressions(assembly=-1); expressions.projection_expressions
   %
-  % Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
-  % no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
-  % exactly zero; the outputs that depend on it are +-inf or NaN).  The status is returned per
-  % sample.
+  % Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+  % a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+  % denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+  % l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+  % outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+  % NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+  % and every check passed, but an output is not finite: a value exceeded the range of doubles;
+  % returned alone).  The status is returned per sample.
   sz = size(rho1 + rho2 + rho3 + rhod1 + rhod2 + rhod3 + rhodd1 + rhodd2 + rhodd3);
+  tol3 = (l.*(l.*l))/1000000000;
   t0 = (rho1.*rho1);
   t1 = (rho2.*rho2);
   t2 = t0.*t1;
@@ -30,8 +35,9 @@ function [dx, dy, dz, status] = orthoglide_projection_joints(l, k1, k2, k3, rho1
   t6 = ((rho1.*rho1).*(rho1.*rho1));
   t7 = (l.*l);
   rad0 = 4*t0.*t1.*t7 + 4*t0.*t3.*t7 - t0.*t4 - t0.*t5 + 4*t1.*t3.*t7 - t1.*t5 - t1.*t6 - 2*t2.*t3 - t3.*t4 - t3.*t6;
-  rad0(~(rad0 >= 0)) = NaN;
-  sq0 = sqrt(rad0);
+  sq0 = rad0;
+  sq0(~(sq0 >= 0)) = NaN;
+  sq0 = sqrt(sq0);
   t10 = inv0/2;
   t8 = rho2.*rho3;
   t9 = (rho1.*(rho1.*rho1));
@@ -45,7 +51,9 @@ function [dx, dy, dz, status] = orthoglide_projection_joints(l, k1, k2, k3, rho1
   t15 = rho2.*z;
   t16 = rho3.*y;
   den1 = rho1.*t15 + rho1.*t16 - rho1.*t8 + t8.*x;
-  inv1 = 1./den1;
+  dg1 = den1;
+  dg1(abs(dg1) < tol3) = 0;
+  inv1 = 1./dg1;
   b9 = t15 + t16 - t8;
   b0 = -rho3 + z;
   b1 = k1 + k2.*rhod3 + k3.*rhodd3;
@@ -75,7 +83,9 @@ function [dx, dy, dz, status] = orthoglide_projection_joints(l, k1, k2, k3, rho1
   dy = sq2 + zeros(sz);
   dz = sq3 + zeros(sz);
   status = zeros(sz, 'uint8');
-  status(~((rad0 >= 0) & true(sz))) = 1;
-  bad = ~((den0 ~= 0) & (den1 ~= 0) & true(sz));
+  status(((rad0 < 0)) & true(sz)) = 1;
+  bad = ((den0 == 0) | (dg1 == 0)) & true(sz);
   status(bad) = bitor(status(bad), 2);
+  status(status == 0 & ~(isfinite(dx) & isfinite(dy) & isfinite(dz))) = 8;
+  status(~(isfinite(rho1) & isfinite(rho2) & isfinite(rho3) & isfinite(rhod1) & isfinite(rhod2) & isfinite(rhod3) & isfinite(rhodd1) & isfinite(rhodd2) & isfinite(rhodd3) & (l >= 1e-30) & (l <= 1e+30) & isfinite(k1) & isfinite(k2) & isfinite(k3) & true(sz))) = 4;
 end

@@ -12,23 +12,31 @@ function [j11, j12, j13, j21, j22, j23, j31, j32, j33, status] = orthoglide_dx_d
   %   dx_drho: dX/drho = -inv(A) B at X (rho from the IKP), row-major j_ij = dx_i/drho_j
   %     from expressions.ikp_expressions(mode='+++'); expressions.dx_drho
   %
-  % Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
-  % no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
-  % exactly zero; the outputs that depend on it are +-inf or NaN).  The status is returned per
-  % sample.
+  % Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+  % a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+  % denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+  % l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+  % outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+  % NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+  % and every check passed, but an output is not finite: a value exceeded the range of doubles;
+  % returned alone).  The status is returned per sample.
   sz = size(x + y + z);
+  tol3 = 29791/1000000;
   t0 = (y.*y);
   t1 = (z.*z) - 96100;
   rad0 = -t0 - t1;
-  rad0(~(rad0 >= 0)) = NaN;
-  sq0 = sqrt(rad0);
+  sq0 = rad0;
+  sq0(~(sq0 >= 0)) = NaN;
+  sq0 = sqrt(sq0);
   t2 = (x.*x);
   rad1 = -t1 - t2;
-  rad1(~(rad1 >= 0)) = NaN;
-  sq1 = sqrt(rad1);
+  sq1 = rad1;
+  sq1(~(sq1 >= 0)) = NaN;
+  sq1 = sqrt(sq1);
   rad2 = -t0 - t2 + 96100;
-  rad2(~(rad2 >= 0)) = NaN;
-  sq2 = sqrt(rad2);
+  sq2 = rad2;
+  sq2(~(sq2 >= 0)) = NaN;
+  sq2 = sqrt(sq2);
   t3 = sq1 + y;
   t4 = sq2 + z;
   t5 = t3.*t4;
@@ -36,7 +44,9 @@ function [j11, j12, j13, j21, j22, j23, j31, j32, j33, status] = orthoglide_dx_d
   t7 = t4.*y;
   t8 = t3.*z;
   den0 = -t5.*t6 + t5.*x + t6.*t7 + t6.*t8;
-  inv0 = 1./den0;
+  dg0 = den0;
+  dg0(abs(dg0) < tol3) = 0;
+  inv0 = 1./dg0;
   t9 = inv0.*sq0;
   t10 = inv0.*sq1;
   t11 = inv0.*sq2;
@@ -51,7 +61,9 @@ function [j11, j12, j13, j21, j22, j23, j31, j32, j33, status] = orthoglide_dx_d
   j32 = -t10.*t6.*y + zeros(sz);
   j33 = t11.*(-sq0.*sq1 + x.*y) + zeros(sz);
   status = zeros(sz, 'uint8');
-  status(~((rad0 >= 0) & (rad1 >= 0) & (rad2 >= 0) & true(sz))) = 1;
-  bad = ~((den0 ~= 0) & true(sz));
+  status(((rad0 < 0) | (rad1 < 0) | (rad2 < 0)) & true(sz)) = 1;
+  bad = ((dg0 == 0)) & true(sz);
   status(bad) = bitor(status(bad), 2);
+  status(status == 0 & ~(isfinite(j11) & isfinite(j12) & isfinite(j13) & isfinite(j21) & isfinite(j22) & isfinite(j23) & isfinite(j31) & isfinite(j32) & isfinite(j33))) = 8;
+  status(~(isfinite(x) & isfinite(y) & isfinite(z) & true(sz))) = 4;
 end

@@ -12,13 +12,19 @@ function [e1, e2, e3, status] = orthoglide_joint_errors(rhod1, rhod2, rhod3, rho
   %   joint_errors: joint-error model of Eq. 12, e_i = k1 + k2 rhod_i + k3 rhodd_i
   %     from expressions.joint_error_expressions
   %
-  % Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
-  % no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
-  % exactly zero; the outputs that depend on it are +-inf or NaN).  The status is returned per
-  % sample.
+  % Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+  % a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+  % denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+  % l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+  % outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+  % NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+  % and every check passed, but an output is not finite: a value exceeded the range of doubles;
+  % returned alone).  The status is returned per sample.
   sz = size(rhod1 + rhod2 + rhod3 + rhodd1 + rhodd2 + rhodd3);
   e1 = rhod1/2000000 + 3*rhodd1/12500000 + 1/25000 + zeros(sz);
   e2 = rhod2/2000000 + 3*rhodd2/12500000 + 1/25000 + zeros(sz);
   e3 = rhod3/2000000 + 3*rhodd3/12500000 + 1/25000 + zeros(sz);
   status = zeros(sz, 'uint8');
+  status(status == 0 & ~(isfinite(e1) & isfinite(e2) & isfinite(e3))) = 8;
+  status(~(isfinite(rhod1) & isfinite(rhod2) & isfinite(rhod3) & isfinite(rhodd1) & isfinite(rhodd2) & isfinite(rhodd3) & true(sz))) = 4;
 end

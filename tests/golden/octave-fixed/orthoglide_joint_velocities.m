@@ -12,32 +12,48 @@ function [rhod1, rhod2, rhod3, status] = orthoglide_joint_velocities(x, y, z, xd
   %   joint_velocities: joint velocities rhod from (X, Xd), rho from the IKP
   %     from expressions.ikp_expressions(mode='+++'); expressions.joint_velocity_expressions
   %
-  % Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
-  % no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
-  % exactly zero; the outputs that depend on it are +-inf or NaN).  The status is returned per
-  % sample.
+  % Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+  % a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+  % denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+  % l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+  % outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+  % NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+  % and every check passed, but an output is not finite: a value exceeded the range of doubles;
+  % returned alone).  The status is returned per sample.
   sz = size(x + y + z + xd + yd + zd);
+  tol1 = 31/100000000;
   t0 = (y.*y);
   t1 = (z.*z) - 96100;
   rad0 = -t0 - t1;
-  rad0(~(rad0 >= 0)) = NaN;
-  sq0 = sqrt(rad0);
-  inv0 = 1./sq0;
+  sq0 = rad0;
+  sq0(~(sq0 >= 0)) = NaN;
+  sq0 = sqrt(sq0);
+  dg0 = sq0;
+  dg0(dg0 < tol1) = 0;
+  inv0 = 1./dg0;
   t2 = (x.*x);
   rad1 = -t1 - t2;
-  rad1(~(rad1 >= 0)) = NaN;
-  sq1 = sqrt(rad1);
-  inv1 = 1./sq1;
+  sq1 = rad1;
+  sq1(~(sq1 >= 0)) = NaN;
+  sq1 = sqrt(sq1);
+  dg1 = sq1;
+  dg1(dg1 < tol1) = 0;
+  inv1 = 1./dg1;
   rad2 = -t0 - t2 + 96100;
-  rad2(~(rad2 >= 0)) = NaN;
-  sq2 = sqrt(rad2);
-  inv2 = 1./sq2;
+  sq2 = rad2;
+  sq2(~(sq2 >= 0)) = NaN;
+  sq2 = sqrt(sq2);
+  dg2 = sq2;
+  dg2(dg2 < tol1) = 0;
+  inv2 = 1./dg2;
   t3 = x.*xd + y.*yd + z.*zd;
   rhod1 = -inv0.*(t3 - xd.*(sq0 + x)) + zeros(sz);
   rhod2 = -inv1.*(t3 - yd.*(sq1 + y)) + zeros(sz);
   rhod3 = -inv2.*(t3 - zd.*(sq2 + z)) + zeros(sz);
   status = zeros(sz, 'uint8');
-  status(~((rad0 >= 0) & (rad1 >= 0) & (rad2 >= 0) & true(sz))) = 1;
-  bad = ~((sq0 ~= 0) & (sq1 ~= 0) & (sq2 ~= 0) & true(sz));
+  status(((rad0 < 0) | (rad1 < 0) | (rad2 < 0)) & true(sz)) = 1;
+  bad = ((dg0 == 0) | (dg1 == 0) | (dg2 == 0)) & true(sz);
   status(bad) = bitor(status(bad), 2);
+  status(status == 0 & ~(isfinite(rhod1) & isfinite(rhod2) & isfinite(rhod3))) = 8;
+  status(~(isfinite(x) & isfinite(y) & isfinite(z) & isfinite(xd) & isfinite(yd) & isfinite(zd) & true(sz))) = 4;
 end

@@ -14,32 +14,47 @@ function [dx, dy, dz, status] = orthoglide_projection(x, y, z, xd, yd, zd, xdd, 
   %     from expressions.ikp_expressions(mode='+++'); expressions.joint_velocity_expressions;
   %       expressions.joint_acceleration_expressions; expressions.projection_expressions
   %
-  % Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
-  % no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
-  % exactly zero; the outputs that depend on it are +-inf or NaN).  The status is returned per
-  % sample.
+  % Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+  % a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+  % denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+  % l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+  % outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+  % NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+  % and every check passed, but an output is not finite: a value exceeded the range of doubles;
+  % returned alone).  The status is returned per sample.
   sz = size(x + y + z + xd + yd + zd + xdd + ydd + zdd);
+  tol1 = 31/100000000;
+  tol3 = 29791/1000000;
   t0 = (y.*y);
   t1 = (z.*z);
   t2 = t1 - 96100;
   rad0 = -t0 - t2;
-  rad0(~(rad0 >= 0)) = NaN;
-  sq0 = sqrt(rad0);
-  inv0 = 1./sq0;
+  sq0 = rad0;
+  sq0(~(sq0 >= 0)) = NaN;
+  sq0 = sqrt(sq0);
+  dg0 = sq0;
+  dg0(dg0 < tol1) = 0;
+  inv0 = 1./dg0;
   t4 = sq0 + x;
   t5 = x.*xd + y.*yd + z.*zd;
   rhod1 = -inv0.*(-t4.*xd + t5);
   t6 = (x.*x);
   rad1 = -t2 - t6;
-  rad1(~(rad1 >= 0)) = NaN;
-  sq1 = sqrt(rad1);
-  inv1 = 1./sq1;
+  sq1 = rad1;
+  sq1(~(sq1 >= 0)) = NaN;
+  sq1 = sqrt(sq1);
+  dg1 = sq1;
+  dg1(dg1 < tol1) = 0;
+  inv1 = 1./dg1;
   t8 = sq1 + y;
   rhod2 = -inv1.*(t5 - t8.*yd);
   rad2 = -t0 - t6 + 96100;
-  rad2(~(rad2 >= 0)) = NaN;
-  sq2 = sqrt(rad2);
-  inv2 = 1./sq2;
+  sq2 = rad2;
+  sq2(~(sq2 >= 0)) = NaN;
+  sq2 = sqrt(sq2);
+  dg2 = sq2;
+  dg2(dg2 < tol1) = 0;
+  inv2 = 1./dg2;
   t10 = sq2 + z;
   rhod3 = -inv2.*(-t10.*zd + t5);
   b3 = rhod1 - xd;
@@ -56,7 +71,9 @@ function [dx, dy, dz, status] = orthoglide_projection(x, y, z, xd, yd, zd, xdd, 
   rhodd3 = inv2.*(-(b5.*b5) + t10.*zdd - t11 - t12 - t13 - t14 - t16);
   t17 = t10.*t8;
   den3 = t10.*t4.*y - t17.*t4 + t17.*x + t4.*t8.*z;
-  inv3 = 1./den3;
+  dg3 = den3;
+  dg3(abs(dg3) < tol3) = 0;
+  inv3 = 1./dg3;
   b6 = -sq1.*sq2 + y.*z;
   t18 = (t10.*t10);
   b0 = rhod2/2000000 + 3*rhodd2/12500000 + 1/25000;
@@ -70,23 +87,28 @@ function [dx, dy, dz, status] = orthoglide_projection(x, y, z, xd, yd, zd, xdd, 
   b2 = rhod1/2000000 + 3*rhodd1/12500000 + 1/25000;
   t25 = (b2.*b2).*rad0.*t19;
   rad3 = (b6.*b6).*t25 + t18.*t21 + t22.*t24;
-  rad3(~(rad3 >= 0)) = NaN;
-  sq3 = sqrt(rad3);
+  sq3 = rad3;
+  sq3(~(sq3 >= 0)) = NaN;
+  sq3 = sqrt(sq3);
   b7 = -sq0.*sq2 + x.*z;
   t26 = t25.*t6;
   t27 = (t4.*t4);
   rad4 = (b7.*b7).*t20 + t18.*t26 + t24.*t27;
-  rad4(~(rad4 >= 0)) = NaN;
-  sq4 = sqrt(rad4);
+  sq4 = rad4;
+  sq4(~(sq4 >= 0)) = NaN;
+  sq4 = sqrt(sq4);
   b8 = -sq0.*sq1 + x.*y;
   rad5 = (b8.*b8).*t23 + t21.*t27 + t22.*t26;
-  rad5(~(rad5 >= 0)) = NaN;
-  sq5 = sqrt(rad5);
+  sq5 = rad5;
+  sq5(~(sq5 >= 0)) = NaN;
+  sq5 = sqrt(sq5);
   dx = sq3 + zeros(sz);
   dy = sq4 + zeros(sz);
   dz = sq5 + zeros(sz);
   status = zeros(sz, 'uint8');
-  status(~((rad0 >= 0) & (rad1 >= 0) & (rad2 >= 0) & (rad3 >= 0) & (rad4 >= 0) & (rad5 >= 0) & true(sz))) = 1;
-  bad = ~((sq0 ~= 0) & (sq1 ~= 0) & (sq2 ~= 0) & (den3 ~= 0) & true(sz));
+  status(((rad0 < 0) | (rad1 < 0) | (rad2 < 0) | (rad3 < 0) | (rad4 < 0) | (rad5 < 0)) & true(sz)) = 1;
+  bad = ((dg0 == 0) | (dg1 == 0) | (dg2 == 0) | (dg3 == 0)) & true(sz);
   status(bad) = bitor(status(bad), 2);
+  status(status == 0 & ~(isfinite(dx) & isfinite(dy) & isfinite(dz))) = 8;
+  status(~(isfinite(x) & isfinite(y) & isfinite(z) & isfinite(xd) & isfinite(yd) & isfinite(zd) & isfinite(xdd) & isfinite(ydd) & isfinite(zdd) & true(sz))) = 4;
 end

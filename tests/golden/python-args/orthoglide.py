@@ -26,10 +26,14 @@ Functions:
       rhodd): X from the DKP, e from Eq. 12
     from expressions.dkp_expressions(assembly=-1); expressions.projection_expressions
 
-Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
-no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
-exactly zero; the outputs that depend on it are +-inf or NaN).  The status is returned per
-sample.
+Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+and every check passed, but an output is not finite: a value exceeded the range of doubles;
+returned alone).  The status is returned per sample.
 Every function returns its outputs as float arrays of the broadcast input shape,
 then the status flags (numpy.int8) per sample.
 """
@@ -40,6 +44,8 @@ import numpy
 OK = 0
 OUTSIDE_WORKSPACE = 1
 SINGULAR = 2
+INVALID_INPUT = 4
+OVERFLOW = 8
 
 
 def _arrays(*values):
@@ -51,12 +57,18 @@ def _full(value, shape):
     return numpy.array(numpy.broadcast_to(value, shape), dtype=float)
 
 
-def _status(shape, outside=(), singular=()):
+def _status(shape, valid, inputs, outputs, outside=(), singular=()):
+    """The codes per sample (``valid``: whether the parameters are)."""
     status = numpy.zeros(shape, dtype=numpy.int8)
     for r in outside:
-        status |= numpy.where(r >= 0, 0, OUTSIDE_WORKSPACE).astype(numpy.int8)
+        status |= numpy.where(r < 0, 1, 0).astype(numpy.int8)
     for d in singular:
-        status |= numpy.where(d != 0, 0, SINGULAR).astype(numpy.int8)
+        status |= numpy.where(d == 0, 2, 0).astype(numpy.int8)
+    finite = numpy.logical_and.reduce([numpy.isfinite(o) for o in outputs])
+    status[(status == 0) & ~finite] = 8
+    if valid:
+        valid = numpy.logical_and.reduce([numpy.isfinite(v) for v in inputs])
+    status[~(valid & numpy.ones(shape, dtype=bool))] = 4
     return status
 
 
@@ -68,6 +80,7 @@ def ikp(l, x, y, z):
     Returns rho1, rho2, rho3, status (int8 flags per sample).
     """
     l = float(l)
+    valid = bool(1e-30 <= l <= 1e+30)
     x, y, z = _arrays(x, y, z)
     shape = x.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
@@ -84,7 +97,7 @@ def ikp(l, x, y, z):
         out_rho1 = _full(sq0 + x, shape)
         out_rho2 = _full(sq1 + y, shape)
         out_rho3 = _full(sq2 + z, shape)
-    status = _status(shape, (rad0, rad1, rad2, ), ())
+    status = _status(shape, valid, (x, y, z, ), (out_rho1, out_rho2, out_rho3, ), (rad0, rad1, rad2, ), ())
     return out_rho1, out_rho2, out_rho3, status
 
 
@@ -96,6 +109,7 @@ def dkp(l, rho1, rho2, rho3):
     Returns x, y, z, status (int8 flags per sample).
     """
     l = float(l)
+    valid = bool(1e-30 <= l <= 1e+30)
     rho1, rho2, rho3 = _arrays(rho1, rho2, rho3)
     shape = rho1.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
@@ -119,7 +133,7 @@ def dkp(l, rho1, rho2, rho3):
         out_x = _full(t10*(-rho2*t8 + t1*t9 + t3*t9), shape)
         out_y = _full(t10*(-rho1*t8 + t0*t11 + t11*t3), shape)
         out_z = _full((1/8)*inv0*(-4*rho1*rho2*sq0 + t0*t12 + t1*t12), shape)
-    status = _status(shape, (rad0, ), (den0, ))
+    status = _status(shape, valid, (rho1, rho2, rho3, ), (out_x, out_y, out_z, ), (rad0, ), (den0, ))
     return out_x, out_y, out_z, status
 
 
@@ -131,9 +145,11 @@ def dx_drho(l, x, y, z):
     Returns j11, j12, j13, j21, j22, j23, j31, j32, j33, status (int8 flags per sample).
     """
     l = float(l)
+    valid = bool(1e-30 <= l <= 1e+30)
     x, y, z = _arrays(x, y, z)
     shape = x.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        tol3 = (1/1000000000)*(l*(l*l))
         t0 = (y*y)
         t1 = -(l*l)
         t2 = t1 + (z*z)
@@ -151,7 +167,8 @@ def dx_drho(l, x, y, z):
         t8 = t5*y
         t9 = t4*z
         den0 = -t6*t7 + t6*x + t7*t8 + t7*t9
-        inv0 = 1.0/den0
+        dg0 = numpy.where(numpy.abs(den0) < tol3, 0.0, den0)
+        inv0 = 1.0/dg0
         t10 = inv0*sq0
         t11 = inv0*sq1
         t12 = inv0*sq2
@@ -165,7 +182,7 @@ def dx_drho(l, x, y, z):
         out_j31 = _full(-t13*t4, shape)
         out_j32 = _full(-t11*t7*y, shape)
         out_j33 = _full(t12*(-sq0*sq1 + x*y), shape)
-    status = _status(shape, (rad0, rad1, rad2, ), (den0, ))
+    status = _status(shape, valid, (x, y, z, ), (out_j11, out_j12, out_j13, out_j21, out_j22, out_j23, out_j31, out_j32, out_j33, ), (rad0, rad1, rad2, ), (dg0, ))
     return out_j11, out_j12, out_j13, out_j21, out_j22, out_j23, out_j31, out_j32, out_j33, status
 
 
@@ -177,27 +194,32 @@ def joint_velocities(l, x, y, z, xd, yd, zd):
     Returns rhod1, rhod2, rhod3, status (int8 flags per sample).
     """
     l = float(l)
+    valid = bool(1e-30 <= l <= 1e+30)
     x, y, z, xd, yd, zd = _arrays(x, y, z, xd, yd, zd)
     shape = x.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        tol1 = (1/1000000000)*l
         t0 = (y*y)
         t1 = -(l*l)
         t2 = t1 + (z*z)
         rad0 = -t0 - t2
         sq0 = numpy.sqrt(rad0)
-        inv0 = 1.0/sq0
+        dg0 = numpy.where(sq0 < tol1, 0.0, sq0)
+        inv0 = 1.0/dg0
         t3 = (x*x)
         rad1 = -t2 - t3
         sq1 = numpy.sqrt(rad1)
-        inv1 = 1.0/sq1
+        dg1 = numpy.where(sq1 < tol1, 0.0, sq1)
+        inv1 = 1.0/dg1
         rad2 = -t0 - t1 - t3
         sq2 = numpy.sqrt(rad2)
-        inv2 = 1.0/sq2
+        dg2 = numpy.where(sq2 < tol1, 0.0, sq2)
+        inv2 = 1.0/dg2
         t4 = x*xd + y*yd + z*zd
         out_rhod1 = _full(-inv0*(t4 - xd*(sq0 + x)), shape)
         out_rhod2 = _full(-inv1*(t4 - yd*(sq1 + y)), shape)
         out_rhod3 = _full(-inv2*(t4 - zd*(sq2 + z)), shape)
-    status = _status(shape, (rad0, rad1, rad2, ), (sq0, sq1, sq2, ))
+    status = _status(shape, valid, (x, y, z, xd, yd, zd, ), (out_rhod1, out_rhod2, out_rhod3, ), (rad0, rad1, rad2, ), (dg0, dg1, dg2, ))
     return out_rhod1, out_rhod2, out_rhod3, status
 
 
@@ -209,27 +231,32 @@ def joint_accelerations(l, x, y, z, xd, yd, zd, xdd, ydd, zdd):
     Returns rhodd1, rhodd2, rhodd3, status (int8 flags per sample).
     """
     l = float(l)
+    valid = bool(1e-30 <= l <= 1e+30)
     x, y, z, xd, yd, zd, xdd, ydd, zdd = _arrays(x, y, z, xd, yd, zd, xdd, ydd, zdd)
     shape = x.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        tol1 = (1/1000000000)*l
         t0 = (y*y)
         t1 = -(l*l)
         t2 = t1 + (z*z)
         rad0 = -t0 - t2
         sq0 = numpy.sqrt(rad0)
-        inv0 = 1.0/sq0
+        dg0 = numpy.where(sq0 < tol1, 0.0, sq0)
+        inv0 = 1.0/dg0
         t3 = sq0 + x
         t4 = x*xd + y*yd + z*zd
         rhod1 = -inv0*(-t3*xd + t4)
         t5 = (x*x)
         rad1 = -t2 - t5
         sq1 = numpy.sqrt(rad1)
-        inv1 = 1.0/sq1
+        dg1 = numpy.where(sq1 < tol1, 0.0, sq1)
+        inv1 = 1.0/dg1
         t6 = sq1 + y
         rhod2 = -inv1*(t4 - t6*yd)
         rad2 = -t0 - t1 - t5
         sq2 = numpy.sqrt(rad2)
-        inv2 = 1.0/sq2
+        dg2 = numpy.where(sq2 < tol1, 0.0, sq2)
+        inv2 = 1.0/dg2
         t7 = sq2 + z
         rhod3 = -inv2*(t4 - t7*zd)
         b0 = rhod1 - xd
@@ -244,7 +271,7 @@ def joint_accelerations(l, x, y, z, xd, yd, zd, xdd, ydd, zdd):
         out_rhodd1 = _full(inv0*(-(b0*b0) - t12 + t3*xdd - t8), shape)
         out_rhodd2 = _full(inv1*(-(b1*b1) - t12 - t13 + t6*ydd), shape)
         out_rhodd3 = _full(inv2*(-(b2*b2) - t10 - t11 - t13 + t7*zdd - t8 - t9), shape)
-    status = _status(shape, (rad0, rad1, rad2, ), (sq0, sq1, sq2, ))
+    status = _status(shape, valid, (x, y, z, xd, yd, zd, xdd, ydd, zdd, ), (out_rhodd1, out_rhodd2, out_rhodd3, ), (rad0, rad1, rad2, ), (dg0, dg1, dg2, ))
     return out_rhodd1, out_rhodd2, out_rhodd3, status
 
 
@@ -258,13 +285,14 @@ def joint_errors(k1, k2, k3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3):
     k1 = float(k1)
     k2 = float(k2)
     k3 = float(k3)
+    valid = bool(numpy.isfinite(k1) and numpy.isfinite(k2) and numpy.isfinite(k3))
     rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3 = _arrays(rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3)
     shape = rhod1.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
         out_e1 = _full(k1 + k2*rhod1 + k3*rhodd1, shape)
         out_e2 = _full(k1 + k2*rhod2 + k3*rhodd2, shape)
         out_e3 = _full(k1 + k2*rhod3 + k3*rhodd3, shape)
-    status = _status(shape, (), ())
+    status = _status(shape, valid, (rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3, ), (out_e1, out_e2, out_e3, ), (), ())
     return out_e1, out_e2, out_e3, status
 
 
@@ -279,28 +307,34 @@ def projection(l, k1, k2, k3, x, y, z, xd, yd, zd, xdd, ydd, zdd):
     k1 = float(k1)
     k2 = float(k2)
     k3 = float(k3)
+    valid = bool(1e-30 <= l <= 1e+30 and numpy.isfinite(k1) and numpy.isfinite(k2) and numpy.isfinite(k3))
     x, y, z, xd, yd, zd, xdd, ydd, zdd = _arrays(x, y, z, xd, yd, zd, xdd, ydd, zdd)
     shape = x.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        tol1 = (1/1000000000)*l
+        tol3 = (1/1000000000)*(l*(l*l))
         t0 = (y*y)
         t1 = (z*z)
         t2 = -(l*l)
         t3 = t1 + t2
         rad0 = -t0 - t3
         sq0 = numpy.sqrt(rad0)
-        inv0 = 1.0/sq0
+        dg0 = numpy.where(sq0 < tol1, 0.0, sq0)
+        inv0 = 1.0/dg0
         t5 = sq0 + x
         t6 = x*xd + y*yd + z*zd
         rhod1 = -inv0*(-t5*xd + t6)
         t7 = (x*x)
         rad1 = -t3 - t7
         sq1 = numpy.sqrt(rad1)
-        inv1 = 1.0/sq1
+        dg1 = numpy.where(sq1 < tol1, 0.0, sq1)
+        inv1 = 1.0/dg1
         t9 = sq1 + y
         rhod2 = -inv1*(t6 - t9*yd)
         rad2 = -t0 - t2 - t7
         sq2 = numpy.sqrt(rad2)
-        inv2 = 1.0/sq2
+        dg2 = numpy.where(sq2 < tol1, 0.0, sq2)
+        inv2 = 1.0/dg2
         t11 = sq2 + z
         rhod3 = -inv2*(-t11*zd + t6)
         b3 = rhod1 - xd
@@ -317,7 +351,8 @@ def projection(l, k1, k2, k3, x, y, z, xd, yd, zd, xdd, ydd, zdd):
         rhodd3 = inv2*(-(b5*b5) + t11*zdd - t12 - t13 - t14 - t15 - t17)
         t18 = t11*t9
         den3 = t11*t5*y - t18*t5 + t18*x + t5*t9*z
-        inv3 = 1.0/den3
+        dg3 = numpy.where(numpy.abs(den3) < tol3, 0.0, den3)
+        inv3 = 1.0/dg3
         b6 = -sq1*sq2 + y*z
         t19 = (t11*t11)
         b0 = k1 + k2*rhod2 + k3*rhodd2
@@ -343,7 +378,7 @@ def projection(l, k1, k2, k3, x, y, z, xd, yd, zd, xdd, ydd, zdd):
         out_dx = _full(sq3, shape)
         out_dy = _full(sq4, shape)
         out_dz = _full(sq5, shape)
-    status = _status(shape, (rad0, rad1, rad2, rad3, rad4, rad5, ), (sq0, sq1, sq2, den3, ))
+    status = _status(shape, valid, (x, y, z, xd, yd, zd, xdd, ydd, zdd, ), (out_dx, out_dy, out_dz, ), (rad0, rad1, rad2, rad3, rad4, rad5, ), (dg0, dg1, dg2, dg3, ))
     return out_dx, out_dy, out_dz, status
 
 
@@ -358,9 +393,11 @@ def projection_joints(l, k1, k2, k3, rho1, rho2, rho3, rhod1, rhod2, rhod3, rhod
     k1 = float(k1)
     k2 = float(k2)
     k3 = float(k3)
+    valid = bool(1e-30 <= l <= 1e+30 and numpy.isfinite(k1) and numpy.isfinite(k2) and numpy.isfinite(k3))
     rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3 = _arrays(rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3)
     shape = rho1.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        tol3 = (1/1000000000)*(l*(l*l))
         t0 = (rho1*rho1)
         t1 = (rho2*rho2)
         t2 = t0*t1
@@ -386,7 +423,8 @@ def projection_joints(l, k1, k2, k3, rho1, rho2, rho3, rhod1, rhod2, rhod3, rhod
         t15 = rho2*z
         t16 = rho3*y
         den1 = rho1*t15 + rho1*t16 - rho1*t8 + t8*x
-        inv1 = 1.0/den1
+        dg1 = numpy.where(numpy.abs(den1) < tol3, 0.0, den1)
+        inv1 = 1.0/dg1
         b9 = t15 + t16 - t8
         b0 = -rho3 + z
         b1 = k1 + k2*rhod3 + k3*rhodd3
@@ -415,8 +453,8 @@ def projection_joints(l, k1, k2, k3, rho1, rho2, rho3, rhod1, rhod2, rhod3, rhod
         out_dx = _full(sq1, shape)
         out_dy = _full(sq2, shape)
         out_dz = _full(sq3, shape)
-    status = _status(shape, (rad0, ), (den0, den1, ))
+    status = _status(shape, valid, (rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3, ), (out_dx, out_dy, out_dz, ), (rad0, ), (den0, dg1, ))
     return out_dx, out_dy, out_dz, status
 
 
-__all__ = ['ikp', 'dkp', 'dx_drho', 'joint_velocities', 'joint_accelerations', 'joint_errors', 'projection', 'projection_joints', 'OK', 'OUTSIDE_WORKSPACE', 'SINGULAR']
+__all__ = ['ikp', 'dkp', 'dx_drho', 'joint_velocities', 'joint_accelerations', 'joint_errors', 'projection', 'projection_joints', 'OK', 'OUTSIDE_WORKSPACE', 'SINGULAR', 'INVALID_INPUT', 'OVERFLOW']

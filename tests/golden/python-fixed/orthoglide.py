@@ -26,10 +26,14 @@ Functions:
       rhodd): X from the DKP, e from Eq. 12
     from expressions.dkp_expressions(assembly=-1); expressions.projection_expressions
 
-Status (bit flags): 0 = ok; 1 = outside the workspace (a square root of a negative number:
-no real IKP/DKP; the outputs that depend on it are NaN); 2 = singular (a denominator is
-exactly zero; the outputs that depend on it are +-inf or NaN).  The status is returned per
-sample.
+Status (bit flags): 0 = OK (every output is finite); 1 = OUTSIDE_WORKSPACE (a square root of
+a negative number: no real IKP/DKP; the outputs that depend on it are NaN); 2 = SINGULAR (a
+denominator is zero, or one that measures a singularity is near zero: |x_i - rho_i| < 1e-9
+l, serial; |det V| < 1e-9 l^3, parallel (det A = 8 det V); it is taken as zero and the
+outputs that depend on it are +-inf or NaN); 4 = INVALID_INPUT (an input or a parameter is
+NaN or infinite, or l is outside [1e-30, 1e+30]; returned alone); 8 = OVERFLOW (valid inputs
+and every check passed, but an output is not finite: a value exceeded the range of doubles;
+returned alone).  The status is returned per sample.
 Every function returns its outputs as float arrays of the broadcast input shape,
 then the status flags (numpy.int8) per sample.
 """
@@ -40,6 +44,8 @@ import numpy
 OK = 0
 OUTSIDE_WORKSPACE = 1
 SINGULAR = 2
+INVALID_INPUT = 4
+OVERFLOW = 8
 
 
 def _arrays(*values):
@@ -51,12 +57,18 @@ def _full(value, shape):
     return numpy.array(numpy.broadcast_to(value, shape), dtype=float)
 
 
-def _status(shape, outside=(), singular=()):
+def _status(shape, valid, inputs, outputs, outside=(), singular=()):
+    """The codes per sample (``valid``: whether the parameters are)."""
     status = numpy.zeros(shape, dtype=numpy.int8)
     for r in outside:
-        status |= numpy.where(r >= 0, 0, OUTSIDE_WORKSPACE).astype(numpy.int8)
+        status |= numpy.where(r < 0, 1, 0).astype(numpy.int8)
     for d in singular:
-        status |= numpy.where(d != 0, 0, SINGULAR).astype(numpy.int8)
+        status |= numpy.where(d == 0, 2, 0).astype(numpy.int8)
+    finite = numpy.logical_and.reduce([numpy.isfinite(o) for o in outputs])
+    status[(status == 0) & ~finite] = 8
+    if valid:
+        valid = numpy.logical_and.reduce([numpy.isfinite(v) for v in inputs])
+    status[~(valid & numpy.ones(shape, dtype=bool))] = 4
     return status
 
 
@@ -66,6 +78,7 @@ def ikp(x, y, z):
     Inputs (arrays, broadcast together): x, y, z.
     Returns rho1, rho2, rho3, status (int8 flags per sample).
     """
+    valid = bool(True)
     x, y, z = _arrays(x, y, z)
     shape = x.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
@@ -81,7 +94,7 @@ def ikp(x, y, z):
         out_rho1 = _full(sq0 + x, shape)
         out_rho2 = _full(sq1 + y, shape)
         out_rho3 = _full(sq2 + z, shape)
-    status = _status(shape, (rad0, rad1, rad2, ), ())
+    status = _status(shape, valid, (x, y, z, ), (out_rho1, out_rho2, out_rho3, ), (rad0, rad1, rad2, ), ())
     return out_rho1, out_rho2, out_rho3, status
 
 
@@ -91,6 +104,7 @@ def dkp(rho1, rho2, rho3):
     Inputs (arrays, broadcast together): rho1, rho2, rho3.
     Returns x, y, z, status (int8 flags per sample).
     """
+    valid = bool(True)
     rho1, rho2, rho3 = _arrays(rho1, rho2, rho3)
     shape = rho1.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
@@ -113,7 +127,7 @@ def dkp(rho1, rho2, rho3):
         out_x = _full(t9*(-rho2*t7 + t1*t8 + t3*t8), shape)
         out_y = _full(t9*(-rho1*t7 + t0*t10 + t10*t3), shape)
         out_z = _full((1/8)*inv0*(-4*rho1*rho2*sq0 + t0*t11 + t1*t11), shape)
-    status = _status(shape, (rad0, ), (den0, ))
+    status = _status(shape, valid, (rho1, rho2, rho3, ), (out_x, out_y, out_z, ), (rad0, ), (den0, ))
     return out_x, out_y, out_z, status
 
 
@@ -123,9 +137,11 @@ def dx_drho(x, y, z):
     Inputs (arrays, broadcast together): x, y, z.
     Returns j11, j12, j13, j21, j22, j23, j31, j32, j33, status (int8 flags per sample).
     """
+    valid = bool(True)
     x, y, z = _arrays(x, y, z)
     shape = x.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        tol3 = 29791/1000000
         t0 = (y*y)
         t1 = (z*z) - 96100
         rad0 = -t0 - t1
@@ -142,7 +158,8 @@ def dx_drho(x, y, z):
         t7 = t4*y
         t8 = t3*z
         den0 = -t5*t6 + t5*x + t6*t7 + t6*t8
-        inv0 = 1.0/den0
+        dg0 = numpy.where(numpy.abs(den0) < tol3, 0.0, den0)
+        inv0 = 1.0/dg0
         t9 = inv0*sq0
         t10 = inv0*sq1
         t11 = inv0*sq2
@@ -156,7 +173,7 @@ def dx_drho(x, y, z):
         out_j31 = _full(-t12*t3, shape)
         out_j32 = _full(-t10*t6*y, shape)
         out_j33 = _full(t11*(-sq0*sq1 + x*y), shape)
-    status = _status(shape, (rad0, rad1, rad2, ), (den0, ))
+    status = _status(shape, valid, (x, y, z, ), (out_j11, out_j12, out_j13, out_j21, out_j22, out_j23, out_j31, out_j32, out_j33, ), (rad0, rad1, rad2, ), (dg0, ))
     return out_j11, out_j12, out_j13, out_j21, out_j22, out_j23, out_j31, out_j32, out_j33, status
 
 
@@ -166,26 +183,31 @@ def joint_velocities(x, y, z, xd, yd, zd):
     Inputs (arrays, broadcast together): x, y, z, xd, yd, zd.
     Returns rhod1, rhod2, rhod3, status (int8 flags per sample).
     """
+    valid = bool(True)
     x, y, z, xd, yd, zd = _arrays(x, y, z, xd, yd, zd)
     shape = x.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        tol1 = 31/100000000
         t0 = (y*y)
         t1 = (z*z) - 96100
         rad0 = -t0 - t1
         sq0 = numpy.sqrt(rad0)
-        inv0 = 1.0/sq0
+        dg0 = numpy.where(sq0 < tol1, 0.0, sq0)
+        inv0 = 1.0/dg0
         t2 = (x*x)
         rad1 = -t1 - t2
         sq1 = numpy.sqrt(rad1)
-        inv1 = 1.0/sq1
+        dg1 = numpy.where(sq1 < tol1, 0.0, sq1)
+        inv1 = 1.0/dg1
         rad2 = -t0 - t2 + 96100
         sq2 = numpy.sqrt(rad2)
-        inv2 = 1.0/sq2
+        dg2 = numpy.where(sq2 < tol1, 0.0, sq2)
+        inv2 = 1.0/dg2
         t3 = x*xd + y*yd + z*zd
         out_rhod1 = _full(-inv0*(t3 - xd*(sq0 + x)), shape)
         out_rhod2 = _full(-inv1*(t3 - yd*(sq1 + y)), shape)
         out_rhod3 = _full(-inv2*(t3 - zd*(sq2 + z)), shape)
-    status = _status(shape, (rad0, rad1, rad2, ), (sq0, sq1, sq2, ))
+    status = _status(shape, valid, (x, y, z, xd, yd, zd, ), (out_rhod1, out_rhod2, out_rhod3, ), (rad0, rad1, rad2, ), (dg0, dg1, dg2, ))
     return out_rhod1, out_rhod2, out_rhod3, status
 
 
@@ -195,26 +217,31 @@ def joint_accelerations(x, y, z, xd, yd, zd, xdd, ydd, zdd):
     Inputs (arrays, broadcast together): x, y, z, xd, yd, zd, xdd, ydd, zdd.
     Returns rhodd1, rhodd2, rhodd3, status (int8 flags per sample).
     """
+    valid = bool(True)
     x, y, z, xd, yd, zd, xdd, ydd, zdd = _arrays(x, y, z, xd, yd, zd, xdd, ydd, zdd)
     shape = x.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        tol1 = 31/100000000
         t0 = (y*y)
         t1 = (z*z) - 96100
         rad0 = -t0 - t1
         sq0 = numpy.sqrt(rad0)
-        inv0 = 1.0/sq0
+        dg0 = numpy.where(sq0 < tol1, 0.0, sq0)
+        inv0 = 1.0/dg0
         t2 = sq0 + x
         t3 = x*xd + y*yd + z*zd
         rhod1 = -inv0*(-t2*xd + t3)
         t4 = (x*x)
         rad1 = -t1 - t4
         sq1 = numpy.sqrt(rad1)
-        inv1 = 1.0/sq1
+        dg1 = numpy.where(sq1 < tol1, 0.0, sq1)
+        inv1 = 1.0/dg1
         t5 = sq1 + y
         rhod2 = -inv1*(t3 - t5*yd)
         rad2 = -t0 - t4 + 96100
         sq2 = numpy.sqrt(rad2)
-        inv2 = 1.0/sq2
+        dg2 = numpy.where(sq2 < tol1, 0.0, sq2)
+        inv2 = 1.0/dg2
         t6 = sq2 + z
         rhod3 = -inv2*(t3 - t6*zd)
         b0 = rhod1 - xd
@@ -229,7 +256,7 @@ def joint_accelerations(x, y, z, xd, yd, zd, xdd, ydd, zdd):
         out_rhodd1 = _full(inv0*(-(b0*b0) - t11 + t2*xdd - t7), shape)
         out_rhodd2 = _full(inv1*(-(b1*b1) - t11 - t12 + t5*ydd), shape)
         out_rhodd3 = _full(inv2*(-(b2*b2) - t10 - t12 + t6*zdd - t7 - t8 - t9), shape)
-    status = _status(shape, (rad0, rad1, rad2, ), (sq0, sq1, sq2, ))
+    status = _status(shape, valid, (x, y, z, xd, yd, zd, xdd, ydd, zdd, ), (out_rhodd1, out_rhodd2, out_rhodd3, ), (rad0, rad1, rad2, ), (dg0, dg1, dg2, ))
     return out_rhodd1, out_rhodd2, out_rhodd3, status
 
 
@@ -239,13 +266,14 @@ def joint_errors(rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3):
     Inputs (arrays, broadcast together): rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3.
     Returns e1, e2, e3, status (int8 flags per sample).
     """
+    valid = bool(True)
     rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3 = _arrays(rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3)
     shape = rhod1.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
         out_e1 = _full((1/2000000)*rhod1 + (3/12500000)*rhodd1 + 1/25000, shape)
         out_e2 = _full((1/2000000)*rhod2 + (3/12500000)*rhodd2 + 1/25000, shape)
         out_e3 = _full((1/2000000)*rhod3 + (3/12500000)*rhodd3 + 1/25000, shape)
-    status = _status(shape, (), ())
+    status = _status(shape, valid, (rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3, ), (out_e1, out_e2, out_e3, ), (), ())
     return out_e1, out_e2, out_e3, status
 
 
@@ -255,27 +283,33 @@ def projection(x, y, z, xd, yd, zd, xdd, ydd, zdd):
     Inputs (arrays, broadcast together): x, y, z, xd, yd, zd, xdd, ydd, zdd.
     Returns dx, dy, dz, status (int8 flags per sample).
     """
+    valid = bool(True)
     x, y, z, xd, yd, zd, xdd, ydd, zdd = _arrays(x, y, z, xd, yd, zd, xdd, ydd, zdd)
     shape = x.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        tol1 = 31/100000000
+        tol3 = 29791/1000000
         t0 = (y*y)
         t1 = (z*z)
         t2 = t1 - 96100
         rad0 = -t0 - t2
         sq0 = numpy.sqrt(rad0)
-        inv0 = 1.0/sq0
+        dg0 = numpy.where(sq0 < tol1, 0.0, sq0)
+        inv0 = 1.0/dg0
         t4 = sq0 + x
         t5 = x*xd + y*yd + z*zd
         rhod1 = -inv0*(-t4*xd + t5)
         t6 = (x*x)
         rad1 = -t2 - t6
         sq1 = numpy.sqrt(rad1)
-        inv1 = 1.0/sq1
+        dg1 = numpy.where(sq1 < tol1, 0.0, sq1)
+        inv1 = 1.0/dg1
         t8 = sq1 + y
         rhod2 = -inv1*(t5 - t8*yd)
         rad2 = -t0 - t6 + 96100
         sq2 = numpy.sqrt(rad2)
-        inv2 = 1.0/sq2
+        dg2 = numpy.where(sq2 < tol1, 0.0, sq2)
+        inv2 = 1.0/dg2
         t10 = sq2 + z
         rhod3 = -inv2*(-t10*zd + t5)
         b3 = rhod1 - xd
@@ -292,7 +326,8 @@ def projection(x, y, z, xd, yd, zd, xdd, ydd, zdd):
         rhodd3 = inv2*(-(b5*b5) + t10*zdd - t11 - t12 - t13 - t14 - t16)
         t17 = t10*t8
         den3 = t10*t4*y - t17*t4 + t17*x + t4*t8*z
-        inv3 = 1.0/den3
+        dg3 = numpy.where(numpy.abs(den3) < tol3, 0.0, den3)
+        inv3 = 1.0/dg3
         b6 = -sq1*sq2 + y*z
         t18 = (t10*t10)
         b0 = (1/2000000)*rhod2 + (3/12500000)*rhodd2 + 1/25000
@@ -318,7 +353,7 @@ def projection(x, y, z, xd, yd, zd, xdd, ydd, zdd):
         out_dx = _full(sq3, shape)
         out_dy = _full(sq4, shape)
         out_dz = _full(sq5, shape)
-    status = _status(shape, (rad0, rad1, rad2, rad3, rad4, rad5, ), (sq0, sq1, sq2, den3, ))
+    status = _status(shape, valid, (x, y, z, xd, yd, zd, xdd, ydd, zdd, ), (out_dx, out_dy, out_dz, ), (rad0, rad1, rad2, rad3, rad4, rad5, ), (dg0, dg1, dg2, dg3, ))
     return out_dx, out_dy, out_dz, status
 
 
@@ -328,9 +363,11 @@ def projection_joints(rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rho
     Inputs (arrays, broadcast together): rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3.
     Returns dx, dy, dz, status (int8 flags per sample).
     """
+    valid = bool(True)
     rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3 = _arrays(rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3)
     shape = rho1.shape
     with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        tol3 = 29791/1000000
         t0 = (rho1*rho1)
         t1 = (rho2*rho2)
         t2 = t0*t1
@@ -355,7 +392,8 @@ def projection_joints(rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rho
         t14 = rho2*z
         t15 = rho3*y
         den1 = rho1*t14 + rho1*t15 - rho1*t7 + t7*x
-        inv1 = 1.0/den1
+        dg1 = numpy.where(numpy.abs(den1) < tol3, 0.0, den1)
+        inv1 = 1.0/dg1
         b9 = t14 + t15 - t7
         b0 = -rho3 + z
         b1 = (1/2000000)*rhod3 + (3/12500000)*rhodd3 + 1/25000
@@ -384,8 +422,8 @@ def projection_joints(rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rho
         out_dx = _full(sq1, shape)
         out_dy = _full(sq2, shape)
         out_dz = _full(sq3, shape)
-    status = _status(shape, (rad0, ), (den0, den1, ))
+    status = _status(shape, valid, (rho1, rho2, rho3, rhod1, rhod2, rhod3, rhodd1, rhodd2, rhodd3, ), (out_dx, out_dy, out_dz, ), (rad0, ), (den0, dg1, ))
     return out_dx, out_dy, out_dz, status
 
 
-__all__ = ['ikp', 'dkp', 'dx_drho', 'joint_velocities', 'joint_accelerations', 'joint_errors', 'projection', 'projection_joints', 'OK', 'OUTSIDE_WORKSPACE', 'SINGULAR']
+__all__ = ['ikp', 'dkp', 'dx_drho', 'joint_velocities', 'joint_accelerations', 'joint_errors', 'projection', 'projection_joints', 'OK', 'OUTSIDE_WORKSPACE', 'SINGULAR', 'INVALID_INPUT', 'OVERFLOW']

@@ -6,7 +6,12 @@ around the engine call, conversions included; Singular by its own ``rtimer`` aro
 ``eliminate`` + reduced ``std``, start-up excluded — its wall time including the process start
 is a separate column).  Ratios are against flint measured in the same run.
 
-    python3 benchmarks/bench_elimination.py [--write] [--repeat N]
+The second table runs the general systems of ``orthoglide_cas.elimination._systems``
+(katsura-5/6, cyclic-5, the 3-RPR joint-space singularity, the inclined-rail Delta) under every
+engine side by side with Singular, flint and sympy capped by ``--cap`` seconds (the engine is
+stopped past it), and checks every finishing engine's basis equal to Singular's.
+
+    python3 benchmarks/bench_elimination.py [--write] [--repeat N] [--cap SECONDS]
 """
 
 from __future__ import annotations
@@ -22,7 +27,13 @@ import flint
 import sympy as sp
 
 from orthoglide_cas import singularity as sg
-from orthoglide_cas.elimination import available_engines, eliminate, to_int_polys
+from orthoglide_cas.elimination import (
+    EliminationTimeout,
+    available_engines,
+    eliminate,
+    to_int_polys,
+)
+from orthoglide_cas.elimination._systems import SYSTEMS
 from orthoglide_cas.model import RHO_SYMBOLS, X_SYMBOLS, constraints
 from orthoglide_cas.projections import C, S, circle_system
 from orthoglide_cas.trajectory import paper_trajectories
@@ -107,14 +118,17 @@ def main(repeat: int = 5) -> str:
         print(label, {k: v for k, v in row.items() if k in engines})
     chain, chain_deg = resultant_chain_xi(repeat)
 
-    head = ["task", "flint", "sympy", "sympy / flint"]
+    head = ["task", "auto", "auto route", "msolve", "flint", "sympy", "sympy / flint"]
     if "singular" in engines:
         head += ["Singular (rtimer)", "Singular / flint", "Singular wall incl. start-up"]
     head += ["flint route", "degrees"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         f = r["flint"]
-        cells = [r["task"], fmt(f), fmt(r.get("sympy")),
+        route = r.get("auto_method", "").replace("auto: ", "").replace(
+            " (homogenised buchberger_naive, lex)", " (homogenised)")
+        cells = [r["task"], fmt(r.get("auto")), route, fmt(r.get("msolve_wall")), fmt(f),
+                 fmt(r.get("sympy")),
                  (f"{r['sympy'] / f:,.0f}×" if r.get("sympy") else "not run (> 30 s)")]
         if "singular" in engines:
             cells += [fmt(r["singular"]), f"{r['singular'] / f:.2f}×",
@@ -123,7 +137,7 @@ def main(repeat: int = 5) -> str:
             " (homogenised buchberger_naive, lex)", " (homogenised)")
         cells += [method, r.get("degree", "")]
         if r.get("sympy_runs") == 1:
-            cells[2] += " (1 run)"
+            cells[5] += " (1 run)"
         lines.append("| " + " | ".join(cells) + " |")
     by = {r["task"]: r for r in rows}
     verdict = []
@@ -164,7 +178,7 @@ def main(repeat: int = 5) -> str:
 
 def _singular_lead(rows) -> str:
     """How much faster Singular is where flint runs Buchberger, and what its start-up costs."""
-    slower = [r for r in rows if "norm" not in r["flint_method"]]
+    slower = [r for r in rows if "norm" not in r["flint_method"] and r.get("singular")]
     ratios = [r["flint"] / r["singular"] for r in slower]
     worst = max(slower, key=lambda r: r["flint"] / r["singular"])
     start = [r["singular_wall"] - r["singular"] for r in rows]
@@ -173,6 +187,70 @@ def _singular_lead(rows) -> str:
             f"({min(start) * 1e3:.0f}–{max(start) * 1e3:.0f} ms per process) makes it slower "
             f"than flint in wall time on {sum(r['singular_wall'] > r['flint'] for r in rows)} "
             f"of the {len(rows)} tasks")
+
+
+def general(repeat: int = 3, cap: float = 60.0) -> str:
+    """The general systems, every engine side by side with Singular (see the module doc)."""
+    engines = [e for e in ("auto", "msolve", "singular", "flint", "sympy")
+               if e in available_engines()]
+    capped = {"flint", "sympy"}
+    rows = []
+    for name, make in SYSTEMS.items():
+        system = make()
+        row, bases = {"task": system.note}, {}
+        for engine in engines:
+            n = 1 if engine in capped or engine == "singular" else repeat
+            try:
+                secs, wall, res = measure_capped(engine, system, n, cap if engine in capped
+                                                 else None)
+            except EliminationTimeout:
+                row[engine] = f"> {cap:g} s"
+                continue
+            bases[engine] = res.int_polys
+            row[engine] = fmt(wall)
+            row[f"{engine}_s"], row[f"{engine}_method"] = wall, res.method
+            if engine == "singular":
+                row["singular_rtimer"] = secs
+        ref = bases.get("singular", next(iter(bases.values())))
+        bad = [e for e, b in bases.items() if b != ref]
+        if bad:
+            raise SystemExit(f"engines disagree on {name}: {bad}")
+        row["equal"] = ", ".join(bases)
+        g = ref[0] if ref else {}
+        row["degree"] = f"{max(sum(m) for m in g)}, {len(g)} terms" if g else "—"
+        rows.append(row)
+        print(name, {e: row.get(e) for e in engines}, flush=True)
+    head = ["system", "generator", *engines, "Singular / auto (wall)", "auto route",
+            "equal bases"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        ratio = (f"{r['singular_s'] / r['auto_s']:.1f}×" if "singular_s" in r and "auto_s" in r
+                 else "—")
+        cells = [r["task"], r["degree"], *[r.get(e, "—") for e in engines], ratio,
+                 r.get("auto_method", "").replace("auto: ", ""), r["equal"]]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join([
+        f"General systems (`general()` in the same script; wall time of one `eliminate` call, "
+        f"process start-up included for msolve and Singular; auto and msolve median of {repeat} "
+        f"runs, Singular one run, flint and sympy one run stopped after {cap:g} s). Singular's "
+        "own `rtimer` (start-up excluded) is within a few ms of its wall time on every row but "
+        "cyclic-5 and the Delta joint-space row, where start-up dominates. Each basis is checked "
+        "equal to Singular's; the columns that finished are listed last.",
+        "",
+        *lines,
+        "",
+    ])
+
+
+def measure_capped(engine, system, repeat, cap):
+    secs, walls, result = [], [], None
+    for _ in range(repeat):
+        start = time.perf_counter()
+        result = eliminate(system.polys, system.eliminate, system.keep, engine=engine,
+                           timeout=cap)
+        walls.append(time.perf_counter() - start)
+        secs.append(result.seconds)
+    return statistics.median(secs), statistics.median(walls), result
 
 
 def _singular_version():
@@ -188,8 +266,10 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--write", action="store_true", help="update docs/benchmarks.md")
     parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--cap", type=float, default=60.0,
+                        help="seconds after which flint and sympy are stopped (general systems)")
     args = parser.parse_args()
-    body = main(args.repeat)
+    body = main(args.repeat) + "\n" + general(min(args.repeat, 3), args.cap)
     print(body)
     if args.write:
         _common.write_section(HEADING, body)

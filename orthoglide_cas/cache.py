@@ -1,10 +1,15 @@
-"""A disk cache for expensive eliminations: JSON files keyed by sha256 of the input.
+"""A disk cache for expensive eliminations: checked JSON files keyed by sha256 of the input.
 
 The key hashes the input system (integer coefficient dicts), the variable order, the number
 of eliminated variables, the engine, its method and the versions of the libraries involved.
 Values are plain JSON (integers written as decimal strings); nothing is pickled or evaluated.
-A file that does not parse, carries another format tag, another key, or a malformed value is
-ignored, recomputed and overwritten.
+
+Every file carries a sha256 checksum over the canonical JSON of its format tag, key and value,
+and an elimination value is validated term by term before use (schema, types, ASCII integers,
+exponent bounds, no duplicate monomials); :func:`orthoglide_cas.elimination.eliminate` adds a
+mathematical check.  A file that fails any check is reported in one line (logger
+``orthoglide_cas.cache``, level WARNING), recomputed and overwritten.  What this protects
+against, and what not, is in ``docs/cache.md``.
 
 The directory is ``$ORTHOGLIDE_CAS_CACHE`` if set, else ``.orthoglide-cas-cache/`` in the
 current working directory.
@@ -23,16 +28,35 @@ from __future__ import annotations
 
 import hashlib
 import json
+import logging
+import math
 import os
 import re
 from pathlib import Path
 
-__all__ = ["Cache", "default_directory", "elimination_key", "FORMAT"]
+__all__ = ["Cache", "default_directory", "elimination_key", "FORMAT", "BadEntry",
+           "MAX_DIGITS", "MAX_DEGREE", "MAX_FILE_BYTES"]
 
-#: The format tag written into every cache file.
-FORMAT = "orthoglide-cas-cache/1"
-_KEY = re.compile(r"^[0-9a-f]{64}$")
-_INT = re.compile(r"^-?\d+$")
+#: The format tag written into every cache file (2: files carry a sha256 checksum).
+FORMAT = "orthoglide-cas-cache/2"
+#: Longest coefficient accepted from a file, in decimal digits.
+MAX_DIGITS = 100_000
+#: Highest total degree accepted from a file whatever the input's degrees (sympy's dense
+#: representations of a degree-10¹² polynomial exhaust memory: the process aborts).
+MAX_DEGREE = 10_000
+#: Larger files are not read.
+MAX_FILE_BYTES = 256 * 2**20
+_KEY = re.compile(r"[0-9a-f]{64}")
+_LOG = logging.getLogger(__name__)
+
+
+class BadEntry(ValueError):
+    """A cache file that exists but fails a check; the message says which."""
+
+
+def _warn(key: str, reason: str) -> None:
+    reason = " ".join(str(reason).split())[:300]
+    _LOG.warning("orthoglide-cas cache: discarding entry %s (%s); recomputing", key[:16], reason)
 
 
 def default_directory() -> Path:
@@ -106,8 +130,62 @@ class Cache:
             raise ValueError(f"not a sha256 key: {key!r}")
         return self.directory / f"{key}.json"
 
+    @staticmethod
+    def checksum(key: str, value) -> str:
+        """sha256 over the canonical JSON of the format tag, the key and the value.
+
+        Examples
+        --------
+        >>> Cache.checksum("a" * 64, [1]) == Cache.checksum("a" * 64, [1])
+        True
+        >>> Cache.checksum("a" * 64, [1]) == Cache.checksum("b" * 64, [1])
+        False
+        """
+        return Cache.key({"format": FORMAT, "key": key, "value": value})
+
+    def read(self, key: str):
+        """The checked stored value; None when absent; :class:`BadEntry` when present but bad.
+
+        Checks: readable UTF-8 JSON of at most :data:`MAX_FILE_BYTES`, an object with exactly
+        the fields ``format``, ``key``, ``value``, ``sha256``, this format tag and key, and the
+        checksum of :meth:`checksum`.
+
+        Examples
+        --------
+        >>> import tempfile
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     c = Cache(d)
+        ...     _ = c.path("a" * 64).write_text("{not json")
+        ...     c.read("a" * 64)
+        Traceback (most recent call last):
+        ...
+        orthoglide_cas.cache.BadEntry: not JSON
+        """
+        path = self.path(key)
+        try:
+            if path.stat().st_size > MAX_FILE_BYTES:
+                raise BadEntry(f"larger than {MAX_FILE_BYTES} bytes")
+            raw = path.read_bytes()
+        except FileNotFoundError:
+            return None
+        except OSError as exc:
+            raise BadEntry(f"unreadable: {type(exc).__name__}") from None
+        try:
+            data = json.loads(raw.decode("utf-8"))
+        except (ValueError, UnicodeDecodeError, RecursionError):
+            raise BadEntry("not JSON") from None
+        if not isinstance(data, dict) or set(data) != {"format", "key", "value", "sha256"}:
+            raise BadEntry("not a cache file of this format (fields)")
+        if data["format"] != FORMAT:
+            raise BadEntry(f"format tag {str(data['format'])[:40]!r}, expected {FORMAT!r}")
+        if data["key"] != key:
+            raise BadEntry("the key inside does not match the file name")
+        if data["sha256"] != self.checksum(key, data["value"]):
+            raise BadEntry("checksum mismatch")
+        return data["value"]
+
     def get(self, key: str):
-        """The stored value, or None when absent, unreadable or not ours.
+        """The stored value, or None when absent or bad (a bad file is reported in one line).
 
         Examples
         --------
@@ -119,15 +197,13 @@ class Cache:
         True
         """
         try:
-            data = json.loads(self.path(key).read_text())
-        except (OSError, ValueError, UnicodeDecodeError):
+            return self.read(key)
+        except BadEntry as exc:
+            _warn(key, str(exc))
             return None
-        if not isinstance(data, dict) or data.get("format") != FORMAT or data.get("key") != key:
-            return None
-        return data.get("value")
 
     def put(self, key: str, value) -> None:
-        """Store a JSON-able ``value`` atomically (write then rename).
+        """Store a JSON-able ``value`` with its checksum atomically (write then rename).
 
         Examples
         --------
@@ -138,16 +214,44 @@ class Cache:
         [1, 2]
         """
         path = self.path(key)
+        data = {"format": FORMAT, "key": key, "value": value, "sha256": self.checksum(key, value)}
         try:
             self.directory.mkdir(parents=True, exist_ok=True)
             tmp = path.with_suffix(f".tmp{os.getpid()}")
-            tmp.write_text(json.dumps({"format": FORMAT, "key": key, "value": value}))
+            tmp.write_text(json.dumps(data, ensure_ascii=True))
             tmp.replace(path)
         except OSError:
             pass  # a read-only cache directory only costs time
 
-    def get_elimination(self, key: str, nvars: int):
-        """``(basis, method, seconds)`` for an elimination key, or None if absent or malformed.
+    def discard(self, key: str, reason: str) -> None:
+        """Report a bad entry in one line and remove its file (the caller recomputes).
+
+        Examples
+        --------
+        >>> import tempfile
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     c = Cache(d)
+        ...     c.put("e" * 64, 1)
+        ...     c.discard("e" * 64, "test")
+        ...     c.get("e" * 64) is None
+        True
+        """
+        _warn(key, reason)
+        try:
+            self.path(key).unlink()
+        except OSError:
+            pass
+
+    def get_elimination(self, key: str, nvars: int, max_degree: int = MAX_DEGREE):
+        """``(basis, method, seconds)`` for an elimination key; None if absent or bad.
+
+        On top of :meth:`read`: the value is an object with exactly ``basis``, ``method``,
+        ``seconds``; each polynomial a non-empty list of ``[exponents, "coefficient"]`` pairs,
+        exponents ``nvars`` plain integers (``bool`` refused) with total degree at most
+        ``max_degree`` (capped by :data:`MAX_DEGREE`), coefficients non-zero canonical ASCII
+        decimal strings of at most :data:`MAX_DIGITS` digits, no monomial twice; ``method`` a
+        short printable ASCII string, ``seconds`` a finite non-negative number.  A bad entry
+        is reported in one line and None returned.
 
         Examples
         --------
@@ -155,26 +259,17 @@ class Cache:
         >>> with tempfile.TemporaryDirectory() as d:
         ...     c = Cache(d)
         ...     c.put_elimination("c" * 64, [{(2,): 1, (0,): -9}], "m", 0.5)
-        ...     c.get_elimination("c" * 64, 1), c.get_elimination("c" * 64, 2)
+        ...     c.get_elimination("c" * 64, 1), c.get_elimination("c" * 64, 1, max_degree=1)
         (([{(2,): 1, (0,): -9}], 'm', 0.5), None)
         """
-        value = self.get(key)
         try:
-            basis = []
-            for poly in value["basis"]:
-                d = {}
-                for mon, coeff in poly:
-                    if (len(mon) != nvars or not all(isinstance(e, int) and e >= 0 for e in mon)
-                            or not isinstance(coeff, str) or not _INT.match(coeff)):
-                        return None
-                    d[tuple(mon)] = int(coeff)
-                basis.append(d)
-            method, seconds = value["method"], float(value["seconds"])
-            if not isinstance(method, str):
+            value = self.read(key)
+            if value is None:
                 return None
-        except (TypeError, KeyError, ValueError):
+            return _elimination_value(value, nvars, min(max_degree, MAX_DEGREE))
+        except BadEntry as exc:
+            _warn(key, str(exc))
             return None
-        return basis, method, seconds
 
     def put_elimination(self, key: str, basis, method: str, seconds: float) -> None:
         """Store an elimination result (python-flint style ``to_dict`` terms, integers as text).
@@ -187,6 +282,53 @@ class Cache:
         ...     sorted(p.name for p in Path(d).iterdir())[0][:8]
         'dddddddd'
         """
-        value = {"basis": [[[list(m), str(c)] for m, c in p.items()] for p in basis],
-                 "method": method, "seconds": seconds}
+        from .elimination._poly import to_decimal
+
+        value = {"basis": [[[list(m), to_decimal(c)] for m, c in p.items()] for p in basis],
+                 "method": method, "seconds": float(seconds)}
         self.put(key, value)
+
+
+def _elimination_value(value, nvars: int, max_degree: int):
+    """Validate a stored elimination value; raise :class:`BadEntry` naming the first problem."""
+    from .elimination._poly import from_decimal
+
+    if not isinstance(value, dict) or set(value) != {"basis", "method", "seconds"}:
+        raise BadEntry("value must have exactly the fields basis, method, seconds")
+    method, seconds, polys = value["method"], value["seconds"], value["basis"]
+    if not (isinstance(method, str) and method.isascii() and method.isprintable()
+            and 0 < len(method) <= 200):
+        raise BadEntry("method must be a short printable ASCII string")
+    if type(seconds) not in (int, float) or not math.isfinite(seconds) or seconds < 0:
+        raise BadEntry("seconds must be a finite non-negative number")
+    if not isinstance(polys, list):
+        raise BadEntry("basis must be a list")
+    basis = []
+    for i, poly in enumerate(polys):
+        if not isinstance(poly, list) or not poly:
+            raise BadEntry(f"basis[{i}] must be a non-empty list of terms")
+        d = {}
+        for term in poly:
+            if not isinstance(term, list) or len(term) != 2:
+                raise BadEntry(f"basis[{i}]: a term must be [exponents, coefficient]")
+            mon, coeff = term
+            if not isinstance(mon, list) or len(mon) != nvars or \
+                    not all(type(e) is int and e >= 0 for e in mon):
+                raise BadEntry(f"basis[{i}]: exponents must be {nvars} non-negative integers")
+            if sum(mon) > max_degree:
+                raise BadEntry(f"basis[{i}]: total degree {sum(mon)} exceeds the bound "
+                               f"{max_degree}")
+            if not isinstance(coeff, str) or len(coeff) > MAX_DIGITS + 1:
+                raise BadEntry(f"basis[{i}]: a coefficient must be a decimal string")
+            try:
+                c = from_decimal(coeff)
+            except ValueError:
+                raise BadEntry(f"basis[{i}]: coefficient is not a canonical ASCII "
+                               "integer") from None
+            if c == 0:
+                raise BadEntry(f"basis[{i}]: zero coefficient")
+            if tuple(mon) in d:
+                raise BadEntry(f"basis[{i}]: monomial {mon} appears twice")
+            d[tuple(mon)] = c
+        basis.append(d)
+    return basis, method, float(seconds)

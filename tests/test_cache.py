@@ -131,3 +131,142 @@ def test_cli_caches_unless_told_not_to(tmp_path, monkeypatch, capsys):
     capsys.readouterr()
     assert main(["eliminate", "epsilon", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["parts"]["epsilon"]["cached"] is True
+
+
+# --- Checked entries (issue 11): every poisoning is caught, reported once, recomputed, replaced.
+
+from orthoglide_cas import singularity as sg  # noqa: E402
+
+#: Not triangular (neither quadratic in t is monic): the grevlex-membership branch of the check.
+CIRCLE = [a * (1 + t**2) - (1 - t**2), b * (1 + t**2) - 2 * t]
+
+
+def _xi(cache):
+    return sg.xi(310, cache=cache)
+
+
+def _circle(cache):
+    return eliminate(CIRCLE, [t], [a, b], cache=cache)
+
+
+def _terms(poly):
+    return [[list(m), str(c)] for m, c in poly.items()]
+
+
+def _set_first_coefficient(v):
+    term = v["basis"][0][1]
+    term[1] = str(int(term[1]) + 1)
+
+
+def _nvars(v):
+    return len(v["basis"][0][0][0])
+
+
+def _x2_minus_1(v):
+    n = _nvars(v)
+    v["basis"] = [[[[2] + [0] * (n - 1), "1"], [[0] * n, "-1"]]]
+
+
+#: name → mutation of the stored value.  Each yields a value that is well-formed JSON.
+POISONINGS = {
+    "one coefficient changed": _set_first_coefficient,
+    "x^2 - 1": _x2_minus_1,
+    "empty basis": lambda v: v.__setitem__("basis", []),
+    "negated": lambda v: v.__setitem__("basis", [[[m, str(-int(c))] for m, c in p]
+                                                 for p in v["basis"]]),
+    "[1]": lambda v: v.__setitem__("basis", [[[[0] * _nvars(v), "1"]]]),
+    "duplicate monomial": lambda v: v["basis"][0].append(list(v["basis"][0][0])),
+    "boolean exponent": lambda v: v["basis"][0][-1][0].__setitem__(0, True),
+    "non-ASCII digits": lambda v: v["basis"][0][0].__setitem__(1, "\u0661"),
+    "exponent 10^12": lambda v: v["basis"][0][0][0].__setitem__(0, 10**12),
+}
+
+
+def _poison(path, mutate, rehash):
+    data = json.loads(path.read_text())
+    mutate(data["value"])
+    if rehash:  # an attacker (or a bug) that recomputes the checksum
+        data["sha256"] = Cache.checksum(data["key"], data["value"])
+    path.write_text(json.dumps(data, ensure_ascii=False))
+
+
+@pytest.mark.parametrize("rehash", [False, True], ids=["stale checksum", "checksum recomputed"])
+@pytest.mark.parametrize("poison", sorted(POISONINGS))
+@pytest.mark.parametrize("compute", [_xi, _circle], ids=["xi", "circle"])
+def test_poisoned_entries_are_recomputed_with_one_warning(tmp_path, caplog, compute, poison,
+                                                          rehash):
+    cache = Cache(tmp_path)
+    good = compute(cache)
+    path = _only_file(tmp_path)
+    _poison(path, POISONINGS[poison], rehash)
+    caplog.clear()
+    with caplog.at_level("WARNING", logger="orthoglide_cas.cache"):
+        again = compute(cache)
+    assert not again.cached and again.int_polys == good.int_polys
+    records = [r for r in caplog.records if r.name == "orthoglide_cas.cache"]
+    assert len(records) == 1 and "\n" not in records[0].getMessage()
+    assert "discarding entry" in records[0].getMessage()
+    if not rehash:
+        assert "checksum" in records[0].getMessage()
+    caplog.clear()
+    third = compute(cache)  # the bad entry was replaced by a good one
+    assert third.cached and third.int_polys == good.int_polys and not caplog.records
+
+
+def test_checksum_covers_the_value_and_a_good_entry_is_silent(tmp_path, caplog):
+    cache = Cache(tmp_path)
+    _xi(cache)
+    data = json.loads(_only_file(tmp_path).read_text())
+    assert set(data) == {"format", "key", "value", "sha256"}
+    assert data["sha256"] == Cache.checksum(data["key"], data["value"])
+    with caplog.at_level("DEBUG"):
+        assert _xi(cache).cached
+    assert not [r for r in caplog.records if r.levelname == "WARNING"]
+
+
+def test_an_old_format_file_is_replaced(tmp_path, caplog):
+    cache = Cache(tmp_path)
+    good = _circle(cache)
+    path = _only_file(tmp_path)
+    data = json.loads(path.read_text())
+    path.write_text(json.dumps({"format": "orthoglide-cas-cache/1", "key": data["key"],
+                                "value": data["value"]}))
+    again = _circle(cache)
+    assert not again.cached and again.int_polys == good.int_polys
+    assert json.loads(path.read_text())["format"] == FORMAT
+
+
+def test_a_strict_multiple_of_xi_is_caught_by_the_mathematical_check(tmp_path):
+    # x·ξ is in the ideal and in normal form: only minimality (the norm criterion) rejects it.
+    cache = Cache(tmp_path)
+    good = _xi(cache)
+    times_x = {(m[0] + 1, *m[1:]): c for m, c in good.int_polys[0].items()}
+    _poison(_only_file(tmp_path), lambda v: v.__setitem__("basis", [_terms(times_x)]), True)
+    again = _xi(cache)
+    assert not again.cached and again.int_polys == good.int_polys
+
+
+def test_big_coefficients_round_trip_beyond_4300_digits(tmp_path):
+    # str(int) stops at 4300 digits in Python >= 3.11; the cache must not.
+    big = 7**6000 + 2
+    c = Cache(tmp_path)
+    c.put_elimination("9" * 64, [{(1,): 1, (0,): big}], "m", 0.1)
+    assert c.get_elimination("9" * 64, 1) == ([{(1,): 1, (0,): big}], "m", 0.1)
+
+
+@pytest.mark.parametrize("coeff", ["+1", "01", "1_0", " 1", "-0", "0", "1e3", "١"])
+def test_non_canonical_integers_are_refused(tmp_path, coeff):
+    c = Cache(tmp_path)
+    c.put_elimination("8" * 64, [{(1,): 1}], "m", 0.1)
+    data = json.loads(c.path("8" * 64).read_text())
+    data["value"]["basis"][0][0][1] = coeff
+    data["sha256"] = Cache.checksum(data["key"], data["value"])
+    c.path("8" * 64).write_text(json.dumps(data))
+    assert c.get_elimination("8" * 64, 1) is None
+
+
+def test_degree_bound_follows_the_input(tmp_path):
+    c = Cache(tmp_path)
+    c.put_elimination("7" * 64, [{(6,): 1, (0,): -1}], "m", 0.1)
+    assert c.get_elimination("7" * 64, 1, max_degree=6) is not None
+    assert c.get_elimination("7" * 64, 1, max_degree=5) is None

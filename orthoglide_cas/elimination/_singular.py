@@ -16,8 +16,12 @@ from pathlib import Path
 
 from ._poly import IntPoly, format_polynomial, normalize_basis, parse_polynomial
 
-#: Seconds before a Singular run is abandoned.
-TIMEOUT = 600
+#: Seconds before a Singular run is abandoned when the caller gives no limit.
+TIMEOUT = 3600
+
+
+class SingularError(RuntimeError):
+    """Singular failed or printed something that is not the basis asked for."""
 
 
 def executable() -> str | None:
@@ -85,11 +89,13 @@ def script(polys: list[IntPoly], names: tuple[str, ...], n_elim: int) -> str:
 
 
 def run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
-        method: str | None = None) -> tuple[list[IntPoly], str, float]:
+        method: str | None = None, timeout: float | None = None
+        ) -> tuple[list[IntPoly], str, float]:
     """Reduced lex Gröbner basis of the elimination ideal, computed by Singular.
 
     Returns ``(basis, method, seconds)`` where ``seconds`` is Singular's own timing of
-    ``eliminate`` (the peer the benchmarks compare against) — start-up excluded.
+    ``eliminate`` (the peer the benchmarks compare against) — start-up excluded.  Variables
+    are renamed ``v0, v1, …`` in the script, so no user-chosen name reaches Singular.
 
     Examples
     --------
@@ -101,15 +107,16 @@ def run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
     """
     exe = executable()
     if exe is None:
-        raise RuntimeError("Singular is not on PATH (Debian package 'singular')")
+        raise SingularError("Singular is not on PATH (Debian package 'singular')")
+    names = tuple(f"v{i}" for i in range(len(names)))
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "eliminate.sing"
         path.write_text(script(polys, names, n_elim))
         proc = subprocess.run([exe, "-q", "--no-rc", str(path)], capture_output=True, text=True,
-                              timeout=TIMEOUT)
+                              timeout=TIMEOUT if timeout is None else timeout)
     lines = proc.stdout.splitlines()
     if "END" not in lines:
-        raise RuntimeError(f"Singular failed: {proc.stderr.strip() or proc.stdout[-500:]}")
+        raise SingularError(f"Singular failed: {proc.stderr.strip() or proc.stdout[-500:]}")
     keep = names[n_elim:]
     out, seconds = [], float("nan")
     for line in lines:
@@ -118,5 +125,8 @@ def run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
         elif line.startswith("POLY "):
             text = line[5:].strip()
             if text != "0":
-                out.append(parse_polynomial(text, keep))
+                try:
+                    out.append(parse_polynomial(text, keep))
+                except ValueError as exc:
+                    raise SingularError(f"Singular output: {exc}") from None
     return normalize_basis(out), "singular eliminate + std(lp)", seconds

@@ -20,7 +20,7 @@ def run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
     ([{(1,): 1, (0,): -2}], 'sympy groebner lex f5b')
     """
     method = method or DEFAULT_METHOD
-    gens = sp.symbols(names)
+    gens = tuple(sp.Symbol(f"v{i}") for i in range(len(names)))  # any name is safe
     exprs = [sp.Poly.from_dict(p, *gens, domain=sp.ZZ).as_expr() for p in polys]
     basis = sp.groebner(exprs, *gens, order="lex", method=method, domain=sp.QQ)
     keep = gens[n_elim:]

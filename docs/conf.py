@@ -54,12 +54,12 @@ numpydoc_xref_param_type = False
 #: Pages in reading order; pages that do not exist (yet) are left out, others are appended.
 PAGE_ORDER = [
     "getting-started", "model", "reproducing", "eliminations", "certification", "codegen",
-    "design-tools", "errata", "api", "benchmarks",
+    "design-tools", "guarantees", "errata", "api", "benchmarks",
 ]
 #: Modules in reading order (the data flow of DESIGN.md); others are appended.
 MODULE_ORDER = [
     "orthoglide_cas.model", "orthoglide_cas.expressions", "orthoglide_cas.kinematics",
-    "orthoglide_cas.trajectory", "orthoglide_cas.errors", "orthoglide_cas.elimination",
+    "orthoglide_cas.trajectory", "orthoglide_cas.feasibility", "orthoglide_cas.errors", "orthoglide_cas.elimination",
     "orthoglide_cas.singularity", "orthoglide_cas.projections", "orthoglide_cas.certify",
     "orthoglide_cas.codegen", "orthoglide_cas.fitting", "orthoglide_cas.accuracy_map",
     "orthoglide_cas.placement", "orthoglide_cas.distributed", "orthoglide_cas.plotting",

@@ -32,7 +32,8 @@ def register(subparsers) -> None:
     >>> args.trajectory, args.width
     ('T2', 0.001)
     """
-    from .cli import PAPER_CONVENTION_HELP, number, sample_count, working_mode
+    from .cli import PAPER_CONVENTION_HELP, count_in, number, working_mode
+    from .limits import MAX_CERTIFY_SAMPLES
 
     p = subparsers.add_parser(
         "certify", help="prove claims about a trajectory with ball arithmetic",
@@ -53,8 +54,9 @@ def register(subparsers) -> None:
                    help="plane of the circle (default xy)")
     p.add_argument("--width", type=_width, default=1e-6,
                    help="relative width of the certified maxima and means (default 1e-6)")
-    p.add_argument("--samples", type=sample_count, default=101,
-                   help="samples for the point and projection certificates (default 101)")
+    p.add_argument("--samples", type=count_in(2, MAX_CERTIFY_SAMPLES, "samples"), default=101,
+                   help="samples for the point and projection certificates (default 101, at "
+                   f"most {MAX_CERTIFY_SAMPLES})")
     p.add_argument("--mode", type=working_mode, default="+++", help="working mode (default +++)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.set_defaults(func=run)

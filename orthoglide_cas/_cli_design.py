@@ -7,8 +7,9 @@ import contextlib
 import sys
 from pathlib import Path
 
-from .cli import dump_json, number, positive_int, sample_count, working_mode
+from .cli import count_in, dump_json, number, sample_count, working_mode
 from .exceptions import InputError
+from .limits import MAX_CENTRES
 
 K_HELP = ("error-model constants k1 k2 k3 (default Eq. 13: 4e-5 5e-7 2.4e-7; paper convention: "
           "delta rho in m from rates in mm/s, mm/s^2)")
@@ -124,13 +125,20 @@ def _client(args):
         yield client
 
 
+def _timeout(text: str) -> float:
+    value = number(text)
+    if not 0 < value <= 3600:
+        raise argparse.ArgumentTypeError(f"timeout must be in (0, 3600] s, got {text!r}")
+    return value
+
+
 def _add_backend(p) -> None:
     g = p.add_argument_group("execution (Dask; default: a local cluster using every core)")
     g.add_argument("--scheduler", metavar="ADDRESS", default=None,
                    help="run on an existing Dask scheduler, e.g. tcp://10.0.0.5:8786")
-    g.add_argument("--scheduler-timeout", type=number, default=10.0, metavar="S",
-                   help="seconds to wait for the scheduler (default 10)")
-    g.add_argument("--workers", type=positive_int, default=None,
+    g.add_argument("--scheduler-timeout", type=_timeout, default=10.0, metavar="S",
+                   help="seconds to wait for the scheduler (default 10, at most 3600)")
+    g.add_argument("--workers", type=count_in(1, 1024, "workers"), default=None,
                    help="workers of the local cluster (default: every core)")
     g.add_argument("--threads", action="store_true",
                    help="local workers as threads of this process instead of processes")
@@ -277,10 +285,11 @@ def register(sub) -> None:
     p.add_argument("--k-unit", choices=list(K_UNITS), default="m",
                    help="unit of drho the fitted k's produce (default m: the paper's Eq. 13 "
                    "convention, usable by map --k)")
-    p.add_argument("--window", type=positive_int, default=7,
-                   help="samples per local polynomial fit for the rates (odd, default 7)")
-    p.add_argument("--degree", type=positive_int, default=3,
-                   help="degree of the local polynomial (default 3)")
+    p.add_argument("--window", type=count_in(1, 101, "window"), default=7,
+                   help="samples per local polynomial fit for the rates (odd, default 7, "
+                   "at most 101)")
+    p.add_argument("--degree", type=count_in(1, 10, "degree"), default=3,
+                   help="degree of the local polynomial (default 3, at most 10)")
     p.add_argument("--mode", type=working_mode, default="+++", help="working mode for x,y,z data")
     p.add_argument("--level", type=number, default=0.95, help="confidence level (0.95)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
@@ -305,10 +314,12 @@ def register(sub) -> None:
     _add_path(p)
     p.add_argument("--out", default="accuracy_map", help="output folder (default accuracy_map/)")
     p.add_argument("--name", default="accuracy_map", help="file stem (default accuracy_map)")
-    p.add_argument("--chunk", type=positive_int, default=DEFAULT_CHUNK,
-                   help=f"centres per vectorised block / Dask task (default {DEFAULT_CHUNK})")
-    p.add_argument("--max-centres", type=positive_int, default=2_000_000,
-                   help="refuse larger grids (default 2e6)")
+    p.add_argument("--chunk", type=count_in(1, MAX_CENTRES, "chunk"), default=DEFAULT_CHUNK,
+                   help=f"centres per vectorised block / Dask task (default {DEFAULT_CHUNK}; "
+                   "lowered so that chunk x samples stays within 1e6 points)")
+    p.add_argument("--max-centres", type=count_in(1, MAX_CENTRES, "--max-centres"),
+                   default=2_000_000,
+                   help=f"refuse larger grids (default 2e6, at most {MAX_CENTRES:.0e})")
     p.add_argument("--engine", choices=("numpy", "c"), default="numpy",
                    help="rates and Eq. 15 by numpy (default) or by the generated C "
                    "(needs a C compiler; --k models only)")
@@ -324,10 +335,12 @@ def register(sub) -> None:
     p.add_argument("--box", nargs=6, type=number, required=True,
                    metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"))
     _add_path(p)
-    p.add_argument("--coarse", type=sample_count, default=11,
-                   help="coarse grid points per free axis (default 11)")
-    p.add_argument("--starts", type=positive_int, default=3,
-                   help="Nelder-Mead runs from the best coarse local minima (default 3)")
+    p.add_argument("--coarse", type=count_in(2, MAX_CENTRES, "coarse"), default=11,
+                   help="coarse grid points per free axis (default 11; the grid has at most "
+                   f"{MAX_CENTRES:.0e} centres)")
+    p.add_argument("--starts", type=count_in(1, 100, "starts"), default=3,
+                   help="Nelder-Mead runs from the best coarse local minima (default 3, at "
+                   "most 100)")
     p.add_argument("--allow-limits", action="store_true",
                    help="accept circles that exceed an actuator limit")
     p.add_argument("--no-check", action="store_true", help="skip the verification")

@@ -49,9 +49,12 @@ from pathlib import Path
 import numpy as np
 
 from . import kinematics as kin
-from .errors import PAPER_MODEL, PAPER_SCALE, ErrorModel, _time_average, project_rss
+from .errors import PAPER_MODEL, PAPER_SCALE, ErrorModel, _time_average, check_model, project_rss
 from .exceptions import InputError
-from .model import ORTHOGLIDE, Orthoglide
+from .feasibility import decide_circle
+from .limits import MAX_POINTS, check_centres, check_points, check_samples
+from .model import ORTHOGLIDE, Orthoglide, check_robot
+from .numbers import bounded_int, finite_float
 from .trajectory import SINGULAR_TOLERANCE, Circle
 
 __all__ = [
@@ -89,7 +92,11 @@ def _axis_values(lo: float, hi: float, step: float, name: str) -> np.ndarray:
         raise InputError(f"step must be positive, got {step:g}")
     if hi < lo:
         raise InputError(f"{name}: range must satisfy min <= max, got [{lo:g}, {hi:g}]")
-    n = int(math.floor((hi - lo) / step + 1e-9)) + 1
+    span = (hi - lo) / step
+    if not span < 100000:  # also an overflow to inf (a step of 5e-324)
+        raise InputError(f"{name}: more than 100000 grid values from step {step:g}; use a "
+                         "larger step")
+    n = int(math.floor(span + 1e-9)) + 1
     if n > 100000:
         raise InputError(f"{name}: {n} grid values; use a larger step")
     return lo + step * np.arange(n)
@@ -142,6 +149,8 @@ def parse_plane(text: str) -> tuple[str, float]:
     ...
     orthoglide_cas.exceptions.InputError: plane must look like z=0 (x, y or z), got 'w=1'
     """
+    if not isinstance(text, str):
+        raise InputError(f"plane must look like z=0 (x, y or z), got {text!r:.60}")
     name, sep, value = text.replace(" ", "").partition("=")
     try:
         number = float(value)
@@ -165,7 +174,8 @@ def plane_grid(plane: str, bounds, step: float) -> Grid:
     [-5.0, 0.0, 5.0]
     """
     name, value = parse_plane(plane)
-    bounds = [float(b) for b in bounds]
+    bounds = _numbers(bounds, "range")
+    step = finite_float(step, "step")
     if len(bounds) == 2:
         bounds = bounds * 2
     if len(bounds) != 4:
@@ -173,6 +183,7 @@ def plane_grid(plane: str, bounds, step: float) -> Grid:
     free = [a for a in _AXES if a != name]
     axes = {free[0]: _axis_values(bounds[0], bounds[1], step, free[0]),
             free[1]: _axis_values(bounds[2], bounds[3], step, free[1])}
+    check_centres(len(axes[free[0]]) * len(axes[free[1]]))
     return Grid(axes, {name: value})
 
 
@@ -184,11 +195,20 @@ def box_grid(box, step: float) -> Grid:
     >>> box_grid((0, 10, 0, 0, -5, 5), 5).shape
     (3, 1, 3)
     """
-    box = [float(b) for b in box]
+    box = _numbers(box, "box")
+    step = finite_float(step, "step")
     if len(box) != 6:
         raise InputError(f"box must be 6 numbers XMIN XMAX YMIN YMAX ZMIN ZMAX, got {len(box)}")
-    return Grid({a: _axis_values(box[2 * i], box[2 * i + 1], step, a)
+    grid = Grid({a: _axis_values(box[2 * i], box[2 * i + 1], step, a)
                  for i, a in enumerate(_AXES)})
+    check_centres(grid.size)
+    return grid
+
+
+def _numbers(values, name: str) -> list[float]:
+    if isinstance(values, str | bytes) or not hasattr(values, "__iter__"):
+        raise InputError(f"{name} must be a sequence of numbers, got {values!r:.60}")
+    return [finite_float(v, name) for v in values]
 
 
 @dataclass
@@ -266,11 +286,19 @@ def evaluate_centers(
     if engine == "c" and not isinstance(model, ErrorModel):
         raise InputError("the C engine evaluates the paper's model form k1 + k2 rhod + k3 rhodd "
                          "only; use engine='numpy' for fitted models")
-    centers = np.asarray(centers, dtype=float)
+    try:
+        centers = np.asarray(centers, dtype=float)
+    except (TypeError, ValueError, OverflowError) as exc:
+        raise InputError(f"centers must be finite numbers of shape (3, m): {exc}") from None
     if centers.ndim != 2 or centers.shape[0] != 3:
         raise InputError(f"centers must have shape (3, m), got {centers.shape}")
     if not np.all(np.isfinite(centers)):
         raise InputError("centers contain a non-finite value")
+    samples = check_samples(samples)
+    check_points(centers.shape[1], samples)  # the arrays below are (3, centres, samples)
+    check_model(model)
+    check_robot(robot)
+    scale = finite_float(scale, "scale", positive=True)
     if not isinstance(samples, int | np.integer) or samples < 2:
         raise InputError(f"samples must be an integer >= 2, got {samples!r}")
     signs = np.array(kin.parse_mode(mode), dtype=float)
@@ -313,6 +341,13 @@ def evaluate_centers(
     out.status[idx[bad]] = SERIAL
     if bad.any():
         idx, X, rho = idx[~bad], X[:, ~bad], rho[:, ~bad]
+    # the samples cannot see a singularity crossed between two of them: decide exactly
+    exact = np.array([_exact_status(centers[:, n], radius, plane, mode, robot) for n in idx],
+                     dtype=np.int8)
+    bad = exact != OK
+    out.status[idx[bad]] = exact[bad]
+    if bad.any():
+        idx, X, rho = idx[~bad], X[:, ~bad], rho[:, ~bad]
     if idx.size == 0:
         return out
 
@@ -334,6 +369,15 @@ def evaluate_centers(
             | (out.peak_acceleration[:, idx] > robot.limits.max_acceleration).any(axis=0))
     out.status[idx[over]] = LIMITS
     return out
+
+
+_EXACT_STATUS = {"ok": OK, "workspace": WORKSPACE, "joint_range": WORKSPACE,
+                 "serial": SERIAL, "singular": SINGULAR}
+
+
+def _exact_status(center, radius, plane, mode, robot) -> int:
+    """The status code of :func:`orthoglide_cas.feasibility.decide_circle` for one centre."""
+    return _EXACT_STATUS[decide_circle(tuple(center), radius, plane, mode, robot).status]
 
 
 @lru_cache(maxsize=4)
@@ -522,7 +566,10 @@ def compute_map(
     grid : Grid
         From :func:`plane_grid` or :func:`box_grid`.
     chunk : int
-        Centres per vectorised block (and per Dask task).
+        Centres per vectorised block (and per Dask task); lowered, if need be, so that a
+        block holds at most :data:`~orthoglide_cas.limits.MAX_POINTS` centre-samples (the
+        results do not depend on it).  The grid has at most
+        :data:`~orthoglide_cas.limits.MAX_CENTRES` centres.
     client : dask.distributed.Client, optional
         Run the blocks on this client (see :mod:`orthoglide_cas.distributed`); the result is
         identical to the serial one.
@@ -539,6 +586,12 @@ def compute_map(
     """
     from tqdm import tqdm
 
+    if not isinstance(grid, Grid):
+        raise InputError(f"grid must be a Grid (from plane_grid or box_grid), got {grid!r:.60}")
+    check_centres(grid.size)
+    samples = check_samples(samples)
+    # the same per-centre results whatever the chunk: keep chunk x samples within MAX_POINTS
+    chunk = min(bounded_int(chunk, "chunk", 1), max(1, MAX_POINTS // samples))
     kwargs = dict(radius=radius, plane=plane, duration=duration, samples=samples, model=model,
                   scale=scale, mode=mode, robot=robot, engine=engine)
     Circle((0, 0, 0), radius, plane, duration)  # validate before any work

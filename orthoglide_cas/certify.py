@@ -61,7 +61,9 @@ from ._arb import (
 )
 from .errors import PAPER_SCALE, ErrorModel
 from .exceptions import InputError, OrthoglideError
-from .model import ORTHOGLIDE, RHO_SYMBOLS, Orthoglide
+from .limits import MAX_CERTIFY_SAMPLES, check_samples
+from .model import ORTHOGLIDE, RHO_SYMBOLS, Orthoglide, check_robot
+from .numbers import bounded_int, exact_fraction, finite_float
 from .paper import K as PAPER_K
 from .trajectory import _PLANES, Circle, Segment, paper_trajectory
 
@@ -188,14 +190,36 @@ class TrajectoryCertificate:
 # --------------------------------------------------------------------------------------
 
 def _model_k(model) -> tuple:
+    """k1, k2, k3 of an ErrorModel or of three numbers: floats are kept as their exact binary
+    values (as the numeric stages use them), other numbers exactly (ints, Fractions, sympy
+    Rationals, strings parsed as decimals or p/q, never evaluated)."""
     if model is None:
         return PAPER_K
     if isinstance(model, ErrorModel):
         return model.k
+    if isinstance(model, str | bytes) or not hasattr(model, "__iter__"):
+        raise InputError(f"the error model must be an ErrorModel or three constants k1, k2, k3, "
+                         f"got {model!r:.60}")
     values = tuple(model)
     if len(values) != 3:
-        raise InputError(f"the error model needs three constants k1, k2, k3, got {model!r}")
-    return values
+        raise InputError(f"the error model needs three constants k1, k2, k3, got {model!r:.60}")
+    return tuple(_exact_number(v, f"k{i + 1}") for i, v in enumerate(values))
+
+
+#: Largest magnitude of an error constant or a scale (their products stay finite floats).
+_MAX_CONSTANT = 1e100
+
+
+def _exact_number(value, name: str, positive: bool = False):
+    """A float as itself (its binary value is exact), anything else as an exact Fraction."""
+    if isinstance(value, float | np.floating):
+        number = finite_float(value, name, positive=positive)
+        if abs(number) > _MAX_CONSTANT:
+            raise InputError(f"{name} must be at most {_MAX_CONSTANT:g} in magnitude, got "
+                             f"{value!r}")
+        return number
+    return exact_fraction(value, name, positive=positive, minimum=-_MAX_CONSTANT,
+                          maximum=_MAX_CONSTANT)
 
 
 class _Path:
@@ -203,19 +227,18 @@ class _Path:
 
     def __init__(self, traj, mode="+++", robot: Orthoglide = ORTHOGLIDE, model=None,
                  scale: float = PAPER_SCALE) -> None:
+        if not isinstance(traj, Circle | Segment):
+            raise InputError(f"cannot certify a {type(traj).__name__}: only Circle and Segment")
         self.traj = traj
-        self.robot = robot
+        self.robot = check_robot(robot)
         self.label = getattr(traj, "label", "trajectory")
         self.mode = kin.parse_mode(mode)
         self.duration = float(traj.duration)
         self.inv_duration = 1 / to_arb(self.duration)
         length = to_arb(robot.l)
         self.l2 = length * length
-        try:
-            self.k = [to_arb(v) for v in _model_k(model)]
-            self.scale = to_arb(scale)
-        except (TypeError, ValueError) as exc:
-            raise InputError(f"bad error model or scale: {exc}") from None
+        self.k = [to_arb(v) for v in _model_k(model)]
+        self.scale = to_arb(_exact_number(scale, "scale", positive=True))
         if isinstance(traj, Circle):
             self.kind = "circle"
             self.plane = _PLANES[traj.plane]
@@ -864,7 +887,10 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
     mode : working mode
     robot : Orthoglide
     model : ErrorModel, three numbers or None
-        ``None`` uses the paper's Eq. 13 constants as exact rationals.
+        ``None`` uses the paper's Eq. 13 constants as exact rationals.  Floats are taken at
+        their exact binary value (what the numeric stages compute with); ints, Fractions and
+        strings (``"4e-5"``, ``"1/25000"``, parsed, never evaluated) exactly.  An all-zero
+        model (k1 = k2 = k3 = 0) gives Eq. 15 ≡ 0: max and mean are proved to be exactly 0.
     scale : float
         Factor on Eq. 15's output; the default 10³ is the paper's Table 2 convention.
     path_claims : list of Claim, optional
@@ -893,6 +919,8 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
         path_claims = certify_path(traj, mode, robot, _tree=tree)
     blocking = [c for c in path_claims if c.claim in ("workspace", "det_A_nonzero")
                 and not c.proved]
+    if not blocking and all(v == 0 for v in _model_k(model)):
+        return _zero_extrema(width)
     if blocking:
         why = "; ".join(f"{c.claim} is {c.status} ({c.detail})" for c in blocking)
         nan3 = [math.nan] * 3
@@ -918,8 +946,8 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
                             f"{_fmt_t(*t_at)}")
         elif how == "budget":
             status = "undecided"
-            problems.append(f"|d{axis}|: width {(hi - lo) / lo:.2g} > {width:g} "
-                            "(subdivision budget)")
+            rel = f"{(hi - lo) / lo:.2g}" if lo > 0 else "unbounded (lower bound 0)"
+            problems.append(f"|d{axis}|: width {rel} > {width:g} (subdivision budget)")
     detail = "; ".join(problems) or ", ".join(
         f"max|d{a}| in [{lo:.9g}, {hi:.9g}] mm" for a, lo, hi in zip(_AXES, los, his,
                                                                       strict=True))
@@ -950,6 +978,20 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
                         f"[lower_mm, upper_mm] with relative width <= {width:g}",
                         status, detail, {"lower_mm": los, "upper_mm": his, "width": width}))
     return claims
+
+
+def _zero_extrema(width: float) -> list[Claim]:
+    """An error model with k1 = k2 = k3 = 0 exactly: Δρ ≡ 0, so Eq. 15 is 0 for all t on a
+    regular path, and its max and mean are exactly 0 (proved, width 0)."""
+    zero3 = [0.0, 0.0, 0.0]
+    why = "k1 = k2 = k3 = 0 exactly: the joint errors and Eq. 15 vanish identically"
+    return [Claim("max_abs_error", "max over t in [0, T] of |dX_i(t)| (Eq. 15) lies in "
+                  "[lower_mm, upper_mm]", "proved", why,
+                  {"lower_mm": zero3, "upper_mm": zero3, "t_argmax_s": [None] * 3,
+                   "width": width}),
+            Claim("mean_abs_error", "the time average over [0, T] of |dX_i(t)| lies in "
+                  "[lower_mm, upper_mm]", "proved", why,
+                  {"lower_mm": zero3, "upper_mm": zero3, "width": width})]
 
 
 # --------------------------------------------------------------------------------------
@@ -1074,6 +1116,7 @@ def certify_ikp(X, rho=None, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Poin
 def _certify_points(kind, given, guess, names, solve, krawczyk, branch, robot):
     """Krawczyk at every sample: ``given`` balls, ``guess`` floats (solved when None)."""
     given_name, what, guess_name = names
+    check_robot(robot)
     balls = _as_balls(given, given_name)
     if guess is None:
         mids = np.array([[float(b.mid()) for b in triple] for triple in balls]).T
@@ -1305,8 +1348,7 @@ def projection_certificates(traj, samples: int = 101, mode="+++",
      ('upsilon_encloses_zero', 'proved'), ('epsilon_regular', 'proved'),
      ('xi_regular', 'proved')]
     """
-    if not isinstance(samples, int) or samples < 2:
-        raise InputError(f"samples must be an integer >= 2, got {samples!r}")
+    samples = check_samples(samples, maximum=MAX_CERTIFY_SAMPLES)
     path = _Path(traj, mode, robot)
     t = np.linspace(0.0, path.duration, samples)
     Xb = [path.position(arb(float(tk))) for tk in t]
@@ -1499,9 +1541,14 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode="+++",
     width : float
         Relative width of the certified extrema and means (default 1e-6).
     samples : int
-        Samples for the point and projection certificates.
+        Samples for the point and projection certificates (at most
+        :data:`~orthoglide_cas.limits.MAX_CERTIFY_SAMPLES`).
     max_nodes : int
-        Subdivision budget (subintervals of [0, T]); past it, claims become undecided.
+        Subdivision budget (subintervals of [0, T], at most 1e6); past it, claims become
+        undecided.
+    model : ErrorModel, three numbers or None
+        As in :func:`certify_extrema`.  With k1 = k2 = k3 = 0 exactly, Eq. 15 vanishes
+        identically: on a regular path the max and mean are proved to be exactly 0.
 
     Examples
     --------
@@ -1513,6 +1560,8 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode="+++",
         traj = paper_trajectory(traj)
     if not (isinstance(width, float | int) and 0 < width < 1):
         raise InputError(f"width must be a number in (0, 1), got {width!r}")
+    samples = check_samples(samples, maximum=MAX_CERTIFY_SAMPLES)
+    max_nodes = bounded_int(max_nodes, "max_nodes", 1, 10**6)
     start = time.perf_counter()
     path = _Path(traj, mode, robot, model, scale)
     tree = _Tree(path, max_nodes=max_nodes)

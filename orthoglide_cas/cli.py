@@ -14,15 +14,17 @@ import argparse
 import importlib
 import json
 import math
+import re
 import sys
 
 import numpy as np
 
 from . import __version__
 from .exceptions import InputError, OrthoglideError
+from .limits import MAX_SAMPLES
 
-__all__ = ["main", "build_parser", "number", "positive_int", "sample_count", "dump_json",
-           "working_mode", "EXTENSIONS"]
+__all__ = ["main", "build_parser", "number", "positive_int", "count_in", "sample_count",
+           "dump_json", "working_mode", "EXTENSIONS"]
 
 #: ``"module:function"`` entries that register further subcommands.
 EXTENSIONS: list[str] = ["orthoglide_cas._cli_design:register",
@@ -36,8 +38,20 @@ PAPER_CONVENTION_HELP = (
 )
 
 
+#: What argparse must take for a (negative) number rather than an option: its own pattern
+#: (``-\d+$|-\d*\.\d+$``) misses exponents (``-1e1``, ``-8e1``), ``-1.`` and ``-inf``/``-nan``
+#: (the last two then reach :func:`number`, which names them as not finite).
+_NEGATIVE_NUMBER = re.compile(r"^-(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$|^-(?:inf|infinity|nan)$",
+                              re.IGNORECASE)
+
+
 class _Parser(argparse.ArgumentParser):
-    """An ArgumentParser whose errors are one line on stderr and exit status 2."""
+    """An ArgumentParser whose errors are one line on stderr and exit status 2, and which reads
+    ``-1e1`` as a number, not as an unknown option."""
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = _NEGATIVE_NUMBER
 
     def error(self, message: str):  # noqa: D401 - argparse API
         self.exit(2, f"{self.prog}: error: {message}\n")
@@ -76,7 +90,7 @@ def positive_int(text: str) -> int:
 
 
 def sample_count(text: str) -> int:
-    """A number of samples (an integer >= 2) from the command line.
+    """A number of samples (an integer in [2, :data:`~orthoglide_cas.limits.MAX_SAMPLES`]).
 
     Examples
     --------
@@ -84,15 +98,44 @@ def sample_count(text: str) -> int:
     Traceback (most recent call last):
     ...
     argparse.ArgumentTypeError: need at least 2 samples, got 1
+    >>> sample_count("100000000000")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: at most 1000000 samples (memory budget of 1 GiB, ~1 KiB a
+    sample), got 100000000000
     """
-    return _integer_at_least(text, 2, "need at least 2 samples, got {}")
+    value = _integer_at_least(text, 2, "need at least 2 samples, got {}")
+    if value > MAX_SAMPLES:
+        raise argparse.ArgumentTypeError(f"at most {MAX_SAMPLES} samples (memory budget of 1 "
+                                         f"GiB, ~1 KiB a sample), got {value}")
+    return value
+
+
+def count_in(minimum: int, maximum: int, what: str = "value"):
+    """An argparse type: an integer in ``[minimum, maximum]``, the limit named when refused.
+
+    Examples
+    --------
+    >>> count_in(1, 64, "workers")("65")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: workers must be at most 64, got 65
+    """
+    def convert(text: str) -> int:
+        value = _integer_at_least(text, minimum, f"{what} must be at least {minimum}, got {{}}")
+        if value > maximum:
+            raise argparse.ArgumentTypeError(f"{what} must be at most {maximum}, got {value}")
+        return value
+
+    convert.__name__ = what.replace(" ", "_")
+    return convert
 
 
 def _integer_at_least(text: str, minimum: int, message: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    stripped = text.strip()
+    if len(stripped) > 30 or not re.fullmatch(r"[+-]?\d+", stripped):
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r:.40}")
+    value = int(stripped)
     if value < minimum:
         raise argparse.ArgumentTypeError(message.format(value))
     return value
@@ -128,9 +171,17 @@ def _jsonable(obj):
 def _cmd_reproduce(args) -> int:
     from .report import reproduce
 
-    reproduce(args.out, samples=args.samples, argv=["orthoglide-cas", *sys.argv[1:]],
-              options={"figure_format": args.figure_format})
+    try:
+        reproduce(args.out, samples=args.samples, argv=["orthoglide-cas", *sys.argv[1:]],
+                  options={"figure_format": args.figure_format})
+    except OSError as exc:
+        raise InputError(f"cannot write into {args.out!r}: {_os_reason(exc)}") from None
     return 0
+
+
+def _os_reason(exc: OSError) -> str:
+    where = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
+    return f"{exc.strerror or exc}{where}"
 
 
 def _cmd_errors(args) -> int:
@@ -279,10 +330,18 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except OrthoglideError as exc:
-        print(f"orthoglide-cas {args.command}: error: {exc}", file=sys.stderr)
+        print(f"orthoglide-cas {args.command}: error: {_one_line(exc)}", file=sys.stderr)
         return 2
     except BrokenPipeError:
         return 0
+    except OSError as exc:  # a path the user gave cannot be read or written
+        print(f"orthoglide-cas {args.command}: error: {_os_reason(exc)}", file=sys.stderr)
+        return 2
+
+
+def _one_line(exc: Exception) -> str:
+    """An error message on one line (numpy prints arrays over several)."""
+    return " ".join(str(exc).split())
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -25,12 +25,14 @@ import numpy as np
 
 from . import kinematics as kin
 from .exceptions import InputError
-from .model import ORTHOGLIDE, Orthoglide
+from .model import ORTHOGLIDE, Orthoglide, check_robot
+from .numbers import finite_float
 from .paper import K as PAPER_K_EXACT
-from .trajectory import JointMotion, LimitCheck, check_limits
+from .trajectory import JointMotion, LimitCheck, check_limits, check_motion
 
 __all__ = [
     "ErrorModel",
+    "check_model",
     "PAPER_MODEL",
     "PAPER_SCALE",
     "joint_errors",
@@ -66,14 +68,7 @@ class ErrorModel:
 
     def __post_init__(self) -> None:
         for name in ("k1", "k2", "k3"):
-            value = getattr(self, name)
-            try:
-                number = float(value)
-            except (TypeError, ValueError) as exc:
-                raise InputError(f"{name} must be a number, got {value!r}") from exc
-            if not np.isfinite(number):
-                raise InputError(f"{name} must be finite, got {value!r}")
-            object.__setattr__(self, name, number)
+            object.__setattr__(self, name, finite_float(getattr(self, name), name))
 
     @property
     def k(self) -> tuple[float, float, float]:
@@ -87,6 +82,45 @@ class ErrorModel:
 PAPER_MODEL = ErrorModel(*(float(k) for k in PAPER_K_EXACT))
 
 
+def check_model(model, name: str = "model"):
+    """Refuse an error model that is neither an :class:`ErrorModel` nor a callable
+    ``(rhod, rhodd) -> e`` (such as a fitted model).
+
+    Examples
+    --------
+    >>> check_model(PAPER_MODEL) is PAPER_MODEL
+    True
+    >>> check_model((0, 0, 0))
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: model must be an ErrorModel or a callable
+    (rhod, rhodd) -> e, got (0, 0, 0); ErrorModel(k1, k2, k3) makes one from three constants
+    """
+    if not (isinstance(model, ErrorModel) or callable(model)):
+        raise InputError(f"{name} must be an ErrorModel or a callable (rhod, rhodd) -> e, got "
+                         f"{model!r:.60}; ErrorModel(k1, k2, k3) makes one from three constants")
+    return model
+
+
+def _scale(scale) -> float:
+    return finite_float(scale, "scale", positive=True)
+
+
+def _model_errors(motion: JointMotion, model) -> np.ndarray:
+    """``model(rhod, rhodd)`` as a finite float array shaped like ``motion.rhod``."""
+    check_motion(motion)
+    check_model(model)
+    with np.errstate(over="ignore", invalid="ignore"):
+        e = np.asarray(model(motion.rhod, motion.rhodd), dtype=float)
+    if e.shape != np.shape(motion.rhod):
+        raise InputError(f"the error model returned shape {e.shape}, expected "
+                         f"{np.shape(motion.rhod)}")
+    if not np.all(np.isfinite(e)):
+        raise InputError("the error model gives non-finite joint errors along this motion "
+                         "(overflow: constants or rates too large)")
+    return e
+
+
 def joint_errors(motion: JointMotion, model: ErrorModel = PAPER_MODEL) -> np.ndarray:
     """Modeled joint errors along a motion, shape (3, n), in the units of the k's.
 
@@ -96,7 +130,7 @@ def joint_errors(motion: JointMotion, model: ErrorModel = PAPER_MODEL) -> np.nda
     >>> joint_errors(joint_motion(paper_trajectory("T1"), samples=3))[:, 0].tolist()
     [4e-05, 4e-05, 4e-05]
     """
-    return model(motion.rhod, motion.rhodd)
+    return _model_errors(motion, model)
 
 
 def project_rss(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
@@ -154,7 +188,8 @@ def exact_errors(
     >>> bool(np.max(np.abs(exact_errors(m) - lin)) < 1e-2)
     True
     """
-    delta = scale * joint_errors(motion, model)
+    check_robot(robot)
+    delta = _scale(scale) * joint_errors(motion, model)
     base = kin.dkp(motion.rho, assembly, robot)
     return kin.dkp(motion.rho + delta, assembly, robot) - base
 
@@ -276,10 +311,16 @@ def trajectory_errors(
     >>> [round(v, 1) for v in r.max_mm], [round(v, 2) for v in r.mean_mm]
     ([3.0, 3.2, 2.5], [1.25, 1.21, 0.88])
     """
-    jac = kin.dx_drho(motion.X, motion.rho)
     e = joint_errors(motion, model)
-    dx = scale * project_rss(jac, e)
-    worst = scale * project_worst_case(jac, e)
+    scale = _scale(scale)
+    check_robot(robot)
+    jac = kin.dx_drho(motion.X, motion.rho)
+    with np.errstate(over="ignore", invalid="ignore"):
+        dx = scale * project_rss(jac, e)
+        worst = scale * project_worst_case(jac, e)
+    if not (np.all(np.isfinite(dx)) and np.all(np.isfinite(worst))):
+        raise InputError("the projected errors (Eq. 15) overflow along this motion: the error "
+                         "constants, the scale or the rates are too large")
     return TrajectoryErrors(
         label=motion.label,
         samples=int(motion.t.size),

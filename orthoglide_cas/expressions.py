@@ -19,7 +19,8 @@ from functools import lru_cache
 
 import sympy as sp
 
-from .model import RHO_SYMBOLS, X_SYMBOLS, L, constraints
+from .model import RHO_SYMBOLS, X_SYMBOLS, constraints, exact_length
+from .numbers import exact_rational
 
 __all__ = [
     "XD_SYMBOLS",
@@ -52,7 +53,7 @@ K_SYMBOLS = sp.symbols("k1 k2 k3", real=True)
 
 
 def _length(l) -> sp.Expr:
-    return L if l is None else sp.sympify(l)
+    return exact_length(l)
 
 
 def ikp_expressions(mode: tuple[int, int, int] = (1, 1, 1), l=None) -> tuple[sp.Expr, ...]:
@@ -281,7 +282,11 @@ def joint_error_expressions(k=None) -> tuple[sp.Expr, ...]:
     >>> joint_error_expressions()[0]
     k1 + k2*rhod1 + k3*rhodd1
     """
-    k1, k2, k3 = K_SYMBOLS if k is None else tuple(sp.nsimplify(v) for v in k)
+    if k is not None and (isinstance(k, str) or len(tuple(k)) != 3):
+        raise ValueError(f"k must be three numbers k1, k2, k3, got {k!r:.60}")
+    k1, k2, k3 = K_SYMBOLS if k is None else tuple(
+        v if isinstance(v, sp.Symbol) else exact_rational(v, f"k{i + 1}")
+        for i, v in enumerate(k))
     return tuple(k1 + k2 * RHOD_SYMBOLS[i] + k3 * RHODD_SYMBOLS[i] for i in range(3))
 
 

@@ -41,6 +41,7 @@ Examples
 from __future__ import annotations
 
 import csv
+import io
 import json
 import math
 import re
@@ -52,7 +53,9 @@ import numpy as np
 from . import kinematics as kin
 from .errors import PAPER_MODEL
 from .exceptions import InputError
+from .limits import MAX_JSON_BYTES, MAX_MEASUREMENT_BYTES, MEMORY_BUDGET, check_input_file
 from .model import ORTHOGLIDE
+from .numbers import bounded_int, finite_float
 
 __all__ = [
     "TERMS",
@@ -192,6 +195,9 @@ def local_polynomial_derivatives(t, y, window: int = 7, degree: int = 3):
                          f"degree={degree}")
     if n < window:
         raise InputError(f"{n} samples in a run; differentiation needs at least {window}")
+    if 4 * 8 * n * window * (degree + 1) > MEMORY_BUDGET:  # V, its powers, W: (n, w, p)
+        raise InputError(f"{n} samples x window {window} x degree {degree} exceed the memory "
+                         "budget of 1 GiB; use a smaller window or degree")
     h = window // 2
     start = np.clip(np.arange(n) - h, 0, n - window)
     idx = start[:, None] + np.arange(window)[None, :]  # (n, w)
@@ -224,7 +230,9 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
     ------
     InputError
         One line naming the row and column of the first problem: a missing column, a cell
-        that is not a finite number, an unsorted or duplicate t.
+        that is not a finite number, an unsorted or duplicate t.  Also, up front: a path that
+        is not a regular file (``/dev/zero``, a FIFO, a folder) or a file larger than
+        :data:`~orthoglide_cas.limits.MAX_MEASUREMENT_BYTES` (32 MiB).
 
     Examples
     --------
@@ -237,12 +245,20 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
     ...
     orthoglide_cas.exceptions.InputError: bad.csv: row 1 (line 2), column 'drho3': not a number: 'x'
     """
-    path = Path(path)
+    path = check_input_file(path, MAX_MEASUREMENT_BYTES, "measurement file")
     name = path.name
     user_units = _parse_units(units)
+    window = bounded_int(window, "window", 1)
+    degree = bounded_int(degree, "degree", 1)
     try:
         with open(path, newline="", encoding="utf-8-sig") as fh:
-            rows = list(csv.reader(fh))
+            text = fh.read(MAX_MEASUREMENT_BYTES + 1)  # at most the limit, even if it grows
+        if len(text) > MAX_MEASUREMENT_BYTES:
+            raise InputError(f"{name}: measurement file larger than the limit of "
+                             f"{MAX_MEASUREMENT_BYTES} bytes")
+        rows = list(csv.reader(io.StringIO(text, newline="")))
+    except csv.Error as exc:
+        raise InputError(f"{name}: not a readable CSV file: {exc}") from None
     except OSError as exc:
         raise InputError(f"cannot read {path}: {exc.strerror or exc}") from None
     except UnicodeDecodeError:
@@ -706,6 +722,11 @@ def _loglik(rss_list, n_list, y: np.ndarray) -> float:
                for rss, n in zip(rss_list, n_list, strict=True))
 
 
+def _check_measurements(meas) -> None:
+    if not isinstance(meas, Measurements):
+        raise InputError(f"meas must be Measurements (from read_measurements), got {meas!r:.60}")
+
+
 def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = False,
                     k_unit: str = "m", level: float = 0.95) -> FitResult:
     """Fit ``Δρ_i = Σ_j k_j f_j(ρ̇_i, ρ̈_i)`` by linear least squares.
@@ -738,10 +759,12 @@ def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = 
     >>> f.k.shape, bool(f.r2 > 0.9)
     ((3, 3), True)
     """
-    if model not in MODELS:
+    _check_measurements(meas)
+    if not isinstance(model, str) or model not in MODELS:
         raise InputError(f"unknown model {model!r}; choose one of {', '.join(MODELS)}")
-    if k_unit not in K_UNITS:
+    if not isinstance(k_unit, str) or k_unit not in K_UNITS:
         raise InputError(f"unknown k unit {k_unit!r}; choose one of {', '.join(K_UNITS)}")
+    level = finite_float(level, "confidence level")
     if not 0.0 < level < 1.0:
         raise InputError(f"confidence level must be in (0, 1), got {level}")
     terms = MODELS[model]
@@ -814,6 +837,7 @@ def compare_models(meas: Measurements, models=None, per_joint=(False, True)) -> 
     >>> compare_models(m, per_joint=(False,))[0]["model"]
     'friction'
     """
+    _check_measurements(meas)
     rows = []
     for name in models or MODELS:
         for pj in per_joint:
@@ -864,9 +888,10 @@ def load_fitted_model(path) -> FittedModel:
     >>> load_fitted_model(p).terms
     ('1', 'rhod', 'rhodd')
     """
+    path = check_input_file(path, MAX_JSON_BYTES, "fitted-model file")
     try:
         data = json.loads(Path(path).read_text())
-    except (OSError, ValueError) as exc:
+    except (OSError, ValueError, RecursionError) as exc:
         raise InputError(f"cannot read fitted model {path}: {exc}") from None
     if isinstance(data, dict) and "fit" in data:
         data = data["fit"]

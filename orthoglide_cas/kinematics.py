@@ -16,15 +16,14 @@ True
 
 from __future__ import annotations
 
-from functools import lru_cache
+from fractions import Fraction
 from itertools import product
 
 import numpy as np
 import sympy as sp
 
 from .exceptions import InputError, SingularityError, WorkspaceError
-from .expressions import dkp_expressions, dkp_radicand
-from .model import ORTHOGLIDE, RHO_SYMBOLS, Orthoglide
+from .model import ORTHOGLIDE, Orthoglide, check_robot
 
 __all__ = [
     "WORKING_MODES",
@@ -65,15 +64,26 @@ def parse_mode(mode: str | tuple[int, int, int] | list[int]) -> tuple[int, int, 
     Traceback (most recent call last):
     ...
     orthoglide_cas.exceptions.InputError: working mode must be three signs such as '+-+', got '++'
+    >>> parse_mode((1.5, 1, 1))
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: working mode must be three values of +1/-1, got
+    (1.5, 1, 1)
     """
     if isinstance(mode, str):
         if len(mode) != 3 or any(c not in "+-" for c in mode):
             raise InputError(f"working mode must be three signs such as '+-+', got {mode!r}")
         return tuple(1 if c == "+" else -1 for c in mode)  # type: ignore[return-value]
-    signs = tuple(int(s) for s in mode)
-    if len(signs) != 3 or any(s not in (1, -1) for s in signs):
+    try:
+        values = tuple(mode)
+    except TypeError:
+        raise InputError(f"working mode must be three signs such as '+-+' or (1, -1, 1), got "
+                         f"{mode!r}") from None
+    if len(values) != 3 or not all(
+            isinstance(s, int | float | np.integer | np.floating)
+            and not isinstance(s, bool | np.bool_) and s in (1, -1) for s in values):
         raise InputError(f"working mode must be three values of +1/-1, got {mode!r}")
-    return signs  # type: ignore[return-value]
+    return tuple(int(s) for s in values)  # type: ignore[return-value]
 
 
 def mode_string(mode: tuple[int, int, int]) -> str:
@@ -88,10 +98,20 @@ def mode_string(mode: tuple[int, int, int]) -> str:
 
 
 def _as_coords(values, name: str) -> np.ndarray:
+    if isinstance(values, str | bytes):
+        raise InputError(f"{name} must be numbers, got a string {values!r:.60}")
     try:
-        arr = np.asarray(values, dtype=float)
+        raw = np.asarray(values)
+        if raw.dtype.kind in "USVb" or (raw.dtype.kind == "O" and any(
+                isinstance(v, str | bytes | bool | np.bool_) for v in raw.ravel())):
+            raise InputError(f"{name} must be numbers, got {values!r:.60} (dtype {raw.dtype})")
+        arr = np.asarray(raw, dtype=float)
+    except OverflowError:
+        raise InputError(f"{name} has a value too large for a float") from None
     except (TypeError, ValueError) as exc:
-        raise InputError(f"{name} must be numbers, got {values!r}") from exc
+        if isinstance(exc, InputError):
+            raise
+        raise InputError(f"{name} must be numbers, got {values!r:.60}") from exc
     if arr.ndim == 0 or arr.shape[0] != 3:
         raise InputError(f"{name} must have 3 rows (coordinates first), got shape {arr.shape}")
     if not np.all(np.isfinite(arr)):
@@ -151,7 +171,7 @@ def ikp(
     """
     signs = np.array(parse_mode(mode), dtype=float)
     X = _as_coords(X, "X")
-    rad = _radicands(X, robot.l_float)
+    rad = _radicands(X, check_robot(robot).l_float)
     bad = rad < 0
     if np.any(bad):
         rows = bad.any(axis=tuple(range(1, bad.ndim))) if bad.ndim > 1 else bad
@@ -171,19 +191,59 @@ def ikp_all(X, robot: Orthoglide = ORTHOGLIDE) -> dict[str, np.ndarray]:
     >>> len(sols), sols["---"].tolist()
     (8, [-310.0, -310.0, -310.0])
     """
+    check_robot(robot)
     return {mode_string(m): ikp(X, m, robot) for m in WORKING_MODES}
 
 
-@lru_cache(maxsize=16)
-def _dkp_functions(assembly: int, l: sp.Rational):
-    exprs = dkp_expressions(assembly, l)
-    fx = sp.lambdify(RHO_SYMBOLS, list(exprs), modules="numpy", cse=True)
-    fe = sp.lambdify(RHO_SYMBOLS, dkp_radicand(l), modules="numpy")
-    return fx, fe
+def _dkp_discriminant_exact(rho: np.ndarray, l: sp.Rational) -> int:
+    """The exact sign of ``D = 1/Σ(1/ρ_i²) - Σρ_i² + 4l²`` at one float ρ (all ρ_i ≠ 0)."""
+    r = [Fraction(float(v)) for v in rho]
+    length = Fraction(int(l.p), int(l.q))
+    value = 1 / sum(1 / (v * v) for v in r) - sum(v * v for v in r) + 4 * length * length
+    return (value > 0) - (value < 0)
+
+
+def _dkp_both(rho: np.ndarray, l: sp.Rational) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Both real DKP solutions, scaled so that no intermediate overflows or underflows.
+
+    Subtracting the constraints pairwise gives ``X_i = (S/ρ_i + ρ_i) / 2`` with
+    ``S = |X|² - l²``, and ``S`` solves ``S² Σw_i²/4 + S/2 + Σρ_i²/4 - l² = 0`` (``w = 1/ρ``).
+    With ``n = |w|``, ``ŵ = w/n`` and ``T = n S``::
+
+        T = -1/n ± sqrt(D),   D = 1/n² - Σρ_i² + 4 l²,   X_i = (T ŵ_i + ρ_i) / 2.
+
+    ``ŵ`` and ``1/n`` are formed from ``m w`` with ``m = min |ρ_i|`` (entries in [-1, 1]), so
+    ρ of 1e-300 mm is as well conditioned as ρ of 300 mm.  A zero joint is the limit
+    ``ŵ = e_i``, ``1/n = 0``.  Returns ``(X_minus, X_plus, D)``; ``D < 0``: no real solution.
+    """
+    absr = np.abs(rho)
+    zero = rho == 0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore", under="ignore"):
+        m = np.where(zero, np.inf, absr).min(axis=0)
+        mw = np.where(zero, 1.0, m / np.where(zero, 1.0, rho))
+        mw = np.where(zero.any(axis=0), np.where(zero, 1.0, 0.0), mw)
+        norm = np.sqrt((mw * mw).sum(axis=0))
+        w_hat = mw / norm
+        inv_n = np.where(zero.any(axis=0), 0.0, m / norm)
+        lf = float(l)
+        disc = inv_n * inv_n - (rho * rho).sum(axis=0) + 4.0 * lf * lf
+        root = np.sqrt(np.maximum(disc, 0.0))
+        # T- has no cancellation; T+ from the product of the roots, T- T+ = Σρ² - 4l²
+        t_minus = -inv_n - root
+        product = (rho * rho).sum(axis=0) - 4.0 * lf * lf
+        t_plus = np.where(t_minus != 0, product / t_minus, 0.0)
+        return (t_minus * w_hat + rho) / 2.0, (t_plus * w_hat + rho) / 2.0, disc
 
 
 def dkp(rho, assembly: int = DEFAULT_ASSEMBLY, robot: Orthoglide = ORTHOGLIDE) -> np.ndarray:
-    """Direct kinematics X = β(ρ) in one assembly mode, from the derived expressions.
+    """Direct kinematics X = β(ρ) in one assembly mode.
+
+    The two real solutions come from a scaled closed form (no overflow or underflow for any
+    finite ρ, see ``_dkp_both``).  The one returned is the one whose det(A) has the sign
+    ``assembly``, read exactly from ``det(A) = ∓4 ρ1ρ2ρ3 |w| √D`` (``w = 1/ρ``) on the two
+    solutions, not from a float determinant.
+    Whether a real solution exists is decided exactly where the float discriminant is too
+    close to 0 (or too large) to tell.
 
     Parameters
     ----------
@@ -197,31 +257,50 @@ def dkp(rho, assembly: int = DEFAULT_ASSEMBLY, robot: Orthoglide = ORTHOGLIDE) -
     Raises
     ------
     WorkspaceError
-        If the joints admit no real assembly (the radicand is negative).
+        If the joints admit no real assembly.
     InputError
-        If a joint value is zero (the derived formula divides by ρ1 and ρ2).
+        If two joints are zero (then the solutions form a circle, not two points).
 
     Examples
     --------
-    >>> dkp([310.0, 310.0, 310.0]).round(9)
+    >>> dkp([310.0, 310.0, 310.0]).round(9) + 0.0
     array([0., 0., 0.])
     >>> dkp([310.0, 310.0, 310.0], assembly=+1).round(6)
     array([206.666667, 206.666667, 206.666667])
+    >>> dkp([1e-100, 1e-100, 1e-100]).round(6)     # tiny joints: legs through the origin
+    array([-178.978583, -178.978583, -178.978583])
     """
-    if assembly not in (-1, 1):
+    if isinstance(assembly, bool) or assembly not in (-1, 1):
         raise InputError(f"assembly mode must be -1 or +1, got {assembly!r}")
+    robot = check_robot(robot)
     rho = _as_coords(rho, "rho")
-    if np.any(rho[:2] == 0):
-        where = _where(rho, (rho[:2] == 0).any(0))
-        raise InputError(f"the DKP formula needs rho1, rho2 != 0 {where}")
-    fx, fe = _dkp_functions(assembly, robot.l)
-    r1, r2, r3 = rho
-    rad = np.asarray(fe(r1, r2, r3), dtype=float)
-    if np.any(rad < 0):
-        raise WorkspaceError(f"no real direct kinematics (radicand < 0) {_where(rho, rad < 0)}")
-    with np.errstate(invalid="ignore"):
-        out = np.array([np.broadcast_to(v, r1.shape) for v in fx(r1, r2, r3)], dtype=float)
-    return out
+    two_zero = (rho == 0).sum(axis=0) >= 2
+    if np.any(two_zero):
+        raise InputError("two zero joints: the direct kinematics has a circle of solutions "
+                         f"{_where(rho, two_zero)}")
+    X_minus, X_plus, disc = _dkp_both(rho, robot.l)
+    flat = rho.reshape(3, -1)
+    d = np.atleast_1d(disc)
+    with np.errstate(over="ignore"):
+        scale = np.atleast_1d((rho * rho).sum(axis=0)) + 4.0 * robot.l_float**2
+    unsure = ~np.isfinite(d) | (np.abs(d) <= 1e-9 * scale)
+    sign = np.sign(np.nan_to_num(d, nan=-1.0))
+    for k in np.flatnonzero(unsure):
+        if np.any(flat[:, k] == 0):
+            continue  # one zero joint: D = 4l² - Σρ², no cancellation issue in floats
+        sign[k] = _dkp_discriminant_exact(flat[:, k], robot.l)
+    if np.any(sign < 0):
+        bad = (sign < 0).reshape(np.shape(disc))
+        raise WorkspaceError(f"no real direct kinematics (radicand < 0) {_where(rho, bad)}")
+    if not (np.all(np.isfinite(X_minus)) and np.all(np.isfinite(X_plus))):
+        where = _where(rho, ~(np.isfinite(X_minus) & np.isfinite(X_plus)).all(axis=0))
+        raise WorkspaceError(f"no finite direct kinematics {where}")
+    # det V = ρ1ρ2ρ3 (Σ X_i/ρ_i - 1) (the matrix determinant lemma on V = 1 Xᵀ - diag ρ),
+    # which is ρ1ρ2ρ3 n (T n + 1)/2 = ∓ρ1ρ2ρ3 n √D / 2 on the two solutions: X_minus has the
+    # sign of det(A) opposite to the product of the nonzero joints (a zero joint: the limit).
+    product_sign = np.prod(np.where(rho == 0, 1.0, np.sign(rho)), axis=0)
+    take_minus = product_sign == -assembly
+    return np.where(take_minus, X_minus, X_plus)
 
 
 def dkp_all(rho, robot: Orthoglide = ORTHOGLIDE) -> dict[int, np.ndarray]:

@@ -14,9 +14,12 @@ prototype).  Lengths are in mm, times in s.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from fractions import Fraction
 
 import sympy as sp
+
+from .exceptions import InputError
+from .limits import MAX_LENGTH, MIN_LENGTH
+from .numbers import exact_rational, finite_float
 
 __all__ = [
     "X_SYMBOLS",
@@ -26,6 +29,8 @@ __all__ = [
     "ActuatorLimits",
     "Orthoglide",
     "ORTHOGLIDE",
+    "check_robot",
+    "exact_length",
     "constraints",
     "flint_constraints",
 ]
@@ -60,6 +65,11 @@ class ActuatorLimits:
     max_velocity: float = 1200.0
     max_acceleration: float = 13000.0
 
+    def __post_init__(self) -> None:
+        for name in ("max_velocity", "max_acceleration"):
+            object.__setattr__(self, name, finite_float(getattr(self, name), name,
+                                                        positive=True))
+
 
 @dataclass(frozen=True)
 class Orthoglide:
@@ -67,8 +77,11 @@ class Orthoglide:
 
     Parameters
     ----------
-    l : int, Fraction or sympy Rational
-        Leg length in mm; kept as an exact rational.  Default 310 (the IRCCyN prototype).
+    l : int, float, Fraction, sympy Rational or str
+        Leg length in mm, in ``[1e-3, 1e6]``; kept as an exact rational.  Default 310 (the
+        IRCCyN prototype).  A float stands for its shortest round-trip decimal (``310.5`` is
+        ``621/2``, ``141.4213562373095`` stays that decimal); a string must be an integer, a
+        decimal or ``p/q`` and is never evaluated (:func:`orthoglide_cas.numbers.exact_rational`).
     limits : ActuatorLimits
         Velocity and acceleration limits of each actuator.
     joint_range : tuple of two floats or None
@@ -82,8 +95,16 @@ class Orthoglide:
     310
     >>> robot.l_float
     310.0
+    >>> from fractions import Fraction
     >>> Orthoglide(l=Fraction(621, 2)).l
     621/2
+    >>> Orthoglide(l=310.5).l, Orthoglide(l="1241/4").l
+    (621/2, 1241/4)
+    >>> Orthoglide(l="__import__('os').getpid()")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: leg length l must be an integer, a decimal or a
+    fraction p/q, got "__import__('os').getpid()"
     """
 
     l: sp.Rational = field(default_factory=lambda: sp.Integer(310))
@@ -91,17 +112,18 @@ class Orthoglide:
     joint_range: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
-        value = self.l
-        if isinstance(value, Fraction):
-            value = sp.Rational(value.numerator, value.denominator)
-        value = sp.nsimplify(value) if isinstance(value, float) else sp.sympify(value)
-        if not (value.is_Rational and value > 0):
-            raise ValueError(f"leg length l must be a positive rational number, got {self.l!r}")
-        object.__setattr__(self, "l", value)
+        object.__setattr__(self, "l", exact_rational(self.l, "leg length l", minimum=MIN_LENGTH,
+                                                     maximum=MAX_LENGTH))
+        if not isinstance(self.limits, ActuatorLimits):
+            raise InputError(f"limits must be an ActuatorLimits, got {self.limits!r}")
         if self.joint_range is not None:
-            lo, hi = self.joint_range
+            if isinstance(self.joint_range, str) or len(tuple(self.joint_range)) != 2:
+                raise InputError(f"joint_range must be two numbers (min, max), got "
+                                 f"{self.joint_range!r}")
+            lo, hi = (finite_float(v, "joint_range") for v in self.joint_range)
             if not lo < hi:
-                raise ValueError(f"joint_range must satisfy min < max, got {self.joint_range}")
+                raise InputError(f"joint_range must satisfy min < max, got {self.joint_range}")
+            object.__setattr__(self, "joint_range", (lo, hi))
 
     @property
     def l_float(self) -> float:
@@ -121,6 +143,24 @@ class Orthoglide:
 
 #: The prototype of the paper: l = 310 mm, 1.2 m/s, 13 m/s², no joint limits.
 ORTHOGLIDE = Orthoglide()
+
+
+def check_robot(robot, name: str = "robot") -> Orthoglide:
+    """Refuse anything that is not an :class:`Orthoglide`.
+
+    Examples
+    --------
+    >>> check_robot(ORTHOGLIDE).l
+    310
+    >>> check_robot("x")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: robot must be an Orthoglide, got 'x' (a str)
+    """
+    if not isinstance(robot, Orthoglide):
+        raise InputError(f"{name} must be an Orthoglide, got {robot!r:.60} "
+                         f"(a {type(robot).__name__})")
+    return robot
 
 
 def constraints(l: sp.Expr | int | None = None) -> list[sp.Expr]:
@@ -143,12 +183,29 @@ def constraints(l: sp.Expr | int | None = None) -> list[sp.Expr]:
     >>> constraints(310)[1].subs({X_SYMBOLS[1]: 0, RHO_SYMBOLS[1]: 310})
     x**2 + z**2
     """
-    length = L if l is None else sp.sympify(l)
+    length = exact_length(l)
     out = []
     for i in range(3):
         terms = [X_SYMBOLS[j] - (RHO_SYMBOLS[i] if i == j else 0) for j in range(3)]
         out.append(sum(term**2 for term in terms) - length**2)
     return out
+
+
+def exact_length(l) -> sp.Expr:
+    """A leg length for the polynomials: ``None`` is the symbol :data:`L`, a sympy expression
+    is kept as given, anything else becomes an exact positive rational by
+    :func:`orthoglide_cas.numbers.exact_rational` (a string is parsed, never evaluated).
+
+    Examples
+    --------
+    >>> exact_length(None), exact_length(310.5), exact_length("310")
+    (l, 621/2, 310)
+    """
+    if l is None:
+        return L
+    if isinstance(l, sp.Basic) and not isinstance(l, sp.Number):
+        return l
+    return exact_rational(l, "leg length l", positive=True)
 
 
 def flint_constraints(l: int | None = 310):

@@ -39,6 +39,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import kinematics as kin
+from . import limits
 from .accuracy_map import (
     DEFAULT_SAMPLES,
     LIMITS,
@@ -52,6 +53,7 @@ from .accuracy_map import (
 from .errors import PAPER_MODEL, PAPER_SCALE
 from .exceptions import InputError
 from .model import ORTHOGLIDE, Orthoglide
+from .numbers import bounded_int, finite_float
 
 __all__ = ["Placement", "objective", "nelder_mead", "place"]
 
@@ -301,7 +303,8 @@ def place(
     box : (xmin, xmax, ymin, ymax, zmin, zmax), mm
         A degenerate interval (``min == max``) fixes that coordinate.
     coarse : int
-        Coarse-grid points per free axis (at least 2).
+        Coarse-grid points per free axis (at least 2; ``coarse ** free axes`` at most
+        :data:`~orthoglide_cas.limits.MAX_CENTRES`, and likewise ``check_points``).
     starts : int
         Nelder–Mead runs, from the best coarse local minima.
     xtol : float
@@ -323,15 +326,28 @@ def place(
     (True, [0.0, 0.0])
     """
     start_time = time.perf_counter()
-    box = [float(b) for b in box]
-    if len(box) != 6 or not all(math.isfinite(b) for b in box):
+    if isinstance(box, str | bytes) or not hasattr(box, "__iter__"):
+        raise InputError(f"box must be 6 finite numbers XMIN XMAX YMIN YMAX ZMIN ZMAX, got "
+                         f"{box!r:.60}")
+    box = [finite_float(b, "box") for b in box]
+    if len(box) != 6:
         raise InputError("box must be 6 finite numbers XMIN XMAX YMIN YMAX ZMIN ZMAX")
     if any(box[2 * i] > box[2 * i + 1] for i in range(3)):
         raise InputError(f"box must satisfy min <= max on every axis, got {box}")
-    if coarse < 2 or starts < 1 or check_points < 2:
-        raise InputError("coarse and check_points must be >= 2 and starts >= 1")
-    if certify_width is not None and not 0.0 < certify_width < 1.0:
-        raise InputError(f"certify width must be in (0, 1), got {certify_width:g}")
+    coarse = bounded_int(coarse, "coarse", 2)
+    starts = bounded_int(starts, "starts", 1, 100)
+    check_points = bounded_int(check_points, "check_points", 2)
+    samples = limits.check_samples(samples)
+    check_samples = limits.check_samples(check_samples, "check_samples")
+    xtol = finite_float(xtol, "xtol", positive=True)
+    n_free = sum(box[2 * i] < box[2 * i + 1] for i in range(3))
+    limits.check_centres(coarse**n_free, f"coarse grid ({coarse} points per free axis)")
+    if check:
+        limits.check_centres(check_points**n_free, f"check grid ({check_points} points per axis)")
+    if certify_width is not None:
+        certify_width = finite_float(certify_width, "certify width")
+        if not 0.0 < certify_width < 1.0:
+            raise InputError(f"certify width must be in (0, 1), got {certify_width:g}")
     kwargs = dict(radius=radius, plane=plane, duration=duration, samples=samples, model=model,
                   scale=scale, mode=mode, robot=robot)
     free = [i for i in range(3) if box[2 * i] < box[2 * i + 1]]

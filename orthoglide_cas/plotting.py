@@ -172,7 +172,10 @@ def singular_function(polynomial=None, mode=kin.DEFAULT_MODE,
     else:
         import sympy as sp
 
-        expr = sp.sympify(polynomial)
+        if not isinstance(polynomial, sp.Basic | sp.Poly):  # never sympify user text
+            raise InputError(f"the polynomial must be a sympy expression in x, y, z or a "
+                             f"callable, got {polynomial!r:.60} (a {type(polynomial).__name__})")
+        expr = polynomial.as_expr() if isinstance(polynomial, sp.Poly) else polynomial
         extra = expr.free_symbols - set(X_SYMBOLS)
         if extra:
             raise InputError(

@@ -23,6 +23,7 @@ from . import singularity
 from .elimination import Elimination, eliminate
 from .kinematics import WORKING_MODES, ikp, mode_string, parse_mode
 from .model import RHO_SYMBOLS, X_SYMBOLS, Orthoglide, constraints
+from .numbers import exact_rational
 from .singularity import _length
 
 __all__ = ["Projection", "PROJECTIONS", "projection", "dkp", "serial", "trajectory",
@@ -119,10 +120,9 @@ def serial(l=None, engine: str = "flint", cache=None, parts=("workspace", "joint
 
 
 def _exact(value) -> sp.Rational:
-    """A float as a rational: its short decimal form where that reads back as the same float
-    (``80.0 → 80``, ``0.1 → 1/10``), else its exact binary value."""
-    short = sp.nsimplify(value, rational=True)
-    return short if float(short) == value else sp.Rational(value)
+    """A float as a rational: its shortest decimal that reads back as the same float
+    (``80.0 → 80``, ``0.1 → 1/10``; :func:`orthoglide_cas.numbers.exact_rational`)."""
+    return exact_rational(value, "circle data")
 
 
 def circle_system(circle, l=310) -> list[sp.Expr]:

@@ -29,6 +29,8 @@ from pathlib import Path
 
 from . import __version__
 from .errors import PAPER_MODEL, PAPER_SCALE, trajectory_errors
+from .exceptions import InputError
+from .limits import check_samples
 from .paper import TABLE2, table2_tolerance, table2_value
 from .trajectory import joint_motion, paper_trajectories
 
@@ -177,6 +179,13 @@ def reproduce(out: str | Path = "results", samples: int = DEFAULT_SAMPLES,
     """Run every stage into ``out`` and write ``report.json``; returns the report.
 
     ``options`` are copied into the stages' context (e.g. ``{"figure_format": "svg"}``).
+    ``samples`` is at most :data:`~orthoglide_cas.limits.MAX_SAMPLES`.
+
+    Raises
+    ------
+    InputError
+        ``samples`` out of range, or ``out`` cannot be a folder (an existing file, a path
+        through a file, an unwritable place); checked before any computation.
 
     Examples
     --------
@@ -186,8 +195,15 @@ def reproduce(out: str | Path = "results", samples: int = DEFAULT_SAMPLES,
     ...     sorted(rep["files"])[:2]
     ['report.json', 'table2.csv']
     """
+    samples = check_samples(samples)
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / ".orthoglide-cas-write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as exc:
+        raise InputError(f"cannot write into {str(out)!r}: {exc.strerror or exc}") from None
     context: dict = {**(options or {}), "samples": samples, "summary": []}
     files: list[str] = []
     timings: dict[str, float] = {}

@@ -26,7 +26,7 @@ from math import isqrt
 import sympy as sp
 
 from .elimination import Elimination, eliminate
-from .model import RHO_SYMBOLS, X_SYMBOLS, L, constraints
+from .model import RHO_SYMBOLS, X_SYMBOLS, constraints, exact_length
 
 __all__ = ["det_a", "det_b", "epsilon", "xi", "serial_workspace", "serial_joint",
            "PAPER_EQ5", "epsilon_formula", "eq5_misprint", "coplanar_point",
@@ -43,7 +43,7 @@ PAPER_EQ5: sp.Expr = (
 
 
 def _length(l):
-    return L if l is None else sp.Rational(l)
+    return exact_length(l)
 
 
 def det_a(l=None) -> sp.Expr:

@@ -21,7 +21,9 @@ import sympy as sp
 
 from . import kinematics as kin
 from .exceptions import InputError, SingularityError, WorkspaceError
-from .model import ORTHOGLIDE, Orthoglide, T
+from .limits import MAX_DURATION, MAX_LENGTH, MIN_DURATION, check_samples
+from .model import ORTHOGLIDE, Orthoglide, T, check_robot
+from .numbers import exact_rational, finite_float
 
 __all__ = [
     "QuinticTimeLaw",
@@ -34,6 +36,8 @@ __all__ = [
     "paper_trajectories",
     "JointMotion",
     "joint_motion",
+    "check_trajectory",
+    "check_motion",
     "LimitCheck",
     "check_limits",
 ]
@@ -52,14 +56,48 @@ PAPER_DURATION = 1
 _PLANES = {"xy": (0, 1, 2), "yz": (1, 2, 0), "zx": (2, 0, 1)}
 
 
-def _positive(value, name: str) -> float:
-    try:
-        number = float(value)
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"{name} must be a number, got {value!r}") from exc
-    if not math.isfinite(number) or number <= 0:
-        raise InputError(f"{name} must be positive and finite, got {value!r}")
-    return number
+def _positive(value, name: str, maximum: float, minimum: float | None = None) -> float:
+    """A positive finite float within the documented range (:mod:`orthoglide_cas.limits`)."""
+    return finite_float(value, name, positive=True, minimum=minimum, maximum=maximum)
+
+
+def _point(value, name: str) -> tuple[float, float, float]:
+    """Three finite coordinates (mm) from a sequence; a string, a bool or a wrong length is
+    refused."""
+    if isinstance(value, str | bytes) or not hasattr(value, "__iter__"):
+        raise InputError(f"{name} must be three numbers, got {value!r}")
+    coords = tuple(value)
+    if len(coords) != 3:
+        raise InputError(f"{name} must be three numbers, got {len(coords)}: {value!r}")
+    return tuple(finite_float(c, f"{name} coordinate") for c in coords)  # type: ignore
+
+
+def _label(name) -> str:
+    if not isinstance(name, str):
+        raise InputError(f"name must be a string, got {name!r}")
+    return name
+
+
+def check_trajectory(trajectory, name: str = "trajectory"):
+    """Refuse an object that is not a path: it needs ``duration``, ``position``, ``velocity``
+    and ``acceleration`` (a :class:`Circle`, a :class:`Segment` or a compatible object).
+
+    Examples
+    --------
+    >>> check_trajectory(paper_trajectory("T3")).name
+    'T3'
+    >>> check_trajectory("T3")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: trajectory must be a path (Circle, Segment, or an
+    object with duration, position, velocity, acceleration), got 'T3'
+    """
+    if isinstance(trajectory, str) or not all(
+            hasattr(trajectory, a) for a in ("duration", "position", "velocity", "acceleration")):
+        raise InputError(f"{name} must be a path (Circle, Segment, or an object with duration, "
+                         f"position, velocity, acceleration), got {trajectory!r:.80}")
+    finite_float(trajectory.duration, f"{name}.duration", positive=True, maximum=MAX_DURATION)
+    return trajectory
 
 
 @dataclass(frozen=True)
@@ -78,7 +116,8 @@ class QuinticTimeLaw:
     duration: float = 1.0
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "duration", _positive(self.duration, "duration"))
+        object.__setattr__(self, "duration", _positive(self.duration, "duration", MAX_DURATION,
+                                                       MIN_DURATION))
 
     def s(self, t):
         tau = np.asarray(t, dtype=float) / self.duration
@@ -100,7 +139,7 @@ class QuinticTimeLaw:
         >>> sp.expand(QuinticTimeLaw(1).symbolic())
         6*t**5 - 15*t**4 + 10*t**3
         """
-        tau = T / sp.nsimplify(self.duration)
+        tau = T / exact_rational(self.duration, "duration")
         return tau**3 * (10 - 15 * tau + 6 * tau**2)
 
 
@@ -114,9 +153,12 @@ class Circle:
     Parameters
     ----------
     center : three numbers, mm
+        Finite; anywhere (far away, the circle is simply outside the workspace).
     radius : float, mm (default 40)
+        Positive, at most :data:`~orthoglide_cas.limits.MAX_LENGTH` (1e6 mm).
     plane : {"xy", "yz", "zx"}
     duration : float, s (default 1)
+        In [1e-6, 1e6] s (:mod:`orthoglide_cas.limits`).
     name : str, optional label
 
     Examples
@@ -134,16 +176,12 @@ class Circle:
     law: QuinticTimeLaw = field(init=False)
 
     def __post_init__(self) -> None:
-        try:
-            center = tuple(float(c) for c in self.center)
-        except (TypeError, ValueError) as exc:
-            raise InputError(f"centre must be three numbers, got {self.center!r}") from exc
-        if len(center) != 3 or not all(math.isfinite(c) for c in center):
-            raise InputError(f"centre must be three finite numbers, got {self.center!r}")
-        if self.plane not in _PLANES:
+        center = _point(self.center, "centre")
+        if not isinstance(self.plane, str) or self.plane not in _PLANES:
             raise InputError(f"plane must be one of xy, yz, zx, got {self.plane!r}")
+        _label(self.name)
         object.__setattr__(self, "center", center)
-        object.__setattr__(self, "radius", _positive(self.radius, "radius"))
+        object.__setattr__(self, "radius", _positive(self.radius, "radius", MAX_LENGTH))
         object.__setattr__(self, "law", QuinticTimeLaw(self.duration))
         object.__setattr__(self, "duration", self.law.duration)
 
@@ -193,11 +231,11 @@ class Circle:
         """
         th = 2 * sp.pi * self.law.symbolic()
         i, j, k = _PLANES[self.plane]
-        c = [sp.nsimplify(v) for v in self.center]
-        r = sp.nsimplify(self.radius)
+        c = [exact_rational(v, "centre coordinate") for v in self.center]
+        r = exact_rational(self.radius, "radius")
         out = [None, None, None]
         out[i], out[j], out[k] = c[i] + r * sp.sin(th), c[j] + r * sp.cos(th), c[k]
-        return tuple(sp.sympify(e) for e in out)
+        return tuple(out)
 
 
 @dataclass(frozen=True)
@@ -219,14 +257,12 @@ class Segment:
 
     def __post_init__(self) -> None:
         for attr in ("start", "end"):
-            value = getattr(self, attr)
-            try:
-                point = tuple(float(c) for c in value)
-            except (TypeError, ValueError) as exc:
-                raise InputError(f"{attr} must be three numbers, got {value!r}") from exc
-            if len(point) != 3:
-                raise InputError(f"{attr} must be three numbers, got {value!r}")
-            object.__setattr__(self, attr, point)
+            object.__setattr__(self, attr, _point(getattr(self, attr), attr))
+        _label(self.name)
+        length = math.hypot(*(e - s for s, e in zip(self.start, self.end, strict=True)))
+        if not length <= MAX_LENGTH:
+            raise InputError(f"segment length must be at most {MAX_LENGTH:g} mm, got "
+                             f"{length:g} mm")
         object.__setattr__(self, "law", QuinticTimeLaw(self.duration))
         object.__setattr__(self, "duration", self.law.duration)
 
@@ -260,7 +296,7 @@ def paper_trajectory(name: str) -> Circle:
     ...
     orthoglide_cas.exceptions.InputError: unknown trajectory 'T6'; choose one of T1, T2, T3, T4, T5
     """
-    key = name.upper()
+    key = name.upper() if isinstance(name, str) else None
     if key not in PAPER_CENTERS:
         raise InputError(f"unknown trajectory {name!r}; choose one of {', '.join(PAPER_CENTERS)}")
     return Circle(PAPER_CENTERS[key], PAPER_RADIUS, "xy", PAPER_DURATION, name=key)
@@ -290,6 +326,25 @@ class JointMotion:
     rhodd: np.ndarray
     mode: tuple[int, int, int]
     label: str = ""
+    #: How workspace membership and regularity were decided: ``"exact"`` (circles and
+    #: segments, :mod:`orthoglide_cas.feasibility`) or ``"sampled"`` (other path objects).
+    feasibility: str = "sampled"
+
+
+def check_motion(motion, name: str = "motion") -> JointMotion:
+    """Refuse anything that is not a :class:`JointMotion` (from :func:`joint_motion`).
+
+    Examples
+    --------
+    >>> check_motion(None)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: motion must be a JointMotion (from joint_motion), got
+    None
+    """
+    if not isinstance(motion, JointMotion):
+        raise InputError(f"{name} must be a JointMotion (from joint_motion), got {motion!r:.60}")
+    return motion
 
 
 #: Relative det(A) below which a sample is treated as singular:
@@ -310,7 +365,8 @@ def joint_motion(
     trajectory : Circle, Segment or any object with ``duration``, ``position``, ``velocity``,
         ``acceleration``
     samples : int
-        Number of uniform samples on ``[0, T]``, both ends included (at least 2).
+        Number of uniform samples on ``[0, T]``, both ends included (at least 2, at most
+        :data:`~orthoglide_cas.limits.MAX_SAMPLES`).
     mode : working mode
     robot : Orthoglide
 
@@ -322,9 +378,28 @@ def joint_motion(
         If the path meets or crosses a parallel singularity (det(A) changes sign or vanishes)
         or a serial one (det(B) = 0), naming t.
 
+    Notes
+    -----
+    The samples are checked first (their messages name the sample).  A circle or a segment
+    the samples accept is then *decided* exactly for all t (:func:`~orthoglide_cas.
+    feasibility.decide_path`): a singularity crossed between two samples is refused, and
+    ``JointMotion.feasibility`` is ``"exact"``.  Other path objects are checked on the
+    samples only (``feasibility == "sampled"``).  A sample whose relative det(A) (the
+    sine-like volume of the legs) is below :data:`SINGULAR_TOLERANCE` = 1e-9 is refused as
+    numerically singular even when the exact decision finds the path regular: the errors
+    there would be 1e9 times the joint errors.
+
     Examples
     --------
+    >>> joint_motion(Circle((100, 100, 160), radius=14.3215239828551), samples=2001)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.SingularityError: circle r=14.3215 at [100, 100, 160] (xy)
+    meets a parallel singularity (det(A) = 0) near t = 0.269... s (exact: a real zero of
+    xi(X(t)) where this working mode's det(A) encloses 0), between the samples (mode +++)
     >>> m = joint_motion(paper_trajectory("T1"), samples=3)
+    >>> m.feasibility
+    'exact'
     >>> m.t.tolist()
     [0.0, 0.5, 1.0]
     >>> joint_motion(Circle((280, 0, 100)), samples=11)
@@ -340,6 +415,9 @@ def joint_motion(
     parallel singularity (det(A) = 0) between t = 0.376 s and 0.377 s,
     X = [198.5796  83.2051 100.    ]
     """
+    samples = check_samples(samples)  # the size limit first, before any allocation
+    check_trajectory(trajectory)
+    check_robot(robot)
     mode = kin.parse_mode(mode)
     if not isinstance(samples, int | np.integer) or samples < 2:
         raise InputError(f"samples must be an integer >= 2, got {samples!r}")
@@ -393,9 +471,28 @@ def joint_motion(
             f"{label} meets a serial singularity (det(B) = 0) at t = {t[idx]:.6g} s, "
             f"X = {np.array2string(X[:, idx], precision=4)}"
         )
+    feasibility = _decide_exactly(trajectory, mode, robot, label)
     rhod = kin.joint_velocities(X, rho, Xd)
     rhodd = kin.joint_accelerations(X, rho, Xd, rhod, Xdd)
-    return JointMotion(t, X, Xd, Xdd, rho, rhod, rhodd, mode, label)
+    return JointMotion(t, X, Xd, Xdd, rho, rhod, rhodd, mode, label, feasibility)
+
+
+_FEASIBILITY_ERRORS = {"workspace": WorkspaceError, "joint_range": WorkspaceError,
+                       "serial": SingularityError, "singular": SingularityError}
+
+
+def _decide_exactly(trajectory, mode, robot: Orthoglide, label: str) -> str:
+    """The exact decision of :mod:`orthoglide_cas.feasibility` for circles and segments
+    (raises on a failing path); ``"sampled"`` for other path objects."""
+    from .feasibility import decide_path
+
+    verdict = decide_path(trajectory, mode, robot)
+    if verdict is None:
+        return "sampled"
+    if not verdict.ok:
+        raise _FEASIBILITY_ERRORS[verdict.status](
+            f"{label} {verdict.detail}, between the samples (mode {kin.mode_string(mode)})")
+    return "exact"
 
 
 @dataclass(frozen=True)
@@ -433,6 +530,8 @@ def check_limits(motion: JointMotion, robot: Orthoglide = ORTHOGLIDE) -> LimitCh
     >>> check_limits(joint_motion(paper_trajectory("T3"))).ok
     True
     """
+    check_motion(motion)
+    check_robot(robot)
     return LimitCheck(
         tuple(float(v) for v in np.abs(motion.rhod).max(axis=1)),
         tuple(float(a) for a in np.abs(motion.rhodd).max(axis=1)),

@@ -85,7 +85,9 @@ def test_dkp_both_assembly_modes(capsys):
     (["errors", "--center", "1e300", "0", "0"], "leaves the workspace"),
     (["ikp", "0", "0", "nan"], "not a finite number"),
     (["dkp", "1000", "1000", "1000"], "no real direct kinematics"),
-    (["dkp", "0", "310", "310"], "rho1, rho2 != 0"),
+    (["dkp", "0", "0", "310"], "two zero joints"),
+    (["dkp", "1e154", "1e154", "1e154"], "no real direct kinematics"),
+    (["dkp", "1e308", "1e308", "1e308"], "no real direct kinematics"),
     (["errors", "--center", "0", "0", "0", "--samples", "1"], "at least 2 samples"),
 ])
 def test_bad_input_is_one_line_and_status_2(capsys, argv, fragment):

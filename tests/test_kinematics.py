@@ -212,3 +212,81 @@ def test_bad_inputs_raise_clear_errors():
     with pytest.raises(SingularityError):
         kin.joint_velocities(X, X, [1.0, 0.0, 0.0])  # rho_i = X_i: det(B) = 0
     assert np.all(kin.dx_drho(X, singular_rho) == np.eye(3))
+
+
+# --- the DKP at every scale (issue 11: `dkp 1e-100 1e-100 1e-100` printed NaN) -------------
+
+def _constraint_residuals_exact(X, rho, l=310):
+    """F_i(rho, X) / l² in exact rational arithmetic at the float values."""
+    from fractions import Fraction
+
+    Xf = [Fraction(float(v)) for v in X]
+    out = []
+    for i in range(3):
+        legs = [Xf[j] - (Fraction(float(rho[i])) if i == j else 0) for j in range(3)]
+        out.append(float((sum(v * v for v in legs) - l * l) / (l * l)))
+    return out
+
+
+def _det_v_sign_exact(X, rho):
+    """The sign of det(A) = 8 det(X - rho_i e_i) by exact cofactor expansion at the floats."""
+    from fractions import Fraction
+
+    Xf = [Fraction(float(v)) for v in X]
+    m = [[Xf[j] - (Fraction(float(rho[i])) if i == j else 0) for j in range(3)]
+         for i in range(3)]
+    det = (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+           - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+           + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]))
+    return (det > 0) - (det < 0)
+
+
+@pytest.mark.parametrize("scale", [1e-300, 1e-100, 1e-20, 1e-5, 1.0])
+@pytest.mark.parametrize("assembly", [-1, 1])
+def test_dkp_of_tiny_joints_is_finite_and_solves_F(scale, assembly):
+    rho = np.array([1.0, 2.0, 3.0]) * scale
+    X = kin.dkp(rho, assembly)
+    assert np.all(np.isfinite(X))
+    assert max(abs(r) for r in _constraint_residuals_exact(X, rho)) < 1e-14
+    assert _det_v_sign_exact(X, rho) == assembly
+
+
+def test_dkp_of_tiny_joints_matches_the_1e_20_solution():
+    # F is continuous in rho: the solutions at 1e-100 and 1e-20 agree to rounding
+    a = kin.dkp_all(np.full(3, 1e-100))
+    b = kin.dkp_all(np.full(3, 1e-20))
+    for s in (-1, 1):
+        np.testing.assert_allclose(a[s], b[s], rtol=1e-15)
+
+
+@pytest.mark.parametrize("value", [1e154, 1e200, 1e308, -1e308])
+def test_dkp_of_huge_joints_has_no_real_solution(value):
+    with pytest.raises(WorkspaceError, match="no real direct kinematics"):
+        kin.dkp(np.full(3, value))
+
+
+def test_dkp_with_one_zero_joint_solves_F_and_two_zeros_are_refused():
+    rho = np.array([0.0, 310.0, 310.0])
+    for s, X in kin.dkp_all(rho).items():
+        assert max(abs(r) for r in _constraint_residuals_exact(X, rho)) < 1e-14
+        assert _det_v_sign_exact(X, rho) == s == np.sign(kin.det_a(X, rho))
+    with pytest.raises(InputError, match="two zero joints"):
+        kin.dkp(np.array([0.0, 0.0, 310.0]))
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.tuples(*[st.floats(-450.0, 450.0).filter(lambda v: abs(v) > 1.0)] * 3).map(np.array),
+       st.sampled_from((-1, 1)))
+def test_dkp_matches_the_derived_groebner_expressions_in_every_orthant(rho, assembly):
+    # the scaled closed form against the expressions derived from the lex Groebner basis
+    exprs = ex.dkp_expressions(assembly, 310)
+    radicand = float(ex.dkp_radicand(310).subs(dict(zip(RHO_SYMBOLS, rho.tolist()))))
+    if radicand < 0:
+        with pytest.raises(WorkspaceError):
+            kin.dkp(rho, assembly)
+        return
+    X = kin.dkp(rho, assembly)
+    if not _regular(X, rho, margin=1e-4):
+        return  # the derived formula loses digits near det(A) = 0: nothing to compare
+    ref = np.array([float(e.subs(dict(zip(RHO_SYMBOLS, rho.tolist())))) for e in exprs])
+    np.testing.assert_allclose(X, ref, rtol=1e-7, atol=1e-7)

@@ -1,0 +1,536 @@
+"""Exact feasibility of a path: workspace, joint range, det(A) ≠ 0 and det(B) ≠ 0 for all t.
+
+Samples cannot tell whether a path stays regular between two of them: a circle can cross
+det(A) = 0 twice within 1e-4 s.  This module *decides* the question, exactly, for the paths
+whose points are rational functions of one parameter — the package's circles and segments.
+
+Both are conics (or lines) with rational data, so each is the image of the projective line
+under a map ``u ↦ X(u) = N(u) / W(u)`` with integer polynomials ``N`` of degree ≤ 2 and
+``W = D (1 + u²) > 0``:
+
+* a circle, by the half-angle substitution ``u = tan(θ/2)`` (``u = ∞`` is ``θ = π``);
+* a segment ``a + σ (b - a)``, by ``σ = u² / (1 + u²)`` (``u = ∞`` is the end ``b``).
+
+A homogeneous polynomial ``H(x, y, z, l)`` of degree ``d`` pulled back along the path is an
+integer polynomial ``P(u) = H(N, l W)`` whose sign is that of ``H(X(u))``.  Its real roots are
+counted and isolated exactly by python-flint (``fmpz_poly.complex_roots``: real roots come
+with an exactly zero imaginary part), the point at infinity having multiplicity
+``2d - deg P``.  On the whole closed path:
+
+* **workspace** — the radicands ``R_i = l² - X_j² - X_k²`` must be > 0.  ``R_i`` is negative
+  somewhere iff ``P`` is negative at one point or has a real zero of odd multiplicity; a zero
+  with ``R_i ≥ 0`` elsewhere touches the workspace boundary, where ``X_i - ρ_i = ±√R_i = 0``:
+  a serial singularity (det(B) = 0).  So ``R_i > 0`` everywhere is exactly det(B) ≠ 0.
+* **det(A)** — on the path, every ``X`` with det(A(X, ρ)) = 0 for a real ``ρ`` of *some*
+  working mode is a zero of ξ(X), the generator of the projection of ``(F, det A)`` onto the
+  workspace (:func:`orthoglide_cas.singularity.xi`).  If the square-free ξ pulled back along
+  the path has no real zero, det(A) ≠ 0 along the path in every working mode: proved.  At each
+  real zero (isolated in a rational interval, refined by exact bisection) the working mode's
+  own det(A) is evaluated in ball arithmetic: a ball that excludes 0 shows the zero belongs
+  to another working mode; a ball that still contains 0 at 2⁻²⁰⁰ is reported as a singular
+  configuration of this mode (it is one, up to that width: never a false "regular").
+* **joint range** (when the robot has one) — ``ρ_i = lo`` forces ``R_i = (lo - X_i)²``; the
+  zeros of that polynomial are checked one by one for the sign condition ``s_i (lo - X_i) ≥ 0``
+  that makes them genuine, and the side of the range is read at one exact point.
+
+The numeric stages (:func:`orthoglide_cas.trajectory.joint_motion`, the accuracy maps and
+placement) call :func:`decide_path` after their sampled checks: a path the samples accept is
+still refused if the exact decision finds a singularity between two samples.
+
+Examples
+--------
+>>> from orthoglide_cas.trajectory import Circle, paper_trajectory
+>>> decide_path(paper_trajectory("T5")).status
+'ok'
+>>> res = decide_path(Circle((100, 100, 160), radius=14.321523982855124))
+>>> res.status, res.method
+('singular', 'exact')
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+from functools import lru_cache
+
+import flint
+from flint import arb, fmpq, fmpz_poly
+
+from .exceptions import InputError
+from .model import ORTHOGLIDE, Orthoglide
+
+__all__ = ["Feasibility", "decide_path", "decide_circle", "STATUSES"]
+
+#: The verdicts, in the order the checks run.
+STATUSES: tuple[str, ...] = ("ok", "workspace", "serial", "joint_range", "singular")
+
+_PLANES = {"xy": (0, 1, 2), "yz": (1, 2, 0), "zx": (2, 0, 1)}
+#: Widths (as powers of two of the parameter u) to which a zero of ξ is refined before the
+#: working mode's det(A) is evaluated on it, and the ball precisions used there.
+_REFINE_STEPS = ((60, 128), (200, 320))
+
+
+@dataclass(frozen=True)
+class Feasibility:
+    """The exact verdict on a path.
+
+    Attributes
+    ----------
+    status : str
+        One of :data:`STATUSES`: ``ok``, ``workspace`` (leaves the workspace), ``serial``
+        (det(B) = 0 somewhere: touches the workspace boundary), ``joint_range`` or
+        ``singular`` (det(A) = 0 somewhere in this working mode).
+    method : str
+        ``exact`` (root counting on the path's rational parametrisation).
+    detail : str
+        One sentence saying what was found.
+    t : float or None
+        A time (s) near the first problem found, for messages; None when ``ok``.
+    """
+
+    status: str
+    method: str
+    detail: str
+    t: float | None = None
+
+    @property
+    def ok(self) -> bool:
+        """True when the path is proved regular and inside the workspace (and joint range)."""
+        return self.status == "ok"
+
+
+# --------------------------------------------------------------------------------------
+# The path as u -> N(u) / W(u)
+# --------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _ConicPath:
+    """``X(u) = N(u) / (D (1 + u²))``, integers; constants ``c`` enter as ``C (1 + u²)``."""
+
+    numerators: tuple[fmpz_poly, fmpz_poly, fmpz_poly]
+    scale: int  # D
+    kind: str  # "circle" or "segment"
+    duration: float
+
+    @property
+    def w(self) -> fmpz_poly:
+        return fmpz_poly([1, 0, 1])
+
+    def constant(self, value: Fraction) -> fmpz_poly:
+        """The numerator of a constant: ``value = C / D`` times ``1 + u²``."""
+        scaled = value * self.scale
+        if scaled.denominator != 1:
+            raise ValueError("constant not on the path's common denominator")
+        return int(scaled) * self.w
+
+    def at_infinity(self) -> tuple[Fraction, Fraction, Fraction]:
+        """The point ``u = ∞`` (leading coefficients of degree 2 over D)."""
+        return tuple(Fraction(_coeff(n, 2), self.scale) for n in self.numerators)
+
+    def time_of(self, u: Fraction | None) -> float:
+        """The time (s) at which the path passes ``X(u)`` (``None`` is ``u = ∞``)."""
+        if self.kind == "circle":
+            theta = math.pi if u is None else 2.0 * math.atan(float(u))
+            s = (theta / (2.0 * math.pi)) % 1.0
+        else:
+            s = 1.0 if u is None else float(u * u / (1 + u * u))
+        return self.duration * _inverse_quintic(s)
+
+
+def _coeff(p: fmpz_poly, k: int) -> int:
+    coeffs = p.coeffs()
+    return int(coeffs[k]) if k < len(coeffs) else 0
+
+
+def _inverse_quintic(s: float) -> float:
+    """τ in [0, 1] with 10τ³ - 15τ⁴ + 6τ⁵ = s (monotone; bisection to double precision)."""
+    lo, hi = 0.0, 1.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if mid**3 * (10 - 15 * mid + 6 * mid * mid) < s:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def _fraction(value) -> Fraction:
+    if isinstance(value, bool):
+        raise InputError(f"expected a number, got {value!r}")
+    if isinstance(value, Fraction | int):
+        return Fraction(value)
+    p, q = getattr(value, "p", None), getattr(value, "q", None)
+    if p is not None and q is not None:  # sympy Rational
+        return Fraction(int(p), int(q))
+    number = float(value)
+    if not math.isfinite(number):
+        raise InputError(f"expected a finite number, got {value!r}")
+    return Fraction(number)  # the exact binary value the numeric stages use
+
+
+def _conic_path(traj, extra: tuple[Fraction, ...]) -> _ConicPath | None:
+    from .trajectory import Circle, Segment
+
+    if isinstance(traj, Circle):
+        i, j, k = _PLANES[traj.plane]
+        center = [_fraction(c) for c in traj.center]
+        r = _fraction(traj.radius)
+        values = [*center, r, *extra]
+        scale = math.lcm(*(v.denominator for v in values))
+        c = [int(v * scale) for v in center]
+        rs = int(r * scale)
+        nums: list = [None, None, None]
+        # x_i = c_i + r 2u/(1+u²), x_j = c_j + r (1-u²)/(1+u²), x_k = c_k
+        nums[i] = fmpz_poly([c[i], 2 * rs, c[i]])
+        nums[j] = fmpz_poly([c[j] + rs, 0, c[j] - rs])
+        nums[k] = fmpz_poly([c[k], 0, c[k]])
+        return _ConicPath(tuple(nums), scale, "circle", float(traj.duration))
+    if isinstance(traj, Segment):
+        a = [_fraction(v) for v in traj.start]
+        b = [_fraction(v) for v in traj.end]
+        scale = math.lcm(*(v.denominator for v in (*a, *b, *extra)))
+        # a (1 - σ) + b σ with σ = u²/(1+u²): (a + b u²) / (1 + u²)
+        nums = tuple(fmpz_poly([int(p * scale), 0, int(q * scale)]) for p, q in zip(a, b))
+        return _ConicPath(nums, scale, "segment", float(traj.duration))
+    return None
+
+
+# --------------------------------------------------------------------------------------
+# Exact real roots on the projective line
+# --------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Root:
+    """A real zero of ``P``: a simple zero of the square-free factor ``q`` in ``[a, b]``
+    (``q`` None: the point at infinity), with its multiplicity in ``P``."""
+
+    a: Fraction | None
+    b: Fraction | None
+    multiplicity: int
+    q: fmpz_poly | None
+
+    def refine(self, bits: int) -> _Root:
+        """Bisect (exact signs of ``q``) until ``b - a <= 2^-bits`` (relative for large u)."""
+        if self.q is None:
+            return self
+        a, b, q = self.a, self.b, self.q
+        target = Fraction(1, 2**bits) * max(1, abs(a), abs(b))
+        qa = _sign(q, a)
+        if qa == 0:
+            return _Root(a, a, self.multiplicity, q)
+        if _sign(q, b) == 0:
+            return _Root(b, b, self.multiplicity, q)
+        while b - a > target:
+            mid = (a + b) / 2
+            qm = _sign(q, mid)
+            if qm == 0:
+                return _Root(mid, mid, self.multiplicity, q)
+            if qm == qa:
+                a = mid
+            else:
+                b = mid
+        return _Root(a, b, self.multiplicity, q)
+
+    @property
+    def point(self) -> Fraction | None:
+        return None if self.a is None else (self.a + self.b) / 2
+
+
+def _sign(p: fmpz_poly, u: Fraction) -> int:
+    value = p(fmpq(u.numerator, u.denominator))
+    return (value > 0) - (value < 0)
+
+
+def _arb_fraction(ball) -> tuple[Fraction, Fraction]:
+    def exact(x) -> Fraction:
+        man, exp = x.mid().man_exp()
+        man, exp = int(man), int(exp)
+        return Fraction(man * 2**exp) if exp >= 0 else Fraction(man, 2**-exp)
+
+    return exact(ball.lower()), exact(ball.upper())
+
+
+def _real_roots(p: fmpz_poly, degree: int) -> list[_Root]:
+    """The distinct real zeros of ``p`` on the projective line; ``degree`` is the
+    homogeneous degree (the multiplicity at infinity is ``degree - deg p``)."""
+    roots: list[_Root] = []
+    if p.degree() > 0:
+        _, factors = p.factor_squarefree()
+        for q, mult in factors:
+            if q.degree() <= 0:
+                continue
+            for root, _ in q.complex_roots():
+                if root.imag.is_zero():
+                    a, b = _arb_fraction(root.real)
+                    roots.append(_Root(a, b, int(mult), q))
+    if degree - max(p.degree(), 0) > 0:
+        roots.append(_Root(None, None, degree - max(p.degree(), 0), None))
+    return roots
+
+
+@lru_cache(maxsize=8)
+def _xi_squarefree() -> tuple[tuple[tuple[int, ...], int], ...]:
+    """The square-free part of ξ(x, y, z, l), l symbolic (homogeneous of degree 16)."""
+    from .singularity import xi
+
+    res = xi(None, engine="flint")
+    names = tuple(str(v) for v in res.variables)
+    if names != ("x", "y", "z", "l") or len(res.int_polys) != 1:
+        raise RuntimeError(f"unexpected form of ξ: variables {names}")
+    ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
+    _, factors = ctx.from_dict(res.int_polys[0]).factor()
+    sq = ctx.from_dict({(0, 0, 0, 0): 1})
+    for f, _ in factors:
+        sq = sq * f
+    return tuple((tuple(int(e) for e in k), int(c)) for k, c in sq.to_dict().items())
+
+
+def _pullback(terms, values: tuple[fmpz_poly, ...]) -> fmpz_poly:
+    """``H(values)`` for a homogeneous ``H`` given as ``((exponents, coefficient), ...)``."""
+    powers = [[fmpz_poly(1)] for _ in values]
+    total = fmpz_poly(0)
+    for exps, coef in terms:
+        term = fmpz_poly(coef)
+        for n, e in enumerate(exps):
+            while len(powers[n]) <= e:
+                powers[n].append(powers[n][-1] * values[n])
+            if e:
+                term = term * powers[n][e]
+        total += term
+    return total
+
+
+# --------------------------------------------------------------------------------------
+# Ball evaluation of the working mode's det(A) and radicands at a parameter value
+# --------------------------------------------------------------------------------------
+
+
+def _point_balls(path: _ConicPath, root: _Root, prec: int) -> list[arb]:
+    old = flint.ctx.prec
+    flint.ctx.prec = prec
+    try:
+        if root.a is None:
+            return [arb(fmpq(v.numerator, v.denominator)) for v in path.at_infinity()]
+        a, b = root.a, root.b
+        mid, rad = (a + b) / 2, (b - a) / 2
+        u = arb(fmpq(mid.numerator, mid.denominator), float(rad) * (1 + 2.0**-40))
+        if rad and float(rad) == 0.0:  # underflow: widen to a safe float radius
+            u = arb(fmpq(mid.numerator, mid.denominator), 2.0**-1000)
+        w = (1 + u * u) * path.scale
+        return [n(u) / w for n in path.numerators]
+    finally:
+        flint.ctx.prec = old
+
+
+def _det_a_ball(X: list[arb], l: Fraction, signs, prec: int):
+    """det of the leg matrix ``[[a1, y, z], [x, a2, z], [x, y, a3]]``, ``a_i = -s_i √R_i``
+    (``None`` if a radicand's ball reaches below 0)."""
+    old = flint.ctx.prec
+    flint.ctx.prec = prec
+    try:
+        x, y, z = X
+        l2 = arb(fmpq(l.numerator, l.denominator)) ** 2
+        rads = [l2 - y * y - z * z, l2 - x * x - z * z, l2 - x * x - y * y]
+        if any(not (r > 0) for r in rads):
+            return None
+        a1, a2, a3 = (-s * r.sqrt() for s, r in zip(signs, rads))
+        return a1 * a2 * a3 - a1 * y * z - a2 * x * z - a3 * x * y + 2 * x * y * z
+    finally:
+        flint.ctx.prec = old
+
+
+def _mode_vanishes(path: _ConicPath, root: _Root, l: Fraction, signs) -> bool:
+    """Whether this working mode's det(A) cannot be separated from 0 at the zero ``root``."""
+    for bits, prec in _REFINE_STEPS:
+        refined = root.refine(bits)
+        det = _det_a_ball(_point_balls(path, refined, prec), l, signs, prec)
+        if det is not None and not det.contains(0):
+            return False
+    return True
+
+
+# --------------------------------------------------------------------------------------
+# The decision
+# --------------------------------------------------------------------------------------
+
+
+def _where(path: _ConicPath, root: _Root) -> tuple[float, str]:
+    t = path.time_of(root.point)
+    return t, f"t = {t:.6g} s"
+
+
+def _radicand_polys(path: _ConicPath, l: Fraction) -> list[fmpz_poly]:
+    n = path.numerators
+    lw = path.constant(l)
+    return [lw * lw - n[1] * n[1] - n[2] * n[2], lw * lw - n[0] * n[0] - n[2] * n[2],
+            lw * lw - n[0] * n[0] - n[1] * n[1]]
+
+
+_PAIRS = ("y^2 + z^2", "x^2 + z^2", "x^2 + y^2")
+
+
+def _workspace(path: _ConicPath, l: Fraction) -> Feasibility | None:
+    for m, p in enumerate(_radicand_polys(path, l)):
+        if p.is_zero():
+            return Feasibility("serial", "exact", f"{_PAIRS[m]} = l^2 along the whole path "
+                               "(on the workspace boundary: det(B) = 0)", 0.0)
+        roots = _real_roots(p, 4)
+        odd = [r for r in roots if r.multiplicity % 2]
+        if _sign(p, Fraction(0)) < 0 or odd:
+            where = odd[0] if odd else _Root(Fraction(0), Fraction(0), 1, None)
+            t, text = _where(path, where)
+            return Feasibility("workspace", "exact", f"leaves the workspace ({_PAIRS[m]} > l^2) "
+                               f"near {text} (exact root counting)", t)
+        if roots:
+            t, text = _where(path, roots[0])
+            return Feasibility("serial", "exact", f"touches the workspace boundary "
+                               f"({_PAIRS[m]} = l^2, so det(B) = 0) at {text} (exact root "
+                               "counting)", t)
+    return None
+
+
+def _joint_range(path: _ConicPath, l: Fraction, signs, bounds) -> Feasibility | None:
+    n = path.numerators
+    lw = path.constant(l)
+    for m in range(3):
+        a, b = [k for k in range(3) if k != m]
+        for bound, side in ((bounds[0], -1), (bounds[1], 1)):
+            cw = path.constant(bound)
+            diff = cw - n[m]  # numerator of bound - X_m
+            p = lw * lw - n[a] * n[a] - n[b] * n[b] - diff * diff
+            roots = [] if p.is_zero() else _real_roots(p, 4)
+            genuine = None if not p.is_zero() else _Root(Fraction(0), Fraction(0), 1, None)
+            for root in roots:
+                if _genuine_bound(path, root, diff, signs[m]):
+                    genuine = root
+                    break
+            if genuine is None:
+                # rho_m - bound has one sign on the whole path: read it at u = 0
+                value = _rho_minus(path, m, l, signs[m], bound)
+                if value is not None and value * side < 0:
+                    continue
+                genuine = _Root(Fraction(0), Fraction(0), 1, None)
+            t, text = _where(path, genuine)
+            which = "lower" if side < 0 else "upper"
+            return Feasibility("joint_range", "exact", f"rho{m + 1} reaches or passes the "
+                               f"{which} joint limit {float(bound):g} mm near {text} (exact)", t)
+    return None
+
+
+def _genuine_bound(path, root: _Root, diff: fmpz_poly, sign: int) -> bool:
+    for bits, prec in _REFINE_STEPS:
+        refined = root.refine(bits)
+        old = flint.ctx.prec
+        flint.ctx.prec = prec
+        try:
+            if refined.a is None:
+                value = arb(_coeff(diff, 2))
+            else:
+                mid = refined.point
+                rad = float((refined.b - refined.a) / 2)
+                value = diff(arb(fmpq(mid.numerator, mid.denominator), rad * (1 + 2.0**-40)))
+        finally:
+            flint.ctx.prec = old
+        if (value * sign) < 0:
+            return False
+        if (value * sign) >= 0 and not value.contains(0):
+            return True
+    return True
+
+
+def _rho_minus(path, m: int, l: Fraction, sign: int, bound: Fraction) -> float | None:
+    X = [Fraction(_coeff(n, 0), path.scale) for n in path.numerators]
+    rad = l * l - sum(X[k] ** 2 for k in range(3) if k != m)
+    old = flint.ctx.prec
+    flint.ctx.prec = 128
+    try:
+        value = (arb(fmpq(X[m].numerator, X[m].denominator))
+                 + sign * arb(fmpq(rad.numerator, rad.denominator)).sqrt()
+                 - arb(fmpq(bound.numerator, bound.denominator)))
+    finally:
+        flint.ctx.prec = old
+    if value.contains(0):
+        return None
+    return 1.0 if value > 0 else -1.0
+
+
+def _det_a(path: _ConicPath, l: Fraction, signs) -> Feasibility | None:
+    lw = path.constant(l)
+    q = _pullback(_xi_squarefree(), (*path.numerators, lw))
+    if q.is_zero():
+        return Feasibility("singular", "exact", "the path lies on the singular surface "
+                           "xi(X) = 0, where det(A) vanishes in some working mode (not "
+                           "decided further)", 0.0)
+    for root in _real_roots(q, 32):
+        if _mode_vanishes(path, root, l, signs):
+            t, text = _where(path, root)
+            return Feasibility("singular", "exact", f"meets a parallel singularity (det(A) = 0) "
+                               f"near {text} (exact: a real zero of xi(X(t)) where this "
+                               "working mode's det(A) encloses 0)", t)
+    return None
+
+
+def decide_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Feasibility | None:
+    """Decide exactly whether a circle or segment stays feasible for all t in [0, T].
+
+    Parameters
+    ----------
+    traj : Circle or Segment
+        Other path objects return ``None`` (no exact decision available).
+    mode : working mode (sign string or tuple)
+    robot : Orthoglide
+
+    Returns
+    -------
+    Feasibility or None
+        The first failing check in the order workspace, serial (det(B) = 0), joint range,
+        parallel singularity (det(A) = 0); ``status == "ok"`` when all hold on the whole path.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.trajectory import Circle, Segment
+    >>> decide_path(Circle((280, 0, 100))).status
+    'workspace'
+    >>> decide_path(Circle((100, 100, 100), radius=100)).detail[:35]
+    'meets a parallel singularity (det(A'
+    >>> decide_path(Segment((0, 0, 0), (30, 0, 0))).ok
+    True
+    """
+    from .kinematics import parse_mode
+
+    signs = parse_mode(mode)
+    if not isinstance(robot, Orthoglide):
+        raise InputError(f"robot must be an Orthoglide, got {robot!r}")
+    l = _fraction(robot.l)
+    extra = [l]
+    bounds = None
+    if robot.joint_range is not None:
+        bounds = tuple(_fraction(v) for v in robot.joint_range)
+        extra += list(bounds)
+    path = _conic_path(traj, tuple(extra))
+    if path is None:
+        return None
+    for verdict in (_workspace(path, l),
+                    _joint_range(path, l, signs, bounds) if bounds else None,
+                    _det_a(path, l, signs)):
+        if verdict is not None:
+            return verdict
+    return Feasibility("ok", "exact", "inside the workspace with det(A) != 0 and det(B) != 0 "
+                       "for all t (exact root counting)")
+
+
+def decide_circle(center, radius, plane: str = "xy", mode="+++",
+                  robot: Orthoglide = ORTHOGLIDE) -> Feasibility:
+    """:func:`decide_path` for the circle of the given centre, radius and plane.
+
+    Examples
+    --------
+    >>> decide_circle((0, 0, 0), 40).ok
+    True
+    """
+    from .trajectory import Circle
+
+    return decide_path(Circle(tuple(center), radius, plane), mode, robot)

@@ -1,0 +1,180 @@
+"""Size and range limits of the toolkit, and the checks that enforce them up front.
+
+Every array the numeric stages allocate grows with a count the user chooses (samples, grid
+centres, coarse points, rows of a measurement file).  The counts are bounded so that one call
+stays within :data:`MEMORY_BUDGET` bytes of working memory, and an over-large request is
+refused *before* any allocation, with the limit in the message, instead of ending in a
+``MemoryError`` (or the operating system killing the process) minutes later.
+
+The limits and where they come from (peak memory measured with :mod:`tracemalloc`):
+
+===============================  =============  ============================================
+limit                            value          reason
+===============================  =============  ============================================
+:data:`MAX_SAMPLES`              1 000 000      ``joint_motion`` + ``trajectory_errors`` peak
+                                                at ~0.5 KiB per sample: ~0.5 GiB
+:data:`MAX_POINTS`               1 000 000      centres × samples of one
+                                                ``evaluate_centers`` call (~0.45 KiB a point);
+                                                ``compute_map`` shrinks its chunk to fit
+:data:`MAX_CENTRES`              4 000 000      grid centres of a map or a placement grid
+                                                (~130 B of results per centre)
+:data:`MAX_CERTIFY_SAMPLES`      100 000        point certificates (ball arithmetic, ~1 KiB
+                                                and ~0.3 ms a sample)
+:data:`MAX_MEASUREMENT_BYTES`    32 MiB         a measurement CSV (parsed as text: up to ~30
+                                                bytes of Python objects per byte of file)
+:data:`MAX_JSON_BYTES`           16 MiB         a fitted-model JSON file
+===============================  =============  ============================================
+
+Ranges of physical inputs (finite arithmetic stays finite inside them):
+
+* leg length ``l`` in [:data:`MIN_LENGTH`, :data:`MAX_LENGTH`] mm = [1e-3, 1e6] mm;
+* a circle's radius and a segment's length at most :data:`MAX_LENGTH` (1 km; positions may be
+  anywhere finite: far away they are simply outside the workspace);
+* a duration in [:data:`MIN_DURATION`, :data:`MAX_DURATION`] s = [1e-6, 1e6] s.
+
+Examples
+--------
+>>> check_samples(2001)
+2001
+>>> check_samples(10**11)
+Traceback (most recent call last):
+...
+orthoglide_cas.exceptions.InputError: samples must be at most 1000000 (memory budget of 1 GiB,
+~1 KiB a sample), got 100000000000
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+from pathlib import Path
+
+from .exceptions import InputError
+from .numbers import bounded_int
+
+__all__ = [
+    "MEMORY_BUDGET",
+    "MAX_SAMPLES",
+    "MAX_POINTS",
+    "MAX_CENTRES",
+    "MAX_CERTIFY_SAMPLES",
+    "MAX_MEASUREMENT_BYTES",
+    "MAX_JSON_BYTES",
+    "MIN_LENGTH",
+    "MAX_LENGTH",
+    "MIN_DURATION",
+    "MAX_DURATION",
+    "check_samples",
+    "check_points",
+    "check_centres",
+    "check_input_file",
+]
+
+#: Working memory one call may take, bytes (1 GiB).
+MEMORY_BUDGET = 2**30
+#: Samples of one trajectory (``joint_motion``, ``errors``, ``reproduce``, ``map`` per circle).
+MAX_SAMPLES = 1_000_000
+#: Centres × samples evaluated in one vectorised block (``evaluate_centers``).
+MAX_POINTS = 1_000_000
+#: Centres of one grid (``map``, the coarse and check grids of ``place``).
+MAX_CENTRES = 4_000_000
+#: Samples of the point and projection certificates (``certify``).
+MAX_CERTIFY_SAMPLES = 100_000
+#: Size of a measurement CSV read by ``fit`` / ``read_measurements``, bytes.
+MAX_MEASUREMENT_BYTES = 32 * 2**20
+#: Size of a fitted-model JSON file, bytes.
+MAX_JSON_BYTES = 16 * 2**20
+#: Leg length range, mm.
+MIN_LENGTH = 1e-3
+MAX_LENGTH = 1e6
+#: Duration range of a time law, s.
+MIN_DURATION = 1e-6
+MAX_DURATION = 1e6
+
+_WHY = {
+    MAX_SAMPLES: "memory budget of 1 GiB, ~1 KiB a sample",
+    MAX_CERTIFY_SAMPLES: "ball arithmetic at ~1 KiB and ~0.3 ms a sample",
+}
+
+
+def check_samples(value, name: str = "samples", maximum: int = MAX_SAMPLES) -> int:
+    """A number of samples: an integer in ``[2, maximum]`` (default :data:`MAX_SAMPLES`).
+
+    Examples
+    --------
+    >>> check_samples(1)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: samples must be at least 2, got 1
+    """
+    n = bounded_int(value, name, 2)
+    if n > maximum:
+        why = _WHY.get(maximum, "memory budget")
+        raise InputError(f"{name} must be at most {maximum} ({why}), got {n}")
+    return n
+
+
+def check_points(centres: int, samples: int, what: str = "centres x samples") -> None:
+    """Refuse a block of more than :data:`MAX_POINTS` centre-samples.
+
+    Examples
+    --------
+    >>> check_points(128, 401)
+    >>> check_points(10**4, 10**4)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: 10000 centres x 10000 samples = 100000000 points in
+    one block exceed the limit of 1000000 (memory budget of 1 GiB); evaluate fewer centres at a
+    time
+    """
+    total = int(centres) * int(samples)
+    if total > MAX_POINTS:
+        raise InputError(f"{centres} centres x {samples} samples = {total} points in one block "
+                         f"exceed the limit of {MAX_POINTS} (memory budget of 1 GiB); "
+                         "evaluate fewer centres at a time")
+
+
+def check_centres(count: int, what: str = "grid") -> None:
+    """Refuse a grid of more than :data:`MAX_CENTRES` centres.
+
+    Examples
+    --------
+    >>> check_centres(101**3)
+    >>> check_centres(100000**3, "coarse grid")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: coarse grid of 1000000000000000 centres exceeds the
+    limit of 4000000 centres (memory budget)
+    """
+    if int(count) > MAX_CENTRES:
+        raise InputError(f"{what} of {int(count)} centres exceeds the limit of {MAX_CENTRES} "
+                         "centres (memory budget)")
+
+
+def check_input_file(path, max_bytes: int, what: str = "input file") -> Path:
+    """A regular file of at most ``max_bytes`` bytes (not a device, a FIFO or a folder).
+
+    Raises
+    ------
+    InputError
+        The file is missing or unreadable, is not a regular file (``/dev/zero``), or is
+        larger than ``max_bytes``.
+
+    Examples
+    --------
+    >>> check_input_file("/dev/zero", 100)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: cannot read /dev/zero: not a regular file
+    """
+    path = Path(path)
+    try:
+        info = os.stat(path)
+    except (OSError, ValueError) as exc:
+        raise InputError(f"cannot read {path}: {getattr(exc, 'strerror', None) or exc}") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise InputError(f"cannot read {path}: not a regular file")
+    if info.st_size > max_bytes:
+        raise InputError(f"{path}: {what} of {info.st_size} bytes exceeds the limit of "
+                         f"{max_bytes} bytes ({max_bytes // 2**20} MiB)")
+    return path

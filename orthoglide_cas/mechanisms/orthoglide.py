@@ -1,0 +1,89 @@
+"""The Orthoglide 3-axis as a :class:`~orthoglide_cas.mechanism.Mechanism`, with its closed forms.
+
+Joints ``rho1..rho3``, pose ``x, y, z``, parameter ``l = 310`` (mm) and the constraints of
+:func:`orthoglide_cas.model.constraints` (the same symbols), ``F_i = |X − ρ_i e_i|² − l²``; home
+``X = 0``, ``ρ = (l, l, l)``.  The closed forms of :mod:`orthoglide_cas.kinematics` are
+registered as the fast route of :mod:`orthoglide_cas.solvers`, for every mechanism with these
+equations (at any ``l``).
+
+Examples
+--------
+>>> ORTHOGLIDE.F == tuple(sp.expand(f) for f in model.constraints(310))
+True
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import sympy as sp
+
+from .. import kinematics as kin
+from .. import model
+from ..exceptions import WorkspaceError
+from ..mechanism import Mechanism
+from ..solvers import register_closed_form
+
+__all__ = ["ORTHOGLIDE", "orthoglide"]
+
+
+def orthoglide(l=310) -> Mechanism:
+    """The Orthoglide with leg length ``l`` (mm, exact) as a Mechanism.
+
+    Examples
+    --------
+    >>> orthoglide("621/2").home_joints
+    (621/2, 621/2, 621/2)
+    """
+    home = {s.name: 0 for s in model.X_SYMBOLS}
+    home.update({s.name: model.L for s in model.RHO_SYMBOLS})
+    return Mechanism(name="orthoglide", joints=model.RHO_SYMBOLS, pose=model.X_SYMBOLS,
+                     constraints=model.constraints(), params={"l": l}, home=home)
+
+
+#: The prototype of the paper, l = 310 mm.
+ORTHOGLIDE: Mechanism = orthoglide()
+
+
+def _robot(mech: Mechanism) -> model.Orthoglide:
+    return model.Orthoglide(l=mech.params["l"])
+
+
+def _per_sample(fn, values: np.ndarray, rows: int) -> dict:
+    """``fn`` (a dict-valued closed form) sample by sample, NaN where it has no solution."""
+    if values.ndim == 1:
+        try:
+            return fn(values)
+        except WorkspaceError:
+            return {}
+    out: dict = {}
+    n = values.shape[1]
+    for k in range(n):
+        try:
+            sols = fn(values[:, k])
+        except WorkspaceError:
+            continue
+        for label, v in sols.items():
+            out.setdefault(label, np.full((rows, n), np.nan))[:, k] = v
+    return out
+
+
+def _closed_ikp(mech: Mechanism, X: np.ndarray) -> dict[str, np.ndarray]:
+    robot = _robot(mech)
+    try:
+        return kin.ikp_all(X, robot)
+    except WorkspaceError:
+        return _per_sample(lambda v: kin.ikp_all(v, robot), X, 3)
+
+
+def _closed_dkp(mech: Mechanism, rho: np.ndarray) -> dict[str, np.ndarray]:
+    robot = _robot(mech)
+
+    def both(r):
+        return {("+" if a > 0 else "-"): v for a, v in kin.dkp_all(r, robot).items()}
+    try:
+        return both(rho)
+    except WorkspaceError:
+        return _per_sample(both, rho, 3)
+
+
+register_closed_form(ORTHOGLIDE, ikp=_closed_ikp, dkp=_closed_dkp)

@@ -1,0 +1,233 @@
+"""Strict conversion of user-given numbers: exact rationals, finite floats, bounded integers.
+
+No user string reaches ``eval`` or :func:`sympy.sympify` here: strings are parsed by a
+regular expression (an integer, a decimal with an optional exponent, or ``p/q``), in the spirit
+of the polynomial parser of :mod:`orthoglide_cas.elimination._poly`.
+
+How a float becomes exact
+-------------------------
+A float ``x`` stands for the **shortest decimal that reads back as x** (``repr(x)``), and that
+decimal is kept exactly: ``310.5 → 621/2``, ``0.1 → 1/10``, ``141.4213562373095 →
+1414213562373095/10**13`` (never ``100*sqrt(2)``, which is what :func:`sympy.nsimplify` makes
+of it).  The binary value of a float is not what a person typed; its shortest decimal is.  Give
+a :class:`fractions.Fraction` (or a string ``"p/q"``) for any other rational.
+
+Bad input raises :class:`~orthoglide_cas.exceptions.InputError` naming the argument: a bool,
+NaN, ±inf, a string that is not a plain number, a number outside the stated range (``10**400``
+as a length), anything that is not a real number.
+
+Examples
+--------
+>>> exact_rational(310.5, "l")
+621/2
+>>> exact_rational("-3/4", "k")
+-3/4
+>>> exact_rational("__import__('os').getpid()", "l")
+Traceback (most recent call last):
+...
+orthoglide_cas.exceptions.InputError: l must be an integer, a decimal or a fraction p/q,
+got "__import__('os').getpid()"
+"""
+
+from __future__ import annotations
+
+import decimal
+import math
+import numbers
+import re
+from fractions import Fraction
+
+import numpy as np
+import sympy as sp
+
+from .exceptions import InputError
+
+__all__ = ["exact_rational", "exact_fraction", "finite_float", "bounded_int"]
+
+#: A plain number as text: sign, digits with an optional point, an optional exponent; or p/q.
+_DECIMAL = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE]([+-]?\d+))?")
+_FRACTION = re.compile(r"[+-]?\d+/\d+")
+#: Longest accepted number text and largest decimal exponent (``1e999999999`` would make a
+#: billion-digit integer).
+_MAX_TEXT = 400
+_MAX_EXPONENT = 400
+
+
+def _kind(value) -> str:
+    return type(value).__name__
+
+
+def _parse_text(text: str, name: str) -> Fraction:
+    stripped = text.strip()
+    bad = InputError(f"{name} must be an integer, a decimal or a fraction p/q, got {text!r}")
+    if len(stripped) > _MAX_TEXT:
+        raise InputError(f"{name}: number text longer than {_MAX_TEXT} characters")
+    m = _DECIMAL.fullmatch(stripped)
+    if m:
+        if m.group(1) is not None and abs(int(m.group(1))) > _MAX_EXPONENT:
+            raise InputError(f"{name}: decimal exponent beyond +-{_MAX_EXPONENT} in {text!r}")
+        return Fraction(stripped)
+    if _FRACTION.fullmatch(stripped):
+        num, den = stripped.split("/")
+        if int(den) == 0:
+            raise InputError(f"{name}: zero denominator in {text!r}")
+        return Fraction(int(num), int(den))
+    raise bad
+
+
+def exact_fraction(value, name: str, *, positive: bool = False, minimum=None,
+                   maximum=None) -> Fraction:
+    """``value`` as an exact :class:`fractions.Fraction`, checked (see the module doc).
+
+    Parameters
+    ----------
+    value : int, float, Fraction, Decimal, sympy Rational/Float, python-flint fmpz/fmpq, or str
+        A float means its shortest round-trip decimal (``Fraction(repr(x))``); a string must be
+        an integer, a decimal (exponent allowed) or ``p/q``.  Never evaluated.
+    name : str
+        The argument's name, for the error message.
+    positive : bool
+        Require ``value > 0``.
+    minimum, maximum : number, optional
+        Inclusive bounds.
+
+    Raises
+    ------
+    InputError
+        A bool, NaN, ±inf, a malformed string, a non-number, or a value out of range.
+
+    Examples
+    --------
+    >>> exact_fraction(0.1, "k1")
+    Fraction(1, 10)
+    >>> exact_fraction(True, "l")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: l must be a number, got a bool (True)
+    """
+    if isinstance(value, bool | np.bool_):
+        raise InputError(f"{name} must be a number, got a bool ({value!r})")
+    if isinstance(value, str):
+        frac = _parse_text(value, name)
+    elif isinstance(value, Fraction):
+        frac = value
+    elif isinstance(value, int | np.integer):
+        frac = Fraction(int(value))
+    elif isinstance(value, float | np.floating):
+        if not math.isfinite(float(value)):
+            raise InputError(f"{name} must be finite, got {value!r}")
+        frac = Fraction(repr(float(value)))
+    elif isinstance(value, decimal.Decimal):
+        if not value.is_finite():
+            raise InputError(f"{name} must be finite, got {value!r}")
+        frac = Fraction(value)
+    elif isinstance(value, sp.Rational):
+        frac = Fraction(int(value.p), int(value.q))
+    elif isinstance(value, sp.Float):
+        if not value.is_finite:
+            raise InputError(f"{name} must be finite, got {value!r}")
+        frac = _parse_text(str(value), name)
+    elif isinstance(value, numbers.Rational):
+        frac = Fraction(int(value.numerator), int(value.denominator))
+    elif _kind(value) == "fmpq":  # python-flint
+        frac = Fraction(int(value.p), int(value.q))
+    elif _kind(value) == "fmpz":
+        frac = Fraction(int(value))
+    else:
+        raise InputError(f"{name} must be a rational number, got {value!r} "
+                         f"(a {_kind(value)})")
+    if positive and frac <= 0:
+        raise InputError(f"{name} must be positive, got {value!r}")
+    if minimum is not None and frac < Fraction(minimum):
+        raise InputError(f"{name} must be at least {minimum:g}, got {_show(value)}")
+    if maximum is not None and frac > Fraction(maximum):
+        raise InputError(f"{name} must be at most {maximum:g}, got {_show(value)}")
+    return frac
+
+
+def _show(value) -> str:
+    text = repr(value)
+    return text if len(text) <= 40 else text[:20] + "..." + text[-10:]
+
+
+def exact_rational(value, name: str, *, positive: bool = False, minimum=None,
+                   maximum=None) -> sp.Rational:
+    """``value`` as an exact sympy ``Rational``; the checks of :func:`exact_fraction`.
+
+    Examples
+    --------
+    >>> exact_rational(141.4213562373095, "l")
+    282842712474619/2000000000000
+    >>> exact_rational(10**400, "l", maximum=1e6)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: l must be at most 1e+06, got
+    1000000000000000000...0000000000
+    >>> exact_rational("1e-3", "k")
+    1/1000
+    """
+    frac = exact_fraction(value, name, positive=positive, minimum=minimum, maximum=maximum)
+    return sp.Rational(frac.numerator, frac.denominator)
+
+
+def finite_float(value, name: str, *, positive: bool = False, minimum: float | None = None,
+                 maximum: float | None = None) -> float:
+    """A finite float from a real number (not a bool, not a string), optionally bounded.
+
+    Examples
+    --------
+    >>> finite_float(3, "radius")
+    3.0
+    >>> finite_float(10**400, "k1")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: k1 must be a finite number, got an integer of 401 digits
+    >>> finite_float("1", "radius")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: radius must be a number, got '1' (a str)
+    """
+    if isinstance(value, bool | np.bool_):
+        raise InputError(f"{name} must be a number, got a bool ({value!r})")
+    if isinstance(value, str | bytes) or not isinstance(
+            value, numbers.Real | np.floating | np.integer | sp.Rational | sp.Float
+            | decimal.Decimal):
+        raise InputError(f"{name} must be a number, got {_show(value)} (a {_kind(value)})")
+    try:
+        number = float(value)
+    except OverflowError:
+        raise InputError(f"{name} must be a finite number, got an integer of "
+                         f"{len(str(abs(int(value))))} digits") from None
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"{name} must be a number, got {_show(value)}") from exc
+    if not math.isfinite(number):
+        raise InputError(f"{name} must be a finite number, got {_show(value)}")
+    if positive and not number > 0:
+        raise InputError(f"{name} must be positive, got {_show(value)}")
+    if minimum is not None and number < minimum:
+        raise InputError(f"{name} must be at least {minimum:g}, got {_show(value)}")
+    if maximum is not None and number > maximum:
+        raise InputError(f"{name} must be at most {maximum:g}, got {_show(value)}")
+    return number
+
+
+def bounded_int(value, name: str, minimum: int, maximum: int | None = None) -> int:
+    """An integer (Python or numpy, not a bool, not a float) in ``[minimum, maximum]``.
+
+    Examples
+    --------
+    >>> bounded_int(5, "samples", 2, 10)
+    5
+    >>> bounded_int(10**11, "samples", 2, 10**6)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: samples must be at most 1000000, got 100000000000
+    """
+    if isinstance(value, bool | np.bool_) or not isinstance(value, int | np.integer):
+        raise InputError(f"{name} must be an integer, got {_show(value)} (a {_kind(value)})")
+    number = int(value)
+    if number < minimum:
+        raise InputError(f"{name} must be at least {minimum}, got {number}")
+    if maximum is not None and number > maximum:
+        raise InputError(f"{name} must be at most {maximum}, got {_show(number)}")
+    return number

@@ -76,7 +76,19 @@ def main(argv=None) -> int:
     rows = []  # (label, seconds, note)
 
     base_t, base = _time(lambda: compute_map(grid, **kw), args.repeats)
-    rows.append(("serial, numpy (1 process)", base_t, "baseline"))
+    rows.append(("serial, numpy (1 process)", base_t, "baseline: sampled checks, then the "
+                 "exact decision of every centre the samples accept"))
+
+    # what the exact feasibility decision costs: the same map with it switched off (not a
+    # mode the package offers; the statuses may differ where samples miss a crossing)
+    from unittest import mock
+
+    import orthoglide_cas.accuracy_map as amap_module
+
+    with mock.patch.object(amap_module, "_exact_status", lambda *a, **k: amap_module.OK):
+        s_t, _ = _time(lambda: compute_map(grid, **kw), args.repeats)
+    rows.append(("serial, numpy, samples only (exact decision off)", s_t,
+                 f"the decision costs {1e3 * (base_t - s_t) / n:.2f} ms a centre"))
 
     try:
         from orthoglide_cas.codegen import c_compiler

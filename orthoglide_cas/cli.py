@@ -206,7 +206,9 @@ def _cmd_errors(args) -> int:
         print(f"joint {i + 1}: peak |rho'| = {lim.peak_velocity[i]:8.2f} mm/s "
               f"(limit {lim.max_velocity:g}), peak |rho''| = {lim.peak_acceleration[i]:9.2f} "
               f"mm/s^2 (limit {lim.max_acceleration:g})")
-    print("actuator limits respected" if lim.ok else "ACTUATOR LIMITS EXCEEDED")
+    # a number compared at the samples, not a proof for all t (docs/guarantees.md)
+    print(f"actuator limits respected at all {len(motion.t)} samples" if lim.ok
+          else "ACTUATOR LIMITS EXCEEDED")
     return 0
 
 

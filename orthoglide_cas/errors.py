@@ -133,6 +133,20 @@ def joint_errors(motion: JointMotion, model: ErrorModel = PAPER_MODEL) -> np.nda
     return _model_errors(motion, model)
 
 
+def _jac_and_errors(jac, e) -> tuple[np.ndarray, np.ndarray]:
+    """dX/dρ of shape (3, 3, ...) and joint errors of shape (3, ...), as float arrays."""
+    try:
+        jac = np.asarray(jac, dtype=float)
+        e = np.asarray(e, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise InputError("jac and e must be arrays of numbers") from None
+    if jac.ndim < 2 or jac.shape[:2] != (3, 3):
+        raise InputError(f"jac must have shape (3, 3, ...), got {jac.shape}")
+    if e.ndim < 1 or e.shape[0] != 3 or e.shape[1:] != jac.shape[2:]:
+        raise InputError(f"e must have shape (3, ...) matching jac {jac.shape}, got {e.shape}")
+    return jac, e
+
+
 def project_rss(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
     """Eq. 15: ``ΔX_i = sqrt(sum_j (∂X_i/∂ρ_j)² e_j²)`` (root-sum-square).
 
@@ -143,6 +157,7 @@ def project_rss(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
     >>> project_rss(np.ones((3, 3)), np.array([3.0, 4.0, 0.0])).tolist()
     [5.0, 5.0, 5.0]
     """
+    jac, e = _jac_and_errors(jac, e)
     return np.sqrt(np.einsum("ij...,j...->i...", jac**2, e**2))
 
 
@@ -154,6 +169,7 @@ def project_worst_case(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
     >>> project_worst_case(np.ones((3, 3)), np.array([3.0, -4.0, 0.0])).tolist()
     [7.0, 7.0, 7.0]
     """
+    jac, e = _jac_and_errors(jac, e)
     return np.einsum("ij...,j...->i...", np.abs(jac), np.abs(e))
 
 
@@ -165,6 +181,7 @@ def project_linear(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
     >>> project_linear(np.ones((3, 3)), np.array([3.0, -4.0, 0.0])).tolist()
     [-1.0, -1.0, -1.0]
     """
+    jac, e = _jac_and_errors(jac, e)
     return np.einsum("ij...,j...->i...", jac, e)
 
 

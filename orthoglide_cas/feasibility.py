@@ -33,6 +33,11 @@ with an exactly zero imaginary part), the point at infinity having multiplicity
   zeros of that polynomial are checked one by one for the sign condition ``s_i (lo - X_i) ≥ 0``
   that makes them genuine, and the side of the range is read at one exact point.
 
+Before any root isolation, a quick sufficient test in ball arithmetic runs on a box holding the
+whole path (and, when the data's denominators are large, on boxes around arcs of it): every
+radicand > 0 and ξ ≠ 0 on the boxes prove the path regular (``method == "certified"``).  Only
+what it cannot prove goes to the exact root counting (``method == "exact"``).
+
 The numeric stages (:func:`orthoglide_cas.trajectory.joint_motion`, the accuracy maps and
 placement) call :func:`decide_path` after their sampled checks: a path the samples accept is
 still refused if the exact decision finds a singularity between two samples.
@@ -42,6 +47,8 @@ Examples
 >>> from orthoglide_cas.trajectory import Circle, paper_trajectory
 >>> decide_path(paper_trajectory("T5")).status
 'ok'
+>>> decide_path(Circle((10, 20, 30), radius=1e-9)).method     # one box holds it
+'certified'
 >>> res = decide_path(Circle((100, 100, 160), radius=14.321523982855124))
 >>> res.status, res.method
 ('singular', 'exact')
@@ -69,6 +76,10 @@ _PLANES = {"xy": (0, 1, 2), "yz": (1, 2, 0), "zx": (2, 0, 1)}
 #: Widths (as powers of two of the parameter u) to which a zero of ξ is refined before the
 #: working mode's det(A) is evaluated on it, and the ball precisions used there.
 _REFINE_STEPS = ((60, 128), (200, 320))
+#: Bits of the path's common denominator above which arc boxes are tried before root
+#: isolation (whose cost grows with the coefficients' size); at most 64 bits (integer and
+#: most decimal data), root isolation is fast and runs alone.
+_FAST_BITS = 256
 
 
 @dataclass(frozen=True)
@@ -82,7 +93,8 @@ class Feasibility:
         (det(B) = 0 somewhere: touches the workspace boundary), ``joint_range`` or
         ``singular`` (det(A) = 0 somewhere in this working mode).
     method : str
-        ``exact`` (root counting on the path's rational parametrisation).
+        ``certified`` (ball arithmetic on boxes that hold the whole path proved it regular)
+        or ``exact`` (root counting on the path's rational parametrisation).
     detail : str
         One sentence saying what was found.
     t : float or None
@@ -473,6 +485,76 @@ def _det_a(path: _ConicPath, l: Fraction, signs) -> Feasibility | None:
     return None
 
 
+def _path_box(traj) -> list[arb]:
+    """Balls holding every point of the path: the circle's square, the segment's hull."""
+    from .trajectory import Circle
+
+    if isinstance(traj, Circle):
+        i, j, _ = _PLANES[traj.plane]
+        out = [arb(float(c)) for c in traj.center]
+        for n in (i, j):
+            out[n] = out[n] + arb(0, float(traj.radius))
+        return out
+    return [arb(float(a)).union(arb(float(b))) for a, b in zip(traj.start, traj.end)]
+
+
+def _arc_boxes(traj, pieces: int) -> list[list[arb]]:
+    """Balls holding the points of each of ``pieces`` equal arcs (pieces) of the path."""
+    from .trajectory import Circle
+
+    out = []
+    for k in range(pieces):
+        frac = arb(fmpq(2 * k + 1, 2 * pieces), fmpq(1, 2 * pieces))  # [k/K, (k+1)/K]
+        if isinstance(traj, Circle):
+            i, j, _ = _PLANES[traj.plane]
+            theta = 2 * arb.pi() * frac
+            box = [arb(float(c)) for c in traj.center]
+            box[i] = box[i] + float(traj.radius) * theta.sin()
+            box[j] = box[j] + float(traj.radius) * theta.cos()
+        else:
+            box = [arb(float(a)) + frac * (arb(float(b)) - arb(float(a)))
+                   for a, b in zip(traj.start, traj.end)]
+        out.append(box)
+    return out
+
+
+def _box_proof(traj, l: Fraction, pieces: int = 1) -> bool:
+    """A quick sufficient proof, before any root isolation: on boxes holding the whole path
+    (one box, or one per arc), every radicand is > 0 and the square-free ξ excludes 0 (ball
+    arithmetic).  Decides small paths quickly (a circle of radius 1e-300 has coefficients of
+    thousands of bits in u, where root isolation takes minutes) and never proves a false
+    claim."""
+    boxes = [_path_box(traj)] if pieces == 1 else _arc_boxes(traj, pieces)
+    return all(_box_regular(box, l) for box in boxes)
+
+
+def _box_regular(box: list[arb], l: Fraction) -> bool:
+    old = flint.ctx.prec
+    flint.ctx.prec = 106
+    try:
+        sq = [abs(v) * abs(v) for v in box]  # |v|² is a non-negative ball
+        lb = arb(fmpq(l.numerator, l.denominator))
+        l2 = lb * lb
+        if not all((l2 - sq[a] - sq[b]) > 0 for a, b in ((1, 2), (0, 2), (0, 1))):
+            return False
+        powers = [[arb(1)] for _ in range(4)]
+        values = [*box, lb]
+        total = arb(0)
+        for exps, coef in _xi_squarefree():
+            term = arb(coef)
+            for n, e in enumerate(exps):
+                while len(powers[n]) <= e:
+                    k = len(powers[n])
+                    half = powers[n][k // 2]
+                    powers[n].append(abs(half) * abs(half) if k % 2 == 0
+                                     else powers[n][k - 1] * values[n])
+                term = term * powers[n][e]
+            total += term
+        return bool(total.is_finite() and not total.contains(0))
+    finally:
+        flint.ctx.prec = old
+
+
 def decide_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Feasibility | None:
     """Decide exactly whether a circle or segment stays feasible for all t in [0, T].
 
@@ -513,6 +595,13 @@ def decide_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Feasibility
     path = _conic_path(traj, tuple(extra))
     if path is None:
         return None
+    # ball arithmetic first: one box, or (when root isolation would be slow on coefficients
+    # of many bits) boxes around arcs; then exact root counting decides what remains
+    bits = path.scale.bit_length()
+    tries = () if bits <= 64 else (1,) if bits <= _FAST_BITS else (1, 64, 512)
+    if bounds is None and any(_box_proof(traj, l, pieces) for pieces in tries):
+        return Feasibility("ok", "certified", "inside the workspace with det(A) != 0 and "
+                           "det(B) != 0 for all t (ball arithmetic on boxes holding the path)")
     for verdict in (_workspace(path, l),
                     _joint_range(path, l, signs, bounds) if bounds else None,
                     _det_a(path, l, signs)):

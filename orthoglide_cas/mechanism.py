@@ -223,8 +223,8 @@ class Mechanism:
     ...                   home={"c": "3/5", "s": "4/5", "rho": 6})
     >>> crank.A_square
     Matrix([
-    [-10*rho + 50*c, 50*s],
-    [           2*c,  2*s]])
+    [50*c - 10*rho, 50*s],
+    [          2*c,  2*s]])
     >>> Mechanism(name="bad", joints=["r"], pose=["x"], constraints=["x - r - q"],
     ...           home={"x": 0, "r": 0})
     Traceback (most recent call last):
@@ -457,7 +457,8 @@ class Mechanism:
         >>> ORTHOGLIDE.with_params(k=1)
         Traceback (most recent call last):
         ...
-        orthoglide_cas.exceptions.InputError: params.k: orthoglide has no parameter 'k' (it has ['l'])
+        orthoglide_cas.exceptions.InputError: params.k: orthoglide has no parameter 'k'
+        (it has ['l'])
         """
         for k in values:
             if k not in self.params:
@@ -652,7 +653,7 @@ class Mechanism:
         --------
         >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
         >>> sp.factor(ORTHOGLIDE.det_B_symbolic)
-        8*(rho1 - x)*(rho2 - y)*(rho3 - z)
+        -8*(-rho1 + x)*(-rho2 + y)*(-rho3 + z)
         """
         return sp.expand(self.B_symbolic.det(method="berkowitz"))
 
@@ -720,7 +721,7 @@ class Mechanism:
         --------
         >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
         >>> ORTHOGLIDE.joint_velocity_expr[0]
-        (rho1*x_dot - x*x_dot - y*y_dot - z*z_dot)/(rho1 - x)
+        (-rho1*x_dot + x*x_dot + y*y_dot + z*z_dot)/(-rho1 + x)
         """
         xd = sp.Matrix(self.rate_symbols["pose_dot"])
         num = -self.B.adjugate(method="berkowitz") * (self.A * xd)

@@ -326,8 +326,9 @@ class JointMotion:
     rhodd: np.ndarray
     mode: tuple[int, int, int]
     label: str = ""
-    #: How workspace membership and regularity were decided: ``"exact"`` (circles and
-    #: segments, :mod:`orthoglide_cas.feasibility`) or ``"sampled"`` (other path objects).
+    #: How workspace membership and regularity were decided for all t: ``"certified"`` or
+    #: ``"exact"`` (circles and segments, :mod:`orthoglide_cas.feasibility`), or
+    #: ``"sampled"`` (other path objects: at the samples only).
     feasibility: str = "sampled"
 
 
@@ -398,8 +399,8 @@ def joint_motion(
     meets a parallel singularity (det(A) = 0) near t = 0.269... s (exact: a real zero of
     xi(X(t)) where this working mode's det(A) encloses 0), between the samples (mode +++)
     >>> m = joint_motion(paper_trajectory("T1"), samples=3)
-    >>> m.feasibility
-    'exact'
+    >>> m.feasibility in ("certified", "exact")
+    True
     >>> m.t.tolist()
     [0.0, 0.5, 1.0]
     >>> joint_motion(Circle((280, 0, 100)), samples=11)
@@ -482,8 +483,9 @@ _FEASIBILITY_ERRORS = {"workspace": WorkspaceError, "joint_range": WorkspaceErro
 
 
 def _decide_exactly(trajectory, mode, robot: Orthoglide, label: str) -> str:
-    """The exact decision of :mod:`orthoglide_cas.feasibility` for circles and segments
-    (raises on a failing path); ``"sampled"`` for other path objects."""
+    """The decision of :mod:`orthoglide_cas.feasibility` for circles and segments (raises on
+    a failing path): its method, ``"certified"`` or ``"exact"``; ``"sampled"`` for other
+    path objects."""
     from .feasibility import decide_path
 
     verdict = decide_path(trajectory, mode, robot)
@@ -492,7 +494,7 @@ def _decide_exactly(trajectory, mode, robot: Orthoglide, label: str) -> str:
     if not verdict.ok:
         raise _FEASIBILITY_ERRORS[verdict.status](
             f"{label} {verdict.detail}, between the samples (mode {kin.mode_string(mode)})")
-    return "exact"
+    return verdict.method
 
 
 @dataclass(frozen=True)

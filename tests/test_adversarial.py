@@ -46,11 +46,9 @@ FEW = settings(max_examples=8 * _SCALE, deadline=None, database=None,
 
 #: Inputs that still fail the contract because of code other engineers own (reported to them).
 #: Each runs as a strict xfail below; remove an entry when its fix lands.
-KNOWN_ELSEWHERE: list[dict] = [
-    # kinematics.dkp (owned elsewhere): a robot that is not an Orthoglide reaches robot.l
-    {"api": "dkp", "args": ([310.0, 310.0, 310.0],), "kwargs": {"robot": "x"},
-     "why": "kinematics.dkp / dkp_all: AttributeError 'str' object has no attribute 'l'"},
-]
+#: An entry is ``{"argv": [...]}`` (a CLI run) or ``{"api": name, "args": ..., "kwargs": ...}``
+#: and a ``"why"``.  (kinematics.dkp with ``robot="x"`` was one; fixed by its owner.)
+KNOWN_ELSEWHERE: list[dict] = []
 
 EXTREME_FLOATS = [0.0, -0.0, 1e308, -1e308, 1e-308, -1e-308, 5e-324, math.inf, -math.inf,
                   math.nan, 1.7976931348623157e308, 310.0, -310.0, 1e-100, 1e100]

@@ -51,7 +51,30 @@ def _certified_sign_change(circle: Circle, t: float) -> bool:
 def test_paper_trajectories_are_proved_regular():
     for traj in paper_trajectories().values():
         verdict = decide_path(traj)
-        assert verdict.ok and verdict.method == "exact"
+        assert verdict.ok and verdict.method in ("certified", "exact")
+
+
+def test_box_proofs_agree_with_exact_root_counting(monkeypatch):
+    import orthoglide_cas.feasibility as feas
+
+    rng = np.random.default_rng(7)
+    circles = [Circle(tuple(rng.uniform(-150, 150, 3)), float(rng.uniform(0.5, 8.0)) * 1e-7)
+               for _ in range(20)] + list(paper_trajectories().values())
+    proved = [c for c in circles if decide_path(c).method == "certified"]
+    assert len(proved) >= 5
+    monkeypatch.setattr(feas, "_box_proof", lambda *a, **k: False)
+    for c in proved:
+        verdict = decide_path(c)
+        assert verdict.method == "exact" and verdict.ok
+
+
+@pytest.mark.parametrize("radius", [5e-324, 1e-300, 1e-12])
+def test_tiny_circles_are_decided(radius):
+    # coefficients of thousands of bits in u: the box proof settles these
+    verdict = decide_path(Circle((12.3456789, -65.4321, 98.7654321), radius))
+    assert verdict.ok and verdict.method == "certified"
+    near = decide_path(Circle((100.0, 100.0, 160.0), radius))  # near T5's singular sheet
+    assert near.ok
 
 
 @pytest.mark.parametrize("offset", OFFSETS)

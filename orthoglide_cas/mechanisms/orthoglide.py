@@ -15,7 +15,7 @@ True
 from __future__ import annotations
 
 import numpy as np
-import sympy as sp
+import sympy as sp  # noqa: F401 - used by the module's doctest
 
 from .. import kinematics as kin
 from .. import model
@@ -23,15 +23,15 @@ from ..exceptions import WorkspaceError
 from ..mechanism import Mechanism
 from ..solvers import register_closed_form
 
-__all__ = ["ORTHOGLIDE", "orthoglide"]
+__all__ = ["ORTHOGLIDE", "make_orthoglide"]
 
 
-def orthoglide(l=310) -> Mechanism:
+def make_orthoglide(l=310) -> Mechanism:
     """The Orthoglide with leg length ``l`` (mm, exact) as a Mechanism.
 
     Examples
     --------
-    >>> orthoglide("621/2").home_joints
+    >>> make_orthoglide("621/2").home_joints
     (621/2, 621/2, 621/2)
     """
     home = {s.name: 0 for s in model.X_SYMBOLS}
@@ -41,7 +41,7 @@ def orthoglide(l=310) -> Mechanism:
 
 
 #: The prototype of the paper, l = 310 mm.
-ORTHOGLIDE: Mechanism = orthoglide()
+ORTHOGLIDE: Mechanism = make_orthoglide()
 
 
 def _robot(mech: Mechanism) -> model.Orthoglide:

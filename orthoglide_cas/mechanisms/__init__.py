@@ -1,0 +1,74 @@
+"""Built-in mechanisms and the mechanism-file reader.
+
+:data:`BUILTINS` maps a name to a :class:`~orthoglide_cas.mechanism.Mechanism`; :func:`get`
+looks one up and :func:`load` takes a built-in's name or the path of a TOML file
+(:mod:`orthoglide_cas.mechanisms.toml`).
+
+Examples
+--------
+>>> sorted(BUILTINS)
+['linear_delta', 'orthoglide']
+>>> get("orthoglide").params["l"]
+310
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from ..exceptions import InputError
+from ..mechanism import Mechanism
+from .linear_delta import LINEAR_DELTA, make_linear_delta
+from .orthoglide import ORTHOGLIDE, make_orthoglide
+from .toml import read as read_toml
+from .toml import reads as reads_toml
+
+__all__ = ["BUILTINS", "get", "load", "ORTHOGLIDE", "LINEAR_DELTA", "make_orthoglide",
+           "make_linear_delta", "read_toml", "reads_toml"]
+
+#: The built-in mechanisms by name.
+BUILTINS: dict[str, Mechanism] = {"orthoglide": ORTHOGLIDE, "linear_delta": LINEAR_DELTA}
+
+
+def get(name: str) -> Mechanism:
+    """The built-in mechanism called ``name``.
+
+    Examples
+    --------
+    >>> get("linear_delta").name
+    'linear_delta'
+    >>> get("hexapod")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: no built-in mechanism 'hexapod'
+    (built-ins: linear_delta, orthoglide)
+    """
+    if not isinstance(name, str) or name not in BUILTINS:
+        raise InputError(f"no built-in mechanism {name!r} (built-ins: "
+                         f"{', '.join(sorted(BUILTINS))})")
+    return BUILTINS[name]
+
+
+def load(path_or_name: str | os.PathLike) -> Mechanism:
+    """A built-in by name, or a mechanism read from a TOML file.
+
+    Examples
+    --------
+    >>> load("orthoglide") is ORTHOGLIDE
+    True
+    >>> load("no/such/file.toml")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: no built-in mechanism 'no/such/file.toml' and no
+    such file (built-ins: linear_delta, orthoglide)
+    """
+    if isinstance(path_or_name, str) and path_or_name in BUILTINS:
+        return BUILTINS[path_or_name]
+    if not isinstance(path_or_name, str | os.PathLike):
+        raise InputError(f"expected a built-in name or a path, got {path_or_name!r:.60}")
+    path = Path(path_or_name)
+    if not path.is_file():
+        raise InputError(f"no built-in mechanism {str(path_or_name)!r} and no such file "
+                         f"(built-ins: {', '.join(sorted(BUILTINS))})")
+    return read_toml(path)

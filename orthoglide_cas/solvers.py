@@ -1,0 +1,917 @@
+"""Inverse and direct kinematics of any :class:`~orthoglide_cas.mechanism.Mechanism`.
+
+The **generic route** finds *all* real solutions of the square polynomial system, exactly:
+
+1. the float inputs are substituted as the exact rationals they are (a float is a binary
+   fraction), so the system has rational coefficients;
+2. a separating linear form ``t = Σ c_i u_i`` is added and the reduced lex Gröbner basis of
+   the whole ideal in ``u_1 > … > u_n > t`` is computed by
+   :func:`orthoglide_cas.elimination.eliminate` (python-flint by default).  For a radical
+   zero-dimensional ideal and a separating ``t`` it has the *shape*
+   ``u_i − g_i(t), h(t)`` (the shape lemma); otherwise the ideal is made radical
+   (Seidenberg: add the square-free parts of its univariate eliminants) or another form is
+   tried.  No univariate ``h`` means infinitely many solutions: ``SingularityError``;
+3. the real roots of ``h`` are isolated by python-flint ``fmpz_poly.complex_roots`` (real roots
+   come with an exactly zero imaginary part: the count is exact) and the ``u_i = g_i(t)``
+   evaluated in ball arithmetic, raising the precision until each is accurate to a float;
+4. each point is polished by Newton in floats and **certified** by the Krawczyk operator on
+   ``flint.arb_mat`` (any dimension): a ``proved`` box contains exactly one solution, and the
+   branch label is constant on it.
+
+Each solution carries its **branch label**: for the IKP the signs of ``∂F_i/∂ρ_i`` (the
+working mode; for the Orthoglide ``+`` is ``ρ_i > X_i``, as in
+:mod:`orthoglide_cas.kinematics`), for the DKP the sign of ``det A_square`` (the assembly
+mode).  The defaults are the branches of the home configuration.
+
+The **fast route**: a mechanism may register closed forms (:func:`register_closed_form`); the
+Orthoglide registers :func:`orthoglide_cas.kinematics.ikp_all` and ``dkp_all``.  ``route``
+chooses: ``"auto"`` (closed form when registered), ``"generic"`` or ``"closed"``.
+
+Examples
+--------
+>>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+>>> sols = ikp_solutions(ORTHOGLIDE, [10.0, -20.0, 30.0], route="generic")
+>>> len(sols), sols[0].label, sols[0].status
+(8, '+++', 'proved')
+>>> dkp(ORTHOGLIDE, [310.0, 310.0, 310.0], route="generic").round(9) + 0.0
+array([0., 0., 0.])
+"""
+
+from __future__ import annotations
+
+import contextlib
+import weakref
+from collections.abc import Callable
+from dataclasses import dataclass
+from fractions import Fraction
+
+import flint
+import numpy as np
+import sympy as sp
+from flint import arb, arb_mat
+
+from ._arb import eval_terms, lower, sympy_terms, upper
+from .elimination import eliminate
+from .exceptions import InputError, SingularityError, WorkspaceError
+from .mechanism import Mechanism, as_coords
+
+__all__ = ["Solution", "ClosedForm", "Track", "ROUTES", "register_closed_form", "closed_form",
+           "home_label", "real_solutions", "ikp_solutions", "dkp_solutions", "ikp_all",
+           "dkp_all", "ikp", "dkp", "certify_solution", "track", "MAX_BOX_RADIUS"]
+
+ROUTES = ("auto", "generic", "closed")
+#: Largest box radius, relative to the problem's scale (as in :mod:`orthoglide_cas.certify`).
+MAX_BOX_RADIUS = 1e-6
+
+
+# ----------------------------------------------------------------------------------------
+# results
+# ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class Solution:
+    """One real solution: its float value, branch label and Krawczyk certificate.
+
+    Attributes
+    ----------
+    value : numpy.ndarray
+        The solution (joints for the IKP, pose for the DKP), Newton-polished floats.
+    label : str
+        The branch: signs of ``∂F_i/∂ρ_i`` (IKP) or of ``det A_square`` (DKP); ``0`` where
+        the float is exactly zero.
+    status : str
+        ``proved`` (the box ``[lower, upper]`` contains exactly one solution, and the label
+        holds on all of it), ``undecided`` (no proof: e.g. at a singularity), ``disproved``
+        (the box contains no solution) or ``unchecked`` (certification not asked for).
+    lower, upper : numpy.ndarray
+        The box (NaN when unchecked).
+    route : str
+        ``generic`` or ``closed form``.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> s = dkp_solutions(ORTHOGLIDE, [310.0, 310.0, 310.0])[-1]
+    >>> s.label, s.proved, s.contains(s.value)
+    ('-', True, True)
+    """
+
+    value: np.ndarray
+    label: str
+    status: str
+    lower: np.ndarray
+    upper: np.ndarray
+    route: str = "generic"
+
+    @property
+    def proved(self) -> bool:
+        """True when the Krawczyk test proved the box."""
+        return self.status == "proved"
+
+    def contains(self, values) -> bool:
+        """Whether ``values`` lies in the box.
+
+        Examples
+        --------
+        >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+        >>> s = ikp_solutions(ORTHOGLIDE, [0.0, 0.0, 0.0])[0]
+        >>> s.label, s.contains([310.0, 310.0, 310.0]), s.contains([310.0, 310.0, 311.0])
+        ('+++', True, False)
+        """
+        v = np.asarray(values, dtype=float)
+        return bool(np.all((self.lower <= v) & (v <= self.upper)))
+
+
+@dataclass(frozen=True)
+class ClosedForm:
+    """Closed-form solvers of a mechanism family (fast routes).
+
+    Each is a function ``(mech, values) -> {label: array}``: ``values`` coordinate first
+    (``(k,)`` or ``(k, n)``), every real branch keyed by the generic label, NaN at samples
+    where that branch has no real solution.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> closed_form(ORTHOGLIDE).ikp is not None
+    True
+    """
+
+    ikp: Callable | None = None
+    dkp: Callable | None = None
+
+
+_CLOSED: dict[str, ClosedForm] = {}
+
+
+def register_closed_form(mech: Mechanism, *, ikp: Callable | None = None,
+                         dkp: Callable | None = None) -> None:
+    """Register closed forms for every mechanism with ``mech``'s equations.
+
+    The key is :attr:`Mechanism.structure_key` (the equations with symbolic parameters), so
+    the closed forms must take the parameter values from the ``mech`` they are given.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> register_closed_form(ORTHOGLIDE, ikp=closed_form(ORTHOGLIDE).ikp,
+    ...                      dkp=closed_form(ORTHOGLIDE).dkp)
+    """
+    if not isinstance(mech, Mechanism):
+        raise InputError(f"mech must be a Mechanism, got {type(mech).__name__}")
+    for name, fn in (("ikp", ikp), ("dkp", dkp)):
+        if fn is not None and not callable(fn):
+            raise InputError(f"{name} must be callable")
+    _CLOSED[mech.structure_key] = ClosedForm(ikp=ikp, dkp=dkp)
+
+
+def closed_form(mech: Mechanism) -> ClosedForm | None:
+    """The closed forms registered for ``mech``'s equations, or None.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE, LINEAR_DELTA
+    >>> closed_form(ORTHOGLIDE) is not None, closed_form(LINEAR_DELTA)
+    (True, None)
+    """
+    from . import mechanisms  # noqa: F401 - the built-ins register their closed forms
+
+    return _CLOSED.get(_check_mech(mech).structure_key)
+
+
+def _check_mech(mech) -> Mechanism:
+    if not isinstance(mech, Mechanism):
+        raise InputError(f"mech must be a Mechanism, got {mech!r:.60} "
+                         f"(a {type(mech).__name__})")
+    return mech
+
+
+# ----------------------------------------------------------------------------------------
+# the two problems, prepared once per mechanism
+# ----------------------------------------------------------------------------------------
+
+class _Problem:
+    """The square system of one problem: unknowns, givens, equations, evaluators, terms."""
+
+    def __init__(self, mech: Mechanism, kind: str) -> None:
+        self.kind = kind
+        if kind == "ikp":
+            self.unknowns, self.givens = mech.joints, mech.pose
+            self.exprs = mech.F
+            jac = mech.B
+        else:
+            self.unknowns, self.givens = mech.pose, mech.joints
+            self.exprs = (*mech.F, *mech.R)
+            jac = mech.A_square
+        gens = (*self.unknowns, *self.givens)
+        self.jac = jac
+        self.f_num = sp.lambdify(gens, list(self.exprs), modules="numpy", dummify=True)
+        self.j_num = sp.lambdify(gens, jac.tolist(), modules="numpy", dummify=True)
+        self.f_terms = [sympy_terms(e, gens) for e in self.exprs]
+        self.j_terms = [[sympy_terms(e, gens) for e in row] for row in jac.tolist()]
+        self.n = len(self.unknowns)
+
+    def F(self, y, g) -> np.ndarray:
+        return np.array(self.f_num(*y, *g), dtype=float)
+
+    def J(self, y, g) -> np.ndarray:
+        return np.array(self.j_num(*y, *g), dtype=float)
+
+    def label_float(self, y, g) -> str:
+        J = self.J(y, g)
+        if self.kind == "ikp":
+            return "".join(_sign_char(float(J[i, i])) for i in range(self.n))
+        return _sign_char(float(np.linalg.det(J)))
+
+    def label_ball(self, JY: arb_mat) -> str | None:
+        """The label on a box from the ball Jacobian, or None when a sign is not certain."""
+        balls = [JY[i, i] for i in range(self.n)] if self.kind == "ikp" else [JY.det()]
+        out = []
+        for b in balls:
+            if b > 0:
+                out.append("+")
+            elif b < 0:
+                out.append("-")
+            else:
+                return None
+        return "".join(out)
+
+    def exact_system(self, given: np.ndarray) -> list[sp.Expr]:
+        """The system with the float givens substituted as the exact rationals they are."""
+        subs = {s: sp.Rational(*Fraction(float(v)).as_integer_ratio())
+                for s, v in zip(self.givens, given, strict=True)}
+        return [sp.expand(e.xreplace(subs)) for e in self.exprs]
+
+
+def _sign_char(v: float) -> str:
+    return "+" if v > 0 else "-" if v < 0 else "0"
+
+
+_PROBLEMS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _problem(mech: Mechanism, kind: str) -> _Problem:
+    per = _PROBLEMS.setdefault(mech, {})
+    if kind not in per:
+        per[kind] = _Problem(mech, kind)
+    return per[kind]
+
+
+def home_label(mech: Mechanism, problem: str) -> str:
+    """The branch label of the home configuration, exactly.
+
+    Parameters
+    ----------
+    mech : Mechanism
+    problem : {"ikp", "dkp"}
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> home_label(ORTHOGLIDE, "ikp"), home_label(ORTHOGLIDE, "dkp")
+    ('+++', '-')
+    """
+    _check_mech(mech)
+    point = mech.home_point
+    if problem == "ikp":
+        B = mech.B.xreplace(point)
+        return "".join("+" if B[i, i] > 0 else "-" if B[i, i] < 0 else "0"
+                       for i in range(len(mech.joints)))
+    if problem == "dkp":
+        d = mech.A_square.xreplace(point).det()
+        return "+" if d > 0 else "-"
+    raise InputError(f"problem must be 'ikp' or 'dkp', got {problem!r}")
+
+
+# ----------------------------------------------------------------------------------------
+# exact real solutions of a zero-dimensional system
+# ----------------------------------------------------------------------------------------
+
+_SEP = sp.Symbol("_t_separating")
+
+
+@contextlib.contextmanager
+def _precision(bits: int):
+    saved = flint.ctx.prec
+    flint.ctx.prec = bits
+    try:
+        yield
+    finally:
+        flint.ctx.prec = saved
+
+
+def _trials(n: int):
+    """Candidate separating forms.  Powers of 3 first: every ``Σ ±3^i`` differs, so the
+    mirror-symmetric branches of a mechanism (``ρ_i = X_i ± r_i``) never collide in ``t``."""
+    yield tuple(3**i for i in range(n))
+    yield tuple((-1) ** i * (2 * i + 1) for i in range(n))
+    for k in range(2, 8):
+        yield tuple((i + 1) ** k % (7 + 4 * k) + 1 for i in range(n))
+
+
+def _univariate(poly: dict, index: int) -> list[int] | None:
+    """Ascending coefficients if ``poly`` involves only variable ``index``, else None."""
+    coeffs: dict[int, int] = {}
+    for m, c in poly.items():
+        if any(e for j, e in enumerate(m) if j != index):
+            return None
+        coeffs[m[index]] = c
+    return [coeffs.get(d, 0) for d in range(max(coeffs) + 1)]
+
+
+def _shape(basis: list[dict], n: int):
+    """``(h, [(rest_i, c_i)])`` when ``basis`` is ``[c_i u_i + rest_i(t)]_i + [h(t)]``."""
+    if len(basis) != n + 1:
+        return None
+    h = _univariate(basis[-1], n)
+    if h is None:
+        return None
+    gs = []
+    for i, p in enumerate(basis[:-1]):
+        lead = tuple(1 if j == i else 0 for j in range(n + 1))
+        if lead not in p:
+            return None
+        rest = {m: c for m, c in p.items() if m != lead}
+        coeffs = _univariate(rest, n) if rest else [0]
+        if coeffs is None:
+            return None
+        gs.append((coeffs, p[lead]))
+    return h, gs
+
+
+def _squarefree(coeffs: list[int]) -> bool:
+    p = flint.fmpz_poly(coeffs)
+    return p.gcd(p.derivative()).degree() == 0
+
+
+def _radical(system, unknowns, engine):
+    """Seidenberg: the ideal plus the square-free part of each univariate eliminant."""
+    extra = []
+    for i, u in enumerate(unknowns):
+        others = [v for j, v in enumerate(unknowns) if j != i]
+        res = eliminate(system, eliminate=others, keep=[u], engine=engine) if others else None
+        gens = res.int_polys if res is not None else None
+        if res is None:
+            poly = sp.Poly(sp.gcd_list([sp.Poly(e, u) for e in system]), u)
+            coeffs = [int(c) for c in reversed(poly.clear_denoms()[1].all_coeffs())]
+        else:
+            if len(gens) != 1:
+                raise SingularityError("the solution set is not finite (no univariate "
+                                       f"eliminant in {u})")
+            coeffs = _univariate(gens[0], 0)
+        p = flint.fmpz_poly(coeffs)
+        free = p // p.gcd(p.derivative())
+        extra.append(sum(int(c) * u**d for d, c in enumerate(free.coeffs())))
+    return [*system, *extra]
+
+
+def real_solutions(polys, unknowns, engine: str = "flint") -> list[np.ndarray]:
+    """All real solutions of a square zero-dimensional system with rational coefficients.
+
+    Parameters
+    ----------
+    polys : sequence of sympy expressions
+        Polynomials in ``unknowns`` only, with rational coefficients.
+    unknowns : sequence of sympy.Symbol
+    engine : str
+        The :func:`orthoglide_cas.elimination.eliminate` engine (default python-flint).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        One float vector per distinct real solution (correctly rounded up to a few ulp),
+        ordered by the separating form ``t``.
+
+    Raises
+    ------
+    SingularityError
+        If the system has infinitely many complex solutions.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> [s.tolist() for s in real_solutions([x**2 + y**2 - 25, x - y - 1], [x, y])]
+    [[-3.0, -4.0], [4.0, 3.0]]
+    >>> real_solutions([x**2 + 1, y], [x, y])
+    []
+    >>> real_solutions([(x - 1)**2, y - x], [x, y])     # a double root, found once
+    [array([1., 1.])]
+    """
+    unknowns = list(unknowns)
+    n = len(unknowns)
+    system = list(polys)
+    radical = False
+    for c in _trials(n):
+        lin = _SEP - sum(ci * u for ci, u in zip(c, unknowns, strict=True))
+        res = eliminate([*system, lin], eliminate=[], keep=[*unknowns, _SEP], engine=engine)
+        if tuple(res.variables) != (*unknowns, _SEP):
+            raise InputError("polys involve symbols other than the unknowns: "
+                             f"{[str(v) for v in res.variables]}")
+        basis = list(res.int_polys)
+        if len(basis) == 1 and set(basis[0]) == {(0,) * (n + 1)}:
+            return []
+        if not basis or _univariate(basis[-1], n) is None:
+            raise SingularityError("the solution set is not finite (positive-dimensional)")
+        shape = _shape(basis, n)
+        if shape is not None and _squarefree(shape[0]):
+            return _points(*shape)
+        if not radical:
+            system, radical = _radical(system, unknowns, engine), True
+    raise SingularityError("no separating linear form found among the trials")
+
+
+def _points(h: list[int], gs) -> list[np.ndarray]:
+    """The real roots of ``h`` pushed through ``u_i = −rest_i(t)/c_i``, to float accuracy."""
+    hp = flint.fmpz_poly(h)
+    rests = [(flint.fmpz_poly(r), int(c)) for r, c in gs]
+    # evaluating g_i cancels about as many bits as its coefficients have: start there
+    start = 64 + max((max(abs(int(v)) for v in r.coeffs()).bit_length() if r.degree() >= 0
+                      else 0) for r, _c in rests)
+    bits = max(64, 1 << (start - 1).bit_length())
+    for _ in range(6):
+        with _precision(bits):
+            roots = [r.real for r, _m in hp.complex_roots() if r.imag.is_zero()]
+            out, ok = [], True
+            for t in roots:
+                vals = [-(r(t)) / c for r, c in rests]
+                mids = np.array([float(v.mid()) for v in vals])
+                size = max(float(np.max(np.abs(mids))) if mids.size else 0.0, 1e-300)
+                if not np.all(np.isfinite(mids)) or any(
+                        float(v.rad()) > 1e-15 * size for v in vals):
+                    ok = False
+                    break
+                out.append(mids)
+            if ok:
+                return out
+        bits *= 2
+    raise SingularityError("root refinement did not reach float accuracy")  # pragma: no cover
+
+
+# ----------------------------------------------------------------------------------------
+# Newton and Krawczyk
+# ----------------------------------------------------------------------------------------
+
+def _newton(problem: _Problem, y: np.ndarray, g: np.ndarray, steps: int = 4) -> np.ndarray:
+    """Newton in floats from ``y``; a step is kept only if it lowers the residual."""
+    best, res = y, float(np.max(np.abs(problem.F(y, g)))) if y.size else 0.0
+    for _ in range(steps):
+        if res == 0:
+            break
+        try:
+            step = np.linalg.solve(problem.J(best, g), problem.F(best, g))
+        except np.linalg.LinAlgError:
+            break
+        cand = best - step
+        if not np.all(np.isfinite(cand)):
+            break
+        r = float(np.max(np.abs(problem.F(cand, g))))
+        if not r < res:
+            break
+        best, res = cand, r
+    return best
+
+
+def _column(values) -> arb_mat:
+    return arb_mat([[v] for v in values])
+
+
+def _krawczyk(problem: _Problem, y: np.ndarray, gballs: list[arb], gmid: np.ndarray,
+              scale: float):
+    """``(status, lower, upper, label or None)`` for the box around ``y``."""
+    n = problem.n
+    nan = np.full(n, np.nan)
+    Y0 = [arb(float(v)) for v in y]
+    try:
+        C = np.linalg.inv(problem.J(y, gmid))
+    except np.linalg.LinAlgError:
+        return "undecided", nan, nan, None
+    if not np.all(np.isfinite(C)):
+        return "undecided", nan, nan, None
+    f0 = [eval_terms(t, [*Y0, *gballs]) for t in problem.f_terms]
+    step = C @ np.array([float(v.mid()) for v in f0])
+    r = min(max(4.0 * float(np.max(np.abs(step))), 1e-12 * scale), MAX_BOX_RADIUS * scale)
+    Cm = arb_mat(C.tolist())
+    eye = arb_mat([[1 if i == j else 0 for j in range(n)] for i in range(n)])
+    lo = hi = nan
+    for _attempt in range(3):
+        Y = [Y0[i] + arb(0, r) for i in range(n)]
+        lo = np.array([lower(b) for b in Y])
+        hi = np.array([upper(b) for b in Y])
+        vals = [*Y, *gballs]
+        if any(v > 0 or v < 0 for v in (eval_terms(t, vals) for t in problem.f_terms)):
+            return "disproved", lo, hi, None
+        JY = arb_mat([[eval_terms(t, vals) for t in row] for row in problem.j_terms])
+        K = _column(Y0) - Cm * _column(f0) + (eye - Cm * JY) * _column(
+            [Y[i] - Y0[i] for i in range(n)])
+        if all(Y[i].contains_interior(K[i, 0]) for i in range(n)):
+            label = problem.label_ball(JY)
+            return ("proved" if label is not None else "undecided"), lo, hi, label
+        r *= 16.0
+        if r > MAX_BOX_RADIUS * scale:
+            break
+    return "undecided", lo, hi, None
+
+
+def _scale(y: np.ndarray, g: np.ndarray) -> float:
+    return max(1.0, float(np.max(np.abs(y), initial=0.0)), float(np.max(np.abs(g), initial=0.0)))
+
+
+def certify_solution(mech: Mechanism, problem: str, given, value) -> Solution:
+    """Krawczyk-certify one numeric solution and label its branch.
+
+    Parameters
+    ----------
+    mech : Mechanism
+    problem : {"ikp", "dkp"}
+    given : array_like
+        The pose (IKP) or the joints (DKP), floats taken as exact binary numbers.
+    value : array_like
+        The candidate solution.
+
+    Returns
+    -------
+    Solution
+        ``proved``: exactly one solution in the box, label constant on it; ``disproved``: no
+        solution in the box; ``undecided`` otherwise (e.g. at a singular configuration).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> certify_solution(ORTHOGLIDE, "ikp", [0.0, 0.0, 0.0], [310.0, 310.0, 310.0]).status
+    'proved'
+    >>> certify_solution(ORTHOGLIDE, "ikp", [0.0, 0.0, 0.0], [310.0, 310.0, 311.0]).status
+    'disproved'
+    >>> certify_solution(ORTHOGLIDE, "ikp", [0.0, 310.0, 0.0], [0.0, 620.0, 0.0]).status
+    'undecided'
+    """
+    prob = _problem(_check_mech(mech), _kind(problem))
+    g = as_coords(given, len(prob.givens), "given")
+    y = as_coords(value, prob.n, "value")
+    if g.ndim != 1 or y.ndim != 1:
+        raise InputError("certify_solution takes one point; loop over samples")
+    status, lo, hi, label = _krawczyk(prob, y, [arb(float(v)) for v in g], g, _scale(y, g))
+    return Solution(y, label if label is not None else prob.label_float(y, g), status, lo, hi)
+
+
+def _kind(problem) -> str:
+    if problem not in ("ikp", "dkp"):
+        raise InputError(f"problem must be 'ikp' or 'dkp', got {problem!r}")
+    return problem
+
+
+# ----------------------------------------------------------------------------------------
+# the public solvers
+# ----------------------------------------------------------------------------------------
+
+def _route(mech: Mechanism, route: str, kind: str) -> Callable | None:
+    if route not in ROUTES:
+        raise InputError(f"route must be one of {ROUTES}, got {route!r}")
+    if route == "generic":
+        return None
+    fn = getattr(closed_form(mech) or ClosedForm(), kind)
+    if fn is None and route == "closed":
+        raise InputError(f"no closed-form {kind.upper()} is registered for {mech.name}")
+    return fn
+
+
+def _solutions(mech, kind, given, route, certify, engine) -> list[Solution]:
+    prob = _problem(_check_mech(mech), kind)
+    g = as_coords(given, len(prob.givens), "X" if kind == "ikp" else "rho")
+    if g.ndim != 1:
+        raise InputError(f"{kind}_solutions takes one point, got shape {g.shape}; use "
+                         f"{kind}_all for samples")
+    fast = _route(mech, route, kind)
+    if fast is not None:
+        values = [np.asarray(v, dtype=float) for v in fast(mech, g).values()]
+        values = [v for v in values if np.all(np.isfinite(v))]
+        how = "closed form"
+    else:
+        values = [_newton(prob, y, g) for y in
+                  real_solutions(prob.exact_system(g), prob.unknowns, engine)]
+        how = "generic"
+    out = []
+    gballs = [arb(float(v)) for v in g]
+    for y in values:
+        if certify:
+            status, lo, hi, label = _krawczyk(prob, y, gballs, g, _scale(y, g))
+        else:
+            status, lo, hi, label = "unchecked", np.full(prob.n, np.nan), \
+                np.full(prob.n, np.nan), None
+        out.append(Solution(y, label if label is not None else prob.label_float(y, g),
+                            status, lo, hi, how))
+    return sorted(out, key=lambda s: (s.label, tuple(s.value)))
+
+
+def ikp_solutions(mech: Mechanism, X, *, route: str = "auto", certify: bool = True,
+                  engine: str = "flint") -> list[Solution]:
+    """Every real IKP solution at one pose, labelled by working mode and certified.
+
+    Parameters
+    ----------
+    mech : Mechanism
+    X : array_like, shape (pose,)
+        The pose (floats taken as exact binary numbers).
+    route : {"auto", "generic", "closed"}
+        ``auto``: a registered closed form when there is one, else the generic route.
+    certify : bool
+        Krawczyk-certify each solution (default True).
+    engine : str
+        Elimination engine of the generic route.
+
+    Returns
+    -------
+    list of Solution
+        Sorted by label; empty when the pose has no real solution.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> [s.label for s in ikp_solutions(ORTHOGLIDE, [0.0, 0.0, 0.0])][:3]
+    ['+++', '++-', '+-+']
+    >>> ikp_solutions(ORTHOGLIDE, [300.0, 200.0, 0.0], route="generic")
+    []
+    """
+    return _solutions(mech, "ikp", X, route, certify, engine)
+
+
+def dkp_solutions(mech: Mechanism, rho, *, route: str = "auto", certify: bool = True,
+                  engine: str = "flint") -> list[Solution]:
+    """Every real DKP solution at one joint vector, labelled by sign det A and certified.
+
+    Parameters are those of :func:`ikp_solutions`, with joints ``rho`` given.
+
+    Raises
+    ------
+    SingularityError
+        When the joints admit infinitely many poses (generic route).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> [(s.label, s.value.round(3).tolist()) for s in
+    ...  dkp_solutions(ORTHOGLIDE, [310.0, 310.0, 310.0], route="generic")]
+    [('+', [206.667, 206.667, 206.667]), ('-', [0.0, 0.0, 0.0])]
+    """
+    return _solutions(mech, "dkp", rho, route, certify, engine)
+
+
+def _all(mech, kind, values, route, engine) -> dict[str, np.ndarray]:
+    prob = _problem(_check_mech(mech), kind)
+    g = as_coords(values, len(prob.givens), "X" if kind == "ikp" else "rho")
+    fast = _route(mech, route, kind)
+    if fast is not None:
+        return {k: np.asarray(v, dtype=float) for k, v in sorted(fast(mech, g).items())
+                if np.any(np.isfinite(v))}
+    cols = g.reshape(len(prob.givens), -1)
+    n = cols.shape[1]
+    out: dict[str, np.ndarray] = {}
+    for k in range(n):
+        sols = _solutions(mech, kind, cols[:, k], "generic", False, engine)
+        labels = [s.label for s in sols]
+        if len(set(labels)) != len(labels):
+            dup = next(lab for lab in labels if labels.count(lab) > 1)
+            raise InputError(f"two real solutions share the label {dup!r} at sample {k}: "
+                             f"use {kind}_solutions, which lists them all")
+        for s in sols:
+            out.setdefault(s.label, np.full((prob.n, n), np.nan))[:, k] = s.value
+    if g.ndim == 1:
+        return {k: v[:, 0] for k, v in sorted(out.items())}
+    return dict(sorted(out.items()))
+
+
+def ikp_all(mech: Mechanism, X, *, route: str = "auto",
+            engine: str = "flint") -> dict[str, np.ndarray]:
+    """Every real IKP branch over samples: label → joints ``(joints[, n])``, NaN where absent.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> sols = ikp_all(ORTHOGLIDE, [[0.0, 10.0], [0.0, 0.0], [0.0, 0.0]], route="generic")
+    >>> len(sols), sols["+++"][0].tolist()
+    (8, [310.0, 320.0])
+    """
+    return _all(mech, "ikp", X, route, engine)
+
+
+def dkp_all(mech: Mechanism, rho, *, route: str = "auto",
+            engine: str = "flint") -> dict[str, np.ndarray]:
+    """Every real DKP branch over samples: label → pose ``(pose[, n])``, NaN where absent.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> sorted(dkp_all(ORTHOGLIDE, [310.0, 310.0, 310.0], route="generic"))
+    ['+', '-']
+    """
+    return _all(mech, "dkp", rho, route, engine)
+
+
+def _label(label, kind: str, mech: Mechanism) -> str:
+    if label is None:
+        return home_label(mech, kind)
+    if kind == "dkp" and not isinstance(label, bool) and label in (-1, 1):
+        return "+" if label > 0 else "-"
+    if isinstance(label, tuple | list):
+        return "".join("+" if s > 0 else "-" for s in label)
+    if not isinstance(label, str):
+        raise InputError(f"label must be a string such as '+-+', got {label!r}")
+    return label
+
+
+def _one(mech, kind, values, label, route, engine) -> np.ndarray:
+    want = _label(label, kind, _check_mech(mech))
+    sols = _all(mech, kind, values, route, engine)
+    if want not in sols or not np.all(np.isfinite(sols[want])):
+        what = "inverse" if kind == "ikp" else "direct"
+        raise WorkspaceError(f"no real {what} kinematics on branch {want!r} at some sample "
+                             f"(branches found: {sorted(sols)})")
+    return sols[want]
+
+
+def ikp(mech: Mechanism, X, label=None, *, route: str = "auto",
+        engine: str = "flint") -> np.ndarray:
+    """The IKP on one working mode (default: the home's), vectorised over samples.
+
+    Raises
+    ------
+    WorkspaceError
+        Where the branch has no real solution.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> ikp(ORTHOGLIDE, [0.0, 0.0, 0.0], "-++", route="generic")
+    array([-310.,  310.,  310.])
+    """
+    return _one(mech, "ikp", X, label, route, engine)
+
+
+def dkp(mech: Mechanism, rho, label=None, *, route: str = "auto",
+        engine: str = "flint") -> np.ndarray:
+    """The DKP on one assembly mode (``"+"``/``"-"`` or ±1; default: the home's).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> dkp(ORTHOGLIDE, [310.0, 310.0, 310.0], +1, route="generic").round(6)
+    array([206.666667, 206.666667, 206.666667])
+    """
+    return _one(mech, "dkp", rho, label, route, engine)
+
+
+# ----------------------------------------------------------------------------------------
+# continuation along a joint path
+# ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class Track:
+    """A DKP branch followed along a joint path.
+
+    Attributes
+    ----------
+    poses : numpy.ndarray, shape (pose, n)
+        The pose at each path sample.
+    status : numpy.ndarray of str, shape (n - 1,)
+        Per segment: ``proved`` when one Krawczyk box contains, for every joint vector in the
+        segment's bounding box, exactly one pose (so the branch provably continues; the
+        segment may have been subdivided), else ``undecided``.
+    labels : list of str
+        Sign of det A_square at each sample (from floats).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> rho = np.array([[310.0, 300.0, 290.0]] * 3)
+    >>> tr = track(ORTHOGLIDE, rho, [0.0, 0.0, 0.0])
+    >>> tr.all_proved, tr.labels
+    (True, ['-', '-', '-'])
+    """
+
+    poses: np.ndarray
+    status: np.ndarray
+    labels: list
+
+    @property
+    def all_proved(self) -> bool:
+        """True when every segment is proved."""
+        return bool(np.all(self.status == "proved"))
+
+
+def _segment(prob: _Problem, ya, yb, ga, gb, scale: float) -> bool:
+    """Krawczyk with the joints in the box hull of the segment: one pose for each."""
+    n = prob.n
+    gballs = [arb(float(a)).union(arb(float(b))) for a, b in zip(ga, gb, strict=True)]
+    gmid = (ga + gb) / 2
+    y0 = (ya + yb) / 2
+    try:
+        C = np.linalg.inv(prob.J(y0, gmid))
+    except np.linalg.LinAlgError:
+        return False
+    if not np.all(np.isfinite(C)):
+        return False
+    Y0 = [arb(float(v)) for v in y0]
+    # mean-value form in the joints: F(y0, G) ⊂ F(y0, g_mid) + ∂F/∂ρ(y0, G) (G − g_mid),
+    # much tighter than evaluating F on G directly (ρ appears twice in each F_i)
+    gm = [arb(float(v)) for v in gmid]
+    fm = [eval_terms(t, [*Y0, *gm]) for t in prob.f_terms]
+    jg = _given_terms(prob)
+    f0 = []
+    for i, t in enumerate(fm):
+        value = t
+        for j, terms in enumerate(jg[i]):
+            value = value + eval_terms(terms, [*Y0, *gballs]) * (gballs[j] - gm[j])
+        f0.append(value)
+    # the poses over the whole joint box spread by |dX/dρ| times its half-widths
+    spread = np.abs(C @ _jac_given(prob, y0, gmid)) @ (np.abs(gb - ga) / 2)
+    r = 2.0 * np.maximum(spread, np.abs(yb - ya) / 2) + 1e-10 * scale
+    Cm = arb_mat(C.tolist())
+    eye = arb_mat([[1 if i == j else 0 for j in range(n)] for i in range(n)])
+    Y = [Y0[i] + arb(0, float(r[i])) for i in range(n)]
+    JY = arb_mat([[eval_terms(t, [*Y, *gballs]) for t in row] for row in prob.j_terms])
+    K = _column(Y0) - Cm * _column(f0) + (eye - Cm * JY) * _column(
+        [Y[i] - Y0[i] for i in range(n)])
+    return all(Y[i].contains_interior(K[i, 0]) for i in range(n))
+
+
+def track(mech: Mechanism, rho_path, start_pose, *, max_depth: int = 8) -> Track:
+    """Follow the DKP branch through ``start_pose`` along the joint samples ``rho_path``.
+
+    Newton continuation (an Euler predictor with dX/dρ, a Newton corrector); each segment is
+    certified by a Krawczyk test whose joints range over the segment's bounding box, and
+    bisected (up to ``max_depth`` times) when the test fails.  A proved segment cannot jump
+    to another branch: this is what distinguishes branches of a cuspidal robot, where the
+    sign of det A does not.
+
+    Parameters
+    ----------
+    mech : Mechanism
+    rho_path : array_like, shape (joints, n)
+        Joint samples, ``n >= 1``.
+    start_pose : array_like, shape (pose,)
+        A pose near the solution at the first sample.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> rho = np.array([[310.0, 320.0], [310.0, 315.0], [310.0, 305.0]])
+    >>> track(ORTHOGLIDE, rho, [0.0, 0.0, 0.0]).poses[:, -1].round(6)
+    array([10.080684,  5.201012, -4.792397])
+    """
+    prob = _problem(_check_mech(mech), "dkp")
+    path = as_coords(rho_path, len(mech.joints), "rho_path")
+    path = path.reshape(len(mech.joints), -1)
+    y = as_coords(start_pose, prob.n, "start_pose")
+    if y.ndim != 1:
+        raise InputError("start_pose must be one pose")
+    if isinstance(max_depth, bool) or not isinstance(max_depth, int) or max_depth < 0:
+        raise InputError(f"max_depth must be a non-negative integer, got {max_depth!r}")
+    y = _newton(prob, y, path[:, 0], steps=20)
+    if float(np.max(np.abs(prob.F(y, path[:, 0])))) > 1e-6 * _scale(y, path[:, 0]):
+        raise InputError("start_pose is not near a solution at rho_path[:, 0]")
+    poses, status = [y], []
+
+    def step(ya, ga, gb):
+        try:
+            dxdr = np.linalg.solve(prob.J(ya, ga), -_jac_given(prob, ya, ga))
+            guess = ya + dxdr @ (gb - ga)
+        except np.linalg.LinAlgError:
+            guess = ya
+        return _newton(prob, guess, gb, steps=20)
+
+    def follow(ya, ga, gb, depth):
+        yb = step(ya, ga, gb)
+        scale = _scale(yb, gb)
+        if _segment(prob, ya, yb, ga, gb, scale):
+            return yb, True
+        if depth >= max_depth:
+            return yb, False
+        gm = (ga + gb) / 2
+        ym, ok1 = follow(ya, ga, gm, depth + 1)
+        yb, ok2 = follow(ym, gm, gb, depth + 1)
+        return yb, ok1 and ok2
+
+    for k in range(1, path.shape[1]):
+        y, ok = follow(poses[-1], path[:, k - 1], path[:, k], 0)
+        poses.append(y)
+        status.append("proved" if ok else "undecided")
+    labels = [prob.label_float(p, path[:, k]) for k, p in enumerate(poses)]
+    return Track(np.array(poses).T, np.array(status, dtype=str), labels)
+
+
+def _given_terms(prob: _Problem) -> list:
+    """Term lists of ∂(system)/∂(givens), cached on the problem."""
+    if not hasattr(prob, "jg_terms"):
+        gens = (*prob.unknowns, *prob.givens)
+        jg = sp.Matrix(list(prob.exprs)).jacobian(prob.givens)
+        prob.jg_terms = [[sympy_terms(e, gens) for e in row] for row in jg.tolist()]
+    return prob.jg_terms
+
+
+def _jac_given(prob: _Problem, y, g) -> np.ndarray:
+    """∂(system)/∂(givens) at a point, by the derived expressions (cached on the problem)."""
+    if not hasattr(prob, "jg_num"):
+        gens = (*prob.unknowns, *prob.givens)
+        jg = sp.Matrix(list(prob.exprs)).jacobian(prob.givens)
+        prob.jg_num = sp.lambdify(gens, jg.tolist(), modules="numpy", dummify=True)
+    return np.array(prob.jg_num(*y, *g), dtype=float)
+

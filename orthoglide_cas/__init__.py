@@ -46,6 +46,7 @@ from .kinematics import (  # noqa: E402
     joint_accelerations,
     joint_velocities,
 )
+from .mechanism import Mechanism  # noqa: E402
 from .model import ORTHOGLIDE, ActuatorLimits, Orthoglide, constraints  # noqa: E402
 from .placement import place  # noqa: E402
 from .singularity import epsilon, xi  # noqa: E402
@@ -61,7 +62,7 @@ from .trajectory import (  # noqa: E402
 
 __all__ = [
     "__version__",
-    "ActuatorLimits", "Orthoglide", "ORTHOGLIDE", "constraints",
+    "ActuatorLimits", "Orthoglide", "ORTHOGLIDE", "constraints", "Mechanism",
     "WORKING_MODES", "DEFAULT_MODE", "DEFAULT_ASSEMBLY",
     "ikp", "ikp_all", "dkp", "dkp_all", "jacobian_a", "jacobian_b", "det_a", "det_b", "dx_drho",
     "joint_velocities", "joint_accelerations",

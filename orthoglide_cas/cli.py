@@ -30,7 +30,8 @@ __all__ = ["main", "build_parser", "number", "positive_int", "count_in", "sample
 EXTENSIONS: list[str] = ["orthoglide_cas._cli_design:register",
                          "orthoglide_cas._cli_export:register",
                          "orthoglide_cas._cli_eliminate:register",
-                         "orthoglide_cas._cli_certify:register"]
+                         "orthoglide_cas._cli_certify:register",
+                         "orthoglide_cas._cli_robot:register"]
 
 PAPER_CONVENTION_HELP = (
     "Errors are reported in the paper's Table 2 convention: 1e3 x the output of Eq. 15 with the "
@@ -38,11 +39,12 @@ PAPER_CONVENTION_HELP = (
 )
 
 
-#: What argparse must take for a (negative) number rather than an option: its own pattern
+#: What argparse must take for a value rather than an option: its own pattern
 #: (``-\d+$|-\d*\.\d+$``) misses exponents (``-1e1``, ``-8e1``), ``-1.`` and ``-inf``/``-nan``
-#: (the last two then reach :func:`number`, which names them as not finite).
-_NEGATIVE_NUMBER = re.compile(r"^-(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$|^-(?:inf|infinity|nan)$",
-                              re.IGNORECASE)
+#: (the last two then reach :func:`number`, which names them as not finite), and working modes
+#: that start with a minus (``--mode -+-``).
+_NEGATIVE_NUMBER = re.compile(r"^-(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$|^-(?:inf|infinity|nan)$"
+                              r"|^-[+-]{2}$", re.IGNORECASE)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -213,6 +215,11 @@ def _cmd_errors(args) -> int:
 
 
 def _cmd_ikp(args) -> int:
+    from ._cli_robot import robot_command
+
+    status = robot_command(args, "ikp")  # --robot; None: the Orthoglide's path below
+    if status is not None:
+        return status
     from .kinematics import WORKING_MODES, ikp, mode_string
 
     X = np.array([args.x, args.y, args.z])
@@ -228,6 +235,11 @@ def _cmd_ikp(args) -> int:
 
 
 def _cmd_dkp(args) -> int:
+    from ._cli_robot import robot_command
+
+    status = robot_command(args, "dkp")  # --robot; None: the Orthoglide's path below
+    if status is not None:
+        return status
     from .kinematics import DEFAULT_ASSEMBLY, dkp_all
 
     rho = np.array([args.rho1, args.rho2, args.rho3])
@@ -299,16 +311,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.set_defaults(func=_cmd_errors)
 
-    p = sub.add_parser("ikp", help="inverse kinematics (all 8 working modes or one)")
-    for name in ("x", "y", "z"):
-        p.add_argument(name, type=number, help=f"{name} (mm)")
+    from ._cli_robot import CoordsFormatter, add_coordinates, add_robot_arguments
+
+    p = sub.add_parser("ikp", help="inverse kinematics (all 8 working modes or one)",
+                       formatter_class=CoordsFormatter)
+    add_coordinates(p, ("x", "y", "z"), "pose coordinate")
+    add_robot_arguments(p)
     p.add_argument("--mode", type=working_mode, default=None, help="one working mode, e.g. +-+")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_ikp)
 
-    p = sub.add_parser("dkp", help="direct kinematics (both assembly modes)")
-    for name in ("rho1", "rho2", "rho3"):
-        p.add_argument(name, type=number, help=f"{name} (mm)")
+    p = sub.add_parser("dkp", help="direct kinematics (both assembly modes)",
+                       formatter_class=CoordsFormatter)
+    add_coordinates(p, ("rho1", "rho2", "rho3"), "joint")
+    add_robot_arguments(p)
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_dkp)
 

@@ -204,7 +204,8 @@ def _conic_path(traj, extra: tuple[Fraction, ...]) -> _ConicPath | None:
         b = [_fraction(v) for v in traj.end]
         scale = math.lcm(*(v.denominator for v in (*a, *b, *extra)))
         # a (1 - σ) + b σ with σ = u²/(1+u²): (a + b u²) / (1 + u²)
-        nums = tuple(fmpz_poly([int(p * scale), 0, int(q * scale)]) for p, q in zip(a, b))
+        nums = tuple(fmpz_poly([int(p * scale), 0, int(q * scale)])
+                     for p, q in zip(a, b, strict=True))
         return _ConicPath(nums, scale, "segment", float(traj.duration))
     return None
 
@@ -284,8 +285,9 @@ def _real_roots(p: fmpz_poly, degree: int) -> list[_Root]:
 
 
 @lru_cache(maxsize=8)
-def _xi_squarefree() -> tuple[tuple[tuple[int, ...], int], ...]:
-    """The square-free part of ξ(x, y, z, l), l symbolic (homogeneous of degree 16)."""
+def _xi_factors() -> tuple[tuple[tuple[tuple[int, ...], int], ...], ...]:
+    """The distinct irreducible factors of ξ(x, y, z, l), l symbolic (homogeneous; the sphere
+    x² + y² + z² - l² and a degree-14 surface), as term lists."""
     from .singularity import xi
 
     res = xi(None, engine="flint")
@@ -294,9 +296,17 @@ def _xi_squarefree() -> tuple[tuple[tuple[int, ...], int], ...]:
         raise RuntimeError(f"unexpected form of ξ: variables {names}")
     ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
     _, factors = ctx.from_dict(res.int_polys[0]).factor()
+    return tuple(tuple((tuple(int(e) for e in k), int(c)) for k, c in f.to_dict().items())
+                 for f, _ in factors)
+
+
+@lru_cache(maxsize=1)
+def _xi_squarefree() -> tuple[tuple[tuple[int, ...], int], ...]:
+    """The square-free part of ξ (the product of its factors), as one term list."""
+    ctx = flint.fmpz_mpoly_ctx.get(("x", "y", "z", "l"), "lex")
     sq = ctx.from_dict({(0, 0, 0, 0): 1})
-    for f, _ in factors:
-        sq = sq * f
+    for terms in _xi_factors():
+        sq = sq * ctx.from_dict(dict(terms))
     return tuple((tuple(int(e) for e in k), int(c)) for k, c in sq.to_dict().items())
 
 
@@ -348,7 +358,7 @@ def _det_a_ball(X: list[arb], l: Fraction, signs, prec: int):
         rads = [l2 - y * y - z * z, l2 - x * x - z * z, l2 - x * x - y * y]
         if any(not (r > 0) for r in rads):
             return None
-        a1, a2, a3 = (-s * r.sqrt() for s, r in zip(signs, rads))
+        a1, a2, a3 = (-s * r.sqrt() for s, r in zip(signs, rads, strict=True))
         return a1 * a2 * a3 - a1 * y * z - a2 * x * z - a3 * x * y + 2 * x * y * z
     finally:
         flint.ctx.prec = old
@@ -471,12 +481,17 @@ def _rho_minus(path, m: int, l: Fraction, sign: int, bound: Fraction) -> float |
 
 def _det_a(path: _ConicPath, l: Fraction, signs) -> Feasibility | None:
     lw = path.constant(l)
-    q = _pullback(_xi_squarefree(), (*path.numerators, lw))
-    if q.is_zero():
-        return Feasibility("singular", "exact", "the path lies on the singular surface "
-                           "xi(X) = 0, where det(A) vanishes in some working mode (not "
-                           "decided further)", 0.0)
-    for root in _real_roots(q, 32):
+    # factor by factor: fewer terms to pull back, smaller polynomials to isolate roots of
+    # (distinct irreducible factors have no common zero on the path unless it lies on both)
+    roots = []
+    for terms in _xi_factors():
+        q = _pullback(terms, (*path.numerators, lw))
+        if q.is_zero():
+            return Feasibility("singular", "exact", "the path lies on the singular surface "
+                               "xi(X) = 0, where det(A) vanishes in some working mode (not "
+                               "decided further)", 0.0)
+        roots += _real_roots(q, 2 * sum(next(iter(terms))[0]))
+    for root in roots:
         if _mode_vanishes(path, root, l, signs):
             t, text = _where(path, root)
             return Feasibility("singular", "exact", f"meets a parallel singularity (det(A) = 0) "
@@ -495,7 +510,7 @@ def _path_box(traj) -> list[arb]:
         for n in (i, j):
             out[n] = out[n] + arb(0, float(traj.radius))
         return out
-    return [arb(float(a)).union(arb(float(b))) for a, b in zip(traj.start, traj.end)]
+    return [arb(float(a)).union(arb(float(b))) for a, b in zip(traj.start, traj.end, strict=True)]
 
 
 def _arc_boxes(traj, pieces: int) -> list[list[arb]]:
@@ -513,7 +528,7 @@ def _arc_boxes(traj, pieces: int) -> list[list[arb]]:
             box[j] = box[j] + float(traj.radius) * theta.cos()
         else:
             box = [arb(float(a)) + frac * (arb(float(b)) - arb(float(a)))
-                   for a, b in zip(traj.start, traj.end)]
+                   for a, b in zip(traj.start, traj.end, strict=True)]
         out.append(box)
     return out
 

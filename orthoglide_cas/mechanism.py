@@ -437,7 +437,8 @@ class Mechanism:
         """
         return {self._symbols[n]: v for n, v in self.params.items()}
 
-    def with_params(self, home: Mapping | None = None, **values) -> Mechanism:
+    def with_params(self, home: Mapping | None = None, rehome: bool = False,
+                    **values) -> Mechanism:
         """A copy with some parameters changed (and, optionally, a new home).
 
         Parameters
@@ -445,6 +446,11 @@ class Mechanism:
         home : mapping, optional
             A new home; by default the old one, which must still satisfy the constraints
             (write home values in terms of the parameters, ``"l"``, to keep them valid).
+        rehome : bool
+            When the old (numeric) home leaves the constraints: keep the home pose and take
+            the joints of the home's working mode there, if they are rational (each checked
+            exactly); otherwise an :class:`InputError` says to write the home in terms of
+            the parameters.
         **values
             New parameter values (exact: see :class:`Mechanism`).
 
@@ -465,6 +471,13 @@ class Mechanism:
                 raise InputError(f"params.{k}: {self.name} has no parameter {k!r} (it has "
                                  f"{list(self.params)})")
         params = {**dict(self.params), **values}
+        if rehome and home is None:
+            try:
+                return self.with_params(**values)
+            except InputError as exc:
+                if "home is not on constraints" not in str(exc):
+                    raise
+            home = _home_joints(self, values)
         return Mechanism(name=self.name, joints=self.joints, pose=self.pose,
                          constraints=self.constraints, params=params,
                          home=dict(self.home) if home is None else home,
@@ -955,3 +968,38 @@ class Mechanism:
         params = ", ".join(f"{k}={v}" for k, v in self.params.items())
         return (f"Mechanism({self.name!r}, joints={[s.name for s in self.joints]}, "
                 f"pose={[s.name for s in self.pose]}, params={{{params}}})")
+
+
+def _home_joints(mech, params: dict) -> dict:
+    """A home for ``params``: the home pose, and rational joints on the home's IKP label
+    found among the real IKP solutions there (each checked exactly)."""
+    from fractions import Fraction
+
+    import sympy as sp
+
+    from . import solvers
+
+    values = {**mech.param_values, **{mech.symbols[k]: sp.Rational(v)
+                                      for k, v in params.items()}}
+    pose = {s: mech.home_point[s] for s in mech.pose}
+    point = {**values, **pose}
+    label = solvers.home_label(mech, "ikp")
+    shown = ", ".join(f"{k}={v}" for k, v in params.items())
+    hint = (f"with {shown} the home of {mech.name} is not on its constraints, and its joints "
+            f"at the home pose on the working mode {label!r} are not rational: write the home "
+            "joints in terms of the parameters (e.g. rho1 = \"l\")")
+    if any(r.xreplace(point) != 0 for r in mech.relations):
+        raise InputError(hint)
+    polys = [sp.expand(f.xreplace(point)) for f in mech.constraints]
+    B = mech.B_symbolic.xreplace(point)
+    for sol in solvers.real_solutions(polys, mech.joints):
+        joints = {s: sp.Rational(Fraction(float(v)).limit_denominator(10**12))
+                  for s, v in zip(mech.joints, sol, strict=True)}
+        if any(f.xreplace(joints) != 0 for f in polys):
+            continue
+        diag = [B[i, i].xreplace(joints) for i in range(len(mech.joints))]
+        if "".join("+" if d > 0 else "-" if d < 0 else "0" for d in diag) == label:
+            home = {s.name: v for s, v in pose.items()}
+            home.update({s.name: v for s, v in joints.items()})
+            return home
+    raise InputError(hint)

@@ -291,6 +291,14 @@ def test_negative_numbers_in_scientific_notation_parse(capsys, tmp_path, monkeyp
         assert data[key] == expected
 
 
+@pytest.mark.parametrize("mode", ["-+-", "---", "--+", "-++"])
+def test_working_modes_starting_with_a_minus_parse(capsys, mode):
+    _, out, _ = run_cli(capsys, ["ikp", "0", "0", "0", "--mode", mode, "--json"], statuses=(0,))
+    assert list(json.loads(out)["solutions"]) == [mode]
+    run_cli(capsys, ["errors", "--center", "0", "0", "0", "--samples", "11", "--mode", mode],
+            statuses=(0, 2))
+
+
 @pytest.mark.parametrize("text", ["-inf", "-nan", "-1e400"])
 def test_negative_non_finite_is_named_not_taken_for_an_option(capsys, text):
     _, _, err = run_cli(capsys, ["ikp", text, "0", "0"], statuses=(2,))

@@ -55,7 +55,8 @@ def test_errors_json_matches_table2_for_t5(capsys):
 def test_errors_text_and_options(capsys):
     status, out, _ = run(capsys, "errors", "--center", "0", "0", "0", "--radius", "30",
                          "--plane", "yz", "--k", "1e-5", "1e-7", "1e-7", "--samples", "301")
-    assert status == 0 and "max (mm)" in out and "actuator limits respected at all 301 samples" in out
+    assert status == 0 and "max (mm)" in out
+    assert "actuator limits respected at all 301 samples" in out
 
 
 def test_ikp_all_modes_and_json(capsys):

@@ -280,7 +280,7 @@ def test_dkp_with_one_zero_joint_solves_F_and_two_zeros_are_refused():
 def test_dkp_matches_the_derived_groebner_expressions_in_every_orthant(rho, assembly):
     # the scaled closed form against the expressions derived from the lex Groebner basis
     exprs = ex.dkp_expressions(assembly, 310)
-    radicand = float(ex.dkp_radicand(310).subs(dict(zip(RHO_SYMBOLS, rho.tolist()))))
+    radicand = float(ex.dkp_radicand(310).subs(dict(zip(RHO_SYMBOLS, rho.tolist(), strict=True))))
     if radicand < 0:
         with pytest.raises(WorkspaceError):
             kin.dkp(rho, assembly)
@@ -288,5 +288,6 @@ def test_dkp_matches_the_derived_groebner_expressions_in_every_orthant(rho, asse
     X = kin.dkp(rho, assembly)
     if not _regular(X, rho, margin=1e-4):
         return  # the derived formula loses digits near det(A) = 0: nothing to compare
-    ref = np.array([float(e.subs(dict(zip(RHO_SYMBOLS, rho.tolist())))) for e in exprs])
+    values = dict(zip(RHO_SYMBOLS, rho.tolist(), strict=True))
+    ref = np.array([float(e.subs(values)) for e in exprs])
     np.testing.assert_allclose(X, ref, rtol=1e-7, atol=1e-7)

@@ -1,0 +1,349 @@
+"""Any mechanism on the command line: ``robots``, and ``--robot``/``--param`` for ``ikp``,
+``dkp`` and ``eliminate``.
+
+``--robot NAME|FILE.toml`` picks a built-in (:data:`orthoglide_cas.mechanisms.BUILTINS`) or a
+mechanism file; ``--param NAME=VALUE`` (repeatable) changes a parameter, the value read
+exactly (:func:`orthoglide_cas.numbers.exact_rational`, never evaluated).  Without
+``--robot`` (or with ``--robot orthoglide`` and no ``--param``) the commands run the
+Orthoglide's closed forms exactly as before; any other mechanism goes through
+:mod:`orthoglide_cas.solvers` (every real solution, labelled and Krawczyk-certified) and
+:func:`orthoglide_cas.elimination.eliminate`.
+
+Examples
+--------
+>>> from orthoglide_cas.cli import main
+>>> main(["ikp", "0", "0", "0", "--robot", "linear_delta", "--mode", "+++"])
+linear_delta: IKP at (x, y, z) = [0, 0, 0]: 1 real solution(s), label = signs of dF_i/drho_i
++++  (rho1, rho2, rho3) = [200, 200, 200]  proved  (default)
+0
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import dataclass
+
+from .exceptions import InputError, WorkspaceError
+
+__all__ = ["register", "add_robot_arguments", "add_coordinates", "param_assignment",
+           "selected_mechanism", "robot_command", "robot_projections", "ROBOT_PROJECTIONS",
+           "CoordsFormatter", "describe"]
+
+DEFAULT_ROBOT = "orthoglide"
+
+#: The mechanism-generic projections of ``eliminate``: what is eliminated, onto what.
+ROBOT_PROJECTIONS = {
+    "joint-singularity": "constraints, relations and det A, the pose eliminated (onto the "
+                         "joints; the Orthoglide's epsilon)",
+    "pose-singularity": "constraints, relations and det A, the joints eliminated (onto the "
+                        "pose; the Orthoglide's xi)",
+    "serial-singularity": "constraints, relations and det B, the joints eliminated (onto the "
+                          "pose; the Orthoglide's serial workspace projection)",
+}
+
+
+# ----------------------------------------------------------------------------------------
+# shared arguments
+# ----------------------------------------------------------------------------------------
+
+class CoordsFormatter(argparse.HelpFormatter):
+    """Shows an ``nargs="+"`` positional with a metavar such as ``"x y z"`` as written."""
+
+    def _format_args(self, action, default_metavar):
+        if action.nargs == "+" and isinstance(action.metavar, str) and " " in action.metavar:
+            return action.metavar
+        return super()._format_args(action, default_metavar)
+
+
+def param_assignment(text: str) -> tuple[str, object]:
+    """``--param NAME=VALUE``: the name and the exact value (never evaluated).
+
+    Examples
+    --------
+    >>> param_assignment("l=621/2")
+    ('l', 621/2)
+    >>> param_assignment("l")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: --param must be NAME=VALUE, got 'l'
+    """
+    from .numbers import exact_rational
+
+    name, sep, value = text.partition("=")
+    name = name.strip()
+    if not sep or not name:
+        raise argparse.ArgumentTypeError(f"--param must be NAME=VALUE, got {text!r:.60}")
+    try:
+        return name, exact_rational(value, f"--param {name}")
+    except InputError as exc:
+        raise argparse.ArgumentTypeError(" ".join(str(exc).split())) from None
+
+
+def add_robot_arguments(parser) -> None:
+    """Add ``--robot`` and ``--param`` to a subcommand's parser."""
+    parser.add_argument("--robot", default=None, metavar="NAME|FILE.toml",
+                        help="a built-in mechanism (see 'orthoglide-cas robots') or a "
+                             "mechanism file (default orthoglide)")
+    parser.add_argument("--param", action="append", type=param_assignment, default=[],
+                        metavar="NAME=VALUE",
+                        help="set a parameter of the mechanism, exactly (repeatable), "
+                             "e.g. --param l=250")
+
+
+def add_coordinates(parser, names: tuple[str, ...], what: str) -> None:
+    """The positional values of ``ikp``/``dkp``: the Orthoglide's ``names``, or one value per
+    pose coordinate / joint of ``--robot`` (checked by :func:`robot_command`)."""
+    from .cli import number
+
+    parser.add_argument("values", nargs="+", type=number, metavar=" ".join(names),
+                        help=f"{', '.join(names)} (mm); with --robot, one value per {what} "
+                             "of the mechanism, in its order")
+
+
+def selected_mechanism(args):
+    """The mechanism of ``--robot``/``--param``, or None for the Orthoglide's own path.
+
+    Raises
+    ------
+    InputError
+        An unknown robot, a malformed file, a parameter it does not have, a parameter twice.
+    """
+    from . import mechanisms
+
+    name = DEFAULT_ROBOT if args.robot is None else args.robot
+    params = dict(args.param)
+    if len(params) != len(args.param):
+        names = [n for n, _ in args.param]
+        dup = next(n for n in names if names.count(n) > 1)
+        raise InputError(f"--param {dup} is given twice")
+    if name == DEFAULT_ROBOT and not params:
+        return None
+    mech = mechanisms.load(name)
+    return _with_params(mech, params) if params else mech
+
+
+def _with_params(mech, params: dict):
+    """``mech.with_params(**params)``, re-solving a numeric home where it has to move."""
+    return mech.with_params(rehome=True, **params)
+
+
+def _names(symbols) -> tuple[str, ...]:
+    return tuple(s.name for s in symbols)
+
+
+def _values(args, names: tuple[str, ...], command: str, robot: str, what: str) -> list:
+    if len(args.values) != len(names):
+        raise InputError(f"{command} for {robot} takes {len(names)} {what} "
+                         f"({' '.join(names)}), got {len(args.values)}")
+    return list(args.values)
+
+
+def robot_command(args, kind: str) -> int | None:
+    """Run ``ikp``/``dkp`` for ``--robot``; None (after checking the count and setting the
+    Orthoglide's attributes ``x, y, z`` / ``rho1, rho2, rho3``) for today's path."""
+    mech = selected_mechanism(args)
+    if mech is None:
+        names = ("x", "y", "z") if kind == "ikp" else ("rho1", "rho2", "rho3")
+        what = "pose coordinates" if kind == "ikp" else "joint values"
+        for n, v in zip(names, _values(args, names, kind, DEFAULT_ROBOT, what), strict=True):
+            setattr(args, n, v)
+        return None
+    return _ikp(args, mech) if kind == "ikp" else _dkp(args, mech)
+
+
+def _fmt(values) -> str:
+    return "[" + ", ".join(f"{float(v):.9g}" for v in values) + "]"
+
+
+def _keyed(solutions) -> dict:
+    """label → solution, a second solution with the same label keyed ``label#2``."""
+    out: dict = {}
+    for s in solutions:
+        key, k = s.label, 1
+        while key in out:
+            k += 1
+            key = f"{s.label}#{k}"
+        out[key] = s
+    return out
+
+
+def _ikp(args, mech) -> int:
+    import numpy as np
+
+    from . import solvers
+    from .cli import dump_json
+
+    pose, joints = _names(mech.pose), _names(mech.joints)
+    X = np.array(_values(args, pose, "ikp", mech.name, "pose coordinates"))
+    sols = solvers.ikp_solutions(mech, X)
+    if args.mode is not None:
+        if len(args.mode) != len(joints):
+            raise InputError(f"--mode for {mech.name} needs {len(joints)} signs, got "
+                             f"{args.mode!r}")
+        sols = [s for s in sols if s.label == args.mode]
+    if not sols:
+        where = f" on branch {args.mode!r}" if args.mode else ""
+        raise WorkspaceError(f"no real inverse kinematics of {mech.name}{where} at "
+                             f"({', '.join(pose)}) = {_fmt(X)}")
+    default = solvers.home_label(mech, "ikp")
+    keyed = _keyed(sols)
+    if args.json:
+        print(dump_json({"X": X.tolist(), "solutions": {k: s.value.tolist()
+                                                         for k, s in keyed.items()},
+                         "default_mode": default,
+                         "certified": {k: s.status for k, s in keyed.items()}}))
+        return 0
+    print(f"{mech.name}: IKP at ({', '.join(pose)}) = {_fmt(X)}: {len(sols)} real "
+          "solution(s), label = signs of dF_i/drho_i")
+    for k, s in keyed.items():
+        mark = "  (default)" if s.label == default else ""
+        print(f"{k}  ({', '.join(joints)}) = {_fmt(s.value)}  {s.status}{mark}")
+    return 0
+
+
+def _dkp(args, mech) -> int:
+    import numpy as np
+
+    from . import solvers
+    from .cli import dump_json
+
+    pose, joints = _names(mech.pose), _names(mech.joints)
+    rho = np.array(_values(args, joints, "dkp", mech.name, "joint values"))
+    sols = solvers.dkp_solutions(mech, rho)
+    if not sols:
+        raise WorkspaceError(f"no real direct kinematics of {mech.name} at "
+                             f"({', '.join(joints)}) = {_fmt(rho)}")
+    default = solvers.home_label(mech, "dkp")
+    if args.json:
+        print(dump_json({"rho": rho.tolist(), "solutions": [
+            {"assembly": s.label, "X": s.value.tolist(), "default": s.label == default,
+             "certified": s.status} for s in sols]}))
+        return 0
+    print(f"{mech.name}: DKP at ({', '.join(joints)}) = {_fmt(rho)}: {len(sols)} real "
+          "solution(s), label = sign of det A")
+    for s in sols:
+        mark = "  (default)" if s.label == default else ""
+        print(f"{s.label}  ({', '.join(pose)}) = {_fmt(s.value)}  {s.status}{mark}")
+    return 0
+
+
+# ----------------------------------------------------------------------------------------
+# eliminate
+# ----------------------------------------------------------------------------------------
+
+def _projection_class():
+    from .projections import Projection
+
+    @dataclass
+    class RobotProjection(Projection):
+        """A projection of any mechanism: the robot and its parameters instead of ``l``."""
+
+        robot: str = ""
+        params: dict | None = None
+
+        @property
+        def heading(self) -> str:
+            ps = ", ".join(f"{k} = {v}" for k, v in (self.params or {}).items())
+            return f"{self.name} of {self.robot}" + (f" ({ps})" if ps else "")
+
+        def as_dict(self) -> dict:
+            return {"name": self.name, "robot": self.robot, "params": dict(self.params or {}),
+                    "parts": {k: v.as_dict() for k, v in self.parts.items()},
+                    "facts": self.facts}
+
+    return RobotProjection
+
+
+def robot_projections(args) -> list:
+    """The ``eliminate`` projections of ``--robot``: one of :data:`ROBOT_PROJECTIONS`.
+
+    Raises
+    ------
+    InputError
+        ``--robot``/``--param`` with one of the Orthoglide's own projections, or options
+        that do not apply.
+    """
+    from fractions import Fraction
+
+    from . import mechanisms
+    from .elimination import eliminate
+
+    if args.name not in ROBOT_PROJECTIONS:
+        raise InputError(f"--robot/--param apply to {', '.join(ROBOT_PROJECTIONS)}; "
+                         f"'{args.name}' is the Orthoglide's (use --l)")
+    if args.center is not None or args.trajectory:
+        raise InputError("--center/--trajectory only apply to 'trajectory'")
+    if args.l != Fraction(310):
+        raise InputError(f"--l applies to the Orthoglide's projections; with {args.name} use "
+                         "--param l=VALUE")
+    mech = selected_mechanism(args) or mechanisms.get(DEFAULT_ROBOT)
+    if args.name == "serial-singularity":
+        polys = [*mech.F, *mech.R, mech.det_B]
+    else:
+        polys = [*mech.F, *mech.R, mech.det_A]
+    if args.name == "joint-singularity":
+        elim, keep = mech.pose, mech.joints
+    else:
+        elim, keep = mech.joints, mech.pose
+    el = eliminate(polys, eliminate=elim, keep=keep, engine=args.engine,
+                   cache=not args.no_cache)
+    cls = _projection_class()
+    return [cls(args.name, None, {args.name: el}, {}, robot=mech.name,
+                params={k: str(v) for k, v in mech.params.items()})]
+
+
+# ----------------------------------------------------------------------------------------
+# robots
+# ----------------------------------------------------------------------------------------
+
+def describe(mech) -> dict:
+    """A mechanism as JSON-able text: names, and exact values as strings.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> d = describe(ORTHOGLIDE)
+    >>> d["joints"], d["params"], d["home"]["rho1"]
+    (['rho1', 'rho2', 'rho3'], {'l': '310'}, '310')
+    """
+    point = mech.home_point
+    return {"name": mech.name, "joints": list(_names(mech.joints)),
+            "pose": list(_names(mech.pose)),
+            "params": {k: str(v) for k, v in mech.params.items()},
+            "home": {s.name: str(point[s]) for s in (*mech.pose, *mech.joints)},
+            "constraints": [str(e) for e in mech.constraints],
+            "relations": [str(e) for e in mech.relations]}
+
+
+def _cmd_robots(args) -> int:
+    from . import mechanisms
+    from .cli import dump_json
+
+    robots = [describe(mechanisms.BUILTINS[n]) for n in sorted(mechanisms.BUILTINS)]
+    if args.json:
+        print(dump_json(robots))
+        return 0
+    for r in robots:
+        params = ", ".join(f"{k} = {v}" for k, v in r["params"].items())
+        home = ", ".join(f"{k} = {v}" for k, v in r["home"].items())
+        print(f"{r['name']}: joints {', '.join(r['joints'])}; pose {', '.join(r['pose'])}; "
+              f"params {params or '-'}")
+        print(f"  home {home}")
+    return 0
+
+
+def register(subparsers) -> None:
+    """Add the ``robots`` parser.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.cli import build_parser
+    >>> build_parser().parse_args(["robots", "--json"]).json
+    True
+    """
+    p = subparsers.add_parser("robots", help="the built-in mechanisms (for --robot)",
+                              description="The built-in mechanisms: joints, pose, parameters "
+                                          "and home, exact. --robot also takes a TOML "
+                                          "mechanism file (docs/mechanisms.md).")
+    p.add_argument("--json", action="store_true", help="one JSON list on stdout")
+    p.set_defaults(func=_cmd_robots)

@@ -1,0 +1,217 @@
+"""The CLI on any mechanism: ``robots``, ``--robot``/``--param`` on ikp, dkp and eliminate."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from orthoglide_cas import mechanisms, singularity
+from orthoglide_cas.cli import main
+
+BIGLIDE = """
+name = "biglide"
+joints = ["rho1", "rho2"]
+pose = ["x", "y"]
+constraints = ["(x - rho1)^2 + y^2 - l^2", "x^2 + (y - rho2)^2 - l^2"]
+[params]
+l = "310"
+[home]
+x = "0"
+y = "0"
+rho1 = "310"
+rho2 = "310"
+"""
+
+
+def run(capsys, *argv):
+    try:
+        status = main(list(argv))
+    except SystemExit as exc:  # argparse refuses before any computation
+        status = exc.code
+    out = capsys.readouterr()
+    return status, out.out, out.err
+
+
+def run_json(capsys, *argv):
+    status, out, err = run(capsys, *argv, "--json")
+    assert status == 0, err
+    return json.loads(out)
+
+
+@pytest.fixture
+def biglide(tmp_path):
+    path = tmp_path / "biglide.toml"
+    path.write_text(BIGLIDE)
+    return str(path)
+
+
+def test_robots_lists_the_builtins_with_exact_strings(capsys):
+    data = run_json(capsys, "robots")
+    by_name = {r["name"]: r for r in data}
+    assert sorted(by_name) == ["linear_delta", "orthoglide"]
+    orth = by_name["orthoglide"]
+    assert orth["joints"] == ["rho1", "rho2", "rho3"] and orth["pose"] == ["x", "y", "z"]
+    assert orth["params"] == {"l": "310"}
+    assert orth["home"] == {"x": "0", "y": "0", "z": "0", "rho1": "310", "rho2": "310",
+                            "rho3": "310"}
+    delta = by_name["linear_delta"]
+    assert delta["params"] == {"l": "250"} and delta["home"]["rho2"] == "200"
+    assert all(isinstance(v, str) for r in data for v in [*r["params"].values(),
+                                                           *r["home"].values()])
+    status, out, _ = run(capsys, "robots")
+    assert status == 0 and "linear_delta" in out and "orthoglide" in out
+
+
+@pytest.mark.parametrize("argv", [["ikp", "10", "-20", "30"], ["ikp", "10", "20", "30",
+                                                                 "--mode", "-+-"],
+                                  ["dkp", "300", "310", "320"], ["ikp", "0", "0", "0"]])
+def test_robot_orthoglide_is_byte_for_byte_the_default(capsys, argv):
+    for extra in ([], ["--json"]):
+        default = run(capsys, *argv, *extra)
+        explicit = run(capsys, *argv, *extra, "--robot", "orthoglide")
+        assert default[0] == 0 and default == explicit
+
+
+def test_linear_delta_ikp_dkp_satisfy_the_constraints_and_round_trip(capsys):
+    mech = mechanisms.get("linear_delta")
+    X = [10.0, -20.0, 30.0]
+    data = run_json(capsys, "ikp", *map(repr, X), "--robot", "linear_delta")
+    assert data["X"] == X and data["default_mode"] == "+++"
+    assert len(data["solutions"]) == 8 and set(data["certified"].values()) == {"proved"}
+    for rho in data["solutions"].values():
+        assert np.max(np.abs(mech.constraint_values(X, rho))) < 1e-7
+    rho = data["solutions"]["+++"]
+    back = run_json(capsys, "dkp", *map(repr, rho), "--robot", "linear_delta")
+    assert back["rho"] == rho
+    for s in back["solutions"]:
+        assert s["certified"] == "proved" and s["assembly"] in "+-"
+        assert np.max(np.abs(mech.constraint_values(s["X"], rho))) < 1e-7
+    (default,) = [s for s in back["solutions"] if s["default"]]
+    assert np.allclose(default["X"], X, rtol=0, atol=1e-9)
+
+
+def test_a_two_dof_file_through_ikp_and_dkp(capsys, biglide):
+    mech = mechanisms.load(biglide)
+    data = run_json(capsys, "ikp", "10", "20", "--robot", biglide)
+    assert sorted(data["solutions"]) == ["++", "+-", "-+", "--"] and data["default_mode"] == "++"
+    r1, r2 = math.sqrt(310**2 - 20**2), math.sqrt(310**2 - 10**2)
+    assert np.allclose(data["solutions"]["++"], [10 + r1, 20 + r2], rtol=1e-15)
+    for rho in data["solutions"].values():
+        assert np.max(np.abs(mech.constraint_values([10, 20], rho))) < 1e-7
+    back = run_json(capsys, "dkp", *map(repr, data["solutions"]["++"]), "--robot", biglide)
+    (default,) = [s for s in back["solutions"] if s["default"]]
+    assert default["assembly"] == "+" and np.allclose(default["X"], [10, 20], atol=1e-9)
+    status, out, _ = run(capsys, "ikp", "10", "20", "--robot", biglide)
+    assert status == 0 and out.count("proved") == 4 and "(rho1, rho2)" in out
+    assert "(default)" in out.splitlines()[1]
+    status, out, _ = run(capsys, "dkp", "300", "250", "--robot", biglide)
+    assert status == 0 and out.count("(x, y)") == 2
+
+
+def test_param_changes_the_results_exactly(capsys, biglide):
+    for robot in (biglide, "orthoglide"):
+        n = 2 if robot == biglide else 3
+        X = ["10", "20", "5"][:n]
+        data = run_json(capsys, "ikp", *X, "--robot", robot, "--param", "l=250")
+        want = [float(x) + math.sqrt(250**2 - sum(float(o)**2 for j, o in enumerate(X)
+                                                   if j != i)) for i, x in enumerate(X)]
+        key = "+" * n
+        assert np.allclose(data["solutions"][key], want, rtol=1e-15)
+        assert data["certified"][key] == "proved"
+    half = run_json(capsys, "ikp", "0", "0", "--robot", biglide, "--param", "l=621/2")
+    assert half["solutions"]["++"] == [310.5, 310.5]  # the numeric home re-solved, exactly
+    moved = run_json(capsys, "dkp", "250", "250", "--robot", biglide, "--param", "l=250")
+    (default,) = [s for s in moved["solutions"] if s["default"]]
+    assert np.allclose(default["X"], [0, 0], atol=1e-12)
+
+
+def test_joint_singularity_of_a_file_vanishes_where_det_a_does(capsys, biglide):
+    mech = mechanisms.load(biglide)
+    # legs anti-parallel: X = rho/2 with |rho| = 2 l, here rho = (372, 496)
+    rho1, rho2, x, y = (mech.symbols[n] for n in ("rho1", "rho2", "x", "y"))
+    point = {rho1: 372, rho2: 496, x: 186, y: 248}
+    assert mech.det_A.xreplace(point) == 0 and all(f.xreplace(point) == 0 for f in mech.F)
+    data = run_json(capsys, "eliminate", "joint-singularity", "--robot", biglide,
+                    "--no-cache")
+    assert data["robot"] == "biglide" and data["params"] == {"l": "310"}
+    part = data["parts"]["joint-singularity"]
+    assert part["variables"] == ["rho1", "rho2"] and part["eliminated"] == ["x", "y"]
+    r1, r2 = sp.symbols("rho1 rho2")
+    gens = [sp.sympify(g["polynomial"]) for g in part["generators"]]
+    assert all(g.subs({r1: 372, r2: 496}) == 0 for g in gens)
+    assert any(g.subs({r1: 310, r2: 310}) != 0 for g in gens)
+    small = run_json(capsys, "eliminate", "joint-singularity", "--robot", biglide, "--param",
+                     "l=250", "--no-cache")
+    gens = [sp.sympify(g["polynomial"]) for g in small["parts"]["joint-singularity"]
+            ["generators"]]
+    assert all(g.subs({r1: 300, r2: 400}) == 0 for g in gens)
+    assert any(g.subs({r1: 372, r2: 496}) != 0 for g in gens)
+    status, out, _ = run(capsys, "eliminate", "joint-singularity", "--robot", biglide,
+                         "--no-cache")
+    assert status == 0 and out.startswith("joint-singularity of biglide (l = 310)")
+    assert "degree 3, 3 terms" in out
+
+
+@pytest.mark.parametrize("name, reference", [
+    ("joint-singularity", singularity.epsilon),
+    ("pose-singularity", singularity.xi),
+    ("serial-singularity", singularity.serial_workspace),
+])
+def test_orthoglide_projections_equal_epsilon_xi_and_serial(capsys, name, reference):
+    data = run_json(capsys, "eliminate", name, "--robot", "orthoglide", "--no-cache")
+    got = data["parts"][name]
+    want = reference(310).as_dict()
+    assert got["variables"] == want["variables"]
+    assert [g["polynomial"] for g in got["generators"]] == \
+        [g["polynomial"] for g in want["generators"]]
+    assert [(g["degree"], g["terms"]) for g in got["generators"]] == \
+        [(g["degree"], g["terms"]) for g in want["generators"]]
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (["ikp", "0", "0", "0", "--param", "nonsense=1"], "no parameter 'nonsense'"),
+    (["ikp", "0", "0", "0", "--robot", "linear_delta", "--param", "nonsense=1"],
+     "no parameter 'nonsense'"),
+    (["ikp", "0", "0", "--param", "l=1", "--param", "l=2"], "given twice"),
+    (["ikp", "0", "0", "0", "--param", "l=2**9"], "--param l must be"),
+    (["ikp", "0", "0", "0", "--param", "l"], "NAME=VALUE"),
+    (["ikp", "0", "0"], "takes 3 pose coordinates (x y z), got 2"),
+    (["dkp", "1", "2", "3", "4"], "takes 3 joint values (rho1 rho2 rho3), got 4"),
+    (["ikp", "0", "0", "--robot", "hexapod"], "no built-in mechanism 'hexapod'"),
+    (["eliminate", "epsilon", "--robot", "linear_delta"], "is the Orthoglide's"),
+    (["ikp", "0", "0", "0", "--robot", "linear_delta", "--param", "l=300"],
+     "are not rational: write the home joints in terms of the parameters"),
+    (["eliminate", "pose-singularity", "--l", "200"], "--param l=VALUE"),
+])
+def test_bad_robot_input_is_one_line_and_status_2(capsys, argv, fragment):
+    status, _, err = run(capsys, *argv)
+    assert status == 2 and fragment in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+@pytest.mark.parametrize("change, fragment", [
+    (lambda t: t + "\n[[[", "not valid TOML"),
+    (lambda t: t.replace('rho1 = "310"', 'rho1 = "300"'), "home is not on constraints[0]"),
+    (lambda t: t.replace("y^2 - l^2", "q^2 - l^2"), "unknown symbol 'q'"),
+    (lambda t: t.replace('pose = ["x", "y"]', 'pose = ["x", "y"]\nspeed = 3'), "unknown key"),
+])
+def test_a_malformed_file_is_one_line_and_status_2(capsys, tmp_path, change, fragment):
+    path = tmp_path / "bad.toml"
+    path.write_text(change(BIGLIDE))
+    for argv in (["ikp", "0", "0"], ["dkp", "310", "310"], ["eliminate", "joint-singularity"]):
+        status, _, err = run(capsys, *argv, "--robot", str(path))
+        assert status == 2 and fragment in err and "bad.toml" in err, err
+        assert len(err.strip().splitlines()) == 1
+
+
+def test_wrong_number_of_values_for_a_robot(capsys, biglide):
+    status, _, err = run(capsys, "ikp", "1", "2", "3", "--robot", biglide)
+    assert status == 2 and "ikp for biglide takes 2 pose coordinates (x y), got 3" in err
+    status, _, err = run(capsys, "dkp", "310", "--robot", biglide)
+    assert status == 2 and "takes 2 joint values (rho1 rho2), got 1" in err
+    status, _, err = run(capsys, "ikp", "900", "0", "--robot", biglide)
+    assert status == 2 and "no real inverse kinematics of biglide" in err

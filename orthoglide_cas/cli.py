@@ -135,8 +135,10 @@ def count_in(minimum: int, maximum: int, what: str = "value"):
 
 def _integer_at_least(text: str, minimum: int, message: str) -> int:
     stripped = text.strip()
-    if len(stripped) > 30 or not re.fullmatch(r"[+-]?\d+", stripped):
+    if not re.fullmatch(r"[+-]?\d+", stripped):
         raise argparse.ArgumentTypeError(f"not an integer: {text!r:.40}")
+    if len(stripped) > 30:
+        raise argparse.ArgumentTypeError(f"an integer of {len(stripped)} digits is too large")
     value = int(stripped)
     if value < minimum:
         raise argparse.ArgumentTypeError(message.format(value))

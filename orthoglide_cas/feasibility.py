@@ -513,24 +513,94 @@ def _path_box(traj) -> list[arb]:
     return [arb(float(a)).union(arb(float(b))) for a, b in zip(traj.start, traj.end, strict=True)]
 
 
-def _arc_boxes(traj, pieces: int) -> list[list[arb]]:
-    """Balls holding the points of each of ``pieces`` equal arcs (pieces) of the path."""
+def _arc_box(traj, lo: Fraction, hi: Fraction) -> list[arb]:
+    """Balls holding the points of the path for the time-law fraction s in [lo, hi]."""
     from .trajectory import Circle
 
-    out = []
-    for k in range(pieces):
-        frac = arb(fmpq(2 * k + 1, 2 * pieces), fmpq(1, 2 * pieces))  # [k/K, (k+1)/K]
-        if isinstance(traj, Circle):
-            i, j, _ = _PLANES[traj.plane]
-            theta = 2 * arb.pi() * frac
-            box = [arb(float(c)) for c in traj.center]
-            box[i] = box[i] + float(traj.radius) * theta.sin()
-            box[j] = box[j] + float(traj.radius) * theta.cos()
-        else:
-            box = [arb(float(a)) + frac * (arb(float(b)) - arb(float(a)))
-                   for a, b in zip(traj.start, traj.end, strict=True)]
-        out.append(box)
-    return out
+    mid, rad = (lo + hi) / 2, (hi - lo) / 2
+    frac = arb(fmpq(mid.numerator, mid.denominator), fmpq(rad.numerator, rad.denominator))
+    if isinstance(traj, Circle):
+        i, j, _ = _PLANES[traj.plane]
+        theta = 2 * arb.pi() * frac
+        box = [arb(float(c)) for c in traj.center]
+        box[i] = box[i] + float(traj.radius) * theta.sin()
+        box[j] = box[j] + float(traj.radius) * theta.cos()
+        return box
+    return [arb(float(a)) + frac * (arb(float(b)) - arb(float(a)))
+            for a, b in zip(traj.start, traj.end, strict=True)]
+
+
+def _arc_boxes(traj, pieces: int) -> list[list[arb]]:
+    """Balls holding the points of each of ``pieces`` equal arcs of the path."""
+    return [_arc_box(traj, Fraction(k, pieces), Fraction(k + 1, pieces)) for k in range(pieces)]
+
+
+def _interval_decision(traj, l: Fraction, signs, budget: int = 4096) -> Feasibility | None:
+    """Adaptive subdivision in ball arithmetic, for data whose exact polynomials would have
+    coefficients of many bits.  Each arc is proved regular when every radicand is > 0 and
+    this working mode's own det(A) excludes 0 on its box; a radicand certified < 0 at a point
+    decides ``workspace``; a run of arcs with every radicand > 0 between two proved arcs of
+    opposite det(A) signs decides ``singular`` (det(A) is continuous there) when every arc is
+    inside the workspace (the order of the checks of :func:`decide_path`).  Returns None
+    when arcs remain undecided within ``budget`` boxes (tangencies): exact root counting
+    then decides."""
+    closed = _closed_path(traj)
+    arcs: list[tuple[Fraction, Fraction, str, int]] = []
+    stack = [(Fraction(k, 16), Fraction(k + 1, 16)) for k in range(15, -1, -1)]
+    used = 0
+    while stack:
+        lo, hi = stack.pop()
+        used += 1
+        box = _arc_box(traj, lo, hi)
+        det = _det_a_ball(box, l, signs, 106)
+        if det is not None and not det.contains(0):
+            arcs.append((lo, hi, "proved", 1 if det > 0 else -1))
+            continue
+        point = _arc_box(traj, (lo + hi) / 2, (lo + hi) / 2)
+        if _radicand_balls(point, l) and min(_radicand_balls(point, l)) < 0:
+            t = float(traj.duration) * _inverse_quintic(float((lo + hi) / 2))
+            return Feasibility("workspace", "certified", "leaves the workspace (a radicand "
+                               f"l^2 - X_j^2 - X_k^2 < 0) near t = {t:.6g} s (ball arithmetic)",
+                               t)
+        if used + len(stack) + 2 > budget:
+            arcs.append((lo, hi, "open" if det is not None else "unknown", 0))
+            continue
+        mid = (lo + hi) / 2
+        stack += [(mid, hi), (lo, mid)]
+    if all(a[2] == "proved" for a in arcs):
+        return Feasibility("ok", "certified", "inside the workspace with det(A) != 0 and "
+                           "det(B) != 0 for all t (ball arithmetic on boxes holding the path)")
+    if any(a[2] == "unknown" for a in arcs):
+        return None  # the workspace check comes first, and it is not settled here
+    arcs.sort()
+    n = len(arcs)
+    for k in range(n):
+        if arcs[k][2] != "proved":
+            continue
+        # the next proved arc after a run of arcs with radicands > 0
+        m = k + 1
+        while (m < n or closed) and m - k < n and arcs[m % n][2] == "open":
+            m += 1
+        end = arcs[m % n] if (m < n or closed) else None
+        if m > k + 1 and end is not None and end[2] == "proved" and end[3] != arcs[k][3]:
+            s_mid = float(arcs[(k + 1) % n][0])
+            t = float(traj.duration) * _inverse_quintic(s_mid)
+            return Feasibility("singular", "certified", "meets a parallel singularity "
+                               f"(det(A) = 0) near t = {t:.6g} s (ball arithmetic: det(A) of "
+                               "both signs with the workspace in between)", t)
+    return None
+
+
+def _closed_path(traj) -> bool:
+    from .trajectory import Circle
+
+    return isinstance(traj, Circle)
+
+
+def _radicand_balls(X: list[arb], l: Fraction) -> list[arb]:
+    x, y, z = X
+    l2 = arb(fmpq(l.numerator, l.denominator)) ** 2
+    return [l2 - y * y - z * z, l2 - x * x - z * z, l2 - x * x - y * y]
 
 
 def _box_proof(traj, l: Fraction, pieces: int = 1) -> bool:
@@ -613,10 +683,13 @@ def decide_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Feasibility
     # ball arithmetic first: one box, or (when root isolation would be slow on coefficients
     # of many bits) boxes around arcs; then exact root counting decides what remains
     bits = path.scale.bit_length()
-    tries = () if bits <= 64 else (1,) if bits <= _FAST_BITS else (1, 64, 512)
-    if bounds is None and any(_box_proof(traj, l, pieces) for pieces in tries):
+    if bounds is None and bits > 64 and _box_proof(traj, l):
         return Feasibility("ok", "certified", "inside the workspace with det(A) != 0 and "
-                           "det(B) != 0 for all t (ball arithmetic on boxes holding the path)")
+                           "det(B) != 0 for all t (ball arithmetic on a box holding the path)")
+    if bounds is None and bits > _FAST_BITS:
+        verdict = _interval_decision(traj, l, signs)
+        if verdict is not None:
+            return verdict
     for verdict in (_workspace(path, l),
                     _joint_range(path, l, signs, bounds) if bounds else None,
                     _det_a(path, l, signs)):

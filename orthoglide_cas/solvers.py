@@ -15,7 +15,8 @@ The **generic route** finds *all* real solutions of the square polynomial system
    come with an exactly zero imaginary part: the count is exact) and the ``u_i = g_i(t)``
    evaluated in ball arithmetic, raising the precision until each is accurate to a float;
 4. each point is polished by Newton in floats and **certified** by the Krawczyk operator on
-   ``flint.arb_mat`` (any dimension): a ``proved`` box contains exactly one solution, and the
+   ``flint.arb_mat`` (any dimension, :func:`orthoglide_cas.krawczyk.krawczyk`, shared with
+   :mod:`orthoglide_cas.certify`): a ``proved`` box contains exactly one solution, and the
    branch label is constant on it.
 
 Each solution carries its **branch label**: for the IKP the signs of ``∂F_i/∂ρ_i`` (the
@@ -50,9 +51,10 @@ import numpy as np
 import sympy as sp
 from flint import arb, arb_mat
 
-from ._arb import eval_terms, lower, sympy_terms, upper
+from ._arb import eval_terms, sympy_terms
 from .elimination import eliminate
 from .exceptions import InputError, SingularityError, WorkspaceError
+from .krawczyk import MAX_BOX_RADIUS, box_radius, krawczyk, preconditioner
 from .mechanism import Mechanism, as_coords
 
 __all__ = ["Solution", "ClosedForm", "Track", "ROUTES", "register_closed_form", "closed_form",
@@ -60,8 +62,6 @@ __all__ = ["Solution", "ClosedForm", "Track", "ROUTES", "register_closed_form", 
            "dkp_all", "ikp", "dkp", "certify_solution", "track", "MAX_BOX_RADIUS"]
 
 ROUTES = ("auto", "generic", "closed")
-#: Largest box radius, relative to the problem's scale (as in :mod:`orthoglide_cas.certify`).
-MAX_BOX_RADIUS = 1e-6
 
 
 # ----------------------------------------------------------------------------------------
@@ -471,40 +471,38 @@ def _newton(problem: _Problem, y: np.ndarray, g: np.ndarray, steps: int = 4) -> 
     return best
 
 
-def _column(values) -> arb_mat:
-    return arb_mat([[v] for v in values])
+def _ball_system(problem: _Problem, gballs: list[arb]):
+    """``F`` and ``J`` of the problem as functions of the unknowns' balls, givens fixed."""
+
+    def F(Y):
+        return [eval_terms(t, [*Y, *gballs]) for t in problem.f_terms]
+
+    def J(Y):
+        vals = [*Y, *gballs]
+        return arb_mat([[eval_terms(t, vals) for t in row] for row in problem.j_terms])
+
+    return F, J
 
 
 def _krawczyk(problem: _Problem, y: np.ndarray, gballs: list[arb], gmid: np.ndarray,
               scale: float):
     """``(status, lower, upper, label or None)`` for the box around ``y``."""
-    n = problem.n
-    nan = np.full(n, np.nan)
-    Y0 = [arb(float(v)) for v in y]
-    try:
-        C = np.linalg.inv(problem.J(y, gmid))
-    except np.linalg.LinAlgError:
+    nan = np.full(problem.n, np.nan)
+    C = preconditioner(problem.J(y, gmid))
+    if C is None:
         return "undecided", nan, nan, None
-    if not np.all(np.isfinite(C)):
-        return "undecided", nan, nan, None
-    f0 = [eval_terms(t, [*Y0, *gballs]) for t in problem.f_terms]
+    F, J = _ball_system(problem, gballs)
+    f0 = F([arb(float(v)) for v in y])
     step = C @ np.array([float(v.mid()) for v in f0])
-    r = min(max(4.0 * float(np.max(np.abs(step))), 1e-12 * scale), MAX_BOX_RADIUS * scale)
-    Cm = arb_mat(C.tolist())
-    eye = arb_mat([[1 if i == j else 0 for j in range(n)] for i in range(n)])
+    r = box_radius(float(np.max(np.abs(step))), scale)
     lo = hi = nan
     for _attempt in range(3):
-        Y = [Y0[i] + arb(0, r) for i in range(n)]
-        lo = np.array([lower(b) for b in Y])
-        hi = np.array([upper(b) for b in Y])
-        vals = [*Y, *gballs]
-        if any(v > 0 or v < 0 for v in (eval_terms(t, vals) for t in problem.f_terms)):
+        test = krawczyk(F, J, y, r, C, f0=f0)
+        lo, hi = test.lower, test.upper
+        if test.status == "disproved":
             return "disproved", lo, hi, None
-        JY = arb_mat([[eval_terms(t, vals) for t in row] for row in problem.j_terms])
-        K = _column(Y0) - Cm * _column(f0) + (eye - Cm * JY) * _column(
-            [Y[i] - Y0[i] for i in range(n)])
-        if all(Y[i].contains_interior(K[i, 0]) for i in range(n)):
-            label = problem.label_ball(JY)
+        if test.status == "proved":
+            label = problem.label_ball(test.jacobian)
             return ("proved" if label is not None else "undecided"), lo, hi, label
         r *= 16.0
         if r > MAX_BOX_RADIUS * scale:
@@ -799,15 +797,11 @@ class Track:
 
 def _segment(prob: _Problem, ya, yb, ga, gb, scale: float) -> bool:
     """Krawczyk with the joints in the box hull of the segment: one pose for each."""
-    n = prob.n
     gballs = [arb(float(a)).union(arb(float(b))) for a, b in zip(ga, gb, strict=True)]
     gmid = (ga + gb) / 2
     y0 = (ya + yb) / 2
-    try:
-        C = np.linalg.inv(prob.J(y0, gmid))
-    except np.linalg.LinAlgError:
-        return False
-    if not np.all(np.isfinite(C)):
+    C = preconditioner(prob.J(y0, gmid))
+    if C is None:
         return False
     Y0 = [arb(float(v)) for v in y0]
     # mean-value form in the joints: F(y0, G) ⊂ F(y0, g_mid) + ∂F/∂ρ(y0, G) (G − g_mid),
@@ -824,13 +818,8 @@ def _segment(prob: _Problem, ya, yb, ga, gb, scale: float) -> bool:
     # the poses over the whole joint box spread by |dX/dρ| times its half-widths
     spread = np.abs(C @ _jac_given(prob, y0, gmid)) @ (np.abs(gb - ga) / 2)
     r = 2.0 * np.maximum(spread, np.abs(yb - ya) / 2) + 1e-10 * scale
-    Cm = arb_mat(C.tolist())
-    eye = arb_mat([[1 if i == j else 0 for j in range(n)] for i in range(n)])
-    Y = [Y0[i] + arb(0, float(r[i])) for i in range(n)]
-    JY = arb_mat([[eval_terms(t, [*Y, *gballs]) for t in row] for row in prob.j_terms])
-    K = _column(Y0) - Cm * _column(f0) + (eye - Cm * JY) * _column(
-        [Y[i] - Y0[i] for i in range(n)])
-    return all(Y[i].contains_interior(K[i, 0]) for i in range(n))
+    F, J = _ball_system(prob, gballs)
+    return krawczyk(F, J, y0, r, C, f0=f0, exclude=False).status == "proved"
 
 
 def track(mech: Mechanism, rho_path, start_pose, *, max_depth: int = 8) -> Track:

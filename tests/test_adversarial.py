@@ -10,8 +10,6 @@ The contract checked here:
   ``TypeError`` or a ``ValueError`` raised by this package (never ``AttributeError``,
   ``ZeroDivisionError``, ``OverflowError``, ``MemoryError``, a sympy or numpy error class).
 
-Failures that belong to other engineers' modules are listed in :data:`KNOWN_ELSEWHERE` and run
-as strict xfails, so that each one turns into a failure when its fix lands.
 """
 
 from __future__ import annotations
@@ -47,8 +45,8 @@ FEW = settings(max_examples=8 * _SCALE, deadline=None, database=None,
 #: Inputs that still fail the contract because of code other engineers own (reported to them).
 #: Each runs as a strict xfail below; remove an entry when its fix lands.
 #: An entry is ``{"argv": [...]}`` (a CLI run) or ``{"api": name, "args": ..., "kwargs": ...}``
-#: and a ``"why"``.  (kinematics.dkp with ``robot="x"`` was one; fixed by its owner.)
-KNOWN_ELSEWHERE: list[dict] = []
+#: and a ``"why"``; ``"seconds"`` bounds its run time (run in a subprocess, killed past it).
+#: (kinematics.dkp with ``robot="x"`` was one; fixed by its owner.)
 
 EXTREME_FLOATS = [0.0, -0.0, 1e308, -1e308, 1e-308, -1e-308, 5e-324, math.inf, -math.inf,
                   math.nan, 1.7976931348623157e308, 310.0, -310.0, 1e-100, 1e100]
@@ -72,7 +70,8 @@ def numbers_any():
 def number_text():
     """Command-line number texts, including the ones argparse mistakes for options."""
     return st.one_of(
-        st.floats(-200, 200).map(repr),  # inside the workspace often enough to get answers
+        # inside the workspace often enough to get answers
+        st.floats(-200, 200).map(repr),
         st.integers(-150, 150).map(str),
         st.floats(allow_nan=True, allow_infinity=True).map(repr),
         st.sampled_from(EXTREME_FLOATS).map(repr),
@@ -153,9 +152,8 @@ def test_cli_ikp_random(capsys, x, y, z, mode):
 @FAST
 @given(r=st.lists(number_text(), min_size=3, max_size=3))
 def test_cli_dkp_random(capsys, r):
-    # null is what dump_json makes of NaN: dkp printing NaN is a known failure of kinematics.dkp
-    # (owned elsewhere, see KNOWN_ELSEWHERE); here only the exit contract is checked
-    run_cli(capsys, ["dkp", *r, "--json"])
+    # null is what dump_json makes of NaN: the DKP never prints one (issue 11: it did at 1e-100)
+    run_cli(capsys, ["dkp", *r, "--json"], nulls_allowed=False)
 
 
 @FAST
@@ -610,22 +608,6 @@ def _simulated():
 
         _SIM.append(simulate_measurements(["T1"], samples=41, noise_um=1, seed=0))
     return _SIM[0]
-
-
-# ------------------------------------------------------------------------------ known elsewhere
-
-
-@pytest.mark.parametrize("case", KNOWN_ELSEWHERE, ids=[c["why"][:40] for c in KNOWN_ELSEWHERE])
-@pytest.mark.xfail(strict=True, reason="owned by another engineer; see KNOWN_ELSEWHERE")
-def test_known_elsewhere(capsys, case):
-    if "argv" in case:
-        run_cli(capsys, case["argv"], nulls_allowed=case.get("nulls", True))
-    else:
-        func = getattr(og, case["api"])
-        try:
-            func(*case["args"], **case.get("kwargs", {}))
-        except (OrthoglideError, TypeError, ValueError):
-            pass
 
 
 # ------------------------------------------------------------------------------ named refusals

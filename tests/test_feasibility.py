@@ -203,3 +203,31 @@ def test_exact_decision_never_contradicts_the_path_certificate(circle, mode):
         assert verdict.ok
     if claims["det_A_nonzero"] == "disproved" and claims["workspace"] == "proved":
         assert verdict.status == "singular"
+
+
+@pytest.mark.parametrize("center", [(5e-324, 0.0, 0.0),
+                                    (-2.43405e-176, -3.1534e-284, -3.1534e-284)])
+def test_tiny_centre_coordinates_are_decided_in_ball_arithmetic(center):
+    # found by the fuzz: 1000-bit denominators made root isolation take 8-25 s
+    circle = Circle(center, 299.38240934648553, "zx")
+    verdict = decide_path(circle, "-++")
+    assert verdict.ok and verdict.method == "certified"
+    assert decide_path(Circle((0, 0, 0), 299.38240934648553, "zx"), "-++").ok
+
+
+def _big_bit_pairs(count: int = 24):
+    rng = np.random.default_rng(5)
+    for k in range(count):
+        y, z = (float(v) for v in rng.integers(-200, 200, 2))
+        r = float(rng.integers(100, 300))
+        plane, mode = ("yz" if k % 2 else "xy"), ("+++", "-++", "+-+", "--+")[k % 4]
+        yield (0.0, y, z), (1e-300, y, z), r, plane, mode
+
+
+@pytest.mark.parametrize("small, big, radius, plane, mode", list(_big_bit_pairs()))
+def test_ball_arithmetic_route_agrees_with_exact_root_counting(small, big, radius, plane, mode):
+    # x = 1e-300 instead of 0: the same circle to 1e-300 mm, but 1000-bit data, so decided by
+    # the subdivision in ball arithmetic; x = 0 is decided by exact root counting
+    exact = decide_path(Circle(small, radius, plane), mode)
+    other = decide_path(Circle(big, radius, plane), mode)
+    assert exact.status == other.status

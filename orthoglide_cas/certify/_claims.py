@@ -1,0 +1,111 @@
+"""Claims and results: :class:`Claim`, :class:`TrajectoryCertificate`, and how t-ranges read.
+
+The bottom layer of :mod:`orthoglide_cas.certify`: every other part returns these.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+#: Default relative width of the certified extrema and means.
+DEFAULT_WIDTH = 1e-6
+STATUSES = ("proved", "disproved", "undecided")
+
+
+
+@dataclass
+class Claim:
+    """One statement and its status (``proved``, ``disproved`` or ``undecided``).
+
+    ``detail`` says why, naming the interval or t-range responsible; ``data`` holds
+    JSON-able numbers (bounds, t-ranges).
+
+    Examples
+    --------
+    >>> c = Claim("workspace", "the path stays inside the workspace", "proved", "margin 1")
+    >>> c.as_dict()["status"]
+    'proved'
+    """
+
+    claim: str
+    statement: str
+    status: str
+    detail: str = ""
+    data: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.status not in STATUSES:
+            raise ValueError(f"status must be one of {STATUSES}, got {self.status!r}")
+
+    @property
+    def proved(self) -> bool:
+        return self.status == "proved"
+
+    def as_dict(self) -> dict:
+        return {"claim": self.claim, "status": self.status, "statement": self.statement,
+                "detail": self.detail, **self.data}
+
+    def line(self) -> str:
+        """One line of text for the CLI.
+
+        Examples
+        --------
+        >>> Claim("x", "a statement", "undecided", "why").line()
+        '[undecided] x: a statement -- why'
+        """
+        return f"[{self.status}] {self.claim}: {self.statement}" + (
+            f" -- {self.detail}" if self.detail else "")
+
+
+@dataclass
+class TrajectoryCertificate:
+    """All claims about one trajectory.
+
+    Examples
+    --------
+    >>> cert = TrajectoryCertificate("demo", 1e-6, [Claim("a", "s", "proved")], 0.1)
+    >>> cert.all_proved, cert.exit_status
+    (True, 0)
+    """
+
+    label: str
+    width: float
+    claims: list[Claim]
+    elapsed_s: float = 0.0
+    inputs: dict = field(default_factory=dict)
+
+    @property
+    def all_proved(self) -> bool:
+        return all(c.proved for c in self.claims)
+
+    @property
+    def exit_status(self) -> int:
+        return 0 if self.all_proved else 1
+
+    def claim(self, name: str) -> Claim:
+        for c in self.claims:
+            if c.claim == name:
+                return c
+        raise KeyError(name)
+
+    def as_dict(self) -> dict:
+        return {"trajectory": self.label, "width": self.width, "inputs": self.inputs,
+                "all_proved": self.all_proved, "elapsed_s": round(self.elapsed_s, 4),
+                "claims": [c.as_dict() for c in self.claims]}
+
+
+def _fmt_t(a: float, b: float | None = None) -> str:
+    if b is None or a == b:
+        return f"t = {a:.9g} s"
+    digits = 9 if b - a > 1e-8 * max(1.0, abs(a)) else 16
+    return f"t in [{a:.{digits}g}, {b:.{digits}g}] s"
+
+
+def _merge(ranges: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    out: list[list[float]] = []
+    for a, b in sorted(ranges):
+        if out and a <= out[-1][1]:
+            out[-1][1] = max(out[-1][1], b)
+        else:
+            out.append([a, b])
+    return [(a, b) for a, b in out]

@@ -1,0 +1,233 @@
+"""Certified extrema and means of Eq. 15: :func:`certify_extrema`.
+
+Branch and bound for ``max_t |ΔX_i(t)|`` (:func:`_max_search`) and adaptive rigorous
+quadrature of the Taylor forms for the time averages (:func:`_integral_search`), both on the
+shared subdivision; attempted only when the path claims say Eq. 15 is defined and bounded.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+
+import numpy as np
+from flint import arb
+
+from .._arb import bounds, lower, upper
+from ..errors import PAPER_SCALE
+from ..exceptions import InputError
+from ..model import ORTHOGLIDE, Orthoglide
+from ._claims import DEFAULT_WIDTH, Claim, _fmt_t
+from ._path import certify_path
+from ._taylor import _AXES, _UNDEFINED_DEPTH, _model_k, _Node, _Path, _Tree
+
+
+def _max_search(tree: _Tree, key: str, width: float):
+    """Branch and bound for max_t key(t) with key > 0; returns (lower, upper, status, t)."""
+    best, best_t = -math.inf, None
+
+    def visit(nodes, into):
+        nonlocal best, best_t
+        for node in nodes:
+            v = node.value_at_mid(key)
+            if v is not None and lower(v) > best:
+                best, best_t = lower(v), node.mid
+            into.append(node)
+
+    active: list[_Node] = []
+    visit(tree.roots, active)
+    factor = (1 + width) ** 2
+    while True:
+        nxt, refined = [], False
+        for node in active:
+            if node.enclosure(key) is not None:
+                nxt.append(node)
+                continue
+            if node.depth >= _UNDEFINED_DEPTH or tree.exhausted:
+                return best, math.inf, "undefined", (node.a, node.b)
+            refined = True
+            visit(tree.split(node), nxt)
+        active = nxt
+        if refined:
+            continue
+        encs = [upper(node.enclosure(key)) for node in active]
+        top = max(encs)
+        if top <= best * factor and best > 0:
+            return best, top, "ok", best_t
+        if tree.exhausted:
+            return best, top, "budget", best_t
+        nxt = []
+        for node, hi in zip(active, encs, strict=True):
+            if hi < best:
+                continue
+            if hi <= best * factor:
+                nxt.append(node)
+                continue
+            visit(tree.split(node), nxt)
+        active = nxt
+
+
+def _integral_search(tree: _Tree, key: str, width: float):
+    """Adaptive rigorous quadrature of key over [0, T]; returns (lower, upper, status)."""
+    heap = []
+    pending = list(tree.roots)
+    radius, middle = 0.0, 0.0  # float running sums, only to steer the greedy splitting
+    splits = 0
+    while True:
+        while pending:
+            node = pending.pop()
+            w = node.integral(key)
+            if w is None:
+                if node.depth >= _UNDEFINED_DEPTH or tree.exhausted:
+                    return -math.inf, math.inf, (node.a, node.b)
+                pending.extend(tree.split(node))
+                continue
+            rad = upper(w.rad())
+            radius += rad
+            middle += float(w.mid())
+            heapq.heappush(heap, (-rad, id(node), node, w))
+        if 2 * radius <= 0.9 * width * middle or tree.exhausted:
+            total = arb(0)
+            for *_, w in heap:
+                total = total + w
+            lo, hi = bounds(total)
+            if lo > 0 and hi - lo <= width * lo:
+                return lo, hi, "ok"
+            if tree.exhausted:
+                return lo, hi, "budget"
+        # greedy: split the piece with the widest enclosure; re-sum now and then, since the
+        # running float sum loses the small radii after the huge first ones are removed
+        splits += 1
+        if splits % 32 == 0:
+            radius = math.fsum(-entry[0] for entry in heap)
+            middle = math.fsum(float(entry[3].mid()) for entry in heap)
+        rad, _, node, w = heapq.heappop(heap)
+        radius += rad
+        middle -= float(w.mid())
+        pending.extend(tree.split(node))
+
+
+def _sqrt_bounds(lo: float, hi: float) -> tuple[float, float]:
+    a = lower(arb(max(lo, 0.0)).sqrt()) if lo > 0 else 0.0
+    b = upper(arb(hi).sqrt()) if math.isfinite(hi) else math.inf
+    return a, b
+
+
+def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
+                    robot: Orthoglide = ORTHOGLIDE, model=None, scale: float = PAPER_SCALE,
+                    *, path_claims: list[Claim] | None = None, _tree=None) -> list[Claim]:
+    """Certified ``max_t |ΔX_i(t)|`` and time averages of ``|ΔX_i|`` (Eq. 15), i = x, y, z.
+
+    Parameters
+    ----------
+    traj : Circle or Segment
+    width : float
+        Requested relative width of every enclosure (default 1e-6).
+    mode : working mode
+    robot : Orthoglide
+    model : ErrorModel, three numbers or None
+        ``None`` uses the paper's Eq. 13 constants as exact rationals.  Floats are taken at
+        their exact binary value (what the numeric stages compute with); ints, Fractions and
+        strings (``"4e-5"``, ``"1/25000"``, parsed, never evaluated) exactly.  An all-zero
+        model (k1 = k2 = k3 = 0) gives Eq. 15 ≡ 0: max and mean are proved to be exactly 0.
+    scale : float
+        Factor on Eq. 15's output; the default 10³ is the paper's Table 2 convention.
+    path_claims : list of Claim, optional
+        The result of :func:`certify_path` if already computed.  The extrema are only
+        attempted when the workspace and det(A) claims are proved (else Eq. 15 is undefined
+        or unbounded somewhere on [0, T]) and are ``undecided`` otherwise.
+
+    Returns
+    -------
+    list of Claim
+        ``max_abs_error`` and ``mean_abs_error``, each with ``lower_mm`` and ``upper_mm``
+        (lists in the order x, y, z); ``proved`` when every enclosure is rigorous and meets
+        the width.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.trajectory import paper_trajectory
+    >>> mx, mean = certify_extrema(paper_trajectory("T3"), width=1e-4)
+    >>> mx.status, [round(v, 2) for v in mx.data["upper_mm"]]
+    ('proved', [1.26, 1.22, 0.16])
+    """
+    if not (isinstance(width, float | int) and 0 < width < 1):
+        raise InputError(f"width must be a number in (0, 1), got {width!r}")
+    tree = _tree or _Tree(_Path(traj, mode, robot, model, scale))
+    if path_claims is None:
+        path_claims = certify_path(traj, mode, robot, _tree=tree)
+    blocking = [c for c in path_claims if c.claim in ("workspace", "det_A_nonzero")
+                and not c.proved]
+    if not blocking and all(v == 0 for v in _model_k(model)):
+        return _zero_extrema(width)
+    if blocking:
+        why = "; ".join(f"{c.claim} is {c.status} ({c.detail})" for c in blocking)
+        nan3 = [math.nan] * 3
+        return [Claim(name, statement, "undecided",
+                      f"Eq. 15 is defined and bounded on [0, T] only if the path stays in the "
+                      f"workspace and off det(A) = 0: {why}",
+                      {"lower_mm": nan3, "upper_mm": nan3, "width": width})
+                for name, statement in (
+                    ("max_abs_error", "max over t in [0, T] of |dX_i(t)| (Eq. 15)"),
+                    ("mean_abs_error", "the time average over [0, T] of |dX_i(t)|"))]
+    claims = []
+    los, his, where, status = [], [], [], "proved"
+    problems = []
+    for axis in _AXES:
+        lo2, hi2, how, t_at = _max_search(tree, f"d{axis}2", width)
+        lo, hi = _sqrt_bounds(lo2, hi2)
+        los.append(lo)
+        his.append(hi)
+        where.append(t_at if how == "ok" else None)
+        if how == "undefined":
+            status = "undecided"
+            problems.append(f"|d{axis}| undefined (singular or outside the workspace) on "
+                            f"{_fmt_t(*t_at)}")
+        elif how == "budget":
+            status = "undecided"
+            rel = f"{(hi - lo) / lo:.2g}" if lo > 0 else "unbounded (lower bound 0)"
+            problems.append(f"|d{axis}|: width {rel} > {width:g} (subdivision budget)")
+    detail = "; ".join(problems) or ", ".join(
+        f"max|d{a}| in [{lo:.9g}, {hi:.9g}] mm" for a, lo, hi in zip(_AXES, los, his,
+                                                                      strict=True))
+    claims.append(Claim("max_abs_error",
+                        f"max over t in [0, T] of |dX_i(t)| (Eq. 15 x {float(scale):g}) lies "
+                        f"in [lower_mm, upper_mm] with relative width <= {width:g}",
+                        status, detail,
+                        {"lower_mm": los, "upper_mm": his, "t_argmax_s": where,
+                         "width": width}))
+    los, his, status, problems = [], [], "proved", []
+    for axis in _AXES:
+        lo, hi, how = _integral_search(tree, f"d{axis}", width)
+        los.append(lo / traj.duration if math.isfinite(lo) else lo)
+        his.append(hi / traj.duration if math.isfinite(hi) else hi)
+        if how != "ok":
+            status = "undecided"
+            problems.append(f"mean |d{axis}|: " + (
+                "budget exhausted" if how == "budget"
+                else f"undefined or zero on {_fmt_t(*how)}"))
+    # 1/T is applied to float bounds: widen by one ulp each way to stay rigorous
+    los = [float(np.nextafter(v, -np.inf)) for v in los]
+    his = [float(np.nextafter(v, np.inf)) for v in his]
+    detail = "; ".join(problems) or ", ".join(
+        f"mean|d{a}| in [{lo:.9g}, {hi:.9g}] mm" for a, lo, hi in zip(_AXES, los, his,
+                                                                       strict=True))
+    claims.append(Claim("mean_abs_error",
+                        f"the time average over [0, T] of |dX_i(t)| lies in "
+                        f"[lower_mm, upper_mm] with relative width <= {width:g}",
+                        status, detail, {"lower_mm": los, "upper_mm": his, "width": width}))
+    return claims
+
+
+def _zero_extrema(width: float) -> list[Claim]:
+    """An error model with k1 = k2 = k3 = 0 exactly: Δρ ≡ 0, so Eq. 15 is 0 for all t on a
+    regular path, and its max and mean are exactly 0 (proved, width 0)."""
+    zero3 = [0.0, 0.0, 0.0]
+    why = "k1 = k2 = k3 = 0 exactly: the joint errors and Eq. 15 vanish identically"
+    return [Claim("max_abs_error", "max over t in [0, T] of |dX_i(t)| (Eq. 15) lies in "
+                  "[lower_mm, upper_mm]", "proved", why,
+                  {"lower_mm": zero3, "upper_mm": zero3, "t_argmax_s": [None] * 3,
+                   "width": width}),
+            Claim("mean_abs_error", "the time average over [0, T] of |dX_i(t)| lies in "
+                  "[lower_mm, upper_mm]", "proved", why,
+                  {"lower_mm": zero3, "upper_mm": zero3, "width": width})]

@@ -33,10 +33,15 @@ with an exactly zero imaginary part), the point at infinity having multiplicity
   zeros of that polynomial are checked one by one for the sign condition ``s_i (lo - X_i) ≥ 0``
   that makes them genuine, and the side of the range is read at one exact point.
 
-Before any root isolation, a quick sufficient test in ball arithmetic runs on a box holding the
-whole path (and, when the data's denominators are large, on boxes around arcs of it): every
-radicand > 0 and ξ ≠ 0 on the boxes prove the path regular (``method == "certified"``).  Only
-what it cannot prove goes to the exact root counting (``method == "exact"``).
+Root isolation costs grow with the size of the coefficients, that is with the bits of the
+data's common denominator (a coordinate of 5e-324 mm brings 1074 of them).  For such data two
+ball-arithmetic stages run first (``method == "certified"``): one box holding the whole path
+(every radicand > 0 and ξ ≠ 0 on it prove the path regular), then an adaptive subdivision of the
+path in which each arc is proved regular by this working mode's own det(A) excluding 0, a
+radicand certified < 0 at a point decides ``workspace``, and det(A) certified of both signs
+across arcs inside the workspace decides ``singular``.  What they leave open (a tangency) goes
+to the exact root counting (``method == "exact"``), which decides everything on data of up to
+64 bits directly.
 
 The numeric stages (:func:`orthoglide_cas.trajectory.joint_motion`, the accuracy maps and
 placement) call :func:`decide_path` after their sampled checks: a path the samples accept is

@@ -369,8 +369,18 @@ def test_auto_routes_and_reports_the_route():
     assert sg.xi(310, "auto").method == "auto: flint norm"
     eps = sg.epsilon(310, "auto")
     assert eps.int_polys == sg.epsilon(310, "flint").int_polys
-    assert eps.engine == ("msolve" if HAVE_MSOLVE else "flint")
+    assert eps.engine == "flint"  # small: the quick attempt within limits finishes
     assert eliminate([a - t**2, b - t**3], [t], [a, b]).method.startswith("auto: ")
+
+
+@pytest.mark.skipif(not HAVE_MSOLVE, reason="msolve binary absent")
+def test_auto_quick_flint_attempt_finishes_small_systems_and_gives_up_on_large_ones():
+    small = SYSTEMS["cyclic-5"]()
+    res = _run(small, "auto")
+    assert res.engine == "flint" and "within limits" in res.method
+    assert res.int_polys == _run(small, "msolve").int_polys
+    large = _run(SYSTEMS["katsura-5"](), "auto")
+    assert large.engine == "msolve"  # past the limits: msolve
 
 
 def test_without_msolve_the_package_works_and_says_so(monkeypatch):

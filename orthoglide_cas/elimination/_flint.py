@@ -257,9 +257,20 @@ def _homogenize(polys, names):
     return out, ctx
 
 
-def _groebner(polys, ctx):
+class OverLimits(Exception):
+    """``buchberger_naive`` stopped at its limits (see :func:`bounded_run`)."""
+
+
+def _groebner(polys, ctx, limits=None):
     vec = flint.fmpz_mpoly_vec(polys, ctx)
-    return vec if vec.is_groebner() else vec.buchberger_naive()
+    if vec.is_groebner():
+        return vec
+    if limits is None:
+        return vec.buchberger_naive()
+    out, done = vec.buchberger_naive(limits=limits)
+    if not done:
+        raise OverLimits(limits)
+    return out
 
 
 def _reduced_basis(polys, ctx):
@@ -269,27 +280,27 @@ def _reduced_basis(polys, ctx):
     return [p for p in vec if p != 0]
 
 
-def _elimination_part(polys, ctx, n_elim):
+def _elimination_part(polys, ctx, n_elim, limits=None):
     """Elements free of the first ``n_elim`` variables of a lex Gröbner basis of ``polys``.
 
     They form a (not yet reduced) Gröbner basis of the elimination ideal; only they are
     reduced afterwards — autoreducing the whole basis can cost 20× the Buchberger run.
     """
-    return [p for p in _groebner(polys, ctx)
+    return [p for p in _groebner(polys, ctx, limits)
             if p != 0 and all(int(d) == 0 for d in p.degrees()[:n_elim])]
 
 
-def _groebner_route(polys, names, n_elim):
+def _groebner_route(polys, names, n_elim, limits=None):
     ctx = _ctx(names)
     if n_elim == 0:
         return _to_dicts(_reduced_basis(polys, ctx))
     homogeneous = all(len({sum(int(e) for e in m) for m in p.to_dict()}) == 1 for p in polys)
     kctx = _ctx(names[n_elim:])
     if homogeneous:
-        kept = _to_dicts(_elimination_part(polys, ctx, n_elim), n_elim)
+        kept = _to_dicts(_elimination_part(polys, ctx, n_elim, limits), n_elim)
     else:
         hpolys, hctx = _homogenize(polys, names)
-        kept = _to_dicts(_elimination_part(hpolys, hctx, n_elim), n_elim, drop_last=1)
+        kept = _to_dicts(_elimination_part(hpolys, hctx, n_elim, limits), n_elim, drop_last=1)
     kept = [kctx.from_dict(p) for p in kept if p]
     if not kept:
         return []
@@ -334,6 +345,38 @@ def _substitute_linear(fpolys, ctx, names, n_elim):
         out.append(new_ctx.from_dict({tuple(int(m[j]) for j in keep_idx): int(c)
                                       for m, c in q.to_dict().items()}))
     return out, new_ctx, new_names, n_elim - len(gone)
+
+
+#: ``buchberger_naive`` limits (basis length, terms per polynomial, coefficient bits) of the
+#: quick attempt :func:`bounded_run` that ``engine="auto"`` makes before msolve: small systems
+#: (cyclic-5: 4 ms) finish inside them faster than any external process starts; larger ones
+#: stop within milliseconds (katsura-5: 9 ms, the 3-RPR: 1.4 ms).
+QUICK_LIMITS = (60, 200, 256)
+
+
+def bounded_run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
+                limits=QUICK_LIMITS) -> tuple[list[IntPoly], str] | None:
+    """The Gröbner route of :func:`run` within ``buchberger_naive`` limits; None past them.
+
+    Within the limits the result is the same exact reduced basis as :func:`run`'s.
+
+    Examples
+    --------
+    >>> bounded_run([{(2, 0): 1, (0, 1): -1}, {(1, 1): 1, (0, 0): -2}], ("a", "b"), 1)[0]
+    [{(3,): 1, (0,): -4}]
+    """
+    ctx = _ctx(names)
+    fpolys = _to_flint(polys, ctx)
+    before = n_elim
+    fpolys, ctx, names, n_elim = _substitute_linear(fpolys, ctx, names, n_elim)
+    prefix = "flint substitution + " if n_elim < before else "flint "
+    if not fpolys:
+        return [], "flint substitution"
+    try:
+        out = _groebner_route(fpolys, names, n_elim, limits)
+    except OverLimits:
+        return None
+    return normalize_basis(out), prefix + f"groebner within limits {tuple(limits)}"
 
 
 def run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,

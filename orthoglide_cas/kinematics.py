@@ -23,6 +23,7 @@ import numpy as np
 import sympy as sp
 
 from .exceptions import InputError, SingularityError, WorkspaceError
+from .mechanism import as_coords
 from .model import ORTHOGLIDE, Orthoglide, check_robot
 
 __all__ = [
@@ -98,25 +99,7 @@ def mode_string(mode: tuple[int, int, int]) -> str:
 
 
 def _as_coords(values, name: str) -> np.ndarray:
-    if isinstance(values, str | bytes):
-        raise InputError(f"{name} must be numbers, got a string {values!r:.60}")
-    try:
-        raw = np.asarray(values)
-        if raw.dtype.kind in "USVb" or (raw.dtype.kind == "O" and any(
-                isinstance(v, str | bytes | bool | np.bool_) for v in raw.ravel())):
-            raise InputError(f"{name} must be numbers, got {values!r:.60} (dtype {raw.dtype})")
-        arr = np.asarray(raw, dtype=float)
-    except OverflowError:
-        raise InputError(f"{name} has a value too large for a float") from None
-    except (TypeError, ValueError) as exc:
-        if isinstance(exc, InputError):
-            raise
-        raise InputError(f"{name} must be numbers, got {values!r:.60}") from exc
-    if arr.ndim == 0 or arr.shape[0] != 3:
-        raise InputError(f"{name} must have 3 rows (coordinates first), got shape {arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        raise InputError(f"{name} contains a non-finite value")
-    return arr
+    return as_coords(values, 3, name, max_ndim=None)
 
 
 def _where(arr: np.ndarray, mask: np.ndarray) -> str:

@@ -102,8 +102,9 @@ def _show(value) -> str:
     return text if len(text) <= 70 else text[:50] + "..." + text[-12:]
 
 
-def as_coords(values, rows: int, name: str) -> np.ndarray:
-    """Finite floats of shape ``(rows,)`` or ``(rows, n)`` (coordinates first), checked.
+def as_coords(values, rows: int, name: str, max_ndim: int | None = 2) -> np.ndarray:
+    """Finite floats of shape ``(rows,)`` or ``(rows, n)`` (coordinates first), checked
+    (``max_ndim=None``: any number of sample axes after the first, ``(rows, m, n)``...).
 
     Raises
     ------
@@ -133,7 +134,7 @@ def as_coords(values, rows: int, name: str) -> np.ndarray:
         if isinstance(exc, InputError):
             raise
         raise InputError(f"{name} must be numbers, got {_show(values)}") from exc
-    if arr.ndim == 0 or arr.ndim > 2 or arr.shape[0] != rows:
+    if arr.ndim == 0 or (max_ndim is not None and arr.ndim > max_ndim) or arr.shape[0] != rows:
         raise InputError(f"{name} must have {rows} rows (coordinates first), got shape "
                          f"{arr.shape}")
     if not np.all(np.isfinite(arr)):

@@ -54,7 +54,7 @@ numpydoc_xref_param_type = False
 #: Pages in reading order; pages that do not exist (yet) are left out, others are appended.
 PAGE_ORDER = [
     "getting-started", "model", "reproducing", "eliminations", "certification", "codegen",
-    "design-tools", "guarantees", "errata", "api", "benchmarks",
+    "design-tools", "mechanisms", "guarantees", "errata", "api", "benchmarks",
 ]
 #: Modules in reading order (the data flow of DESIGN.md); others are appended.
 MODULE_ORDER = [

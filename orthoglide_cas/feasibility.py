@@ -535,11 +535,6 @@ def _arc_box(traj, lo: Fraction, hi: Fraction) -> list[arb]:
             for a, b in zip(traj.start, traj.end, strict=True)]
 
 
-def _arc_boxes(traj, pieces: int) -> list[list[arb]]:
-    """Balls holding the points of each of ``pieces`` equal arcs of the path."""
-    return [_arc_box(traj, Fraction(k, pieces), Fraction(k + 1, pieces)) for k in range(pieces)]
-
-
 def _interval_decision(traj, l: Fraction, signs, budget: int = 4096) -> Feasibility | None:
     """Adaptive subdivision in ball arithmetic, for data whose exact polynomials would have
     coefficients of many bits.  Each arc is proved regular when every radicand is > 0 and
@@ -608,14 +603,12 @@ def _radicand_balls(X: list[arb], l: Fraction) -> list[arb]:
     return [l2 - y * y - z * z, l2 - x * x - z * z, l2 - x * x - y * y]
 
 
-def _box_proof(traj, l: Fraction, pieces: int = 1) -> bool:
-    """A quick sufficient proof, before any root isolation: on boxes holding the whole path
-    (one box, or one per arc), every radicand is > 0 and the square-free ξ excludes 0 (ball
-    arithmetic).  Decides small paths quickly (a circle of radius 1e-300 has coefficients of
-    thousands of bits in u, where root isolation takes minutes) and never proves a false
-    claim."""
-    boxes = [_path_box(traj)] if pieces == 1 else _arc_boxes(traj, pieces)
-    return all(_box_regular(box, l) for box in boxes)
+def _box_proof(traj, l: Fraction) -> bool:
+    """A quick sufficient proof, before any root isolation: on a box holding the whole path,
+    every radicand is > 0 and the square-free ξ excludes 0 (ball arithmetic).  Decides small
+    paths at once (a circle of radius 1e-300 has coefficients of thousands of bits in u,
+    where root isolation takes minutes) and never proves a false claim."""
+    return _box_regular(_path_box(traj), l)
 
 
 def _box_regular(box: list[arb], l: Fraction) -> bool:

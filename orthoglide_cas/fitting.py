@@ -467,46 +467,6 @@ def data_statistics(meas: Measurements) -> list[dict]:
 
 # --------------------------------------------------------------------------- Student t
 
-def _betacf(a: float, b: float, x: float) -> float:
-    """Continued fraction of the incomplete beta function (modified Lentz)."""
-    tiny = 1e-300
-    qab, qap, qam = a + b, a + 1.0, a - 1.0
-    c, d = 1.0, 1.0 - qab * x / qap
-    d = 1.0 / (d if abs(d) > tiny else tiny)
-    h = d
-    for m in range(1, 10000):
-        m2 = 2 * m
-        aa = m * (b - m) * x / ((qam + m2) * (a + m2))
-        d = 1.0 + aa * d
-        d = 1.0 / (d if abs(d) > tiny else tiny)
-        c = 1.0 + aa / c
-        c = c if abs(c) > tiny else tiny
-        h *= d * c
-        aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2))
-        d = 1.0 + aa * d
-        d = 1.0 / (d if abs(d) > tiny else tiny)
-        c = 1.0 + aa / c
-        c = c if abs(c) > tiny else tiny
-        delta = d * c
-        h *= delta
-        if abs(delta - 1.0) < 1e-15:
-            break
-    return h
-
-
-def _betainc(a: float, b: float, x: float) -> float:
-    """Regularized incomplete beta I_x(a, b)."""
-    if x <= 0.0:
-        return 0.0
-    if x >= 1.0:
-        return 1.0
-    lbeta = math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b)
-    front = math.exp(lbeta + a * math.log(x) + b * math.log1p(-x))
-    if x < (a + 1.0) / (a + b + 2.0):
-        return front * _betacf(a, b, x) / a
-    return 1.0 - front * _betacf(b, a, 1.0 - x) / b
-
-
 def student_t_cdf(x: float, df: float) -> float:
     """CDF of Student's t distribution with ``df`` degrees of freedom.
 
@@ -515,9 +475,12 @@ def student_t_cdf(x: float, df: float) -> float:
     >>> round(student_t_cdf(1.0, 1), 12) == round(0.5 + math.atan(1.0) / math.pi, 12)
     True
     """
+    import mpmath
+
     if df <= 0:
         raise InputError(f"degrees of freedom must be positive, got {df}")
-    tail = 0.5 * _betainc(df / 2.0, 0.5, df / (df + x * x))
+    # the regularised incomplete beta function of mpmath (installed with sympy)
+    tail = 0.5 * float(mpmath.betainc(df / 2.0, 0.5, 0, df / (df + x * x), regularized=True))
     return 1.0 - tail if x >= 0 else tail
 
 

@@ -403,3 +403,14 @@ def test_data_where_nothing_moves_stop_a_rate_fit():
     with pytest.raises(InputError, match="no joint moves on these data"):
         fit_error_model(still)
     assert fit_error_model(still, model="constant").k.shape == (1,)
+
+
+@pytest.mark.parametrize("p", [0.6, 0.9, 0.975, 0.995])
+def test_student_t_quantiles_against_closed_forms(p):
+    # df = 1 (Cauchy) and df = 2 have closed-form quantiles
+    from orthoglide_cas.fitting import student_t_cdf, student_t_ppf
+
+    assert student_t_ppf(p, 1) == pytest.approx(math.tan(math.pi * (p - 0.5)), rel=1e-10)
+    assert student_t_ppf(p, 2) == pytest.approx((2 * p - 1) / math.sqrt(2 * p * (1 - p)),
+                                                rel=1e-10)
+    assert student_t_cdf(student_t_ppf(p, 7), 7) == pytest.approx(p, abs=1e-12)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,19 +13,8 @@ import sympy as sp
 from orthoglide_cas import mechanisms, singularity
 from orthoglide_cas.cli import main
 
-BIGLIDE = """
-name = "biglide"
-joints = ["rho1", "rho2"]
-pose = ["x", "y"]
-constraints = ["(x - rho1)^2 + y^2 - l^2", "x^2 + (y - rho2)^2 - l^2"]
-[params]
-l = "310"
-[home]
-x = "0"
-y = "0"
-rho1 = "310"
-rho2 = "310"
-"""
+#: The issue's 2-dof file mechanism, shipped as an example.
+BIGLIDE = (Path(__file__).resolve().parent.parent / "examples" / "biglide.toml").read_text()
 
 
 def run(capsys, *argv):

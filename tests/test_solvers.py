@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -20,19 +22,8 @@ SETTINGS = settings(deadline=None, max_examples=20)
 MODES = sorted(kin.mode_string(m) for m in kin.WORKING_MODES)
 TILTED = make_linear_delta([(4, 0, 3), (0, 4, 3), (-12, -16, 15)], l=250)
 
-BIGLIDE = '''
-name = "biglide"
-joints = ["rho1", "rho2"]
-pose = ["x", "y"]
-constraints = ["(x - rho1)^2 + y^2 - l^2", "x^2 + (y - rho2)^2 - l^2"]
-[params]
-l = "310"
-[home]
-x = "0"
-y = "0"
-rho1 = "310"
-rho2 = "310"
-'''
+#: The issue's 2-dof file mechanism, shipped as an example.
+BIGLIDE = (Path(__file__).resolve().parent.parent / "examples" / "biglide.toml").read_text()
 
 
 @pytest.fixture

@@ -315,7 +315,7 @@ def evaluate_centers(
     l = robot.l_float
 
     X = centers[:, :, None] + offset[:, None, :]  # (3, m, n)
-    rad = kin._radicands(X, l)
+    rad = kin.radicands(X, l)
     bad_ws = (rad < 0).any(axis=(0, 2))
     live = ~bad_ws
     out.status[bad_ws] = WORKSPACE
@@ -330,8 +330,8 @@ def evaluate_centers(
         if bad.any():
             idx, X, rho = idx[~bad], X[:, ~bad], rho[:, ~bad]
 
-    legs = kin._legs(X, rho)
-    rel = kin._det3(legs) / np.prod(np.linalg.norm(legs, axis=1), axis=0)
+    legs = kin.leg_vectors(X, rho)
+    rel = kin.det3(legs) / np.prod(np.linalg.norm(legs, axis=1), axis=0)
     sign = np.sign(rel)
     bad = (np.abs(rel) < SINGULAR_TOLERANCE).any(axis=1) | (sign[:, 1:] != sign[:, :-1]).any(1)
     out.status[idx[bad]] = SINGULAR

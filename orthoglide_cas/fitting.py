@@ -338,7 +338,7 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
         origin = "rho1..3 columns"
     else:
         X = np.stack([data["x"], data["y"], data["z"]])
-        rad = kin._radicands(X, ORTHOGLIDE.l_float)
+        rad = kin.radicands(X, ORTHOGLIDE.l_float)
         bad = np.flatnonzero((rad < 0).any(axis=0))
         if bad.size:
             i = int(bad[0])

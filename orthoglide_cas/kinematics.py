@@ -36,6 +36,10 @@ __all__ = [
     "ikp_all",
     "dkp",
     "dkp_all",
+    "radicands",
+    "leg_vectors",
+    "det3",
+    "relative_det_a",
     "jacobian_a",
     "jacobian_b",
     "det_a",
@@ -110,8 +114,18 @@ def _where(arr: np.ndarray, mask: np.ndarray) -> str:
     return f"at sample {idx} {np.array2string(arr[:, idx], precision=4)}"
 
 
-def _radicands(X: np.ndarray, l: float) -> np.ndarray:
-    x, y, z = X
+def radicands(X, l: float) -> np.ndarray:
+    """The three IKP radicands ``l² − X_j² − X_k²`` (j, k the other two axes), shape (3, ...).
+
+    Negative where leg i cannot reach X: the workspace of every working mode is where all
+    three are non-negative.
+
+    Examples
+    --------
+    >>> radicands([0.0, 0.0, 300.0], 310.0).tolist()
+    [6100.0, 6100.0, 96100.0]
+    """
+    x, y, z = np.asarray(X, dtype=float)
     with np.errstate(over="ignore"):  # a huge coordinate gives -inf: outside, said by the caller
         return np.stack([l * l - y * y - z * z, l * l - x * x - z * z, l * l - x * x - y * y])
 
@@ -154,7 +168,7 @@ def ikp(
     """
     signs = np.array(parse_mode(mode), dtype=float)
     X = _as_coords(X, "X")
-    rad = _radicands(X, check_robot(robot).l_float)
+    rad = radicands(X, check_robot(robot).l_float)
     bad = rad < 0
     if np.any(bad):
         rows = bad.any(axis=tuple(range(1, bad.ndim))) if bad.ndim > 1 else bad
@@ -297,12 +311,34 @@ def dkp_all(rho, robot: Orthoglide = ORTHOGLIDE) -> dict[int, np.ndarray]:
     return {a: dkp(rho, a, robot) for a in (-1, 1)}
 
 
-def _legs(X: np.ndarray, rho: np.ndarray) -> np.ndarray:
-    """Leg vectors ``v_i = X - rho_i e_i`` stacked as rows: shape (3, 3, ...)."""
+def leg_vectors(X, rho) -> np.ndarray:
+    """Leg vectors ``v_i = X - rho_i e_i`` stacked as rows: shape (3, 3, ...).
+
+    Examples
+    --------
+    >>> leg_vectors(np.zeros(3), np.full(3, 310.0))[0].tolist()
+    [-310.0, 0.0, 0.0]
+    """
+    X, rho = np.asarray(X, dtype=float), np.asarray(rho, dtype=float)
     legs = np.broadcast_to(X, (3,) + X.shape).copy()
     for i in range(3):
         legs[i, i] = X[i] - rho[i]
     return legs
+
+
+def relative_det_a(X, rho) -> np.ndarray:
+    """``det V / (|v1| |v2| |v3|)``: the sine-like volume of the three leg vectors, in [-1, 1].
+
+    Its sign is the assembly mode's; near 0 the pose is near a parallel singularity, whatever
+    the scale of X.
+
+    Examples
+    --------
+    >>> float(relative_det_a(np.zeros(3), np.full(3, 310.0)))
+    -1.0
+    """
+    legs = leg_vectors(X, rho)
+    return det3(legs) / np.prod(np.linalg.norm(legs, axis=1), axis=0)
 
 
 def jacobian_a(X, rho) -> np.ndarray:
@@ -314,7 +350,7 @@ def jacobian_a(X, rho) -> np.ndarray:
     array([-620.,    0.,    0.])
     """
     X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
-    return 2.0 * _legs(X, rho)
+    return 2.0 * leg_vectors(X, rho)
 
 
 def jacobian_b(X, rho) -> np.ndarray:
@@ -332,7 +368,14 @@ def jacobian_b(X, rho) -> np.ndarray:
     return out
 
 
-def _det3(m: np.ndarray) -> np.ndarray:
+def det3(m) -> np.ndarray:
+    """The determinant of 3×3 matrices stacked as ``m[i, j, ...]`` (vectorised cofactors).
+
+    Examples
+    --------
+    >>> float(det3(np.diag([1.0, 2.0, 3.0])))
+    6.0
+    """
     return (
         m[0, 0] * (m[1, 1] * m[2, 2] - m[1, 2] * m[2, 1])
         - m[0, 1] * (m[1, 0] * m[2, 2] - m[1, 2] * m[2, 0])
@@ -348,7 +391,7 @@ def det_a(X, rho) -> np.ndarray:
     >>> float(det_a([0.0, 0.0, 0.0], [310.0, 310.0, 310.0])) == -8 * 310.0**3
     True
     """
-    return _det3(jacobian_a(X, rho))
+    return det3(jacobian_a(X, rho))
 
 
 def det_b(X, rho) -> np.ndarray:
@@ -417,7 +460,7 @@ def joint_velocities(X, rho, Xd) -> np.ndarray:
     array([1., 2., 3.])
     """
     X, rho, Xd = _as_coords(X, "X"), _as_coords(rho, "rho"), _as_coords(Xd, "Xd")
-    v = _legs(X, rho)
+    v = leg_vectors(X, rho)
     denom = X - rho
     if np.any(denom == 0):
         raise SingularityError(f"serial singularity, det(B) = 0 {_where(X, (denom == 0).any(0))}")
@@ -437,8 +480,8 @@ def joint_accelerations(X, rho, Xd, rhod, Xdd) -> np.ndarray:
     """
     X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
     Xd, rhod, Xdd = _as_coords(Xd, "Xd"), _as_coords(rhod, "rhod"), _as_coords(Xdd, "Xdd")
-    v = _legs(X, rho)
-    w = _legs(Xd, rhod)  # Xd - rhod_i e_i
+    v = leg_vectors(X, rho)
+    w = leg_vectors(Xd, rhod)  # Xd - rhod_i e_i
     denom = X - rho
     if np.any(denom == 0):
         raise SingularityError(f"serial singularity, det(B) = 0 {_where(X, (denom == 0).any(0))}")

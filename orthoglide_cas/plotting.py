@@ -193,7 +193,7 @@ def singular_function(polynomial=None, mode=kin.DEFAULT_MODE,
 
 
 def _in_workspace(X: np.ndarray, l: float) -> np.ndarray:
-    return (kin._radicands(X, l) >= 0).all(axis=0)
+    return (kin.radicands(X, l) >= 0).all(axis=0)
 
 
 def singular_slices(polynomial=None, mode=kin.DEFAULT_MODE, robot: Orthoglide = ORTHOGLIDE,

@@ -427,7 +427,7 @@ def joint_motion(
     X = trajectory.position(t)
     Xd, Xdd = trajectory.velocity(t), trajectory.acceleration(t)
     l = robot.l_float
-    rad = kin._radicands(X, l)
+    rad = kin.radicands(X, l)
     bad = (rad < 0).any(axis=0)
     if bad.any():
         idx = int(np.flatnonzero(bad)[0])
@@ -448,8 +448,8 @@ def joint_motion(
                 f"{label} leaves the joint range [{lo:g}, {hi:g}] mm at t = {t[idx]:.6g} s, "
                 f"rho = {np.array2string(rho[:, idx], precision=4)}"
             )
-    legs = kin._legs(X, rho)
-    det_v = kin._det3(legs)
+    legs = kin.leg_vectors(X, rho)
+    det_v = kin.det3(legs)
     norms = np.prod(np.linalg.norm(legs, axis=1), axis=0)
     rel = det_v / norms
     flips = np.flatnonzero(np.sign(rel[1:]) != np.sign(rel[:-1]))

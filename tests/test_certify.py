@@ -171,7 +171,7 @@ def test_paper_circles_are_certified_regular_for_all_t(name):
     # the certified lower bound of |det(A)| is below every sampled value
     m = joint_motion(paper_trajectory(name), samples=2001)
     assert claims[1].data["abs_lower"] <= np.min(np.abs(kin.det_a(m.X, m.rho)))
-    assert claims[0].data["min_radicand_lower_mm2"] <= np.min(kin._radicands(m.X, 310.0))
+    assert claims[0].data["min_radicand_lower_mm2"] <= np.min(kin.radicands(m.X, 310.0))
 
 
 def _numeric_crossing(traj, f, lo=0.0, hi=None):
@@ -198,9 +198,9 @@ def test_circle_leaving_the_workspace_is_disproved_and_nothing_else_is_proved():
     assert status["det_B_nonzero"] == "disproved"
     assert "proved" not in status.values()
     t_bad = cert.claim("workspace").data["t_range"][0]
-    assert np.min(kin._radicands(LEAVING.position([t_bad]), 310.0)) < 0
+    assert np.min(kin.radicands(LEAVING.position([t_bad]), 310.0)) < 0
     t1, t2 = cert.claim("workspace").data["boundary_t_range"]
-    a, b = _numeric_crossing(LEAVING, lambda X: kin._radicands(X, 310.0)[1])
+    a, b = _numeric_crossing(LEAVING, lambda X: kin.radicands(X, 310.0)[1])
     assert np.any((a <= t2 + 1e-9) & (b >= t1 - 1e-9))
     assert cert.exit_status == 1
 
@@ -240,7 +240,7 @@ def test_exact_root_counting_decides_far_away_circles_at_once():
     # near the threshold: x in [350, 430], and z = 311 out of the plane; dense samples agree
     for traj, key in ((Circle((390, 0, 0)), "R2"), (Circle((0, 0, 311), 1), "R1")):
         assert C.circle_workspace_exact(traj)[key] == {"real_roots": 0, "positive": False}
-        rad = kin._radicands(traj.position(np.linspace(0, 1, 2001)), 310.0)[int(key[1]) - 1]
+        rad = kin.radicands(traj.position(np.linspace(0, 1, 2001)), 310.0)[int(key[1]) - 1]
         assert np.all(rad < 0)
 
 
@@ -250,7 +250,7 @@ def test_no_false_disproof_across_a_stretch_outside_the_workspace():
     traj = Circle((-7.3, -9.9, 278.8), 155.5, "xy")
     t = np.linspace(0, 1, 20001)
     X = traj.position(t)
-    inside = np.all(kin._radicands(X, 310.0) > 0, axis=0)
+    inside = np.all(kin.radicands(X, 310.0) > 0, axis=0)
     signs = np.sign(kin.det_a(X[:, inside], kin.ikp(X[:, inside])))
     assert set(signs) == {-1.0, 1.0} and not inside.all()
     claims = {c.claim: c for c in C.certify_path(traj)}
@@ -266,7 +266,7 @@ def test_path_claims_agree_with_dense_numeric_sampling(center, radius, plane):
     claims = {c.claim: c for c in C.certify_path(traj)}
     t = np.linspace(0, 1, 20001)
     X = traj.position(t)
-    rad = kin._radicands(X, 310.0)
+    rad = kin.radicands(X, 310.0)
     inside = np.all(rad > 0)
     exact = C.circle_workspace_exact(traj)["inside"]  # independent engine: root counting
     alone = C._claim_workspace_subdivision(C._Tree(C._Path(traj)))  # subdivision alone
@@ -276,7 +276,7 @@ def test_path_claims_agree_with_dense_numeric_sampling(center, radius, plane):
     if claims["workspace"].status == "disproved":
         assert not exact
         tb = claims["workspace"].data["t_range"][0]
-        assert np.min(kin._radicands(traj.position([tb]), 310.0)) < 0
+        assert np.min(kin.radicands(traj.position([tb]), 310.0)) < 0
     if claims["det_A_nonzero"].proved:
         assert inside
         det = kin.det_a(X, kin.ikp(X))
@@ -284,7 +284,7 @@ def test_path_claims_agree_with_dense_numeric_sampling(center, radius, plane):
     if claims["det_A_nonzero"].status == "disproved":
         t1, t2 = claims["det_A_nonzero"].data["t_range"]
         Xs = traj.position(np.linspace(t1, t2, 1001))
-        assert np.all(kin._radicands(Xs, 310.0) > 0)  # the IVT bracket is inside the workspace
+        assert np.all(kin.radicands(Xs, 310.0) > 0)  # the IVT bracket is inside the workspace
         d = kin.det_a(Xs, kin.ikp(Xs))
         assert d[0] * d[-1] <= 0 or min(abs(d)) < 1e-3
     if claims["det_B_nonzero"].proved:
@@ -384,7 +384,7 @@ def test_width_is_validated():
 def test_every_enclosure_contains_the_numeric_float(t, center, radius, plane):
     traj = Circle(center, radius, plane)
     X = traj.position([t])
-    if np.min(kin._radicands(X, 310.0)) < 1.0:
+    if np.min(kin.radicands(X, 310.0)) < 1.0:
         return
     enc = C.enclose_at(traj, t)
     rho = kin.ikp(X)

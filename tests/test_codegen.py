@@ -57,7 +57,7 @@ COMBOS = [(lang, params) for lang in cg.LANGUAGES for params in ("args", "fixed"
 
 def well_conditioned(X, rho):
     """|det V| >= 0.2 |v1||v2||v3| for the legs v_i = X - rho_i e_i (det A = 8 det V)."""
-    norms = np.prod(np.linalg.norm(kin._legs(X, rho), axis=1), axis=0)
+    norms = np.prod(np.linalg.norm(kin.leg_vectors(X, rho), axis=1), axis=0)
     return np.abs(kin.det_a(X, rho)) / 8 >= 0.2 * norms
 
 

@@ -20,13 +20,13 @@ points = st.tuples(coord, coord, coord).map(np.array)
 
 def _regular(X, rho, margin=1e-3):
     """Away from both singularities, relative to the leg lengths."""
-    legs = kin._legs(X, rho)
-    rel = kin._det3(legs) / np.prod(np.linalg.norm(legs, axis=1), axis=0)
+    legs = kin.leg_vectors(X, rho)
+    rel = kin.det3(legs) / np.prod(np.linalg.norm(legs, axis=1), axis=0)
     return abs(rel) > margin and np.all(np.abs(X - rho) > margin * L)
 
 
 def _inside(X, margin=1.0):
-    return np.all(kin._radicands(X, L) > margin)
+    return np.all(kin.radicands(X, L) > margin)
 
 
 @settings(max_examples=150, deadline=None)
@@ -65,7 +65,7 @@ def test_ikp_all_gives_eight_distinct_solutions_of_F():
     sols = kin.ikp_all(X)
     assert len({tuple(np.round(r, 9)) for r in sols.values()}) == 8
     for rho in sols.values():
-        legs = kin._legs(X, rho)
+        legs = kin.leg_vectors(X, rho)
         np.testing.assert_allclose(np.sum(legs**2, axis=1), L * L, rtol=1e-13)
 
 
@@ -79,7 +79,7 @@ def test_vectorised_ikp_dkp_match_pointwise():
 
 
 def _F(X, rho):
-    legs = kin._legs(np.asarray(X, float), np.asarray(rho, float))
+    legs = kin.leg_vectors(np.asarray(X, float), np.asarray(rho, float))
     return np.sum(legs**2, axis=1) - L * L
 
 

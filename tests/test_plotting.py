@@ -107,7 +107,7 @@ def test_slices_lie_on_det_a_zero_set_within_a_grid_step():
     s = P.singular_slices(levels=5, resolution=res)
     pts = _points(s)
     assert len(pts) > 200
-    assert np.all((kin._radicands(pts.T, L) >= -1e-6).all(axis=0))  # never outside
+    assert np.all((kin.radicands(pts.T, L) >= -1e-6).all(axis=0))  # never outside
     dist, grad = _distance_to_zero_set(P.singular_function(), pts)
     step = 2 * L / (res - 1)
     keep = grad > 1e-6

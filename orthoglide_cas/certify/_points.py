@@ -18,6 +18,7 @@ from .. import kinematics as kin
 from .._arb import to_arb
 from ..exceptions import InputError
 from ..krawczyk import box_radius, krawczyk, preconditioner
+from ..mechanism import as_coords
 from ..model import ORTHOGLIDE, Orthoglide, check_robot
 from ._geometry import _det_a, _legs
 
@@ -66,7 +67,7 @@ def _as_balls(values, name: str) -> list[list[arb]]:
     if isinstance(values, list | tuple) and values and isinstance(values[0], list | tuple) \
             and values[0] and isinstance(values[0][0], arb):
         return [list(v) for v in values]
-    arr = kin._as_coords(values, name).reshape(3, -1)
+    arr = as_coords(values, 3, name, max_ndim=None).reshape(3, -1)
     return [[arb(float(v)) for v in arr[:, n]] for n in range(arr.shape[1])]
 
 
@@ -136,7 +137,7 @@ def _certify_points(kind, given, guess, names, solve, prove, branch, robot):
     if guess is None:
         mids = np.array([[float(b.mid()) for b in triple] for triple in balls]).T
         guess = solve(mids)
-    guess = kin._as_coords(guess, guess_name).reshape(3, -1)
+    guess = as_coords(guess, 3, guess_name, max_ndim=None).reshape(3, -1)
     if guess.shape[1] != len(balls):
         raise InputError(f"{given_name} has {len(balls)} {what} but {guess_name} has "
                          f"{guess.shape[1]}")

@@ -16,8 +16,12 @@ from fractions import Fraction
 import sympy as sp
 
 from .exceptions import InputError
+from .paper import LEG_LENGTH
 
-__all__ = ["register", "parse_length"]
+__all__ = ["register", "parse_length", "DEFAULT_LENGTH"]
+
+#: ``--l``'s default: the prototype's leg length (:data:`orthoglide_cas.paper.LEG_LENGTH`).
+DEFAULT_LENGTH = Fraction(LEG_LENGTH)
 
 #: Digits allowed in the numerator and the denominator of ``--l`` (exact arithmetic on longer
 #: ones only makes the coefficients unprintable).
@@ -84,7 +88,8 @@ def _projections(args):
             raise InputError("--center/--trajectory only apply to 'trajectory'")
         return [projection(args.name, l=l, engine=args.engine, cache=cache)]
     if l is None:
-        raise InputError("the trajectory projection needs a numeric leg length (--l 310)")
+        raise InputError("the trajectory projection needs a numeric leg length "
+                         f"(--l {DEFAULT_LENGTH})")
     return [projection("trajectory", circle=c, l=l, engine=args.engine, cache=cache)
             for c in _circles(args)]
 
@@ -225,8 +230,8 @@ def register(subparsers) -> None:
     p.add_argument("--engine", choices=sorted(ENGINES), default="auto",
                    help="elimination engine (default auto: flint's norm route where it "
                         "applies, else msolve, else flint)")
-    p.add_argument("--l", type=parse_length, default=Fraction(310),
-                   help="leg length in mm as a rational, or 'symbolic' (default 310)")
+    p.add_argument("--l", type=parse_length, default=DEFAULT_LENGTH,
+                   help=f"leg length in mm as a rational, or 'symbolic' (default {DEFAULT_LENGTH})")
     fmt = p.add_mutually_exclusive_group()
     fmt.add_argument("--json", action="store_true", help="one JSON document on stdout")
     fmt.add_argument("--latex", action="store_true", help="factored generators as LaTeX")

@@ -263,9 +263,8 @@ def robot_projections(args) -> list:
         ``--robot``/``--param`` with one of the Orthoglide's own projections, or options
         that do not apply.
     """
-    from fractions import Fraction
-
     from . import mechanisms
+    from ._cli_eliminate import DEFAULT_LENGTH
     from .elimination import eliminate
 
     if args.name not in ROBOT_PROJECTIONS:
@@ -273,7 +272,7 @@ def robot_projections(args) -> list:
                          f"'{args.name}' is the Orthoglide's (use --l)")
     if args.center is not None or args.trajectory:
         raise InputError("--center/--trajectory only apply to 'trajectory'")
-    if args.l != Fraction(310):
+    if args.l != DEFAULT_LENGTH:
         raise InputError(f"--l applies to the Orthoglide's projections; with {args.name} use "
                          "--param l=VALUE")
     mech = selected_mechanism(args) or mechanisms.get(DEFAULT_ROBOT)

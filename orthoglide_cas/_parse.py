@@ -1,11 +1,18 @@
-"""A strict parser of polynomial text into sympy expressions (private to :mod:`mechanism`).
+"""Polynomial text: the one tokenizer (:func:`tokens`), and the strict parser of user text.
 
-:func:`orthoglide_cas.elimination._poly.parse_polynomial` reads *expanded* polynomials and
-normalises them (primitive, positive leading coefficient), which would change the sign of a
-constraint ``F_i`` and so its working-mode label; a mechanism file needs parentheses and the
-coefficients exactly as written.  This recursive-descent parser accepts
+Two front-ends read polynomial text, and they legitimately differ.  :func:`parse` (here; used by
+:mod:`orthoglide_cas.mechanism` for constraints, relations and TOML files) reads what a person
+wrote: parentheses, decimals, ``/`` by a constant, every name checked against the mechanism's,
+and the result a sympy expression kept as written, because normalising it would change the sign
+of a constraint ``F_i`` and so its working-mode label.
+:func:`orthoglide_cas.elimination._poly.parse_polynomial` reads what msolve and Singular print,
+flat sums of hundreds of monomials with coefficients of thousands of digits, straight into
+normalised integer dicts without building a sympy object.  Both read their text through
+:func:`tokens`, so a number, a name and an operator mean the same to both.
 
-* integers and decimals (``310``, ``0.5``), kept exact;
+:func:`parse` accepts
+
+* integers and decimals (``310``, ``0.5``, ASCII digits only), kept exact;
 * names from a given set (anything else is an error naming the name);
 * ``+ - * /`` and parentheses, ``^`` or ``**`` with a non-negative integer exponent;
   ``/`` only by a non-zero constant, so the result is always a polynomial.
@@ -29,43 +36,61 @@ from fractions import Fraction
 
 import sympy as sp
 
-__all__ = ["parse", "MAX_TEXT", "MAX_DEPTH", "MAX_DEGREE"]
+__all__ = ["parse", "tokens", "Token", "MAX_TEXT", "MAX_DEPTH", "MAX_DEGREE", "MAX_DIGITS"]
 
-#: Longest accepted text, deepest parenthesis nesting, largest total degree.
+#: Longest accepted text, deepest parenthesis nesting, largest total degree, longest number.
 MAX_TEXT = 20000
 MAX_DEPTH = 64
 MAX_DEGREE = 64
+MAX_DIGITS = 400
 
-_TOKEN = re.compile(r"\s*(?:(\d+(?:\.\d+)?)|([A-Za-z_][A-Za-z_0-9]*)|(\*\*|[-+*/^()]))")
+#: ``(kind, text, position)``: kind ``"num"`` (ASCII digits, optionally ``.digits``), ``"name"``
+#: or ``"op"`` (one of ``+ - * / ^ ( )``; ``**`` is given as ``^``).
+Token = tuple[str, str, int]
+
+_TOKEN = re.compile(r"\s*(?:([0-9]+(?:\.[0-9]+)?)|([A-Za-z_][A-Za-z_0-9]*)|(\*\*|[-+*/^()]))")
 
 
-def _tokens(text: str) -> list[tuple[str, str]]:
-    out, pos = [], 0
+def tokens(text: str) -> list[Token]:
+    """Split polynomial text into tokens; ``ValueError`` at the first character that is none.
+
+    Examples
+    --------
+    >>> [kind + ":" + text for kind, text, _ in tokens("x**2 - 1/2")]
+    ['name:x', 'op:^', 'num:2', 'op:-', 'num:1', 'op:/', 'num:2']
+    >>> tokens("rho1 + 0.5")
+    [('name', 'rho1', 0), ('op', '+', 5), ('num', '0.5', 7)]
+    >>> tokens("x; quit")
+    Traceback (most recent call last):
+    ...
+    ValueError: unexpected character ';' at position 1
+    """
+    out, pos, match = [], 0, _TOKEN.match
     text = text.rstrip()
-    while pos < len(text):
-        m = _TOKEN.match(text, pos)
+    end = len(text)
+    while pos < end:
+        m = match(text, pos)
         if not m:
-            raise ValueError(f"unexpected character {text[pos:].lstrip()[:1]!r} at position "
-                             f"{pos}")
+            rest = text[pos:].lstrip()
+            raise ValueError(f"unexpected character {rest[:1]!r} at position {end - len(rest)}")
         num, name, op = m.groups()
+        start = m.start(m.lastindex)
         if num is not None:
-            if len(num) > 400:
-                raise ValueError("number longer than 400 digits")
-            out.append(("num", num))
+            out.append(("num", num, start))
         elif name is not None:
-            out.append(("name", name))
+            out.append(("name", name, start))
         else:
-            out.append(("op", "^" if op == "**" else op))
+            out.append(("op", "^" if op == "**" else op, start))
         pos = m.end()
     return out
 
 
 class _Parser:
-    def __init__(self, tokens, symbols) -> None:
-        self.toks, self.i, self.symbols, self.depth = tokens, 0, symbols, 0
+    def __init__(self, toks, symbols) -> None:
+        self.toks, self.i, self.symbols, self.depth = toks, 0, symbols, 0
 
     def peek(self):
-        return self.toks[self.i] if self.i < len(self.toks) else ("end", "")
+        return self.toks[self.i][:2] if self.i < len(self.toks) else ("end", "")
 
     def take(self):
         tok = self.peek()
@@ -165,9 +190,11 @@ def parse(text: str, symbols: dict[str, sp.Symbol]) -> sp.Expr:
         raise ValueError(f"expected text, got a {type(text).__name__}")
     if len(text) > MAX_TEXT:
         raise ValueError(f"text longer than {MAX_TEXT} characters")
-    toks = _tokens(text)
+    toks = tokens(text)
     if not toks:
         raise ValueError("empty expression")
+    if any(kind == "num" and len(num) > MAX_DIGITS for kind, num, _ in toks):
+        raise ValueError(f"number longer than {MAX_DIGITS} digits")
     parser = _Parser(toks, symbols)
     value, _deg = parser.expr()
     if parser.i != len(toks):

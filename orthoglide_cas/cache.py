@@ -282,7 +282,7 @@ class Cache:
         ...     sorted(p.name for p in Path(d).iterdir())[0][:8]
         'dddddddd'
         """
-        from .elimination._poly import to_decimal
+        from .numbers import to_decimal
 
         value = {"basis": [[[list(m), to_decimal(c)] for m, c in p.items()] for p in basis],
                  "method": method, "seconds": float(seconds)}
@@ -291,7 +291,7 @@ class Cache:
 
 def _elimination_value(value, nvars: int, max_degree: int):
     """Validate a stored elimination value; raise :class:`BadEntry` naming the first problem."""
-    from .elimination._poly import from_decimal
+    from .numbers import from_decimal
 
     if not isinstance(value, dict) or set(value) != {"basis", "method", "seconds"}:
         raise BadEntry("value must have exactly the fields basis, method, seconds")

@@ -20,6 +20,7 @@ import sympy as sp
 from .exceptions import InputError
 from .limits import MAX_LENGTH, MIN_LENGTH
 from .numbers import exact_rational, finite_float
+from .paper import LEG_LENGTH
 
 __all__ = [
     "X_SYMBOLS",
@@ -78,10 +79,11 @@ class Orthoglide:
     Parameters
     ----------
     l : int, float, Fraction, sympy Rational or str
-        Leg length in mm, in ``[1e-3, 1e6]``; kept as an exact rational.  Default 310 (the
-        IRCCyN prototype).  A float stands for its shortest round-trip decimal (``310.5`` is
-        ``621/2``, ``141.4213562373095`` stays that decimal); a string must be an integer, a
-        decimal or ``p/q`` and is never evaluated (:func:`orthoglide_cas.numbers.exact_rational`).
+        Leg length in mm, in ``[1e-3, 1e6]``; kept as an exact rational.  Default
+        :data:`orthoglide_cas.paper.LEG_LENGTH` (310, the IRCCyN prototype).  A float stands
+        for its shortest round-trip decimal (``310.5`` is ``621/2``, ``141.4213562373095``
+        stays that decimal); a string must be an integer, a decimal or ``p/q`` and is never
+        evaluated (:func:`orthoglide_cas.numbers.exact_rational`).
     limits : ActuatorLimits
         Velocity and acceleration limits of each actuator.
     joint_range : tuple of two floats or None
@@ -107,7 +109,7 @@ class Orthoglide:
     fraction p/q, got "__import__('os').getpid()"
     """
 
-    l: sp.Rational = field(default_factory=lambda: sp.Integer(310))
+    l: sp.Rational = field(default_factory=lambda: sp.Integer(LEG_LENGTH))
     limits: ActuatorLimits = field(default_factory=ActuatorLimits)
     joint_range: tuple[float, float] | None = None
 
@@ -208,13 +210,14 @@ def exact_length(l) -> sp.Expr:
     return exact_rational(l, "leg length l", positive=True)
 
 
-def flint_constraints(l: int | None = 310):
+def flint_constraints(l: int | None = LEG_LENGTH):
     """The constraints as python-flint ``fmpz_mpoly`` polynomials.
 
     Parameters
     ----------
     l : int or None
-        Integer leg length, or ``None`` to keep ``l`` as the last variable.
+        Integer leg length (default :data:`orthoglide_cas.paper.LEG_LENGTH`), or ``None`` to
+        keep ``l`` as the last variable.
 
     Returns
     -------

@@ -2,7 +2,9 @@
 
 No user string reaches ``eval`` or :func:`sympy.sympify` here: strings are parsed by a
 regular expression (an integer, a decimal with an optional exponent, or ``p/q``), in the spirit
-of the polynomial parser of :mod:`orthoglide_cas.elimination._poly`.
+of the polynomial tokenizer of :mod:`orthoglide_cas._parse`.  :func:`to_decimal` and
+:func:`from_decimal` are the exact text of integers of any size, for the cache and the
+elimination engines' input and output.
 
 How a float becomes exact
 -------------------------
@@ -42,7 +44,8 @@ import sympy as sp
 
 from .exceptions import InputError
 
-__all__ = ["exact_rational", "exact_fraction", "finite_float", "bounded_int"]
+__all__ = ["exact_rational", "exact_fraction", "finite_float", "bounded_int", "to_decimal",
+           "from_decimal"]
 
 #: A plain number as text: sign, digits with an optional point, an optional exponent; or p/q.
 _DECIMAL = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE]([+-]?\d+))?")
@@ -231,3 +234,41 @@ def bounded_int(value, name: str, minimum: int, maximum: int | None = None) -> i
     if maximum is not None and number > maximum:
         raise InputError(f"{name} must be at most {maximum}, got {_show(number)}")
     return number
+
+
+#: An ASCII decimal integer in canonical form (no sign on zero, no leading zeros, no ``_``).
+_CANONICAL_INT = re.compile(r"-?(?:0|[1-9][0-9]*)")
+
+
+def to_decimal(n: int) -> str:
+    """Decimal text of an integer of any size (``str(int)`` stops at 4300 digits).
+
+    Examples
+    --------
+    >>> to_decimal(-12), len(to_decimal(7**6000))
+    ('-12', 5071)
+    """
+    import flint
+
+    return str(flint.fmpz(n))
+
+
+def from_decimal(text: str) -> int:
+    """The integer written by :func:`to_decimal`: ASCII digits in canonical form only.
+
+    Raises ``ValueError`` for anything else (non-ASCII digits, ``+``, ``_``, spaces, ``-0``).
+
+    Examples
+    --------
+    >>> from_decimal("-12"), from_decimal(to_decimal(7**6000)) == 7**6000
+    (-12, True)
+    >>> from_decimal("\u0661\u0662")
+    Traceback (most recent call last):
+    ...
+    ValueError: not a canonical ASCII decimal integer: '١٢'
+    """
+    import flint
+
+    if not isinstance(text, str) or not _CANONICAL_INT.fullmatch(text) or text == "-0":
+        raise ValueError(f"not a canonical ASCII decimal integer: {text!r}"[:200])
+    return int(flint.fmpz(text))

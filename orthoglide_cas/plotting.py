@@ -48,7 +48,7 @@ from matplotlib.figure import Figure
 from . import kinematics as kin
 from .errors import PAPER_MODEL, PAPER_SCALE, ErrorModel, joint_errors, trajectory_errors
 from .exceptions import InputError
-from .model import ORTHOGLIDE, X_SYMBOLS, Orthoglide
+from .model import ORTHOGLIDE, X_SYMBOLS, Orthoglide, check_robot
 from .paper import TABLE1, TABLE2, table2_value
 from .trajectory import JointMotion, joint_motion, paper_trajectories
 
@@ -682,8 +682,9 @@ def _metadata(fmt: str, caption: str) -> dict:
     return {"Title": caption, "Creator": creator, "CreationDate": None}
 
 
-def xi_polynomial(l=310):
-    """The square-free part of ξ(X) from :mod:`orthoglide_cas.singularity`, or None.
+def xi_polynomial(robot: Orthoglide = ORTHOGLIDE):
+    """The square-free part of ξ(X) for ``robot``'s leg length, from
+    :mod:`orthoglide_cas.singularity`, or None.
 
     ``None`` when the elimination module is not installed.  ξ(X) is the sphere ``‖X‖² = l²``
     squared times a degree-14 surface; the square-free part (their product) changes sign across
@@ -702,7 +703,7 @@ def xi_polynomial(l=310):
         return None
     import sympy as sp
 
-    _, factors = xi(l).factors()[0]
+    _, factors = xi(check_robot(robot).l).factors()[0]
     return sp.Mul(*[f for f, _ in factors])
 
 

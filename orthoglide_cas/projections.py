@@ -22,9 +22,9 @@ import sympy as sp
 from . import singularity
 from .elimination import Elimination, eliminate
 from .kinematics import WORKING_MODES, ikp, mode_string, parse_mode
-from .model import RHO_SYMBOLS, X_SYMBOLS, Orthoglide, constraints
+from .model import ORTHOGLIDE, RHO_SYMBOLS, X_SYMBOLS, Orthoglide, constraints, exact_length
 from .numbers import exact_rational
-from .singularity import _length
+from .paper import LEG_LENGTH
 
 __all__ = ["Projection", "PROJECTIONS", "projection", "dkp", "serial", "trajectory",
            "C", "S", "circle_system", "upsilon_solutions", "factored_text",
@@ -79,7 +79,7 @@ def dkp(l=None, engine: str = "flint", cache=None, **_) -> Projection:
     >>> p.facts["discriminant_over_epsilon"]
     '-16*rho1**2*rho2**2'
     """
-    length = _length(l)
+    length = exact_length(l)
     res = eliminate(constraints(length), eliminate=[], keep=[*X_SYMBOLS, *RHO_SYMBOLS],
                     engine=engine, cache=cache)
     x, y, z = X_SYMBOLS
@@ -125,7 +125,7 @@ def _exact(value) -> sp.Rational:
     return exact_rational(value, "circle data")
 
 
-def circle_system(circle, l=310) -> list[sp.Expr]:
+def circle_system(circle, l=LEG_LENGTH) -> list[sp.Expr]:
     """Ψ of Eq. 10 for a :class:`~orthoglide_cas.trajectory.Circle`, with c, s as variables.
 
     ``X - X(c, s)``, ``F(ρ, X)`` and ``c² + s² - 1`` where ``c = cos θ(t)``, ``s = sin θ(t)``;
@@ -147,7 +147,7 @@ def circle_system(circle, l=310) -> list[sp.Expr]:
     radius = _exact(circle.radius)
     path = [_exact(c) + radius * u.subs({sp.sin(th): S, sp.cos(th): C})
             for c, u in zip(circle.center, unit, strict=True)]
-    return [X_SYMBOLS[i] - path[i] for i in range(3)] + constraints(_length(l)) + \
+    return [X_SYMBOLS[i] - path[i] for i in range(3)] + constraints(exact_length(l)) + \
         [C**2 + S**2 - 1]
 
 
@@ -182,7 +182,7 @@ def upsilon_solutions(upsilon: Elimination):
     return _solutions(_upsilon_roots(upsilon))
 
 
-def trajectory(circle, l=310, engine: str = "flint", cache=None, mode: str = "+++",
+def trajectory(circle, l=LEG_LENGTH, engine: str = "flint", cache=None, mode: str = "+++",
                samples: int = 2001, parts=("upsilon", "curve"), **_) -> Projection:
     """Ψ → Υ(ρ, c, s) (Eq. 11) and the implicit joint-space curve (c and s eliminated).
 
@@ -279,8 +279,9 @@ def _md_generators(el: Elimination) -> list[str]:
 def stage_eliminations(out, context: dict) -> list[str]:
     """``reproduce`` stage: ``eliminations.md`` and ``eliminations.json`` (flint engine, cached).
 
-    ε(ρ) (l = 310 and symbolic, with the Eq. 5 misprint), ξ(X) factored, the DKP basis and its
-    discriminant, det(B)'s projections, and Υ_i with the joint-space curve of T1…T5.
+    ε(ρ) (the prototype's l and symbolic, with the Eq. 5 misprint), ξ(X) factored, the DKP
+    basis and its discriminant, det(B)'s projections, and Υ_i with the joint-space curve of
+    T1…T5.
 
     Examples
     --------
@@ -301,16 +302,17 @@ def stage_eliminations(out, context: dict) -> list[str]:
 
     out = Path(out)
     cache = Cache()
+    l = ORTHOGLIDE.l  # the robot of the paper's trajectories
     results = {
-        "epsilon": projection("epsilon", l=310, cache=cache),
+        "epsilon": projection("epsilon", l=l, cache=cache),
         "epsilon_symbolic": projection("epsilon", l=None, cache=cache),
-        "xi": projection("xi", l=310, cache=cache),
+        "xi": projection("xi", l=l, cache=cache),
         "xi_symbolic": projection("xi", l=None, cache=cache),
-        "dkp": projection("dkp", l=310, cache=cache),
-        "serial": projection("serial", l=310, cache=cache),
+        "dkp": projection("dkp", l=l, cache=cache),
+        "serial": projection("serial", l=l, cache=cache),
     }
     for name, circle in paper_trajectories().items():
-        results[f"trajectory_{name}"] = projection("trajectory", circle=circle, l=310,
+        results[f"trajectory_{name}"] = projection("trajectory", circle=circle, l=l,
                                                    cache=cache)
     data = {k: v.as_dict() for k, v in results.items()}
     (out / "eliminations.json").write_text(json.dumps(data, indent=2))
@@ -324,7 +326,7 @@ def stage_eliminations(out, context: dict) -> list[str]:
           "## ε(ρ): det(A) projected into joint space", ""]
     md += _md_generators(results["epsilon"].parts["epsilon"])
     md += [f"Eq. 5 prints the coefficient of ρ1²ρ2² (and ρ1²ρ3², ρ2²ρ3²) as "
-           f"`{eq5['printed_coefficient']}`; derived: `{eq5['derived_coefficient']}` for l = 310, "
+           f"`{eq5['printed_coefficient']}`; derived: `{eq5['derived_coefficient']}` for l = {l}, "
            f"`{eq5s['derived_coefficient']}` for symbolic l. The sextic part agrees: "
            f"{eq5['sextic_part_agrees']}.", "", "Symbolic l:", ""]
     md += _md_generators(results["epsilon_symbolic"].parts["epsilon"])

@@ -31,6 +31,7 @@ from . import __version__
 from .errors import PAPER_MODEL, PAPER_SCALE, trajectory_errors
 from .exceptions import InputError
 from .limits import check_samples
+from .model import ORTHOGLIDE, Orthoglide
 from .paper import TABLE2, table2_tolerance, table2_value
 from .trajectory import joint_motion, paper_trajectories
 
@@ -69,7 +70,8 @@ def versions() -> dict[str, str]:
     }
 
 
-def table2_rows(samples: int = DEFAULT_SAMPLES, results: dict | None = None) -> list[dict]:
+def table2_rows(samples: int = DEFAULT_SAMPLES, results: dict | None = None,
+                robot: Orthoglide = ORTHOGLIDE) -> list[dict]:
     """Table 2 recomputed, one row per trajectory and axis, beside the paper's values.
 
     Parameters
@@ -78,10 +80,12 @@ def table2_rows(samples: int = DEFAULT_SAMPLES, results: dict | None = None) -> 
         Uniform samples per trajectory.
     results : dict, optional
         Filled with the :class:`~orthoglide_cas.errors.TrajectoryErrors` per trajectory.
+    robot : Orthoglide
+        The robot the trajectories run on (default the paper's prototype).
     """
     rows = []
     for name, traj in paper_trajectories().items():
-        res = trajectory_errors(joint_motion(traj, samples=samples))
+        res = trajectory_errors(joint_motion(traj, samples=samples, robot=robot))
         if results is not None:
             results[name] = res
         for i, axis in enumerate("xyz"):
@@ -130,6 +134,11 @@ def format_table2(rows: list[dict]) -> str:
             f"| {r['mean_mm']:.3f} | {r['paper_mean_mm']:.2f} | {'yes' if ok else 'NO'} |"
         )
     return "\n".join(lines)
+
+
+def _json_number(q) -> int | float:
+    """An exact rational for report.json: an int when integral, else the nearest float."""
+    return int(q) if q.is_Integer else float(q)
 
 
 def _stage_table2(out: Path, context: dict) -> list[str]:
@@ -221,7 +230,7 @@ def reproduce(out: str | Path = "results", samples: int = DEFAULT_SAMPLES,
             "samples": samples,
             "k": list(PAPER_MODEL.k),
             "scale": PAPER_SCALE,
-            "leg_length_mm": 310,
+            "leg_length_mm": _json_number(ORTHOGLIDE.l),
             "trajectories": {n: {"center": list(t.center), "radius": t.radius,
                                  "duration": t.duration, "plane": t.plane}
                              for n, t in paper_trajectories().items()},

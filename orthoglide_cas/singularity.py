@@ -27,6 +27,7 @@ import sympy as sp
 
 from .elimination import Elimination, eliminate
 from .model import RHO_SYMBOLS, X_SYMBOLS, constraints, exact_length
+from .paper import LEG_LENGTH
 
 __all__ = ["det_a", "det_b", "epsilon", "xi", "serial_workspace", "serial_joint",
            "PAPER_EQ5", "epsilon_formula", "eq5_misprint", "coplanar_point",
@@ -40,10 +41,6 @@ PAPER_EQ5: sp.Expr = (
     + _r1**2 * _r3**4 + _r2**4 * _r3**2 + _r2**2 * _r3**4
     - 16 * _r1**2 * _r2**2 - 16 * _r1**2 * _r3**2 - 16 * _r2**2 * _r3**2
 )
-
-
-def _length(l):
-    return exact_length(l)
 
 
 def det_a(l=None) -> sp.Expr:
@@ -88,7 +85,7 @@ def epsilon(l=None, engine: str = "flint", cache=None) -> Elimination:
     >>> sp.expand(epsilon().generators[0] - epsilon_formula()) == 0
     True
     """
-    return eliminate([*constraints(_length(l)), det_a(l)], eliminate=X_SYMBOLS,
+    return eliminate([*constraints(exact_length(l)), det_a(l)], eliminate=X_SYMBOLS,
                      keep=RHO_SYMBOLS, engine=engine, cache=cache)
 
 
@@ -104,7 +101,7 @@ def xi(l=None, engine: str = "flint", cache=None) -> Elimination:
     >>> [(sp.Poly(f, *X_SYMBOLS).total_degree(), m) for f, m in res.factors()[0][1]]
     [(2, 2), (14, 1)]
     """
-    return eliminate([*constraints(_length(l)), det_a(l)], eliminate=RHO_SYMBOLS,
+    return eliminate([*constraints(exact_length(l)), det_a(l)], eliminate=RHO_SYMBOLS,
                      keep=X_SYMBOLS, engine=engine, cache=cache)
 
 
@@ -118,7 +115,7 @@ def serial_workspace(l=None, engine: str = "flint", cache=None) -> Elimination:
     ...     (96100 - y**2 - z**2) * (96100 - x**2 - z**2) * (96100 - x**2 - y**2))
     True
     """
-    return eliminate([*constraints(_length(l)), det_b(l)], eliminate=RHO_SYMBOLS,
+    return eliminate([*constraints(exact_length(l)), det_b(l)], eliminate=RHO_SYMBOLS,
                      keep=X_SYMBOLS, engine=engine, cache=cache)
 
 
@@ -128,7 +125,7 @@ def serial_joint(l=None, engine: str = "flint", cache=None) -> Elimination:
     Slow in python-flint's Buchberger (1.5–2 s); Singular takes milliseconds (the
     "det(B) → ρ" row of docs/benchmarks.md).
     """
-    return eliminate([*constraints(_length(l)), det_b(l)], eliminate=X_SYMBOLS,
+    return eliminate([*constraints(exact_length(l)), det_b(l)], eliminate=X_SYMBOLS,
                      keep=RHO_SYMBOLS, engine=engine, cache=cache)
 
 
@@ -142,7 +139,7 @@ def epsilon_formula(l=None) -> sp.Expr:
     >>> sp.Poly(epsilon_formula(310), *RHO_SYMBOLS).coeff_monomial(_r1**2 * _r2**2)
     -384400
     """
-    length = _length(l)
+    length = exact_length(l)
     m = _r1**2 * _r2**2 + _r1**2 * _r3**2 + _r2**2 * _r3**2
     q = sp.expand(PAPER_EQ5 + 16 * m)
     return sp.expand(q - 4 * length**2 * m)
@@ -229,7 +226,7 @@ def _is_square(q: Fraction) -> bool:
         isqrt(q.denominator) ** 2 == q.denominator
 
 
-def rational_singular_points(l=310, bound: int = 12, limit: int = 8):
+def rational_singular_points(l=LEG_LENGTH, bound: int = 12, limit: int = 8):
     """Rational points ``(X, ρ)`` with ``F = 0`` and ``det(A) = 0`` for leg length ``l``.
 
     Searches normals ``n`` with integer entries up to ``bound`` for which :func:`coplanar_point`

@@ -217,6 +217,24 @@ def test_parser_refuses_code():
             parse_polynomial(bad, ("x", "y"))
 
 
+@pytest.mark.parametrize("bad", ["x*", "*x", "2x", "x y", "x*(y+1)", "x/2", "0.5*x", "x^2^3",
+                                 "2^3", "3/0", "", "\u0661\u0662*x", "x^1234567", "q"])
+def test_engine_parser_reads_only_flat_sums(bad):
+    with pytest.raises(ValueError, match="cannot parse polynomial"):
+        parse_polynomial(bad, ("x", "y"))
+
+
+def test_both_parsers_share_one_tokenizer():
+    from orthoglide_cas import _parse
+
+    x, y = sp.symbols("x y")
+    text = "-3/2*x^2*y+x**3-7"
+    assert parse_polynomial(text, ("x", "y")) == {(3, 0): 2, (2, 1): -3, (0, 0): -14}
+    assert sp.expand(_parse.parse(text, {"x": x, "y": y})) == \
+        -sp.Rational(3, 2) * x**2 * y + x**3 - 7
+    assert parse_polynomial("x+-y", ("x", "y")) == parse_polynomial("x - y", ("x", "y"))
+
+
 def test_cli_json_round_trips_through_sympy(capsys):
     assert main(["eliminate", "xi", "--json", "--no-cache"]) == 0
     data = json.loads(capsys.readouterr().out)

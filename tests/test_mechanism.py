@@ -233,7 +233,8 @@ def test_parser_is_strict_and_exact():
     assert parse_polynomial("(x - 1/2)^2 + 0.25*y", {"x": x, "y": y}) == \
         (x - sp.Rational(1, 2))**2 + y / 4
     assert parse_polynomial("-(x**2) + +y", {"x": x, "y": y}) == -x**2 + y
-    for bad in ("x +", "(x", "x)", "x ^ y", "x^1.5", "", "x $ y", "((" * 40 + "x" + "))" * 40):
+    for bad in ("x +", "(x", "x)", "x ^ y", "x^1.5", "", "x $ y", "((" * 40 + "x" + "))" * 40,
+                "\u0661\u0662*x", "1" * 401):
         with pytest.raises(InputError):
             parse_polynomial(bad, {"x": x, "y": y})
 

@@ -18,6 +18,7 @@ from .._arb import bounds, coef, eval_terms, hull, sympy_terms, to_arb
 from ..exceptions import InputError, OrthoglideError
 from ..limits import MAX_CERTIFY_SAMPLES, check_samples
 from ..model import ORTHOGLIDE, RHO_SYMBOLS, Orthoglide
+from ..paper import LEG_LENGTH
 from ..trajectory import Circle, paper_trajectory  # noqa: F401 - doctests
 from ._claims import Claim, _fmt_t
 from ._geometry import _det_a, _legs
@@ -69,7 +70,7 @@ def _upsilon_terms(circle: Circle, robot: Orthoglide):
 
 
 @lru_cache(maxsize=8)
-def epsilon_polynomial(l=310):
+def epsilon_polynomial(l=LEG_LENGTH):
     """ε(ρ) = Q - 4 l² M, the joint-space image of the parallel singularities.
 
     The generator of ``⟨F, det A⟩ ∩ ℚ[ρ]`` from the shared elimination engine

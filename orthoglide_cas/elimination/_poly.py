@@ -2,55 +2,27 @@
 
 Every engine receives and returns polynomials in this form, so that results from sympy,
 python-flint and Singular can be compared term by term without trusting any printer.
+
+:func:`parse_polynomial` is the engines' front-end to the package's one polynomial tokenizer,
+:func:`orthoglide_cas._parse.tokens`; the other front-end, :func:`orthoglide_cas._parse.parse`,
+reads a person's text (parentheses, decimals, ``/``) into sympy exactly as written.  This one
+reads only the flat sums of monomials that msolve and Singular print, hundreds of terms with
+coefficients of thousands of digits, and builds the normalised integer dict directly (no sympy
+object, no degree bound beyond the exponent's digits), which is what comparing engines needs.
 """
 
 from __future__ import annotations
 
 import math
-import re
 from fractions import Fraction
+
+from .._parse import tokens
+from ..numbers import from_decimal, to_decimal
 
 IntPoly = dict[tuple[int, ...], int]
 
 __all__ = ["IntPoly", "normalize", "normalize_basis", "parse_polynomial", "format_polynomial",
-           "to_decimal", "from_decimal", "is_reduced_basis"]
-
-#: An ASCII decimal integer in canonical form (no sign on zero, no leading zeros, no ``_``).
-DECIMAL = re.compile(r"-?(?:0|[1-9][0-9]*)")
-
-
-def to_decimal(n: int) -> str:
-    """Decimal text of an integer of any size (``str(int)`` stops at 4300 digits).
-
-    Examples
-    --------
-    >>> to_decimal(-12), len(to_decimal(7**6000))
-    ('-12', 5071)
-    """
-    import flint
-
-    return str(flint.fmpz(n))
-
-
-def from_decimal(text: str) -> int:
-    """The integer written by :func:`to_decimal`: ASCII digits in canonical form only.
-
-    Raises ``ValueError`` for anything else (non-ASCII digits, ``+``, ``_``, spaces, ``-0``).
-
-    Examples
-    --------
-    >>> from_decimal("-12"), from_decimal(to_decimal(7**6000)) == 7**6000
-    (-12, True)
-    >>> from_decimal("\u0661\u0662")
-    Traceback (most recent call last):
-    ...
-    ValueError: not a canonical ASCII decimal integer: '١٢'
-    """
-    import flint
-
-    if not isinstance(text, str) or not DECIMAL.fullmatch(text) or text == "-0":
-        raise ValueError(f"not a canonical ASCII decimal integer: {text!r}"[:200])
-    return int(flint.fmpz(text))
+           "is_reduced_basis"]
 
 
 def normalize(poly: dict) -> IntPoly:
@@ -129,71 +101,93 @@ def is_reduced_basis(polys) -> str | None:
 
 #: An exponent with more digits than this is refused (10¹² would exhaust memory downstream).
 MAX_EXPONENT_DIGITS = 6
-_EXPONENT = re.compile(r"\s*([0-9]+)")
-_TOKEN = re.compile(r"\s*(?:([0-9]+)(?:/([0-9]+))?|([A-Za-z_][A-Za-z_0-9]*)|(\^|\*\*)|([+\-*]))")
+
+
+def _integer(text: str) -> int:
+    if "." in text:
+        raise ValueError(f"a coefficient must be an integer or p/q, got {text!r}")
+    return from_decimal(text.lstrip("0") or "0")
 
 
 def parse_polynomial(text: str, names) -> IntPoly:
-    """Parse an expanded polynomial such as Singular prints it, without ``eval``.
+    """Parse an expanded polynomial such as msolve and Singular print it, without ``eval``.
 
-    Accepts sums of terms ``c*v1^e1*v2^e2`` (``^`` or ``**``, rational ``c``); anything else
-    raises ``ValueError``.  Coefficients are cleared to integers by :func:`normalize`.
+    Accepts sums of terms ``c*v1^e1*v2^e2`` (``^`` or ``**``, integer or ``p/q`` coefficients,
+    factors joined by ``*``, signs before a term); anything else raises ``ValueError``.
+    Coefficients are cleared to integers by :func:`normalize`.
 
     Examples
     --------
     >>> parse_polynomial("x^2*y-3/2*y+1", ("x", "y"))
     {(2, 1): 2, (0, 1): -3, (0, 0): 2}
+    >>> parse_polynomial("x*(y+1)", ("x", "y"))
+    Traceback (most recent call last):
+    ...
+    ValueError: cannot parse polynomial 'x*(y+1)': unexpected '(' at position 2 (an expanded
+    polynomial has no parentheses)
     """
-    index = {n: i for i, n in enumerate(names)}
-    pos, text = 0, text.strip()
+    try:
+        return _parse_terms(text, {n: i for i, n in enumerate(names)})
+    except ValueError as exc:
+        shown = text if len(text) <= 60 else text[:40] + "..." + text[-10:]
+        raise ValueError(f"cannot parse polynomial {shown!r}: {exc}") from None
+
+
+def _parse_terms(text: str, index: dict[str, int]) -> IntPoly:
+    toks = tokens(text)
+    if not toks:
+        raise ValueError("empty polynomial")
+    nvars, end, i = len(index), len(toks), 0
     terms: dict[tuple[int, ...], Fraction] = {}
-    sign, coeff, expo, expect_term = 1, Fraction(1), [0] * len(index), True
-    pending_var = None
 
-    def flush():
+    def unexpected(k: int) -> ValueError:
+        kind, tok, pos = toks[k]
+        hint = (" (an expanded polynomial has no parentheses)" if tok in "()" else
+                " (write * between factors)" if kind != "op" else "")
+        return ValueError(f"unexpected {tok!r} at position {pos}{hint}")
+
+    while True:  # one term per pass: signs, then factors joined by *
+        num, den, expo = 1, 1, [0] * nvars
+        while i < end and toks[i][0] == "op" and toks[i][1] in "+-":
+            num = -num if toks[i][1] == "-" else num
+            i += 1
+        while True:
+            if i >= end:
+                raise ValueError("polynomial ends with an operator")
+            kind, tok, _ = toks[i]
+            i += 1
+            if kind == "num":
+                num *= _integer(tok)
+                if i + 1 < end and toks[i][1] == "/" and toks[i + 1][0] == "num":
+                    d = _integer(toks[i + 1][1])
+                    if d == 0:
+                        raise ValueError("zero denominator")
+                    den, i = den * d, i + 2
+                if i < end and toks[i][1] == "^":
+                    raise ValueError("exponent without a variable")
+            elif kind == "name":
+                if tok not in index:
+                    raise ValueError(f"unknown variable {tok!r}")
+                e = 1
+                if i < end and toks[i][1] == "^":
+                    if i + 1 >= end or toks[i + 1][0] != "num" or "." in toks[i + 1][1]:
+                        raise ValueError("exponent must be a non-negative integer")
+                    if len(toks[i + 1][1]) > MAX_EXPONENT_DIGITS:
+                        raise ValueError(f"exponent too large: {toks[i + 1][1][:20]}...")
+                    e, i = int(toks[i + 1][1]), i + 2
+                expo[index[tok]] += e
+            else:
+                raise unexpected(i - 1)
+            if i < end and toks[i][1] == "*" and toks[i][0] == "op":
+                i += 1
+                continue
+            break
         key = tuple(expo)
-        terms[key] = terms.get(key, Fraction(0)) + sign * coeff
-
-    while pos < len(text):
-        m = _TOKEN.match(text, pos)
-        if not m or m.end() == pos:
-            raise ValueError(f"cannot parse polynomial near {text[pos:pos + 20]!r}")
-        pos = m.end()
-        num, den, name, power, op = m.groups()
-        if power:
-            if pending_var is None:
-                raise ValueError("exponent without a variable")
-            m2 = _EXPONENT.match(text, pos)
-            if not m2:
-                raise ValueError("exponent must be a non-negative integer")
-            pos = m2.end()
-            if len(m2.group(1)) > MAX_EXPONENT_DIGITS:
-                raise ValueError(f"exponent too large: {m2.group(1)[:20]}...")
-            expo[pending_var] += int(m2.group(1)) - 1
-            pending_var = None
-        elif op in ("+", "-"):
-            if not expect_term:
-                flush()
-                sign, coeff, expo = 1, Fraction(1), [0] * len(index)
-            sign *= -1 if op == "-" else 1
-            expect_term, pending_var = True, None
-        elif op == "*":
-            pending_var = None
-        elif num is not None:
-            denominator = from_decimal(den.lstrip("0") or "0") if den else 1
-            if denominator == 0:
-                raise ValueError("zero denominator")
-            coeff *= Fraction(from_decimal(num.lstrip("0") or "0"), denominator)
-            expect_term, pending_var = False, None
-        else:
-            if name not in index:
-                raise ValueError(f"unknown variable {name!r}")
-            expo[index[name]] += 1
-            pending_var, expect_term = index[name], False
-    if expect_term:
-        raise ValueError("polynomial ends with an operator")
-    flush()
-    return normalize(terms)
+        terms[key] = terms.get(key, 0) + Fraction(num, den)
+        if i == end:
+            return normalize(terms)
+        if toks[i][0] != "op" or toks[i][1] not in "+-":
+            raise unexpected(i)
 
 
 def format_polynomial(poly: IntPoly, names) -> str:

@@ -26,6 +26,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from ..paper import LEG_LENGTH
+
 __all__ = ["System", "katsura", "cyclic", "rpr3", "inclined_delta", "SYSTEMS",
            "RPR3_BASE", "RPR3_PLATFORM", "DELTA_RAILS", "DELTA_LENGTH"]
 
@@ -126,9 +128,10 @@ def rpr3() -> System:
 
 
 #: The inclined-rail linear Delta: rail i passes through the origin with integer direction
-#: uᵢ (|u|² = 5, 5, 325), slider at ρᵢ uᵢ; legs of length l = DELTA_LENGTH to the point X.
+#: uᵢ (|u|² = 5, 5, 325), slider at ρᵢ uᵢ; legs of length l = DELTA_LENGTH to the point X
+#: (the Orthoglide prototype's :data:`orthoglide_cas.paper.LEG_LENGTH`).
 DELTA_RAILS = ((2, 1, 0), (0, 2, 1), (1, 0, 18))
-DELTA_LENGTH = 310
+DELTA_LENGTH = LEG_LENGTH
 
 
 def inclined_delta(target: str = "pose") -> System:

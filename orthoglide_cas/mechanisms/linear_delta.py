@@ -30,6 +30,7 @@ from .. import model
 from ..exceptions import InputError
 from ..mechanism import Mechanism
 from ..numbers import exact_rational
+from ..paper import LEG_LENGTH
 
 __all__ = ["make_linear_delta", "LINEAR_DELTA"]
 
@@ -71,7 +72,7 @@ def _home_joint(u, d, l, lval, i: int):
     return (ud + root) / uu
 
 
-def make_linear_delta(directions=_AXES, origins=None, offsets=None, l=310, *,
+def make_linear_delta(directions=_AXES, origins=None, offsets=None, l=LEG_LENGTH, *,
                  home_pose=(0, 0, 0), home_joints=None, name: str = "linear_delta") -> Mechanism:
     """A linear Delta with rails ``b_i + ρ_i u_i`` and platform offsets ``p_i``.
 

@@ -51,11 +51,11 @@ import numpy as np
 from . import kinematics as kin
 from .errors import PAPER_MODEL, PAPER_SCALE, ErrorModel, _time_average, check_model, project_rss
 from .exceptions import InputError
-from .feasibility import decide_circle
+from .feasibility import decide_circle, orthoglide_samples
 from .limits import MAX_POINTS, check_centres, check_points, check_samples
 from .model import ORTHOGLIDE, Orthoglide, check_robot
 from .numbers import bounded_int, finite_float
-from .trajectory import SINGULAR_TOLERANCE, Circle
+from .trajectory import Circle
 
 __all__ = [
     "STATUS",
@@ -301,7 +301,7 @@ def evaluate_centers(
     scale = finite_float(scale, "scale", positive=True)
     if not isinstance(samples, int | np.integer) or samples < 2:
         raise InputError(f"samples must be an integer >= 2, got {samples!r}")
-    signs = np.array(kin.parse_mode(mode), dtype=float)
+    signs = kin.parse_mode(mode)
     m = centers.shape[1]
     shape3 = (3, m)
     out = CenterErrors(np.full(shape3, np.nan), np.full(shape3, np.nan),
@@ -312,35 +312,13 @@ def evaluate_centers(
     circle = Circle((0.0, 0.0, 0.0), radius, plane, duration)
     t = np.linspace(0.0, circle.duration, int(samples))
     offset, vel, acc = circle.position(t), circle.velocity(t), circle.acceleration(t)
-    l = robot.l_float
 
     X = centers[:, :, None] + offset[:, None, :]  # (3, m, n)
-    rad = kin.radicands(X, l)
-    bad_ws = (rad < 0).any(axis=(0, 2))
-    live = ~bad_ws
-    out.status[bad_ws] = WORKSPACE
-    idx = np.flatnonzero(live)
-    if bad_ws.any():
-        X, rad = X[:, idx], rad[:, idx]
-    rho = X + signs[:, None, None] * np.sqrt(rad)
-    if robot.joint_range is not None:
-        lo, hi = robot.joint_range
-        bad = ((rho < lo) | (rho > hi)).any(axis=(0, 2))
-        out.status[idx[bad]] = WORKSPACE
-        if bad.any():
-            idx, X, rho = idx[~bad], X[:, ~bad], rho[:, ~bad]
-
-    legs = kin.leg_vectors(X, rho)
-    rel = kin.det3(legs) / np.prod(np.linalg.norm(legs, axis=1), axis=0)
-    sign = np.sign(rel)
-    bad = (np.abs(rel) < SINGULAR_TOLERANCE).any(axis=1) | (sign[:, 1:] != sign[:, :-1]).any(1)
-    out.status[idx[bad]] = SINGULAR
-    if bad.any():
-        idx, X, rho = idx[~bad], X[:, ~bad], rho[:, ~bad]
-    bad = (np.abs(X - rho) / l < SINGULAR_TOLERANCE).any(axis=(0, 2))
-    out.status[idx[bad]] = SERIAL
-    if bad.any():
-        idx, X, rho = idx[~bad], X[:, ~bad], rho[:, ~bad]
+    rho, verdict = orthoglide_samples(X, signs, robot)  # the feasibility chain of joint_motion
+    for name, code in _EXACT_STATUS.items():
+        out.status[verdict.status == name] = code
+    idx = np.flatnonzero(verdict.ok)
+    X, rho = X[:, idx], rho[:, idx]
     # the samples cannot see a singularity crossed between two of them: decide exactly
     exact = np.array([_exact_status(centers[:, n], radius, plane, mode, robot) for n in idx],
                      dtype=np.int8)

@@ -25,9 +25,10 @@ import numpy as np
 
 from . import kinematics as kin
 from .exceptions import InputError
-from .model import ORTHOGLIDE, Orthoglide, check_robot
 from .numbers import finite_float
 from .paper import K as PAPER_K_EXACT
+from .robots import Robot, resolve
+from .solvers import dkp_near
 from .trajectory import JointMotion, LimitCheck, check_limits, check_motion
 
 __all__ = [
@@ -134,16 +135,17 @@ def joint_errors(motion: JointMotion, model: ErrorModel = PAPER_MODEL) -> np.nda
 
 
 def _jac_and_errors(jac, e) -> tuple[np.ndarray, np.ndarray]:
-    """dX/dρ of shape (3, 3, ...) and joint errors of shape (3, ...), as float arrays."""
+    """dX/dρ of shape (pose, joints, ...) and joint errors of shape (joints, ...), as floats."""
     try:
         jac = np.asarray(jac, dtype=float)
         e = np.asarray(e, dtype=float)
     except (TypeError, ValueError, OverflowError):
         raise InputError("jac and e must be arrays of numbers") from None
-    if jac.ndim < 2 or jac.shape[:2] != (3, 3):
-        raise InputError(f"jac must have shape (3, 3, ...), got {jac.shape}")
-    if e.ndim < 1 or e.shape[0] != 3 or e.shape[1:] != jac.shape[2:]:
-        raise InputError(f"e must have shape (3, ...) matching jac {jac.shape}, got {e.shape}")
+    if jac.ndim < 2:
+        raise InputError(f"jac must have shape (pose, joints, ...), got {jac.shape}")
+    if e.ndim < 1 or e.shape[0] != jac.shape[1] or e.shape[1:] != jac.shape[2:]:
+        raise InputError(f"e must have shape ({jac.shape[1]}, ...) matching jac {jac.shape}, "
+                         f"got {e.shape}")
     return jac, e
 
 
@@ -189,12 +191,15 @@ def exact_errors(
     motion: JointMotion,
     model: ErrorModel = PAPER_MODEL,
     scale: float = PAPER_SCALE,
-    robot: Orthoglide = ORTHOGLIDE,
+    robot: Robot | None = None,
     assembly: int = kin.DEFAULT_ASSEMBLY,
 ) -> np.ndarray:
     """The nonlinear error ``DKP(ρ + Δρ) - DKP(ρ)`` with ``Δρ = scale × e`` in mm.
 
-    Compare with :func:`project_linear` to see how good the first-order model is.
+    Compare with :func:`project_linear` to see how good the first-order model is.  For the
+    Orthoglide the closed-form DKP of ``assembly``; for any other mechanism the assembly mode
+    of the motion itself: Newton on the DKP from each sample's pose
+    (:func:`orthoglide_cas.solvers.dkp_near`).
 
     Examples
     --------
@@ -205,10 +210,12 @@ def exact_errors(
     >>> bool(np.max(np.abs(exact_errors(m) - lin)) < 1e-2)
     True
     """
-    check_robot(robot)
+    og, mech = resolve(motion.robot if robot is None else robot)
     delta = _scale(scale) * joint_errors(motion, model)
-    base = kin.dkp(motion.rho, assembly, robot)
-    return kin.dkp(motion.rho + delta, assembly, robot) - base
+    if og is None:
+        return dkp_near(mech, motion.rho + delta, motion.X) - motion.X
+    base = kin.dkp(motion.rho, assembly, og)
+    return kin.dkp(motion.rho + delta, assembly, og) - base
 
 
 @dataclass(frozen=True)
@@ -308,7 +315,7 @@ def trajectory_errors(
     motion: JointMotion,
     model: ErrorModel = PAPER_MODEL,
     scale: float = PAPER_SCALE,
-    robot: Orthoglide = ORTHOGLIDE,
+    robot: Robot | None = None,
 ) -> TrajectoryErrors:
     """Project the modeled joint errors of a motion into the workspace, with statistics.
 
@@ -320,6 +327,9 @@ def trajectory_errors(
     scale : float
         Factor applied to every error before reporting (default :data:`PAPER_SCALE`, the
         paper's Table 2 convention).
+    robot : Orthoglide or Mechanism, optional
+        Default the motion's (:attr:`JointMotion.robot`).  dX/dρ is the Orthoglide's closed
+        form or the mechanism's exact ``-A⁻¹B``; one statistic per pose coordinate.
 
     Examples
     --------
@@ -330,8 +340,10 @@ def trajectory_errors(
     """
     e = joint_errors(motion, model)
     scale = _scale(scale)
-    check_robot(robot)
-    jac = kin.dx_drho(motion.X, motion.rho)
+    robot = motion.robot if robot is None else robot
+    og, mech = resolve(robot)
+    jac = kin.dx_drho(motion.X, motion.rho) if og is not None else \
+        mech.dx_drho(motion.X, motion.rho)
     with np.errstate(over="ignore", invalid="ignore"):
         dx = scale * project_rss(jac, e)
         worst = scale * project_worst_case(jac, e)

@@ -57,7 +57,8 @@ from .exceptions import InputError, SingularityError, WorkspaceError
 from .krawczyk import MAX_BOX_RADIUS, box_radius, krawczyk, preconditioner
 from .mechanism import Mechanism, as_coords
 
-__all__ = ["Solution", "ClosedForm", "Track", "ROUTES", "register_closed_form", "closed_form",
+__all__ = ["Branch", "follow_ikp", "dkp_near", "Solution", "ClosedForm", "Track", "ROUTES",
+           "register_closed_form", "closed_form",
            "home_label", "real_solutions", "ikp_solutions", "dkp_solutions", "ikp_all",
            "dkp_all", "ikp", "dkp", "certify_solution", "track", "MAX_BOX_RADIUS"]
 
@@ -885,6 +886,131 @@ def track(mech: Mechanism, rho_path, start_pose, *, max_depth: int = 8) -> Track
         status.append("proved" if ok else "undecided")
     labels = [prob.label_float(p, path[:, k]) for k, p in enumerate(poses)]
     return Track(np.array(poses).T, np.array(status, dtype=str), labels)
+
+
+@dataclass(frozen=True, eq=False)
+class Branch:
+    """An IKP branch followed along pose samples (:func:`follow_ikp`).
+
+    Attributes
+    ----------
+    rho : numpy.ndarray, shape (joints, n)
+        The joints at each sample; NaN from ``lost`` on.
+    label : str
+        The working mode at the first sample.
+    lost : int
+        The first sample where the branch could not be continued (no real solution near the
+        prediction: the path left the branch's workspace), or -1.
+    """
+
+    rho: np.ndarray
+    label: str
+    lost: int = -1
+
+
+def follow_ikp(mech: Mechanism, X_path, label=None, *, start=None, steps: int = 8) -> Branch:
+    """Follow one IKP branch along pose samples by Newton continuation.
+
+    At the first sample the branch is solved exactly (:func:`ikp_solutions`, the working
+    mode ``label``; default the home's) unless ``start`` gives its joints; each next sample
+    is predicted by dρ/dX (Euler) and corrected by Newton on F(ρ, X) = 0.  A sample where
+    Newton does not converge to a relative step of 1e-12 ends the branch (``lost``): the
+    path left the branch's workspace, or passed too close to a serial singularity for the
+    sampling.  Feasibility is the caller's (:mod:`orthoglide_cas.feasibility`).
+
+    Parameters
+    ----------
+    mech : Mechanism
+    X_path : array_like, shape (pose, n)
+    label : str, optional
+        The working mode at the first sample.
+    start : array_like, shape (joints,), optional
+        Joints near the solution at the first sample (skips the exact solve).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> X = np.array([[0.0, 5.0, 10.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
+    >>> br = follow_ikp(LINEAR_DELTA, X)
+    >>> br.label, br.lost, br.rho[:, 0].round(9).tolist()
+    ('+++', -1, [200.0, 200.0, 200.0])
+    """
+    prob = _problem(_check_mech(mech), "ikp")
+    X = as_coords(X_path, len(mech.pose), "X_path").reshape(len(mech.pose), -1)
+    n = X.shape[1]
+    if start is None:
+        want = _label(label, "ikp", mech)
+        sols = [s for s in ikp_solutions(mech, X[:, 0], certify=False) if s.label == want]
+        if not sols:
+            return Branch(np.full((prob.n, n), np.nan), want, 0)
+        y = sols[0].value
+    else:
+        y = _newton(prob, as_coords(start, prob.n, "start"), X[:, 0], steps=steps)
+        want = prob.label_float(y, X[:, 0])
+    out = np.full((prob.n, n), np.nan)
+    out[:, 0] = y
+    for k in range(1, n):
+        g0, g1 = X[:, k - 1], X[:, k]
+        try:  # Euler predictor: dρ = -B⁻¹ A dX
+            y = y - np.linalg.solve(prob.J(y, g0), _jac_given(prob, y, g0) @ (g1 - g0))
+        except np.linalg.LinAlgError:
+            return Branch(out, want, k)
+        scale = _scale(y, g1)
+        for _ in range(steps):
+            try:
+                step = np.linalg.solve(prob.J(y, g1), prob.F(y, g1))
+            except np.linalg.LinAlgError:
+                return Branch(out, want, k)
+            y = y - step
+            if not np.all(np.isfinite(y)):
+                return Branch(out, want, k)
+            if float(np.max(np.abs(step))) <= 1e-12 * scale:
+                break
+        else:
+            return Branch(out, want, k)
+        out[:, k] = y
+    return Branch(out, want)
+
+
+def dkp_near(mech: Mechanism, rho, X_guess, *, steps: int = 20) -> np.ndarray:
+    """The DKP solution nearest each guess: Newton on F(ρ, X) = 0 (and the relations) for X.
+
+    For small joint changes from a known configuration (an error Δρ on a motion): the
+    assembly mode is the guess's.  Refuses a sample where Newton does not converge.
+
+    Parameters
+    ----------
+    mech : Mechanism
+    rho : array_like, shape (joints[, n])
+    X_guess : array_like, shape (pose[, n])
+
+    Raises
+    ------
+    SingularityError
+        At a sample where Newton does not converge (near a parallel singularity).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> dkp_near(LINEAR_DELTA, [201.0, 200.0, 200.0], [0.0, 0.0, 0.0]).round(6) + 0.0
+    array([0.833844, 0.      , 0.377324])
+    """
+    prob = _problem(_check_mech(mech), "dkp")
+    R = as_coords(rho, len(mech.joints), "rho")
+    G = as_coords(X_guess, prob.n, "X_guess")
+    one = R.ndim == 1 and G.ndim == 1
+    R, G = R.reshape(len(mech.joints), -1), G.reshape(prob.n, -1)
+    if R.shape[1] != G.shape[1]:
+        raise InputError(f"rho and X_guess have different numbers of samples: {R.shape[1]} "
+                         f"and {G.shape[1]}")
+    out = np.empty_like(G)
+    for k in range(G.shape[1]):
+        y = _newton(prob, G[:, k], R[:, k], steps=steps)
+        if float(np.max(np.abs(prob.F(y, R[:, k])))) > 1e-9 * _scale(y, R[:, k]) ** 2:
+            raise SingularityError(f"the DKP does not converge near the pose at sample {k} "
+                                   "(a parallel singularity is near)")
+        out[:, k] = y
+    return out[:, 0] if one else out
 
 
 def _given_terms(prob: _Problem) -> list:

@@ -21,9 +21,18 @@ import sympy as sp
 
 from . import kinematics as kin
 from .exceptions import InputError, SingularityError, WorkspaceError
+from .feasibility import (
+    SINGULAR_TOLERANCE,
+    SampledVerdict,
+    decide_path,
+    mechanism_samples,
+    orthoglide_samples,
+)
 from .limits import MAX_DURATION, MAX_LENGTH, MIN_DURATION, check_samples
-from .model import ORTHOGLIDE, Orthoglide, T, check_robot
+from .model import ORTHOGLIDE, ActuatorLimits, T
 from .numbers import exact_rational, finite_float
+from .robots import Robot, resolve, robot_name
+from .solvers import follow_ikp
 
 __all__ = [
     "QuinticTimeLaw",
@@ -34,12 +43,14 @@ __all__ = [
     "PAPER_DURATION",
     "paper_trajectory",
     "paper_trajectories",
+    "plane_axes",
     "JointMotion",
     "joint_motion",
     "check_trajectory",
     "check_motion",
     "LimitCheck",
     "check_limits",
+    "SINGULAR_TOLERANCE",
 ]
 
 #: Centres of the paper's circles (Eq. 7; T4 as in Tables 1 and 2), mm.
@@ -53,23 +64,65 @@ PAPER_CENTERS: dict[str, tuple[int, int, int]] = {
 PAPER_RADIUS = 40
 PAPER_DURATION = 1
 
-_PLANES = {"xy": (0, 1, 2), "yz": (1, 2, 0), "zx": (2, 0, 1)}
-
-
 def _positive(value, name: str, maximum: float, minimum: float | None = None) -> float:
     """A positive finite float within the documented range (:mod:`orthoglide_cas.limits`)."""
     return finite_float(value, name, positive=True, minimum=minimum, maximum=maximum)
 
 
-def _point(value, name: str) -> tuple[float, float, float]:
-    """Three finite coordinates (mm) from a sequence; a string, a bool or a wrong length is
-    refused."""
+#: The most pose coordinates a path may have (a spatial pose with a rotation matrix has 12).
+MAX_POSE_DIM = 12
+
+
+def _point(value, name: str, dim: int | None = None) -> tuple[float, ...]:
+    """Finite coordinates (mm) from a sequence: ``dim`` of them, or 1 to :data:`MAX_POSE_DIM`
+    when ``dim`` is None; a string, a bool or a wrong length is refused."""
     if isinstance(value, str | bytes) or not hasattr(value, "__iter__"):
-        raise InputError(f"{name} must be three numbers, got {value!r}")
+        raise InputError(f"{name} must be a sequence of numbers, got {value!r:.60}")
     coords = tuple(value)
-    if len(coords) != 3:
-        raise InputError(f"{name} must be three numbers, got {len(coords)}: {value!r}")
+    if dim is not None and len(coords) != dim:
+        raise InputError(f"{name} must be {dim} numbers, got {len(coords)}: {value!r:.60}")
+    if not 1 <= len(coords) <= MAX_POSE_DIM:
+        raise InputError(f"{name} must have 1 to {MAX_POSE_DIM} coordinates, got "
+                         f"{len(coords)}")
     return tuple(finite_float(c, f"{name} coordinate") for c in coords)  # type: ignore
+
+
+#: Named planes: the pose coordinates (x, y, z) = (0, 1, 2) that a circle moves.
+_AXIS_LETTERS = "xyz"
+
+
+def plane_axes(plane, dim: int) -> tuple[int, int]:
+    """The two coordinates ``(i, j)`` a circle in ``plane`` moves, in a pose of ``dim``.
+
+    ``plane`` is two of the letters x, y, z (the first three coordinates: ``"xy"``, ``"yz"``,
+    ``"zx"``, or reversed) or two distinct coordinate indices ``(i, j)``.  Coordinate i gets
+    ``r sin θ`` and j ``r cos θ``.
+
+    Examples
+    --------
+    >>> plane_axes("zx", 3), plane_axes((1, 3), 4)
+    ((2, 0), (1, 3))
+    >>> plane_axes("xz", 2)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: plane 'xz' needs coordinate 2, but the pose has 2
+    """
+    if isinstance(plane, str):
+        if len(plane) != 2 or any(c not in _AXIS_LETTERS for c in plane):
+            raise InputError(f"plane must be two of x, y, z (xy, yz, zx) or two coordinate "
+                             f"indices, got {plane!r:.40}")
+        axes = tuple(_AXIS_LETTERS.index(c) for c in plane)
+    elif isinstance(plane, tuple | list) and len(plane) == 2 and all(
+            isinstance(a, int | np.integer) and not isinstance(a, bool) for a in plane):
+        axes = tuple(int(a) for a in plane)
+    else:
+        raise InputError(f"plane must be two of x, y, z (xy, yz, zx) or two coordinate "
+                         f"indices, got {plane!r:.40}")
+    if axes[0] == axes[1] or min(axes) < 0:
+        raise InputError(f"plane must name two different coordinates, got {plane!r}")
+    if max(axes) >= dim:
+        raise InputError(f"plane {plane!r} needs coordinate {max(axes)}, but the pose has {dim}")
+    return axes  # type: ignore[return-value]
 
 
 def _label(name) -> str:
@@ -150,13 +203,18 @@ class Circle:
     In the ``xy`` plane: ``x = cx + r sin(2π s(t))``, ``y = cy + r cos(2π s(t))``, ``z = cz``.
     The planes ``yz`` and ``zx`` permute the axes cyclically.
 
+    For a pose of any dimension (a mechanism's pose coordinates), the two coordinates named
+    by ``plane`` move and the others keep the centre's values.
+
     Parameters
     ----------
-    center : three numbers, mm
-        Finite; anywhere (far away, the circle is simply outside the workspace).
+    center : numbers, mm
+        Finite, one per pose coordinate (three for the Orthoglide; at least two); anywhere
+        (far away, the circle is simply outside the workspace).
     radius : float, mm (default 40)
         Positive, at most :data:`~orthoglide_cas.limits.MAX_LENGTH` (1e6 mm).
-    plane : {"xy", "yz", "zx"}
+    plane : {"xy", "yz", "zx"} or (i, j)
+        The moving coordinates (:func:`plane_axes`).
     duration : float, s (default 1)
         In [1e-6, 1e6] s (:mod:`orthoglide_cas.limits`).
     name : str, optional label
@@ -166,9 +224,11 @@ class Circle:
     >>> c = Circle((0, 0, 0), radius=40)
     >>> c.position([0.0, 1.0]).round(12).tolist()
     [[0.0, -0.0], [40.0, 40.0], [0.0, 0.0]]
+    >>> Circle((1, 2, 0.5, 7), radius=1, plane=(0, 1)).position([0.5]).round(12).ravel().tolist()
+    [1.0, 1.0, 0.5, 7.0]
     """
 
-    center: tuple[float, float, float]
+    center: tuple[float, ...]
     radius: float = PAPER_RADIUS
     plane: str = "xy"
     duration: float = PAPER_DURATION
@@ -177,8 +237,11 @@ class Circle:
 
     def __post_init__(self) -> None:
         center = _point(self.center, "centre")
-        if not isinstance(self.plane, str) or self.plane not in _PLANES:
-            raise InputError(f"plane must be one of xy, yz, zx, got {self.plane!r}")
+        if len(center) < 2:
+            raise InputError(f"a circle needs at least two coordinates, got centre {center}")
+        axes = plane_axes(self.plane, len(center))
+        if isinstance(self.plane, list):
+            object.__setattr__(self, "plane", tuple(axes))
         _label(self.name)
         object.__setattr__(self, "center", center)
         object.__setattr__(self, "radius", _positive(self.radius, "radius", MAX_LENGTH))
@@ -188,25 +251,37 @@ class Circle:
     @property
     def label(self) -> str:
         c = ", ".join(f"{v:g}" for v in self.center)
-        return self.name or f"circle r={self.radius:g} at [{c}] ({self.plane})"
+        plane = self.plane if isinstance(self.plane, str) else ",".join(map(str, self.plane))
+        return self.name or f"circle r={self.radius:g} at [{c}] ({plane})"
 
-    def _embed(self, u, v, w) -> np.ndarray:
-        i, j, k = _PLANES[self.plane]
-        out = [None, None, None]
-        out[i], out[j], out[k] = u, v, w
+    @property
+    def axes(self) -> tuple[int, int]:
+        """The two moving coordinates ``(i, j)``: i gets ``r sin θ``, j ``r cos θ``."""
+        return plane_axes(self.plane, len(self.center))
+
+    @property
+    def fixed_axes(self) -> tuple[int, ...]:
+        """The coordinates that keep the centre's values, in order."""
+        return tuple(k for k in range(len(self.center)) if k not in self.axes)
+
+    def _embed(self, u, v, rest) -> np.ndarray:
+        i, j = self.axes
+        out = [rest(k) for k in range(len(self.center))]
+        out[i], out[j] = u, v
         return np.stack(np.broadcast_arrays(*out))
 
     def position(self, t) -> np.ndarray:
         th = 2 * np.pi * self.law.s(t)
-        i, j, k = _PLANES[self.plane]
+        i, j = self.axes
         c, r = self.center, self.radius
-        return self._embed(c[i] + r * np.sin(th), c[j] + r * np.cos(th), c[k] + 0 * th)
+        return self._embed(c[i] + r * np.sin(th), c[j] + r * np.cos(th),
+                           lambda k: c[k] + 0 * th)
 
     def velocity(self, t) -> np.ndarray:
         th = 2 * np.pi * self.law.s(t)
         thd = 2 * np.pi * self.law.ds(t)
         r = self.radius
-        return self._embed(r * np.cos(th) * thd, -r * np.sin(th) * thd, 0 * th)
+        return self._embed(r * np.cos(th) * thd, -r * np.sin(th) * thd, lambda k: 0 * th)
 
     def acceleration(self, t) -> np.ndarray:
         th = 2 * np.pi * self.law.s(t)
@@ -216,10 +291,10 @@ class Circle:
         return self._embed(
             r * (np.cos(th) * thdd - np.sin(th) * thd**2),
             -r * (np.sin(th) * thdd + np.cos(th) * thd**2),
-            0 * th,
+            lambda k: 0 * th,
         )
 
-    def symbolic(self) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    def symbolic(self) -> tuple[sp.Expr, ...]:
         """X(t) as exact sympy expressions (rational centre and radius).
 
         Examples
@@ -230,11 +305,10 @@ class Circle:
         0
         """
         th = 2 * sp.pi * self.law.symbolic()
-        i, j, k = _PLANES[self.plane]
-        c = [exact_rational(v, "centre coordinate") for v in self.center]
+        i, j = self.axes
+        out = [exact_rational(v, "centre coordinate") for v in self.center]
         r = exact_rational(self.radius, "radius")
-        out = [None, None, None]
-        out[i], out[j], out[k] = c[i] + r * sp.sin(th), c[j] + r * sp.cos(th), c[k]
+        out[i], out[j] = out[i] + r * sp.sin(th), out[j] + r * sp.cos(th)
         return tuple(out)
 
 
@@ -249,15 +323,15 @@ class Segment:
     [15.0, 0.0, 0.0]
     """
 
-    start: tuple[float, float, float]
-    end: tuple[float, float, float]
+    start: tuple[float, ...]
+    end: tuple[float, ...]
     duration: float = 1.0
     name: str = ""
     law: QuinticTimeLaw = field(init=False)
 
     def __post_init__(self) -> None:
-        for attr in ("start", "end"):
-            object.__setattr__(self, attr, _point(getattr(self, attr), attr))
+        object.__setattr__(self, "start", _point(self.start, "start"))
+        object.__setattr__(self, "end", _point(self.end, "end", len(self.start)))
         _label(self.name)
         length = math.hypot(*(e - s for s, e in zip(self.start, self.end, strict=True)))
         if not length <= MAX_LENGTH:
@@ -324,12 +398,15 @@ class JointMotion:
     rho: np.ndarray
     rhod: np.ndarray
     rhodd: np.ndarray
-    mode: tuple[int, int, int]
+    #: The working mode: a sign tuple for the Orthoglide, the IKP label for a mechanism.
+    mode: tuple | str
     label: str = ""
     #: How workspace membership and regularity were decided for all t: ``"certified"`` or
     #: ``"exact"`` (circles and segments, :mod:`orthoglide_cas.feasibility`), or
-    #: ``"sampled"`` (other path objects: at the samples only).
+    #: ``"sampled"`` (other path objects, or no decision for this mechanism: at the samples).
     feasibility: str = "sampled"
+    #: The robot the motion was computed for (an Orthoglide or a Mechanism).
+    robot: object = ORTHOGLIDE
 
 
 def check_motion(motion, name: str = "motion") -> JointMotion:
@@ -348,16 +425,11 @@ def check_motion(motion, name: str = "motion") -> JointMotion:
     return motion
 
 
-#: Relative det(A) below which a sample is treated as singular:
-#: ``|det V| / (|v1| |v2| |v3|)`` is the sine-like volume of the three legs.
-SINGULAR_TOLERANCE = 1e-9
-
-
 def joint_motion(
     trajectory,
     samples: int = 2001,
-    mode=kin.DEFAULT_MODE,
-    robot: Orthoglide = ORTHOGLIDE,
+    mode=None,
+    robot: Robot = ORTHOGLIDE,
 ) -> JointMotion:
     """Sample a trajectory uniformly in t and map it to joint space (IKP + exact rates).
 
@@ -365,30 +437,40 @@ def joint_motion(
     ----------
     trajectory : Circle, Segment or any object with ``duration``, ``position``, ``velocity``,
         ``acceleration``
+        A path in the robot's pose space (one coordinate per pose variable).
     samples : int
         Number of uniform samples on ``[0, T]``, both ends included (at least 2, at most
         :data:`~orthoglide_cas.limits.MAX_SAMPLES`).
-    mode : working mode
-    robot : Orthoglide
+    mode : working mode, optional
+        For the Orthoglide a sign string or tuple (default ``+++``); for any mechanism its
+        IKP label (signs of ∂F_i/∂ρ_i at the start; default the home's).
+    robot : Orthoglide or Mechanism
+        The Orthoglide (or a mechanism with its equations) runs the closed forms; any other
+        mechanism follows its IKP branch from the start by Newton continuation
+        (:func:`orthoglide_cas.solvers.follow_ikp`) and takes its rates from the
+        mechanism's exact derivatives.
 
     Raises
     ------
     WorkspaceError
-        If the path leaves the workspace of the working mode (names t and the point).
+        If the path leaves the workspace of the working mode, or a joint or pose range
+        (names t and the point).
     SingularityError
         If the path meets or crosses a parallel singularity (det(A) changes sign or vanishes)
         or a serial one (det(B) = 0), naming t.
 
     Notes
     -----
-    The samples are checked first (their messages name the sample).  A circle or a segment
-    the samples accept is then *decided* exactly for all t (:func:`~orthoglide_cas.
-    feasibility.decide_path`): a singularity crossed between two samples is refused, and
-    ``JointMotion.feasibility`` is ``"exact"``.  Other path objects are checked on the
-    samples only (``feasibility == "sampled"``).  A sample whose relative det(A) (the
-    sine-like volume of the legs) is below :data:`SINGULAR_TOLERANCE` = 1e-9 is refused as
-    numerically singular even when the exact decision finds the path regular: the errors
-    there would be 1e9 times the joint errors.
+    The samples are checked first by the feasibility chain of
+    :mod:`orthoglide_cas.feasibility` (their messages name the sample).  A circle or a
+    segment the samples accept is then *decided* for all t
+    (:func:`~orthoglide_cas.feasibility.decide_path`): a singularity crossed between two
+    samples is refused, and ``JointMotion.feasibility`` is ``"exact"`` or ``"certified"``.
+    Other path objects are checked on the samples only (``feasibility == "sampled"``).  A
+    sample whose relative det(A) (for the Orthoglide the sine-like volume of the legs) is
+    below :data:`SINGULAR_TOLERANCE` = 1e-9 is refused as numerically singular even when the
+    exact decision finds the path regular: the errors there would be 1e9 times the joint
+    errors.
 
     Examples
     --------
@@ -415,85 +497,85 @@ def joint_motion(
     orthoglide_cas.exceptions.SingularityError: circle r=100 at [100, 100, 100] (xy) meets a
     parallel singularity (det(A) = 0) between t = 0.376 s and 0.377 s,
     X = [198.5796  83.2051 100.    ]
+
+    Any mechanism, here the linear Delta:
+
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> m = joint_motion(Circle((0, 0, 0), radius=20), samples=5, robot=LINEAR_DELTA)
+    >>> m.mode, m.rho.shape
+    ('+++', (3, 5))
     """
     samples = check_samples(samples)  # the size limit first, before any allocation
     check_trajectory(trajectory)
-    check_robot(robot)
-    mode = kin.parse_mode(mode)
+    og, mech = resolve(robot)
+    if og is not None:
+        mode = kin.parse_mode(kin.DEFAULT_MODE if mode is None else mode)
     if not isinstance(samples, int | np.integer) or samples < 2:
         raise InputError(f"samples must be an integer >= 2, got {samples!r}")
     label = getattr(trajectory, "label", "trajectory")
     t = np.linspace(0.0, float(trajectory.duration), int(samples))
-    X = trajectory.position(t)
+    X = np.asarray(trajectory.position(t), dtype=float)
+    if X.ndim != 2 or X.shape[0] != len(mech.pose):
+        names = ", ".join(s.name for s in mech.pose)
+        raise InputError(f"{label} has {X.shape[0]} coordinates, but {robot_name(robot)}'s pose "
+                         f"has {len(mech.pose)} ({names})")
     Xd, Xdd = trajectory.velocity(t), trajectory.acceleration(t)
-    l = robot.l_float
-    rad = kin.radicands(X, l)
-    bad = (rad < 0).any(axis=0)
-    if bad.any():
-        idx = int(np.flatnonzero(bad)[0])
-        row = int(np.flatnonzero(rad[:, idx] < 0)[0])
-        pair = ["y^2 + z^2", "x^2 + z^2", "x^2 + y^2"][row]
-        raise WorkspaceError(
-            f"{label} leaves the workspace of mode {kin.mode_string(mode)} at t = {t[idx]:.6g} s, "
-            f"X = {np.array2string(X[:, idx], precision=4)}: no real inverse kinematics "
-            f"({pair} > l^2)"
-        )
-    rho = kin.ikp(X, mode, robot)
-    if robot.joint_range is not None:
-        lo, hi = robot.joint_range
-        out = ((rho < lo) | (rho > hi)).any(axis=0)
-        if out.any():
-            idx = int(np.flatnonzero(out)[0])
-            raise WorkspaceError(
-                f"{label} leaves the joint range [{lo:g}, {hi:g}] mm at t = {t[idx]:.6g} s, "
-                f"rho = {np.array2string(rho[:, idx], precision=4)}"
-            )
-    legs = kin.leg_vectors(X, rho)
-    det_v = kin.det3(legs)
-    norms = np.prod(np.linalg.norm(legs, axis=1), axis=0)
-    rel = det_v / norms
-    flips = np.flatnonzero(np.sign(rel[1:]) != np.sign(rel[:-1]))
-    tiny = np.flatnonzero(np.abs(rel) < SINGULAR_TOLERANCE)
-    if tiny.size or flips.size:
-        idx = int(tiny[0]) if tiny.size else int(flips[0])
-        where = (
-            f"at t = {t[idx]:.6g} s"
-            if tiny.size
-            else f"between t = {t[idx]:.6g} s and {t[idx + 1]:.6g} s"
-        )
-        raise SingularityError(
-            f"{label} meets a parallel singularity (det(A) = 0) {where}, "
-            f"X = {np.array2string(X[:, idx], precision=4)}"
-        )
-    axial = np.abs(X - rho) / l
-    if np.any(axial < SINGULAR_TOLERANCE):
-        idx = int(np.flatnonzero((axial < SINGULAR_TOLERANCE).any(axis=0))[0])
-        raise SingularityError(
-            f"{label} meets a serial singularity (det(B) = 0) at t = {t[idx]:.6g} s, "
-            f"X = {np.array2string(X[:, idx], precision=4)}"
-        )
-    feasibility = _decide_exactly(trajectory, mode, robot, label)
-    rhod = kin.joint_velocities(X, rho, Xd)
-    rhodd = kin.joint_accelerations(X, rho, Xd, rhod, Xdd)
-    return JointMotion(t, X, Xd, Xdd, rho, rhod, rhodd, mode, label, feasibility)
+    if og is not None:
+        rho, verdict = orthoglide_samples(X[:, None], mode, og)
+        mode_text = kin.mode_string(mode)
+    else:
+        branch = follow_ikp(mech, X, mode)
+        mode, mode_text, rho = branch.label, branch.label, branch.rho[:, None]
+        verdict = SampledVerdict.all_ok(1)
+        if branch.lost >= 0:
+            verdict.fail(np.array([True]), "workspace", np.array([branch.lost]),
+                         "no real solution on this branch")
+        verdict = mechanism_samples(mech, X[:, None], rho, verdict)
+    if not verdict.ok[0]:
+        _refuse(verdict, t, X, rho[:, 0], label, mode_text)
+    rho = rho[:, 0]
+    feasibility = _decide_exactly(trajectory, mode, robot, label, mode_text)
+    if og is not None:
+        rhod = kin.joint_velocities(X, rho, Xd)
+        rhodd = kin.joint_accelerations(X, rho, Xd, rhod, Xdd)
+    else:
+        rhod = mech.joint_velocities(X, rho, Xd)
+        rhodd = mech.joint_accelerations(X, rho, Xd, rhod, Xdd)
+    return JointMotion(t, X, Xd, Xdd, rho, rhod, rhodd, mode, label, feasibility, robot)
+
+
+def _refuse(verdict, t, X, rho, label: str, mode: str):
+    """The sampled chain's first failure as the exception joint_motion raises."""
+    k, status, detail = int(verdict.index[0]), verdict.status[0], verdict.detail[0]
+    at = f"at t = {t[k]:.6g} s"
+    point = f"X = {np.array2string(X[:, k], precision=4)}"
+    if status == "workspace":
+        raise WorkspaceError(f"{label} leaves the workspace of mode {mode} {at}, {point}: "
+                             f"no real inverse kinematics ({detail})")
+    if status == "joint_range":
+        raise WorkspaceError(f"{label} leaves the {detail} mm {at}, "
+                             f"rho = {np.array2string(rho[:, k], precision=4)}")
+    if status == "singular":
+        where = f"between t = {t[k]:.6g} s and {t[k + 1]:.6g} s" if verdict.between[0] else at
+        raise SingularityError(f"{label} meets a parallel singularity (det(A) = 0) {where}, "
+                               f"{point}")
+    raise SingularityError(f"{label} meets a serial singularity (det(B) = 0) {at}, {point}")
 
 
 _FEASIBILITY_ERRORS = {"workspace": WorkspaceError, "joint_range": WorkspaceError,
                        "serial": SingularityError, "singular": SingularityError}
 
 
-def _decide_exactly(trajectory, mode, robot: Orthoglide, label: str) -> str:
+def _decide_exactly(trajectory, mode, robot, label: str, mode_text: str) -> str:
     """The decision of :mod:`orthoglide_cas.feasibility` for circles and segments (raises on
     a failing path): its method, ``"certified"`` or ``"exact"``; ``"sampled"`` for other
     path objects."""
-    from .feasibility import decide_path
-
     verdict = decide_path(trajectory, mode, robot)
     if verdict is None:
         return "sampled"
     if not verdict.ok:
         raise _FEASIBILITY_ERRORS[verdict.status](
-            f"{label} {verdict.detail}, between the samples (mode {kin.mode_string(mode)})")
+            f"{label} {verdict.detail}, between the samples (mode {mode_text})")
     return verdict.method
 
 
@@ -501,8 +583,8 @@ def _decide_exactly(trajectory, mode, robot: Orthoglide, label: str) -> str:
 class LimitCheck:
     """Peak joint speed and acceleration per joint against the actuator limits."""
 
-    peak_velocity: tuple[float, float, float]
-    peak_acceleration: tuple[float, float, float]
+    peak_velocity: tuple[float, ...]
+    peak_acceleration: tuple[float, ...]
     max_velocity: float
     max_acceleration: float
 
@@ -524,8 +606,18 @@ class LimitCheck:
         }
 
 
-def check_limits(motion: JointMotion, robot: Orthoglide = ORTHOGLIDE) -> LimitCheck:
+def check_limits(motion: JointMotion, robot: Robot | None = None,
+                 limits: ActuatorLimits | None = None) -> LimitCheck:
     """Compare the sampled peak |ρ̇_i| and |ρ̈_i| with the actuator limits.
+
+    Parameters
+    ----------
+    motion : JointMotion
+    robot : Orthoglide or Mechanism, optional
+        Default the motion's.  An Orthoglide brings its own limits.
+    limits : ActuatorLimits, optional
+        Default the Orthoglide's, or for another mechanism the paper's actuators
+        (:class:`~orthoglide_cas.model.ActuatorLimits`: 1.2 m/s, 13 m/s²).
 
     Examples
     --------
@@ -533,10 +625,15 @@ def check_limits(motion: JointMotion, robot: Orthoglide = ORTHOGLIDE) -> LimitCh
     True
     """
     check_motion(motion)
-    check_robot(robot)
+    robot = motion.robot if robot is None else robot
+    og, _ = resolve(robot)
+    if limits is None:
+        limits = og.limits if og is not None else ActuatorLimits()
+    elif not isinstance(limits, ActuatorLimits):
+        raise InputError(f"limits must be an ActuatorLimits, got {limits!r:.60}")
     return LimitCheck(
         tuple(float(v) for v in np.abs(motion.rhod).max(axis=1)),
         tuple(float(a) for a in np.abs(motion.rhodd).max(axis=1)),
-        robot.limits.max_velocity,
-        robot.limits.max_acceleration,
+        limits.max_velocity,
+        limits.max_acceleration,
     )

@@ -55,7 +55,7 @@ def test_paper_trajectories_are_proved_regular():
 
 
 def test_box_proofs_agree_with_exact_root_counting(monkeypatch):
-    import orthoglide_cas.feasibility as feas
+    import orthoglide_cas.feasibility._orthoglide as feas
 
     rng = np.random.default_rng(7)
     circles = [Circle(tuple(rng.uniform(-150, 150, 3)), float(rng.uniform(0.5, 8.0)) * 1e-7)

@@ -122,8 +122,12 @@ def test_bad_parameters():
     with pytest.raises(InputError, match="duration must be positive"):
         Circle((0, 0, 0), duration=-1)
     with pytest.raises(InputError, match="plane"):
-        Circle((0, 0, 0), plane="xz")
-    with pytest.raises(InputError, match="three"):
-        Circle((0, 0))
+        Circle((0, 0, 0), plane="xw")
+    with pytest.raises(InputError, match="needs coordinate 2"):
+        Circle((0, 0), plane="yz")
+    with pytest.raises(InputError, match="at least two"):
+        Circle((0,))
+    with pytest.raises(InputError, match="2 coordinates, but orthoglide's pose has 3"):
+        joint_motion(Circle((0, 0)))
     with pytest.raises(InputError, match="samples"):
         joint_motion(paper_trajectory("T1"), samples=1)

@@ -17,7 +17,7 @@ from .. import kinematics as kin
 from .._arb import coef, lower, upper
 from ..exceptions import InputError
 from ..model import ORTHOGLIDE, Orthoglide
-from ..trajectory import _PLANES, Circle, paper_trajectory  # noqa: F401 - doctests
+from ..trajectory import Circle, paper_trajectory  # noqa: F401 - doctests
 from ._claims import Claim, _fmt_t, _merge
 from ._taylor import _Path, _Tree
 
@@ -263,7 +263,7 @@ def circle_workspace_exact(circle: Circle, robot: Orthoglide = ORTHOGLIDE) -> di
         raise InputError("exact root counting is implemented for circles")
     u = sp.Symbol("u")
     cos_u, sin_u = (1 - u**2) / (1 + u**2), 2 * u / (1 + u**2)
-    i, j, k = _PLANES[circle.plane]
+    (i, j), (k,) = circle.axes, circle.fixed_axes
     center = [sp.Rational(*Fraction(v).as_integer_ratio()) for v in circle.center]
     r = sp.Rational(*Fraction(circle.radius).as_integer_ratio())
     X, X_pi = [None] * 3, [None] * 3

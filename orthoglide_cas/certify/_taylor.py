@@ -21,7 +21,7 @@ from ..exceptions import InputError
 from ..model import ORTHOGLIDE, Orthoglide, check_robot
 from ..numbers import exact_fraction, finite_float
 from ..paper import K as PAPER_K
-from ..trajectory import _PLANES, Circle, Segment
+from ..trajectory import Circle, Segment
 from ._geometry import _cross
 
 #: Series length in t: rho to order 8, so rho'' and Eq. 15 to order 6 (degree-6 Taylor forms).
@@ -87,7 +87,7 @@ class _Path:
         self.scale = to_arb(_exact_number(scale, "scale", positive=True))
         if isinstance(traj, Circle):
             self.kind = "circle"
-            self.plane = _PLANES[traj.plane]
+            self.plane = (*traj.axes, *traj.fixed_axes)
             self.center = [to_arb(c) for c in traj.center]
             self.radius = to_arb(traj.radius)
         elif isinstance(traj, Segment):

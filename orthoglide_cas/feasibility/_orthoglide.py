@@ -1,4 +1,5 @@
-"""Exact feasibility of a path: workspace, joint range, det(A) ≠ 0 and det(B) ≠ 0 for all t.
+"""The Orthoglide's exact feasibility of a path: workspace, joint range, det(A) ≠ 0 and
+det(B) ≠ 0 for all t.
 
 Samples cannot tell whether a path stays regular between two of them: a circle can cross
 det(A) = 0 twice within 1e-4 s.  This module *decides* the question, exactly, for the paths
@@ -44,17 +45,18 @@ to the exact root counting (``method == "exact"``), which decides everything on 
 64 bits directly.
 
 The numeric stages (:func:`orthoglide_cas.trajectory.joint_motion`, the accuracy maps and
-placement) call :func:`decide_path` after their sampled checks: a path the samples accept is
-still refused if the exact decision finds a singularity between two samples.
+placement) call :func:`orthoglide_cas.feasibility.decide_path` after their sampled checks: a
+path the samples accept is still refused if the exact decision finds a singularity between
+two samples.
 
 Examples
 --------
 >>> from orthoglide_cas.trajectory import Circle, paper_trajectory
->>> decide_path(paper_trajectory("T5")).status
+>>> decide_orthoglide_path(paper_trajectory("T5")).status
 'ok'
->>> decide_path(Circle((10, 20, 30), radius=1e-9)).method     # one box holds it
+>>> decide_orthoglide_path(Circle((10, 20, 30), radius=1e-9)).method     # one box holds it
 'certified'
->>> res = decide_path(Circle((100, 100, 160), radius=14.321523982855124))
+>>> res = decide_orthoglide_path(Circle((100, 100, 160), radius=14.321523982855124))
 >>> res.status, res.method
 ('singular', 'exact')
 """
@@ -69,15 +71,12 @@ from functools import lru_cache
 import flint
 from flint import arb, fmpq, fmpz_poly
 
-from .exceptions import InputError
-from .model import ORTHOGLIDE, Orthoglide
+from ..exceptions import InputError
+from ..model import ORTHOGLIDE, Orthoglide
+from ._verdict import Feasibility
 
-__all__ = ["Feasibility", "decide_path", "decide_circle", "STATUSES"]
+__all__ = ["decide_orthoglide_path"]
 
-#: The verdicts, in the order the checks run.
-STATUSES: tuple[str, ...] = ("ok", "workspace", "serial", "joint_range", "singular")
-
-_PLANES = {"xy": (0, 1, 2), "yz": (1, 2, 0), "zx": (2, 0, 1)}
 #: Widths (as powers of two of the parameter u) to which a zero of ξ is refined before the
 #: working mode's det(A) is evaluated on it, and the ball precisions used there.
 _REFINE_STEPS = ((60, 128), (200, 320))
@@ -85,36 +84,6 @@ _REFINE_STEPS = ((60, 128), (200, 320))
 #: isolation (whose cost grows with the coefficients' size); at most 64 bits (integer and
 #: most decimal data), root isolation is fast and runs alone.
 _FAST_BITS = 256
-
-
-@dataclass(frozen=True)
-class Feasibility:
-    """The exact verdict on a path.
-
-    Attributes
-    ----------
-    status : str
-        One of :data:`STATUSES`: ``ok``, ``workspace`` (leaves the workspace), ``serial``
-        (det(B) = 0 somewhere: touches the workspace boundary), ``joint_range`` or
-        ``singular`` (det(A) = 0 somewhere in this working mode).
-    method : str
-        ``certified`` (ball arithmetic on boxes that hold the whole path proved it regular)
-        or ``exact`` (root counting on the path's rational parametrisation).
-    detail : str
-        One sentence saying what was found.
-    t : float or None
-        A time (s) near the first problem found, for messages; None when ``ok``.
-    """
-
-    status: str
-    method: str
-    detail: str
-    t: float | None = None
-
-    @property
-    def ok(self) -> bool:
-        """True when the path is proved regular and inside the workspace (and joint range)."""
-        return self.status == "ok"
 
 
 # --------------------------------------------------------------------------------------
@@ -188,10 +157,10 @@ def _fraction(value) -> Fraction:
 
 
 def _conic_path(traj, extra: tuple[Fraction, ...]) -> _ConicPath | None:
-    from .trajectory import Circle, Segment
+    from ..trajectory import Circle, Segment
 
     if isinstance(traj, Circle):
-        i, j, k = _PLANES[traj.plane]
+        (i, j), (k,) = traj.axes, traj.fixed_axes
         center = [_fraction(c) for c in traj.center]
         r = _fraction(traj.radius)
         values = [*center, r, *extra]
@@ -293,7 +262,7 @@ def _real_roots(p: fmpz_poly, degree: int) -> list[_Root]:
 def _xi_factors() -> tuple[tuple[tuple[tuple[int, ...], int], ...], ...]:
     """The distinct irreducible factors of ξ(x, y, z, l), l symbolic (homogeneous; the sphere
     x² + y² + z² - l² and a degree-14 surface), as term lists."""
-    from .singularity import xi
+    from ..singularity import xi
 
     res = xi(None, engine="flint")
     names = tuple(str(v) for v in res.variables)
@@ -507,10 +476,10 @@ def _det_a(path: _ConicPath, l: Fraction, signs) -> Feasibility | None:
 
 def _path_box(traj) -> list[arb]:
     """Balls holding every point of the path: the circle's square, the segment's hull."""
-    from .trajectory import Circle
+    from ..trajectory import Circle
 
     if isinstance(traj, Circle):
-        i, j, _ = _PLANES[traj.plane]
+        i, j = traj.axes
         out = [arb(float(c)) for c in traj.center]
         for n in (i, j):
             out[n] = out[n] + arb(0, float(traj.radius))
@@ -520,12 +489,12 @@ def _path_box(traj) -> list[arb]:
 
 def _arc_box(traj, lo: Fraction, hi: Fraction) -> list[arb]:
     """Balls holding the points of the path for the time-law fraction s in [lo, hi]."""
-    from .trajectory import Circle
+    from ..trajectory import Circle
 
     mid, rad = (lo + hi) / 2, (hi - lo) / 2
     frac = arb(fmpq(mid.numerator, mid.denominator), fmpq(rad.numerator, rad.denominator))
     if isinstance(traj, Circle):
-        i, j, _ = _PLANES[traj.plane]
+        i, j = traj.axes
         theta = 2 * arb.pi() * frac
         box = [arb(float(c)) for c in traj.center]
         box[i] = box[i] + float(traj.radius) * theta.sin()
@@ -592,7 +561,7 @@ def _interval_decision(traj, l: Fraction, signs, budget: int = 4096) -> Feasibil
 
 
 def _closed_path(traj) -> bool:
-    from .trajectory import Circle
+    from ..trajectory import Circle
 
     return isinstance(traj, Circle)
 
@@ -638,7 +607,7 @@ def _box_regular(box: list[arb], l: Fraction) -> bool:
         flint.ctx.prec = old
 
 
-def decide_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Feasibility | None:
+def decide_orthoglide_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Feasibility | None:
     """Decide exactly whether a circle or segment stays feasible for all t in [0, T].
 
     Parameters
@@ -657,14 +626,14 @@ def decide_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Feasibility
     Examples
     --------
     >>> from orthoglide_cas.trajectory import Circle, Segment
-    >>> decide_path(Circle((280, 0, 100))).status
+    >>> decide_orthoglide_path(Circle((280, 0, 100))).status
     'workspace'
-    >>> decide_path(Circle((100, 100, 100), radius=100)).detail[:35]
+    >>> decide_orthoglide_path(Circle((100, 100, 100), radius=100)).detail[:35]
     'meets a parallel singularity (det(A'
-    >>> decide_path(Segment((0, 0, 0), (30, 0, 0))).ok
+    >>> decide_orthoglide_path(Segment((0, 0, 0), (30, 0, 0))).ok
     True
     """
-    from .kinematics import parse_mode
+    from ..kinematics import parse_mode
 
     signs = parse_mode(mode)
     if not isinstance(robot, Orthoglide):
@@ -695,17 +664,3 @@ def decide_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Feasibility
             return verdict
     return Feasibility("ok", "exact", "inside the workspace with det(A) != 0 and det(B) != 0 "
                        "for all t (exact root counting)")
-
-
-def decide_circle(center, radius, plane: str = "xy", mode="+++",
-                  robot: Orthoglide = ORTHOGLIDE) -> Feasibility:
-    """:func:`decide_path` for the circle of the given centre, radius and plane.
-
-    Examples
-    --------
-    >>> decide_circle((0, 0, 0), 40).ok
-    True
-    """
-    from .trajectory import Circle
-
-    return decide_path(Circle(tuple(center), radius, plane), mode, robot)

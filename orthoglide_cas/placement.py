@@ -8,8 +8,9 @@ Method
 ------
 1. **Coarse grid** over the box (``coarse`` points per axis, vectorised over centres, optionally
    on Dask).
-2. **Local refinement** from the best coarse local minima (``starts`` of them) by a Nelder–Mead
-   simplex written in numpy, every trial point clipped into the box (scipy is not needed).
+2. **Local refinement** from the best coarse local minima (``starts`` of them) by the
+   Nelder–Mead simplex of :func:`scipy.optimize.minimize` (``method="Nelder-Mead"`` with
+   ``bounds``: every trial point clipped into the box), from a simplex of half a coarse step.
 3. **Check**: the optimum is re-evaluated with ``check_samples`` samples per circle (the
    sampled max can only under-estimate the true max), and a dense local grid of
    ``check_points`` per axis within ± one coarse step is evaluated; a better grid point, if
@@ -81,9 +82,11 @@ def nelder_mead(func, x0, step, lower, upper, xtol: float = 1e-3, ftol: float = 
                 max_iter: int = 400):
     """Minimise ``func`` (vector → float, may be ``inf``) from ``x0`` inside a box.
 
-    The standard simplex (reflection 1, expansion 2, contraction ½, shrink ½); every trial
-    point is clipped into ``[lower, upper]``.  Stops when the simplex is smaller than ``xtol``
-    in every coordinate and its values agree within ``ftol``, or after ``max_iter`` iterations.
+    :func:`scipy.optimize.minimize` with ``method="Nelder-Mead"`` and ``bounds`` (the standard
+    simplex: reflection 1, expansion 2, contraction ½, shrink ½; every trial point clipped
+    into ``[lower, upper]``), started from the simplex ``x0``, ``x0 ± step[i] e_i`` (the sign
+    that stays in the box).  Stops when the simplex is smaller than ``xtol`` in every
+    coordinate and its values agree within ``ftol``, or after ``max_iter`` iterations.
 
     Returns
     -------
@@ -98,53 +101,23 @@ def nelder_mead(func, x0, step, lower, upper, xtol: float = 1e-3, ftol: float = 
     >>> nelder_mead(f, [0.0, 0.0], [1.0, 1.0], [-5, 0], [5, 5])[0].round(4).tolist()
     [1.0, 0.0]
     """
+    # imported here, not at the top: scipy.optimize would add ~1 s to `import orthoglide_cas`
+    from scipy.optimize import Bounds, minimize
+
     lower, upper = np.asarray(lower, float), np.asarray(upper, float)
     x0 = np.clip(np.asarray(x0, float), lower, upper)
-    d = x0.size
-    evaluations = 0
-
-    def f(x):
-        nonlocal evaluations
-        evaluations += 1
-        return float(func(x))
-
-    simplex = [x0]
-    for i in range(d):
-        x = x0.copy()
-        x[i] = x[i] + step[i] if x[i] + step[i] <= upper[i] else x[i] - step[i]
-        simplex.append(np.clip(x, lower, upper))
-    simplex = np.array(simplex)
-    values = np.array([f(x) for x in simplex])
-    it = 0
-    for it in range(1, max_iter + 1):  # noqa: B007 - reported
-        order = np.argsort(values, kind="stable")
-        simplex, values = simplex[order], values[order]
-        size = np.max(np.abs(simplex[1:] - simplex[0]), axis=0) if d else np.zeros(0)
-        if np.all(size <= xtol) and (values[-1] - values[0] <= ftol or
-                                     not np.isfinite(values[-1])):
-            break
-        centroid = simplex[:-1].mean(axis=0)
-        xr = np.clip(centroid + (centroid - simplex[-1]), lower, upper)
-        fr = f(xr)
-        if fr < values[0]:
-            xe = np.clip(centroid + 2.0 * (centroid - simplex[-1]), lower, upper)
-            fe = f(xe)
-            simplex[-1], values[-1] = (xe, fe) if fe < fr else (xr, fr)
-        elif fr < values[-2]:
-            simplex[-1], values[-1] = xr, fr
-        else:
-            if fr < values[-1]:
-                xc = np.clip(centroid + 0.5 * (xr - centroid), lower, upper)
-            else:
-                xc = np.clip(centroid + 0.5 * (simplex[-1] - centroid), lower, upper)
-            fc = f(xc)
-            if fc < min(fr, values[-1]):
-                simplex[-1], values[-1] = xc, fc
-            else:
-                simplex[1:] = simplex[0] + 0.5 * (simplex[1:] - simplex[0])
-                values[1:] = [f(x) for x in simplex[1:]]
-    i = int(np.argmin(values))
-    return simplex[i], float(values[i]), it, evaluations
+    if x0.size == 0:  # every coordinate fixed: nothing to search
+        return x0, float(func(x0)), 0, 1
+    step = np.asarray(step, float)
+    simplex = np.tile(x0, (x0.size + 1, 1))
+    for i in range(x0.size):
+        up = x0[i] + step[i] <= upper[i]
+        simplex[i + 1, i] = x0[i] + step[i] if up else x0[i] - step[i]
+    res = minimize(lambda p: float(func(p)), x0, method="Nelder-Mead",
+                   bounds=Bounds(lower, upper),
+                   options={"xatol": xtol, "fatol": ftol, "maxiter": max_iter,
+                            "initial_simplex": np.clip(simplex, lower, upper)})
+    return np.asarray(res.x, float), float(res.fun), int(res.nit), int(res.nfev)
 
 
 @dataclass
@@ -176,14 +149,11 @@ class Placement:
 
 def _local_minima(values: np.ndarray) -> np.ndarray:
     """Flat indices of grid points no larger than any face neighbour, finite, by value."""
-    keep = np.isfinite(values)
-    for axis in range(values.ndim):
-        for shift in (1, -1):
-            nb = np.roll(values, shift, axis=axis)
-            edge = [slice(None)] * values.ndim
-            edge[axis] = 0 if shift == 1 else -1
-            nb[tuple(edge)] = np.inf
-            keep &= values <= nb
+    from scipy.ndimage import generate_binary_structure, minimum_filter
+
+    faces = generate_binary_structure(values.ndim, 1)  # the point and its face neighbours
+    lowest = minimum_filter(values, footprint=faces, mode="constant", cval=np.inf)
+    keep = np.isfinite(values) & (values <= lowest)
     idx = np.flatnonzero(keep.ravel())
     return idx[np.argsort(values.ravel()[idx], kind="stable")]
 
@@ -363,7 +333,7 @@ def place(
               "samples": int(samples), "scale": float(scale),
               "mode": kin.mode_string(kin.parse_mode(mode)), "allow_limits": allow_limits,
               "objective": "max over axes of max over t of |dX_i| (mm, Table 2 convention)",
-              "method": "coarse grid + Nelder-Mead (numpy, clipped to the box)"}
+              "method": "coarse grid + Nelder-Mead (scipy.optimize, bounded by the box)"}
     if not np.isfinite(values).any():
         return Placement([], math.inf, [], [], "infeasible", False, box, coarse_info, [],
                          params=params, elapsed_s=time.perf_counter() - start_time)

@@ -79,6 +79,33 @@ def test_xyz_columns_give_the_same_joints(tmp_path, paper_data):
     assert np.allclose(a.k, b.k, rtol=1e-6)
 
 
+def test_robot_is_a_parameter_of_the_data(tmp_path):
+    """The leg length of the robot the data were measured on is the one the IKP uses; an
+    Orthoglide given as a Mechanism reads the same; another mechanism is refused (for now)."""
+    from orthoglide_cas.mechanisms import LINEAR_DELTA, make_orthoglide
+    from orthoglide_cas.model import ORTHOGLIDE, Orthoglide
+
+    short = Orthoglide(l=250)
+    sim = simulate_measurements(["T3"], samples=101, noise_um=0.0, robot=short)
+    assert np.allclose(sim.rho[:, 0], joint_motion(paper_trajectory("T3"), samples=101,
+                                                   robot=short).rho[:, 0])
+    p = write_measurements(sim, tmp_path / "short.csv", columns="xyz", robot=short)
+    meas = read_measurements(p, robot=make_orthoglide(250))
+    assert np.abs(meas.rho - sim.rho).max() < 1e-9
+    assert meas.source["robot"] == "orthoglide, l = 250 mm"
+    default = read_measurements(p)  # the paper's l = 310 by default: other joints
+    assert np.abs(default.rho - sim.rho).min() > 1.0
+    assert read_measurements(p, robot=ORTHOGLIDE).rho.tobytes() == default.rho.tobytes()
+    for call in (lambda: read_measurements(p, robot=LINEAR_DELTA),
+                 lambda: simulate_measurements(["T3"], samples=11, robot=LINEAR_DELTA),
+                 lambda: write_measurements(sim, tmp_path / "x.csv", robot=LINEAR_DELTA)):
+        with pytest.raises(InputError, match="'linear_delta' is another mechanism "
+                                             r"\(not supported yet\)"):
+            call()
+    with pytest.raises(InputError, match="must be an Orthoglide or a Mechanism"):
+        read_measurements(p, robot="delta")
+
+
 def test_confidence_interval_coverage():
     """Over many independent data sets the 90 % intervals cover the truth ~90 % of the time."""
     hits, total = 0, 0
@@ -220,11 +247,16 @@ def test_student_t_closed_forms():
     assert student_t_ppf(0.975, 1e7) == pytest.approx(z, rel=1e-6)
 
 
-def test_student_t_against_scipy():
-    stats = pytest.importorskip("scipy.stats", reason="scipy not installed (optional check)")
+def test_student_t_is_scipys():
+    from scipy import stats
+
     for df in (3, 7.5, 30, 1000):
         for p in (0.55, 0.9, 0.975, 0.995):
-            assert student_t_ppf(p, df) == pytest.approx(stats.t.ppf(p, df), rel=1e-9)
+            assert student_t_ppf(p, df) == pytest.approx(stats.t.ppf(p, df), rel=1e-12)
+            assert student_t_cdf(-p, df) == pytest.approx(stats.t.cdf(-p, df), rel=1e-12)
+    for bad in (0, -1.0, math.nan):
+        with pytest.raises(InputError, match="degrees of freedom"):
+            student_t_ppf(0.9, bad)
 
 
 @settings(max_examples=40, deadline=None)

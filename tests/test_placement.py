@@ -34,6 +34,24 @@ def test_nelder_mead_with_infeasible_walls():
     assert np.isfinite(fx) and x[0] >= 0.2 and x[0] == pytest.approx(0.2, abs=1e-4)
 
 
+def test_nelder_mead_stops_on_a_box_corner():
+    """An optimum on the box boundary: the clipped simplex collapses onto it (scipy accepts an
+    outside contraction that is no worse than the reflection) in a handful of evaluations --
+    the hand simplex this replaced shrank 14 times there (68 evaluations in one dimension)."""
+    x, f, _, ev = nelder_mead(lambda p: -p[0], [100.0], [12.5], [-100], [100])
+    assert x.tolist() == [100.0] and f == -100.0 and ev <= 8
+    x, f, _, ev = nelder_mead(lambda p: -p[0] - p[1], [0.0, 0.0], [1.0, 1.0], [-1, -1], [1, 1])
+    assert x.tolist() == [1.0, 1.0] and ev <= 20
+    x, f, it, ev = nelder_mead(lambda p: 2.0, [], [], [], [])  # no free coordinate
+    assert x.size == 0 and (f, it, ev) == (2.0, 0, 1)
+
+
+def test_place_with_every_coordinate_fixed():
+    res = place(box=(0, 0, 0, 0, 0, 0), samples=101, coarse=2, check=False)
+    assert res.center == [0.0, 0.0, 0.0] and res.feasible
+    assert res.worst_max_mm == objective([[0.0], [0.0], [0.0]], samples=101)[0]
+
+
 def test_place_beats_a_fine_brute_force_grid_in_a_plane():
     box = (-60.0, 60.0, -60.0, 60.0, 20.0, 20.0)
     res = place(box=box, samples=101, coarse=7, starts=2, check_samples=801, check_points=7,

@@ -1,0 +1,336 @@
+"""Measurements (private): the CSV reader and writer, units, synthetic data.
+
+A measurement file gives ``t``, the joints ``rho1..3`` or the tool position ``x, y, z``
+(converted by the IKP of the robot's working mode) and the measured joint errors
+``drho1..3``, optionally a ``trajectory`` column; units go in the header (``drho1[um]``) or
+are given by option.  Inside, everything is in s and mm.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .. import kinematics as kin
+from .. import limits
+from ..errors import PAPER_MODEL
+from ..exceptions import InputError
+from ..model import ORTHOGLIDE, Orthoglide
+from ..numbers import bounded_int
+from ..robots import Robot, resolve, robot_name
+from ._derivatives import local_polynomial_derivatives
+from ._models import K_UNITS, _sign
+
+_TIME_UNITS = {"s": 1.0, "ms": 1e-3}
+_LENGTH_UNITS = {"m": 1e3, "mm": 1.0, "um": 1e-3, "µm": 1e-3, "μm": 1e-3}
+_HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[\s*([^\]]*?)\s*\])?\s*$")
+
+
+@dataclass
+class Measurements:
+    """Measured joint errors along one or more runs, in s, mm, mm (coordinate first).
+
+    ``rho``, ``rhod``, ``rhodd``, ``drho`` are ``(3, n)``; ``run`` gives each sample's run
+    index into ``runs`` (labels); ``source`` says how the rates were obtained.
+    """
+
+    t: np.ndarray
+    rho: np.ndarray
+    rhod: np.ndarray
+    rhodd: np.ndarray
+    drho: np.ndarray
+    run: np.ndarray
+    runs: list[str]
+    source: dict = field(default_factory=dict)
+
+    @property
+    def n(self) -> int:
+        return int(self.t.size)
+
+
+def _parse_units(units) -> dict[str, str]:
+    if units is None:
+        return {}
+    if isinstance(units, dict):
+        return {str(k).lower(): str(v) for k, v in units.items()}
+    out = {}
+    for part in str(units).split(","):
+        if not part.strip():
+            continue
+        key, sep, value = part.partition("=")
+        if not sep:
+            raise InputError(f"units must look like 't=s,rho=mm,drho=um', got {units!r}")
+        out[key.strip().lower()] = value.strip()
+    return out
+
+
+def _factor(column: str, unit: str | None, where: str) -> float:
+    table = _TIME_UNITS if column == "t" else _LENGTH_UNITS
+    if unit is None or unit == "":
+        return 1.0
+    if unit not in table:
+        raise InputError(f"{where}: unknown unit {unit!r} for column {column!r}; "
+                         f"use one of {', '.join(table)}")
+    return table[unit]
+
+
+
+def _orthoglide(robot) -> Orthoglide:
+    """The Orthoglide ``robot`` is; another mechanism is refused (not supported yet).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA, make_orthoglide
+    >>> _orthoglide(make_orthoglide(250)).l
+    250
+    >>> _orthoglide(LINEAR_DELTA)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: fitting supports the Orthoglide only for now;
+    robot 'linear_delta' is another mechanism (not supported yet)
+    """
+    og, _ = resolve(robot)
+    if og is None:
+        raise InputError("fitting supports the Orthoglide only for now; robot "
+                         f"{robot_name(robot)!r} is another mechanism (not supported yet)")
+    return og
+
+
+def read_measurements(path, units=None, window: int = 7, degree: int = 3,
+                      mode=kin.DEFAULT_MODE, robot: Robot = ORTHOGLIDE) -> Measurements:
+    """Read and validate a measurement CSV; compute ρ (IKP if needed), ρ̇ and ρ̈.
+
+    Parameters
+    ----------
+    path : str or Path
+    units : str or dict, optional
+        Units of columns without one in the header: ``"t=s,rho=mm,drho=um"`` (``rho`` covers
+        rho1..3, ``x``/``xyz`` covers x, y, z, ``drho`` covers drho1..3).
+    window, degree : the local polynomial differentiation (see the module doc).
+    mode : working mode of the IKP when the file gives x, y, z.
+    robot : Orthoglide or Mechanism
+        The robot the data were measured on (its leg length for the IKP of x, y, z); the
+        default is the paper's Orthoglide.  A mechanism other than the Orthoglide is refused
+        for now.
+
+    Raises
+    ------
+    InputError
+        One line naming the row and column of the first problem: a missing column, a cell
+        that is not a finite number, an unsorted or duplicate t.  Also, up front: a path that
+        is not a regular file (``/dev/zero``, a FIFO, a folder) or a file larger than
+        :data:`~orthoglide_cas.limits.MAX_MEASUREMENT_BYTES` (32 MiB).  A ``robot`` that is
+        not the Orthoglide.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> d = tempfile.mkdtemp()
+    >>> p = os.path.join(d, "bad.csv")
+    >>> _ = open(p, "w").write("t,rho1,rho2,rho3,drho1,drho2,drho3\\n0,1,2,3,4,5,x\\n")
+    >>> read_measurements(p)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: bad.csv: row 1 (line 2), column 'drho3': not a number: 'x'
+    """
+    og = _orthoglide(robot)
+    max_bytes = limits.MAX_MEASUREMENT_BYTES  # read at the call: the limit can be lowered
+    path = limits.check_input_file(path, max_bytes, "measurement file")
+    name = path.name
+    user_units = _parse_units(units)
+    window = bounded_int(window, "window", 1)
+    degree = bounded_int(degree, "degree", 1)
+    try:
+        with open(path, newline="", encoding="utf-8-sig") as fh:
+            text = fh.read(max_bytes + 1)  # at most the limit, even if it grows
+        if len(text) > max_bytes:
+            raise InputError(f"{name}: measurement file larger than the limit of "
+                             f"{max_bytes} bytes")
+        rows = list(csv.reader(io.StringIO(text, newline="")))
+    except csv.Error as exc:
+        raise InputError(f"{name}: not a readable CSV file: {exc}") from None
+    except OSError as exc:
+        raise InputError(f"cannot read {path}: {exc.strerror or exc}") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{name}: not a text CSV file") from None
+    while rows and not any(c.strip() for c in rows[-1]):
+        rows.pop()
+    if not rows:
+        raise InputError(f"{name}: empty file")
+    columns, header_units = [], {}
+    for j, cell in enumerate(rows[0]):
+        m = _HEADER.match(cell)
+        if not m:
+            raise InputError(f"{name}: header (line 1), column {j + 1}: cannot read {cell!r} "
+                             "(expected a name such as drho1[um])")
+        col = m.group(1).lower()
+        if col in columns:
+            raise InputError(f"{name}: header (line 1): duplicate column {col!r}")
+        columns.append(col)
+        header_units[col] = m.group(2)
+    has_rho = all(c in columns for c in ("rho1", "rho2", "rho3"))
+    has_xyz = all(c in columns for c in ("x", "y", "z"))
+    need = ["t"] + (["rho1", "rho2", "rho3"] if has_rho or not has_xyz else ["x", "y", "z"])
+    need += ["drho1", "drho2", "drho3"]
+    for col in need:
+        if col not in columns:
+            raise InputError(f"{name}: header (line 1): missing column {col!r} "
+                             "(need t, rho1..3 or x,y,z, and drho1..3)")
+    group_col = "trajectory" if "trajectory" in columns else None
+    data = {c: np.empty(len(rows) - 1) for c in need}
+    labels: list[str] = []
+    for r, row in enumerate(rows[1:], start=1):
+        if not any(c.strip() for c in row):
+            raise InputError(f"{name}: row {r} (line {r + 1}): empty row")
+        if len(row) != len(columns):
+            raise InputError(f"{name}: row {r} (line {r + 1}): {len(row)} cells, "
+                             f"header has {len(columns)}")
+        for col in need:
+            text = row[columns.index(col)].strip()
+            try:
+                value = float(text)
+            except ValueError:
+                raise InputError(f"{name}: row {r} (line {r + 1}), column {col!r}: "
+                                 f"not a number: {text!r}") from None
+            if not math.isfinite(value):
+                raise InputError(f"{name}: row {r} (line {r + 1}), column {col!r}: "
+                                 f"not a finite number: {text!r}")
+            data[col][r - 1] = value
+        labels.append(row[columns.index(group_col)].strip() if group_col else "")
+    if len(rows) < 2:
+        raise InputError(f"{name}: no data rows")
+    for col in need:
+        family = "t" if col == "t" else ("drho" if col.startswith("drho") else
+                                         ("rho" if col.startswith("rho") else "x"))
+        unit = header_units.get(col) or user_units.get(col) or user_units.get(family)
+        if family == "x" and not unit:
+            unit = user_units.get("xyz")
+        data[col] = data[col] * _factor(col, unit, name)
+    runs: list[str] = []
+    run = np.empty(len(labels), dtype=int)
+    for i, lab in enumerate(labels):
+        if lab not in runs:
+            runs.append(lab)
+        run[i] = runs.index(lab)
+    t = data["t"]
+    for k in range(len(runs)):
+        rows_k = np.flatnonzero(run == k)
+        dt = np.diff(t[rows_k])
+        bad = np.flatnonzero(dt <= 0)
+        if bad.size:
+            i = int(rows_k[bad[0] + 1])
+            what = "duplicate" if dt[bad[0]] == 0 else "unsorted"
+            raise InputError(f"{name}: row {i + 1} (line {i + 2}), column 't': {what} time "
+                             f"{t[i]:g} s after {t[rows_k[bad[0]]]:g} s"
+                             + (f" in trajectory {runs[k]!r}" if runs[k] else ""))
+    if has_rho or not has_xyz:
+        rho = np.stack([data["rho1"], data["rho2"], data["rho3"]])
+        origin = "rho1..3 columns"
+    else:
+        X = np.stack([data["x"], data["y"], data["z"]])
+        rad = kin.radicands(X, og.l_float)
+        bad = np.flatnonzero((rad < 0).any(axis=0))
+        if bad.size:
+            i = int(bad[0])
+            pair = ["y^2 + z^2", "x^2 + z^2", "x^2 + y^2"][int(np.flatnonzero(rad[:, i] < 0)[0])]
+            raise InputError(f"{name}: row {i + 1} (line {i + 2}), columns 'x', 'y', 'z': "
+                             f"no real inverse kinematics ({pair} > l^2)")
+        rho = kin.ikp(X, mode, og)
+        origin = f"IKP (mode {kin.mode_string(kin.parse_mode(mode))}) of x, y, z columns"
+    rhod = np.empty_like(rho)
+    rhodd = np.empty_like(rho)
+    for k in range(len(runs)):
+        sel = run == k
+        try:
+            rhod[:, sel], rhodd[:, sel] = local_polynomial_derivatives(t[sel], rho[:, sel],
+                                                                       window, degree)
+        except InputError as exc:
+            label = f"trajectory {runs[k]!r}" if runs[k] else "the data"
+            raise InputError(f"{name}: {label}: {exc}") from None
+    drho = np.stack([data["drho1"], data["drho2"], data["drho3"]])
+    source = {"file": str(path), "rho": origin,
+              "rates": f"local polynomial fit, degree {degree}, window {window} samples",
+              "units_in": "t s, lengths mm (converted)", "robot": f"orthoglide, l = {og.l} mm"}
+    return Measurements(t, rho, rhod, rhodd, drho, run, runs, source)
+
+
+def write_measurements(meas: Measurements, path, columns: str = "rho",
+                       drho_unit: str = "um", mode=kin.DEFAULT_MODE,
+                       robot: Robot = ORTHOGLIDE) -> Path:
+    """Write measurements as a CSV :func:`read_measurements` reads (units in the header).
+
+    ``columns="rho"`` writes rho1..3; ``"xyz"`` writes the tool position (by the DKP of
+    ``robot``, default assembly; an Orthoglide only, for now).
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> m = simulate_measurements(["T3"], samples=21, noise_um=0, seed=0)
+    >>> p = write_measurements(m, os.path.join(tempfile.mkdtemp(), "m.csv"))
+    >>> open(p).readline().strip()
+    'trajectory,t[s],rho1[mm],rho2[mm],rho3[mm],drho1[um],drho2[um],drho3[um]'
+    """
+    og = _orthoglide(robot)
+    path = Path(path)
+    f = 1.0 / _LENGTH_UNITS[drho_unit]
+    if columns == "rho":
+        pos, names = meas.rho, ["rho1[mm]", "rho2[mm]", "rho3[mm]"]
+    elif columns == "xyz":
+        pos, names = kin.dkp(meas.rho, robot=og), ["x[mm]", "y[mm]", "z[mm]"]
+    else:
+        raise InputError(f"columns must be 'rho' or 'xyz', got {columns!r}")
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["trajectory", "t[s]", *names,
+                    *(f"drho{i}[{drho_unit}]" for i in (1, 2, 3))])
+        for i in range(meas.n):
+            w.writerow([meas.runs[meas.run[i]], repr(float(meas.t[i])),
+                        *(repr(float(v)) for v in pos[:, i]),
+                        *(repr(float(v * f)) for v in meas.drho[:, i])])
+    return path
+
+
+def simulate_measurements(trajectories=("T1", "T2", "T3", "T4", "T5"), model=PAPER_MODEL,
+                          friction_mm: float = 0.0, noise_um: float = 20.0,
+                          samples: int = 2001, seed: int = 0, k_unit: str = "m",
+                          robot: Robot = ORTHOGLIDE) -> Measurements:
+    """Synthetic measurements: a known model plus Gaussian noise along the paper's circles.
+
+    ``Δρ_i = model(ρ̇_i, ρ̈_i) / K_UNITS[k_unit] + friction_mm · sign(ρ̇_i) + N(0, noise)``
+    (in mm), with exact rates from :func:`~orthoglide_cas.trajectory.joint_motion` on
+    ``robot`` (the paper's Orthoglide by default; another mechanism is refused for now).
+
+    Examples
+    --------
+    >>> m = simulate_measurements(["T1"], samples=11, noise_um=0.0)
+    >>> m.drho.shape, m.runs
+    ((3, 11), ['T1'])
+    >>> round(float(m.drho[0, 0]), 6)    # k1 = 4e-5 m at rest
+    0.04
+    """
+    from ..trajectory import joint_motion, paper_trajectory
+
+    og = _orthoglide(robot)
+    rng = np.random.default_rng(seed)
+    parts = []
+    for name in trajectories:
+        traj = name if hasattr(name, "position") else paper_trajectory(name)
+        parts.append(joint_motion(traj, samples=samples, robot=og))
+    t = np.concatenate([p.t for p in parts])
+    rho = np.concatenate([p.rho for p in parts], axis=1)
+    rhod = np.concatenate([p.rhod for p in parts], axis=1)
+    rhodd = np.concatenate([p.rhodd for p in parts], axis=1)
+    run = np.concatenate([np.full(p.t.size, i) for i, p in enumerate(parts)])
+    drho = np.asarray(model(rhod, rhodd), dtype=float) / K_UNITS[k_unit]
+    drho = drho + friction_mm * _sign(rhod) + rng.normal(0.0, noise_um * 1e-3, rhod.shape)
+    runs = [getattr(n, "label", n) if not isinstance(n, str) else n for n in trajectories]
+    return Measurements(t, rho, rhod, rhodd, drho, run, list(runs),
+                        {"rates": "exact (simulated)", "noise_um": noise_um,
+                         "friction_mm": friction_mm, "seed": seed})
+

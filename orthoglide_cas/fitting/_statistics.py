@@ -1,0 +1,81 @@
+"""Statistics (private): Table 1 of the data, Student's t distribution.
+
+Student's t is scipy's (:func:`scipy.special.stdtr` and its inverse
+:func:`scipy.special.stdtrit`, what :data:`scipy.stats.t` calls, without the second it takes to
+import :mod:`scipy.stats`).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..exceptions import InputError
+
+if TYPE_CHECKING:
+    from ._measurements import Measurements
+
+
+def _time_average(t: np.ndarray, v: np.ndarray) -> np.ndarray:
+    if t.size < 2:
+        return v[..., 0]
+    dt = np.diff(t)
+    return (0.5 * (v[..., 1:] + v[..., :-1]) * dt).sum(axis=-1) / (t[-1] - t[0])
+
+
+def data_statistics(meas: Measurements) -> list[dict]:
+    """Table 1 of the data: min, max and mean |Δρ_i| (time average) per run, in µm.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.fitting import simulate_measurements
+    >>> m = simulate_measurements(["T3"], samples=101, noise_um=0.0)
+    >>> s = data_statistics(m)[0]
+    >>> s["trajectory"], round(s["drho3"]["max_um"], 1)
+    ('T3', 40.0)
+    """
+    out = []
+    for k, label in enumerate(meas.runs):
+        sel = meas.run == k
+        t, d = meas.t[sel], meas.drho[:, sel] * 1e3
+        avg = _time_average(t, np.abs(d))
+        row = {"trajectory": label, "samples": int(sel.sum())}
+        for i in range(3):
+            row[f"drho{i + 1}"] = {"min_um": float(d[i].min()), "max_um": float(d[i].max()),
+                                   "mean_abs_um": float(avg[i])}
+        out.append(row)
+    return out
+
+
+def student_t_cdf(x: float, df: float) -> float:
+    """CDF of Student's t distribution with ``df`` degrees of freedom (:func:`scipy.special.stdtr`).
+
+    Examples
+    --------
+    >>> import math
+    >>> round(student_t_cdf(1.0, 1), 12) == round(0.5 + math.atan(1.0) / math.pi, 12)
+    True
+    """
+    from scipy.special import stdtr
+
+    if not df > 0:
+        raise InputError(f"degrees of freedom must be positive, got {df}")
+    return float(stdtr(df, x))
+
+
+def student_t_ppf(p: float, df: float) -> float:
+    """Quantile of Student's t with ``df`` degrees of freedom (:func:`scipy.special.stdtrit`).
+
+    Examples
+    --------
+    >>> round(student_t_ppf(0.975, 10), 6)
+    2.228139
+    """
+    from scipy.special import stdtrit
+
+    if not 0.0 < p < 1.0:
+        raise InputError(f"probability must be in (0, 1), got {p}")
+    if not df > 0:
+        raise InputError(f"degrees of freedom must be positive, got {df}")
+    return float(stdtrit(df, p))

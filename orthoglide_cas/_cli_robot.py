@@ -26,6 +26,7 @@ from dataclasses import dataclass
 from .exceptions import InputError, WorkspaceError
 
 __all__ = ["register", "add_robot_arguments", "add_coordinates", "param_assignment",
+           "add_circle_arguments", "plane_of", "robot_circle",
            "selected_mechanism", "robot_command", "robot_projections", "ROBOT_PROJECTIONS",
            "CoordsFormatter", "describe"]
 
@@ -98,6 +99,74 @@ def add_coordinates(parser, names: tuple[str, ...], what: str) -> None:
     parser.add_argument("values", nargs="+", type=number, metavar=" ".join(names),
                         help=f"{', '.join(names)} (mm); with --robot, one value per {what} "
                              "of the mechanism, in its order")
+
+
+def add_circle_arguments(parser) -> None:
+    """``--center`` (one value per pose coordinate), ``--radius``, ``--duration``, ``--plane``."""
+    from .cli import number
+
+    parser.add_argument("--center", nargs="+", type=number, required=True, metavar="C",
+                        help="the circle's centre: CX CY CZ for the Orthoglide; with --robot, "
+                             "one value per pose coordinate, in the mechanism's order")
+    parser.add_argument("--radius", type=number, default=40.0, help="mm (default 40)")
+    parser.add_argument("--duration", type=number, default=1.0, help="s (default 1)")
+    parser.add_argument("--plane", default="xy",
+                        help="the two coordinates the circle moves: xy, yz or zx (default xy); "
+                             "with --robot, two pose variables, 'xy' or 'x,y'")
+
+
+def plane_of(mech, text: str) -> tuple[int, int]:
+    """The pose indices of ``--plane`` for a mechanism: two pose names, ``"x,y"`` or, when
+    both are one letter, ``"xy"``.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> plane_of(LINEAR_DELTA, "zx"), plane_of(LINEAR_DELTA, "y, z")
+    ((2, 0), (1, 2))
+    >>> plane_of(LINEAR_DELTA, "xw")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: --plane 'xw': linear_delta's pose variables are x,
+    y, z; give two of them, as 'xy' or 'x,y'
+    """
+    pose = _names(mech.pose)
+    parts = [p.strip() for p in text.split(",")] if "," in text else list(text)
+    if len(parts) != 2 or parts[0] == parts[1] or any(p not in pose for p in parts):
+        raise InputError(f"--plane {text!r:.40}: {mech.name}'s pose variables are "
+                         f"{', '.join(pose)}; give two of them, as 'xy' or 'x,y'")
+    return pose.index(parts[0]), pose.index(parts[1])
+
+
+def robot_circle(args, mech):
+    """``(circle, robot, mode)`` for ``--center/--radius/--duration/--plane/--mode``.
+
+    ``mech`` None is the Orthoglide: three centre values and a plane xy, yz or zx, as
+    before.  Otherwise one centre value per pose coordinate and the plane by pose names.
+    """
+    from .model import ORTHOGLIDE
+    from .trajectory import Circle
+
+    if mech is None:
+        if len(args.center) != 3:
+            raise InputError(f"--center for orthoglide takes 3 values (CX CY CZ), got "
+                             f"{len(args.center)}")
+        if args.plane not in ("xy", "yz", "zx"):
+            raise InputError(f"--plane must be one of xy, yz, zx, got {args.plane!r:.40}")
+        return (Circle(tuple(args.center), args.radius, args.plane, args.duration),
+                ORTHOGLIDE, args.mode or "+++")
+    pose = _names(mech.pose)
+    if len(args.center) != len(pose):
+        raise InputError(f"--center for {mech.name} takes {len(pose)} values "
+                         f"({' '.join(pose)}), got {len(args.center)}")
+    if args.mode is not None and len(args.mode) != len(mech.joints):
+        raise InputError(f"--mode for {mech.name} needs {len(mech.joints)} signs, got "
+                         f"{args.mode!r}")
+    i, j = plane_of(mech, args.plane)
+    center = ", ".join(f"{v:g}" for v in args.center)
+    label = f"circle r={args.radius:g} at [{center}] ({pose[i]},{pose[j]})"
+    return Circle(tuple(args.center), args.radius, (i, j), args.duration, name=label), \
+        mech, args.mode
 
 
 def selected_mechanism(args):

@@ -189,25 +189,41 @@ def _os_reason(exc: OSError) -> str:
 
 
 def _cmd_errors(args) -> int:
+    from ._cli_robot import robot_circle, selected_mechanism
     from .errors import ErrorModel, trajectory_errors
-    from .trajectory import Circle, joint_motion
+    from .trajectory import joint_motion
 
-    circle = Circle(tuple(args.center), args.radius, args.plane, args.duration)
+    mech = selected_mechanism(args)  # None: the Orthoglide, exactly as before
+    circle, robot, mode = robot_circle(args, mech)
     model = ErrorModel(*args.k)
-    motion = joint_motion(circle, samples=args.samples, mode=args.mode)
+    motion = joint_motion(circle, samples=args.samples, mode=mode, robot=robot)
     res = trajectory_errors(motion, model)
     if args.json:
-        print(dump_json(res.as_dict()))
+        out = res.as_dict()
+        if mech is not None:
+            out = {"robot": mech.name, "pose": [s.name for s in mech.pose],
+                   "joints": [s.name for s in mech.joints], "mode": motion.mode,
+                   "feasibility": motion.feasibility, **out}
+        print(dump_json(out))
         return 0
-    print(f"{circle.label}, {args.samples} samples, mode {args.mode}")
+    axes = "xyz" if mech is None else [s.name for s in mech.pose]
+    unit = "mm" if mech is None else "units"
+    print(f"{circle.label}, {args.samples} samples, mode {mode if mech is None else motion.mode}"
+          + ("" if mech is None else f", {mech.name}"))
     print(PAPER_CONVENTION_HELP)
-    print(f"{'axis':>4} {'max (mm)':>10} {'mean (mm)':>10} {'worst-case max':>15}")
-    for i, axis in enumerate("xyz"):
-        print(f"{axis:>4} {res.max_mm[i]:10.4f} {res.mean_mm[i]:10.4f} "
+    width, col = max(4, *(len(a) for a in axes)), 10 if mech is None else 12
+    print(f"{'axis':>{width}} {f'max ({unit})':>{col}} {f'mean ({unit})':>{col}} "
+          f"{'worst-case max':>15}")
+    for i, axis in enumerate(axes):
+        print(f"{axis:>{width}} {res.max_mm[i]:{col}.4f} {res.mean_mm[i]:{col}.4f} "
               f"{res.worst_case.max_abs[i]:15.4f}")
+    if mech is not None:
+        print("(each pose coordinate in its own unit: mm for lengths, rad for angles)")
     lim = res.limits
-    for i in range(3):
-        print(f"joint {i + 1}: peak |rho'| = {lim.peak_velocity[i]:8.2f} mm/s "
+    names = [f"joint {i + 1}" for i in range(len(lim.peak_velocity))] if mech is None else \
+        [s.name for s in mech.joints]
+    for i, name in enumerate(names):
+        print(f"{name}: peak |rho'| = {lim.peak_velocity[i]:8.2f} mm/s "
               f"(limit {lim.max_velocity:g}), peak |rho''| = {lim.peak_acceleration[i]:9.2f} "
               f"mm/s^2 (limit {lim.max_acceleration:g})")
     # a number compared at the samples, not a proof for all t (docs/guarantees.md)
@@ -262,13 +278,18 @@ def _cmd_dkp(args) -> int:
 def working_mode(text: str) -> str:
     """A working mode such as ``+-+`` from the command line (checked, returned as given).
 
+    Three signs for the Orthoglide; with ``--robot``, one sign per joint (the count is checked
+    against the mechanism when it is known).
+
     Examples
     --------
-    >>> working_mode("+-+")
-    '+-+'
+    >>> working_mode("+-+"), working_mode("+-")
+    ('+-+', '+-')
     """
     from .kinematics import parse_mode
 
+    if isinstance(text, str) and 1 <= len(text) <= 12 and set(text) <= {"+", "-"}:
+        return text
     try:
         parse_mode(text)
     except InputError as exc:
@@ -302,18 +323,22 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("errors", help="projected error statistics of any circle",
                        description=PAPER_CONVENTION_HELP)
-    p.add_argument("--center", nargs=3, type=number, required=True, metavar=("CX", "CY", "CZ"))
-    p.add_argument("--radius", type=number, default=40.0, help="mm (default 40)")
-    p.add_argument("--duration", type=number, default=1.0, help="s (default 1)")
-    p.add_argument("--plane", choices=("xy", "yz", "zx"), default="xy")
+    from ._cli_robot import (
+        CoordsFormatter,
+        add_circle_arguments,
+        add_coordinates,
+        add_robot_arguments,
+    )
+
+    add_circle_arguments(p)
     p.add_argument("--k", nargs=3, type=number, default=(4e-5, 5e-7, 2.4e-7),
                    metavar=("K1", "K2", "K3"), help="error-model constants (default Eq. 13)")
     p.add_argument("--samples", type=sample_count, default=2001)
-    p.add_argument("--mode", type=working_mode, default="+++", help="working mode (default +++)")
+    p.add_argument("--mode", type=working_mode, default=None,
+                   help="working mode (default +++, or the mechanism's home mode)")
+    add_robot_arguments(p)
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.set_defaults(func=_cmd_errors)
-
-    from ._cli_robot import CoordsFormatter, add_coordinates, add_robot_arguments
 
     p = sub.add_parser("ikp", help="inverse kinematics (all 8 working modes or one)",
                        formatter_class=CoordsFormatter)

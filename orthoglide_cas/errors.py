@@ -342,6 +342,8 @@ def trajectory_errors(
     scale = _scale(scale)
     robot = motion.robot if robot is None else robot
     og, mech = resolve(robot)
+    if motion.route == "generic":
+        og = None
     jac = kin.dx_drho(motion.X, motion.rho) if og is not None else \
         mech.dx_drho(motion.X, motion.rho)
     with np.errstate(over="ignore", invalid="ignore"):

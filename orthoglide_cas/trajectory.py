@@ -407,6 +407,8 @@ class JointMotion:
     feasibility: str = "sampled"
     #: The robot the motion was computed for (an Orthoglide or a Mechanism).
     robot: object = ORTHOGLIDE
+    #: ``generic`` when the mechanism's route was forced (:func:`joint_motion`).
+    route: str = "auto"
 
 
 def check_motion(motion, name: str = "motion") -> JointMotion:
@@ -430,6 +432,8 @@ def joint_motion(
     samples: int = 2001,
     mode=None,
     robot: Robot = ORTHOGLIDE,
+    *,
+    route: str = "auto",
 ) -> JointMotion:
     """Sample a trajectory uniformly in t and map it to joint space (IKP + exact rates).
 
@@ -449,6 +453,10 @@ def joint_motion(
         mechanism follows its IKP branch from the start by Newton continuation
         (:func:`orthoglide_cas.solvers.follow_ikp`) and takes its rates from the
         mechanism's exact derivatives.
+    route : {"auto", "generic"}
+        ``generic`` takes the mechanism's route even for the Orthoglide (to cross-check the
+        closed forms; the motion remembers it, and :func:`orthoglide_cas.errors.
+        trajectory_errors` then uses the mechanism's dX/dρ too).
 
     Raises
     ------
@@ -508,6 +516,10 @@ def joint_motion(
     samples = check_samples(samples)  # the size limit first, before any allocation
     check_trajectory(trajectory)
     og, mech = resolve(robot)
+    if route not in ("auto", "generic"):
+        raise InputError(f"route must be 'auto' or 'generic', got {route!r:.40}")
+    if route == "generic":
+        og, robot = None, mech
     if og is not None:
         mode = kin.parse_mode(kin.DEFAULT_MODE if mode is None else mode)
     if not isinstance(samples, int | np.integer) or samples < 2:
@@ -541,7 +553,8 @@ def joint_motion(
     else:
         rhod = mech.joint_velocities(X, rho, Xd)
         rhodd = mech.joint_accelerations(X, rho, Xd, rhod, Xdd)
-    return JointMotion(t, X, Xd, Xdd, rho, rhod, rhodd, mode, label, feasibility, robot)
+    return JointMotion(t, X, Xd, Xdd, rho, rhod, rhodd, mode, label, feasibility, robot,
+                       route)
 
 
 def _refuse(verdict, t, X, rho, label: str, mode: str):

@@ -259,9 +259,9 @@ def test_reproduce_out_is_an_existing_file(capsys, tmp_path):
 
 
 def test_fit_refuses_a_file_over_the_limit(capsys, tmp_path, monkeypatch):
-    from orthoglide_cas import fitting
+    from orthoglide_cas import limits
 
-    monkeypatch.setattr(fitting, "MAX_MEASUREMENT_BYTES", 100)
+    monkeypatch.setattr(limits, "MAX_MEASUREMENT_BYTES", 100)
     path = tmp_path / "big.csv"
     path.write_text("t,rho1,rho2,rho3,drho1,drho2,drho3\n" + "0,1,2,3,4,5,6\n" * 20)
     _, _, err = run_cli(capsys, ["fit", str(path)], statuses=(2,))
@@ -383,7 +383,9 @@ def test_circle_and_mode_refuse_strings_and_non_integers():
     with pytest.raises(og.InputError, match="centre"):
         og.Circle((True, 0, 0))
     with pytest.raises(og.InputError, match="centre"):
-        og.Circle((0, 0))
+        og.Circle((0,))
+    with pytest.raises(og.InputError, match="2 coordinates, but orthoglide's pose has 3"):
+        og.joint_motion(og.Circle((0, 0)), samples=3)
     with pytest.raises(og.InputError, match="working mode"):
         og.joint_motion(og.paper_trajectory("T3"), samples=3, mode=(1.5, 1, 1))
     with pytest.raises(og.InputError, match="working mode"):

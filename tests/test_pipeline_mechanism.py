@@ -1,0 +1,169 @@
+"""Any mechanism through the pipeline: the generic route against the Orthoglide's closed forms,
+DKP(IKP(X)) = X for every built-in and a file mechanism, and the CLI with --robot."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from orthoglide_cas import kinematics as kin
+from orthoglide_cas import solvers
+from orthoglide_cas.cli import main
+from orthoglide_cas.errors import (
+    PAPER_SCALE,
+    exact_errors,
+    joint_errors,
+    project_linear,
+    trajectory_errors,
+)
+from orthoglide_cas.exceptions import SingularityError, WorkspaceError
+from orthoglide_cas.mechanisms import BUILTINS, LINEAR_DELTA, ORTHOGLIDE, load, make_linear_delta
+from orthoglide_cas.model import Orthoglide
+from orthoglide_cas.paper import TABLE2, table2_tolerance, table2_value
+from orthoglide_cas.robots import resolve
+from orthoglide_cas.trajectory import Circle, joint_motion, paper_trajectories
+
+BIGLIDE = Path(__file__).resolve().parents[1] / "examples" / "biglide.toml"
+MECHANISMS = {**BUILTINS, "biglide": load(BIGLIDE)}
+
+coord = st.floats(-60, 60, allow_nan=False)
+
+
+@pytest.mark.parametrize("name", sorted(paper_trajectories()))
+def test_generic_joint_motion_and_eq15_equal_the_closed_forms(name):
+    traj = paper_trajectories()[name]
+    closed = joint_motion(traj)
+    generic = joint_motion(traj, robot=ORTHOGLIDE, route="generic")
+    assert generic.route == "generic" and generic.mode == "+++"
+    for a, b in ((closed.rho, generic.rho), (closed.rhod, generic.rhod),
+                 (closed.rhodd, generic.rhodd)):
+        np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-9)
+    rc, rg = trajectory_errors(closed), trajectory_errors(generic)
+    np.testing.assert_allclose(rg.max_mm, rc.max_mm, rtol=1e-10)
+    np.testing.assert_allclose(rg.mean_mm, rc.mean_mm, rtol=1e-10)
+    np.testing.assert_allclose(rg.worst_case.max_abs, rc.worst_case.max_abs, rtol=1e-10)
+    # and the closed forms' numbers are the paper's (Table 2, within its rounding)
+    for i, axis in enumerate("xyz"):
+        printed_max, printed_mean = TABLE2[name][axis]
+        assert abs(rg.max_mm[i] - table2_value(printed_max)) <= table2_tolerance(printed_max)
+        assert abs(rg.mean_mm[i] - table2_value(printed_mean)) <= table2_tolerance(printed_mean)
+
+
+def test_generic_nonlinear_errors_equal_the_closed_forms():
+    traj = paper_trajectories()["T2"]
+    closed = joint_motion(traj, samples=41)
+    generic = joint_motion(traj, samples=41, robot=ORTHOGLIDE, route="generic")
+    np.testing.assert_allclose(exact_errors(generic), exact_errors(closed), atol=1e-9)
+
+
+@settings(max_examples=25, deadline=None)
+@given(coord, coord, coord)
+def test_generic_ikp_dkp_and_jacobians_equal_the_closed_forms(x, y, z):
+    X = np.array([x, y, z])
+    for mode in ("+++", "-+-"):
+        rho = kin.ikp(X, mode)
+        np.testing.assert_allclose(solvers.ikp(ORTHOGLIDE, X, mode, route="generic"), rho,
+                                   rtol=1e-12, atol=1e-9)
+    rho = kin.ikp(X)
+    for a in (-1, 1):
+        np.testing.assert_allclose(solvers.dkp(ORTHOGLIDE, rho, a, route="generic"),
+                                   kin.dkp(rho, a), atol=1e-7)
+    np.testing.assert_allclose(ORTHOGLIDE.jacobian_a(X, rho), kin.jacobian_a(X, rho))
+    np.testing.assert_allclose(ORTHOGLIDE.jacobian_b(X, rho), kin.jacobian_b(X, rho))
+    np.testing.assert_allclose(ORTHOGLIDE.dx_drho(X, rho), kin.dx_drho(X, rho), rtol=1e-9,
+                               atol=1e-12)
+
+
+@pytest.mark.parametrize("name", sorted(MECHANISMS))
+@settings(max_examples=15, deadline=None)
+@given(data=st.data())
+def test_dkp_of_ikp_is_the_pose_for_every_mechanism(name, data):
+    mech = MECHANISMS[name]
+    home = np.array([float(v) for v in mech.home_pose])
+    X = home + np.array(data.draw(st.lists(st.floats(-30, 30), min_size=len(home),
+                                           max_size=len(home))))
+    rho = solvers.ikp(mech, X)  # the home's working mode
+    back = solvers.dkp_solutions(mech, rho)
+    assert back, f"no DKP solution at {rho}"
+    nearest = min(back, key=lambda s: np.max(np.abs(s.value - X)))
+    np.testing.assert_allclose(nearest.value, X, atol=1e-7)
+    assert nearest.proved and nearest.contains(X)
+    np.testing.assert_allclose(mech.constraint_values(X, rho), 0, atol=1e-6)
+
+
+def test_the_delta_with_orthogonal_rails_is_the_orthoglide():
+    delta = make_linear_delta()  # u_i = e_i, zero origins and offsets, l = 310
+    og, _ = resolve(delta)
+    assert og == Orthoglide()  # the closed forms run for it
+    traj = paper_trajectories()["T4"]
+    as_delta = trajectory_errors(joint_motion(traj, robot=delta, route="generic"))
+    as_orthoglide = trajectory_errors(joint_motion(traj))
+    np.testing.assert_allclose(as_delta.max_mm, as_orthoglide.max_mm, rtol=1e-10)
+    np.testing.assert_allclose(as_delta.mean_mm, as_orthoglide.mean_mm, rtol=1e-10)
+
+
+def test_generic_motion_refuses_leaving_and_singular_circles():
+    with pytest.raises(WorkspaceError, match="leaves the workspace of mode \\+\\+\\+"):
+        joint_motion(Circle((0, 0, 0), radius=200), samples=201, robot=LINEAR_DELTA)
+    # the home mode +++ is regular on its workspace; in -++ det A changes sign near x = 22
+    joint_motion(Circle((22, 0, 0), radius=5), samples=201, robot=LINEAR_DELTA)
+    with pytest.raises(SingularityError, match="parallel singularity .* between t ="):
+        joint_motion(Circle((22, 0, 0), radius=5), samples=201, mode="-++", robot=LINEAR_DELTA)
+
+
+def test_generic_motion_rates_against_finite_differences():
+    mech = MECHANISMS["biglide"]
+    m = joint_motion(Circle((0, 0), radius=20), samples=4001, robot=mech)
+    dt = m.t[1] - m.t[0]
+    np.testing.assert_allclose(np.gradient(m.rho, dt, axis=1)[:, 5:-5], m.rhod[:, 5:-5],
+                               rtol=1e-4, atol=1e-3)
+    np.testing.assert_allclose(np.gradient(m.rhod, dt, axis=1)[:, 5:-5], m.rhodd[:, 5:-5],
+                               rtol=1e-3, atol=1e-1)
+    # first order against the nonlinear error, as for the Orthoglide
+    lin = PAPER_SCALE * project_linear(mech.dx_drho(m.X, m.rho), joint_errors(m))
+    assert np.max(np.abs(exact_errors(m) - lin)) < 1e-2
+
+
+def _run(capsys, argv):
+    status = main(argv)
+    out = capsys.readouterr()
+    return status, out.out, out.err
+
+
+def test_a_file_mechanism_through_ikp_dkp_eliminate_errors(capsys):
+    f = str(BIGLIDE)
+    status, out, _ = _run(capsys, ["ikp", "0", "0", "--robot", f, "--json"])
+    assert status == 0
+    ik = json.loads(out)
+    rho = ik["solutions"][ik["default_mode"]]
+    np.testing.assert_allclose(rho, [310, 310])
+    status, out, _ = _run(capsys, ["dkp", *map(str, rho), "--robot", f, "--json"])
+    assert status == 0
+    assert any(np.allclose(s["X"], [0, 0], atol=1e-9) for s in json.loads(out)["solutions"])
+    status, out, _ = _run(capsys, ["eliminate", "pose-singularity", "--robot", f, "--json"])
+    assert status == 0 and "x" in out
+    status, out, _ = _run(capsys, ["errors", "--center", "0", "0", "--radius", "20",
+                                   "--robot", f, "--json"])
+    assert status == 0
+    res = json.loads(out)
+    assert res["pose"] == ["x", "y"] and len(res["max_mm"]) == 2 and len(res["mean_mm"]) == 2
+    lib = trajectory_errors(joint_motion(Circle((0, 0), radius=20), robot=load(BIGLIDE)))
+    np.testing.assert_allclose(res["max_mm"], lib.max_mm, rtol=1e-12)
+
+
+def test_errors_cli_for_the_delta_and_bad_input(capsys):
+    status, out, _ = _run(capsys, ["errors", "--center", "0", "0", "0", "--robot",
+                                   "linear_delta", "--plane", "zx", "--json"])
+    assert status == 0 and len(json.loads(out)["max_mm"]) == 3
+    for argv, match in (
+            (["--center", "0", "0"], "takes 3 values"),
+            (["--center", "0", "0", "0", "--plane", "xw"], "pose variables are x, y, z"),
+            (["--center", "0", "0", "0", "--mode", "++"], "needs 3 signs"),
+            (["--center", "0", "0", "0", "--radius", "200"], "leaves the workspace")):
+        status, out, err = _run(capsys, ["errors", *argv, "--robot", "linear_delta"])
+        assert status == 2 and match in err and err.count("\n") == 1 and not out

@@ -130,8 +130,19 @@ def radicands(X, l: float) -> np.ndarray:
         return np.stack([l * l - y * y - z * z, l * l - x * x - z * z, l * l - x * x - y * y])
 
 
+def _generic(robot):
+    """The Mechanism when ``robot`` is not the Orthoglide (its closed forms below), else None,
+    and the Orthoglide to use."""
+    from .robots import resolve
+
+    if isinstance(robot, Orthoglide):
+        return None, robot
+    og, mech = resolve(robot)
+    return (None, og) if og is not None else (mech, None)
+
+
 def ikp(
-    X, mode: tuple[int, int, int] | str = DEFAULT_MODE, robot: Orthoglide = ORTHOGLIDE
+    X, mode: tuple[int, int, int] | str | None = None, robot: Orthoglide = ORTHOGLIDE
 ) -> np.ndarray:
     """Inverse kinematics ρ = γ(X) in one working mode (Eq. 3).
 
@@ -141,8 +152,9 @@ def ikp(
         Tool centre point(s), mm.
     mode : sign tuple or string
         Working mode; the default ``+++`` is the paper's, ``rho_i = X_i + sqrt(...)``.
-    robot : Orthoglide
-        The mechanism (leg length).
+    robot : Orthoglide or Mechanism
+        The Orthoglide (leg length), or any mechanism: then
+        :func:`orthoglide_cas.solvers.ikp` (``mode`` its label, default the home's).
 
     Returns
     -------
@@ -165,8 +177,16 @@ def ikp(
     ...
     orthoglide_cas.exceptions.WorkspaceError: no real inverse kinematics: x^2 + y^2 > l^2
     at [300. 200.   0.]
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> ikp([0.0, 0.0, 0.0], robot=LINEAR_DELTA)
+    array([200., 200., 200.])
     """
-    signs = np.array(parse_mode(mode), dtype=float)
+    mech, robot = _generic(robot)
+    if mech is not None:
+        from . import solvers
+
+        return solvers.ikp(mech, X, mode)
+    signs = np.array(parse_mode(DEFAULT_MODE if mode is None else mode), dtype=float)
     X = _as_coords(X, "X")
     rad = radicands(X, check_robot(robot).l_float)
     bad = rad < 0
@@ -187,7 +207,14 @@ def ikp_all(X, robot: Orthoglide = ORTHOGLIDE) -> dict[str, np.ndarray]:
     >>> sols = ikp_all([0.0, 0.0, 0.0])
     >>> len(sols), sols["---"].tolist()
     (8, [-310.0, -310.0, -310.0])
+
+    Any other mechanism: :func:`orthoglide_cas.solvers.ikp_all` (its real branches).
     """
+    mech, robot = _generic(robot)
+    if mech is not None:
+        from . import solvers
+
+        return solvers.ikp_all(mech, X)
     check_robot(robot)
     return {mode_string(m): ikp(X, m, robot) for m in WORKING_MODES}
 
@@ -232,7 +259,7 @@ def _dkp_both(rho: np.ndarray, l: sp.Rational) -> tuple[np.ndarray, np.ndarray, 
         return (t_minus * w_hat + rho) / 2.0, (t_plus * w_hat + rho) / 2.0, disc
 
 
-def dkp(rho, assembly: int = DEFAULT_ASSEMBLY, robot: Orthoglide = ORTHOGLIDE) -> np.ndarray:
+def dkp(rho, assembly: int | None = None, robot: Orthoglide = ORTHOGLIDE) -> np.ndarray:
     """Direct kinematics X = β(ρ) in one assembly mode.
 
     The two real solutions come from a scaled closed form (no overflow or underflow for any
@@ -249,7 +276,9 @@ def dkp(rho, assembly: int = DEFAULT_ASSEMBLY, robot: Orthoglide = ORTHOGLIDE) -
     assembly : {-1, +1}
         Sign of det(A) on the branch.  ``-1`` (default) is the home-pose branch, the one
         reached from the paper's working mode near the isotropic pose.
-    robot : Orthoglide
+    robot : Orthoglide or Mechanism
+        The Orthoglide, or any mechanism: then :func:`orthoglide_cas.solvers.dkp`
+        (``assembly`` its label or ±1, default the home's).
 
     Raises
     ------
@@ -267,6 +296,12 @@ def dkp(rho, assembly: int = DEFAULT_ASSEMBLY, robot: Orthoglide = ORTHOGLIDE) -
     >>> dkp([1e-100, 1e-100, 1e-100]).round(6)     # tiny joints: legs through the origin
     array([-178.978583, -178.978583, -178.978583])
     """
+    mech, robot = _generic(robot)
+    if mech is not None:
+        from . import solvers
+
+        return solvers.dkp(mech, rho, assembly)
+    assembly = DEFAULT_ASSEMBLY if assembly is None else assembly
     if isinstance(assembly, bool) or assembly not in (-1, 1):
         raise InputError(f"assembly mode must be -1 or +1, got {assembly!r}")
     robot = check_robot(robot)
@@ -300,14 +335,21 @@ def dkp(rho, assembly: int = DEFAULT_ASSEMBLY, robot: Orthoglide = ORTHOGLIDE) -
     return np.where(take_minus, X_minus, X_plus)
 
 
-def dkp_all(rho, robot: Orthoglide = ORTHOGLIDE) -> dict[int, np.ndarray]:
+def dkp_all(rho, robot: Orthoglide = ORTHOGLIDE) -> dict:
     """Both assembly modes, keyed by the sign of det(A).
 
     Examples
     --------
     >>> sorted(dkp_all([310.0, 310.0, 310.0]))
     [-1, 1]
+
+    Any other mechanism: :func:`orthoglide_cas.solvers.dkp_all` (keyed by its labels).
     """
+    mech, robot = _generic(robot)
+    if mech is not None:
+        from . import solvers
+
+        return solvers.dkp_all(mech, rho)
     return {a: dkp(rho, a, robot) for a in (-1, 1)}
 
 

@@ -167,3 +167,16 @@ def test_errors_cli_for_the_delta_and_bad_input(capsys):
             (["--center", "0", "0", "0", "--radius", "200"], "leaves the workspace")):
         status, out, err = _run(capsys, ["errors", *argv, "--robot", "linear_delta"])
         assert status == 2 and match in err and err.count("\n") == 1 and not out
+
+
+def test_the_top_level_kinematics_take_any_mechanism():
+    import orthoglide_cas as og
+
+    X = np.array([10.0, -20.0, 30.0])
+    for mech in (LINEAR_DELTA, make_linear_delta([(4, 0, 3), (0, 4, 3), (-12, -16, 15)], l=250)):
+        rho = og.ikp(X, robot=mech)
+        np.testing.assert_allclose(mech.constraint_values(X, rho), 0, atol=1e-7)
+        np.testing.assert_allclose(og.dkp(rho, robot=mech), X, atol=1e-7)
+        assert set(og.ikp_all(X, robot=mech)) >= {solvers.home_label(mech, "ikp")}
+    np.testing.assert_allclose(og.ikp(X, robot=Orthoglide(l=250)),
+                               kin.ikp(X, robot=Orthoglide(l=250)))

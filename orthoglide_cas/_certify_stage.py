@@ -89,7 +89,7 @@ def stage_certificates(out: Path, context: dict) -> list[str]:
     (['certificates.json', 'table2_certified.csv', 'table2_certified.md'], True)
     """
     from .certify import certify_trajectory
-    from .cli import dump_json
+    from .jsonio import dump_json
     from .report import DEFAULT_SAMPLES
     from .trajectory import paper_trajectories
 

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import importlib
-import json
 import math
 import re
 import sys
@@ -21,6 +20,7 @@ import numpy as np
 
 from . import __version__
 from .exceptions import InputError, OrthoglideError
+from .jsonio import dump_json  # noqa: F401 - the commands import it from here
 from .limits import MAX_SAMPLES
 
 __all__ = ["main", "build_parser", "number", "positive_int", "count_in", "sample_count",
@@ -143,33 +143,6 @@ def _integer_at_least(text: str, minimum: int, message: str) -> int:
     if value < minimum:
         raise argparse.ArgumentTypeError(message.format(value))
     return value
-
-
-def dump_json(obj) -> str:
-    """Valid JSON text of results that may hold numpy arrays, numpy scalars and NaN/inf.
-
-    Non-finite floats (which JSON cannot represent) become ``null``.
-
-    Examples
-    --------
-    >>> dump_json({"a": np.arange(2), "b": np.float64(0.5), "c": [float("nan")]}).split()
-    ['{', '"a":', '[', '0,', '1', '],', '"b":', '0.5,', '"c":', '[', 'null', ']', '}']
-    """
-    return json.dumps(_jsonable(obj), indent=2, allow_nan=False)
-
-
-def _jsonable(obj):
-    if isinstance(obj, np.ndarray):
-        obj = obj.tolist()
-    elif isinstance(obj, np.generic):
-        obj = obj.item()
-    if isinstance(obj, float):
-        return obj if math.isfinite(obj) else None
-    if isinstance(obj, dict):
-        return {k: _jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [_jsonable(v) for v in obj]
-    return obj
 
 
 def _cmd_reproduce(args) -> int:

@@ -1,0 +1,40 @@
+"""JSON text of results: numpy arrays and scalars as lists and numbers, NaN and inf as null.
+
+Used by the library's writers (maps, certificates, reports) and by the CLI alike.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+
+__all__ = ["dump_json"]
+
+
+def dump_json(obj) -> str:
+    """Valid JSON text of results that may hold numpy arrays, numpy scalars and NaN/inf.
+
+    Non-finite floats (which JSON cannot represent) become ``null``.
+
+    Examples
+    --------
+    >>> dump_json({"a": np.arange(2), "b": np.float64(0.5), "c": [float("nan")]}).split()
+    ['{', '"a":', '[', '0,', '1', '],', '"b":', '0.5,', '"c":', '[', 'null', ']', '}']
+    """
+    return json.dumps(_jsonable(obj), indent=2, allow_nan=False)
+
+
+def _jsonable(obj):
+    if isinstance(obj, np.ndarray):
+        obj = obj.tolist()
+    elif isinstance(obj, np.generic):
+        obj = obj.item()
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_jsonable(v) for v in obj]
+    return obj

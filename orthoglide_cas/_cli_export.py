@@ -1,6 +1,23 @@
-"""``orthoglide-cas export``: write generated C, Python or Octave code into a folder."""
+"""``orthoglide-cas export``: write generated C, Python or Octave code into a folder.
+
+``--robot NAME|FILE.toml`` (and ``--param NAME=VALUE``, :mod:`orthoglide_cas._cli_robot`)
+exports the functions of any mechanism (:data:`orthoglide_cas.codegen.MECHANISM_FUNCTION_NAMES`);
+a mechanism with the Orthoglide's equations gets the Orthoglide's code at its ``l``.
+
+Examples
+--------
+>>> import tempfile
+>>> from orthoglide_cas.cli import main
+>>> with tempfile.TemporaryDirectory() as d:
+...     main(["export", "--lang", "python", "--robot", "linear_delta", "--functions",
+...           "det_b", "--out", d])  # doctest: +ELLIPSIS
+/.../linear_delta.py
+0
+"""
 
 from __future__ import annotations
+
+from .paper import LEG_LENGTH
 
 __all__ = ["register"]
 
@@ -10,8 +27,19 @@ _EPILOG = (
     "Every generated function returns a status: "
     "0 ok, 1 outside the workspace (NaN outputs), 2 singular (zero denominator, or a leg "
     "term or det V below 1e-9 l^n), 4 invalid input (NaN/inf, l outside [1e-30, 1e30]), "
-    "8 overflow."
+    "8 overflow.  With --robot NAME|FILE.toml (any other mechanism; --param NAME=VALUE "
+    "sets its parameters): constraints, det_a, det_b, ikp_newton, dkp_newton (Newton from "
+    "a guess), dx_drho, joint_velocities, joint_accelerations, projection (Eq. 15 from X, rho, "
+    "Xd, Xdd); status 16 = not converged (Newton), 2 = |det| below 1e-9 times its Hadamard "
+    "bound."
 )
+
+
+class _Default(str):
+    """The text of a default value (so that a given ``--l 310`` is told from the default)."""
+
+
+_DEFAULT_L = _Default(str(LEG_LENGTH))
 
 
 def _exact_text(text: str) -> str:
@@ -24,12 +52,16 @@ def _exact_text(text: str) -> str:
 
 def _cmd_export(args) -> int:
     from . import codegen
+    from ._cli_robot import selected_mechanism
     from .exceptions import InputError
 
+    robot = selected_mechanism(args)
+    # with --robot, l is the robot's unless --l is given (then it must agree, or is refused)
+    l = None if robot is not None and isinstance(args.l, _Default) else args.l
     try:
         paths = codegen.write(args.lang, args.out, functions=args.functions,
-                              params=args.params, l=args.l, k=tuple(args.k), mode=args.mode,
-                              assembly=args.assembly, prefix=args.prefix)
+                              params=args.params, l=l, k=tuple(args.k), mode=args.mode,
+                              assembly=args.assembly, prefix=args.prefix, robot=robot)
     except OSError as exc:
         raise InputError(f"cannot write into {args.out!r}: {exc.strerror or exc}") from None
     for p in paths:
@@ -44,9 +76,11 @@ def register(subparsers) -> None:
     --------
     >>> from orthoglide_cas.cli import build_parser
     >>> args = build_parser().parse_args(["export", "--lang", "c", "--params", "fixed"])
-    >>> args.lang, args.params, args.l, args.functions
-    ('c', 'fixed', '310', None)
+    >>> args.lang, args.params, args.l, args.functions, args.robot
+    ('c', 'fixed', '310', None, None)
     """
+    from ._cli_robot import add_robot_arguments
+
     p = subparsers.add_parser(
         "export", help="generate C, Python (numpy) or Octave code of the kinematics and Eq. 15",
         description="Generate code from the library's exact sympy expressions (CSE, integer "
@@ -58,14 +92,17 @@ def register(subparsers) -> None:
     p.add_argument("--params", choices=("args", "fixed"), default="args",
                    help="l, k1, k2, k3 as function arguments (args, default) or as constants "
                    "fixed at generation (fixed, from --l and --k)")
-    p.add_argument("--l", type=_exact_text, default="310",
-                   help="leg length in mm for --params fixed (default 310, kept exact)")
+    p.add_argument("--l", type=_exact_text, default=_DEFAULT_L,
+                   help=f"the Orthoglide's leg length in mm for --params fixed (default "
+                   f"{LEG_LENGTH}, or that of --robot; kept exact)")
     p.add_argument("--k", nargs=3, type=_exact_text, default=("4e-5", "5e-7", "2.4e-7"),
                    metavar=("K1", "K2", "K3"),
                    help="error-model constants for --params fixed (default Eq. 13, exact)")
     p.add_argument("--mode", default="+++", help="IKP working mode (default +++)")
     p.add_argument("--assembly", type=int, choices=(-1, 1), default=-1,
                    help="DKP assembly mode, the sign of det(A) (default -1, the home pose)")
-    p.add_argument("--prefix", default="orthoglide",
-                   help="prefix of C symbols and file names (default orthoglide)")
+    p.add_argument("--prefix", default=None,
+                   help="prefix of C symbols and file names (default orthoglide, or the "
+                   "--robot mechanism's name as a C identifier)")
+    add_robot_arguments(p)
     p.set_defaults(func=_cmd_export)

@@ -25,6 +25,14 @@ Examples
 >>> exec(generate("python", ["ikp"])["orthoglide.py"], ns)
 >>> [float(v) for v in ns["ikp"](310, 0.0, 0.0, 0.0)[:3]]
 [310.0, 310.0, 310.0]
+
+Any other :class:`~orthoglide_cas.mechanism.Mechanism` (``robot=``) gets the functions of
+:data:`MECHANISM_FUNCTION_NAMES` from its own exact polynomials (:mod:`._mechanism`): the
+residuals, the determinants, Newton IKP/DKP from a guess, dX/dρ, the joint rates and Eq. 15.
+
+>>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+>>> sorted(generate("c", ["ikp_newton"], robot=LINEAR_DELTA))
+['linear_delta.c', 'linear_delta.h']
 """
 
 from __future__ import annotations
@@ -35,6 +43,7 @@ import sympy as sp
 
 from .. import __version__
 from ..exceptions import InputError
+from ..paper import LEG_LENGTH
 from ..paper import K as PAPER_K
 from ._build import DEFAULT_CFLAGS, STRICT_CFLAGS, CFunction, CLibrary, CompilerError, c_compiler
 from ._c import generate_c
@@ -44,17 +53,27 @@ from ._functions import (
     NEAR_SINGULAR,
     STATUS_INVALID_INPUT,
     STATUS_NAMES,
+    STATUS_NOT_CONVERGED,
     STATUS_OK,
     STATUS_OUTSIDE_WORKSPACE,
     STATUS_OVERFLOW,
     STATUS_SINGULAR,
     FunctionSpec,
     Program,
+    _exact,
     function_spec,
     lower,
     operation_counts,
     program,
 )
+from ._mechanism import (
+    MAX_DIMENSION,
+    MECHANISM_FUNCTION_NAMES,
+    c_identifier,
+    mechanism_programs,
+    mechanism_style,
+)
+from ._newton import NEWTON_MAX_ITERATIONS, NEWTON_RTOL, NewtonProgram
 from ._octave import generate_octave
 from ._python import generate_python
 from ._schedule import batch_reciprocals
@@ -67,10 +86,17 @@ __all__ = [
     "STATUS_SINGULAR",
     "STATUS_INVALID_INPUT",
     "STATUS_OVERFLOW",
+    "STATUS_NOT_CONVERGED",
     "STATUS_NAMES",
     "NEAR_SINGULAR",
     "L_RANGE",
     "status_names",
+    "MECHANISM_FUNCTION_NAMES",
+    "MAX_DIMENSION",
+    "NEWTON_MAX_ITERATIONS",
+    "NEWTON_RTOL",
+    "NewtonProgram",
+    "c_identifier",
     "FunctionSpec",
     "Program",
     "function_spec",
@@ -103,10 +129,12 @@ def status_names(code: int) -> list[str]:
     --------
     >>> status_names(0), status_names(STATUS_OUTSIDE_WORKSPACE | STATUS_SINGULAR)
     (['OK'], ['OUTSIDE_WORKSPACE', 'SINGULAR'])
-    >>> status_names(16)
+    >>> status_names(STATUS_NOT_CONVERGED | STATUS_SINGULAR)
+    ['SINGULAR', 'NOT_CONVERGED']
+    >>> status_names(32)
     Traceback (most recent call last):
     ...
-    orthoglide_cas.exceptions.InputError: 16 is not a status code of the generated functions
+    orthoglide_cas.exceptions.InputError: 32 is not a status code of the generated functions
     """
     code = int(code)
     flags = [f for f in STATUS_NAMES if f and code & f]
@@ -128,22 +156,50 @@ def _names(functions) -> list[str]:
     return [f for f in FUNCTION_NAMES if f in names]
 
 
-def programs(functions=None, params: str = "args", l=310, k=tuple(PAPER_K), mode="+++",
-             assembly: int = -1) -> list[Program]:
+def _route(robot, l, mode, assembly):
+    """``("orthoglide", l)`` for the Orthoglide (``robot`` None, an Orthoglide, or a mechanism
+    with its equations, :func:`orthoglide_cas.robots.resolve`), else ``("mechanism", mech)``."""
+    if robot is None:
+        return "orthoglide", LEG_LENGTH if l is None else l
+    from ..robots import resolve
+
+    og, mech = resolve(robot)
+    if og is not None:
+        if l is not None and _exact(l, "l") != _exact(og.l, "l"):
+            raise InputError(f"l = {l} contradicts the robot's l = {og.l}: give one of them")
+        return "orthoglide", og.l
+    if l is not None:
+        raise InputError(f"l applies to the Orthoglide; {mech.name}'s parameters are its own "
+                         "(robot.with_params(...); --param NAME=VALUE on the command line)")
+    if mode not in ("+++", (1, 1, 1)) or assembly != -1:
+        raise InputError(f"mode and assembly apply to the Orthoglide's closed forms; "
+                         f"{mech.name}'s Newton functions take an initial guess instead")
+    return "mechanism", mech
+
+
+def programs(functions=None, params: str = "args", l=None, k=tuple(PAPER_K), mode="+++",
+             assembly: int = -1, robot=None) -> list:
     """The lowered programs of the requested functions, in :data:`FUNCTION_NAMES` order.
 
     Parameters
     ----------
     functions : list of str, comma-separated str, or None (all)
+        For a mechanism other than the Orthoglide, names of :data:`MECHANISM_FUNCTION_NAMES`.
     params : {"args", "fixed"}
-        ``"args"``: ``l`` and ``k1, k2, k3`` are arguments of the generated functions;
-        ``"fixed"``: the exact constants ``l`` and ``k`` are built in.
+        ``"args"``: ``l`` and ``k1, k2, k3`` (a mechanism's own parameters and ``k1, k2,
+        k3``) are arguments of the generated functions; ``"fixed"``: the exact constants
+        ``l`` (the mechanism's parameter values) and ``k`` are built in.
     l, k : numbers, kept exact
-        Used with ``params="fixed"``; default the prototype (310 mm) and Eq. 13.
+        Used with ``params="fixed"``; ``l`` None: the robot's, by default the prototype's
+        (:data:`orthoglide_cas.paper.LEG_LENGTH`, 310 mm); ``k`` Eq. 13 by default.
     mode : str or sign tuple
-        IKP working mode wherever ρ is computed from X (default ``+++``).
+        IKP working mode wherever ρ is computed from X (default ``+++``; the Orthoglide's).
     assembly : {-1, +1}
-        DKP assembly mode, the sign of det(A) (default -1, the home pose's).
+        DKP assembly mode, the sign of det(A) (default -1, the home pose's; the Orthoglide's).
+    robot : Orthoglide or Mechanism, optional
+        None: the Orthoglide.  A mechanism with the Orthoglide's equations (at any ``l``) is
+        the Orthoglide (:func:`orthoglide_cas.robots.resolve`); any other gets
+        :class:`Program` and :class:`NewtonProgram` objects of :mod:`._mechanism`.
 
     Examples
     --------
@@ -156,6 +212,10 @@ def programs(functions=None, params: str = "args", l=310, k=tuple(PAPER_K), mode
     """
     from ..kinematics import parse_mode
 
+    kind, what = _route(robot, l, mode, assembly)
+    if kind == "mechanism":
+        return mechanism_programs(what, functions, params, k)
+    l = what
     signs = parse_mode(mode)
     try:
         kk = tuple(k) if k is not None else None
@@ -165,8 +225,19 @@ def programs(functions=None, params: str = "args", l=310, k=tuple(PAPER_K), mode
     return [program(n, params, l, kk, signs, assembly) for n in _names(functions)]
 
 
-def generate(lang: str, functions=None, params: str = "args", l=310, k=tuple(PAPER_K),
-             mode="+++", assembly: int = -1, prefix: str = "orthoglide") -> dict[str, str]:
+def _prefix(prefix, robot, l, mode, assembly) -> tuple[str, object]:
+    kind, what = _route(robot, l, mode, assembly)
+    if prefix is None:
+        prefix = "orthoglide" if kind == "orthoglide" else c_identifier(what.name)
+    if not isinstance(prefix, str) or not prefix.isidentifier() or not prefix.isascii():
+        raise InputError(f"prefix must be a C identifier, got {prefix!r}")
+    style = mechanism_style(what, prefix) if kind == "mechanism" else None
+    return prefix, style
+
+
+def generate(lang: str, functions=None, params: str = "args", l=None, k=tuple(PAPER_K),
+             mode="+++", assembly: int = -1, prefix: str | None = None,
+             robot=None) -> dict[str, str]:
     """Generated source files as ``{file name: text}``.
 
     Parameters
@@ -175,23 +246,28 @@ def generate(lang: str, functions=None, params: str = "args", l=310, k=tuple(PAP
         ``c``: ``{prefix}.h`` and ``{prefix}.c``, each function as a scalar and as a
         ``_batch`` structure-of-arrays function; ``python``: ``{prefix}.py`` (numpy only);
         ``octave``: ``{prefix}_{name}.m`` per function.
-    functions, params, l, k, mode, assembly
+    functions, params, l, k, mode, assembly, robot
         As in :func:`programs`.
-    prefix : str
-        Prefix of the C symbols and file names (a C identifier).
+    prefix : str, optional
+        Prefix of the C symbols and file names (a C identifier); default ``orthoglide``, or
+        a mechanism's name as a C identifier (:func:`c_identifier`).
 
     Examples
     --------
     >>> src = generate("octave", ["joint_errors"], params="fixed")["orthoglide_joint_errors.m"]
     >>> src.splitlines()[0][:56]
     'function [e1, e2, e3, status] = orthoglide_joint_errors('
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> generate("c", robot=ORTHOGLIDE) == generate("c")
+    True
     """
     if lang not in _GENERATORS:
         raise InputError(f"unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
-    if not prefix.isidentifier() or not prefix.isascii():
-        raise InputError(f"prefix must be a C identifier, got {prefix!r}")
-    progs = programs(functions, params, l, k, mode, assembly)
-    return _GENERATORS[lang](progs, prefix, __version__, sp.__version__)
+    prefix, style = _prefix(prefix, robot, l, mode, assembly)
+    progs = programs(functions, params, l, k, mode, assembly, robot)
+    if style is None:
+        return _GENERATORS[lang](progs, prefix, __version__, sp.__version__)
+    return _GENERATORS[lang](progs, prefix, __version__, sp.__version__, style)
 
 
 def write(lang: str, out, **options) -> list[Path]:
@@ -214,9 +290,9 @@ def write(lang: str, out, **options) -> list[Path]:
     return paths
 
 
-def compile_c(functions=None, params: str = "args", l=310, k=tuple(PAPER_K), mode="+++",
-              assembly: int = -1, prefix: str = "orthoglide",
-              cflags: tuple[str, ...] = DEFAULT_CFLAGS, directory=None) -> CLibrary:
+def compile_c(functions=None, params: str = "args", l=None, k=tuple(PAPER_K), mode="+++",
+              assembly: int = -1, prefix: str | None = None,
+              cflags: tuple[str, ...] = DEFAULT_CFLAGS, directory=None, robot=None) -> CLibrary:
     """Generate the C, compile it with ``cc`` into a shared library and load it (ctypes).
 
     Each function is then an attribute taking ``(*params, *inputs)`` as numpy arrays (broadcast
@@ -236,6 +312,7 @@ def compile_c(functions=None, params: str = "args", l=310, k=tuple(PAPER_K), mod
     >>> lib.ikp.scalar(0.0, 300.0, 300.0)[-1] == STATUS_OUTSIDE_WORKSPACE
     True
     """
-    files = generate("c", functions, params, l, k, mode, assembly, prefix)
-    progs = programs(functions, params, l, k, mode, assembly)
+    files = generate("c", functions, params, l, k, mode, assembly, prefix, robot)
+    progs = programs(functions, params, l, k, mode, assembly, robot)
+    prefix, _ = _prefix(prefix, robot, l, mode, assembly)
     return CLibrary(files, progs, prefix, tuple(cflags), directory)

@@ -6,9 +6,8 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.precedence import PRECEDENCE
 
-from ._common import banner_lines, check_groups, param_checks, power, status_text
+from ._common import ORTHOGLIDE_STYLE, Style, banner_lines, check_groups, param_checks, power
 from ._functions import (
-    STATUS_NAMES,
     STATUS_OUTSIDE_WORKSPACE,
     Program,
 )
@@ -58,15 +57,15 @@ class CPrinter(C99CodePrinter):
         return f"({d} < {tol} ? 0.0 : {d})"
 
 
-def _signature(prog: Program, prefix: str, batch: bool) -> str:
+def _signature(prog, prefix: str, batch: bool, macro: str = "ORTHOGLIDE") -> str:
     spec = prog.spec
     args = []
     if batch:
         args.append("size_t n")
     args += [f"double {p}" for p in spec.param_names]
     if batch:
-        args += [f"const double *ORTHOGLIDE_RESTRICT {v}" for v in spec.input_names]
-        args += [f"double *ORTHOGLIDE_RESTRICT out_{o}" for o in spec.outputs]
+        args += [f"const double *{macro}_RESTRICT {v}" for v in spec.input_names]
+        args += [f"double *{macro}_RESTRICT out_{o}" for o in spec.outputs]
     else:
         args += [f"double {v}" for v in spec.input_names]
         args += [f"double *out_{o}" for o in spec.outputs]
@@ -111,34 +110,34 @@ def _pass_conditions(checks, pr: CPrinter) -> list[str]:
     return out
 
 
-def _scalar_function(prog: Program, prefix: str) -> str:
+def _scalar_function(prog: Program, prefix: str, macro: str = "ORTHOGLIDE") -> str:
     """The scalar function: the steps, the outputs, then the code (INVALID_INPUT alone; else
     OUTSIDE_WORKSPACE | SINGULAR; else OVERFLOW if an output is not finite)."""
     spec = prog.spec
     pr = CPrinter()
-    lines = [_signature(prog, prefix, False), "{", *_constants(prog, pr),
-             "    int status = ORTHOGLIDE_OK;"]
+    lines = [_signature(prog, prefix, False, macro), "{", *_constants(prog, pr),
+             f"    int status = {macro}_OK;"]
     for step in prog.steps:
         lines.append(f"    const double {step.symbol.name} = {pr.doprint(step.expr)};")
     for o, e in zip(spec.outputs, prog.outputs, strict=True):
         lines.append(f"    const double o_{o} = {pr.doprint(e)};")
         lines.append(f"    *out_{o} = o_{o};")
     valid = " & ".join(filter(None, [_finite(list(spec.input_names)), _params_valid(prog)]))
-    lines += [f"    if (!({valid})) {{", "        return ORTHOGLIDE_INVALID_INPUT;", "    }"]
+    lines += [f"    if (!({valid})) {{", f"        return {macro}_INVALID_INPUT;", "    }"]
     outside, singular = check_groups(prog)
     if outside:
         cond = " | ".join(f"({s.name} < 0.0)" for s in outside)
         lines.append(f"    if ({cond}) {{")
-        lines.append("        status |= ORTHOGLIDE_OUTSIDE_WORKSPACE;")
+        lines.append(f"        status |= {macro}_OUTSIDE_WORKSPACE;")
         lines.append("    }")
     if singular:
         cond = " | ".join(f"({s.name} == 0.0)" for s in singular)
         lines.append(f"    if ({cond}) {{")
-        lines.append("        status |= ORTHOGLIDE_SINGULAR;")
+        lines.append(f"        status |= {macro}_SINGULAR;")
         lines.append("    }")
     finite = _finite([f"o_{o}" for o in spec.outputs])
-    lines += [f"    if (status == ORTHOGLIDE_OK && !({finite})) {{",
-              "        status = ORTHOGLIDE_OVERFLOW;", "    }", "    return status;", "}"]
+    lines += [f"    if (status == {macro}_OK && !({finite})) {{",
+              f"        status = {macro}_OVERFLOW;", "    }", "    return status;", "}"]
     return "\n".join(lines)
 
 
@@ -167,7 +166,7 @@ def _phase_body(ph, prog: Program, pr: CPrinter, ind: str, deferred: bool,
     return out
 
 
-def _batch_function(prog: Program, prefix: str) -> str:
+def _batch_function(prog: Program, prefix: str, macro: str = "ORTHOGLIDE") -> str:
     """The batch loop: one loop per phase (:func:`._schedule.phases`) over blocks of samples.
 
     Each block counts its samples that may have a non-zero code in ``bad``; the samples of a
@@ -181,7 +180,7 @@ def _batch_function(prog: Program, prefix: str) -> str:
     split = phases(prog)
     deferred = checks_show_in_outputs(prog)
     pr0 = CPrinter()
-    lines = [_signature(prog, prefix, True), "{", "    int status = ORTHOGLIDE_OK;"]
+    lines = [_signature(prog, prefix, True, macro), "{", f"    int status = {macro}_OK;"]
     valid = _params_valid(prog)
     if valid:
         lines.append(f"    const int bad_params = !({valid});")
@@ -192,9 +191,9 @@ def _batch_function(prog: Program, prefix: str) -> str:
     if passed:
         lines.append(f"    /* values passed from one phase loop to a later one, per block: "
                      f"{', '.join(s.name for s in passed)} */")
-        lines.append(f"    double pass[{len(passed)}][ORTHOGLIDE_BLOCK];")
-    lines.append("    for (i0 = 0; i0 < n; i0 += ORTHOGLIDE_BLOCK) {")
-    lines.append("        const size_t m = n - i0 < ORTHOGLIDE_BLOCK ? n - i0 : ORTHOGLIDE_BLOCK;")
+        lines.append(f"    double pass[{len(passed)}][{macro}_BLOCK];")
+    lines.append(f"    for (i0 = 0; i0 < n; i0 += {macro}_BLOCK) {{")
+    lines.append(f"        const size_t m = n - i0 < {macro}_BLOCK ? n - i0 : {macro}_BLOCK;")
     lines.append("        double bad = 0.0;")
     pr = CPrinter(names={s: f"{s.name}[i0 + j]" for s in spec.inputs})
     for k, ph in enumerate(split):
@@ -215,7 +214,65 @@ def _batch_function(prog: Program, prefix: str) -> str:
     return "\n".join(lines)
 
 
-def _doc(prog: Program, prefix: str) -> str:
+def _fmax(values: list[str]) -> str:
+    """``fmax`` of the values, nested (one value: itself)."""
+    out = values[0]
+    for v in values[1:]:
+        out = f"fmax({out}, {v})"
+    return out
+
+
+def _newton_function(prog, prefix: str, macro: str) -> str:
+    """The scalar Newton iteration (:class:`._newton.NewtonProgram`): the unknowns' guesses are
+    the by-value arguments, updated in place; the body's steps are declared in the loop."""
+    spec, body = prog.spec, prog.body
+    pr = CPrinter()
+    unknowns = [s.name for s in prog.unknowns]
+    lines = [_signature(prog, prefix, False, macro), "{", f"    int status = {macro}_OK;",
+             "    int converged = 0;", "    int it;"]
+    valid = " & ".join(filter(None, [_finite(list(spec.input_names)), _params_valid(body)]))
+    lines += [f"    if (!({valid})) {{",
+              *(f"        *out_{o} = {u};" for o, u in zip(spec.outputs, unknowns, strict=True)),
+              f"        return {macro}_INVALID_INPUT;", "    }"]
+    lines.append(f"    const double scale0 = {_fmax([f'fabs({g.name})' for g in prog.given])};")
+    lines += _constants(body, pr)
+    lines.append(f"    for (it = 0; it < {prog.max_iterations}; ++it) {{")
+    for step in body.steps:
+        lines.append(f"        const double {step.symbol.name} = {pr.doprint(step.expr)};")
+    if prog.singular:
+        cond = " | ".join(f"({s.name} == 0.0)" for s in prog.singular)
+        lines += [f"        if ({cond}) {{", f"            status |= {macro}_SINGULAR;",
+                  "            break;", "        }"]
+    deltas = [f"delta{i}" for i in range(len(unknowns))]
+    for d, e in zip(deltas, body.outputs, strict=True):
+        lines.append(f"        const double {d} = {pr.doprint(e)};")
+    lines += [f"        if (!({_finite(deltas)})) {{", "            break;", "        }"]
+    lines += [f"        {u} -= {d};" for u, d in zip(unknowns, deltas, strict=True)]
+    size = _fmax([f"fabs({d})" for d in deltas])
+    scale = _fmax(["scale0", *(f"fabs({u})" for u in unknowns)])
+    lines += [f"        if ({size} <= {prog.rtol!r} * {scale}) {{", "            converged = 1;",
+              "            break;", "        }", "    }"]
+    lines += [f"    *out_{o} = {u};" for o, u in zip(spec.outputs, unknowns, strict=True)]
+    lines += [f"    if (!converged && status == {macro}_OK) {{",
+              f"        status = {macro}_NOT_CONVERGED;", "    }",
+              f"    if (status == {macro}_OK && !({_finite(unknowns)})) {{",
+              f"        status = {macro}_OVERFLOW;", "    }", "    return status;", "}"]
+    return "\n".join(lines)
+
+
+def _newton_batch(prog, prefix: str, macro: str) -> str:
+    """The batch Newton iteration: the scalar one per sample, the OR of the codes."""
+    spec = prog.spec
+    call = ", ".join([*spec.param_names, *(f"{v}[i]" for v in spec.input_names),
+                      *(f"out_{o} + i" for o in spec.outputs)])
+    return "\n".join([_signature(prog, prefix, True, macro), "{",
+                      f"    int status = {macro}_OK;", "    size_t i;",
+                      "    for (i = 0; i < n; ++i) {",
+                      f"        status |= {prefix}_{spec.name}({call});", "    }",
+                      "    return status;", "}"])
+
+
+def _doc(prog, prefix: str) -> str:
     spec = prog.spec
     lines = [f"/* {prefix}_{spec.name}: {spec.summary}."]
     if spec.params:
@@ -237,36 +294,41 @@ def _wrap(text: str, width: int = 92) -> list[str]:
     return textwrap.wrap(text, width)
 
 
-def generate_c(programs: list[Program], prefix: str, version: str,
-               sympy_version: str) -> dict[str, str]:
-    """``{prefix}.h`` and ``{prefix}.c`` for the lowered programs."""
+def generate_c(programs: list, prefix: str, version: str, sympy_version: str,
+               style: Style = ORTHOGLIDE_STYLE) -> dict[str, str]:
+    """``{prefix}.h`` and ``{prefix}.c`` for the lowered programs (:class:`Program`, or a
+    mechanism's Newton iterations, :class:`~orthoglide_cas.codegen._mechanism.NewtonProgram`)."""
+    m = style.macro
     specs = [p.spec for p in programs]
-    banner = banner_lines(version, sympy_version, "C99", specs)
-    banner += [""] + _wrap(status_text(False))
+    banner = banner_lines(version, sympy_version, "C99", specs, style)
+    banner += [""] + _wrap(style.status(False))
     banner += ["Compile with e.g. cc -std=c99 -O3 -fno-math-errno (no -ffast-math: NaN and inf",
                "must keep their IEEE meaning; GCC vectorises the batch loops at -O3, not at -O2);",
                "link with -lm."]
     guard = f"{prefix.upper()}_GENERATED_H"
     h = [_comment(banner), f"#ifndef {guard}", f"#define {guard}", "", "#include <stddef.h>", "",
-         *(f"#define ORTHOGLIDE_{name} {flag}" for flag, name in STATUS_NAMES.items()), "",
-         "#ifdef __cplusplus", "#define ORTHOGLIDE_RESTRICT __restrict", 'extern "C" {',
-         "#else", "#define ORTHOGLIDE_RESTRICT restrict", "#endif", "",
+         *(f"#define {m}_{name} {flag}" for flag, name in style.statuses), "",
+         "#ifdef __cplusplus", f"#define {m}_RESTRICT __restrict", 'extern "C" {',
+         "#else", f"#define {m}_RESTRICT restrict", "#endif", "",
          "/* Samples per block of the batch functions' phase loops (see the source). */",
-         "#ifndef ORTHOGLIDE_BLOCK", "#define ORTHOGLIDE_BLOCK 64", "#endif",
-         "#if ORTHOGLIDE_BLOCK < 1", '#error "ORTHOGLIDE_BLOCK must be a positive integer"',
+         f"#ifndef {m}_BLOCK", f"#define {m}_BLOCK 64", "#endif",
+         f"#if {m}_BLOCK < 1", f'#error "{m}_BLOCK must be a positive integer"',
          "#endif", ""]
     for prog in programs:
         h.append(_doc(prog, prefix))
-        h.append(_signature(prog, prefix, False) + ";")
-        h.append(_signature(prog, prefix, True) + ";")
+        h.append(_signature(prog, prefix, False, m) + ";")
+        h.append(_signature(prog, prefix, True, m) + ";")
         h.append("")
     h += ["#ifdef __cplusplus", "}", "#endif", "", f"#endif /* {guard} */", ""]
     c = [_comment(banner), f'#include "{prefix}.h"', "", "#include <float.h>", "#include <math.h>",
          ""]
     for prog in programs:
+        if not isinstance(prog, Program):  # a mechanism's Newton iteration
+            c += [_newton_function(prog, prefix, m), "", _newton_batch(prog, prefix, m), ""]
+            continue
         prog = hoist_by_level(batch_reciprocals(prog))
-        c.append(_scalar_function(prog, prefix))
+        c.append(_scalar_function(prog, prefix, m))
         c.append("")
-        c.append(_batch_function(prog, prefix))
+        c.append(_batch_function(prog, prefix, m))
         c.append("")
     return {f"{prefix}.h": "\n".join(h), f"{prefix}.c": "\n".join(c)}

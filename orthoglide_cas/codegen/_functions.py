@@ -19,6 +19,7 @@ import sympy as sp
 from .. import expressions as ex
 from ..exceptions import InputError
 from ..model import RHO_SYMBOLS, X_SYMBOLS, L
+from ..paper import LEG_LENGTH
 from ..paper import K as PAPER_K
 from ..trajectory import SINGULAR_TOLERANCE
 
@@ -36,7 +37,9 @@ __all__ = [
     "STATUS_SINGULAR",
     "STATUS_INVALID_INPUT",
     "STATUS_OVERFLOW",
+    "STATUS_NOT_CONVERGED",
     "STATUS_NAMES",
+    "ORTHOGLIDE_STATUS_NAMES",
     "NEAR_SINGULAR",
     "L_RANGE",
     "ZeroIfBelow",
@@ -64,10 +67,18 @@ STATUS_INVALID_INPUT = 4
 #: exceeded the range of doubles (inputs far beyond the robot's, e.g. rates of 1e160 mm/s).
 #: Returned alone.
 STATUS_OVERFLOW = 8
-#: flag -> the name the generated code gives it (``ORTHOGLIDE_<name>`` in C).
-STATUS_NAMES: dict[int, str] = {STATUS_OK: "OK", STATUS_OUTSIDE_WORKSPACE: "OUTSIDE_WORKSPACE",
-                                STATUS_SINGULAR: "SINGULAR", STATUS_INVALID_INPUT: "INVALID_INPUT",
-                                STATUS_OVERFLOW: "OVERFLOW"}
+#: A Newton iteration of a mechanism's ``ikp_newton``/``dkp_newton`` (the generated code of any
+#: :class:`~orthoglide_cas.mechanism.Mechanism`, :mod:`orthoglide_cas.codegen._mechanism`) did
+#: not meet its relative tolerance within its fixed number of iterations, or a step was not
+#: finite; the outputs are the last iterate.  The Orthoglide's closed forms never set it.
+STATUS_NOT_CONVERGED = 16
+#: The flags of the Orthoglide's generated code (its closed forms iterate nothing).
+ORTHOGLIDE_STATUS_NAMES: dict[int, str] = {
+    STATUS_OK: "OK", STATUS_OUTSIDE_WORKSPACE: "OUTSIDE_WORKSPACE", STATUS_SINGULAR: "SINGULAR",
+    STATUS_INVALID_INPUT: "INVALID_INPUT", STATUS_OVERFLOW: "OVERFLOW"}
+#: flag -> the name the generated code gives it (``ORTHOGLIDE_<name>`` in C, ``<MECH>_<name>``
+#: for another mechanism): the Orthoglide's five and ``NOT_CONVERGED`` (mechanisms' Newton).
+STATUS_NAMES: dict[int, str] = {**ORTHOGLIDE_STATUS_NAMES, STATUS_NOT_CONVERGED: "NOT_CONVERGED"}
 
 #: Relative near-singular threshold: a denominator ``d`` that measures a singularity, of degree
 #: ``n`` in the lengths (1 for a leg term ``x_i - rho_i``, 3 for ``det V``), is taken as zero
@@ -159,6 +170,11 @@ class FunctionSpec:
     #: ``M``, zero only when two joints are), not to a singularity: they are tested for an
     #: exact zero, without the :data:`NEAR_SINGULAR` threshold (the DKP is accurate near them).
     formula_parts: tuple[str, ...] = ()
+    #: (denominator stage symbol, threshold stage symbol): a reciprocal of such a stage is
+    #: guarded by :class:`ZeroIfBelow` with that threshold (a mechanism's relative
+    #: ``NEAR_SINGULAR`` times the Hadamard bound of its determinant) instead of the
+    #: Orthoglide's ``NEAR_SINGULAR * l**n`` of the denominator's degree in the lengths.
+    thresholds: tuple[tuple[sp.Symbol, sp.Symbol], ...] = ()
 
     @property
     def input_names(self) -> tuple[str, ...]:
@@ -220,7 +236,7 @@ def _normalise(params: str, l, k, mode, assembly):
     return params, None, None, mode, assembly
 
 
-def function_spec(name: str, params: str = "args", l=310, k=tuple(PAPER_K),
+def function_spec(name: str, params: str = "args", l=LEG_LENGTH, k=tuple(PAPER_K),
                   mode=(1, 1, 1), assembly: int = -1) -> FunctionSpec:
     """The :class:`FunctionSpec` of one exported function.
 
@@ -377,8 +393,9 @@ _LENGTHS = frozenset(s.name for s in (*X_SYMBOLS, *RHO_SYMBOLS, L))
 
 
 class _Lowerer:
-    def __init__(self, length: sp.Expr = L):
+    def __init__(self, length: sp.Expr = L, thresholds=()):
         self.length = length
+        self.thresholds: dict[sp.Symbol, sp.Symbol] = dict(thresholds)
         self.defs: list[Step] = []
         self.radicands: dict[sp.Expr, sp.Symbol] = {}
         self.roots: dict[sp.Symbol, sp.Symbol] = {}
@@ -452,7 +469,10 @@ class _Lowerer:
                 den = self._new("den", len(self.dens))
                 self.defs.append(Step(den, base, "denominator"))
             self.dens[base] = den
-            if self.formula:
+            if den in self.thresholds:  # a mechanism's determinant: its own threshold
+                guard = self._new("dg", len(self.recips))
+                self.defs.append(Step(guard, ZeroIfBelow(den, self.thresholds[den]), "guard"))
+            elif self.formula:
                 guard = den
             else:  # near zero is zero: |den| < NEAR_SINGULAR l^n gives an infinite reciprocal
                 guard = self._new("dg", len(self.recips))
@@ -540,7 +560,7 @@ def lower(spec: FunctionSpec) -> Program:
 
 
 def _lower(spec: FunctionSpec, stages, results) -> Program:
-    low = _Lowerer(spec.length)
+    low = _Lowerer(spec.length, spec.thresholds)
     stage_defs = []
     for sym, expr in stages:
         low.formula = sym.name in spec.formula_parts
@@ -647,7 +667,7 @@ def _lower(spec: FunctionSpec, stages, results) -> Program:
 
 
 @lru_cache(maxsize=128)
-def program(name: str, params: str = "args", l=310, k=tuple(PAPER_K), mode=(1, 1, 1),
+def program(name: str, params: str = "args", l=LEG_LENGTH, k=tuple(PAPER_K), mode=(1, 1, 1),
             assembly: int = -1) -> Program:
     """:func:`lower` of :func:`function_spec`, cached.
 

@@ -6,10 +6,10 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.precedence import PRECEDENCE
 
-from ._common import banner_lines, check_groups, param_checks, power, status_text
+from ._common import ORTHOGLIDE_STYLE, Style, banner_lines, check_groups, param_checks, power
 from ._functions import (
     STATUS_INVALID_INPUT,
-    STATUS_NAMES,
+    STATUS_NOT_CONVERGED,
     STATUS_OUTSIDE_WORKSPACE,
     STATUS_OVERFLOW,
     STATUS_SINGULAR,
@@ -46,13 +46,14 @@ class PythonPrinter(NumPyPrinter):
         return f"numpy.where({d} < {tol}, 0.0, {d})"
 
 
-_CONSTANTS = "\n".join(f"{name} = {flag}" for flag, name in STATUS_NAMES.items())
-
-_HELPERS = f'''
+def _helpers(statuses) -> str:
+    """The module's imports, status constants and helpers."""
+    constants = "\n".join(f"{name} = {flag}" for flag, name in statuses)
+    return f'''
 # ruff: noqa: E501  (generated expressions are long lines)
 import numpy
 
-{_CONSTANTS}
+{constants}
 
 
 def _arrays(*values):
@@ -78,6 +79,73 @@ def _status(shape, valid, inputs, outputs, outside=(), singular=()):
     status[~(valid & numpy.ones(shape, dtype=bool))] = {STATUS_INVALID_INPUT}
     return status
 '''
+
+
+def _max(values: list[str]) -> str:
+    """``numpy.maximum`` of the values, nested (one value: itself)."""
+    out = values[0]
+    for v in values[1:]:
+        out = f"numpy.maximum({out}, {v})"
+    return out
+
+
+def _newton_function(prog) -> str:
+    """A Newton iteration (:class:`._newton.NewtonProgram`), vectorised: every sample still
+    iterating (``active``) takes its step; a sample stops when converged, singular or failed."""
+    spec, body = prog.spec, prog.body
+    pr = PythonPrinter()
+    args = list(spec.param_names) + list(spec.input_names)
+    ins, unknowns = spec.input_names, [u.name for u in prog.unknowns]
+    lines = [f"def {spec.name}({', '.join(args)}):",
+             f'    """{spec.summary[0].upper()}{spec.summary[1:]}.', ""]
+    if spec.params:
+        lines.append(f"    Parameters (scalars): {', '.join(spec.param_names)}.")
+    lines += [f"    Inputs (arrays, broadcast together): {', '.join(ins)} (the last "
+              f"{len(unknowns)} the initial guess).",
+              f"    Returns {', '.join(spec.outputs)}, status (int8 flags per sample).",
+              '    """']
+    lines += [f"    {p} = float({p})" for p in spec.param_names]
+    valid = " and ".join(f"numpy.isfinite({p})" for p in spec.param_names) or "True"
+    lines.append(f"    valid = bool({valid})")
+    lines.append(f"    {', '.join(ins)} = _arrays({', '.join(ins)})")
+    lines += [f"    {u} = numpy.array({u})" for u in unknowns]
+    lines.append(f"    shape = {ins[0]}.shape")
+    finite = " & ".join(f"numpy.isfinite({v})" for v in ins)
+    lines.append(f"    valid = valid & {finite}")
+    lines += ["    active = valid.copy()", "    singular = numpy.zeros(shape, dtype=bool)",
+              "    failed = numpy.zeros(shape, dtype=bool)"]
+    lines.append('    with numpy.errstate(invalid="ignore", divide="ignore", over="ignore"):')
+    lines.append(f"        scale0 = {_max([f'numpy.abs({g.name})' for g in prog.given])}")
+    for sym, e in body.constants:
+        lines.append(f"        {sym.name} = {pr.doprint(e)}")
+    lines += [f"        for _ in range({prog.max_iterations}):", "            if not active.any():",
+              "                break"]
+    for step in body.steps:
+        lines.append(f"            {step.symbol.name} = {pr.doprint(step.expr)}")
+    if prog.singular:
+        cond = " | ".join(f"({s.name} == 0)" for s in prog.singular)
+        lines += [f"            bad = active & ({cond})", "            singular |= bad",
+                  "            active &= ~bad"]
+    deltas = [f"delta{i}" for i in range(len(unknowns))]
+    for d, e in zip(deltas, body.outputs, strict=True):
+        lines.append(f"            {d} = _full({pr.doprint(e)}, shape)")
+    fin = " & ".join(f"numpy.isfinite({d})" for d in deltas)
+    lines += [f"            bad = active & ~({fin})", "            failed |= bad",
+              "            active &= ~bad"]
+    for u, d in zip(unknowns, deltas, strict=True):
+        lines.append(f"            {u} = numpy.where(active, {u} - {d}, {u})")
+    size = _max([f"numpy.abs({d})" for d in deltas])
+    scale = _max(["scale0", *(f"numpy.abs({u})" for u in unknowns)])
+    lines += [f"            size = {size}", f"            scale = {scale}",
+              f"            active &= ~(size <= {prog.rtol!r} * scale)"]
+    lines += ["    status = numpy.zeros(shape, dtype=numpy.int8)",
+              f"    status[singular] = {STATUS_SINGULAR}",
+              f"    status[failed | active] = {STATUS_NOT_CONVERGED}"]
+    fin = " & ".join(f"numpy.isfinite({u})" for u in unknowns)
+    lines += [f"    status[(status == 0) & ~({fin})] = {STATUS_OVERFLOW}",
+              f"    status[~valid] = {STATUS_INVALID_INPUT}"]
+    lines.append(f"    return {', '.join(unknowns)}, status")
+    return "\n".join(lines)
 
 
 def _function(prog: Program) -> str:
@@ -118,20 +186,21 @@ def _function(prog: Program) -> str:
     return "\n".join(lines)
 
 
-def generate_python(programs: list[Program], prefix: str, version: str,
-                    sympy_version: str) -> dict[str, str]:
+def generate_python(programs: list, prefix: str, version: str, sympy_version: str,
+                    style: Style = ORTHOGLIDE_STYLE) -> dict[str, str]:
     """``{prefix}.py``: one function per program, all vectorised."""
     import textwrap
 
     specs = [p.spec for p in programs]
-    banner = banner_lines(version, sympy_version, "Python (numpy)", specs)
-    banner += [""] + textwrap.wrap(status_text(True), 92)
+    banner = banner_lines(version, sympy_version, "Python (numpy)", specs, style)
+    banner += [""] + textwrap.wrap(style.status(True), 92)
     banner += ["Every function returns its outputs as float arrays of the broadcast input shape,",
                "then the status flags (numpy.int8) per sample."]
-    text = ['"""' + banner[0], *banner[1:], '"""', _HELPERS.rstrip(), ""]
+    text = ['"""' + banner[0], *banner[1:], '"""', _helpers(style.statuses).rstrip(), ""]
     for prog in programs:
-        text += ["", _function(prog), ""]
+        text += ["", _function(prog) if isinstance(prog, Program) else _newton_function(prog),
+                 ""]
     names = ", ".join(repr(p.spec.name) for p in programs)
-    codes = ", ".join(repr(n) for n in STATUS_NAMES.values())
+    codes = ", ".join(repr(n) for _, n in style.statuses)
     text.append(f"\n__all__ = [{names}, {codes}]")
     return {f"{prefix}.py": "\n".join(text) + "\n"}

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..paper import LEG_LENGTH
 from ..paper import K as PAPER_K
 from . import FUNCTION_NAMES, LANGUAGES, c_compiler, compile_c, operation_counts, programs, write
 
@@ -34,7 +35,7 @@ def stage_codegen(out: Path, context: dict) -> list[str]:
             files.append(path.relative_to(out).as_posix())
     counts = {p.spec.name: operation_counts(p) for p in programs(params="fixed")}
     # the defaults of write/programs: the prototype's l and Eq. 13, exact
-    info: dict = {"params": "fixed", "l": 310, "k": [str(v) for v in PAPER_K],
+    info: dict = {"params": "fixed", "l": LEG_LENGTH, "k": [str(v) for v in PAPER_K],
                   "functions": list(FUNCTION_NAMES), "files": files,
                   "operation_counts": counts}
     results = context.get("trajectory_results") or {}

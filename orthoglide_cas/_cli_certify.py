@@ -2,9 +2,17 @@
 
 Exit status 0 only if every claim was proved, 1 if any was disproved or undecided, 2 on bad
 input (one line on stderr, from :func:`orthoglide_cas.cli.main`).
+
+``--robot NAME|FILE.toml`` and ``--param NAME=VALUE`` (:mod:`orthoglide_cas._cli_robot`)
+certify a circle for any mechanism: ``--center`` then takes one value per pose coordinate of
+the mechanism, ``--mode`` its IKP label (default the home's), and the claims are the path
+claims of its exact decision and the point certificates at the samples (certified extrema are
+the Orthoglide's only; the output says so).
 """
 
 from __future__ import annotations
+
+import sys
 
 from .exceptions import InputError
 
@@ -32,6 +40,7 @@ def register(subparsers) -> None:
     >>> args.trajectory, args.width
     ('T2', 0.001)
     """
+    from ._cli_robot import add_robot_arguments
     from .cli import PAPER_CONVENTION_HELP, count_in, number, working_mode
     from .limits import MAX_CERTIFY_SAMPLES
 
@@ -46,8 +55,9 @@ def register(subparsers) -> None:
     which = p.add_mutually_exclusive_group(required=True)
     which.add_argument("--trajectory", choices=("T1", "T2", "T3", "T4", "T5"),
                        help="one of the paper's circles")
-    which.add_argument("--center", nargs=3, type=number, metavar=("CX", "CY", "CZ"),
-                       help="centre of a circle (mm)")
+    which.add_argument("--center", nargs="+", type=number, metavar="C",
+                       help="centre of a circle (mm): CX CY CZ, or with --robot one value "
+                            "per pose coordinate of the mechanism")
     p.add_argument("--radius", type=number, default=None, help="mm (default 40)")
     p.add_argument("--duration", type=number, default=None, help="s (default 1)")
     p.add_argument("--plane", choices=("xy", "yz", "zx"), default=None,
@@ -57,8 +67,11 @@ def register(subparsers) -> None:
     p.add_argument("--samples", type=count_in(2, MAX_CERTIFY_SAMPLES, "samples"), default=101,
                    help="samples for the point and projection certificates (default 101, at "
                    f"most {MAX_CERTIFY_SAMPLES})")
-    p.add_argument("--mode", type=working_mode, default="+++", help="working mode (default +++)")
+    p.add_argument("--mode", type=working_mode, default=None,
+                   help="working mode (default +++; with --robot one sign per joint, default "
+                        "the home's)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    add_robot_arguments(p)
     p.set_defaults(func=run)
 
 
@@ -73,20 +86,42 @@ def run(args) -> int:
     T3: 10 claims, all proved (...)
     [proved] workspace: ...
     0
+    >>> main(["certify", "--center", "0", "0", "--radius", "50", "--robot",
+    ...       "examples/biglide.toml", "--samples", "3"])  # doctest: +ELLIPSIS
+    circle r=50 at [0, 0] (xy): 5 claims, all proved (...)
+    [proved] workspace: the path stays inside the workspace of working mode ++: ...
+    (not certified for biglide: max_abs_error, mean_abs_error: ...)
+    0
     """
+    from ._cli_robot import selected_mechanism
     from .certify import certify_trajectory
     from .cli import dump_json
+    from .model import ORTHOGLIDE
     from .trajectory import Circle, paper_trajectory
 
+    mech = selected_mechanism(args)
+    robot = ORTHOGLIDE if mech is None else mech
     if args.trajectory:
         if any(v is not None for v in (args.radius, args.duration, args.plane)):
             raise InputError("--radius, --duration and --plane go with --center, not with "
                              "--trajectory")
         traj = paper_trajectory(args.trajectory)
     else:
+        if mech is None and len(args.center) != 3:  # as argparse did with nargs=3
+            print("orthoglide-cas certify: error: argument --center: expected 3 arguments",
+                  file=sys.stderr)
+            raise SystemExit(2)
+        names = ("x", "y", "z") if mech is None else tuple(s.name for s in mech.pose)
+        if len(args.center) != len(names):
+            raise InputError(f"--center for {mech.name} takes {len(names)} values "
+                             f"({' '.join(names)}), got {len(args.center)}")
         traj = Circle(tuple(args.center), 40.0 if args.radius is None else args.radius,
                       args.plane or "xy", 1.0 if args.duration is None else args.duration)
-    cert = certify_trajectory(traj, width=args.width, mode=args.mode, samples=args.samples)
+    if mech is not None and args.mode is not None and len(args.mode) != len(mech.joints):
+        raise InputError(f"--mode for {mech.name} needs {len(mech.joints)} signs, got "
+                         f"{args.mode!r}")
+    cert = certify_trajectory(traj, width=args.width, mode=args.mode, samples=args.samples,
+                              robot=robot)
     if args.json:
         print(dump_json(cert.as_dict()))
         return cert.exit_status
@@ -98,4 +133,6 @@ def run(args) -> int:
           f"({cert.elapsed_s:.2f} s, width {cert.width:g})")
     for claim in cert.claims:
         print(claim.line())
+    if "not_certified" in cert.inputs:
+        print(f"(not certified for {cert.inputs['robot']}: {cert.inputs['not_certified']})")
     return cert.exit_status

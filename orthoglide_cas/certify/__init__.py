@@ -31,7 +31,17 @@ The parts, each importing only parts named before it: ``_claims`` (claims and re
 ``_geometry`` (the legs on balls), ``_taylor`` (the path as Taylor series in t and the shared
 subdivision), ``_path`` (workspace, det A, det B for all t), ``_extrema`` (certified max and
 mean), ``_points`` (Krawczyk point certificates, on :mod:`orthoglide_cas.krawczyk`),
-``_projections`` (Υ, ε, ξ), ``_trajectory`` (everything about one trajectory).
+``_projections`` (Υ, ε, ξ), ``_mechanism`` (any other mechanism: the path claims from
+:func:`orthoglide_cas.feasibility.decide_path`, point boxes from
+:mod:`orthoglide_cas.solvers`; ``_path`` and ``_points`` call it lazily for those),
+``_trajectory`` (everything about one trajectory).
+
+Any mechanism: ``certify_path``, ``certify_ikp``, ``certify_dkp`` and ``certify_trajectory``
+take ``robot=`` any :class:`~orthoglide_cas.mechanism.Mechanism`; one with the Orthoglide's
+equations runs the Orthoglide's certificates unchanged, any other the generic ones
+(:func:`certify_mechanism_path`, :func:`certify_mechanism_ikp`, :func:`certify_mechanism_dkp`).
+Certified extrema are the Orthoglide's only (:func:`certify_extrema` refuses another
+mechanism).
 
 Examples
 --------
@@ -48,6 +58,7 @@ from ..krawczyk import MAX_BOX_RADIUS  # noqa: F401
 from . import _claims
 from ._claims import STATUSES, Claim, TrajectoryCertificate  # noqa: F401
 from ._extrema import certify_extrema
+from ._mechanism import certify_mechanism_dkp, certify_mechanism_ikp, certify_mechanism_path
 from ._path import _claim_workspace_subdivision, certify_path, circle_workspace_exact  # noqa: F401
 from ._points import PointCertificates, certify_dkp, certify_ikp
 from ._projections import (  # noqa: F401
@@ -73,6 +84,9 @@ __all__ = [
     "certify_dkp",
     "enclose_at",
     "certify_path",
+    "certify_mechanism_path",
+    "certify_mechanism_ikp",
+    "certify_mechanism_dkp",
     "circle_workspace_exact",
     "certify_extrema",
     "projection_certificates",

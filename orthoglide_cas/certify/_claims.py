@@ -7,6 +7,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numpy as np
+
 #: Default relative width of the certified extrema and means.
 DEFAULT_WIDTH = 1e-6
 STATUSES = ("proved", "disproved", "undecided")
@@ -109,3 +111,23 @@ def _merge(ranges: list[tuple[float, float]]) -> list[tuple[float, float]]:
         else:
             out.append([a, b])
     return [(a, b) for a, b in out]
+
+
+def _sample_claim(name: str, statement: str, status, t, extra=None) -> Claim:
+    status = np.asarray(status, dtype=str)
+    data = {"samples": int(status.size),
+            "proved": int(np.sum(status == "proved")),
+            "disproved": int(np.sum(status == "disproved")),
+            "undecided": int(np.sum(status == "undecided"))}
+    data.update(extra or {})
+    if data["disproved"]:
+        idx = int(np.flatnonzero(status == "disproved")[0])
+        return Claim(name, statement, "disproved",
+                     f"{data['disproved']} of {data['samples']} samples disproved, first at "
+                     f"{_fmt_t(float(t[idx]))}", {**data, "t_range": [float(t[idx])] * 2})
+    if data["undecided"]:
+        idx = int(np.flatnonzero(status == "undecided")[0])
+        return Claim(name, statement, "undecided",
+                     f"{data['undecided']} of {data['samples']} samples undecided, first at "
+                     f"{_fmt_t(float(t[idx]))}", {**data, "t_range": [float(t[idx])] * 2})
+    return Claim(name, statement, "proved", f"all {data['samples']} samples", data)

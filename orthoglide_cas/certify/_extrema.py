@@ -16,7 +16,7 @@ from flint import arb
 from .._arb import bounds, lower, upper
 from ..errors import PAPER_SCALE
 from ..exceptions import InputError
-from ..model import ORTHOGLIDE, Orthoglide
+from ..model import ORTHOGLIDE
 from ._claims import DEFAULT_WIDTH, Claim, _fmt_t
 from ._path import certify_path
 from ._taylor import _AXES, _UNDEFINED_DEPTH, _model_k, _Node, _Path, _Tree
@@ -114,7 +114,7 @@ def _sqrt_bounds(lo: float, hi: float) -> tuple[float, float]:
 
 
 def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
-                    robot: Orthoglide = ORTHOGLIDE, model=None, scale: float = PAPER_SCALE,
+                    robot=ORTHOGLIDE, model=None, scale: float = PAPER_SCALE,
                     *, path_claims: list[Claim] | None = None, _tree=None) -> list[Claim]:
     """Certified ``max_t |ΔX_i(t)|`` and time averages of ``|ΔX_i|`` (Eq. 15), i = x, y, z.
 
@@ -125,6 +125,9 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
         Requested relative width of every enclosure (default 1e-6).
     mode : working mode
     robot : Orthoglide
+        Or a mechanism with the Orthoglide's equations.  Any other mechanism raises
+        :class:`~orthoglide_cas.exceptions.InputError`: its certified extrema would need
+        Taylor models of the generic IKP, which are not implemented.
     model : ErrorModel, three numbers or None
         ``None`` uses the paper's Eq. 13 constants as exact rationals.  Floats are taken at
         their exact binary value (what the numeric stages compute with); ints, Fractions and
@@ -153,6 +156,16 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
     """
     if not (isinstance(width, float | int) and 0 < width < 1):
         raise InputError(f"width must be a number in (0, 1), got {width!r}")
+    if _tree is None:
+        from ..robots import resolve, robot_name
+
+        og, _ = resolve(robot)
+        if og is None:
+            raise InputError("certified extrema are implemented for the Orthoglide; for "
+                             f"{robot_name(robot)} they would need Taylor models of the generic "
+                             "IKP (use certify_path for the path claims, and the sampled "
+                             "errors of orthoglide_cas.errors)")
+        robot = og
     tree = _tree or _Tree(_Path(traj, mode, robot, model, scale))
     if path_claims is None:
         path_claims = certify_path(traj, mode, robot, _tree=tree)

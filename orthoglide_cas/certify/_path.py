@@ -202,14 +202,18 @@ def _claim_nonzero(tree: _Tree, key: str, name: str, statement: str, what: str,
                  {"t_ranges": [list(r) for r in bad]})
 
 
-def certify_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE, *, _tree=None) -> list[Claim]:
+def certify_path(traj, mode=None, robot=ORTHOGLIDE, *, _tree=None) -> list[Claim]:
     """Prove, for all t in [0, T], workspace membership, det(A) ≠ 0 and det(B) ≠ 0.
 
     Parameters
     ----------
     traj : Circle or Segment
-    mode : working mode (default ``+++``)
-    robot : Orthoglide
+    mode : working mode (default ``+++``; for another mechanism its IKP label at the start,
+        default the home's)
+    robot : Orthoglide or Mechanism
+        The Orthoglide (or a mechanism with its equations) gets the Taylor-model proofs
+        below; any other mechanism the same three claims from its exact decision
+        (:func:`~._mechanism.certify_mechanism_path`).
 
     Returns
     -------
@@ -224,7 +228,16 @@ def certify_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE, *, _tree=None
     >>> claims[1].data["t_range"][0] > 0.37
     True
     """
-    tree = _tree or _Tree(_Path(traj, mode, robot))
+    if _tree is None:
+        from ..robots import resolve
+
+        og, mech = resolve(robot)
+        if og is None:
+            from ._mechanism import certify_mechanism_path
+
+            return certify_mechanism_path(traj, mode, mech)
+        robot = og
+    tree = _tree or _Tree(_Path(traj, "+++" if mode is None else mode, robot))
     ws = _claim_workspace(tree)
     det_a = _claim_nonzero(tree, "detA", "det_A_nonzero",
                            "det(A) != 0 for all t in [0, T] (no parallel singularity)",

@@ -19,7 +19,7 @@ from .._arb import to_arb
 from ..exceptions import InputError
 from ..krawczyk import box_radius, krawczyk, preconditioner
 from ..mechanism import as_coords
-from ..model import ORTHOGLIDE, Orthoglide, check_robot
+from ..model import ORTHOGLIDE, check_robot
 from ._geometry import _det_a, _legs
 
 
@@ -58,7 +58,7 @@ class PointCertificates:
         return float(np.max(self.upper[:, ok] - self.lower[:, ok]) / 2) if ok.any() else math.nan
 
     def contains(self, values) -> np.ndarray:
-        values = np.asarray(values, dtype=float).reshape(3, -1)
+        values = np.asarray(values, dtype=float).reshape(self.lower.shape[0], -1)
         return np.all((self.lower <= values) & (values <= self.upper), axis=0)
 
 
@@ -104,7 +104,7 @@ def _krawczyk_ikp(Xb: list[arb], y: np.ndarray, mode, l2: arb, scale: float):
     return ("proved" if right_mode else "undecided"), test.lower, test.upper
 
 
-def certify_ikp(X, rho=None, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> PointCertificates:
+def certify_ikp(X, rho=None, mode=None, robot=ORTHOGLIDE) -> PointCertificates:
     """Krawczyk certificates for the inverse kinematics at each pose.
 
     Parameters
@@ -114,7 +114,11 @@ def certify_ikp(X, rho=None, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Poin
     rho : array_like or None
         The numeric solutions to certify; ``None`` computes them with
         :func:`orthoglide_cas.kinematics.ikp`.
-    mode : working mode the solution must belong to (sign of ``rho_i - X_i``).
+    mode : working mode the solution must belong to (sign of ``rho_i - X_i``; default
+        ``+++``; for another mechanism its IKP label, default the home's).
+    robot : Orthoglide or Mechanism
+        Any other mechanism than the Orthoglide goes through the generic solvers
+        (:func:`~._mechanism.certify_mechanism_ikp`: ``X`` one value per pose coordinate).
 
     Examples
     --------
@@ -124,7 +128,15 @@ def certify_ikp(X, rho=None, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Poin
     >>> certify_ikp([0.0, 0.0, 0.0], rho=[310.0, 310.0, 311.0]).status.tolist()
     ['disproved']
     """
-    mode = kin.parse_mode(mode)
+    from ..robots import resolve
+
+    og, mech = resolve(robot)
+    if og is None:
+        from ._mechanism import certify_mechanism_ikp
+
+        return certify_mechanism_ikp(X, rho, mode, mech)
+    robot = og
+    mode = kin.parse_mode("+++" if mode is None else mode)
     return _certify_points("ikp", X, rho, ("X", "poses", "rho"),
                            lambda mids: kin.ikp(mids, mode, robot), _krawczyk_ikp, mode, robot)
 
@@ -175,8 +187,7 @@ def _krawczyk_dkp(rb: list[arb], y: np.ndarray, assembly: int, l2: arb, scale: f
     return "proved", test.lower, test.upper
 
 
-def certify_dkp(rho, X=None, assembly: int = kin.DEFAULT_ASSEMBLY,
-                robot: Orthoglide = ORTHOGLIDE) -> PointCertificates:
+def certify_dkp(rho, X=None, assembly: int | None = None, robot=ORTHOGLIDE) -> PointCertificates:
     """Krawczyk certificates for the direct kinematics at each joint vector.
 
     A ``proved`` box contains exactly one solution X of F(ρ, X) = 0, and det(A) has the sign
@@ -187,7 +198,11 @@ def certify_dkp(rho, X=None, assembly: int = kin.DEFAULT_ASSEMBLY,
     rho : array_like (3,) or (3, n), or a list of ``arb`` triples
     X : array_like or None
         Numeric solutions; ``None`` computes them with :func:`orthoglide_cas.kinematics.dkp`.
-    assembly : {-1, +1}
+    assembly : {-1, +1} or None
+        Default the home's (-1 for the Orthoglide).
+    robot : Orthoglide or Mechanism
+        Any other mechanism than the Orthoglide goes through the generic solvers
+        (:func:`~._mechanism.certify_mechanism_dkp`).
 
     Examples
     --------
@@ -196,6 +211,15 @@ def certify_dkp(rho, X=None, assembly: int = kin.DEFAULT_ASSEMBLY,
     >>> certify_dkp([310.0, 310.0, 310.0], assembly=1).contains([620 / 3] * 3).tolist()
     [True]
     """
+    from ..robots import resolve
+
+    og, mech = resolve(robot)
+    if og is None:
+        from ._mechanism import certify_mechanism_dkp
+
+        return certify_mechanism_dkp(rho, X, assembly, mech)
+    robot = og
+    assembly = kin.DEFAULT_ASSEMBLY if assembly is None else assembly
     if assembly not in (-1, 1):
         raise InputError(f"assembly mode must be -1 or +1, got {assembly!r}")
     return _certify_points("dkp", rho, X, ("rho", "joint vectors", "X"),

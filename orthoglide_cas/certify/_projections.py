@@ -20,7 +20,7 @@ from ..limits import MAX_CERTIFY_SAMPLES, check_samples
 from ..model import ORTHOGLIDE, RHO_SYMBOLS, Orthoglide
 from ..paper import LEG_LENGTH
 from ..trajectory import Circle, paper_trajectory  # noqa: F401 - doctests
-from ._claims import Claim, _fmt_t
+from ._claims import Claim, _sample_claim
 from ._geometry import _det_a, _legs
 from ._path import _refine_bracket, _sign_change, _sign_search
 from ._points import certify_dkp, certify_ikp
@@ -242,26 +242,6 @@ def projection_certificates(traj, samples: int = 101, mode="+++",
         "xi_regular", "xi(X) != 0 at the samples (no working mode singular there)",
         np.array(status), t))
     return claims
-
-
-def _sample_claim(name: str, statement: str, status, t, extra=None) -> Claim:
-    status = np.asarray(status, dtype=str)
-    data = {"samples": int(status.size),
-            "proved": int(np.sum(status == "proved")),
-            "disproved": int(np.sum(status == "disproved")),
-            "undecided": int(np.sum(status == "undecided"))}
-    data.update(extra or {})
-    if data["disproved"]:
-        idx = int(np.flatnonzero(status == "disproved")[0])
-        return Claim(name, statement, "disproved",
-                     f"{data['disproved']} of {data['samples']} samples disproved, first at "
-                     f"{_fmt_t(float(t[idx]))}", {**data, "t_range": [float(t[idx])] * 2})
-    if data["undecided"]:
-        idx = int(np.flatnonzero(status == "undecided")[0])
-        return Claim(name, statement, "undecided",
-                     f"{data['undecided']} of {data['samples']} samples undecided, first at "
-                     f"{_fmt_t(float(t[idx]))}", {**data, "t_range": [float(t[idx])] * 2})
-    return Claim(name, statement, "proved", f"all {data['samples']} samples", data)
 
 
 def locate_parallel_singularity(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE, *,

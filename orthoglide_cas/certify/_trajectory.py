@@ -17,8 +17,9 @@ from .._arb import bounds, coef
 from ..errors import PAPER_SCALE
 from ..exceptions import InputError
 from ..limits import MAX_CERTIFY_SAMPLES, check_samples
-from ..model import ORTHOGLIDE, Orthoglide
+from ..model import ORTHOGLIDE
 from ..numbers import bounded_int
+from ..robots import resolve
 from ..trajectory import Circle, paper_trajectory
 from ._claims import DEFAULT_WIDTH, TrajectoryCertificate
 from ._extrema import certify_extrema
@@ -31,7 +32,7 @@ from ._taylor import _AXES, _model_k, _Path, _Tree
 # --------------------------------------------------------------------------------------
 
 
-def enclose_at(traj, t: float, mode="+++", robot: Orthoglide = ORTHOGLIDE, model=None,
+def enclose_at(traj, t: float, mode="+++", robot=ORTHOGLIDE, model=None,
                scale: float = PAPER_SCALE) -> dict:
     """Certified enclosures of the kinematic quantities at one time ``t`` (exact float).
 
@@ -48,7 +49,11 @@ def enclose_at(traj, t: float, mode="+++", robot: Orthoglide = ORTHOGLIDE, model
     >>> bool(lo <= m.rho[0, 1] <= hi)
     True
     """
-    path = _Path(traj, mode, robot, model, scale)
+    og, _ = resolve(robot)
+    if og is None:
+        raise InputError("enclose_at is implemented for the Orthoglide (its Taylor models); "
+                         "for another mechanism use certify_ikp at the pose X(t)")
+    path = _Path(traj, mode, og, model, scale)
     try:
         t = float(t)
     except (TypeError, ValueError):
@@ -73,8 +78,8 @@ def enclose_at(traj, t: float, mode="+++", robot: Orthoglide = ORTHOGLIDE, model
 # --------------------------------------------------------------------------------------
 
 
-def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode="+++",
-                       robot: Orthoglide = ORTHOGLIDE, model=None,
+def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode=None,
+                       robot=ORTHOGLIDE, model=None,
                        scale: float = PAPER_SCALE, samples: int = 101,
                        max_nodes: int = 60000) -> TrajectoryCertificate:
     """All claims about one trajectory: path, extrema, means and projections.
@@ -93,6 +98,12 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode="+++",
     model : ErrorModel, three numbers or None
         As in :func:`certify_extrema`.  With k1 = k2 = k3 = 0 exactly, Eq. 15 vanishes
         identically: on a regular path the max and mean are proved to be exactly 0.
+    mode : working mode (default ``+++``; for another mechanism its IKP label, default the
+        home's)
+    robot : Orthoglide or Mechanism
+        Any other mechanism than the Orthoglide gets the path claims of its exact decision
+        and the IKP/DKP point certificates at the samples; its certified extrema are not
+        implemented and are not listed (``inputs["not_certified"]`` says so).
 
     Examples
     --------
@@ -107,6 +118,11 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode="+++",
     samples = check_samples(samples, maximum=MAX_CERTIFY_SAMPLES)
     max_nodes = bounded_int(max_nodes, "max_nodes", 1, 10**6)
     start = time.perf_counter()
+    og, mech = resolve(robot)
+    if og is None:
+        return _mechanism_certificate(traj, width, mode, mech, samples, start)
+    robot = og
+    mode = "+++" if mode is None else mode
     path = _Path(traj, mode, robot, model, scale)
     tree = _Tree(path, max_nodes=max_nodes)
     claims = certify_path(traj, mode, robot, _tree=tree)
@@ -127,3 +143,30 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode="+++",
                       duration=traj.duration)
     return TrajectoryCertificate(path.label, float(width), claims,
                                  time.perf_counter() - start, inputs)
+
+
+def _mechanism_certificate(traj, width, mode, mech, samples: int,
+                           start: float) -> TrajectoryCertificate:
+    """:func:`certify_trajectory` for a mechanism other than the Orthoglide."""
+    from ._mechanism import certify_mechanism_path, mechanism_sample_claims
+
+    claims = certify_mechanism_path(traj, mode, mech)
+    claims += mechanism_sample_claims(traj, samples, mode, mech)
+    inputs = {"robot": mech.name, "params": {k: str(v) for k, v in mech.params.items()},
+              "mode": _mode_text(mode, mech),
+              "not_certified": "max_abs_error, mean_abs_error: certified extrema are "
+                               "implemented for the Orthoglide"}
+    if isinstance(traj, Circle):
+        inputs.update(center=list(traj.center), radius=traj.radius,
+                      plane=traj.plane if isinstance(traj.plane, str) else list(traj.plane),
+                      duration=traj.duration)
+    return TrajectoryCertificate(getattr(traj, "label", "trajectory"), float(width), claims,
+                                 time.perf_counter() - start, inputs)
+
+
+def _mode_text(mode, mech) -> str:
+    from ..solvers import home_label
+
+    if mode is None:
+        return home_label(mech, "ikp")
+    return mode if isinstance(mode, str) else "".join("+" if s > 0 else "-" for s in mode)

@@ -22,6 +22,7 @@ Examples
 from __future__ import annotations
 
 from ..model import ORTHOGLIDE
+from ._mechanism import decide_mechanism_path
 from ._orthoglide import decide_orthoglide_path
 from ._sampled import (
     SINGULAR_TOLERANCE,
@@ -33,7 +34,8 @@ from ._sampled import (
 )
 from ._verdict import STATUSES, Feasibility
 
-__all__ = ["Feasibility", "STATUSES", "decide_path", "decide_circle", "SINGULAR_TOLERANCE",
+__all__ = ["Feasibility", "STATUSES", "decide_path", "decide_circle", "decide_orthoglide_path",
+           "decide_mechanism_path", "SINGULAR_TOLERANCE",
            "SampledVerdict", "orthoglide_samples", "mechanism_samples", "relative_det",
            "relative_det_b"]
 
@@ -70,10 +72,6 @@ def decide_path(traj, mode=None, robot=ORTHOGLIDE) -> Feasibility | None:
     og, mech = resolve(robot)
     if og is not None:
         return decide_orthoglide_path(traj, "+++" if mode is None else mode, og)
-    try:
-        from ._mechanism import decide_mechanism_path
-    except ImportError:  # pragma: no cover - the generic decision is optional
-        return None
     return decide_mechanism_path(traj, mode, mech)
 
 

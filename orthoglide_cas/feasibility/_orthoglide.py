@@ -63,8 +63,6 @@ Examples
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
 
@@ -73,6 +71,16 @@ from flint import arb, fmpq, fmpz_poly
 
 from ..exceptions import InputError
 from ..model import ORTHOGLIDE, Orthoglide
+from ._conic import ConicPath as _ConicPath
+from ._conic import Root as _Root
+from ._conic import coeff as _coeff
+from ._conic import conic_path as _conic_path
+from ._conic import exact_fraction as _fraction
+from ._conic import inverse_quintic as _inverse_quintic
+from ._conic import point_balls as _point_balls
+from ._conic import pullback as _pullback
+from ._conic import real_roots as _real_roots
+from ._conic import sign_at as _sign
 from ._verdict import Feasibility
 
 __all__ = ["decide_orthoglide_path"]
@@ -87,175 +95,8 @@ _FAST_BITS = 256
 
 
 # --------------------------------------------------------------------------------------
-# The path as u -> N(u) / W(u)
+# Exact real roots on the projective line (the path and root helpers are in ._conic)
 # --------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class _ConicPath:
-    """``X(u) = N(u) / (D (1 + u²))``, integers; constants ``c`` enter as ``C (1 + u²)``."""
-
-    numerators: tuple[fmpz_poly, fmpz_poly, fmpz_poly]
-    scale: int  # D
-    kind: str  # "circle" or "segment"
-    duration: float
-
-    @property
-    def w(self) -> fmpz_poly:
-        return fmpz_poly([1, 0, 1])
-
-    def constant(self, value: Fraction) -> fmpz_poly:
-        """The numerator of a constant: ``value = C / D`` times ``1 + u²``."""
-        scaled = value * self.scale
-        if scaled.denominator != 1:
-            raise ValueError("constant not on the path's common denominator")
-        return int(scaled) * self.w
-
-    def at_infinity(self) -> tuple[Fraction, Fraction, Fraction]:
-        """The point ``u = ∞`` (leading coefficients of degree 2 over D)."""
-        return tuple(Fraction(_coeff(n, 2), self.scale) for n in self.numerators)
-
-    def time_of(self, u: Fraction | None) -> float:
-        """The time (s) at which the path passes ``X(u)`` (``None`` is ``u = ∞``)."""
-        if self.kind == "circle":
-            theta = math.pi if u is None else 2.0 * math.atan(float(u))
-            s = (theta / (2.0 * math.pi)) % 1.0
-        else:
-            s = 1.0 if u is None else float(u * u / (1 + u * u))
-        return self.duration * _inverse_quintic(s)
-
-
-def _coeff(p: fmpz_poly, k: int) -> int:
-    coeffs = p.coeffs()
-    return int(coeffs[k]) if k < len(coeffs) else 0
-
-
-def _inverse_quintic(s: float) -> float:
-    """τ in [0, 1] with 10τ³ - 15τ⁴ + 6τ⁵ = s (monotone; bisection to double precision)."""
-    lo, hi = 0.0, 1.0
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        if mid**3 * (10 - 15 * mid + 6 * mid * mid) < s:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
-
-
-def _fraction(value) -> Fraction:
-    if isinstance(value, bool):
-        raise InputError(f"expected a number, got {value!r}")
-    if isinstance(value, Fraction | int):
-        return Fraction(value)
-    p, q = getattr(value, "p", None), getattr(value, "q", None)
-    if p is not None and q is not None:  # sympy Rational
-        return Fraction(int(p), int(q))
-    number = float(value)
-    if not math.isfinite(number):
-        raise InputError(f"expected a finite number, got {value!r}")
-    return Fraction(number)  # the exact binary value the numeric stages use
-
-
-def _conic_path(traj, extra: tuple[Fraction, ...]) -> _ConicPath | None:
-    from ..trajectory import Circle, Segment
-
-    if isinstance(traj, Circle):
-        (i, j), (k,) = traj.axes, traj.fixed_axes
-        center = [_fraction(c) for c in traj.center]
-        r = _fraction(traj.radius)
-        values = [*center, r, *extra]
-        scale = math.lcm(*(v.denominator for v in values))
-        c = [int(v * scale) for v in center]
-        rs = int(r * scale)
-        nums: list = [None, None, None]
-        # x_i = c_i + r 2u/(1+u²), x_j = c_j + r (1-u²)/(1+u²), x_k = c_k
-        nums[i] = fmpz_poly([c[i], 2 * rs, c[i]])
-        nums[j] = fmpz_poly([c[j] + rs, 0, c[j] - rs])
-        nums[k] = fmpz_poly([c[k], 0, c[k]])
-        return _ConicPath(tuple(nums), scale, "circle", float(traj.duration))
-    if isinstance(traj, Segment):
-        a = [_fraction(v) for v in traj.start]
-        b = [_fraction(v) for v in traj.end]
-        scale = math.lcm(*(v.denominator for v in (*a, *b, *extra)))
-        # a (1 - σ) + b σ with σ = u²/(1+u²): (a + b u²) / (1 + u²)
-        nums = tuple(fmpz_poly([int(p * scale), 0, int(q * scale)])
-                     for p, q in zip(a, b, strict=True))
-        return _ConicPath(nums, scale, "segment", float(traj.duration))
-    return None
-
-
-# --------------------------------------------------------------------------------------
-# Exact real roots on the projective line
-# --------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class _Root:
-    """A real zero of ``P``: a simple zero of the square-free factor ``q`` in ``[a, b]``
-    (``q`` None: the point at infinity), with its multiplicity in ``P``."""
-
-    a: Fraction | None
-    b: Fraction | None
-    multiplicity: int
-    q: fmpz_poly | None
-
-    def refine(self, bits: int) -> _Root:
-        """Bisect (exact signs of ``q``) until ``b - a <= 2^-bits`` (relative for large u)."""
-        if self.q is None:
-            return self
-        a, b, q = self.a, self.b, self.q
-        target = Fraction(1, 2**bits) * max(1, abs(a), abs(b))
-        qa = _sign(q, a)
-        if qa == 0:
-            return _Root(a, a, self.multiplicity, q)
-        if _sign(q, b) == 0:
-            return _Root(b, b, self.multiplicity, q)
-        while b - a > target:
-            mid = (a + b) / 2
-            qm = _sign(q, mid)
-            if qm == 0:
-                return _Root(mid, mid, self.multiplicity, q)
-            if qm == qa:
-                a = mid
-            else:
-                b = mid
-        return _Root(a, b, self.multiplicity, q)
-
-    @property
-    def point(self) -> Fraction | None:
-        return None if self.a is None else (self.a + self.b) / 2
-
-
-def _sign(p: fmpz_poly, u: Fraction) -> int:
-    value = p(fmpq(u.numerator, u.denominator))
-    return (value > 0) - (value < 0)
-
-
-def _arb_fraction(ball) -> tuple[Fraction, Fraction]:
-    def exact(x) -> Fraction:
-        man, exp = x.mid().man_exp()
-        man, exp = int(man), int(exp)
-        return Fraction(man * 2**exp) if exp >= 0 else Fraction(man, 2**-exp)
-
-    return exact(ball.lower()), exact(ball.upper())
-
-
-def _real_roots(p: fmpz_poly, degree: int) -> list[_Root]:
-    """The distinct real zeros of ``p`` on the projective line; ``degree`` is the
-    homogeneous degree (the multiplicity at infinity is ``degree - deg p``)."""
-    roots: list[_Root] = []
-    if p.degree() > 0:
-        _, factors = p.factor_squarefree()
-        for q, mult in factors:
-            if q.degree() <= 0:
-                continue
-            for root, _ in q.complex_roots():
-                if root.imag.is_zero():
-                    a, b = _arb_fraction(root.real)
-                    roots.append(_Root(a, b, int(mult), q))
-    if degree - max(p.degree(), 0) > 0:
-        roots.append(_Root(None, None, degree - max(p.degree(), 0), None))
-    return roots
 
 
 @lru_cache(maxsize=8)
@@ -284,41 +125,9 @@ def _xi_squarefree() -> tuple[tuple[tuple[int, ...], int], ...]:
     return tuple((tuple(int(e) for e in k), int(c)) for k, c in sq.to_dict().items())
 
 
-def _pullback(terms, values: tuple[fmpz_poly, ...]) -> fmpz_poly:
-    """``H(values)`` for a homogeneous ``H`` given as ``((exponents, coefficient), ...)``."""
-    powers = [[fmpz_poly(1)] for _ in values]
-    total = fmpz_poly(0)
-    for exps, coef in terms:
-        term = fmpz_poly(coef)
-        for n, e in enumerate(exps):
-            while len(powers[n]) <= e:
-                powers[n].append(powers[n][-1] * values[n])
-            if e:
-                term = term * powers[n][e]
-        total += term
-    return total
-
-
 # --------------------------------------------------------------------------------------
 # Ball evaluation of the working mode's det(A) and radicands at a parameter value
 # --------------------------------------------------------------------------------------
-
-
-def _point_balls(path: _ConicPath, root: _Root, prec: int) -> list[arb]:
-    old = flint.ctx.prec
-    flint.ctx.prec = prec
-    try:
-        if root.a is None:
-            return [arb(fmpq(v.numerator, v.denominator)) for v in path.at_infinity()]
-        a, b = root.a, root.b
-        mid, rad = (a + b) / 2, (b - a) / 2
-        u = arb(fmpq(mid.numerator, mid.denominator), float(rad) * (1 + 2.0**-40))
-        if rad and float(rad) == 0.0:  # underflow: widen to a safe float radius
-            u = arb(fmpq(mid.numerator, mid.denominator), 2.0**-1000)
-        w = (1 + u * u) * path.scale
-        return [n(u) / w for n in path.numerators]
-    finally:
-        flint.ctx.prec = old
 
 
 def _det_a_ball(X: list[arb], l: Fraction, signs, prec: int):

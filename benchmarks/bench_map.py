@@ -5,7 +5,11 @@ centres, 401 samples per circle, the paper's radius-40 mm, 1 s circle) and print
 of ``--repeats`` timings per row with its ratio to the serial numpy baseline; ``--write``
 replaces the text under "## Accuracy maps" in docs/benchmarks.md.
 
-    python3 benchmarks/bench_map.py [--repeats 3] [--step 5] [--write]
+    python3 benchmarks/bench_map.py [--repeats 3] [--step 5] [--robot linear_delta] [--write]
+
+``--robot NAME|FILE.toml`` (default ``linear_delta``; ``none`` to skip) adds rows for that
+mechanism on the generic route (vectorised IKP continuation, the mechanism's feasibility chain
+and exact decision, its exact rates) over the same grid in its pose variables.
 
 Every row's arrays are compared with the baseline's (exactly for Dask, to 1e-10 relative for
 the C engine) before its time is reported.  Dask start-up (the cluster and the first task
@@ -62,11 +66,39 @@ def _check(base, other, exact: bool) -> None:
         raise SystemExit("benchmark aborted: statuses differ from the serial numpy map")
 
 
+def _robot_rows(args, kw, mock, amap_module) -> list:
+    """Rows for ``--robot``: the same grid in its pose variables, with and without the exact
+    decision (the statuses may differ where the samples miss a crossing)."""
+    from orthoglide_cas.accuracy_map import box_grid
+    from orthoglide_cas.mechanisms import load
+
+    mech = load(args.robot)
+    pose = [s.name for s in mech.pose]
+    if "z" in pose:
+        grid = plane_grid("z=0", (-120, 120), args.step, pose=mech)
+    else:
+        grid = box_grid([-120, 120] * 2 + [0, 0] * (len(pose) - 2), args.step, pose=mech)
+    rkw = dict(kw, robot=mech)
+    r_t, r_map = _time(lambda: compute_map(grid, **rkw), args.repeats)
+    decided = sum(r_map.params["feasibility"].values())
+    with mock.patch.object(amap_module, "decide_circle", lambda *a, **k: None):
+        s_t, _ = _time(lambda: compute_map(grid, **rkw), args.repeats)
+    counts = ", ".join(f"{v} {k}" for k, v in r_map.counts().items() if v)
+    per = 1e3 * (r_t - s_t) / decided if decided else float("nan")
+    return [(f"serial, numpy, {mech.name} (generic route, {grid.size} centres)", r_t,
+             f"{counts}; the exact decision of {decided} centres"),
+            (f"serial, numpy, {mech.name}, samples only (exact decision off)", s_t,
+             f"the decision costs {per:.1f} ms a decided centre")]
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--step", type=float, default=5.0)
     ap.add_argument("--samples", type=int, default=401)
+    ap.add_argument("--robot", default="linear_delta", metavar="NAME|FILE.toml",
+                    help="a mechanism to time on the generic route too (default linear_delta; "
+                    "'none' to skip)")
     ap.add_argument("--write", action="store_true", help="update docs/benchmarks.md")
     args = ap.parse_args(argv)
 
@@ -129,6 +161,8 @@ def main(argv=None) -> int:
     else:
         dask_rows.append(("Dask", None, "omitted: dask.distributed not installed"))
     rows += dask_rows
+    if args.robot != "none":
+        rows += _robot_rows(args, kw, mock, amap_module)
 
     lines = [
         f"Map of the paper's circle (r = 40 mm, 1 s, xy) over {n} centres (plane z = 0, "

@@ -7,6 +7,7 @@ import contextlib
 import sys
 from pathlib import Path
 
+from ._cli_robot import CoordsFormatter, add_robot_arguments, plane_of, selected_mechanism
 from .cli import count_in, dump_json, number, sample_count, working_mode
 from .exceptions import InputError
 from .limits import MAX_CENTRES
@@ -17,7 +18,9 @@ K_HELP = ("error-model constants k1 k2 k3 (default Eq. 13: 4e-5 5e-7 2.4e-7; pap
 
 def _command(args) -> dict:
     """The command line and the parsed options, for provenance sidecars."""
-    options = {k: v for k, v in vars(args).items() if k != "func"}
+    # --robot/--param only when given: the Orthoglide's provenance as before they existed
+    options = {k: v for k, v in vars(args).items()
+               if k != "func" and not (k in ("robot", "param") and not v)}
     return {"argv": ["orthoglide-cas", *sys.argv[1:]], "options": options}
 
 
@@ -42,8 +45,9 @@ def _writing(what):
 def _cmd_fit(args) -> int:
     from .fitting import compare_models, data_statistics, fit_error_model, read_measurements
 
+    mech, robot = _robot(args)
     meas = read_measurements(args.data, units=args.units, window=args.window,
-                             degree=args.degree, mode=args.mode)
+                             degree=args.degree, mode=args.mode, robot=robot)
     fit = fit_error_model(meas, args.model, per_joint=args.per_joint, k_unit=args.k_unit,
                           level=args.level)
     comparison = compare_models(meas)
@@ -70,12 +74,17 @@ def _cmd_fit(args) -> int:
     runs = ", ".join(r or "-" for r in meas.runs)
     print(f"{args.data}: {meas.n} samples, trajectories: {runs}")
     print(f"joints from {meas.source['rho']}; rates by {meas.source['rates']}")
+    if mech is not None:
+        print(f"robot {mech.name}: joints {', '.join(meas.joints)}")
     print("Table 1 of the data (um): min / max / mean |drho|")
+    errors = [f"d{j}" for j in meas.joints]
     for row in stats:
-        cells = "  ".join(f"{row[f'drho{i}']['min_um']:8.1f} {row[f'drho{i}']['max_um']:8.1f} "
-                          f"{row[f'drho{i}']['mean_abs_um']:7.1f}" for i in (1, 2, 3))
+        cells = "  ".join(f"{row[d]['min_um']:8.1f} {row[d]['max_um']:8.1f} "
+                          f"{row[d]['mean_abs_um']:7.1f}" for d in errors)
         print(f"  {row['trajectory'] or '-':>10}  {cells}")
-    kind = "per joint" if fit.per_joint else "shared by the three joints"
+    count = len(meas.joints)
+    kind = "per joint" if fit.per_joint else (
+        "shared by the three joints" if count == 3 else f"shared by the {count} joints")
     print(f"model {fit.model!r} ({kind}): drho = " + " + ".join(
         f"k{j + 1}*{t}" if t != "1" else f"k{j + 1}" for j, t in enumerate(fit.terms)))
     print(f"constants give drho in {fit.k_unit} from rates in mm/s, mm/s^2"
@@ -148,15 +157,43 @@ def _add_backend(p) -> None:
 def _add_path(p) -> None:
     p.add_argument("--radius", type=number, default=40.0, help="circle radius, mm (default 40)")
     p.add_argument("--duration", type=number, default=1.0, help="s (default 1)")
-    p.add_argument("--circle-plane", choices=("xy", "yz", "zx"), default="xy",
-                   help="plane of the circle (default xy)")
+    p.add_argument("--circle-plane", default="xy", metavar="{xy,yz,zx}",
+                   help="plane of the circle (default xy); with --robot, two pose variables, "
+                   "'xy' or 'x,y'")
     p.add_argument("--k", nargs=3, type=number, default=None, metavar=("K1", "K2", "K3"),
                    help=K_HELP)
     p.add_argument("--fit", default=None, metavar="FIT.json",
                    help="use a model fitted by 'fit --save FIT.json' instead of --k")
     p.add_argument("--samples", type=sample_count, default=None,
                    help="samples per circle (default 401: max within 4e-4 mm of converged)")
-    p.add_argument("--mode", type=working_mode, default="+++", help="working mode (default +++)")
+    p.add_argument("--mode", type=working_mode, default=None,
+                   help="working mode (default +++; with --robot one sign per joint, default "
+                   "the mechanism's home mode)")
+    add_robot_arguments(p)
+
+
+def _circle_plane(args, mech):
+    """``--circle-plane``: xy, yz or zx for the Orthoglide; pose indices for a mechanism."""
+    if mech is None:
+        if args.circle_plane not in ("xy", "yz", "zx"):
+            raise InputError(f"--circle-plane must be one of xy, yz, zx, got "
+                             f"{args.circle_plane!r:.40}")
+        return args.circle_plane
+    return plane_of(mech, args.circle_plane)
+
+
+def _robot(args):
+    """``(mech or None, robot)``: None and the Orthoglide without ``--robot``, as before."""
+    from .model import ORTHOGLIDE
+
+    mech = selected_mechanism(args)
+    if mech is None and args.mode is None:
+        args.mode = "+++"  # the Orthoglide's default, recorded as before
+    return mech, (ORTHOGLIDE if mech is None else mech)
+
+
+def _names(symbols) -> list[str]:
+    return [s.name for s in symbols]
 
 
 def _model(args):
@@ -173,20 +210,48 @@ def _model(args):
 
 # --------------------------------------------------------------------------- map
 
-def _cmd_map(args) -> int:
-    from .accuracy_map import DEFAULT_SAMPLES, box_grid, compute_map, plane_grid
+def _map_grid(args, mech):
+    """The grid of ``--plane/--range`` or ``--box``, in the robot's pose variables."""
+    from .accuracy_map import box_grid, plane_grid
 
-    grid = (box_grid(args.box, args.step) if args.box is not None
-            else plane_grid(args.plane, args.range, args.step))
+    if args.box is not None:
+        return box_grid(args.box, args.step, pose=mech)
+    if mech is None:
+        return plane_grid(args.plane, args.range, args.step)
+    pose = _names(mech.pose)
+    if args.plane is not None:
+        return plane_grid(args.plane, args.range, args.step, pose=mech)
+    if len(pose) == 2:  # the whole pose plane
+        bounds = list(args.range) * 2 if len(args.range) == 2 else list(args.range)
+        if len(bounds) != 4:
+            raise InputError(f"range must be 2 or 4 numbers, got {len(args.range)}")
+        return box_grid(bounds, args.step, pose=mech)
+    if "z" in pose:
+        return plane_grid("z=0", args.range, args.step, pose=mech)
+    raise InputError(f"give --plane NAME=VALUE (one of {', '.join(pose)}) or --box for "
+                     f"{mech.name}")
+
+
+def _cmd_map(args) -> int:
+    from .accuracy_map import DEFAULT_SAMPLES, compute_map
+
+    mech, robot = _robot(args)
+    if mech is None and args.plane is None:
+        args.plane = "z=0"  # the Orthoglide's default, recorded as before
+    grid = _map_grid(args, mech)
+    plane = _circle_plane(args, mech)
     if grid.size > args.max_centres:
         raise InputError(f"{grid.size} centres exceed --max-centres {args.max_centres}; "
                          "use a larger --step or raise the limit")
+    if mech is not None and args.engine == "c":
+        raise InputError(f"--engine c is generated for the Orthoglide only; use --engine numpy "
+                         f"for {mech.name}")
     model = _model(args)
     with _client(args) as client:
-        amap = compute_map(grid, radius=args.radius, plane=args.circle_plane,
+        amap = compute_map(grid, radius=args.radius, plane=plane,
                            duration=args.duration, samples=args.samples or DEFAULT_SAMPLES,
-                           model=model, mode=args.mode, chunk=args.chunk, client=client,
-                           engine=args.engine)
+                           model=model, mode=args.mode, robot=robot, chunk=args.chunk,
+                           client=client, engine=args.engine)
         if client is not None:
             amap.params["scheduler"] = args.scheduler or "local cluster"
             amap.params["workers"] = len(client.scheduler_info().get("workers", {}))
@@ -201,10 +266,19 @@ def _cmd_map(args) -> int:
     print(f"{grid.size} centres ({' x '.join(map(str, grid.shape))}) in "
           f"{amap.elapsed_s:.2f} s on {amap.params['backend']}: {counts}")
     best = summary["best"]
+    names = "x, y, z" if mech is None else ", ".join(_names(mech.pose))
+    unit = " mm" if mech is None else ""
+    if mech is not None:
+        print(f"{mech.name}, mode {amap.params['mode']}; paths the samples accept, decided "
+              "for all t: "
+              + ", ".join(f"{v} {k}" for k, v in amap.params["feasibility"].items())
+              + "; each pose coordinate in its own unit (mm for lengths, rad for angles)")
+        if "feasibility_note" in amap.params:
+            print(f"note: {amap.params['feasibility_note']}")
     if best:
         c = ", ".join(f"{v:g}" for v in best["center"])
-        print(f"best grid centre [{c}]: worst-axis max error {best['worst_max_mm']:.4f} mm "
-              f"(x, y, z max {', '.join(f'{v:.4f}' for v in best['max_mm'])})")
+        print(f"best grid centre [{c}]: worst-axis max error {best['worst_max_mm']:.4f}{unit} "
+              f"({names} max {', '.join(f'{v:.4f}' for v in best['max_mm'])})")
     else:
         print("no feasible centre in the grid")
     for f in summary["files"]:
@@ -218,11 +292,14 @@ def _cmd_place(args) -> int:
     from .accuracy_map import DEFAULT_SAMPLES
     from .placement import place
 
+    mech, robot = _robot(args)
+    plane = _circle_plane(args, mech)
     model = _model(args)
     with _client(args) as client:
-        res = place(radius=args.radius, box=args.box, plane=args.circle_plane,
+        res = place(radius=args.radius, box=args.box, plane=plane,
                     duration=args.duration, samples=args.samples or DEFAULT_SAMPLES,
-                    model=model, mode=args.mode, coarse=args.coarse, starts=args.starts,
+                    model=model, mode=args.mode, robot=robot, coarse=args.coarse,
+                    starts=args.starts,
                     allow_limits=args.allow_limits, check=not args.no_check,
                     certify_width=None if args.no_certify else args.certify_width,
                     client=client)
@@ -237,18 +314,23 @@ def _cmd_place(args) -> int:
               "meets a singularity or exceeds an actuator limit)")
         return 1
     c = ", ".join(f"{v:.4f}" for v in res.center)
-    print(f"best centre [{c}] mm: worst-axis max error {res.worst_max_mm:.5f} mm "
+    unit = " mm" if mech is None else ""
+    names = "x, y, z" if mech is None else ", ".join(_names(mech.pose))
+    if mech is not None:
+        print(f"{mech.name}, mode {res.params['mode']}; each pose coordinate in its own unit "
+              "(mm for lengths, rad for angles)")
+    print(f"best centre [{c}]{unit}: worst-axis max error {res.worst_max_mm:.5f}{unit} "
           f"({res.params['samples']} samples), status {res.status}")
-    print("  max x, y, z: " + ", ".join(f"{v:.5f}" for v in res.max_mm) + " mm;  mean: "
-          + ", ".join(f"{v:.5f}" for v in res.mean_mm) + " mm")
-    print(f"  coarse grid: {res.coarse['points']} centres, best {res.coarse['best_mm']:.5f} mm "
+    print(f"  max {names}: " + ", ".join(f"{v:.5f}" for v in res.max_mm) + f"{unit};  mean: "
+          + ", ".join(f"{v:.5f}" for v in res.mean_mm) + unit)
+    print(f"  coarse grid: {res.coarse['points']} centres, best {res.coarse['best_mm']:.5f}{unit} "
           f"at [{', '.join(f'{v:g}' for v in res.coarse['best_center'])}]; "
           f"{len(res.refinement)} Nelder-Mead runs")
     if res.check:
         ch = res.check
-        print(f"  check: {ch['dense_samples']} samples give {ch['dense_worst_max_mm']:.5f} mm; "
+        print(f"  check: {ch['dense_samples']} samples give {ch['dense_worst_max_mm']:.5f}{unit}; "
               f"dense local grid of {ch['local_grid_points']} centres: min "
-              f"{ch['local_grid_min_mm']:.5f} mm -> "
+              f"{ch['local_grid_min_mm']:.5f}{unit} -> "
               + ("optimum confirmed" if ch["optimum_confirmed"] else "BETTER POINT FOUND at "
                  + str(ch["local_grid_argmin"])))
         cert = ch.get("certify")
@@ -273,7 +355,8 @@ def register(sub) -> None:
     p = sub.add_parser(
         "fit", help="fit the joint-error model to measured data (CSV)",
         description="Least-squares fit of drho_i = k1 + k2 rho'_i + k3 rho''_i (or richer "
-        "models) to a CSV with t, rho1..3 or x,y,z, and drho1..3; units in the header "
+        "models) to a CSV with t, rho1..3 or x,y,z, and drho1..3 (with --robot: a column per "
+        "joint or per pose variable, named after it, and d<joint>); units in the header "
         "(drho1[um]) or by --units.")
     p.add_argument("data", help="CSV file")
     p.add_argument("--model", choices=list(MODELS), default="paper",
@@ -290,7 +373,10 @@ def register(sub) -> None:
                    "at most 101)")
     p.add_argument("--degree", type=count_in(1, 10, "degree"), default=3,
                    help="degree of the local polynomial (default 3, at most 10)")
-    p.add_argument("--mode", type=working_mode, default="+++", help="working mode for x,y,z data")
+    p.add_argument("--mode", type=working_mode, default=None,
+                   help="working mode for pose data (default +++; with --robot one sign per "
+                   "joint, default the mechanism's home mode)")
+    add_robot_arguments(p)
     p.add_argument("--level", type=number, default=0.95, help="confidence level (0.95)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.add_argument("--plot", type=_figure_file, default=None, metavar="FILE",
@@ -301,15 +387,19 @@ def register(sub) -> None:
 
     p = sub.add_parser(
         "map", help="workspace accuracy map of a circle over a grid of centres",
+        formatter_class=CoordsFormatter,
         description="Max and mean Eq. 15 error (Table 2 convention, mm) of the circle placed "
         "at every centre of a plane or box grid; writes NPZ, CSV, JSON sidecar and PNG.")
-    p.add_argument("--plane", default="z=0", help="plane of centres, e.g. z=0 (default)")
+    p.add_argument("--plane", default=None,
+                   help="plane of centres, e.g. z=0 (default; with --robot a pose variable "
+                   "NAME=VALUE, by default z=0, or the whole pose plane of a 2-D pose)")
     p.add_argument("--range", nargs="+", type=number, default=[-120.0, 120.0],
                    metavar="V", help="MIN MAX for both plane axes, or MIN1 MAX1 MIN2 MAX2 "
                    "(default -120 120)")
-    p.add_argument("--box", nargs=6, type=number, default=None,
-                   metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
-                   help="a 3-D box of centres instead of a plane")
+    p.add_argument("--box", nargs="+", type=number, default=None,
+                   metavar="MIN MAX",
+                   help="a box of centres instead of a plane: XMIN XMAX YMIN YMAX ZMIN ZMAX "
+                   "(with --robot, MIN MAX per pose variable, in order)")
     p.add_argument("--step", type=number, default=5.0, help="grid step, mm (default 5)")
     _add_path(p)
     p.add_argument("--out", default="accuracy_map", help="output folder (default accuracy_map/)")
@@ -330,10 +420,12 @@ def register(sub) -> None:
 
     p = sub.add_parser(
         "place", help="best placement of a circle inside a box (min worst-axis max error)",
+        formatter_class=CoordsFormatter,
         description="Coarse grid + Nelder-Mead over the circle centre, checked by dense "
         "resampling and a dense local grid.")
-    p.add_argument("--box", nargs=6, type=number, required=True,
-                   metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"))
+    p.add_argument("--box", nargs="+", type=number, required=True, metavar="MIN MAX",
+                   help="XMIN XMAX YMIN YMAX ZMIN ZMAX, mm (with --robot, MIN MAX per pose "
+                   "variable, in order); MIN = MAX fixes a coordinate")
     _add_path(p)
     p.add_argument("--coarse", type=count_in(2, MAX_CENTRES, "coarse"), default=11,
                    help="coarse grid points per free axis (default 11; the grid has at most "

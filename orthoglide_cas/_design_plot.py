@@ -90,8 +90,14 @@ def plot_map(amap, path) -> Path:
         fig.colorbar(image, ax=axs.ravel().tolist(), shrink=0.8,
                      label="worst-axis max error (mm, Table 2 convention)")
     p = amap.params
-    fig.suptitle(f"circle r = {p['radius_mm']:g} mm ({p['circle_plane']}), "
-                 f"{p['duration_s']:g} s, {p['samples']} samples", fontsize=10)
+    if "robot" in p:  # a mechanism other than the Orthoglide
+        plane = p["circle_plane"]
+        plane = plane if isinstance(plane, str) else ",".join(p["pose"][i] for i in plane)
+        fig.suptitle(f"{p['robot']} (mode {p['mode']}): circle r = {p['radius']:g} "
+                     f"({plane}), {p['duration_s']:g} s, {p['samples']} samples", fontsize=10)
+    else:
+        fig.suptitle(f"circle r = {p['radius_mm']:g} mm ({p['circle_plane']}), "
+                     f"{p['duration_s']:g} s, {p['samples']} samples", fontsize=10)
     path = Path(path)
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -104,20 +110,23 @@ def plot_fit(meas, fit, path: Path) -> Path:
     plt = _pyplot()
     runs = meas.runs or [""]
     ncol = len(runs)
-    fig, axs = plt.subplots(3, ncol, figsize=(3.2 * ncol + 1.0, 7.0), squeeze=False,
-                            sharey="row")
+    joints = meas.drho.shape[0]
+    fig, axs = plt.subplots(joints, ncol, figsize=(3.2 * ncol + 1.0, 7.0 * joints / 3),
+                            squeeze=False, sharey="row")
+    names = getattr(meas, "joints", None)
     for k, label in enumerate(runs):
         sel = meas.run == k
         t = meas.t[sel]
-        for i in range(3):
+        for i in range(joints):
             ax = axs[i, k]
             ax.plot(t, meas.drho[i, sel] * 1e3, "k.", ms=1.5, label="measured")
             ax.plot(t, fit.fitted_mm[i, sel] * 1e3, "r-", lw=1.0, label="model")
             if k == 0:
-                ax.set_ylabel(f"Δρ{i + 1} (µm)")
+                name = f"ρ{i + 1}" if names is None or names[i] == f"rho{i + 1}" else names[i]
+                ax.set_ylabel(f"Δ{name} (µm)")
             if i == 0:
                 ax.set_title(label or "data", fontsize=9)
-            if i == 2:
+            if i == joints - 1:
                 ax.set_xlabel("t (s)")
     axs[0, 0].legend(fontsize=7, loc="best")
     kind = "per joint" if fit.per_joint else "shared"

@@ -26,6 +26,13 @@ distributed paths (:mod:`orthoglide_cas.distributed`) give bit-identical arrays.
 Errors are in the paper's Table 2 convention (``scale = 1e3``, k's applied to mm/s and mm/s²);
 see :mod:`orthoglide_cas.errors`.
 
+Any mechanism (``robot=``): the centres have one coordinate per pose variable (grids in its
+pose names, ``pose=robot``), its IKP branch is followed along all circles at once
+(:func:`orthoglide_cas.solvers.follow_ikp_paths`), the samples go through the chain of
+:func:`~orthoglide_cas.trajectory.joint_motion` and each surviving centre is decided for all t
+where a decision is available (``CenterErrors.feasibility``); the Orthoglide's results are
+unchanged.
+
 Examples
 --------
 >>> grid = plane_grid("z=0", (-40, 40), step=40)
@@ -51,10 +58,12 @@ import numpy as np
 from . import kinematics as kin
 from .errors import PAPER_MODEL, PAPER_SCALE, ErrorModel, _time_average, check_model, project_rss
 from .exceptions import InputError
-from .feasibility import decide_circle, orthoglide_samples
+from .feasibility import SampledVerdict, decide_circle, mechanism_samples, orthoglide_samples
 from .limits import MAX_POINTS, check_centres, check_points, check_samples
-from .model import ORTHOGLIDE, Orthoglide, check_robot
+from .model import ORTHOGLIDE, ActuatorLimits, Orthoglide, check_robot
 from .numbers import bounded_int, finite_float
+from .robots import Robot
+from .solvers import follow_ikp_paths
 from .trajectory import Circle
 
 __all__ = [
@@ -65,6 +74,8 @@ __all__ = [
     "plane_grid",
     "box_grid",
     "parse_plane",
+    "pose_names",
+    "mode_label",
     "CenterErrors",
     "evaluate_centers",
     "AccuracyMap",
@@ -107,11 +118,14 @@ class Grid:
     """A rectangular grid of circle centres.
 
     ``axes`` maps the varying coordinates (in grid order) to their values, ``fixed`` the fixed
-    ones; :attr:`centers` is ``(3, m)`` in C order over :attr:`shape` (computed once).
+    ones; ``pose`` names every coordinate in order (the Orthoglide's x, y, z by default, or a
+    mechanism's pose variables); :attr:`centers` is ``(pose, m)`` in C order over
+    :attr:`shape` (computed once).
     """
 
     axes: dict
     fixed: dict = field(default_factory=dict)
+    pose: tuple = tuple(_AXES)
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -124,8 +138,8 @@ class Grid:
     @cached_property
     def centers(self) -> np.ndarray:
         mesh = np.meshgrid(*self.axes.values(), indexing="ij")
-        out = np.empty((3, self.size))
-        for i, name in enumerate(_AXES):
+        out = np.empty((len(self.pose), self.size))
+        for i, name in enumerate(self.pose):
             if name in self.axes:
                 out[i] = mesh[list(self.axes).index(name)].ravel()
             else:
@@ -133,12 +147,46 @@ class Grid:
         return out
 
     def describe(self) -> dict:
-        return {"axes": {k: [float(v[0]), float(v[-1]), len(v)] for k, v in self.axes.items()},
-                "fixed": {k: float(v) for k, v in self.fixed.items()}}
+        out = {"axes": {k: [float(v[0]), float(v[-1]), len(v)] for k, v in self.axes.items()},
+               "fixed": {k: float(v) for k, v in self.fixed.items()}}
+        if tuple(self.pose) != tuple(_AXES):
+            out["pose"] = list(self.pose)
+        return out
 
 
-def parse_plane(text: str) -> tuple[str, float]:
+def pose_names(pose=None) -> tuple[str, ...]:
+    """The coordinate names of a grid: x, y, z (the Orthoglide, ``None``), a mechanism's pose
+    variables (a robot), or the given names.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> pose_names(), pose_names(LINEAR_DELTA), pose_names(["a", "b"])
+    (('x', 'y', 'z'), ('x', 'y', 'z'), ('a', 'b'))
+    """
+    from .mechanism import Mechanism
+
+    if pose is None or isinstance(pose, Orthoglide):
+        return tuple(_AXES)
+    if isinstance(pose, Mechanism):
+        return tuple(s.name for s in pose.pose)
+    if isinstance(pose, str | bytes) or not hasattr(pose, "__iter__"):
+        raise InputError(f"pose must be a robot or a sequence of names, got {pose!r:.60}")
+    names = tuple(pose)
+    if not names or not all(isinstance(n, str) and n for n in names) or \
+            len(set(names)) != len(names):
+        raise InputError(f"pose must be distinct non-empty names, got {pose!r:.60}")
+    return names
+
+
+def _one_of(names) -> str:
+    return ", ".join(names[:-1]) + " or " + names[-1] if len(names) > 1 else names[0]
+
+
+def parse_plane(text: str, pose=None) -> tuple[str, float]:
     """``"z=0"`` → ``("z", 0.0)``: the fixed coordinate of a plane of centres.
+
+    ``pose`` names the coordinates (default x, y, z; a mechanism: its pose variables).
 
     Examples
     --------
@@ -148,22 +196,30 @@ def parse_plane(text: str) -> tuple[str, float]:
     Traceback (most recent call last):
     ...
     orthoglide_cas.exceptions.InputError: plane must look like z=0 (x, y or z), got 'w=1'
+    >>> parse_plane("w=1", ["x", "y", "w"])
+    ('w', 1.0)
     """
+    names = pose_names(pose)
+    example = f"{names[-1]}=0 ({_one_of(names)})"
     if not isinstance(text, str):
-        raise InputError(f"plane must look like z=0 (x, y or z), got {text!r:.60}")
+        raise InputError(f"plane must look like {example}, got {text!r:.60}")
     name, sep, value = text.replace(" ", "").partition("=")
     try:
         number = float(value)
     except ValueError:
         number = math.nan
-    if not sep or name not in _AXES or not math.isfinite(number):
-        raise InputError(f"plane must look like z=0 (x, y or z), got {text!r}")
+    if not sep or name not in names or not math.isfinite(number):
+        raise InputError(f"plane must look like {example}, got {text!r}")
     return name, number
 
 
-def plane_grid(plane: str, bounds, step: float) -> Grid:
+def plane_grid(plane: str, bounds, step: float, pose=None) -> Grid:
     """Centres on a coordinate plane: ``bounds`` is ``(lo, hi)`` for both free axes or
     ``(lo1, hi1, lo2, hi2)``.
+
+    For a mechanism (``pose``: the robot or its pose names), ``plane`` fixes one pose
+    variable and every other one varies: ``bounds`` is ``(lo, hi)`` for all of them or one
+    pair per free axis, in pose order.
 
     Examples
     --------
@@ -172,35 +228,45 @@ def plane_grid(plane: str, bounds, step: float) -> Grid:
     ((3, 3), [-10.0, 0.0, 10.0])
     >>> plane_grid("x=0", (0, 10, -5, 5), 5).axes["z"].tolist()
     [-5.0, 0.0, 5.0]
+    >>> plane_grid("x=0", (-5, 5), 5, pose=["x", "y"]).centers.tolist()
+    [[0.0, 0.0, 0.0], [-5.0, 0.0, 5.0]]
     """
-    name, value = parse_plane(plane)
+    names = pose_names(pose)
+    name, value = parse_plane(plane, names)
     bounds = _numbers(bounds, "range")
     step = finite_float(step, "step")
+    free = [a for a in names if a != name]
     if len(bounds) == 2:
-        bounds = bounds * 2
-    if len(bounds) != 4:
-        raise InputError(f"range must be 2 or 4 numbers, got {len(bounds)}")
-    free = [a for a in _AXES if a != name]
-    axes = {free[0]: _axis_values(bounds[0], bounds[1], step, free[0]),
-            free[1]: _axis_values(bounds[2], bounds[3], step, free[1])}
-    check_centres(len(axes[free[0]]) * len(axes[free[1]]))
-    return Grid(axes, {name: value})
+        bounds = bounds * len(free)
+    if len(bounds) != 2 * len(free):
+        raise InputError(f"range must be 2 or {2 * len(free)} numbers, got {len(bounds)}")
+    axes = {a: _axis_values(bounds[2 * i], bounds[2 * i + 1], step, a)
+            for i, a in enumerate(free)}
+    check_centres(int(np.prod([len(v) for v in axes.values()])))
+    return Grid(axes, {name: value}, names)
 
 
-def box_grid(box, step: float) -> Grid:
+def box_grid(box, step: float, pose=None) -> Grid:
     """Centres in a box ``(xmin, xmax, ymin, ymax, zmin, zmax)``.
+
+    For a mechanism (``pose``: the robot or its pose names), one ``(min, max)`` pair per pose
+    variable, in order.
 
     Examples
     --------
     >>> box_grid((0, 10, 0, 0, -5, 5), 5).shape
     (3, 1, 3)
+    >>> box_grid((0, 10, -5, 5), 5, pose=["x", "y"]).shape
+    (3, 3)
     """
+    names = pose_names(pose)
     box = _numbers(box, "box")
     step = finite_float(step, "step")
-    if len(box) != 6:
-        raise InputError(f"box must be 6 numbers XMIN XMAX YMIN YMAX ZMIN ZMAX, got {len(box)}")
+    if len(box) != 2 * len(names):
+        bounds = " ".join(f"{a.upper()}MIN {a.upper()}MAX" for a in names)
+        raise InputError(f"box must be {2 * len(names)} numbers {bounds}, got {len(box)}")
     grid = Grid({a: _axis_values(box[2 * i], box[2 * i + 1], step, a)
-                 for i, a in enumerate(_AXES)})
+                 for i, a in enumerate(names)}, {}, names)
     check_centres(grid.size)
     return grid
 
@@ -213,17 +279,25 @@ def _numbers(values, name: str) -> list[float]:
 
 @dataclass
 class CenterErrors:
-    """Per-centre results, coordinate first: ``max_mm``, ``mean_mm``, peaks are ``(3, m)``."""
+    """Per-centre results, coordinate first: ``max_mm``, ``mean_mm`` are ``(pose, m)`` (the
+    Orthoglide's 3), the peaks ``(joints, m)``.
+
+    ``feasibility`` (a mechanism other than the Orthoglide; else None) says per centre how
+    its path was decided for all t: ``exact`` or ``certified``
+    (:func:`~orthoglide_cas.feasibility.decide_circle`), ``sampled`` (no decision available:
+    the status is the sampled chain's), or ``""`` (refused by the samples already).
+    """
 
     max_mm: np.ndarray
     mean_mm: np.ndarray
     peak_velocity: np.ndarray
     peak_acceleration: np.ndarray
     status: np.ndarray
+    feasibility: np.ndarray | None = None
 
     @property
     def worst_max_mm(self) -> np.ndarray:
-        """max over the three axes of the per-axis max (NaN where not computed)."""
+        """max over the axes of the per-axis max (NaN where not computed)."""
         return self.max_mm.max(axis=0)
 
     @staticmethod
@@ -232,7 +306,55 @@ class CenterErrors:
             raise InputError("no centres to evaluate")
         cat = {name: np.concatenate([getattr(p, name) for p in parts], axis=-1)
                for name in ("max_mm", "mean_mm", "peak_velocity", "peak_acceleration", "status")}
+        if any(p.feasibility is not None for p in parts):
+            cat["feasibility"] = np.concatenate([
+                p.feasibility if p.feasibility is not None
+                else np.full(p.status.shape, "", dtype=object) for p in parts])
         return CenterErrors(**cat)
+
+
+def _centres(centers, rows: int, what: str) -> np.ndarray:
+    try:
+        centers = np.asarray(centers, dtype=float)
+    except (TypeError, ValueError, OverflowError) as exc:
+        raise InputError(f"centers must be finite numbers of shape ({rows}, m): {exc}") from None
+    if centers.ndim != 2 or centers.shape[0] != rows:
+        raise InputError(f"centers must have shape ({rows}, m){what}, got {centers.shape}")
+    if not np.all(np.isfinite(centers)):
+        raise InputError("centers contain a non-finite value")
+    return centers
+
+
+def mode_label(mode, robot) -> str:
+    """The working mode as a sign string: the Orthoglide's (default ``+++``) or a
+    mechanism's IKP label (one sign per joint; default the home's).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> mode_label(None, ORTHOGLIDE), mode_label((1, -1, 1), LINEAR_DELTA)
+    ('+++', '+-+')
+    >>> mode_label("++", LINEAR_DELTA)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: mode for linear_delta needs 3 signs (+ or -), got '++'
+    """
+    from .robots import resolve
+    from .solvers import home_label
+
+    og, mech = resolve(robot)
+    if og is not None:
+        return kin.mode_string(kin.parse_mode(kin.DEFAULT_MODE if mode is None else mode))
+    k = len(mech.joints)
+    if mode is None:
+        return home_label(mech, "ikp")
+    if isinstance(mode, tuple | list) and all(
+            isinstance(v, int | np.integer) and not isinstance(v, bool) and v in (-1, 1)
+            for v in mode):
+        mode = "".join("+" if v > 0 else "-" for v in mode)
+    if not isinstance(mode, str) or len(mode) != k or set(mode) - {"+", "-"}:
+        raise InputError(f"mode for {mech.name} needs {k} signs (+ or -), got {mode!r:.40}")
+    return mode
 
 
 def evaluate_centers(
@@ -243,30 +365,43 @@ def evaluate_centers(
     samples: int = DEFAULT_SAMPLES,
     model=PAPER_MODEL,
     scale: float = PAPER_SCALE,
-    mode=kin.DEFAULT_MODE,
-    robot: Orthoglide = ORTHOGLIDE,
+    mode=None,
+    robot: Robot = ORTHOGLIDE,
     engine: str = "numpy",
 ) -> CenterErrors:
     """Errors of the circle placed at each centre, all centres at once (one numpy pass).
 
     Parameters
     ----------
-    centers : array_like, shape (3, m)
-        Circle centres, mm (coordinate first).
-    radius, plane, duration : the circle (see :class:`~orthoglide_cas.trajectory.Circle`)
+    centers : array_like, shape (pose, m)
+        Circle centres, mm (coordinate first): 3 for the Orthoglide, one per pose variable
+        of a mechanism.
+    radius, plane, duration : the circle (see :class:`~orthoglide_cas.trajectory.Circle`;
+        ``plane`` as there: ``"xy"``, ``"yz"``, ``"zx"`` for the first three coordinates, or
+        two coordinate indices ``(i, j)``)
     samples : int
         Uniform samples per circle, ends included.
     model : callable ``(rhod, rhodd) -> e``
         An :class:`~orthoglide_cas.errors.ErrorModel` or a fitted model
-        (:class:`~orthoglide_cas.fitting.FittedModel`), applied to arrays ``(3, m, n)``.
+        (:class:`~orthoglide_cas.fitting.FittedModel`), applied to arrays ``(joints, m, n)``.
     scale : float
         Factor on the projected errors (default: the paper's Table 2 convention, 1e3).
-    mode : working mode; robot : Orthoglide
+    mode : working mode
+        The Orthoglide's (default ``+++``) or a mechanism's IKP label (default the home's).
+    robot : Orthoglide or Mechanism
+        The Orthoglide (or a mechanism with its equations) runs today's closed forms; any
+        other mechanism follows its IKP branch along all circles at once
+        (:func:`orthoglide_cas.solvers.follow_ikp_paths`), runs the feasibility chain of
+        :func:`~orthoglide_cas.trajectory.joint_motion`
+        (:func:`~orthoglide_cas.feasibility.mechanism_samples`), decides each surviving
+        circle exactly where a decision is available (``CenterErrors.feasibility``) and takes
+        the rates and dX/dρ from the mechanism's exact derivatives; its actuator limits are
+        the paper's (:class:`~orthoglide_cas.model.ActuatorLimits`).
     engine : {"numpy", "c"}
         Who evaluates the rates and Eq. 15 once the feasibility checks (numpy) are done:
         numpy, or the C generated by :mod:`orthoglide_cas.codegen` (compiled on first use,
-        needs a C compiler; paper-form :class:`~orthoglide_cas.errors.ErrorModel` only).
-        The two agree to rounding (~1e-13 relative), not bit for bit.
+        needs a C compiler; paper-form :class:`~orthoglide_cas.errors.ErrorModel` and the
+        Orthoglide only).  The two agree to rounding (~1e-13 relative), not bit for bit.
 
     Returns
     -------
@@ -280,20 +415,28 @@ def evaluate_centers(
     ['ok', 'workspace']
     >>> bool(np.isnan(res.max_mm[:, 1]).all())
     True
+
+    Any mechanism, here the linear Delta:
+
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> res = evaluate_centers([[0.0, 300.0], [0.0, 0.0], [0.0, 0.0]], radius=20, samples=51,
+    ...                        robot=LINEAR_DELTA)
+    >>> [STATUS[s] for s in res.status], res.feasibility.tolist()
+    (['ok', 'workspace'], ['exact', ''])
     """
+    from .robots import resolve
+
     if engine not in ("numpy", "c"):
         raise InputError(f"engine must be 'numpy' or 'c', got {engine!r}")
     if engine == "c" and not isinstance(model, ErrorModel):
         raise InputError("the C engine evaluates the paper's model form k1 + k2 rhod + k3 rhodd "
                          "only; use engine='numpy' for fitted models")
-    try:
-        centers = np.asarray(centers, dtype=float)
-    except (TypeError, ValueError, OverflowError) as exc:
-        raise InputError(f"centers must be finite numbers of shape (3, m): {exc}") from None
-    if centers.ndim != 2 or centers.shape[0] != 3:
-        raise InputError(f"centers must have shape (3, m), got {centers.shape}")
-    if not np.all(np.isfinite(centers)):
-        raise InputError("centers contain a non-finite value")
+    og, mech = resolve(robot)
+    if og is None:
+        return _evaluate_mechanism(centers, radius, plane, duration, samples, model, scale,
+                                   mode, mech, engine)
+    robot = og
+    centers = _centres(centers, 3, "")
     samples = check_samples(samples)
     check_points(centers.shape[1], samples)  # the arrays below are (3, centres, samples)
     check_model(model)
@@ -301,6 +444,7 @@ def evaluate_centers(
     scale = finite_float(scale, "scale", positive=True)
     if not isinstance(samples, int | np.integer) or samples < 2:
         raise InputError(f"samples must be an integer >= 2, got {samples!r}")
+    mode = kin.DEFAULT_MODE if mode is None else mode
     signs = kin.parse_mode(mode)
     m = centers.shape[1]
     shape3 = (3, m)
@@ -345,6 +489,78 @@ def evaluate_centers(
     out.peak_acceleration[:, idx] = np.abs(rhodd).max(axis=-1)
     over = ((out.peak_velocity[:, idx] > robot.limits.max_velocity).any(axis=0)
             | (out.peak_acceleration[:, idx] > robot.limits.max_acceleration).any(axis=0))
+    out.status[idx[over]] = LIMITS
+    return out
+
+
+def _evaluate_mechanism(centers, radius, plane, duration, samples, model, scale, mode, mech,
+                        engine) -> CenterErrors:
+    """:func:`evaluate_centers` for a mechanism other than the Orthoglide."""
+    if engine == "c":
+        raise InputError(f"the C engine is generated for the Orthoglide only; use "
+                         f"engine='numpy' for {mech.name}")
+    pose = [s.name for s in mech.pose]
+    dim, k = len(pose), len(mech.joints)
+    centers = _centres(centers, dim, f" (one row per pose variable of {mech.name}: "
+                                     f"{', '.join(pose)})")
+    samples = check_samples(samples)
+    check_points(centers.shape[1], samples)
+    check_model(model)
+    scale = finite_float(scale, "scale", positive=True)
+    if not isinstance(samples, int | np.integer) or samples < 2:
+        raise InputError(f"samples must be an integer >= 2, got {samples!r}")
+    label = mode_label(mode, mech)
+    m = centers.shape[1]
+    out = CenterErrors(np.full((dim, m), np.nan), np.full((dim, m), np.nan),
+                       np.full((k, m), np.nan), np.full((k, m), np.nan),
+                       np.zeros(m, dtype=np.int8), np.full(m, "", dtype=object))
+    circle = Circle((0.0,) * dim, radius, plane, duration)
+    if m == 0:
+        return out
+    t = np.linspace(0.0, circle.duration, int(samples))
+    offset, vel, acc = circle.position(t), circle.velocity(t), circle.acceleration(t)
+
+    X = centers[:, :, None] + offset[:, None, :]  # (pose, m, n)
+    branch = follow_ikp_paths(mech, X, label)  # the IKP of joint_motion, all paths at once
+    verdict = SampledVerdict.all_ok(m)
+    verdict.fail(branch.lost >= 0, "workspace", branch.lost, "no real solution on this branch")
+    verdict = mechanism_samples(mech, X, branch.rho, verdict)  # joint_motion's chain
+    for name, code in _EXACT_STATUS.items():
+        out.status[verdict.status == name] = code
+    idx = np.flatnonzero(verdict.ok)
+    for n in idx:  # the samples cannot see what happens between two of them: decide
+        decision = decide_circle(tuple(centers[:, n]), radius, plane, label, mech)
+        if decision is None:
+            out.feasibility[n] = "sampled"
+            continue
+        out.feasibility[n] = decision.method
+        out.status[n] = _EXACT_STATUS[decision.status]
+    idx = idx[out.status[idx] == OK]
+    if idx.size == 0:
+        return out
+    Xs, rho = X[:, idx], branch.rho[:, idx]
+    n_all = idx.size * X.shape[2]
+    Xf, rf = Xs.reshape(dim, n_all), rho.reshape(k, n_all)
+    Vf = np.broadcast_to(vel[:, None, :], Xs.shape).reshape(dim, n_all)
+    Af = np.broadcast_to(acc[:, None, :], Xs.shape).reshape(dim, n_all)
+    rhod = mech.joint_velocities(Xf, rf, Vf)
+    rhodd = mech.joint_accelerations(Xf, rf, Vf, rhod, Af)
+    with np.errstate(over="ignore", invalid="ignore"):
+        e = np.asarray(model(rhod, rhodd), dtype=float)
+    if e.shape != rhod.shape:
+        raise InputError(f"the error model returned shape {e.shape} for {k} joints, expected "
+                         f"{rhod.shape}")
+    with np.errstate(over="ignore", invalid="ignore"):
+        dx = scale * project_rss(mech.dx_drho(Xf, rf), e)
+    shape = (idx.size, X.shape[2])
+    dx, rhod, rhodd = (a.reshape(a.shape[0], *shape) for a in (dx, rhod, rhodd))
+    out.max_mm[:, idx] = dx.max(axis=-1)
+    out.mean_mm[:, idx] = _time_average(dx.reshape(-1, dx.shape[-1])).reshape(dim, -1)
+    out.peak_velocity[:, idx] = np.abs(rhod).max(axis=-1)
+    out.peak_acceleration[:, idx] = np.abs(rhodd).max(axis=-1)
+    limits = ActuatorLimits()
+    over = ((out.peak_velocity[:, idx] > limits.max_velocity).any(axis=0)
+            | (out.peak_acceleration[:, idx] > limits.max_acceleration).any(axis=0))
     out.status[idx[over]] = LIMITS
     return out
 
@@ -454,6 +670,19 @@ class AccuracyMap:
                 "counts": self.counts(), "best": self.best(), "params": self.params,
                 "elapsed_s": self.elapsed_s}
 
+    def _csv_header(self) -> list[str]:
+        if self.result.feasibility is None:  # the Orthoglide: today's columns
+            return ["cx", "cy", "cz", "status", "max_x_mm", "max_y_mm", "max_z_mm",
+                    "mean_x_mm", "mean_y_mm", "mean_z_mm", "worst_max_mm",
+                    "peak_v1", "peak_v2", "peak_v3", "peak_a1", "peak_a2", "peak_a3"]
+        pose = list(self.grid.pose)
+        joints = self.params.get("joints") or [
+            f"rho{i + 1}" for i in range(self.result.peak_velocity.shape[0])]
+        # each pose coordinate in its own unit (mm for lengths, rad for angles)
+        return [*(f"c{a}" for a in pose), "status", "feasibility",
+                *(f"max_{a}" for a in pose), *(f"mean_{a}" for a in pose), "worst_max",
+                *(f"peak_v_{j}" for j in joints), *(f"peak_a_{j}" for j in joints)]
+
     def save(self, out_dir, stem: str = "accuracy_map", command=None, plot: bool = True
              ) -> list[str]:
         """Write ``stem.npz``, ``stem.csv``, ``stem.json`` (sidecar) and ``stem.png``.
@@ -475,24 +704,26 @@ class AccuracyMap:
         out.mkdir(parents=True, exist_ok=True)
         names = [f"{stem}.npz", f"{stem}.csv", f"{stem}.json"]
         axes = {f"axis_{k}": v for k, v in self.grid.axes.items()}
+        extra = {} if self.result.feasibility is None else {
+            "feasibility": self.result.feasibility.astype(str)}
         np.savez_compressed(
             out / names[0], centers=self.centers, shape=np.array(self.shape),
             max_mm=self.max_mm, mean_mm=self.mean_mm, worst_max_mm=self.worst_max_mm,
             peak_velocity_mm_s=self.result.peak_velocity,
             peak_acceleration_mm_s2=self.result.peak_acceleration,
-            status=self.status, status_names=np.array(STATUS), **axes)
+            status=self.status, status_names=np.array(STATUS), **axes, **extra)
         with open(out / names[1], "w", newline="") as fh:
             w = csv.writer(fh)
-            w.writerow(["cx", "cy", "cz", "status", "max_x_mm", "max_y_mm", "max_z_mm",
-                        "mean_x_mm", "mean_y_mm", "mean_z_mm", "worst_max_mm",
-                        "peak_v1", "peak_v2", "peak_v3", "peak_a1", "peak_a2", "peak_a3"])
+            w.writerow(self._csv_header())
             c, r = self.centers, self.result
             for i in range(c.shape[1]):
-                w.writerow([*(f"{v:.10g}" for v in c[:, i]), STATUS[r.status[i]],
+                how = [] if r.feasibility is None else [r.feasibility[i]]
+                w.writerow([*(f"{v:.10g}" for v in c[:, i]), STATUS[r.status[i]], *how,
                             *(_fmt(v) for v in r.max_mm[:, i]),
                             *(_fmt(v) for v in r.mean_mm[:, i]), _fmt(r.worst_max_mm[i]),
                             *(_fmt(v) for v in r.peak_velocity[:, i]),
                             *(_fmt(v) for v in r.peak_acceleration[:, i])])
+        plot = plot and len(self.shape) in (2, 3)  # a heat map per plane of two axes
         if plot:
             from ._design_plot import plot_map
 
@@ -530,8 +761,8 @@ def compute_map(
     samples: int = DEFAULT_SAMPLES,
     model=PAPER_MODEL,
     scale: float = PAPER_SCALE,
-    mode=kin.DEFAULT_MODE,
-    robot: Orthoglide = ORTHOGLIDE,
+    mode=None,
+    robot: Robot = ORTHOGLIDE,
     chunk: int = DEFAULT_CHUNK,
     client=None,
     progress: bool | None = None,
@@ -555,24 +786,42 @@ def compute_map(
         tqdm progress bar; ``None`` shows it on a terminal only.
     engine : {"numpy", "c"}
         See :func:`evaluate_centers`.
+    mode, robot : the working mode and the robot (see :func:`evaluate_centers`); for a
+        mechanism the grid's coordinates are its pose variables (``pose=robot`` in
+        :func:`plane_grid` / :func:`box_grid`).
 
     Examples
     --------
     >>> amap = compute_map(box_grid((-50, 50, 0, 0, 0, 0), 50), samples=101)
     >>> amap.counts()["ok"]
     3
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> delta = compute_map(plane_grid("z=0", (-20, 20), 20, pose=LINEAR_DELTA), radius=20,
+    ...                     samples=51, robot=LINEAR_DELTA)
+    >>> delta.counts()["ok"], delta.params["robot"], delta.params["feasibility"]
+    (9, 'linear_delta', {'exact': 9})
     """
     from tqdm import tqdm
 
+    from .robots import resolve
+
     if not isinstance(grid, Grid):
         raise InputError(f"grid must be a Grid (from plane_grid or box_grid), got {grid!r:.60}")
+    og, mech = resolve(robot)
+    if og is None:
+        pose = tuple(s.name for s in mech.pose)
+        if tuple(grid.pose) != pose:
+            raise InputError(f"the grid's coordinates ({', '.join(grid.pose)}) are not "
+                             f"{mech.name}'s pose variables ({', '.join(pose)}); make the grid "
+                             "with pose=robot")
     check_centres(grid.size)
     samples = check_samples(samples)
     # the same per-centre results whatever the chunk: keep chunk x samples within MAX_POINTS
     chunk = min(bounded_int(chunk, "chunk", 1), max(1, MAX_POINTS // samples))
     kwargs = dict(radius=radius, plane=plane, duration=duration, samples=samples, model=model,
                   scale=scale, mode=mode, robot=robot, engine=engine)
-    Circle((0, 0, 0), radius, plane, duration)  # validate before any work
+    Circle((0,) * len(grid.pose), radius, plane, duration)  # validate before any work
+    mode_label(mode, robot)
     blocks = _chunks(grid.centers, chunk)
     start = time.perf_counter()
     disable = None if progress is None else not progress
@@ -584,11 +833,34 @@ def compute_map(
 
         parts = map_blocks(client, evaluate_centers, blocks, kwargs, progress=progress)
     elapsed = time.perf_counter() - start
-    params = {"radius_mm": float(radius), "circle_plane": plane, "duration_s": float(duration),
-              "samples": int(samples), "scale": float(scale), "model": _model_description(model),
-              "mode": kin.mode_string(kin.parse_mode(mode)), "l_mm": str(robot.l),
-              "max_velocity_mm_s": robot.limits.max_velocity,
-              "max_acceleration_mm_s2": robot.limits.max_acceleration,
+    result = CenterErrors.concatenate(parts)
+    if og is not None:
+        params = {"radius_mm": float(radius), "circle_plane": plane,
+                  "duration_s": float(duration), "samples": int(samples),
+                  "scale": float(scale), "model": _model_description(model),
+                  "mode": mode_label(mode, og), "l_mm": str(og.l),
+                  "max_velocity_mm_s": og.limits.max_velocity,
+                  "max_acceleration_mm_s2": og.limits.max_acceleration,
+                  "chunk": int(chunk), "backend": "serial" if client is None else "dask",
+                  "engine": engine}
+        return AccuracyMap(grid, result, params, elapsed)
+    limits = ActuatorLimits()
+    methods = result.feasibility[result.feasibility != ""]
+    counts = {k: int(np.sum(methods == k)) for k in ("exact", "certified", "sampled")}
+    params = {"robot": mech.name, "robot_params": {k: str(v) for k, v in mech.params.items()},
+              "pose": list(grid.pose), "joints": [s.name for s in mech.joints],
+              "radius": float(radius),
+              "circle_plane": plane if isinstance(plane, str) else list(plane),
+              "duration_s": float(duration), "samples": int(samples), "scale": float(scale),
+              "model": _model_description(model), "mode": mode_label(mode, mech),
+              "max_velocity_mm_s": limits.max_velocity,
+              "max_acceleration_mm_s2": limits.max_acceleration,
+              "feasibility": {k: v for k, v in counts.items() if v},
               "chunk": int(chunk), "backend": "serial" if client is None else "dask",
               "engine": engine}
-    return AccuracyMap(grid, CenterErrors.concatenate(parts), params, elapsed)
+    if counts["sampled"]:
+        params["feasibility_note"] = (
+            f"{counts['sampled']} centre(s) decided on the samples only: no exact decision is "
+            f"available for {mech.name}'s circles (feasibility.decide_circle returned None); "
+            "a singularity crossed between two samples would not be seen there")
+    return AccuracyMap(grid, result, params, elapsed)

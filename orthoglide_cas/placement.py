@@ -19,6 +19,10 @@ Method
    arithmetic); that certifies the *value* at the reported centre, not that no other centre
    is better.
 
+Any mechanism (``robot=``): ``c`` has one coordinate per pose variable, the box one
+``(min, max)`` pair per pose variable, and the max is over its pose coordinates; the
+certificate of step 3 is the Orthoglide's only (skipped, said so in the check).
+
 Limits: ``f`` is a min–max of smooth functions — continuous, piecewise smooth, not
 differentiable where the maximising axis or sample changes — so Nelder–Mead converges to a
 *local* minimum; the coarse grid's spacing bounds which basins can be missed.  Infeasible
@@ -39,7 +43,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import kinematics as kin
 from . import limits
 from .accuracy_map import (
     DEFAULT_SAMPLES,
@@ -50,11 +53,14 @@ from .accuracy_map import (
     Grid,
     compute_map,
     evaluate_centers,
+    mode_label,
+    pose_names,
 )
 from .errors import PAPER_MODEL, PAPER_SCALE
 from .exceptions import InputError
-from .model import ORTHOGLIDE, Orthoglide
+from .model import ORTHOGLIDE
 from .numbers import bounded_int, finite_float
+from .robots import Robot, resolve
 
 __all__ = ["Placement", "objective", "nelder_mead", "place"]
 
@@ -172,20 +178,20 @@ def _refine(start, free, lower, upper, step, base, kwargs, allow_limits, xtol):
 
 
 def _check_optimum(center, f0, coarse_steps, free, box, kwargs, allow_limits, check_samples,
-                   check_points, client, certify_width):
+                   check_points, client, certify_width, names=tuple("xyz")):
     """``f0`` is the objective at ``center`` with ``kwargs`` (the refinement's value)."""
     c = np.asarray(center, float)
     fine = dict(kwargs, samples=check_samples)
     dense = evaluate_centers(c[:, None], **fine)
     axes = {}
-    for i, name in enumerate("xyz"):
+    for i, name in enumerate(names):
         if i in free:
             h = coarse_steps[i]
             lo, hi = max(box[2 * i], c[i] - h), min(box[2 * i + 1], c[i] + h)
             axes[name] = np.linspace(lo, hi, check_points)
         else:
             axes[name] = np.array([c[i]])
-    grid = Grid(axes)
+    grid = Grid(axes, {}, tuple(names))
     local = compute_map(grid, client=client, progress=False, **kwargs)
     vals = _objective_values(local.result, allow_limits)
     j = int(np.argmin(vals))
@@ -195,7 +201,7 @@ def _check_optimum(center, f0, coarse_steps, free, box, kwargs, allow_limits, ch
         "dense_minus_sampled_mm": float(dense.worst_max_mm[0] - f0),
         "local_grid_points": int(grid.size),
         "local_grid_half_width_mm": [float(coarse_steps[i]) if i in free else 0.0
-                                     for i in range(3)],
+                                     for i in range(len(names))],
         "local_grid_min_mm": float(vals[j]),
         "local_grid_argmin": grid.centers[:, j].tolist(),
         "optimum_confirmed": bool(vals[j] >= f0 - 1e-9),
@@ -220,10 +226,14 @@ def _certify(center, kwargs, width: float, sampled: float, dense: float):
     from .trajectory import Circle
 
     model = kwargs["model"]
+    if resolve(kwargs["robot"])[0] is None:
+        return {"status": "skipped", "reason": "the certified enclosure of the max "
+                "(certify.certify_extrema) is the Orthoglide's only; the optimum was re-checked "
+                "by dense resampling"}
     if not isinstance(model, ErrorModel):
         return {"status": "skipped", "reason": "certify handles the paper's model form only"}
     circle = Circle(tuple(center), kwargs["radius"], kwargs["plane"], kwargs["duration"])
-    mode = kin.mode_string(kin.parse_mode(kwargs["mode"]))
+    mode = mode_label(kwargs["mode"], kwargs["robot"])
     try:
         path = certify.certify_path(circle, mode=mode, robot=kwargs["robot"])
         mx, _ = certify.certify_extrema(circle, width=width, mode=mode, robot=kwargs["robot"],
@@ -253,8 +263,8 @@ def place(
     samples: int = DEFAULT_SAMPLES,
     model=PAPER_MODEL,
     scale: float = PAPER_SCALE,
-    mode=kin.DEFAULT_MODE,
-    robot: Orthoglide = ORTHOGLIDE,
+    mode=None,
+    robot: Robot = ORTHOGLIDE,
     coarse: int = 11,
     starts: int = 3,
     xtol: float = 1e-3,
@@ -271,7 +281,10 @@ def place(
     Parameters
     ----------
     box : (xmin, xmax, ymin, ymax, zmin, zmax), mm
-        A degenerate interval (``min == max``) fixes that coordinate.
+        A degenerate interval (``min == max``) fixes that coordinate.  For a mechanism, one
+        ``(min, max)`` pair per pose variable, in order.
+    mode, robot : the working mode and the robot (an Orthoglide or any mechanism, see
+        :func:`~orthoglide_cas.accuracy_map.evaluate_centers`).
     coarse : int
         Coarse-grid points per free axis (at least 2; ``coarse ** free axes`` at most
         :data:`~orthoglide_cas.limits.MAX_CENTRES`, and likewise ``check_points``).
@@ -294,15 +307,28 @@ def place(
     ...           check_samples=401, check_points=5, certify_width=None)
     >>> r.check["optimum_confirmed"], r.center[1:]
     (True, [0.0, 0.0])
+
+    Any mechanism, here the linear Delta on a line of centres:
+
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> r = place(radius=20, box=(-20, 20, 0, 0, 0, 0), coarse=3, samples=51, starts=1,
+    ...           check=False, robot=LINEAR_DELTA)
+    >>> r.feasible, r.params["robot"]
+    (True, 'linear_delta')
     """
     start_time = time.perf_counter()
+    og, mech = resolve(robot)
+    names = pose_names(og if og is not None else mech)
+    dim = len(names)
+    bounds = " ".join(f"{a.upper()}MIN {a.upper()}MAX" for a in names)
     if isinstance(box, str | bytes) or not hasattr(box, "__iter__"):
-        raise InputError(f"box must be 6 finite numbers XMIN XMAX YMIN YMAX ZMIN ZMAX, got "
-                         f"{box!r:.60}")
+        raise InputError(f"box must be {2 * dim} finite numbers {bounds}, got {box!r:.60}")
     box = [finite_float(b, "box") for b in box]
-    if len(box) != 6:
-        raise InputError("box must be 6 finite numbers XMIN XMAX YMIN YMAX ZMIN ZMAX")
-    if any(box[2 * i] > box[2 * i + 1] for i in range(3)):
+    if len(box) != 2 * dim:
+        raise InputError(f"box must be {2 * dim} finite numbers {bounds}"
+                         + ("" if og is not None else f" (one pair per pose variable of "
+                            f"{mech.name}), got {len(box)}"))
+    if any(box[2 * i] > box[2 * i + 1] for i in range(dim)):
         raise InputError(f"box must satisfy min <= max on every axis, got {box}")
     coarse = bounded_int(coarse, "coarse", 2)
     starts = bounded_int(starts, "starts", 1, 100)
@@ -310,7 +336,7 @@ def place(
     samples = limits.check_samples(samples)
     check_samples = limits.check_samples(check_samples, "check_samples")
     xtol = finite_float(xtol, "xtol", positive=True)
-    n_free = sum(box[2 * i] < box[2 * i + 1] for i in range(3))
+    n_free = sum(box[2 * i] < box[2 * i + 1] for i in range(dim))
     limits.check_centres(coarse**n_free, f"coarse grid ({coarse} points per free axis)")
     if check:
         limits.check_centres(check_points**n_free, f"check grid ({check_points} points per axis)")
@@ -320,20 +346,26 @@ def place(
             raise InputError(f"certify width must be in (0, 1), got {certify_width:g}")
     kwargs = dict(radius=radius, plane=plane, duration=duration, samples=samples, model=model,
                   scale=scale, mode=mode, robot=robot)
-    free = [i for i in range(3) if box[2 * i] < box[2 * i + 1]]
+    free = [i for i in range(dim) if box[2 * i] < box[2 * i + 1]]
     axes = {name: (np.linspace(box[2 * i], box[2 * i + 1], coarse) if i in free
-                   else np.array([box[2 * i]])) for i, name in enumerate("xyz")}
-    steps = np.array([(box[2 * i + 1] - box[2 * i]) / (coarse - 1) for i in range(3)])
-    grid = Grid(axes)
+                   else np.array([box[2 * i]])) for i, name in enumerate(names)}
+    steps = np.array([(box[2 * i + 1] - box[2 * i]) / (coarse - 1) for i in range(dim)])
+    grid = Grid(axes, {}, names)
     amap = compute_map(grid, client=client, progress=progress, **kwargs)
     values = _objective_values(amap.result, allow_limits).reshape(grid.shape)
     coarse_info = {"points": int(grid.size), "step_mm": steps.tolist(),
                    "feasible": int(np.isfinite(values).sum()), "counts": amap.counts()}
     params = {"radius_mm": float(radius), "circle_plane": plane, "duration_s": float(duration),
               "samples": int(samples), "scale": float(scale),
-              "mode": kin.mode_string(kin.parse_mode(mode)), "allow_limits": allow_limits,
+              "mode": mode_label(mode, robot), "allow_limits": allow_limits,
               "objective": "max over axes of max over t of |dX_i| (mm, Table 2 convention)",
               "method": "coarse grid + Nelder-Mead (scipy.optimize, bounded by the box)"}
+    if og is None:
+        params = {"robot": mech.name, "pose": list(names),
+                  "joints": [s.name for s in mech.joints], **params,
+                  "circle_plane": plane if isinstance(plane, str) else list(plane)}
+        if "feasibility_note" in amap.params:
+            params["feasibility_note"] = amap.params["feasibility_note"]
     if not np.isfinite(values).any():
         return Placement([], math.inf, [], [], "infeasible", False, box, coarse_info, [],
                          params=params, elapsed_s=time.perf_counter() - start_time)
@@ -366,6 +398,6 @@ def place(
     if check:
         result.check = _check_optimum(c, result.worst_max_mm, steps, free, box, kwargs,
                                       allow_limits, check_samples, check_points, client,
-                                      certify_width)
+                                      certify_width, names)
     result.elapsed_s = time.perf_counter() - start_time
     return result

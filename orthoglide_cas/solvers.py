@@ -57,7 +57,8 @@ from .exceptions import InputError, SingularityError, WorkspaceError
 from .krawczyk import MAX_BOX_RADIUS, box_radius, krawczyk, preconditioner
 from .mechanism import Mechanism, as_coords
 
-__all__ = ["Branch", "follow_ikp", "dkp_near", "Solution", "ClosedForm", "Track", "ROUTES",
+__all__ = ["Branch", "Branches", "follow_ikp", "follow_ikp_paths", "label_determines_solution",
+           "dkp_near", "Solution", "ClosedForm", "Track", "ROUTES",
            "register_closed_form", "closed_form",
            "home_label", "real_solutions", "ikp_solutions", "dkp_solutions", "ikp_all",
            "dkp_all", "ikp", "dkp", "certify_solution", "track", "MAX_BOX_RADIUS"]
@@ -970,6 +971,326 @@ def follow_ikp(mech: Mechanism, X_path, label=None, *, start=None, steps: int = 
             return Branch(out, want, k)
         out[:, k] = y
     return Branch(out, want)
+
+
+# ----------------------------------------------------------------------------------------
+# continuation along many paths at once
+# ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class Branches:
+    """One IKP branch followed along many pose paths at once (:func:`follow_ikp_paths`).
+
+    Attributes
+    ----------
+    rho : numpy.ndarray, shape (joints, paths, n)
+        The joints at each sample of each path; NaN from the path's ``lost`` sample on.
+    label : str
+        The working mode at the first sample of every path.
+    lost : numpy.ndarray of int, shape (paths,)
+        Per path, as :attr:`Branch.lost`: the first sample where the branch could not be
+        continued (0: no real solution on the branch at the first sample), or -1.
+    start : numpy.ndarray of str, shape (paths,)
+        How each path's first sample was solved: ``closed form`` (the root of each leg's
+        quadratic, where the label determines the solution, Newton-polished and its label
+        checked), ``exact`` (:func:`ikp_solutions`), ``given`` (``start`` joints, Newton) or
+        ``none`` (no real solution on the branch).
+    """
+
+    rho: np.ndarray
+    label: str
+    lost: np.ndarray
+    start: np.ndarray
+
+    def path(self, p: int) -> Branch:
+        """Path ``p`` as the :class:`Branch` :func:`follow_ikp` returns."""
+        return Branch(self.rho[:, p], self.label, int(self.lost[p]))
+
+
+def _flat_evaluator(prob: _Problem, name: str, make: Callable) -> tuple[Callable, int]:
+    """A lambdified flat list of (trusted, derived) expressions ``make()``, cached on the
+    problem under ``name``."""
+    cached = prob.__dict__.setdefault("_flat", {})
+    if name not in cached:
+        exprs = list(make())
+        gens = (*prob.unknowns, *prob.givens)
+        cached[name] = (sp.lambdify(gens, exprs, modules="numpy", dummify=True), len(exprs))
+    return cached[name]
+
+
+def _evaluate(prob: _Problem, name: str, make: Callable, y: np.ndarray,
+              g: np.ndarray) -> np.ndarray:
+    """The expressions ``make()`` at ``m`` points (columns of ``y`` and ``g``): ``(len, m)``."""
+    fn, size = _flat_evaluator(prob, name, make)
+    out = np.empty((size, y.shape[1]))
+    with np.errstate(all="ignore"):
+        for i, v in enumerate(fn(*y, *g)):
+            out[i] = v
+    return out
+
+
+def _batch_values(prob: _Problem, y: np.ndarray, g: np.ndarray):
+    """F ``(k, m)`` and ∂F/∂unknowns ``(k, k, m)`` at ``m`` points (columns)."""
+    k = prob.n
+    both = _evaluate(prob, "FJ", lambda: [*prob.exprs, *prob.jac], y, g)
+    return both[:k], both[k:].reshape(k, k, -1)
+
+
+def _batch_given(prob: _Problem, y: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """∂F/∂givens ``(k, givens, m)`` at ``m`` points."""
+    def make():
+        return list(sp.Matrix(list(prob.exprs)).jacobian(prob.givens))
+
+    return _evaluate(prob, "G", make, y, g).reshape(prob.n, len(prob.givens), -1)
+
+
+def _batch_solve(M: np.ndarray, rhs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``M[:, :, p] x_p = rhs[:, p]`` for every column ``p``; ``(x, ok)``, ``ok`` False where
+    the matrix is singular or not finite (there ``x`` is NaN)."""
+    Mm = np.moveaxis(M, -1, 0)
+    bm = np.moveaxis(rhs, -1, 0)[..., None]
+    ok = np.isfinite(Mm).all(axis=(1, 2)) & np.isfinite(bm).all(axis=(1, 2))
+    out = np.full(bm.shape, np.nan)
+    try:
+        if ok.all():
+            out = np.linalg.solve(Mm, bm)
+        elif ok.any():
+            out[ok] = np.linalg.solve(Mm[ok], bm[ok])
+    except np.linalg.LinAlgError:  # one singular matrix: solve them one by one
+        for p in np.flatnonzero(ok):
+            try:
+                out[p] = np.linalg.solve(Mm[p], bm[p])
+            except np.linalg.LinAlgError:
+                ok[p] = False
+    return np.moveaxis(out[..., 0], 0, -1), ok
+
+
+def _continue(prob: _Problem, X: np.ndarray, y0: np.ndarray, lost: np.ndarray,
+              steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """The continuation of :func:`follow_ikp`, all paths at once: ``X`` is ``(pose, P, n)``,
+    ``y0`` the joints at the first samples ``(joints, P)``; ``lost`` (-1 for a known start)
+    is updated in place.  Per path the same steps as :func:`follow_ikp`."""
+    k, P, n = prob.n, X.shape[1], X.shape[2]
+    out = np.full((k, P, n), np.nan)
+    live = lost < 0
+    out[:, live, 0] = y0[:, live]
+    y = y0.copy()
+    for s in range(1, n):
+        idx = np.flatnonzero(live)
+        if idx.size == 0:
+            break
+        g0, g1, ys = X[:, idx, s - 1], X[:, idx, s], y[:, idx]
+        _, J = _batch_values(prob, ys, g0)  # Euler predictor: dρ = -B⁻¹ A dX
+        rhs = np.einsum("ijp,jp->ip", _batch_given(prob, ys, g0), g1 - g0)
+        d, fail = _batch_solve(J, rhs)
+        fail = ~fail
+        ys = ys - d
+        scale = np.maximum(1.0, np.maximum(np.abs(ys).max(axis=0, initial=0.0),
+                                           np.abs(g1).max(axis=0, initial=0.0)))
+        done = np.zeros(idx.size, dtype=bool)
+        for _ in range(steps):
+            act = np.flatnonzero(~done & ~fail)
+            if act.size == 0:
+                break
+            F, J = _batch_values(prob, ys[:, act], g1[:, act])
+            step, ok = _batch_solve(J, F)
+            new = ys[:, act] - step
+            ok &= np.isfinite(new).all(axis=0)
+            fail[act[~ok]] = True
+            good = act[ok]
+            ys[:, good] = new[:, ok]
+            with np.errstate(invalid="ignore"):
+                conv = np.abs(step[:, ok]).max(axis=0, initial=0.0) <= 1e-12 * scale[good]
+            done[good[conv]] = True
+        fail |= ~done
+        lost[idx[fail]] = s
+        live[idx[fail]] = False
+        keep = idx[~fail]
+        y[:, keep] = ys[:, ~fail]
+        out[:, keep, s] = ys[:, ~fail]
+    return out, lost
+
+
+def _labels_match(prob: _Problem, y: np.ndarray, g: np.ndarray, want: str) -> np.ndarray:
+    """Per column: the IKP label (signs of ∂F_i/∂ρ_i) at ``(y, g)`` equals ``want``."""
+    _, J = _batch_values(prob, y, g)
+    ok = np.ones(y.shape[1], dtype=bool)
+    for i, c in enumerate(want):
+        d = J[i, i]
+        ok &= (d > 0) if c == "+" else (d < 0) if c == "-" else (d == 0)
+    return ok
+
+
+def label_determines_solution(mech: Mechanism) -> bool:
+    """Whether an IKP label names at most one real solution at every pose, provably.
+
+    True when ``B = ∂F/∂ρ`` is diagonal (``F_i`` involves ``ρ_i`` only) and each ``F_i`` has
+    degree at most 2 in ``ρ_i``: the IKP splits into one polynomial per joint, and the two
+    roots of a quadratic have derivatives of opposite signs, so the sign of ``∂F_i/∂ρ_i``
+    picks one.  Then a converged Newton solution with the wanted label is *the* solution
+    of that label (the shortcut :func:`follow_ikp_paths` takes for its first samples: the
+    same solution as :func:`follow_ikp`'s exact solve).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> label_determines_solution(LINEAR_DELTA)
+    True
+    """
+    cached = _PROBLEMS.setdefault(_check_mech(mech), {})
+    if "unique_label" not in cached:
+        B = mech.B
+        k = len(mech.joints)
+        diagonal = all(B[i, j] == 0 for i in range(k) for j in range(k) if i != j)
+        cached["unique_label"] = diagonal and all(
+            sp.Poly(f, r).degree() <= 2 for f, r in zip(mech.F, mech.joints, strict=True))
+    return cached["unique_label"]
+
+
+def _leg_coefficients(prob: _Problem, mech: Mechanism):
+    """``(a_i, b_i, c_i)`` of ``F_i = a_i ρ_i² + b_i ρ_i + c_i`` (polynomials in the pose)."""
+    def make():
+        out = []
+        for f, r in zip(mech.F, mech.joints, strict=True):
+            c = sp.Poly(f, r).all_coeffs()
+            out.extend([sp.Integer(0)] * (3 - len(c)) + c)
+        return out
+
+    return make
+
+
+#: Relative size of a leg's discriminant below which the closed-form start is not trusted
+#: (the exact solve decides instead): far above the rounding of its evaluation.
+_DISCRIMINANT_MARGIN = 1e-8
+
+
+def _start_joints(prob: _Problem, mech: Mechanism, X0: np.ndarray, want: str, steps: int):
+    """Joints at the first samples ``X0`` ``(pose, P)`` on the branch ``want``: ``(y, lost,
+    how)``; ``lost`` is 0 where the branch has no real solution there.
+
+    Where :func:`label_determines_solution`, each leg is a quadratic in its joint: its root
+    of the wanted sign of ``∂F_i/∂ρ_i = 2 a ρ + b = ±√Δ`` is taken, polished by Newton and
+    accepted only when it converged with the wanted label; a leg with ``Δ < 0`` by a clear
+    margin has no real solution.  Every other path gets the exact solve (as
+    :func:`follow_ikp`)."""
+    k, P = prob.n, X0.shape[1]
+    y = np.full((k, P), np.nan)
+    how = np.full(P, "exact", dtype=object)
+    lost = np.full(P, -1)
+    todo = np.ones(P, dtype=bool)
+    if label_determines_solution(mech) and P:
+        coef = _evaluate(prob, "legs", _leg_coefficients(prob, mech), np.zeros((k, P)), X0)
+        a, b, c = coef[0::3], coef[1::3], coef[2::3]
+        sign = np.array([1.0 if ch == "+" else -1.0 for ch in want])[:, None]
+        with np.errstate(all="ignore"):
+            disc = b * b - 4 * a * c
+            size = b * b + 4 * np.abs(a * c)
+            root = np.sqrt(np.maximum(disc, 0.0))
+            # 2aρ + b = s√Δ, without cancellation: ρ = (s√Δ - b) / 2a = 2c / (-b - s√Δ)
+            direct = (sign * root - b) / (2 * a)
+            other = 2 * c / (-b - sign * root)
+            quad = np.where(a == 0, -c / b, np.where(np.sign(b) == sign, other, direct))
+            linear_ok = (a == 0) & (np.sign(b) == sign)
+        none = ((a != 0) & (disc < -_DISCRIMINANT_MARGIN * size)).any(axis=0)
+        clear = ((a != 0) & (disc > _DISCRIMINANT_MARGIN * size)) | linear_ok
+        cand = clear.all(axis=0) & ~none & np.isfinite(quad).all(axis=0)
+        lost[none], how[none], todo[none] = 0, "none", False
+        if cand.any():
+            idx = np.flatnonzero(cand)
+            yc, conv = _newton_batch(prob, quad[:, idx], X0[:, idx], steps)
+            conv &= _labels_match(prob, yc, X0[:, idx], want)
+            y[:, idx[conv]], how[idx[conv]], todo[idx[conv]] = yc[:, conv], "closed form", False
+    for p in np.flatnonzero(todo):  # the exact solve, as follow_ikp
+        sols = [s for s in ikp_solutions(mech, X0[:, p], certify=False) if s.label == want]
+        if sols:
+            y[:, p] = sols[0].value
+        else:
+            lost[p], how[p] = 0, "none"
+    return y, lost, how
+
+
+def _newton_batch(prob: _Problem, y: np.ndarray, g: np.ndarray, steps: int):
+    """Newton at ``m`` points at once; ``(y, converged)`` (a relative step of 1e-12)."""
+    y = y.copy()
+    scale = np.maximum(1.0, np.maximum(np.abs(y).max(axis=0, initial=0.0),
+                                       np.abs(g).max(axis=0, initial=0.0)))
+    done = np.zeros(y.shape[1], dtype=bool)
+    fail = ~np.isfinite(y).all(axis=0)
+    for _ in range(steps + 1):
+        act = np.flatnonzero(~done & ~fail)
+        if act.size == 0:
+            break
+        F, J = _batch_values(prob, y[:, act], g[:, act])
+        step, ok = _batch_solve(J, F)
+        new = y[:, act] - step
+        ok &= np.isfinite(new).all(axis=0)
+        fail[act[~ok]] = True
+        good = act[ok]
+        y[:, good] = new[:, ok]
+        with np.errstate(invalid="ignore"):
+            conv = np.abs(step[:, ok]).max(axis=0, initial=0.0) <= 1e-12 * scale[good]
+        done[good[conv]] = True
+    return y, done
+
+
+def follow_ikp_paths(mech: Mechanism, X_paths, label=None, *, start=None,
+                     steps: int = 8) -> Branches:
+    """:func:`follow_ikp` on many paths at once: ``X_paths`` of shape ``(pose, paths, n)``.
+
+    The same continuation per path (Euler predictor, Newton corrector to a relative step of
+    1e-12, ``lost`` where it fails), each step one batched solve over the paths still alive.
+    The first samples: when the label provably names one solution
+    (:func:`label_determines_solution`: each leg a quadratic in its own joint), each leg's
+    root of the wanted sign of ``∂F_i/∂ρ_i``, vectorised, Newton-polished and accepted only
+    where Newton converged and the label is ``label`` (a leg whose discriminant is negative
+    by a clear margin: no real solution, ``lost = 0``); every other path, and every path of
+    any other mechanism, gets the exact solve of :func:`follow_ikp` (:func:`ikp_solutions`,
+    tens of ms).  So no path starts on another branch.
+
+    Parameters
+    ----------
+    mech : Mechanism
+    X_paths : array_like, shape (pose, paths, n)
+    label : str, optional
+        The working mode (default the home's).
+    start : array_like, shape (joints, paths), optional
+        Joints near each path's first sample (Newton there; a path whose label is not
+        ``label`` is lost at 0).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> X = np.zeros((3, 2, 3))
+    >>> X[0] = [[0.0, 5.0, 10.0], [0.0, 0.0, 400.0]]   # the second path leaves the workspace
+    >>> br = follow_ikp_paths(LINEAR_DELTA, X)
+    >>> br.label, br.lost.tolist(), br.start.tolist()
+    ('+++', [-1, 2], ['closed form', 'closed form'])
+    >>> bool(np.allclose(br.rho[:, 0], follow_ikp(LINEAR_DELTA, X[:, 0]).rho, rtol=1e-12))
+    True
+    """
+    prob = _problem(_check_mech(mech), "ikp")
+    X = as_coords(X_paths, len(mech.pose), "X_paths", max_ndim=3)
+    if X.ndim != 3:
+        raise InputError(f"X_paths must have shape (pose, paths, samples), got {X.shape}")
+    if isinstance(steps, bool) or not isinstance(steps, int) or not 1 <= steps <= 100:
+        raise InputError(f"steps must be an integer in [1, 100], got {steps!r}")
+    want = _label(label, "ikp", mech)
+    if len(want) != prob.n or set(want) - {"+", "-"}:
+        raise InputError(f"label for {mech.name} must be {prob.n} signs + or -, got {want!r}")
+    P = X.shape[1]
+    if start is None:
+        y0, lost, how = _start_joints(prob, mech, X[:, :, 0], want, steps)
+    else:
+        y0 = as_coords(start, prob.n, "start").reshape(prob.n, -1)
+        if y0.shape[1] != P:
+            raise InputError(f"start must have shape ({prob.n}, {P}), got {y0.shape}")
+        y0 = np.stack([_newton(prob, y0[:, p], X[:, p, 0], steps=steps) for p in range(P)],
+                      axis=1) if P else y0
+        ok = _labels_match(prob, y0, X[:, :, 0], want) if P else np.ones(0, dtype=bool)
+        lost = np.where(ok, -1, 0)
+        how = np.where(ok, "given", "none").astype(object)
+    rho, lost = _continue(prob, X, y0, lost, steps)
+    return Branches(rho, want, lost, how)
 
 
 def dkp_near(mech: Mechanism, rho, X_guess, *, steps: int = 20) -> np.ndarray:

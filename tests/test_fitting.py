@@ -81,7 +81,7 @@ def test_xyz_columns_give_the_same_joints(tmp_path, paper_data):
 
 def test_robot_is_a_parameter_of_the_data(tmp_path):
     """The leg length of the robot the data were measured on is the one the IKP uses; an
-    Orthoglide given as a Mechanism reads the same; another mechanism is refused (for now)."""
+    Orthoglide given as a Mechanism reads the same; another mechanism uses its own IKP."""
     from orthoglide_cas.mechanisms import LINEAR_DELTA, make_orthoglide
     from orthoglide_cas.model import ORTHOGLIDE, Orthoglide
 
@@ -96,12 +96,12 @@ def test_robot_is_a_parameter_of_the_data(tmp_path):
     default = read_measurements(p)  # the paper's l = 310 by default: other joints
     assert np.abs(default.rho - sim.rho).min() > 1.0
     assert read_measurements(p, robot=ORTHOGLIDE).rho.tobytes() == default.rho.tobytes()
-    for call in (lambda: read_measurements(p, robot=LINEAR_DELTA),
-                 lambda: simulate_measurements(["T3"], samples=11, robot=LINEAR_DELTA),
-                 lambda: write_measurements(sim, tmp_path / "x.csv", robot=LINEAR_DELTA)):
-        with pytest.raises(InputError, match="'linear_delta' is another mechanism "
-                                             r"\(not supported yet\)"):
-            call()
+    # another mechanism reads the same x, y, z columns through its own IKP (its own joints)
+    delta = read_measurements(p, robot=LINEAR_DELTA)
+    assert delta.source["robot"] == "linear_delta (l = 250)" and delta.joints == sim.joints
+    assert np.allclose(LINEAR_DELTA.constraint_values(delta.X, delta.rho), 0, atol=1e-6)
+    with pytest.raises(InputError, match="carry no pose of linear_delta"):
+        write_measurements(default, tmp_path / "x.csv", columns="xyz", robot=LINEAR_DELTA)
     with pytest.raises(InputError, match="must be an Orthoglide or a Mechanism"):
         read_measurements(p, robot="delta")
 

@@ -11,7 +11,9 @@ A CSV file with a header: ``t``, then either the joints ``rho1, rho2, rho3`` or 
 position ``x, y, z`` (converted by the IKP of the working mode), and the measured joint errors
 ``drho1, drho2, drho3``; optionally a ``trajectory`` column naming the run each row belongs to
 (t must increase strictly within a run).  The robot is an argument (the paper's Orthoglide by
-default; another mechanism is refused for now).  Units go in the header, ``drho1[um]``, ``t[s]``,
+default): for any other mechanism the columns are named after its variables, one per joint or
+one per pose variable, and ``d<joint>`` per joint; pose data go through its IKP branch by
+Newton continuation along each run.  Units go in the header, ``drho1[um]``, ``t[s]``,
 ``rho1[mm]``, or are given by option; without either, t is in s and lengths in mm.
 
 Rates

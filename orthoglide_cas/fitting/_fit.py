@@ -28,8 +28,9 @@ AT_REST = 1e-9
 class FitResult:
     """Least-squares fit of one model; every array in ``k_unit`` unless named ``*_mm``.
 
-    ``k``, ``se``, ``ci_low``, ``ci_high`` are ``(p,)`` for a shared fit and ``(3, p)`` per
-    joint.  ``r2`` is over all joints; ``joints`` holds per-joint R² and residual statistics.
+    ``k``, ``se``, ``ci_low``, ``ci_high`` are ``(p,)`` for a shared fit and ``(joints, p)``
+    per joint (3 joints for the Orthoglide).  ``r2`` is over all joints; ``joints`` holds
+    per-joint R² and residual statistics.
     """
 
     model: str
@@ -84,7 +85,7 @@ def _check_excitation(A: np.ndarray, terms, per_joint: bool) -> None:
     moves has ρ̇ of order 1e-15 mm/s), so each rate column is compared with :data:`AT_REST`
     and, in a per-joint fit, with the same column of the joint that moves most.
     """
-    rms = np.sqrt(np.mean(A**2, axis=1))  # (3, p)
+    rms = np.sqrt(np.mean(A**2, axis=1))  # (joints, p)
     for t, term in enumerate(terms):
         if term not in ("rhod", "rhodd"):
             continue
@@ -97,7 +98,7 @@ def _check_excitation(A: np.ndarray, terms, per_joint: bool) -> None:
                                  "a model without it")
             continue
         ref = float(rms[:, t].max())
-        for i in range(3):
+        for i in range(A.shape[0]):
             if rms[i, t] <= max(AT_REST, math.sqrt(np.finfo(float).eps) * ref):
                 raise InputError(f"joint {i + 1} does not move on these data (RMS of {term} "
                                  f"{rms[i, t]:.1e} {unit}, against {ref:.1e} on the joint that "
@@ -156,7 +157,7 @@ def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = 
         A key of :data:`MODELS`: ``"paper"`` (Eq. 12), ``"friction"`` (Eq. 12 +
         ``k4 sign(ρ̇)``), ``"rate"``, ``"constant"``.
     per_joint : bool
-        One set of constants per joint instead of one shared by the three (the paper's).
+        One set of constants per joint instead of one shared by all joints (the paper's).
     k_unit : {"m", "mm", "um"}
         Unit of the Δρ the constants produce (default "m", the paper's convention).
     level : float
@@ -188,9 +189,10 @@ def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = 
         raise InputError(f"confidence level must be in (0, 1), got {level}")
     terms = MODELS[model]
     p = len(terms)
-    A = _design(meas.rhod, meas.rhodd, terms)  # (3, n, p)
-    y = meas.drho  # (3, n), mm
+    A = _design(meas.rhod, meas.rhodd, terms)  # (joints, n, p)
+    y = meas.drho  # (joints, n), mm
     n = meas.n
+    J = y.shape[0]
     _check_excitation(A, terms, per_joint)
     fitted = np.empty_like(y)
     joints = []
@@ -199,10 +201,10 @@ def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = 
             raise InputError(f"{n} samples per joint; the fit needs more than {p}")
         dof = n - p
         tq = student_t_ppf(0.5 + level / 2, dof)
-        k = np.empty((3, p))
-        se = np.empty((3, p))
+        k = np.empty((J, p))
+        se = np.empty((J, p))
         rss = []
-        for i in range(3):
+        for i in range(J):
             coef, cov = _lstsq(A[i], y[i])
             fitted[i] = A[i] @ coef
             r = y[i] - fitted[i]
@@ -210,13 +212,13 @@ def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = 
             s2 = rss[-1] / dof
             k[i], se[i] = coef, np.sqrt(np.diag(cov) * s2)
             joints.append({"joint": i + 1, **_residual_stats(r, y[i])})
-        n_obs, n_params, sigma = 3 * n, 3 * p, math.sqrt(sum(rss) / (3 * dof))
-        ll, n_ic_params = _loglik(rss, [n] * 3, y), 3 * p + 3
+        n_obs, n_params, sigma = J * n, J * p, math.sqrt(sum(rss) / (J * dof))
+        ll, n_ic_params = _loglik(rss, [n] * J, y), J * p + J
         k_rows = k
     else:
-        if 3 * n <= p:
-            raise InputError(f"{3 * n} observations; the fit needs more than {p}")
-        dof = 3 * n - p
+        if J * n <= p:
+            raise InputError(f"{J * n} observations; the fit needs more than {p}")
+        dof = J * n - p
         tq = student_t_ppf(0.5 + level / 2, dof)
         coef, cov = _lstsq(A.reshape(-1, p), y.reshape(-1))
         fitted = A @ coef
@@ -224,11 +226,11 @@ def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = 
         rss_total = float((r_all**2).sum())
         s2 = rss_total / dof
         k, se = coef, np.sqrt(np.diag(cov) * s2)
-        for i in range(3):
+        for i in range(J):
             joints.append({"joint": i + 1, **_residual_stats(r_all[i], y[i])})
-        n_obs, n_params, sigma = 3 * n, p, math.sqrt(s2)
-        ll, n_ic_params = _loglik([rss_total], [3 * n], y), p + 1
-        k_rows = np.tile(k, (3, 1))
+        n_obs, n_params, sigma = J * n, p, math.sqrt(s2)
+        ll, n_ic_params = _loglik([rss_total], [J * n], y), p + 1
+        k_rows = np.tile(k, (J, 1))
     resid = (y - fitted).reshape(-1)
     ss_res = float(resid @ resid)
     yy = y.reshape(-1)

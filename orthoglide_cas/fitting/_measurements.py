@@ -4,6 +4,11 @@ A measurement file gives ``t``, the joints ``rho1..3`` or the tool position ``x,
 (converted by the IKP of the robot's working mode) and the measured joint errors
 ``drho1..3``, optionally a ``trajectory`` column; units go in the header (``drho1[um]``) or
 are given by option.  Inside, everything is in s and mm.
+
+For a mechanism other than the Orthoglide the columns are named after its variables: one per
+joint (``rho1, rho2`` for the biglide) or one per pose variable, and ``d<joint>`` for the
+measured errors; pose data go through its IKP by Newton continuation along each run
+(:func:`orthoglide_cas.solvers.follow_ikp`).
 """
 
 from __future__ import annotations
@@ -21,7 +26,7 @@ from .. import kinematics as kin
 from .. import limits
 from ..errors import PAPER_MODEL
 from ..exceptions import InputError
-from ..model import ORTHOGLIDE, Orthoglide
+from ..model import ORTHOGLIDE
 from ..numbers import bounded_int
 from ..robots import Robot, resolve, robot_name
 from ._derivatives import local_polynomial_derivatives
@@ -36,8 +41,10 @@ _HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[\s*([^\]]*?)\s*\])?\s
 class Measurements:
     """Measured joint errors along one or more runs, in s, mm, mm (coordinate first).
 
-    ``rho``, ``rhod``, ``rhodd``, ``drho`` are ``(3, n)``; ``run`` gives each sample's run
-    index into ``runs`` (labels); ``source`` says how the rates were obtained.
+    ``rho``, ``rhod``, ``rhodd``, ``drho`` are ``(joints, n)`` (3 for the Orthoglide);
+    ``run`` gives each sample's run index into ``runs`` (labels); ``source`` says how the
+    rates were obtained; ``joints`` names the joints (the error of joint ``j`` is ``d<j>``);
+    ``X`` is the pose ``(pose, n)`` where known (pose data, simulated data), else None.
     """
 
     t: np.ndarray
@@ -48,6 +55,9 @@ class Measurements:
     run: np.ndarray
     runs: list[str]
     source: dict = field(default_factory=dict)
+    joints: tuple = ("rho1", "rho2", "rho3")
+    X: np.ndarray | None = field(default=None, repr=False)
+    pose: tuple = ("x", "y", "z")
 
     @property
     def n(self) -> int:
@@ -81,29 +91,37 @@ def _factor(column: str, unit: str | None, where: str) -> float:
 
 
 
-def _orthoglide(robot) -> Orthoglide:
-    """The Orthoglide ``robot`` is; another mechanism is refused (not supported yet).
+def _columns(robot):
+    """``(og, mech, joints, pose)``: the robot and the column names of its joints and pose
+    (the Orthoglide's rho1..3 and x, y, z; a mechanism's variables, lower case).
 
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import LINEAR_DELTA, make_orthoglide
-    >>> _orthoglide(make_orthoglide(250)).l
-    250
-    >>> _orthoglide(LINEAR_DELTA)
-    Traceback (most recent call last):
-    ...
-    orthoglide_cas.exceptions.InputError: fitting supports the Orthoglide only for now;
-    robot 'linear_delta' is another mechanism (not supported yet)
+    >>> _columns(make_orthoglide(250))[0].l, _columns(LINEAR_DELTA)[2:]
+    (250, (('rho1', 'rho2', 'rho3'), ('x', 'y', 'z')))
     """
-    og, _ = resolve(robot)
-    if og is None:
-        raise InputError("fitting supports the Orthoglide only for now; robot "
-                         f"{robot_name(robot)!r} is another mechanism (not supported yet)")
-    return og
+    og, mech = resolve(robot)
+    if og is not None:
+        return og, mech, ("rho1", "rho2", "rho3"), ("x", "y", "z")
+    joints = tuple(s.name.lower() for s in mech.joints)
+    pose = tuple(s.name.lower() for s in mech.pose)
+    names = [*joints, *pose, *(f"d{j}" for j in joints)]
+    if len(set(names)) != len(names) or {"t", "trajectory"} & set(names):
+        raise InputError(f"{robot_name(robot)}'s variables do not give distinct measurement "
+                         f"columns (case-insensitive, t and trajectory reserved): "
+                         f"{', '.join(names)}")
+    return None, mech, joints, pose
+
+
+def _need_text(joints, pose) -> str:
+    if joints == ("rho1", "rho2", "rho3") and pose == ("x", "y", "z"):
+        return "t, rho1..3 or x,y,z, and drho1..3"
+    return f"t, {','.join(joints)} or {','.join(pose)}, and {','.join('d' + j for j in joints)}"
 
 
 def read_measurements(path, units=None, window: int = 7, degree: int = 3,
-                      mode=kin.DEFAULT_MODE, robot: Robot = ORTHOGLIDE) -> Measurements:
+                      mode=None, robot: Robot = ORTHOGLIDE) -> Measurements:
     """Read and validate a measurement CSV; compute ρ (IKP if needed), ρ̇ and ρ̈.
 
     Parameters
@@ -111,22 +129,26 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
     path : str or Path
     units : str or dict, optional
         Units of columns without one in the header: ``"t=s,rho=mm,drho=um"`` (``rho`` covers
-        rho1..3, ``x``/``xyz`` covers x, y, z, ``drho`` covers drho1..3).
+        the joint columns, ``x``/``xyz`` the pose columns, ``drho`` the error columns).
     window, degree : the local polynomial differentiation (see the module doc).
-    mode : working mode of the IKP when the file gives x, y, z.
+    mode : working mode of the IKP when the file gives the pose (default ``+++``, or the
+        mechanism's home mode).
     robot : Orthoglide or Mechanism
-        The robot the data were measured on (its leg length for the IKP of x, y, z); the
-        default is the paper's Orthoglide.  A mechanism other than the Orthoglide is refused
-        for now.
+        The robot the data were measured on; the default is the paper's Orthoglide
+        (columns ``rho1..3`` or ``x, y, z``, and ``drho1..3``; its leg length for the IKP).
+        Any other mechanism: one column per joint or per pose variable, named after it
+        (case-insensitive), and ``d<joint>`` per joint; pose data go through its IKP branch
+        ``mode``, followed by Newton continuation along each run
+        (:func:`orthoglide_cas.solvers.follow_ikp`).
 
     Raises
     ------
     InputError
         One line naming the row and column of the first problem: a missing column, a cell
-        that is not a finite number, an unsorted or duplicate t.  Also, up front: a path that
-        is not a regular file (``/dev/zero``, a FIFO, a folder) or a file larger than
-        :data:`~orthoglide_cas.limits.MAX_MEASUREMENT_BYTES` (32 MiB).  A ``robot`` that is
-        not the Orthoglide.
+        that is not a finite number, an unsorted or duplicate t, a pose with no real IKP on
+        the branch.  Also, up front: a path that is not a regular file (``/dev/zero``, a
+        FIFO, a folder) or a file larger than
+        :data:`~orthoglide_cas.limits.MAX_MEASUREMENT_BYTES` (32 MiB).
 
     Examples
     --------
@@ -139,7 +161,8 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
     ...
     orthoglide_cas.exceptions.InputError: bad.csv: row 1 (line 2), column 'drho3': not a number: 'x'
     """
-    og = _orthoglide(robot)
+    og, mech, joint_cols, pose_cols = _columns(robot)
+    error_cols = tuple(f"d{j}" for j in joint_cols)
     max_bytes = limits.MAX_MEASUREMENT_BYTES  # read at the call: the limit can be lowered
     path = limits.check_input_file(path, max_bytes, "measurement file")
     name = path.name
@@ -174,14 +197,14 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
             raise InputError(f"{name}: header (line 1): duplicate column {col!r}")
         columns.append(col)
         header_units[col] = m.group(2)
-    has_rho = all(c in columns for c in ("rho1", "rho2", "rho3"))
-    has_xyz = all(c in columns for c in ("x", "y", "z"))
-    need = ["t"] + (["rho1", "rho2", "rho3"] if has_rho or not has_xyz else ["x", "y", "z"])
-    need += ["drho1", "drho2", "drho3"]
+    has_rho = all(c in columns for c in joint_cols)
+    has_xyz = all(c in columns for c in pose_cols)
+    use_joints = has_rho or not has_xyz
+    need = ["t", *(joint_cols if use_joints else pose_cols), *error_cols]
     for col in need:
         if col not in columns:
             raise InputError(f"{name}: header (line 1): missing column {col!r} "
-                             "(need t, rho1..3 or x,y,z, and drho1..3)")
+                             f"(need {_need_text(joint_cols, pose_cols)})")
     group_col = "trajectory" if "trajectory" in columns else None
     data = {c: np.empty(len(rows) - 1) for c in need}
     labels: list[str] = []
@@ -206,8 +229,8 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
     if len(rows) < 2:
         raise InputError(f"{name}: no data rows")
     for col in need:
-        family = "t" if col == "t" else ("drho" if col.startswith("drho") else
-                                         ("rho" if col.startswith("rho") else "x"))
+        family = "t" if col == "t" else ("drho" if col in error_cols else
+                                         ("rho" if col in joint_cols else "x"))
         unit = header_units.get(col) or user_units.get(col) or user_units.get(family)
         if family == "x" and not unit:
             unit = user_units.get("xyz")
@@ -229,10 +252,11 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
             raise InputError(f"{name}: row {i + 1} (line {i + 2}), column 't': {what} time "
                              f"{t[i]:g} s after {t[rows_k[bad[0]]]:g} s"
                              + (f" in trajectory {runs[k]!r}" if runs[k] else ""))
-    if has_rho or not has_xyz:
-        rho = np.stack([data["rho1"], data["rho2"], data["rho3"]])
-        origin = "rho1..3 columns"
-    else:
+    X = None
+    if use_joints:
+        rho = np.stack([data[c] for c in joint_cols])
+        origin = "rho1..3 columns" if og is not None else f"{', '.join(joint_cols)} columns"
+    elif og is not None:
         X = np.stack([data["x"], data["y"], data["z"]])
         rad = kin.radicands(X, og.l_float)
         bad = np.flatnonzero((rad < 0).any(axis=0))
@@ -241,8 +265,14 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
             pair = ["y^2 + z^2", "x^2 + z^2", "x^2 + y^2"][int(np.flatnonzero(rad[:, i] < 0)[0])]
             raise InputError(f"{name}: row {i + 1} (line {i + 2}), columns 'x', 'y', 'z': "
                              f"no real inverse kinematics ({pair} > l^2)")
-        rho = kin.ikp(X, mode, og)
-        origin = f"IKP (mode {kin.mode_string(kin.parse_mode(mode))}) of x, y, z columns"
+        signs = kin.parse_mode(kin.DEFAULT_MODE if mode is None else mode)
+        rho = kin.ikp(X, signs, og)
+        origin = f"IKP (mode {kin.mode_string(signs)}) of x, y, z columns"
+    else:
+        X = np.stack([data[c] for c in pose_cols])
+        rho, label = _mechanism_ikp(mech, X, run, len(runs), mode, name, pose_cols)
+        origin = (f"IKP (mode {label}, Newton continuation along each run) of "
+                  f"{', '.join(pose_cols)} columns")
     rhod = np.empty_like(rho)
     rhodd = np.empty_like(rho)
     for k in range(len(runs)):
@@ -253,11 +283,37 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
         except InputError as exc:
             label = f"trajectory {runs[k]!r}" if runs[k] else "the data"
             raise InputError(f"{name}: {label}: {exc}") from None
-    drho = np.stack([data["drho1"], data["drho2"], data["drho3"]])
+    drho = np.stack([data[c] for c in error_cols])
     source = {"file": str(path), "rho": origin,
               "rates": f"local polynomial fit, degree {degree}, window {window} samples",
-              "units_in": "t s, lengths mm (converted)", "robot": f"orthoglide, l = {og.l} mm"}
-    return Measurements(t, rho, rhod, rhodd, drho, run, runs, source)
+              "units_in": "t s, lengths mm (converted)"}
+    if og is not None:
+        source["robot"] = f"orthoglide, l = {og.l} mm"
+        return Measurements(t, rho, rhod, rhodd, drho, run, runs, source)
+    params = ", ".join(f"{k} = {v}" for k, v in mech.params.items())
+    source["robot"] = mech.name + (f" ({params})" if params else "")
+    return Measurements(t, rho, rhod, rhodd, drho, run, runs, source, joint_cols, X, pose_cols)
+
+
+def _mechanism_ikp(mech, X, run, runs: int, mode, name: str, pose_cols):
+    """The joints of pose samples ``X``, run by run: the IKP branch ``mode`` at each run's
+    first row, followed by Newton continuation (:func:`~orthoglide_cas.solvers.follow_ikp`)."""
+    from ..accuracy_map import mode_label
+    from ..solvers import follow_ikp
+
+    label = mode_label(mode, mech)
+    rho = np.empty((len(mech.joints), X.shape[1]))
+    for k in range(runs):
+        rows_k = np.flatnonzero(run == k)
+        branch = follow_ikp(mech, X[:, rows_k], label)
+        if branch.lost >= 0:
+            i = int(rows_k[branch.lost])
+            cols = ", ".join(f"'{c}'" for c in pose_cols)
+            raise InputError(f"{name}: row {i + 1} (line {i + 2}), columns {cols}: no real "
+                             f"inverse kinematics of {mech.name} on branch {label} near the "
+                             "previous row (the path leaves the working mode's workspace)")
+        rho[:, rows_k] = branch.rho
+    return rho, label
 
 
 def write_measurements(meas: Measurements, path, columns: str = "rho",
@@ -265,8 +321,10 @@ def write_measurements(meas: Measurements, path, columns: str = "rho",
                        robot: Robot = ORTHOGLIDE) -> Path:
     """Write measurements as a CSV :func:`read_measurements` reads (units in the header).
 
-    ``columns="rho"`` writes rho1..3; ``"xyz"`` writes the tool position (by the DKP of
-    ``robot``, default assembly; an Orthoglide only, for now).
+    ``columns="rho"`` writes the joints (rho1..3 for the Orthoglide), ``"xyz"`` the tool
+    position (the Orthoglide's by its DKP, default assembly; another mechanism's from
+    ``meas.X``, which simulated and pose data carry).  A mechanism's joint and pose columns
+    are written without a unit (each variable in its own: mm for lengths, rad for angles).
 
     Examples
     --------
@@ -276,19 +334,30 @@ def write_measurements(meas: Measurements, path, columns: str = "rho",
     >>> open(p).readline().strip()
     'trajectory,t[s],rho1[mm],rho2[mm],rho3[mm],drho1[um],drho2[um],drho3[um]'
     """
-    og = _orthoglide(robot)
+    og, mech, joint_cols, pose_cols = _columns(robot)
     path = Path(path)
+    if drho_unit not in _LENGTH_UNITS:
+        raise InputError(f"unknown unit {drho_unit!r}; use one of {', '.join(_LENGTH_UNITS)}")
     f = 1.0 / _LENGTH_UNITS[drho_unit]
+    if meas.rho.shape[0] != len(joint_cols):
+        raise InputError(f"the measurements have {meas.rho.shape[0]} joints, "
+                         f"{robot_name(robot)} has {len(joint_cols)}")
     if columns == "rho":
-        pos, names = meas.rho, ["rho1[mm]", "rho2[mm]", "rho3[mm]"]
-    elif columns == "xyz":
+        pos = meas.rho
+        names = [f"{c}[mm]" for c in joint_cols] if og is not None else list(joint_cols)
+    elif columns == "xyz" and og is not None:
         pos, names = kin.dkp(meas.rho, robot=og), ["x[mm]", "y[mm]", "z[mm]"]
+    elif columns == "xyz":
+        if meas.X is None or meas.X.shape[0] != len(pose_cols):
+            raise InputError(f"these measurements carry no pose of {mech.name}; write "
+                             "columns='rho'")
+        pos, names = meas.X, list(pose_cols)
     else:
         raise InputError(f"columns must be 'rho' or 'xyz', got {columns!r}")
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["trajectory", "t[s]", *names,
-                    *(f"drho{i}[{drho_unit}]" for i in (1, 2, 3))])
+                    *(f"d{c}[{drho_unit}]" for c in joint_cols)])
         for i in range(meas.n):
             w.writerow([meas.runs[meas.run[i]], repr(float(meas.t[i])),
                         *(repr(float(v)) for v in pos[:, i]),
@@ -299,12 +368,14 @@ def write_measurements(meas: Measurements, path, columns: str = "rho",
 def simulate_measurements(trajectories=("T1", "T2", "T3", "T4", "T5"), model=PAPER_MODEL,
                           friction_mm: float = 0.0, noise_um: float = 20.0,
                           samples: int = 2001, seed: int = 0, k_unit: str = "m",
-                          robot: Robot = ORTHOGLIDE) -> Measurements:
+                          robot: Robot = ORTHOGLIDE, mode=None) -> Measurements:
     """Synthetic measurements: a known model plus Gaussian noise along the paper's circles.
 
     ``Δρ_i = model(ρ̇_i, ρ̈_i) / K_UNITS[k_unit] + friction_mm · sign(ρ̇_i) + N(0, noise)``
     (in mm), with exact rates from :func:`~orthoglide_cas.trajectory.joint_motion` on
-    ``robot`` (the paper's Orthoglide by default; another mechanism is refused for now).
+    ``robot`` (the paper's Orthoglide by default, or any mechanism; ``mode`` its working
+    mode).  ``trajectories`` are the paper's names (T1…T5, 3-D poses) or path objects in the
+    robot's pose space (a :class:`~orthoglide_cas.trajectory.Circle`, ...).
 
     Examples
     --------
@@ -313,15 +384,27 @@ def simulate_measurements(trajectories=("T1", "T2", "T3", "T4", "T5"), model=PAP
     ((3, 11), ['T1'])
     >>> round(float(m.drho[0, 0]), 6)    # k1 = 4e-5 m at rest
     0.04
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> simulate_measurements(["T3"], samples=11, robot=LINEAR_DELTA).source["robot"]
+    'linear_delta'
     """
     from ..trajectory import joint_motion, paper_trajectory
 
-    og = _orthoglide(robot)
+    og, mech, joint_cols, pose_cols = _columns(robot)
+    if isinstance(trajectories, str) or not hasattr(trajectories, "__iter__"):
+        raise InputError(f"trajectories must be a list of names or paths, got "
+                         f"{trajectories!r:.60}")
+    trajectories = list(trajectories)
     rng = np.random.default_rng(seed)
     parts = []
     for name in trajectories:
         traj = name if hasattr(name, "position") else paper_trajectory(name)
-        parts.append(joint_motion(traj, samples=samples, robot=og))
+        if og is not None:
+            parts.append(joint_motion(traj, samples=samples, robot=og))
+        else:
+            parts.append(joint_motion(traj, samples=samples, mode=mode, robot=mech))
+    if not parts:
+        raise InputError("no trajectories to simulate")
     t = np.concatenate([p.t for p in parts])
     rho = np.concatenate([p.rho for p in parts], axis=1)
     rhod = np.concatenate([p.rhod for p in parts], axis=1)
@@ -330,7 +413,11 @@ def simulate_measurements(trajectories=("T1", "T2", "T3", "T4", "T5"), model=PAP
     drho = np.asarray(model(rhod, rhodd), dtype=float) / K_UNITS[k_unit]
     drho = drho + friction_mm * _sign(rhod) + rng.normal(0.0, noise_um * 1e-3, rhod.shape)
     runs = [getattr(n, "label", n) if not isinstance(n, str) else n for n in trajectories]
-    return Measurements(t, rho, rhod, rhodd, drho, run, list(runs),
-                        {"rates": "exact (simulated)", "noise_um": noise_um,
-                         "friction_mm": friction_mm, "seed": seed})
-
+    source = {"rates": "exact (simulated)", "noise_um": noise_um,
+              "friction_mm": friction_mm, "seed": seed}
+    if og is not None:
+        return Measurements(t, rho, rhod, rhodd, drho, run, list(runs), source)
+    X = np.concatenate([p.X for p in parts], axis=1)
+    source = {**source, "robot": mech.name, "mode": parts[0].mode}
+    return Measurements(t, rho, rhod, rhodd, drho, run, list(runs), source, joint_cols, X,
+                        pose_cols)

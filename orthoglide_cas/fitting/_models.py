@@ -53,8 +53,8 @@ class FittedModel:
 
     Called on ``(rhod, rhodd)`` (joint axis first, mm/s and mm/s²) it returns Δρ in the
     paper's convention (metres, so that ``PAPER_SCALE`` × Eq. 15 is in mm), whatever
-    ``k_unit`` the fit was reported in.  ``k_mm`` is ``(3, p)``: one row per joint (equal
-    rows for a shared fit).
+    ``k_unit`` the fit was reported in.  ``k_mm`` is ``(joints, p)``: one row per joint
+    (equal rows for a shared fit; 3 for the Orthoglide).
 
     Examples
     --------
@@ -71,7 +71,10 @@ class FittedModel:
     def __call__(self, rhod, rhodd):
         rhod, rhodd = np.asarray(rhod, float), np.asarray(rhodd, float)
         k = np.asarray(self.k_mm, float)
-        shape = (3,) + (1,) * (rhod.ndim - 1)
+        if rhod.ndim and rhod.shape[0] != k.shape[0]:
+            raise InputError(f"the fitted model has constants for {k.shape[0]} joints, but the "
+                             f"rates have shape {rhod.shape} (joints first)")
+        shape = (k.shape[0],) + (1,) * max(rhod.ndim - 1, 0)
         out = np.zeros(np.broadcast_shapes(rhod.shape, rhodd.shape))
         for j, term in enumerate(self.terms):
             out = out + k[:, j].reshape(shape) * TERMS[term][1](rhod, rhodd)
@@ -97,8 +100,8 @@ class FittedModel:
             k = tuple(tuple(float(v) for v in row) for row in data["k_mm_per_joint"])
         except (KeyError, TypeError, ValueError) as exc:
             raise InputError(f"not a fitted model: {exc}") from None
-        if any(t not in TERMS for t in terms) or len(k) != 3 or any(len(r) != len(terms)
-                                                                    for r in k):
+        if any(t not in TERMS for t in terms) or not 1 <= len(k) <= 12 or any(
+                len(r) != len(terms) for r in k):
             raise InputError("not a fitted model: unknown terms or wrong number of constants")
         if not all(math.isfinite(v) for r in k for v in r):
             raise InputError("not a fitted model: non-finite constant")

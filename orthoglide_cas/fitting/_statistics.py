@@ -25,7 +25,8 @@ def _time_average(t: np.ndarray, v: np.ndarray) -> np.ndarray:
 
 
 def data_statistics(meas: Measurements) -> list[dict]:
-    """Table 1 of the data: min, max and mean |Δρ_i| (time average) per run, in µm.
+    """Table 1 of the data: min, max and mean |Δρ_i| (time average) per run, in µm; one entry
+    ``d<joint>`` per joint (``drho1..3`` for the Orthoglide).
 
     Examples
     --------
@@ -41,8 +42,8 @@ def data_statistics(meas: Measurements) -> list[dict]:
         t, d = meas.t[sel], meas.drho[:, sel] * 1e3
         avg = _time_average(t, np.abs(d))
         row = {"trajectory": label, "samples": int(sel.sum())}
-        for i in range(3):
-            row[f"drho{i + 1}"] = {"min_um": float(d[i].min()), "max_um": float(d[i].max()),
+        for i, name in enumerate(getattr(meas, "joints", ("rho1", "rho2", "rho3"))):
+            row[f"d{name}"] = {"min_um": float(d[i].min()), "max_um": float(d[i].max()),
                                    "mean_abs_um": float(avg[i])}
         out.append(row)
     return out

@@ -23,6 +23,8 @@ orthoglide_cas.mechanisms), got 'delta' (a str)
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 from .exceptions import InputError
 from .mechanism import Mechanism
 from .model import Orthoglide
@@ -83,12 +85,19 @@ def as_mechanism(robot, name: str = "robot") -> Mechanism:
         return robot
     if not isinstance(robot, Orthoglide):
         _refuse(robot, name)
+    return _orthoglide_mechanism(robot.l, robot.joint_range)
+
+
+@lru_cache(maxsize=32)
+def _orthoglide_mechanism(l, joint_range) -> Mechanism:
+    """The built-in with leg length ``l`` and the joint range (built once: a Mechanism
+    derives its Jacobians exactly when it is made)."""
     from .mechanisms import make_orthoglide
 
-    mech = make_orthoglide(robot.l)
-    if robot.joint_range is not None:
-        lo, hi = robot.joint_range
-        if lo < float(robot.l) < hi:  # a mechanism's limits must hold at its home
+    mech = make_orthoglide(l)
+    if joint_range is not None:
+        lo, hi = joint_range
+        if lo < float(l) < hi:  # a mechanism's limits must hold at its home
             mech = Mechanism(name=mech.name, joints=mech.joints, pose=mech.pose,
                              constraints=mech.constraints, params=dict(mech.params),
                              home=dict(mech.home),

@@ -6,8 +6,10 @@ input (one line on stderr, from :func:`orthoglide_cas.cli.main`).
 ``--robot NAME|FILE.toml`` and ``--param NAME=VALUE`` (:mod:`orthoglide_cas._cli_robot`)
 certify a circle for any mechanism: ``--center`` then takes one value per pose coordinate of
 the mechanism, ``--mode`` its IKP label (default the home's), and the claims are the path
-claims of its exact decision and the point certificates at the samples (certified extrema are
-the Orthoglide's only; the output says so).
+claims of its exact decision, the certified extrema and means of Eq. 15
+(:func:`orthoglide_cas.certify.certify_mechanism_extrema`, to ``--width``) and the point
+certificates at the samples.  For a mechanism with relations the extrema are not certified
+(the output says so).
 """
 
 from __future__ import annotations
@@ -87,10 +89,11 @@ def run(args) -> int:
     [proved] workspace: ...
     0
     >>> main(["certify", "--center", "0", "0", "--radius", "50", "--robot",
-    ...       "examples/biglide.toml", "--samples", "3"])  # doctest: +ELLIPSIS
-    circle r=50 at [0, 0] (xy): 5 claims, all proved (...)
+    ...       "examples/biglide.toml", "--samples", "3", "--width", "1e-3"])
+    ... # doctest: +ELLIPSIS
+    circle r=50 at [0, 0] (xy): 7 claims, all proved (...)
     [proved] workspace: the path stays inside the workspace of working mode ++: ...
-    (not certified for biglide: max_abs_error, mean_abs_error: ...)
+    [proved] max_abs_error: max over t in [0, T] of |dX_i(t)| (Eq. 15 x 1000) lies in ...
     0
     """
     from ._cli_robot import selected_mechanism

@@ -115,13 +115,15 @@ def test_biglide_point_certificates():
 
 
 def test_biglide_trajectory_certificate_and_extrema():
-    cert = certify_trajectory(Circle((0, 0), 50, XY), robot=BIGLIDE, samples=5)
+    cert = certify_trajectory(Circle((0, 0), 50, XY), width=1e-3, robot=BIGLIDE, samples=5)
     assert cert.all_proved and cert.exit_status == 0
-    assert [c.claim for c in cert.claims] == [*NAMES, "ikp_point_certificates",
+    assert [c.claim for c in cert.claims] == [*NAMES, "max_abs_error", "mean_abs_error",
+                                              "ikp_point_certificates",
                                               "dkp_point_certificates"]
-    assert "Orthoglide" in cert.inputs["not_certified"]
-    with pytest.raises(InputError, match="certified extrema are implemented for the Orthoglide"):
-        certify_extrema(Circle((0, 0), 50, XY), robot=BIGLIDE)
+    assert "not_certified" not in cert.inputs
+    claims = certify_extrema(Circle((0, 0), 50, XY), 1e-3, robot=BIGLIDE)
+    assert [(c.claim, c.status) for c in claims] == [("max_abs_error", "proved"),
+                                                     ("mean_abs_error", "proved")]
 
 
 def test_bad_input():
@@ -141,10 +143,11 @@ BIGLIDE_FILE = "examples/biglide.toml"
 
 
 def test_cli_exit_codes(capsys):
-    base = ["certify", "--robot", BIGLIDE_FILE, "--samples", "3"]
+    base = ["certify", "--robot", BIGLIDE_FILE, "--samples", "3", "--width", "1e-3"]
     assert main([*base, "--center", "0", "0", "--radius", "50"]) == 0
     out = capsys.readouterr().out
-    assert "all proved" in out and "not certified for biglide" in out
+    assert "all proved" in out and "not certified" not in out
+    assert "[proved] max_abs_error" in out
     assert main([*base, "--center", "200", "200", "--radius", "50"]) == 1
     assert "[disproved] det_A_nonzero" in capsys.readouterr().out
     assert main([*base, "--center", "0", "0", "0"]) == 2
@@ -156,7 +159,7 @@ def test_cli_exit_codes(capsys):
 
 def test_cli_json_and_parameters(capsys):
     assert main(["certify", "--robot", BIGLIDE_FILE, "--param", "l=300", "--center", "0",
-                 "0", "--radius", "20", "--samples", "3", "--json"]) == 0
+                 "0", "--radius", "20", "--samples", "3", "--width", "1e-3", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["inputs"]["robot"] == "biglide" and data["inputs"]["params"]["l"] == "300"
-    assert [c["status"] for c in data["claims"]] == ["proved"] * 5
+    assert [c["status"] for c in data["claims"]] == ["proved"] * 7

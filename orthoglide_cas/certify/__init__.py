@@ -34,14 +34,18 @@ mean), ``_points`` (Krawczyk point certificates, on :mod:`orthoglide_cas.krawczy
 ``_projections`` (Υ, ε, ξ), ``_mechanism`` (any other mechanism: the path claims from
 :func:`orthoglide_cas.feasibility.decide_path`, point boxes from
 :mod:`orthoglide_cas.solvers`; ``_path`` and ``_points`` call it lazily for those),
+``_mechanism_extrema`` (any other mechanism's certified max and mean, on the searches of
+``_extrema``, which calls it lazily),
 ``_trajectory`` (everything about one trajectory).
 
 Any mechanism: ``certify_path``, ``certify_ikp``, ``certify_dkp`` and ``certify_trajectory``
 take ``robot=`` any :class:`~orthoglide_cas.mechanism.Mechanism`; one with the Orthoglide's
 equations runs the Orthoglide's certificates unchanged, any other the generic ones
 (:func:`certify_mechanism_path`, :func:`certify_mechanism_ikp`, :func:`certify_mechanism_dkp`).
-Certified extrema are the Orthoglide's only (:func:`certify_extrema` refuses another
-mechanism).
+:func:`certify_extrema` and :func:`certify_trajectory` certify the extrema and means of any
+mechanism without relations (:func:`certify_mechanism_extrema`: Taylor models of the IKP
+branch, its coefficients from F(ρ(t), X(t)) ≡ 0 order by order, along a chained tube of
+Krawczyk boxes in t; default width :data:`GENERIC_WIDTH` = 1e-3 when called directly).
 
 Examples
 --------
@@ -59,6 +63,7 @@ from . import _claims
 from ._claims import STATUSES, Claim, TrajectoryCertificate  # noqa: F401
 from ._extrema import certify_extrema
 from ._mechanism import certify_mechanism_dkp, certify_mechanism_ikp, certify_mechanism_path
+from ._mechanism_extrema import GENERIC_WIDTH, certify_mechanism_extrema
 from ._path import _claim_workspace_subdivision, certify_path, circle_workspace_exact  # noqa: F401
 from ._points import PointCertificates, certify_dkp, certify_ikp
 from ._projections import (  # noqa: F401
@@ -77,6 +82,7 @@ DEFAULT_WIDTH = _claims.DEFAULT_WIDTH
 
 __all__ = [
     "DEFAULT_WIDTH",
+    "GENERIC_WIDTH",
     "Claim",
     "TrajectoryCertificate",
     "PointCertificates",
@@ -87,6 +93,7 @@ __all__ = [
     "certify_mechanism_path",
     "certify_mechanism_ikp",
     "certify_mechanism_dkp",
+    "certify_mechanism_extrema",
     "circle_workspace_exact",
     "certify_extrema",
     "projection_certificates",

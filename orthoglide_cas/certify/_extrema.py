@@ -113,7 +113,7 @@ def _sqrt_bounds(lo: float, hi: float) -> tuple[float, float]:
     return a, b
 
 
-def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
+def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode=None,
                     robot=ORTHOGLIDE, model=None, scale: float = PAPER_SCALE,
                     *, path_claims: list[Claim] | None = None, _tree=None) -> list[Claim]:
     """Certified ``max_t |ΔX_i(t)|`` and time averages of ``|ΔX_i|`` (Eq. 15), i = x, y, z.
@@ -124,10 +124,15 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
     width : float
         Requested relative width of every enclosure (default 1e-6).
     mode : working mode
-    robot : Orthoglide
-        Or a mechanism with the Orthoglide's equations.  Any other mechanism raises
-        :class:`~orthoglide_cas.exceptions.InputError`: its certified extrema would need
-        Taylor models of the generic IKP, which are not implemented.
+        Default ``+++`` for the Orthoglide; for another mechanism its IKP label (default the
+        home's).
+    robot : Orthoglide or Mechanism
+        The Orthoglide, or a mechanism with its equations, runs the Orthoglide's Taylor
+        models.  Any other mechanism without relations runs
+        :func:`~orthoglide_cas.certify.certify_mechanism_extrema` (Taylor models of the
+        generic IKP branch along a tube of Krawczyk boxes; ``path_claims`` then are
+        :func:`~orthoglide_cas.certify.certify_mechanism_path`'s); one with relations raises
+        :class:`~orthoglide_cas.exceptions.InputError`.
     model : ErrorModel, three numbers or None
         ``None`` uses the paper's Eq. 13 constants as exact rationals.  Floats are taken at
         their exact binary value (what the numeric stages compute with); ints, Fractions and
@@ -157,15 +162,16 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode="+++",
     if not (isinstance(width, float | int) and 0 < width < 1):
         raise InputError(f"width must be a number in (0, 1), got {width!r}")
     if _tree is None:
-        from ..robots import resolve, robot_name
+        from ..robots import resolve
 
-        og, _ = resolve(robot)
+        og, mech = resolve(robot)
         if og is None:
-            raise InputError("certified extrema are implemented for the Orthoglide; for "
-                             f"{robot_name(robot)} they would need Taylor models of the generic "
-                             "IKP (use certify_path for the path claims, and the sampled "
-                             "errors of orthoglide_cas.errors)")
+            from ._mechanism_extrema import certify_mechanism_extrema
+
+            return certify_mechanism_extrema(traj, width, mode, mech, model, scale,
+                                             path_claims=path_claims)
         robot = og
+    mode = "+++" if mode is None else mode
     tree = _tree or _Tree(_Path(traj, mode, robot, model, scale))
     if path_claims is None:
         path_claims = certify_path(traj, mode, robot, _tree=tree)

@@ -18,8 +18,10 @@ comes here:
 * :func:`mechanism_sample_claims`: ``ikp_point_certificates`` and ``dkp_point_certificates``
   at uniform samples along the branch.
 
-Certified extrema of Eq. 15 need Taylor models of the generic IKP and are not implemented
-for these mechanisms (:func:`~orthoglide_cas.certify.certify_extrema` says so).
+Certified extrema and means of Eq. 15 for these mechanisms (without relations) are in
+:mod:`._mechanism_extrema` (:func:`~orthoglide_cas.certify.certify_mechanism_extrema`, which
+:func:`~orthoglide_cas.certify.certify_extrema` calls for them); they start from the path
+claims made here.
 
 Examples
 --------

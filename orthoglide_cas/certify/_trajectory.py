@@ -101,9 +101,11 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode=None,
     mode : working mode (default ``+++``; for another mechanism its IKP label, default the
         home's)
     robot : Orthoglide or Mechanism
-        Any other mechanism than the Orthoglide gets the path claims of its exact decision
-        and the IKP/DKP point certificates at the samples; its certified extrema are not
-        implemented and are not listed (``inputs["not_certified"]`` says so).
+        Any other mechanism than the Orthoglide gets the path claims of its exact decision,
+        the certified extrema and means of
+        :func:`~orthoglide_cas.certify.certify_mechanism_extrema` (``max_nodes`` its budget)
+        and the IKP/DKP point certificates at the samples.  For a mechanism with relations
+        the extrema are not implemented and not listed (``inputs["not_certified"]`` says so).
 
     Examples
     --------
@@ -120,7 +122,8 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode=None,
     start = time.perf_counter()
     og, mech = resolve(robot)
     if og is None:
-        return _mechanism_certificate(traj, width, mode, mech, samples, start)
+        return _mechanism_certificate(traj, width, mode, mech, samples, start, model, scale,
+                                      max_nodes)
     robot = og
     mode = "+++" if mode is None else mode
     path = _Path(traj, mode, robot, model, scale)
@@ -145,17 +148,25 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode=None,
                                  time.perf_counter() - start, inputs)
 
 
-def _mechanism_certificate(traj, width, mode, mech, samples: int,
-                           start: float) -> TrajectoryCertificate:
+def _mechanism_certificate(traj, width, mode, mech, samples: int, start: float, model, scale,
+                           max_nodes: int) -> TrajectoryCertificate:
     """:func:`certify_trajectory` for a mechanism other than the Orthoglide."""
     from ._mechanism import certify_mechanism_path, mechanism_sample_claims
+    from ._mechanism_extrema import certify_mechanism_extrema
 
     claims = certify_mechanism_path(traj, mode, mech)
-    claims += mechanism_sample_claims(traj, samples, mode, mech)
     inputs = {"robot": mech.name, "params": {k: str(v) for k, v in mech.params.items()},
-              "mode": _mode_text(mode, mech),
-              "not_certified": "max_abs_error, mean_abs_error: certified extrema are "
-                               "implemented for the Orthoglide"}
+              "mode": _mode_text(mode, mech), "k": [str(v) for v in _model_k(model)],
+              "scale": scale}
+    if mech.relations:
+        inputs["not_certified"] = ("max_abs_error, mean_abs_error: certified extrema are not "
+                                   "implemented for mechanisms with relations")
+    else:
+        claims += certify_mechanism_extrema(traj, width, mode, mech, model, scale,
+                                            path_claims=claims, max_nodes=max_nodes)
+        if "subintervals" in claims[-2].data:
+            inputs["subintervals"] = claims[-2].data["subintervals"]
+    claims += mechanism_sample_claims(traj, samples, mode, mech)
     if isinstance(traj, Circle):
         inputs.update(center=list(traj.center), radius=traj.radius,
                       plane=traj.plane if isinstance(traj.plane, str) else list(traj.plane),

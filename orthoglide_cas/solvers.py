@@ -912,9 +912,11 @@ class Branch:
 def follow_ikp(mech: Mechanism, X_path, label=None, *, start=None, steps: int = 8) -> Branch:
     """Follow one IKP branch along pose samples by Newton continuation.
 
-    At the first sample the branch is solved exactly (:func:`ikp_solutions`, the working
-    mode ``label``; default the home's) unless ``start`` gives its joints; each next sample
-    is predicted by dρ/dX (Euler) and corrected by Newton on F(ρ, X) = 0.  A sample where
+    One path of :func:`follow_ikp_paths`.  At the first sample the branch is the working
+    mode ``label`` (default the home's), solved exactly (:func:`ikp_solutions`, or the
+    label's own root where it provably names one) unless ``start`` gives its joints (then
+    the branch must have that label there); each next sample is predicted by dρ/dX (Euler)
+    and corrected by Newton on F(ρ, X) = 0.  A sample where
     Newton does not converge to a relative step of 1e-12 ends the branch (``lost``): the
     path left the branch's workspace, or passed too close to a serial singularity for the
     sampling.  Feasibility is the caller's (:mod:`orthoglide_cas.feasibility`).
@@ -926,7 +928,7 @@ def follow_ikp(mech: Mechanism, X_path, label=None, *, start=None, steps: int = 
     label : str, optional
         The working mode at the first sample.
     start : array_like, shape (joints,), optional
-        Joints near the solution at the first sample (skips the exact solve).
+        Joints near the solution at the first sample (Newton there, skipping the solve).
 
     Examples
     --------
@@ -936,41 +938,11 @@ def follow_ikp(mech: Mechanism, X_path, label=None, *, start=None, steps: int = 
     >>> br.label, br.lost, br.rho[:, 0].round(9).tolist()
     ('+++', -1, [200.0, 200.0, 200.0])
     """
-    prob = _problem(_check_mech(mech), "ikp")
     X = as_coords(X_path, len(mech.pose), "X_path").reshape(len(mech.pose), -1)
-    n = X.shape[1]
-    if start is None:
-        want = _label(label, "ikp", mech)
-        sols = [s for s in ikp_solutions(mech, X[:, 0], certify=False) if s.label == want]
-        if not sols:
-            return Branch(np.full((prob.n, n), np.nan), want, 0)
-        y = sols[0].value
-    else:
-        y = _newton(prob, as_coords(start, prob.n, "start"), X[:, 0], steps=steps)
-        want = prob.label_float(y, X[:, 0])
-    out = np.full((prob.n, n), np.nan)
-    out[:, 0] = y
-    for k in range(1, n):
-        g0, g1 = X[:, k - 1], X[:, k]
-        try:  # Euler predictor: dρ = -B⁻¹ A dX
-            y = y - np.linalg.solve(prob.J(y, g0), _jac_given(prob, y, g0) @ (g1 - g0))
-        except np.linalg.LinAlgError:
-            return Branch(out, want, k)
-        scale = _scale(y, g1)
-        for _ in range(steps):
-            try:
-                step = np.linalg.solve(prob.J(y, g1), prob.F(y, g1))
-            except np.linalg.LinAlgError:
-                return Branch(out, want, k)
-            y = y - step
-            if not np.all(np.isfinite(y)):
-                return Branch(out, want, k)
-            if float(np.max(np.abs(step))) <= 1e-12 * scale:
-                break
-        else:
-            return Branch(out, want, k)
-        out[:, k] = y
-    return Branch(out, want)
+    if start is not None:
+        start = as_coords(start, len(mech.joints), "start").reshape(-1, 1)
+    many = follow_ikp_paths(mech, X[:, None, :], label, start=start, steps=steps)
+    return Branch(many.rho[:, 0], many.label, int(many.lost[0]))
 
 
 # ----------------------------------------------------------------------------------------
@@ -1082,27 +1054,9 @@ def _continue(prob: _Problem, X: np.ndarray, y0: np.ndarray, lost: np.ndarray,
         g0, g1, ys = X[:, idx, s - 1], X[:, idx, s], y[:, idx]
         _, J = _batch_values(prob, ys, g0)  # Euler predictor: dρ = -B⁻¹ A dX
         rhs = np.einsum("ijp,jp->ip", _batch_given(prob, ys, g0), g1 - g0)
-        d, fail = _batch_solve(J, rhs)
-        fail = ~fail
-        ys = ys - d
-        scale = np.maximum(1.0, np.maximum(np.abs(ys).max(axis=0, initial=0.0),
-                                           np.abs(g1).max(axis=0, initial=0.0)))
-        done = np.zeros(idx.size, dtype=bool)
-        for _ in range(steps):
-            act = np.flatnonzero(~done & ~fail)
-            if act.size == 0:
-                break
-            F, J = _batch_values(prob, ys[:, act], g1[:, act])
-            step, ok = _batch_solve(J, F)
-            new = ys[:, act] - step
-            ok &= np.isfinite(new).all(axis=0)
-            fail[act[~ok]] = True
-            good = act[ok]
-            ys[:, good] = new[:, ok]
-            with np.errstate(invalid="ignore"):
-                conv = np.abs(step[:, ok]).max(axis=0, initial=0.0) <= 1e-12 * scale[good]
-            done[good[conv]] = True
-        fail |= ~done
+        d, _ = _batch_solve(J, rhs)  # NaN where singular: Newton below marks it failed
+        ys, done = _newton_batch(prob, ys - d, g1, steps)
+        fail = ~done
         lost[idx[fail]] = s
         live[idx[fail]] = False
         keep = idx[~fail]
@@ -1197,7 +1151,7 @@ def _start_joints(prob: _Problem, mech: Mechanism, X0: np.ndarray, want: str, st
         lost[none], how[none], todo[none] = 0, "none", False
         if cand.any():
             idx = np.flatnonzero(cand)
-            yc, conv = _newton_batch(prob, quad[:, idx], X0[:, idx], steps)
+            yc, conv = _newton_batch(prob, quad[:, idx], X0[:, idx], steps + 1)
             conv &= _labels_match(prob, yc, X0[:, idx], want)
             y[:, idx[conv]], how[idx[conv]], todo[idx[conv]] = yc[:, conv], "closed form", False
     for p in np.flatnonzero(todo):  # the exact solve, as follow_ikp
@@ -1210,13 +1164,14 @@ def _start_joints(prob: _Problem, mech: Mechanism, X0: np.ndarray, want: str, st
 
 
 def _newton_batch(prob: _Problem, y: np.ndarray, g: np.ndarray, steps: int):
-    """Newton at ``m`` points at once; ``(y, converged)`` (a relative step of 1e-12)."""
+    """At most ``steps`` Newton steps at ``m`` points at once; ``(y, converged)`` (converged: a
+    relative step of 1e-12, from finite values)."""
     y = y.copy()
     scale = np.maximum(1.0, np.maximum(np.abs(y).max(axis=0, initial=0.0),
                                        np.abs(g).max(axis=0, initial=0.0)))
     done = np.zeros(y.shape[1], dtype=bool)
     fail = ~np.isfinite(y).all(axis=0)
-    for _ in range(steps + 1):
+    for _ in range(steps):
         act = np.flatnonzero(~done & ~fail)
         if act.size == 0:
             break

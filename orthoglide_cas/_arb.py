@@ -15,7 +15,7 @@ import numpy as np
 from flint import arb, fmpq
 
 __all__ = ["to_arb", "lower", "upper", "bounds", "hull", "eval_terms", "sympy_terms", "coef",
-           "series_cap"]
+           "series_cap", "algebraic_ball"]
 
 
 def to_arb(value) -> arb:
@@ -46,7 +46,60 @@ def to_arb(value) -> arb:
     p, q = getattr(value, "p", None), getattr(value, "q", None)
     if p is not None and q is not None:
         return arb(fmpq(int(p), int(q)))
+    if getattr(value, "is_number", False) and not getattr(value, "free_symbols", True):
+        return algebraic_ball(value)
     raise TypeError(f"cannot make a ball from {value!r}")
+
+
+def algebraic_ball(expr) -> arb:
+    """An ``arb`` ball containing an exact sympy constant built from rationals by ``+ *``,
+    rational powers (``sqrt``) and ``CRootOf``, at the context precision.
+
+    Raises TypeError for anything else (a float, ``pi``, a symbol).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> b = algebraic_ball(sp.sqrt(2) * 3 + sp.Rational(1, 3))
+    >>> b.contains(3 * arb(2).sqrt() + arb(1) / 3) or b.overlaps(3 * arb(2).sqrt() + arb(1) / 3)
+    True
+    >>> algebraic_ball(sp.CRootOf(sp.Symbol("u")**3 - sp.Symbol("u") - 1, 0)).overlaps(
+    ...     arb("1.324717957244746"))
+    True
+    """
+    import sympy as sp
+
+    if isinstance(expr, sp.Rational):
+        return arb(fmpq(int(expr.p), int(expr.q)))
+    if isinstance(expr, sp.Add):
+        out = arb(0)
+        for a in expr.args:
+            out = out + algebraic_ball(a)
+        return out
+    if isinstance(expr, sp.Mul):
+        out = arb(1)
+        for a in expr.args:
+            out = out * algebraic_ball(a)
+        return out
+    if isinstance(expr, sp.Pow) and expr.exp.is_Rational:
+        base = algebraic_ball(expr.base)
+        p, q = int(expr.exp.p), int(expr.exp.q)
+        if q != 1:
+            if not base >= 0:
+                raise TypeError(f"cannot make a ball from {expr!r} (an even root of a "
+                                "possibly negative number)")
+            base = base.sqrt() if q == 2 else base.root(q)
+        power = arb(1)
+        for _ in range(abs(p)):
+            power = power * base
+        return power if p >= 0 else 1 / power
+    if isinstance(expr, sp.CRootOf) and expr.is_real:
+        poly = sp.Poly(expr.expr, expr.poly.gen)
+        coeffs = [int(c) for c in reversed(poly.clear_denoms()[1].all_coeffs())]
+        reals = sorted((r.real for r, _m in flint.fmpz_poly(coeffs).complex_roots()
+                        if r.imag.is_zero()), key=lambda b: float(b.mid()))
+        return reals[int(expr.index)]
+    raise TypeError(f"cannot make a ball from {expr!r}")
 
 
 def lower(ball: arb) -> float:

@@ -21,6 +21,7 @@ linear_delta: IKP at (x, y, z) = [0, 0, 0]: 1 real solution(s), label = signs of
 from __future__ import annotations
 
 import argparse
+import math
 from dataclasses import dataclass
 
 from .exceptions import InputError, WorkspaceError
@@ -28,7 +29,7 @@ from .exceptions import InputError, WorkspaceError
 __all__ = ["register", "add_robot_arguments", "add_coordinates", "param_assignment",
            "add_circle_arguments", "plane_of", "robot_circle",
            "selected_mechanism", "robot_command", "robot_projections", "ROBOT_PROJECTIONS",
-           "CoordsFormatter", "describe"]
+           "CoordsFormatter", "describe", "angles", "ROBOT_ONLY_PROJECTIONS"]
 
 DEFAULT_ROBOT = "orthoglide"
 
@@ -40,6 +41,14 @@ ROBOT_PROJECTIONS = {
                         "pose; the Orthoglide's xi)",
     "serial-singularity": "constraints, relations and det B, the joints eliminated (onto the "
                           "pose; the Orthoglide's serial workspace projection)",
+}
+
+#: Projections that exist for any ``--robot`` under a name the Orthoglide also uses; without
+#: ``--robot`` the name keeps its Orthoglide meaning.
+ROBOT_ONLY_PROJECTIONS = {
+    "dkp": "the direct kinematics' univariate: the pose eliminated but one orientation "
+           "parameter t = tan(phi/2) (the 3-RPR's sextic), symbolic in the joints or at "
+           "--joints",
 }
 
 
@@ -80,8 +89,9 @@ def param_assignment(text: str) -> tuple[str, object]:
         raise argparse.ArgumentTypeError(" ".join(str(exc).split())) from None
 
 
-def add_robot_arguments(parser) -> None:
-    """Add ``--robot`` and ``--param`` to a subcommand's parser."""
+def add_robot_arguments(parser, *, joints: bool | None = None) -> None:
+    """Add ``--robot`` and ``--param`` to a subcommand's parser (and ``--joints``, for
+    ``eliminate dkp``, when ``joints`` is true; None: for the ``eliminate`` parser)."""
     parser.add_argument("--robot", default=None, metavar="NAME|FILE.toml",
                         help="a built-in mechanism (see 'orthoglide-cas robots') or a "
                              "mechanism file (default orthoglide)")
@@ -89,6 +99,20 @@ def add_robot_arguments(parser) -> None:
                         metavar="NAME=VALUE",
                         help="set a parameter of the mechanism, exactly (repeatable), "
                              "e.g. --param l=250")
+    if joints is None:
+        joints = parser.prog.split()[-1:] == ["eliminate"]
+    if joints:
+        from .numbers import exact_rational
+
+        def exact(text):
+            try:
+                return exact_rational(text, "--joints")
+            except InputError as exc:
+                raise argparse.ArgumentTypeError(" ".join(str(exc).split())) from None
+
+        parser.add_argument("--joints", nargs="+", type=exact, default=None, metavar="R",
+                            help="dkp with --robot: the joint values (exact), one per joint; "
+                                 "default symbolic")
 
 
 def add_coordinates(parser, names: tuple[str, ...], what: str) -> None:
@@ -283,17 +307,36 @@ def _dkp(args, mech) -> int:
         raise WorkspaceError(f"no real direct kinematics of {mech.name} at "
                              f"({', '.join(joints)}) = {_fmt(rho)}")
     default = solvers.home_label(mech, "dkp")
+    pairs = mech.angle_pairs
     if args.json:
         print(dump_json({"rho": rho.tolist(), "solutions": [
-            {"assembly": s.label, "X": s.value.tolist(), "default": s.label == default,
-             "certified": s.status} for s in sols]}))
+            {"assembly": s.label, "X": s.value.tolist(),
+             **({"phi": angles(pairs, s.value)} if pairs else {}),
+             "default": s.label == default, "certified": s.status} for s in sols]}))
         return 0
     print(f"{mech.name}: DKP at ({', '.join(joints)}) = {_fmt(rho)}: {len(sols)} real "
           "solution(s), label = sign of det A")
     for s in sols:
         mark = "  (default)" if s.label == default else ""
-        print(f"{s.label}  ({', '.join(pose)}) = {_fmt(s.value)}  {s.status}{mark}")
+        shown = "".join(f"  phi({pose[i]},{pose[j]}) = {a:.9g} rad" for (i, j), a in
+                        zip(pairs, angles(pairs, s.value), strict=True))
+        print(f"{s.label}  ({', '.join(pose)}) = {_fmt(s.value)}{shown}  {s.status}{mark}")
     return 0
+
+
+def angles(pairs, X) -> list[float]:
+    """φ = atan2(sin, cos) in (−π, π] for each (cosine, sine) pose pair of ``X``.
+
+    Examples
+    --------
+    >>> angles(((0, 1),), [-1.0, -0.0])
+    [3.141592653589793]
+    """
+    out = []
+    for i, j in pairs:
+        a = math.atan2(float(X[j]), float(X[i]))
+        out.append(a + 2 * math.pi if a <= -math.pi else a)
+    return out
 
 
 # ----------------------------------------------------------------------------------------
@@ -336,6 +379,10 @@ def robot_projections(args) -> list:
     from ._cli_eliminate import DEFAULT_LENGTH
     from .elimination import eliminate
 
+    if args.name in ROBOT_ONLY_PROJECTIONS:
+        return [_dkp_projection(args)]
+    if getattr(args, "joints", None) is not None:
+        raise InputError("--joints only applies to 'dkp' with --robot")
     if args.name not in ROBOT_PROJECTIONS:
         raise InputError(f"--robot/--param apply to {', '.join(ROBOT_PROJECTIONS)}; "
                          f"'{args.name}' is the Orthoglide's (use --l)")
@@ -358,6 +405,74 @@ def robot_projections(args) -> list:
     cls = _projection_class()
     return [cls(args.name, None, {args.name: el}, {}, robot=mech.name,
                 params={k: str(v) for k, v in mech.params.items()})]
+
+
+def _dkp_projection(args):
+    """``eliminate dkp --robot R [--joints ...]``: the DKP's univariate and its factors."""
+    from . import mechanisms
+    from .elimination import eliminate
+    from .mechanisms.rpr3 import dkp_univariate
+
+    if args.center is not None or args.trajectory:
+        raise InputError("--center/--trajectory only apply to 'trajectory'")
+    mech = selected_mechanism(args) or mechanisms.get(DEFAULT_ROBOT)
+    rho = getattr(args, "joints", None)
+    if rho is not None and len(rho) != len(mech.joints):
+        raise InputError(f"--joints for {mech.name} takes {len(mech.joints)} values "
+                         f"({' '.join(_names(mech.joints))}), got {len(rho)}")
+    facts: dict = {"joints": "symbolic" if rho is None else [str(v) for v in rho]}
+    parts: dict = {}
+    if mech.angle_pairs and len(mech.joints) == 3 and len(mech.pose) == 4:
+        uni = dkp_univariate(mech, rho)
+        facts.update(_univariate_facts(uni, rho is not None))
+    else:
+        if rho is None:
+            raise InputError(f"dkp of {mech.name}: give --joints (the generic univariate is "
+                             "computed at numeric joints)")
+        values = dict(zip(mech.joints, rho, strict=True))
+        polys = [e.xreplace(values) for e in (*mech.F, *mech.R)]
+        keep = mech.pose[-1:]
+        parts["dkp"] = eliminate(polys, eliminate=mech.pose[:-1], keep=keep,
+                                 engine=args.engine, cache=not args.no_cache)
+    cls = _projection_class()
+    return cls("dkp", None, parts, facts, robot=mech.name,
+               params={k: str(v) for k, v in mech.params.items()})
+
+
+def _univariate_facts(uni, numeric: bool) -> dict:
+    """The printed facts of a :class:`~orthoglide_cas.mechanisms.rpr3.Univariate`."""
+    import sympy as sp
+
+    def show(factors):
+        return " * ".join(f"({sp.sstr(f)})" + (f"^{m}" if m > 1 else "") for f, m in factors)
+
+    out = {"univariate": f"in t = tan(phi/2), over {uni.field}",
+           "degree": uni.degree, "terms": uni.terms}
+    if numeric:
+        facs = uni.factors()
+        out["factors over the field"] = [f"degree {sp.Poly(f, uni.t).degree()}"
+                                         + (f", multiplicity {m}" if m > 1 else "")
+                                         for f, m in facs]
+        out["polynomial"] = sp.sstr(uni.poly)
+        if uni.algebraic is not None:
+            nf = uni.norm_factors()
+            out["norm over Q"] = (f"degree {sp.Poly(uni.norm, uni.t).degree()}, factors of "
+                                  f"degree {[int(sp.Poly(f, uni.t).degree()) for f, _m in nf]}")
+        out["real roots"] = len(uni.real_roots())
+    else:
+        from .mechanisms.rpr3 import LITERATURE_JOINTS, dkp_univariate
+
+        out["polynomial"] = {"terms": uni.terms, "derived": sp.sstr(uni.poly)}
+        special = dkp_univariate(uni.mechanism, LITERATURE_JOINTS)
+        facs = special.factors()
+        if len(facs) == 1 and facs[0][1] == 1 and special.degree == uni.degree:
+            out["factors over the field"] = (
+                "irreducible in t (its specialisation at rho = "
+                f"{tuple(float(v) for v in LITERATURE_JOINTS)} is irreducible of degree "
+                f"{uni.degree})")
+        else:
+            out["factors over the field"] = "not decided symbolically"
+    return out
 
 
 # ----------------------------------------------------------------------------------------

@@ -808,6 +808,10 @@ def compute_map(
     if not isinstance(grid, Grid):
         raise InputError(f"grid must be a Grid (from plane_grid or box_grid), got {grid!r:.60}")
     og, mech = resolve(robot)
+    if og is None and mech.relations:
+        raise InputError(f"maps of {mech.name} are not implemented: its pose coordinates are "
+                         f"tied by {', '.join(f'{r} = 0' for r in mech.R)}, which a grid of them "
+                         "would leave")
     if og is None:
         pose = tuple(s.name for s in mech.pose)
         if tuple(grid.pose) != pose:

@@ -49,6 +49,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 
+import flint
 import numpy as np
 import sympy as sp
 
@@ -56,7 +57,7 @@ from . import _parse
 from .exceptions import InputError, SingularityError
 from .numbers import exact_rational
 
-__all__ = ["Mechanism", "as_coords", "parse_polynomial", "NAME"]
+__all__ = ["Mechanism", "RealAlgebraic", "as_coords", "parse_polynomial", "exactly_zero", "NAME"]
 
 #: A variable or parameter name: a letter, then letters, digits or ``_``; not a keyword.
 NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
@@ -180,6 +181,212 @@ def _expr_list(value, key: str) -> list:
     return list(value)
 
 
+@dataclass(frozen=True)
+class RealAlgebraic:
+    """An exact real algebraic number: the one root of an integer polynomial in ``[lo, hi]``.
+
+    A parameter of a :class:`Mechanism` may be one (a platform coordinate ``h = √q``): the
+    ``*_symbolic`` expressions keep its symbol, the substituted ones (:attr:`Mechanism.F`,
+    ``A``, ``det_A``...) carry its exact sympy value (a radical when sympy has one, else a
+    ``CRootOf``), eliminations add its minimal polynomial, float evaluators use its float
+    and ball evaluators its ``arb`` enclosure (:meth:`ball`).
+
+    Parameters
+    ----------
+    coeffs : sequence of int
+        Integer coefficients, *ascending* (``[-2, 0, 1]`` is ``u² − 2``); the irreducible
+        factor holding the root is kept, so :attr:`coeffs` is the minimal polynomial.
+    lo, hi : rational
+        An isolating interval: exactly one real root of the polynomial in ``[lo, hi]``.
+
+    Raises
+    ------
+    InputError
+        Non-integer coefficients, a constant polynomial, ``lo > hi``, or not exactly one
+        root in the interval.
+
+    Examples
+    --------
+    >>> r = RealAlgebraic.sqrt(2, 1, 2)
+    >>> r.coeffs, r.value, r.ball().overlaps(flint.arb(2).sqrt())
+    ((-2, 0, 1), sqrt(2), True)
+    >>> RealAlgebraic((-2, 0, 1), 2, 3)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: algebraic number: u**2 - 2 has 0 real roots in [2, 3],
+    not exactly one
+    """
+
+    coeffs: tuple
+    lo: object
+    hi: object
+
+    def __post_init__(self) -> None:
+        raw = self.coeffs
+        if isinstance(raw, str | bytes) or not isinstance(raw, Sequence) or not raw:
+            raise InputError(f"algebraic number: coefficients must be a list of integers, got "
+                             f"{_show(raw)}")
+        if any(isinstance(c, bool) or not isinstance(c, int | sp.Integer) for c in raw):
+            raise InputError(f"algebraic number: coefficients must be integers, got {_show(raw)}")
+        lo = exact_rational(self.lo, "algebraic number interval")
+        hi = exact_rational(self.hi, "algebraic number interval")
+        if lo > hi:
+            raise InputError(f"algebraic number: empty interval [{lo}, {hi}]")
+        poly = flint.fmpz_poly([int(c) for c in raw])
+        if poly.degree() < 1:
+            raise InputError(f"algebraic number: {_show(raw)} is a constant polynomial")
+        u = sp.Symbol("u")
+        whole = sp.Poly(list(reversed([int(c) for c in poly.coeffs()])), u)
+        count = whole.count_roots(lo, hi)
+        if count != 1:
+            raise InputError(f"algebraic number: {whole.as_expr()} has {count} real roots in "
+                             f"[{lo}, {hi}], not exactly one")
+        factor = next(f for f, _m in poly.factor()[1]
+                      if sp.Poly(list(reversed([int(c) for c in f.coeffs()])), u)
+                      .count_roots(lo, hi) == 1)
+        coeffs = [int(c) for c in factor.coeffs()]
+        if coeffs[-1] < 0:
+            coeffs = [-c for c in coeffs]
+        object.__setattr__(self, "coeffs", tuple(coeffs))
+        object.__setattr__(self, "lo", lo)
+        object.__setattr__(self, "hi", hi)
+
+    @classmethod
+    def sqrt(cls, q, lo=None, hi=None) -> RealAlgebraic:
+        """√q for a positive rational ``q``, isolated in ``[lo, hi]`` (default ``[0, q + 1]``).
+
+        Examples
+        --------
+        >>> RealAlgebraic.sqrt("9/4").value
+        3/2
+        """
+        value = exact_rational(q, "algebraic number: q", positive=True)
+        coeffs = (-int(value.p), 0, int(value.q))
+        return cls(coeffs, 0 if lo is None else lo, value + 1 if hi is None else hi)
+
+    def minpoly(self, var: sp.Symbol) -> sp.Expr:
+        """The minimal polynomial in ``var`` (integer coefficients, positive leading one).
+
+        Examples
+        --------
+        >>> RealAlgebraic.sqrt(2, 1, 2).minpoly(sp.Symbol("h"))
+        h**2 - 2
+        """
+        return sum(int(c) * var**k for k, c in enumerate(self.coeffs))
+
+    @cached_property
+    def value(self) -> sp.Expr:
+        """The exact sympy value: a rational, a radical, or a ``CRootOf``.
+
+        Examples
+        --------
+        >>> RealAlgebraic((-3, 0, 1), 1, 2).value
+        sqrt(3)
+        """
+        u = sp.Symbol("u")
+        poly = sp.Poly(self.minpoly(u), u)
+        index = poly.count_roots(None, self.lo) - (1 if poly.eval(self.lo) == 0 else 0)
+        return sp.rootof(poly, int(index), radicals=True)
+
+    def ball(self, prec: int | None = None) -> flint.arb:
+        """An ``arb`` ball containing the number, at ``prec`` bits (default: the context's).
+
+        python-flint's ``fmpz_poly.complex_roots`` isolates every root in disjoint balls;
+        the one real ball meeting ``[lo, hi]`` holds the number (the precision is doubled
+        while a neighbour's ball meets the interval too).
+
+        Examples
+        --------
+        >>> ball = RealAlgebraic.sqrt(2, 1, 2).ball(200)
+        >>> (ball * ball).contains(2), float(ball.rad()) < 1e-55
+        (True, True)
+        """
+        saved = flint.ctx.prec
+        bits = prec or saved
+        try:
+            if len(self.coeffs) == 2:
+                flint.ctx.prec = bits
+                return flint.arb(flint.fmpq(-self.coeffs[0], self.coeffs[1]))
+            for _ in range(8):
+                flint.ctx.prec = bits
+                box = flint.arb(flint.fmpq(int(self.lo.p), int(self.lo.q))).union(
+                    flint.arb(flint.fmpq(int(self.hi.p), int(self.hi.q))))
+                hits = [r.real for r, _m in flint.fmpz_poly(list(self.coeffs)).complex_roots()
+                        if r.imag.is_zero() and r.real.overlaps(box)]
+                if len(hits) == 1:
+                    return hits[0]
+                bits *= 2
+            raise InputError(f"algebraic number: cannot isolate {self}")  # pragma: no cover
+        finally:
+            flint.ctx.prec = saved
+
+    def __float__(self) -> float:
+        return float(sp.N(self.value, 30))
+
+    def __str__(self) -> str:
+        u = sp.Symbol("u")
+        return f"root of {sp.sstr(self.minpoly(u))} in [{self.lo}, {self.hi}]"
+
+
+def exactly_zero(value) -> bool:
+    """Whether an exact number (rational or real algebraic sympy expression) is 0, decided
+    exactly: by its minimal polynomial when it is not a rational.
+
+    Examples
+    --------
+    >>> exactly_zero(sp.sqrt(2) * sp.sqrt(8) - 4), exactly_zero(sp.sqrt(2) - sp.Rational(7, 5))
+    (True, False)
+    """
+    value = sp.expand(value)
+    if value == 0:
+        return True
+    if value.is_Rational:
+        return False
+    from ._arb import algebraic_ball
+
+    try:
+        saved = flint.ctx.prec
+        flint.ctx.prec = 128
+        try:
+            if not algebraic_ball(value).contains(0):
+                return False  # a ball that excludes 0: certainly not zero
+        finally:
+            flint.ctx.prec = saved
+    except TypeError:
+        pass
+    u = sp.Dummy("u")
+    return sp.minimal_polynomial(value, u) == u
+
+
+def _algebraic_number(v: sp.Expr) -> bool:
+    """A real constant built from rationals by ``+ *`` and rational powers, or a ``CRootOf``."""
+    if v.free_symbols or not v.is_number or v.atoms(sp.Float):
+        return False
+    for node in sp.preorder_traversal(v):
+        if isinstance(node, sp.CRootOf):
+            continue
+        if isinstance(node, sp.Pow) and not node.exp.is_Rational:
+            return False
+        if not isinstance(node, sp.Rational | sp.Add | sp.Mul | sp.Pow):
+            if any(isinstance(a, sp.CRootOf) for a in sp.preorder_traversal(v)):
+                continue  # the polynomial and index inside a CRootOf
+            return False
+    return v.is_real is not False
+
+
+def _exact_number(v) -> sp.Expr:
+    v = sp.expand(v)
+    return sp.Rational(v) if v.is_Rational else v
+
+
+def _floated(e):
+    """``e`` with each ``CRootOf`` (no radical form) replaced by its float, for lambdify."""
+    if not isinstance(e, sp.Basic):
+        return e
+    roots = e.atoms(sp.CRootOf)
+    return e.xreplace({r: sp.Float(r.evalf(20), 17) for r in roots}) if roots else e
+
+
 @dataclass(frozen=True, eq=False)
 class Mechanism:
     """A mechanism: joints ρ, pose X, parameters p, constraints F(ρ, X, p) = 0, relations, home.
@@ -261,7 +468,8 @@ class Mechanism:
             both = sorted(set(a) & set(b))
             if both:
                 raise InputError(f"{what}: {both} already named as a variable")
-        values = {k: exact_rational(v, f"params.{k}") for k, v in self.params.items()}
+        values = {k: v if isinstance(v, RealAlgebraic) else exact_rational(v, f"params.{k}")
+                  for k, v in self.params.items()}
         # one symbol per name: a given Symbol, else one found in a sympy input, else real
         raw_cons = _expr_list(self.constraints, "constraints")
         raw_rels = _expr_list(self.relations, "relations")
@@ -354,6 +562,8 @@ class Mechanism:
                     out[n] = exact_rational(v, key)
                 except InputError:
                     out[n] = self._polynomial(v, key, symbols, pnames)
+            elif isinstance(v, sp.Expr) and _algebraic_number(v):
+                out[n] = sp.expand(v)  # an exact real algebraic number (a radical, a root)
             elif isinstance(v, sp.Basic) and not isinstance(v, sp.Number):
                 out[n] = self._polynomial(v, key, symbols, pnames)
             else:
@@ -385,7 +595,7 @@ class Mechanism:
         for what, exprs in (("constraints", self.constraints), ("relations", self.relations)):
             for i, e in enumerate(exprs):
                 value = e.xreplace(point)
-                if value != 0:
+                if not exactly_zero(value):
                     raise InputError(f"home is not on {what}[{i}]: it evaluates to {value} "
                                      "(must be exactly 0)")
         if self.limits:
@@ -393,10 +603,10 @@ class Mechanism:
                 v = point[self._symbols[n]]
                 if not lo <= v <= hi:
                     raise InputError(f"home.{n} = {v} is outside limits.{n} = [{lo}, {hi}]")
-        if self.A_square_symbolic.xreplace(point).det() == 0:
+        if exactly_zero(self.A_square_symbolic.xreplace(point).det(method="berkowitz")):
             raise InputError("home is a parallel singularity (det A = 0): choose a regular "
                              "home, its branches are the defaults")
-        if self.B_symbolic.xreplace(point).det() == 0:
+        if exactly_zero(self.B_symbolic.xreplace(point).det(method="berkowitz")):
             raise InputError("home is a serial singularity (det B = 0): choose a regular home, "
                              "its branches are the defaults")
 
@@ -436,7 +646,42 @@ class Mechanism:
         >>> ORTHOGLIDE.param_values
         {l: 310}
         """
-        return {self._symbols[n]: v for n, v in self.params.items()}
+        return {self._symbols[n]: v.value if isinstance(v, RealAlgebraic) else v
+                for n, v in self.params.items()}
+
+    @property
+    def algebraic_params(self) -> dict:
+        """Symbol → :class:`RealAlgebraic` for the parameters that are algebraic numbers.
+
+        Examples
+        --------
+        >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+        >>> ORTHOGLIDE.algebraic_params
+        {}
+        """
+        return {self._symbols[n]: v for n, v in self.params.items()
+                if isinstance(v, RealAlgebraic)}
+
+    @cached_property
+    def angle_pairs(self) -> tuple[tuple[int, int], ...]:
+        """Pose index pairs ``(i, j)`` with a relation ``X_i² + X_j² − 1``: a cosine and a sine
+        (the first in pose order is the cosine), so ``φ = atan2(X_j, X_i)``.
+
+        Examples
+        --------
+        >>> crank = Mechanism(name="crank", joints=["rho"], pose=["c", "s"],
+        ...                   constraints=["(rho - 5*c)^2 + (5*s)^2 - 25"],
+        ...                   relations=["c^2 + s^2 - 1"], home={"c": "3/5", "s": "4/5", "rho": 6})
+        >>> crank.angle_pairs
+        ((0, 1),)
+        """
+        out = []
+        for r in self.R:
+            for i, a in enumerate(self.pose):
+                for j in range(i + 1, len(self.pose)):
+                    if sp.expand(r - (a**2 + self.pose[j] ** 2 - 1)) == 0:
+                        out.append((i, j))
+        return tuple(out)
 
     def with_params(self, home: Mapping | None = None, rehome: bool = False,
                     **values) -> Mechanism:
@@ -497,7 +742,7 @@ class Mechanism:
         """
         out = dict(self.param_values)
         for n, v in self.home.items():
-            out[self._symbols[n]] = sp.Rational(v.xreplace(self.param_values)) \
+            out[self._symbols[n]] = _exact_number(v.xreplace(self.param_values)) \
                 if isinstance(v, sp.Basic) else v
         return out
 
@@ -546,6 +791,8 @@ class Mechanism:
             for e in exprs:
                 poly = sp.Poly(e, *gens, domain=sp.QQ)
                 parts.append(what + repr(sorted((m, str(c)) for m, c in poly.terms())))
+        for s, alg in self.algebraic_params.items():
+            parts.append(f"algebraic {s.name}: {alg.coeffs}")
         return hashlib.sha256("\n".join(parts).encode()).hexdigest()
 
     # -- exact derived objects -----------------------------------------------------------
@@ -773,7 +1020,7 @@ class Mechanism:
     def _lambdify(self, exprs, args) -> Callable:
         """A vectorised evaluator of the (trusted, derived) ``exprs``: each value broadcast
         to the samples' shape and stacked (``dummify``: no name reaches the generated code)."""
-        flat = list(exprs)
+        flat = [_floated(e) for e in exprs]
         fn = sp.lambdify(list(args), flat, modules="numpy", dummify=True, cse=True)
 
         def evaluate(*values):
@@ -826,6 +1073,23 @@ class Mechanism:
         array([0., 0., 0.])
         """
         return self._call("F", X, rho, len(self.joints))
+
+    def relation_values(self, X) -> np.ndarray:
+        """The relations R(X) at samples, shape ``(relations,)`` or ``(relations, n)``.
+
+        Examples
+        --------
+        >>> crank = Mechanism(name="crank", joints=["rho"], pose=["c", "s"],
+        ...                   constraints=["(rho - 5*c)^2 + (5*s)^2 - 25"],
+        ...                   relations=["c^2 + s^2 - 1"], home={"c": "3/5", "s": "4/5", "rho": 6})
+        >>> crank.relation_values([[0.6, 1.0], [0.8, 0.0]])
+        array([[0., 0.]])
+        """
+        X = as_coords(X, len(self.pose), "X")
+        if not self.R:
+            return np.zeros((0,) + X.shape[1:])
+        out = np.asarray(self._numeric["R"](*X), dtype=float)
+        return np.broadcast_to(out, (len(self.R),) + X.shape[1:]).copy()
 
     def jacobian_a(self, X, rho) -> np.ndarray:
         """A = ∂F/∂X at samples, shape ``(joints, pose)`` or ``(joints, pose, n)``.
@@ -992,6 +1256,11 @@ def _home_joints(mech, params: dict) -> dict:
     if any(r.xreplace(point) != 0 for r in mech.relations):
         raise InputError(hint)
     polys = [sp.expand(f.xreplace(point)) for f in mech.constraints]
+    squared = _squared_form_joints(mech, polys, label) if mech.algebraic_params else None
+    if squared is not None:
+        home = {s.name: v for s, v in pose.items()}
+        home.update({s.name: v for s, v in zip(mech.joints, squared, strict=True)})
+        return home
     B = mech.B_symbolic.xreplace(point)
     for sol in solvers.real_solutions(polys, mech.joints):
         joints = {s: sp.Rational(Fraction(float(v)).limit_denominator(10**12))
@@ -1004,3 +1273,22 @@ def _home_joints(mech, params: dict) -> dict:
             home.update({s.name: v for s, v in joints.items()})
             return home
     raise InputError(hint)
+
+
+def _squared_form_joints(mech, polys, label: str):
+    """Exact joints ``±√g_i`` when each constraint is ``a ρ_i² − g_i`` (no other ρ), the
+    signs those of ``label``; None when the constraints are not of that form.  Used for
+    mechanisms with algebraic parameters only (rational ones keep their rational-home rule)."""
+    joints = []
+    for rho, f, sign in zip(mech.joints, polys, label, strict=True):
+        p = sp.Poly(f, rho)
+        if p.degree() != 2 or p.coeff_monomial(rho) != 0 or any(
+                q.has(*mech.joints) for q in p.coeffs()):
+            return None
+        a, g = p.coeff_monomial(rho**2), -p.coeff_monomial(1)
+        value = sp.expand(g / a)
+        if bool(value < 0):
+            return None
+        root = sp.sqrt(value)
+        joints.append(root if sign == "+" else -root)
+    return joints

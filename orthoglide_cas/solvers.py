@@ -1188,6 +1188,22 @@ def _newton_batch(prob: _Problem, y: np.ndarray, g: np.ndarray, steps: int):
     return y, done
 
 
+def _check_relations(mech: Mechanism, X: np.ndarray) -> None:
+    """Refuse poses off the mechanism's relations (a path must stay on c² + s² = 1)."""
+    if not mech.R or X.size == 0:
+        return
+    flat = X.reshape(X.shape[0], -1)
+    res = np.abs(mech.relation_values(flat))
+    size = np.maximum(1.0, np.abs(flat).max(axis=0)) ** max(
+        sp.Poly(r, *mech.pose).total_degree() for r in mech.R)
+    bad = ~(res <= 1e-9 * size)
+    if bad.any():
+        i, k = (int(v[0]) for v in np.nonzero(bad))
+        raise InputError(f"the pose does not satisfy the relation {mech.R[i]} = 0 at sample {k} "
+                         f"(residual {res[i, k]:.3g}): {mech.name}'s poses must stay on their "
+                         "relations (move coordinates the relations do not tie)")
+
+
 def follow_ikp_paths(mech: Mechanism, X_paths, label=None, *, start=None,
                      steps: int = 8) -> Branches:
     """:func:`follow_ikp` on many paths at once: ``X_paths`` of shape ``(pose, paths, n)``.
@@ -1232,6 +1248,7 @@ def follow_ikp_paths(mech: Mechanism, X_paths, label=None, *, start=None,
     want = _label(label, "ikp", mech)
     if len(want) != prob.n or set(want) - {"+", "-"}:
         raise InputError(f"label for {mech.name} must be {prob.n} signs + or -, got {want!r}")
+    _check_relations(mech, X)
     P = X.shape[1]
     if start is None:
         y0, lost, how = _start_joints(prob, mech, X[:, :, 0], want, steps)

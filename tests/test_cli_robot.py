@@ -42,7 +42,7 @@ def biglide(tmp_path):
 def test_robots_lists_the_builtins_with_exact_strings(capsys):
     data = run_json(capsys, "robots")
     by_name = {r["name"]: r for r in data}
-    assert sorted(by_name) == ["linear_delta", "orthoglide"]
+    assert sorted(by_name) == ["3rpr", "linear_delta", "orthoglide"]
     orth = by_name["orthoglide"]
     assert orth["joints"] == ["rho1", "rho2", "rho3"] and orth["pose"] == ["x", "y", "z"]
     assert orth["params"] == {"l": "310"}

@@ -246,3 +246,38 @@ def test_as_coords_refuses_bad_arrays():
         as_coords([np.nan, 0.0], 2, "X")
     with pytest.raises(InputError, match="string"):
         as_coords("1 2", 2, "X")
+
+
+# -- algebraic parameters (issue 14) ---------------------------------------------------------
+
+def test_real_algebraic_parameter():
+    from orthoglide_cas.mechanism import RealAlgebraic, exactly_zero
+
+    r = RealAlgebraic((-2, 0, 0, 1), 1, 2)          # the cube root of 2
+    assert r.coeffs == (-2, 0, 0, 1) and abs(float(r) - 2 ** (1 / 3)) < 1e-15
+    assert (r.ball() ** 3).contains(2)
+    assert RealAlgebraic((2, -3, 1), "3/2", 3).coeffs == (-2, 1)   # (u - 1)(u - 2): the factor
+    with pytest.raises(InputError, match="not exactly one"):
+        RealAlgebraic((-2, 0, 1), -2, 2)
+    with pytest.raises(InputError, match="integers"):
+        RealAlgebraic((0.5, 1), 0, 1)
+    assert exactly_zero(sp.sqrt(3 + 2 * sp.sqrt(2)) - 1 - sp.sqrt(2))
+    assert not exactly_zero(sp.sqrt(2) + sp.sqrt(3) - sp.Rational(314626, 100000))
+
+
+def test_mechanism_with_an_algebraic_parameter():
+    from orthoglide_cas.mechanism import RealAlgebraic
+
+    h = RealAlgebraic.sqrt(2, 1, 2)
+    mech = Mechanism(name="slider", joints=["rho"], pose=["x"], constraints=["rho^2 - x^2 - h^2"],
+                     params={"h": h}, home={"x": 1, "rho": sp.sqrt(3)})
+    assert mech.F[0] == mech.joints[0] ** 2 - mech.pose[0] ** 2 - 2
+    assert mech.algebraic_params == {mech.symbols["h"]: h}
+    other = Mechanism(name="slider", joints=["rho"], pose=["x"],
+                      constraints=["rho^2 - x^2 - h^2"], params={"h": 3},
+                      home={"x": 4, "rho": 5})
+    assert mech.structure_key != other.structure_key
+    assert np.allclose(mech.constraint_values([1.0], [3.0 ** 0.5]), [0.0])
+    with pytest.raises(InputError, match="home is not on constraints"):
+        Mechanism(name="slider", joints=["rho"], pose=["x"], constraints=["rho^2 - x^2 - h^2"],
+                  params={"h": h}, home={"x": 1, "rho": sp.sqrt(3) + sp.Rational(1, 10**30)})

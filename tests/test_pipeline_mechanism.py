@@ -85,8 +85,10 @@ def test_generic_ikp_dkp_and_jacobians_equal_the_closed_forms(x, y, z):
 def test_dkp_of_ikp_is_the_pose_for_every_mechanism(name, data):
     mech = MECHANISMS[name]
     home = np.array([float(v) for v in mech.home_pose])
-    X = home + np.array(data.draw(st.lists(st.floats(-30, 30), min_size=len(home),
+    X = home + np.array(data.draw(st.lists(st.floats(-3, 3), min_size=len(home),
                                            max_size=len(home))))
+    for i, j in mech.angle_pairs:  # an orientation (c, s) stays on the unit circle
+        X[[i, j]] /= np.hypot(X[i], X[j])
     rho = solvers.ikp(mech, X)  # the home's working mode
     back = solvers.dkp_solutions(mech, rho)
     assert back, f"no DKP solution at {rho}"
@@ -180,3 +182,21 @@ def test_the_top_level_kinematics_take_any_mechanism():
         assert set(og.ikp_all(X, robot=mech)) >= {solvers.home_label(mech, "ikp")}
     np.testing.assert_allclose(og.ikp(X, robot=Orthoglide(l=250)),
                                kin.ikp(X, robot=Orthoglide(l=250)))
+
+
+def test_stages_refuse_what_they_cannot_do_for_the_3rpr(capsys):
+    """Poses off the relation c² + s² = 1, code export with an algebraic parameter and maps
+    of a pose with relations: one line each, exit 2 (never a wrong number)."""
+    for argv, match in (
+            (["errors", "--center", "5", "5", "0.6", "0.6", "--radius", "1"],
+             "does not satisfy the relation c**2 + s**2 - 1"),
+            (["export", "--lang", "c", "--out", "unused"], "algebraic numbers"),
+            (["map", "--plane", "c=1", "--out", "unused"], "maps of 3rpr are not implemented")):
+        status, out, err = _run(capsys, [*argv, "--robot", "3rpr"])
+        assert status == 2 and match in err and err.count("\n") == 1 and not out
+    # on the relation, the circle moves (x, y) and keeps the orientation phi = 0; the errors
+    # rotate the platform: to first order dc = -s dphi = 0 and ds = c dphi = dphi
+    status, out, _ = _run(capsys, ["errors", "--center", "5", "5", "1", "0", "--radius", "1",
+                                   "--robot", "3rpr", "--json"])
+    dc, ds = json.loads(out)["max_mm"][2:]
+    assert status == 0 and dc < 1e-12 < ds

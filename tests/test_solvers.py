@@ -119,7 +119,8 @@ def test_routes():
     assert np.allclose(solvers.ikp(short, [0.0, 0.0, 0.0], route="generic"), 200)
 
 
-@pytest.mark.parametrize("name", sorted(BUILTINS))
+# orientations (relations) are perturbed on their circle in test_pipeline_mechanism
+@pytest.mark.parametrize("name", [n for n in sorted(BUILTINS) if not BUILTINS[n].relations])
 def test_dkp_of_ikp_is_the_pose_for_every_builtin(name):
     mech = BUILTINS[name]
     home = np.array([float(v) for v in mech.home_pose])

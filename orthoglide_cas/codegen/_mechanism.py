@@ -475,6 +475,10 @@ def mechanism_programs(mech: Mechanism, functions=None, params: str = "fixed",
     """
     if not isinstance(mech, Mechanism):
         raise InputError(f"robot must be a Mechanism, got {mech!r:.60}")
+    if mech.algebraic_params:
+        names = ", ".join(s.name for s in mech.algebraic_params)
+        raise InputError(f"code export for {mech.name} is not implemented: its parameter(s) "
+                         f"{names} are algebraic numbers (the expressions carry radicals)")
     if params not in ("args", "fixed"):
         raise InputError(f"params must be 'args' or 'fixed', got {params!r}")
     check_names(mech, params)

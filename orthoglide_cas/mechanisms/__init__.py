@@ -7,7 +7,7 @@ looks one up and :func:`load` takes a built-in's name or the path of a TOML file
 Examples
 --------
 >>> sorted(BUILTINS)
-['linear_delta', 'orthoglide']
+['3rpr', 'linear_delta', 'orthoglide']
 >>> get("orthoglide").params["l"]
 310
 """
@@ -21,14 +21,16 @@ from ..exceptions import InputError
 from ..mechanism import Mechanism
 from .linear_delta import LINEAR_DELTA, make_linear_delta
 from .orthoglide import ORTHOGLIDE, make_orthoglide
+from .rpr3 import RPR3, make_3rpr
 from .toml import read as read_toml
 from .toml import reads as reads_toml
 
-__all__ = ["BUILTINS", "get", "load", "ORTHOGLIDE", "LINEAR_DELTA", "make_orthoglide",
-           "make_linear_delta", "read_toml", "reads_toml"]
+__all__ = ["BUILTINS", "get", "load", "ORTHOGLIDE", "LINEAR_DELTA", "RPR3", "make_orthoglide",
+           "make_linear_delta", "make_3rpr", "read_toml", "reads_toml"]
 
 #: The built-in mechanisms by name.
-BUILTINS: dict[str, Mechanism] = {"orthoglide": ORTHOGLIDE, "linear_delta": LINEAR_DELTA}
+BUILTINS: dict[str, Mechanism] = {"orthoglide": ORTHOGLIDE, "linear_delta": LINEAR_DELTA,
+                                  "3rpr": RPR3}
 
 
 def get(name: str) -> Mechanism:
@@ -42,7 +44,7 @@ def get(name: str) -> Mechanism:
     Traceback (most recent call last):
     ...
     orthoglide_cas.exceptions.InputError: no built-in mechanism 'hexapod'
-    (built-ins: linear_delta, orthoglide)
+    (built-ins: 3rpr, linear_delta, orthoglide)
     """
     if not isinstance(name, str) or name not in BUILTINS:
         raise InputError(f"no built-in mechanism {name!r} (built-ins: "
@@ -61,7 +63,7 @@ def load(path_or_name: str | os.PathLike) -> Mechanism:
     Traceback (most recent call last):
     ...
     orthoglide_cas.exceptions.InputError: no built-in mechanism 'no/such/file.toml' and no
-    such file (built-ins: linear_delta, orthoglide)
+    such file (built-ins: 3rpr, linear_delta, orthoglide)
     """
     if isinstance(path_or_name, str) and path_or_name in BUILTINS:
         return BUILTINS[path_or_name]

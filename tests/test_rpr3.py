@@ -1,0 +1,172 @@
+"""The planar 3-RPR (issue 14, step 1): the robot, its exact platform, its certified DKP."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+from flint import arb
+
+from orthoglide_cas import solvers
+from orthoglide_cas._arb import eval_terms, hull, sympy_terms
+from orthoglide_cas.cli import main
+from orthoglide_cas.elimination import eliminate
+from orthoglide_cas.exceptions import InputError
+from orthoglide_cas.mechanism import RealAlgebraic
+from orthoglide_cas.mechanisms import BUILTINS, RPR3, make_3rpr
+from orthoglide_cas.mechanisms.rpr3 import dkp_univariate, phi
+
+SIX = (14.98, 15.38, 12.0)
+#: joint vectors and their number of real assembly modes
+COUNTS = [(SIX, 6), ((15.0, 15.0, 15.0), 6), ((16.0, 20.0, 12.0), 4), ((14.98, 16.0, 12.0), 4),
+          ((5.0, 25.0, 20.0), 2), ((30.0, 10.0, 20.0), 2), ((2.0, 20.0, 10.0), 0)]
+
+
+def test_builtin_and_exact_platform():
+    assert BUILTINS["3rpr"] is RPR3
+    h = RPR3.params["b3y"]
+    assert isinstance(h, RealAlgebraic) and h.lo == 16 and h.hi == 17
+    p, b2 = RPR3.params["b3x"], RPR3.params["b2x"]
+    # the sides come back exactly
+    assert b2 == sp.Rational("17.04")
+    assert p**2 + h.value**2 == sp.Rational("20.84") ** 2
+    assert sp.expand((p - b2) ** 2 + h.value**2) == sp.Rational("16.54") ** 2
+    assert [s.name for s in RPR3.pose] == ["x", "y", "c", "s"]
+    assert RPR3.angle_pairs == ((2, 3),)
+    assert solvers.home_label(RPR3, "ikp") == "+++"
+
+
+def _box_encloses_zero(mech, sol, rho):
+    gens = (*mech.pose, *mech.joints)
+    balls = [hull(float(lo), float(hi)) for lo, hi in zip(sol.lower, sol.upper, strict=True)]
+    balls += [arb(float(v)) for v in rho]
+    for e in (*mech.F, *mech.R):
+        assert eval_terms(sympy_terms(e, gens), balls).contains(0)
+
+
+def test_six_modes_certified_and_exact_in_their_boxes():
+    sols = solvers.dkp_solutions(RPR3, SIX)
+    assert len(sols) == 6
+    for s in sols:
+        assert s.proved
+        assert np.all(s.lower <= s.value) and np.all(s.value <= s.upper)
+        _box_encloses_zero(RPR3, s, SIX)
+    # six distinct poses, three of each sign of det A
+    assert sorted(s.label for s in sols) == ["+", "+", "+", "-", "-", "-"]
+    assert len({tuple(np.round(s.value, 6)) for s in sols}) == 6
+
+
+@pytest.mark.parametrize(("rho", "count"), COUNTS)
+def test_count_equals_univariate_real_roots(rho, count):
+    sols = solvers.dkp_solutions(RPR3, rho)
+    uni = dkp_univariate(RPR3, rho)
+    assert len(sols) == count == len(uni.real_roots())
+    assert all(s.proved for s in sols)
+    # each root is tan(phi/2) of one solution
+    ts = sorted(float(r.mid()) for r in uni.real_roots())
+    assert np.allclose(ts, sorted(math.tan(float(phi(s.value)) / 2) for s in sols),
+                       rtol=1e-9, atol=1e-9)
+
+
+def test_univariate_agrees_with_the_generic_elimination():
+    uni = dkp_univariate(RPR3, SIX)
+    h, alg = uni.algebraic
+    x, y, c, s = RPR3.pose
+    t = uni.t
+    rational = {k: v for k, v in RPR3.param_values.items() if k != h}
+    values = dict(zip(RPR3.joints, [sp.Rational(str(v)) for v in SIX], strict=True))
+    polys = [e.xreplace({**rational, **values}) for e in RPR3.constraints]
+    polys += [*RPR3.relations, (1 + c) * t - s, alg.minpoly(h)]
+    el = eliminate(polys, eliminate=[x, y, c, s], keep=[t, h], engine="flint")
+    gen = next(g for g in el.generators if g.has(t))
+    a = sp.Poly(sp.expand(gen.xreplace({h: alg.value})), t, extension=alg.value).monic()
+    b = sp.Poly(sp.expand(uni.poly.xreplace({h: alg.value})), t, extension=alg.value).monic()
+    assert a == b
+    assert uni.degree == 6 and [sp.Poly(f, t).degree() for f, _m in uni.factors()] == [6]
+    assert sp.Poly(uni.norm, t).degree() == 12
+
+
+def test_symbolic_univariate_specialises():
+    sym = dkp_univariate(RPR3)
+    assert sym.degree == 6
+    assert {v.name for v in sym.poly.free_symbols} == {"t", "b3y", "rho1", "rho2", "rho3"}
+    num = dkp_univariate(RPR3, SIX)
+    spec = sym.poly.xreplace(dict(zip(RPR3.joints, [sp.Rational(str(v)) for v in SIX],
+                                      strict=True)))
+    h = num.algebraic[0]
+    ratio = sp.cancel(sp.expand(spec) / num.poly)
+    assert ratio.is_number or ratio.free_symbols <= {h}
+
+
+def test_ikp_of_dkp_is_rho_and_phi_in_range():
+    for s in solvers.dkp_solutions(RPR3, SIX):
+        a = float(phi(s.value))
+        assert -math.pi < a <= math.pi
+        ik = [k for k in solvers.ikp_solutions(RPR3, s.value) if k.label == "+++"]
+        assert len(ik) == 1 and ik[0].proved
+        assert np.allclose(ik[0].value, SIX, rtol=0, atol=1e-9)
+
+
+def test_rational_platform_by_points():
+    mech = make_3rpr(platform=[(0, 0), (3, 0), (0, 4)], home_pose=(5, 5, 1, 0))
+    assert not mech.algebraic_params
+    uni = dkp_univariate(mech, (7.0, 8.0, 9.0))
+    assert uni.field == "Q"
+    sols = solvers.dkp_solutions(mech, [7.0, 8.0, 9.0])
+    assert len(sols) == len(uni.real_roots()) and all(s.proved for s in sols)
+
+
+@pytest.mark.parametrize(("kwargs", "words"), [
+    ({"sides": (1, 2, 4)}, "triangle inequality"),
+    ({"sides": (1, 1, 2)}, "triangle inequality"),
+    ({"sides": (0, 2, 2)}, "sides[0]"),
+    ({"sides": (-3, 2, 2)}, "sides[0]"),
+    ({"platform": [(0, 0), (1, 1), (2, 2)]}, "collinear"),
+    ({"platform": [(0, 0), (1, 1)]}, "three points"),
+    ({"sides": (3, 4, 5), "platform": [(0, 0), (3, 0), (0, 4)]}, "not both"),
+])
+def test_malformed_platform_one_line(kwargs, words):
+    with pytest.raises(InputError) as info:
+        make_3rpr(**kwargs)
+    assert words in str(info.value) and "\n" not in str(info.value)
+
+
+def test_cli_dkp_json_shape(capsys):
+    assert main(["dkp", "--robot", "3rpr", *map(str, SIX), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["rho"] == list(SIX) and len(doc["solutions"]) == 6
+    for s in doc["solutions"]:
+        assert set(s) == {"assembly", "X", "phi", "default", "certified"}
+        assert len(s["X"]) == 4 and len(s["phi"]) == 1 and s["certified"] == "proved"
+        assert -math.pi < s["phi"][0] <= math.pi
+        assert math.isclose(s["phi"][0], math.atan2(s["X"][3], s["X"][2]))
+
+
+def test_cli_dkp_text_and_bad_count(capsys):
+    assert main(["dkp", "--robot", "3rpr", *map(str, SIX)]) == 0
+    out = capsys.readouterr().out
+    assert "6 real solution(s)" in out and out.count("proved") == 6 and "phi(c,s)" in out
+    assert main(["dkp", "--robot", "3rpr", "1", "2"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "takes 3 joint values" in err
+
+
+def test_cli_eliminate_dkp(capsys):
+    assert main(["eliminate", "dkp", "--robot", "3rpr", "--joints", *map(str, SIX),
+                 "--json"]) == 0
+    facts = json.loads(capsys.readouterr().out)["facts"]
+    assert facts["degree"] == 6 and facts["real roots"] == 6
+    assert facts["factors over the field"] == ["degree 6"]
+    assert main(["eliminate", "dkp", "--robot", "3rpr", "--joints", "1", "2"]) == 2
+    assert "takes 3 values" in capsys.readouterr().err
+
+
+def test_cli_param_rehomes_exactly(capsys):
+    assert main(["dkp", "--robot", "3rpr", "--param", "a2x=16", *map(str, SIX), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert len(doc["solutions"]) == 6 and all(s["certified"] == "proved" for s in doc["solutions"])
+    moved = RPR3.with_params(rehome=True, a2x=16)
+    assert moved.home_pose == RPR3.home_pose and moved.home_joints[1] != RPR3.home_joints[1]

@@ -54,10 +54,11 @@ import numpy as np
 import sympy as sp
 from flint import arb, arb_mat, arb_series
 
-from .._arb import coef, hull, series_cap, sympy_terms, to_arb, upper
+from .. import branch_boxes as boxes
+from .._arb import coef, hull, series_cap, to_arb, upper
+from ..branch_boxes import Polys, branch_system, inside, mids
 from ..errors import PAPER_SCALE
 from ..exceptions import InputError
-from ..krawczyk import box_radius, krawczyk, preconditioner
 from ..mechanism import Mechanism
 from ._claims import Claim, _fmt_t
 from ._taylor import _coeffs, _exact_number, _model_k, _Node, _Tree
@@ -74,7 +75,6 @@ _ROOTS = 32
 _MIN_STEP = 2.0**-24
 #: Default subdivision budget (subintervals of [0, T]).
 MAX_NODES = 6000
-_CACHE_SIZE = 16
 
 _NAMES = {"max": ("max_abs_error", "max over t in [0, T] of |dX_i(t)|"),
           "mean": ("mean_abs_error", "the time average over [0, T] of |dX_i(t)|")}
@@ -85,109 +85,10 @@ _NAMES = {"max": ("max_abs_error", "max over t in [0, T] of |dX_i(t)|"),
 # --------------------------------------------------------------------------------------
 
 
-class _Polys:
-    """Polynomials on balls or series sharing one table of powers (the exponent tops and
-    the nonzero exponents of each term found once, not at every evaluation)."""
-
-    def __init__(self, exprs, gens) -> None:
-        self.terms = [[(tuple((i, e) for i, e in enumerate(exps) if e), c)
-                       for exps, c in sympy_terms(expr, gens)] for expr in exprs]
-        self.top = [0] * len(gens)
-        for terms in self.terms:
-            for exps, _ in terms:
-                for i, e in exps:
-                    self.top[i] = max(self.top[i], e)
-
-    def __call__(self, values) -> list:
-        powers = []
-        for v, top in zip(values, self.top, strict=True):
-            table = [None, v]
-            for _ in range(2, top + 1):
-                table.append(table[-1] * v)
-            powers.append(table)
-        out = []
-        for terms in self.terms:
-            total = None
-            for exps, c in terms:
-                term = c
-                for i, e in exps:
-                    term = term * powers[i][e]
-                total = term if total is None else total + term
-            out.append(arb(0) if total is None else total)
-        return out
-
-
-class _Structure:
-    """Ball evaluators and float evaluators of F, A, B, −adj(A) B and det A."""
-
-    def __init__(self, mech: Mechanism) -> None:
-        gens = (*mech.joints, *mech.pose)
-        self.n, self.m = len(mech.joints), len(mech.pose)
-        self.names = tuple(s.name for s in mech.pose)
-        self.f = _Polys(mech.F, gens)
-        self.a = _Polys(list(mech.A), gens)  # row-major
-        self.b = _Polys(list(mech.B), gens)
-        num = (-mech.A.adjugate(method="berkowitz") * mech.B).applyfunc(sp.expand)
-        self.num_det = _Polys([*num, mech.det_A], gens)  # row-major, then det A
-        self._f = sp.lambdify(gens, list(mech.F), modules="numpy", dummify=True)
-        self._a = sp.lambdify(gens, mech.A.tolist(), modules="numpy", dummify=True)
-        self._b = sp.lambdify(gens, mech.B.tolist(), modules="numpy", dummify=True)
-
-    def F_float(self, y, X) -> np.ndarray:
-        return np.array(self._f(*y, *X), dtype=float)
-
-    def A_float(self, y, X) -> np.ndarray:
-        return np.array(self._a(*y, *X), dtype=float)
-
-    def B_float(self, y, X) -> np.ndarray:
-        return np.array(self._b(*y, *X), dtype=float)
-
-    def F_ball(self, Y, X) -> list:
-        return self.f([*Y, *X])
-
-    def A_ball(self, Y, X) -> list[list]:
-        v = self.a([*Y, *X])
-        return [v[i * self.m:(i + 1) * self.m] for i in range(self.n)]
-
-    def B_ball(self, Y, X) -> arb_mat:
-        v = self.b([*Y, *X])
-        return arb_mat([v[i * self.n:(i + 1) * self.n] for i in range(self.n)])
-
-    def label(self, Z, X) -> str | None:
-        """The signs of ∂F_i/∂ρ_i on the box (None where one is not decided)."""
-        B = self.B_ball(Z, X)
-        out = ""
-        for i in range(self.n):
-            v = B[i, i]
-            if not (v > 0 or v < 0):
-                return None
-            out += "+" if v > 0 else "-"
-        return out
-
-
-_STRUCTURES: dict[tuple, _Structure] = {}
-
-
-def _structure(mech: Mechanism) -> _Structure:
-    key = (mech.structure_key, tuple((k, str(v)) for k, v in mech.params.items()))
-    st = _STRUCTURES.get(key)
-    if st is None:
-        if len(_STRUCTURES) >= _CACHE_SIZE:
-            _STRUCTURES.pop(next(iter(_STRUCTURES)))
-        st = _STRUCTURES[key] = _Structure(mech)
-    return st
-
-
-def _mids(balls) -> np.ndarray:
-    return np.array([float(b.mid()) for b in balls])
-
-
-def _scale(y, X) -> float:
-    return max(1.0, float(np.max(np.abs(y), initial=0.0)), float(np.max(np.abs(X), initial=0.0)))
-
-
-def _inside(inner, outer) -> bool:
-    return all(o.contains(i) for i, o in zip(inner, outer, strict=True))
+def _eq15_polys(mech: Mechanism) -> Polys:
+    """−adj(A) B (row-major) and det A on balls and series, one table of powers."""
+    num = (-mech.A.adjugate(method="berkowitz") * mech.B).applyfunc(sp.expand)
+    return Polys([*num, mech.det_A], (*mech.joints, *mech.pose))
 
 
 # --------------------------------------------------------------------------------------
@@ -201,7 +102,8 @@ class _MechPath:
     def __init__(self, traj, label: str, mech: Mechanism, model, scale) -> None:
         from ..trajectory import Circle
 
-        self.st = _structure(mech)
+        self.st = branch_system(mech)
+        self.num_det = self.st.derived("eq15", lambda: _eq15_polys(mech))
         self.label = label
         self.duration = float(traj.duration)
         self.inv_duration = 1 / to_arb(self.duration)
@@ -209,8 +111,7 @@ class _MechPath:
         self.scale = to_arb(_exact_number(scale, "scale", positive=True))
         self.circle = isinstance(traj, Circle)
         if self.circle:
-            self.center = [to_arb(c) for c in traj.center]
-            self.radius = to_arb(traj.radius)
+            self.center, self.radius = [to_arb(c) for c in traj.center], to_arb(traj.radius)
             self.axes = traj.axes
         else:
             self.start = [to_arb(v) for v in traj.start]
@@ -245,107 +146,23 @@ class _MechPath:
 
     # ----- Krawczyk boxes ----------------------------------------------------------------
 
-    def newton(self, y, X, steps: int = 30):
-        st = self.st
-        y = np.array(y, dtype=float)
-        scale = _scale(y, X)
-        for _ in range(steps):
-            try:
-                step = np.linalg.solve(st.B_float(y, X), st.F_float(y, X))
-            except np.linalg.LinAlgError:
-                return None
-            y = y - step
-            if not np.all(np.isfinite(y)):
-                return None
-            if float(np.max(np.abs(step))) <= 1e-13 * scale:
-                return y
-        return None
-
-    def _f0(self, y, Xbox, Xm):
-        """F(y, X) for every X of the box: F(y, Xm) + A(y, Xbox)(Xbox − Xm)."""
-        st = self.st
-        Y = [arb(float(v)) for v in y]
-        fm = st.F_ball(Y, Xm)
-        Ab = st.A_ball(Y, Xbox)
-        return [fm[i] + sum((Ab[i][j] * (Xbox[j] - Xm[j]) for j in range(st.m)), arb(0))
-                for i in range(st.n)]
-
-    def point_box(self, X, y):
-        """A Krawczyk box around ``y`` holding exactly one solution for every X in the balls."""
-        st = self.st
-        Xf = _mids(X)
-        C = preconditioner(st.B_float(y, Xf))
-        if C is None:
-            return None
-        f0 = st.F_ball([arb(float(v)) for v in y], X)
-        r = box_radius(float(np.max(np.abs(C @ _mids(f0)))), _scale(y, Xf))
-        for _ in range(3):
-            test = krawczyk(lambda Y: st.F_ball(Y, X), lambda Y: st.B_ball(Y, X), y, r, C,
-                            f0=f0, exclude=False)
-            if test.status == "proved":
-                return test.box
-            r *= 16.0
-        return None
-
     def arc_box(self, a: float, b: float, ya):
         """``(Y, yb)``: a box holding exactly one solution for every X(t), t in [a, b]."""
-        st = self.st
-        m = 0.5 * (a + b)
-        Xbox, Xm = self.pose(a, b), self.pose(m)
-        Xm_f = _mids(Xm)
-        ym = self.newton(ya, Xm_f)
-        yb = None if ym is None else self.newton(ym, _mids(self.pose(b)))
-        if yb is None:
-            return None
-        C = preconditioner(st.B_float(ym, Xm_f))
-        if C is None:
-            return None
-        half = np.array([float(v.rad()) for v in Xbox])
-        spread = np.abs(C @ st.A_float(ym, Xm_f)) @ half
-        r = 2.0 * np.maximum.reduce([spread, np.abs(ym - ya), np.abs(yb - ym)]) \
-            + 1e-10 * _scale(ym, Xm_f)
-        test = krawczyk(lambda Y: st.F_ball(Y, Xbox), lambda Y: st.B_ball(Y, Xbox), ym, r, C,
-                        f0=self._f0(ym, Xbox, Xm), exclude=False)
-        return (test.box, yb) if test.status == "proved" else None
+        return boxes.arc_box(self.st, self.pose(a, b), self.pose(0.5 * (a + b)), self.pose(b), ya)
 
     def contract(self, Y, a: float, b: float, rounds: int = 12):
         """``Y ← K(Y) ∩ Y`` with the pose over X([a, b]) (a point when a == b): every solution
         in Y for such an X stays inside."""
-        st = self.st
-        n = st.n
         Xbox = self.pose(a) if a == b else self.pose(a, b)
-        Xm = self.pose(0.5 * (a + b))
-        eye = arb_mat([[1 if i == j else 0 for j in range(n)] for i in range(n)])
-        width = max(float(v.rad()) for v in Y)
-        for _ in range(rounds):
-            y = _mids(Y)
-            C = preconditioner(st.B_float(y, _mids(Xm)))
-            if C is None:
-                return Y
-            Cm = arb_mat(C.tolist())
-            f0 = arb_mat([[v] for v in self._f0(y, Xbox, Xm)])
-            Y0 = [arb(float(v)) for v in y]
-            K = arb_mat([[v] for v in Y0]) - Cm * f0 + (eye - Cm * st.B_ball(Y, Xbox)) * arb_mat(
-                [[Y[i] - Y0[i]] for i in range(n)])
-            new = []
-            for i in range(n):
-                if not K[i, 0].overlaps(Y[i]):  # pragma: no cover - Y holds the branch
-                    return None
-                new.append(K[i, 0].intersection(Y[i]))
-            Y = new
-            w = max(float(v.rad()) for v in Y)
-            if w > 0.7 * width:
-                break
-            width = w
-        return Y
+        return boxes.contract(self.st, Y, Xbox, self.pose(0.5 * (a + b)), rounds=rounds, ratio=0.7)
 
     def at_point(self, Y, t: float):
         """A tight box of the solution in ``Y`` at X(t): a Krawczyk point box around the
         Newton solution, inside ``Y`` (so it is Y's solution), else ``Y`` contracted."""
         X = self.pose(t)
-        y = self.newton(_mids(Y), _mids(X))
-        Z = None if y is None else self.point_box(X, y)
-        if Z is not None and _inside(Z, Y):
+        y = boxes.newton(self.st, mids(Y), mids(X))
+        Z = None if y is None else boxes.point_box(self.st, X, y)
+        if Z is not None and inside(Z, Y):
             return Z
         return self.contract(Y, t, t)  # pragma: no cover - Newton stays in the box
 
@@ -384,7 +201,7 @@ class _MechPath:
             rho = [arb_series(_coeffs(r, d), prec=d) for r in rho]
             Xd = [arb_series(_coeffs(x, d), prec=d) for x in X]
             e = [k1 + k2 * rhod[j] + k3 * rhodd[j] for j in range(st.n)]
-            *num, det = st.num_det([*rho, *Xd])
+            *num, det = self.num_det([*rho, *Xd])
             c0 = coef(det, 0)
             if not (c0 > 0 or c0 < 0):
                 return out
@@ -453,13 +270,13 @@ def _start(path: _MechPath, mech: Mechanism):
     from ..solvers import ikp_solutions
 
     X0 = path.pose(0.0)
-    sols = [s for s in ikp_solutions(mech, _mids(X0), certify=False) if s.label == path.label]
+    sols = [s for s in ikp_solutions(mech, mids(X0), certify=False) if s.label == path.label]
     if not sols:
         return None
-    y0 = path.newton(min(sols, key=lambda s: tuple(s.value)).value, _mids(X0))
+    y0 = boxes.newton(path.st, min(sols, key=lambda s: tuple(s.value)).value, mids(X0))
     if y0 is None:
         return None
-    Z0 = path.point_box(X0, y0)
+    Z0 = boxes.point_box(path.st, X0, y0)
     if Z0 is None or path.st.label(Z0, X0) != path.label:
         return None
     return y0, Z0
@@ -481,9 +298,9 @@ def _tube(path: _MechPath, mech: Mechanism, max_nodes: int) -> list[_MechNode] |
         b = T if a + step >= T * (1 - 1e-12) else a + step
         arc = path.arc_box(a, b, y)
         Zb = None
-        if arc is not None and _inside(Z, arc[0]):
-            Zb = path.point_box(path.pose(b), arc[1])
-        if Zb is None or not _inside(Zb, arc[0]):
+        if arc is not None and inside(Z, arc[0]):
+            Zb = boxes.point_box(path.st, path.pose(b), arc[1])
+        if Zb is None or not inside(Zb, arc[0]):
             step /= 2
             if step < _MIN_STEP * T:
                 return f"no Krawczyk box for the branch near {_fmt_t(a)}"

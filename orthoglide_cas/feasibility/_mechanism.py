@@ -69,10 +69,20 @@ from fractions import Fraction
 import flint
 import numpy as np
 import sympy as sp
-from flint import arb, arb_mat, fmpq, fmpz_poly
+from flint import arb, fmpq, fmpz_poly
 
+from ..branch_boxes import (
+    BranchSystem,
+    Polys,
+    arc_box,
+    branch_system,
+    contract,
+    inside,
+    mids,
+    newton,
+    point_box,
+)
 from ..exceptions import InputError
-from ..krawczyk import box_radius, krawczyk, preconditioner
 from ._conic import ConicPath, Root, arb_fraction, conic_path, point_balls, pullback, real_roots
 from ._verdict import Feasibility
 
@@ -91,8 +101,6 @@ _TANGENT_BUDGET = 300
 #: Bits of the path's common denominator above which no decision is attempted (root isolation
 #: on coefficients of thousands of bits takes minutes): None, "sampled only".
 _MAX_BITS = 256
-#: Mechanism structures kept in memory (projections, term lists, evaluators).
-_CACHE_SIZE = 16
 
 
 def singularity_projection(mech, which: str):
@@ -118,73 +126,19 @@ def singularity_projection(mech, which: str):
 
 
 # --------------------------------------------------------------------------------------
-# One mechanism, prepared once: term lists, float evaluators, projections
+# One mechanism, prepared once: its branch system and singularity projections
 # --------------------------------------------------------------------------------------
 
 
-def _terms(expr, gens) -> list[tuple[tuple[int, ...], fmpq]]:
-    poly = sp.Poly(expr, *gens, domain=sp.QQ)
-    return [(tuple(int(e) for e in m), fmpq(int(c.p), int(c.q))) for m, c in poly.terms()]
-
-
-def _eval(terms, values: list[arb]) -> arb:
-    """A term list on balls (coefficients exact, rounded at the current precision)."""
-    top = [0] * len(values)
-    for exps, _ in terms:
-        for i, e in enumerate(exps):
-            top[i] = max(top[i], e)
-    powers = []
-    for i, v in enumerate(values):
-        table = [arb(1), v]
-        for _ in range(2, top[i] + 1):
-            table.append(table[-1] * v)
-        powers.append(table)
-    total = arb(0)
-    for exps, c in terms:
-        term = arb(c)
-        for i, e in enumerate(exps):
-            if e:
-                term = term * powers[i][e]
-        total += term
-    return total
-
-
 class _Structure:
-    """What the decision needs of one mechanism, derived once."""
+    """What the decision needs of one mechanism beyond its :class:`BranchSystem`, derived
+    once: the two singularity projections (as factor groups) and det(A) on balls."""
 
     def __init__(self, mech) -> None:
-        gens = (*mech.joints, *mech.pose)
-        self.n, self.m = len(mech.joints), len(mech.pose)
-        self.f = [_terms(e, gens) for e in mech.F]
-        self.a = [[_terms(e, gens) for e in row] for row in mech.A.tolist()]
-        self.b = [[_terms(e, gens) for e in row] for row in mech.B.tolist()]
-        self.det = {"serial": _terms(mech.det_B, gens), "pose": _terms(mech.det_A, gens)}
-        self._f = sp.lambdify(gens, list(mech.F), modules="numpy", dummify=True)
-        self._a = sp.lambdify(gens, mech.A.tolist(), modules="numpy", dummify=True)
-        self._b = sp.lambdify(gens, mech.B.tolist(), modules="numpy", dummify=True)
-        self.joints, self.pose_symbols, self.F = mech.joints, mech.pose, mech.F
+        self.system = branch_system(mech)
+        self.det_A = Polys([mech.det_A], (*mech.joints, *mech.pose))
         self.factors = {which: _factor_groups(singularity_projection(mech, which), mech.pose)
                         for which in ("serial", "pose")}
-
-    # floats
-    def F_float(self, y, X) -> np.ndarray:
-        return np.array(self._f(*y, *X), dtype=float)
-
-    def A_float(self, y, X) -> np.ndarray:
-        return np.array(self._a(*y, *X), dtype=float)
-
-    def B_float(self, y, X) -> np.ndarray:
-        return np.array(self._b(*y, *X), dtype=float)
-
-    # balls
-    def F_ball(self, Y, X) -> list[arb]:
-        return [_eval(t, [*Y, *X]) for t in self.f]
-
-    def B_ball(self, Y, X) -> arb_mat:
-        return arb_mat([[_eval(t, [*Y, *X]) for t in row] for row in self.b])
-
-    def A_ball(self, Y, X) -> list[list[arb]]:
-        return [[_eval(t, [*Y, *X]) for t in row] for row in self.a]
 
 
 def _factor_groups(el, pose) -> list[list[tuple[list, int]]] | None:
@@ -219,17 +173,8 @@ def _factor_groups(el, pose) -> list[list[tuple[list, int]]] | None:
     return [[full(p) for p in polys]]
 
 
-_STRUCTURES: dict[tuple, _Structure] = {}
-
-
 def _structure(mech) -> _Structure:
-    key = (mech.structure_key, tuple((k, str(v)) for k, v in mech.params.items()))
-    st = _STRUCTURES.get(key)
-    if st is None:
-        if len(_STRUCTURES) >= _CACHE_SIZE:
-            _STRUCTURES.pop(next(iter(_STRUCTURES)))
-        st = _STRUCTURES[key] = _Structure(mech)
-    return st
+    return branch_system(mech).derived("feasibility", lambda: _Structure(mech))
 
 
 # --------------------------------------------------------------------------------------
@@ -355,111 +300,24 @@ def _events(kind: str, groups, path: ConicPath, pm: _PathMap) -> list[_Event] | 
 # --------------------------------------------------------------------------------------
 
 
-def _scale(y, X) -> float:
-    return max(1.0, float(np.max(np.abs(y), initial=0.0)), float(np.max(np.abs(X), initial=0.0)))
-
-
-def _mids(balls) -> np.ndarray:
-    return np.array([float(b.mid()) for b in balls])
-
-
-def _newton(st: _Structure, y, X, steps: int = 30) -> np.ndarray | None:
-    y = np.array(y, dtype=float)
-    scale = _scale(y, X)
-    for _ in range(steps):
-        try:
-            step = np.linalg.solve(st.B_float(y, X), st.F_float(y, X))
-        except np.linalg.LinAlgError:
-            return None
-        y = y - step
-        if not np.all(np.isfinite(y)):
-            return None
-        if float(np.max(np.abs(step))) <= 1e-13 * scale:
-            return y
-    return None
-
-
-def _point_box(st: _Structure, X: list[arb], y) -> list[arb] | None:
-    """A Krawczyk box around ``y`` holding exactly one solution for every X in the balls."""
-    Xf = _mids(X)
-    C = preconditioner(st.B_float(y, Xf))
-    if C is None:
-        return None
-    f0 = st.F_ball([arb(float(v)) for v in y], X)
-    step = C @ _mids(f0)
-    r = box_radius(float(np.max(np.abs(step))), _scale(y, Xf))
-    for _ in range(3):
-        test = krawczyk(lambda Y: st.F_ball(Y, X), lambda Y: st.B_ball(Y, X), y, r, C,
-                        f0=f0, exclude=False)
-        if test.status == "proved":
-            return test.box
-        r *= 16.0
-    return None
-
-
-def _inside(inner: list[arb], outer: list[arb]) -> bool:
-    return all(o.contains(i) for i, o in zip(inner, outer, strict=True))
-
-
 def _overlap(a: list[arb], b: list[arb]) -> bool:
     return all(x.overlaps(y) for x, y in zip(a, b, strict=True))
 
 
-def _arc_box(st: _Structure, pm: _PathMap, lo: Fraction, hi: Fraction, ya):
+def _arc_box(bs: BranchSystem, pm: _PathMap, lo: Fraction, hi: Fraction, ya):
     """``(Y, y_hi)``: a box holding exactly one solution for every X of the arc, or None."""
-    Xbox = pm.box(lo, hi)
     mid = (lo + hi) / 2
-    Xm = pm.box(mid, mid)
-    Xm_f, Xb_f = _mids(Xm), _mids(pm.box(hi, hi))
-    ym = _newton(st, ya, Xm_f)
-    yb = None if ym is None else _newton(st, ym, Xb_f)
-    if yb is None:
-        return None
-    C = preconditioner(st.B_float(ym, Xm_f))
-    if C is None:
-        return None
-    half = np.array([float(b.rad()) for b in Xbox])
-    spread = np.abs(C @ st.A_float(ym, Xm_f)) @ half
-    r = 2.0 * np.maximum.reduce([spread, np.abs(ym - ya), np.abs(yb - ym)]) \
-        + 1e-10 * _scale(ym, Xm_f)
-    Ym = [arb(float(v)) for v in ym]
-    fm = st.F_ball(Ym, Xm)
-    Ab = st.A_ball(Ym, Xbox)  # mean-value form in X: F(ym, X) in F(ym, Xm) + A (X - Xm)
-    f0 = [fm[i] + sum((Ab[i][j] * (Xbox[j] - Xm[j]) for j in range(st.m)), arb(0))
-          for i in range(st.n)]
-    test = krawczyk(lambda Y: st.F_ball(Y, Xbox), lambda Y: st.B_ball(Y, Xbox), ym, r, C,
-                    f0=f0, exclude=False)
-    return (test.box, yb) if test.status == "proved" else None
+    return arc_box(bs, pm.box(lo, hi), pm.box(mid, mid), pm.box(hi, hi), ya)
 
 
-def _contract(st: _Structure, Y: list[arb], X: list[arb], prec: int) -> list[arb] | None:
-    """Krawczyk iteration ``Y ← K(Y) ∩ Y`` with the pose in the balls ``X``: every solution
-    in ``Y`` for an X in the balls stays inside; None when there is none."""
+def _contract(bs: BranchSystem, Y: list[arb], X: list[arb], prec: int) -> list[arb] | None:
+    """Krawczyk iteration ``Y ← K(Y) ∩ Y`` with the pose in the balls ``X``, at ``prec``
+    bits: every solution in ``Y`` for an X in the balls stays inside; None when there is
+    none."""
     old = flint.ctx.prec
     flint.ctx.prec = prec
     try:
-        eye = arb_mat([[1 if i == j else 0 for j in range(st.n)] for i in range(st.n)])
-        width = max(float(b.rad()) for b in Y)
-        for _ in range(60):
-            y = [b.mid() for b in Y]
-            C = preconditioner(st.B_float(_mids(y), _mids(X)))
-            if C is None:
-                return Y
-            Cm = arb_mat(C.tolist())
-            f0 = arb_mat([[v] for v in st.F_ball(y, X)])
-            K = arb_mat([[v] for v in y]) - Cm * f0 + (eye - Cm * st.B_ball(Y, X)) * arb_mat(
-                [[Y[i] - y[i]] for i in range(st.n)])
-            new = []
-            for i in range(st.n):
-                if not K[i, 0].overlaps(Y[i]):
-                    return None
-                new.append(K[i, 0].intersection(Y[i]))
-            Y = new
-            w = max(float(b.rad()) for b in Y)
-            if w > 0.5 * width:
-                break
-            width = w
-        return Y
+        return contract(bs, Y, X, rounds=60, ratio=0.5)
     finally:
         flint.ctx.prec = old
 
@@ -467,28 +325,28 @@ def _contract(st: _Structure, Y: list[arb], X: list[arb], prec: int) -> list[arb
 class _Tube:
     """One IKP branch continued along the path with Krawczyk boxes (see the module doc)."""
 
-    def __init__(self, st: _Structure, pm: _PathMap, s: Fraction, y, Z: list[arb],
+    def __init__(self, bs: BranchSystem, pm: _PathMap, s: Fraction, y, Z: list[arb],
                  budget: list[int]) -> None:
-        self.st, self.pm = st, pm
+        self.bs, self.pm = bs, pm
         self.arcs: list[tuple[Fraction, Fraction, list[arb]]] = [(s, s, Z)]
         self.s, self.y, self.Z = s, np.array(y, dtype=float), Z
         self.step = _MAX_STEP / 4
         self.budget = budget  # shared by the tubes of one decision
 
     @classmethod
-    def through(cls, st, pm, s_ball: arb, y, S: list[arb], budget: list[int]) -> _Tube | None:
+    def through(cls, bs, pm, s_ball: arb, y, S: list[arb], budget: list[int]) -> _Tube | None:
         """The tube of the solution in the box ``S`` at the point of fraction ``s_ball``."""
         lo_s, hi_s = arb_fraction(s_ball)
         h = _MAX_STEP / 8
         while h >= _MIN_STEP:
             lo, hi = lo_s - h / 2, hi_s + h / 2
-            ya = _newton(st, y, _mids(pm.box(lo, lo)))
-            arc = None if ya is None else _arc_box(st, pm, lo, hi, ya)
-            if arc is not None and _inside(S, arc[0]):
+            ya = newton(bs, y, mids(pm.box(lo, lo)))
+            arc = None if ya is None else _arc_box(bs, pm, lo, hi, ya)
+            if arc is not None and inside(S, arc[0]):
                 Y, yb = arc
-                Zb = _point_box(st, pm.box(hi, hi), yb)
-                if Zb is not None and _inside(Zb, Y):
-                    tube = cls(st, pm, lo, ya, Y, budget)
+                Zb = point_box(bs, pm.box(hi, hi), yb)
+                if Zb is not None and inside(Zb, Y):
+                    tube = cls(bs, pm, lo, ya, Y, budget)
                     tube.arcs = [(lo, hi, Y)]
                     tube.s, tube.y, tube.Z = hi, yb, Zb
                     return tube
@@ -504,12 +362,12 @@ class _Tube:
             tests -= 1
             self.budget[0] -= 1
             hi = min(self.s + self.step, target)
-            arc = _arc_box(self.st, self.pm, self.s, hi, self.y)
-            ok = arc is not None and _inside(self.Z, arc[0])
+            arc = _arc_box(self.bs, self.pm, self.s, hi, self.y)
+            ok = arc is not None and inside(self.Z, arc[0])
             Zb = None
             if ok:
-                Zb = _point_box(self.st, self.pm.box(hi, hi), arc[1])
-                ok = Zb is not None and _inside(Zb, arc[0])
+                Zb = point_box(self.bs, self.pm.box(hi, hi), arc[1])
+                ok = Zb is not None and inside(Zb, arc[0])
             if not ok:
                 self.step /= 2
                 continue
@@ -524,7 +382,7 @@ class _Tube:
         out = []
         for lo, hi, Y in self.arcs:
             if s_ball.overlaps(_interval(lo, hi)):
-                Z = _contract(self.st, Y, X, prec)
+                Z = _contract(self.bs, Y, X, prec)
                 if Z is not None:
                     out.append(Z)
         return out or None
@@ -547,38 +405,25 @@ def _label(label, mech) -> str:
     return label
 
 
-def _solutions(st: _Structure, X: tuple[Fraction, ...]):
+def _solutions(bs: BranchSystem, X: tuple[Fraction, ...]):
     """Every real IKP solution at the exact pose X, each with a Krawczyk box (None if one
     cannot be certified or two boxes overlap)."""
     from ..solvers import real_solutions
 
     subs = {s: sp.Rational(v.numerator, v.denominator)
-            for s, v in zip(st.pose_symbols, X, strict=True)}
-    polys = [sp.expand(f.xreplace(subs)) for f in st.F]
+            for s, v in zip(bs.pose, X, strict=True)}
+    polys = [sp.expand(f.xreplace(subs)) for f in bs.F]
     balls = _exact_ball(X)
     out = []
-    for y in real_solutions(polys, st.joints):
-        polished = _newton(st, y, _mids(balls))
+    for y in real_solutions(polys, bs.joints):
+        polished = newton(bs, y, mids(balls))
         y = y if polished is None else polished
-        box = _point_box(st, balls, y)
+        box = point_box(bs, balls, y)
         if box is None:
             return None
         out.append((y, box))
     for k, (_, a) in enumerate(out):
         if any(_overlap(a, b) for _, b in out[k + 1:]):
-            return None
-    return out
-
-
-def _box_label(st: _Structure, Z: list[arb], X: list[arb]) -> str | None:
-    B = st.B_ball(Z, X)
-    out = ""
-    for i in range(st.n):
-        if B[i, i] > 0:
-            out += "+"
-        elif B[i, i] < 0:
-            out += "-"
-        else:
             return None
     return out
 
@@ -589,8 +434,8 @@ def _which(boxes: list[list[arb]], sols) -> int | None:
     return hits.pop() if len(hits) == 1 else None
 
 
-def _vanishes(tube: _Tube, path: ConicPath, event: _Event, terms) -> bool | None:
-    """Whether the branch's determinant (``terms``) cannot be separated from 0 at the root
+def _vanishes(tube: _Tube, path: ConicPath, event: _Event, det: Polys) -> bool | None:
+    """Whether the branch's determinant (``det``) cannot be separated from 0 at the root
     (None: the tube does not enclose the branch there)."""
     for bits, prec in _REFINE_STEPS:
         root = event.root.refine(bits)
@@ -602,7 +447,7 @@ def _vanishes(tube: _Tube, path: ConicPath, event: _Event, terms) -> bool | None
         old = flint.ctx.prec
         flint.ctx.prec = prec
         try:
-            dets = [_eval(terms, [*Z, *X]) for Z in boxes]
+            dets = [det([*Z, *X])[0] for Z in boxes]
         finally:
             flint.ctx.prec = old
         if all(not d.contains(0) for d in dets):
@@ -610,7 +455,7 @@ def _vanishes(tube: _Tube, path: ConicPath, event: _Event, terms) -> bool | None
     return True
 
 
-def _leaves(tube: _Tube, st, pm: _PathMap, path: ConicPath, k: int,
+def _leaves(tube: _Tube, bs: BranchSystem, pm: _PathMap, path: ConicPath, k: int,
             serial: list[_Event]) -> bool:
     """Proof that the branch has no real continuation past the serial root ``serial[k]``
     (see the module doc): exact counts before and after, the other branches' tubes."""
@@ -640,7 +485,7 @@ def _leaves(tube: _Tube, st, pm: _PathMap, path: ConicPath, k: int,
         s = pm.s_ball(root)
         if name == "after" and pm.circle and float(s.mid()) < s_after - 0.5:
             s = s + 1
-        sols = _solutions(st, X)
+        sols = _solutions(bs, X)
         if sols is None:
             return False
         points[name] = (X, s, sols)
@@ -659,7 +504,7 @@ def _leaves(tube: _Tube, st, pm: _PathMap, path: ConicPath, k: int,
     for n, (y, S) in enumerate(before):
         if n == j:
             continue
-        other = _Tube.through(st, pm, sb, y, S, tube.budget)
+        other = _Tube.through(bs, pm, sb, y, S, tube.budget)
         if other is None or not other.extend(target):
             continue
         boxes = other.enclose(sa, _exact_ball(Xa), 53)
@@ -723,15 +568,16 @@ def decide_mechanism_path(traj, label, mech) -> Feasibility | None:
     if mech.relations or mech.limits or path.scale.bit_length() > _MAX_BITS:
         return None
     st = _structure(mech)
+    bs = st.system
     if st.factors["serial"] is None or st.factors["pose"] is None:
         return None
     pm = _PathMap(traj, path)
     X0 = path.at(Fraction(0))
-    sols = _solutions(st, X0)
+    sols = _solutions(bs, X0)
     if sols is None:
         return None
     balls0 = _exact_ball(X0)
-    labels = [_box_label(st, Z, balls0) for _, Z in sols]
+    labels = [bs.label(Z, balls0) for _, Z in sols]
     if None in labels:
         return None
     mine = [s for s, lab in zip(sols, labels, strict=True) if lab == want]
@@ -744,14 +590,14 @@ def decide_mechanism_path(traj, label, mech) -> Feasibility | None:
     pose = _events("pose", st.factors["pose"], path, pm)
     if serial is None or pose is None:
         return None
-    tube = _Tube(st, pm, Fraction(0), y0, Z0, [_BUDGET])
+    tube = _Tube(bs, pm, Fraction(0), y0, Z0, [_BUDGET])
     for k, event in enumerate(serial):
         if float(event.s.mid()) == 0.0:
             continue  # the start box is a Krawczyk proof: B is regular on this branch there
         tangent = event.root.multiplicity % 2 == 0
         if tube.extend(event.upper, _TANGENT_BUDGET if tangent else _EXTEND_BUDGET):
             continue  # certified arcs over the root: B regular on this branch there
-        if not tangent and _leaves(tube, st, pm, path, k, serial):
+        if not tangent and _leaves(tube, bs, pm, path, k, serial):
             t, text = _at(path, event)
             return Feasibility("workspace", "exact", f"leaves the workspace of working mode "
                                f"{want} near {text} (exact: the branch ends at a real zero of "
@@ -761,7 +607,7 @@ def decide_mechanism_path(traj, label, mech) -> Feasibility | None:
     for event in pose:
         if float(event.s.mid()) != 0.0 and not tube.extend(event.upper):
             return None
-        vanishes = _vanishes(tube, path, event, st.det["pose"])
+        vanishes = _vanishes(tube, path, event, st.det_A)
         if vanishes is None:
             return None
         if vanishes:

@@ -697,7 +697,7 @@ class AccuracyMap:
         ...     amap.save(d, plot=False)
         ['accuracy_map.npz', 'accuracy_map.csv', 'accuracy_map.json']
         """
-        from .cli import dump_json
+        from .jsonio import dump_json
         from .report import versions
 
         out = Path(out_dir)

@@ -100,6 +100,33 @@ def main(repeat: int = 3) -> str:
     return "\n".join(lines)
 
 
+def mechanism_table(repeat: int = 3) -> str:
+    """Any mechanism: the generic decision and certified extrema against the numeric run."""
+    from orthoglide_cas.feasibility import decide_path
+    from orthoglide_cas.mechanisms import LINEAR_DELTA, load
+    from orthoglide_cas.trajectory import Circle
+
+    cases = [("linear Delta, circle r = 40 at 0", LINEAR_DELTA, Circle((0, 0, 0), 40)),
+             ("biglide, circle r = 50 at 0", load(_common.ROOT / "examples" / "biglide.toml"),
+              Circle((0, 0), 50))]
+    lines = ["| mechanism, path | exact decision (s) | all claims, width 1e-3 (s) | "
+             "all claims, width 1e-6 (s) | all proved | numeric errors, 2001 samples (s) | "
+             "ratio at 1e-3 |", "|---|---:|---:|---:|:---:|---:|---:|"]
+    for name, mech, traj in cases:
+        C.certify_trajectory(traj, width=1e-3, samples=5, robot=mech)  # one-time set-up
+        dec, _ = timed(lambda t=traj, m=mech: decide_path(t, robot=m), repeat)
+        coarse, cert = timed(lambda t=traj, m=mech: C.certify_trajectory(t, width=1e-3, robot=m),
+                             repeat)
+        fine, cert6 = timed(lambda t=traj, m=mech: C.certify_trajectory(t, width=1e-6, robot=m),
+                            repeat)
+        numeric, _ = timed(lambda t=traj, m=mech: trajectory_errors(joint_motion(t, robot=m)),
+                           repeat)
+        ok = all(c.status == "proved" for c in (*cert.claims, *cert6.claims))
+        lines.append(f"| {name} | {dec:.3f} | {coarse:.2f} | {fine:.2f} | "
+                     f"{'yes' if ok else 'NO'} | {numeric:.3f} | {coarse / numeric:.0f}x |")
+    return "\n".join(lines)
+
+
 def write_section(table: str, heading: str = "## Certification"):
     body = (f"Measured by `python3 benchmarks/bench_certify.py --write` (median of "
             f"3 runs, {time.strftime('%Y-%m-%d')}, 2 shared cores; one warm-up certification "
@@ -113,8 +140,15 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--write", action="store_true", help="update docs/benchmarks.md")
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--mechanisms", action="store_true",
+                        help="only the 'Certification, any mechanism' section")
     args = parser.parse_args()
-    table = main(args.repeat)
+    table = mechanism_table(args.repeat)
     print(table)
     if args.write:
-        write_section(table)
+        write_section(table, "## Certification, any mechanism")
+    if not args.mechanisms:
+        table = main(args.repeat)
+        print(table)
+        if args.write:
+            write_section(table)

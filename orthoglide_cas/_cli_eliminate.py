@@ -65,6 +65,9 @@ def _circles(args):
     from .trajectory import PAPER_CENTERS, Circle, paper_trajectory
 
     if args.center is not None:
+        if len(args.center) != 3:
+            raise InputError(f"--center for orthoglide takes 3 values (CX CY CZ), got "
+                             f"{len(args.center)}")
         return [Circle(tuple(args.center), args.radius, args.plane, args.duration)]
     return [paper_trajectory(n) for n in args.trajectory or PAPER_CENTERS]
 
@@ -235,8 +238,9 @@ def register(subparsers) -> None:
     fmt = p.add_mutually_exclusive_group()
     fmt.add_argument("--json", action="store_true", help="one JSON document on stdout")
     fmt.add_argument("--latex", action="store_true", help="factored generators as LaTeX")
-    p.add_argument("--center", nargs=3, type=number, metavar=("CX", "CY", "CZ"),
-                   help="trajectory: centre of a circle (mm) instead of T1..T5")
+    p.add_argument("--center", nargs="+", type=number, metavar="C",
+                   help="trajectory: centre of a circle (mm) instead of T1..T5: CX CY CZ, or "
+                        "with --robot one value per pose coordinate")
     p.add_argument("--radius", type=number, default=40.0, help="trajectory: radius (mm)")
     p.add_argument("--plane", choices=("xy", "yz", "zx"), default="xy")
     p.add_argument("--duration", type=number, default=1.0, help="trajectory: duration (s)")

@@ -383,15 +383,20 @@ def robot_projections(args) -> list:
         return [_dkp_projection(args)]
     if getattr(args, "joints", None) is not None:
         raise InputError("--joints only applies to 'dkp' with --robot")
-    if args.name not in ROBOT_PROJECTIONS:
-        raise InputError(f"--robot/--param apply to {', '.join(ROBOT_PROJECTIONS)}; "
-                         f"'{args.name}' is the Orthoglide's (use --l)")
-    if args.center is not None or args.trajectory:
+    if args.name not in ROBOT_PROJECTIONS and args.name != "trajectory":
+        raise InputError(f"--robot/--param apply to {', '.join(ROBOT_PROJECTIONS)}, dkp and "
+                         f"trajectory; '{args.name}' is the Orthoglide's (use --l)")
+    if args.name != "trajectory" and (args.center is not None or args.trajectory):
         raise InputError("--center/--trajectory only apply to 'trajectory'")
     if args.l != DEFAULT_LENGTH:
         raise InputError(f"--l applies to the Orthoglide's projections; with {args.name} use "
                          "--param l=VALUE")
     mech = selected_mechanism(args) or mechanisms.get(DEFAULT_ROBOT)
+    cls = _projection_class()
+    params = {k: str(v) for k, v in mech.params.items()}
+    if args.name == "trajectory":
+        return [cls("trajectory", None, _robot_trajectory(args, mech), {}, robot=mech.name,
+                    params=params)]
     if args.name == "serial-singularity":
         polys = [*mech.F, *mech.R, mech.det_B]
     else:
@@ -402,9 +407,23 @@ def robot_projections(args) -> list:
         elim, keep = mech.joints, mech.pose
     el = eliminate(polys, eliminate=elim, keep=keep, engine=args.engine,
                    cache=not args.no_cache)
-    cls = _projection_class()
-    return [cls(args.name, None, {args.name: el}, {}, robot=mech.name,
-                params={k: str(v) for k, v in mech.params.items()})]
+    return [cls(args.name, None, {args.name: el}, {}, robot=mech.name, params=params)]
+
+
+def _robot_trajectory(args, mech) -> dict:
+    """Υ and the joint-space curve of ``--center/--radius/--plane`` for a mechanism."""
+    from .projections import mechanism_trajectory
+    from .trajectory import Circle
+
+    if args.center is None or args.trajectory:
+        raise InputError(f"the trajectory projection of {mech.name} takes --center (one value "
+                         f"per pose coordinate: {' '.join(_names(mech.pose))}); --trajectory "
+                         "names the Orthoglide's circles")
+    if len(args.center) != len(mech.pose):
+        raise InputError(f"--center for {mech.name} takes {len(mech.pose)} values "
+                         f"({' '.join(_names(mech.pose))}), got {len(args.center)}")
+    circle = Circle(tuple(args.center), args.radius, plane_of(mech, args.plane), args.duration)
+    return mechanism_trajectory(mech, circle, engine=args.engine, cache=not args.no_cache)
 
 
 def _dkp_projection(args):

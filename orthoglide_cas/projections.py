@@ -21,6 +21,7 @@ import sympy as sp
 
 from . import singularity
 from .elimination import Elimination, eliminate
+from .exceptions import InputError
 from .kinematics import WORKING_MODES, ikp, mode_string, parse_mode
 from .model import ORTHOGLIDE, RHO_SYMBOLS, X_SYMBOLS, Orthoglide, constraints, exact_length
 from .numbers import exact_rational
@@ -149,6 +150,46 @@ def circle_system(circle, l=LEG_LENGTH) -> list[sp.Expr]:
             for c, u in zip(circle.center, unit, strict=True)]
     return [X_SYMBOLS[i] - path[i] for i in range(3)] + constraints(exact_length(l)) + \
         [C**2 + S**2 - 1]
+
+
+#: The circle's cos θ and sin θ in a mechanism's trajectory system (names no pose uses).
+C_PATH, S_PATH = sp.symbols("cos_theta sin_theta", real=True)
+
+
+def mechanism_trajectory(mech, circle, engine: str = "auto", cache=None) -> dict:
+    """Ψ → Υ for any mechanism: ``{"upsilon": Υ(ρ, cos θ, sin θ), "curve": the joint-space
+    curve}`` of a circle in its pose space, exact.
+
+    The system is ``X − X(cos θ, sin θ)`` (the circle's rational data), the constraints, the
+    relations and ``cos²θ + sin²θ − 1``; Υ eliminates the pose, the curve also cos θ, sin θ
+    (:func:`orthoglide_cas.elimination.eliminate`).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import load
+    >>> from orthoglide_cas.trajectory import Circle
+    >>> parts = mechanism_trajectory(load("examples/biglide.toml"), Circle((0, 0), 40))
+    >>> [(g.as_poly().total_degree(), len(g.as_ordered_terms())) for g in
+    ...  parts["curve"].generators]
+    [(6, 5)]
+    """
+    from .elimination import eliminate
+    from .trajectory import Circle
+
+    if not isinstance(circle, Circle) or len(circle.center) != len(mech.pose):
+        raise InputError(f"the trajectory projection of {mech.name} takes a circle with "
+                         f"{len(mech.pose)} centre values")
+    i, j = circle.axes
+    path = [_exact(c) for c in circle.center]
+    r = _exact(circle.radius)
+    path[i], path[j] = path[i] + r * S_PATH, path[j] + r * C_PATH
+    system = [sp.expand(x - p) for x, p in zip(mech.pose, path, strict=True)]
+    system += [*mech.F, *mech.R, C_PATH**2 + S_PATH**2 - 1]
+    keep = (*mech.joints, C_PATH, S_PATH)
+    return {"upsilon": eliminate(system, eliminate=mech.pose, keep=keep, engine=engine,
+                                 cache=cache),
+            "curve": eliminate(system, eliminate=(*mech.pose, C_PATH, S_PATH),
+                               keep=mech.joints, engine=engine, cache=cache)}
 
 
 def _upsilon_roots(upsilon: Elimination):

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -200,3 +201,20 @@ def test_stages_refuse_what_they_cannot_do_for_the_3rpr(capsys):
                                    "--robot", "3rpr", "--json"])
     dc, ds = json.loads(out)["max_mm"][2:]
     assert status == 0 and dc < 1e-12 < ds
+
+
+@pytest.mark.parametrize("name, center", [("biglide", (0, 0)), ("linear_delta", (10, -5, 20))])
+def test_the_trajectory_projection_vanishes_along_the_motion(name, center):
+    from orthoglide_cas.projections import C_PATH, S_PATH, mechanism_trajectory
+
+    mech = MECHANISMS[name]
+    circle = Circle(center, radius=30)
+    parts = mechanism_trajectory(mech, circle)
+    m = joint_motion(circle, samples=41, robot=mech)
+    i, j = circle.axes
+    cos_t, sin_t = (m.X[j] - center[j]) / 30, (m.X[i] - center[i]) / 30
+    for g in parts["upsilon"].generators + parts["curve"].generators:
+        f = sp.lambdify([*mech.joints, C_PATH, S_PATH], g)
+        values = np.asarray(f(*m.rho, cos_t, sin_t), dtype=float)
+        scale = max(float(np.max(np.abs(m.rho))), 1.0) ** sp.Poly(g).total_degree()
+        assert np.max(np.abs(values)) < 1e-9 * scale

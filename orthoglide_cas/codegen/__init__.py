@@ -47,6 +47,7 @@ from ..paper import LEG_LENGTH
 from ..paper import K as PAPER_K
 from ._build import DEFAULT_CFLAGS, STRICT_CFLAGS, CFunction, CLibrary, CompilerError, c_compiler
 from ._c import generate_c
+from ._common import select_functions
 from ._functions import (
     FUNCTION_NAMES,
     L_RANGE,
@@ -144,16 +145,7 @@ def status_names(code: int) -> list[str]:
 
 
 def _names(functions) -> list[str]:
-    if functions is None:
-        return list(FUNCTION_NAMES)
-    if isinstance(functions, str):
-        functions = [f for f in functions.replace(",", " ").split() if f]
-    names = list(dict.fromkeys(functions))
-    bad = [f for f in names if f not in FUNCTION_NAMES]
-    if bad or not names:
-        raise InputError(f"unknown function(s) {', '.join(bad) or '(none given)'}; choose from "
-                         f"{', '.join(FUNCTION_NAMES)}")
-    return [f for f in FUNCTION_NAMES if f in names]
+    return select_functions(functions, FUNCTION_NAMES)
 
 
 def _route(robot, l, mode, assembly):

@@ -138,3 +138,26 @@ def check_groups(prog: Program) -> tuple[list[sp.Symbol], list[sp.Symbol]]:
     outside = [s for s, f in prog.checks if f == STATUS_OUTSIDE_WORKSPACE]
     singular = [s for s, f in prog.checks if f == STATUS_SINGULAR]
     return outside, singular
+
+
+def select_functions(functions, catalogue, where: str = "") -> list[str]:
+    """The requested function names (a list or a ``"a,b"`` string; None = all) in the
+    catalogue's order, duplicates dropped; an unknown or empty request is an InputError.
+
+    Examples
+    --------
+    >>> select_functions("projection, ikp", ["ikp", "dkp", "projection"])
+    ['ikp', 'projection']
+    """
+    from ..exceptions import InputError
+
+    if functions is None:
+        return list(catalogue)
+    if isinstance(functions, str):
+        functions = [f for f in functions.replace(",", " ").split() if f]
+    names = list(dict.fromkeys(functions))
+    bad = [f for f in names if f not in catalogue]
+    if bad or not names:
+        raise InputError(f"unknown function(s) {', '.join(map(str, bad)) or '(none given)'}"
+                         f"{where}; choose from {', '.join(catalogue)}")
+    return [f for f in catalogue if f in names]

@@ -61,7 +61,7 @@ from ..exceptions import InputError
 from ..expressions import K_SYMBOLS
 from ..mechanism import Mechanism
 from ..paper import K as PAPER_K
-from ._common import Style
+from ._common import Style, select_functions
 from ._functions import (
     NEAR_SINGULAR,
     STATUS_INVALID_INPUT,
@@ -431,16 +431,7 @@ def mechanism_names(functions) -> list[str]:
     >>> mechanism_names("projection,det_a")
     ['det_a', 'projection']
     """
-    if functions is None:
-        return list(MECHANISM_FUNCTION_NAMES)
-    if isinstance(functions, str):
-        functions = [f for f in functions.replace(",", " ").split() if f]
-    names = list(dict.fromkeys(functions))
-    bad = [f for f in names if f not in MECHANISM_FUNCTION_NAMES]
-    if bad or not names:
-        raise InputError(f"unknown function(s) {', '.join(map(str, bad)) or '(none given)'} for "
-                         f"a mechanism; choose from {', '.join(MECHANISM_FUNCTION_NAMES)}")
-    return [f for f in MECHANISM_FUNCTION_NAMES if f in names]
+    return select_functions(functions, MECHANISM_FUNCTION_NAMES, " for a mechanism")
 
 
 @lru_cache(maxsize=64)

@@ -58,7 +58,7 @@ import numpy as np
 from . import kinematics as kin
 from .errors import PAPER_MODEL, PAPER_SCALE, ErrorModel, _time_average, check_model, project_rss
 from .exceptions import InputError
-from .feasibility import SampledVerdict, decide_circle, mechanism_samples, orthoglide_samples
+from .feasibility import branch_samples, decide_circle, orthoglide_samples
 from .limits import MAX_POINTS, check_centres, check_points, check_samples
 from .model import ORTHOGLIDE, ActuatorLimits, Orthoglide, check_robot
 from .numbers import bounded_int, finite_float
@@ -522,9 +522,7 @@ def _evaluate_mechanism(centers, radius, plane, duration, samples, model, scale,
 
     X = centers[:, :, None] + offset[:, None, :]  # (pose, m, n)
     branch = follow_ikp_paths(mech, X, label)  # the IKP of joint_motion, all paths at once
-    verdict = SampledVerdict.all_ok(m)
-    verdict.fail(branch.lost >= 0, "workspace", branch.lost, "no real solution on this branch")
-    verdict = mechanism_samples(mech, X, branch.rho, verdict)  # joint_motion's chain
+    verdict = branch_samples(mech, X, branch.rho, branch.lost)  # joint_motion's chain
     for name, code in _EXACT_STATUS.items():
         out.status[verdict.status == name] = code
     idx = np.flatnonzero(verdict.ok)

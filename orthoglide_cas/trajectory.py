@@ -23,9 +23,8 @@ from . import kinematics as kin
 from .exceptions import InputError, SingularityError, WorkspaceError
 from .feasibility import (
     SINGULAR_TOLERANCE,
-    SampledVerdict,
+    branch_samples,
     decide_path,
-    mechanism_samples,
     orthoglide_samples,
 )
 from .limits import MAX_DURATION, MAX_LENGTH, MIN_DURATION, check_samples
@@ -538,11 +537,7 @@ def joint_motion(
     else:
         branch = follow_ikp(mech, X, mode)
         mode, mode_text, rho = branch.label, branch.label, branch.rho[:, None]
-        verdict = SampledVerdict.all_ok(1)
-        if branch.lost >= 0:
-            verdict.fail(np.array([True]), "workspace", np.array([branch.lost]),
-                         "no real solution on this branch")
-        verdict = mechanism_samples(mech, X[:, None], rho, verdict)
+        verdict = branch_samples(mech, X[:, None], rho, [branch.lost])
     if not verdict.ok[0]:
         _refuse(verdict, t, X, rho[:, 0], label, mode_text)
     rho = rho[:, 0]

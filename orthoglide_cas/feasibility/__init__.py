@@ -27,6 +27,7 @@ from ._orthoglide import decide_orthoglide_path
 from ._sampled import (
     SINGULAR_TOLERANCE,
     SampledVerdict,
+    branch_samples,
     mechanism_samples,
     orthoglide_samples,
     relative_det,
@@ -35,9 +36,8 @@ from ._sampled import (
 from ._verdict import STATUSES, Feasibility
 
 __all__ = ["Feasibility", "STATUSES", "decide_path", "decide_circle", "decide_orthoglide_path",
-           "decide_mechanism_path", "SINGULAR_TOLERANCE",
-           "SampledVerdict", "orthoglide_samples", "mechanism_samples", "relative_det",
-           "relative_det_b"]
+           "decide_mechanism_path", "SINGULAR_TOLERANCE", "SampledVerdict", "branch_samples",
+           "orthoglide_samples", "mechanism_samples", "relative_det", "relative_det_b"]
 
 
 def decide_path(traj, mode=None, robot=ORTHOGLIDE) -> Feasibility | None:

@@ -16,6 +16,7 @@ import numpy as np
 from .. import kinematics as kin
 
 __all__ = ["SINGULAR_TOLERANCE", "SampledVerdict", "orthoglide_samples", "mechanism_samples",
+           "branch_samples",
            "relative_det", "relative_det_b"]
 
 #: Relative det(A) (or det(B)) below which a sample is treated as singular: for the
@@ -212,3 +213,23 @@ def mechanism_samples(mech, X: np.ndarray, rho: np.ndarray,
         bad = tiny.any(axis=1) | flips.any(axis=1)
         verdict.fail(bad, "serial", np.where(tiny.any(axis=1), _first(tiny), _first(flips)))
     return verdict
+
+
+def branch_samples(mech, X: np.ndarray, rho: np.ndarray, lost) -> SampledVerdict:
+    """The chain after an IKP continuation: a path whose branch was ``lost`` at a sample left
+    the workspace there; the others go through :func:`mechanism_samples`.
+
+    ``X`` and ``rho`` have shapes ``(pose, paths, samples)`` and ``(joints, paths, samples)``;
+    ``lost`` is one index per path (-1: followed to the end).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> X, rho = np.zeros((3, 2, 2)), np.full((3, 2, 2), 200.0)
+    >>> branch_samples(LINEAR_DELTA, X, rho, [-1, 1]).status.tolist()
+    ['ok', 'workspace']
+    """
+    lost = np.asarray(lost).reshape(-1)
+    verdict = SampledVerdict.all_ok(X.shape[1])
+    verdict.fail(lost >= 0, "workspace", lost, "no real solution on this branch")
+    return mechanism_samples(mech, X, rho, verdict)

@@ -182,3 +182,143 @@ def test_generated_pages_are_not_committed():
     if proc.returncode != 0:
         pytest.skip("not a git checkout")
     assert proc.stdout.strip() == ""
+
+
+# -- content: what the pages say is true of the package ------------------------------------
+
+#: A `…` cell of the scope matrix.
+_CODE = re.compile(r"`([^`]+)`")
+_PAGE_LINK = re.compile(r"\]\(([A-Za-z0-9_-]+\.md)(?:#[^)]*)?\)")
+
+
+def _matrix_rows() -> list[list[str]]:
+    """The rows of every table of docs/scope.md whose header has 'command' and 'output'."""
+    rows, header = [], None
+    for line in (DOCS / "scope.md").read_text().splitlines():
+        if not line.startswith("|"):
+            header = None
+            continue
+        cells = [c.strip() for c in re.split(r"(?<!\\)\|", line.strip().strip("|"))]
+        if header is None:
+            header = cells
+        elif not set(line) <= set("|-: "):
+            rows.append(dict(zip(header, cells, strict=True)))
+    return rows
+
+
+def _writes_in_reproduce(name: str) -> bool:
+    """Whether ``reproduce`` writes ``name`` (a path in its folder), by the stages' own lists."""
+    import importlib
+    import inspect
+
+    from orthoglide_cas import plotting
+    from orthoglide_cas.codegen import generate
+    from orthoglide_cas.report import STAGES
+
+    path = Path(name)
+    if path.parts[0] == "figures":  # the figures stage draws these stems, PNG by default
+        return path.suffix == ".png" and path.stem in {s for s, _ in plotting._FIGURES}
+    if path.parts[0] == "code":  # code/<lang>/<file>, the files codegen generates
+        return len(path.parts) == 3 and path.parts[2] in generate(path.parts[1])
+    if name == "report.json":
+        return True  # written by reproduce itself (orthoglide_cas.report.reproduce)
+    sources = [inspect.getsource(importlib.import_module(e.split(":")[0])) for e in STAGES]
+    return any(f'"{name}"' in src for src in sources)
+
+
+def test_scope_matrix_names_only_what_exists():
+    """Every command of the reproduction matrix parses with the CLI's parser, every output
+    file is one that reproduce writes, every page exists; and every figure, table and
+    equation of the paper has a row."""
+    import argparse
+    import shlex
+
+    from orthoglide_cas.cli import build_parser
+
+    rows = _matrix_rows()
+    items = {r["item"] for r in rows}
+    expected = ({f"Fig. {i}" for i in range(1, 10)} | {f"Eq. {i}" for i in range(1, 16)}
+                | {"Table 1", "Table 2"})
+    assert expected <= items, sorted(expected - items)
+    parser = build_parser()
+    subcommands = next(a for a in parser._actions
+                       if isinstance(a, argparse._SubParsersAction)).choices
+    commands = outputs = 0
+    for r in rows:
+        assert any(v in r["verdict"] for v in ("reproduced", "needs the measurements",
+                                               "erratum", "out of scope")), r
+        for cmd in _CODE.findall(r["command"]):
+            argv = shlex.split(cmd)
+            assert argv[0] == "orthoglide-cas", cmd
+            assert argv[1] in subcommands, cmd
+            if "--help" not in argv:
+                parser.parse_args(argv[1:])  # SystemExit (a failure) on a bad option
+            commands += 1
+        for out in _CODE.findall(r["output"]):
+            assert out.startswith("results/"), out
+            assert _writes_in_reproduce(out.removeprefix("results/")), out
+            outputs += 1
+        for page in _PAGE_LINK.findall(r["page"]):
+            assert (DOCS / page).is_file(), page
+    assert commands >= 25 and outputs >= 20
+
+
+def test_scope_matrix_figures_are_the_figure_stage_s():
+    """Every figure the figures stage draws appears in the matrix (none is left unlisted)."""
+    from orthoglide_cas import plotting
+
+    text = (DOCS / "scope.md").read_text()
+    for stem, _ in plotting._FIGURES:
+        assert f"results/figures/{stem}.png" in text, stem
+
+
+def test_no_page_or_metadata_points_outside_the_clone():
+    """No doc page, README or CITATION.cff names a file beside the repository."""
+    for path in [*DOCS.glob("*.md"), ROOT / "README.md", ROOT / "CITATION.cff"]:
+        text = path.read_text()
+        assert "shared/" not in text, path.name
+        for page in _PAGE_LINK.findall(text):
+            assert (DOCS / page).is_file() or (path.parent / page).is_file(), (path.name, page)
+
+
+def test_the_paper_is_cited_with_its_authors():
+    authors = ("Jha", "Chablat", "Rouillier", "Moroz")
+    for page in ("index.md", "reproducing.md", "citing.md", "errata.md", "references.md"):
+        text = (DOCS / page).read_text()
+        assert all(a in text for a in authors) and "hal-01309190" in text, page
+    import yaml
+
+    cff = yaml.safe_load((ROOT / "CITATION.cff").read_text())
+    assert cff["cff-version"] == "1.2.0" and cff["type"] == "software"
+    assert {"message", "title", "authors"} <= set(cff)
+    [paper] = cff["references"]
+    assert [a["family-names"] for a in paper["authors"]] == list(authors)
+    assert paper["year"] == 2016 and paper["type"] == "conference-paper"
+    assert "Orthoglide 5-axis" in paper["title"]
+    # the BibTeX of the citing page: two entries, balanced braces, the paper's authors
+    bib = re.findall(r"```bibtex\n(.*?)```", (DOCS / "citing.md").read_text(), re.S)
+    assert len(bib) == 2 and all(b.count("{") == b.count("}") for b in bib)
+    assert "Jha, Ranjan and Chablat, Damien and Rouillier, Fabrice and Moroz, Guillaume" in bib[0]
+
+
+def test_every_surname_cited_in_the_3rpr_page_is_in_the_references():
+    refs = (DOCS / "references.md").read_text()
+    text = (DOCS / "3rpr.md").read_text()
+    for name in ("Innocenti", "Parenti-Castelli", "Wenger", "Chablat", "Zein"):
+        if name in text:
+            assert name in refs, name
+
+
+def test_mechanisms_page_lists_every_toml_key():
+    from orthoglide_cas.mechanisms.toml import KEYS, REQUIRED
+
+    page = (DOCS / "mechanisms.md").read_text()
+    section = page[page.index("### Every key of a mechanism file"):]
+    section = section[:section.index("\n### ", 5)]
+    listed = {}
+    for line in section.splitlines():
+        m = re.match(r"\| `([a-z_]+)` \| [^|]+ \| (yes|no[^|]*) \|", line)
+        if m:
+            listed[m.group(1)] = m.group(2) == "yes"
+    assert set(listed) == set(KEYS)
+    assert {k for k, required in listed.items() if required} == set(REQUIRED)

@@ -195,11 +195,14 @@ def test_the_difference_and_rounded_columns(rows):
     for r, line in zip(rows, lines, strict=True):
         cells = [c.strip() for c in line.strip("|").split("|")]
         assert cells[:2] == [r["trajectory"], r["axis"]]
-        for kind, at in (("max", 2), ("mean", 7)):
+        for kind, at in (("max", 2), ("mean", 8)):
             value, printed = r[f"{kind}_mm"], r[f"paper_{kind}"]
-            shown, paper, diff, rounded, verdict = cells[at:at + 5]
+            shown, paper, diff, rel, rounded, verdict = cells[at:at + 6]
             assert paper == printed
             assert float(diff) == round(value - float(printed), 3)
+            # the relative difference, recomputed from the printed decimal string
+            assert rel.endswith(" %")
+            assert float(rel[:-2]) == round(100 * (value - float(printed)) / float(printed), 1)
             d = table2_decimals(printed)
             assert Decimal(rounded) == Decimal(value).quantize(Decimal(1).scaleb(-d),
                                                                ROUND_HALF_EVEN)
@@ -208,7 +211,52 @@ def test_the_difference_and_rounded_columns(rows):
             assert abs(float(shown) - value) < 10 ** -(len(shown.split(".")[1]))
             assert round_half_even(shown, d) == Decimal(rounded)
     t2x = next(r for r in rows if (r["trajectory"], r["axis"]) == ("T2", "x"))
-    assert "| 0.5495 | 0.50 | +0.050 | 0.5 | yes |" in format_table2([t2x])
+    assert "| 0.5495 | 0.50 | +0.050 | +9.9 % | 0.5 | yes |" in format_table2([t2x])
+    # deviations of up to 19 % from an entry still agree: 0.20 has one significant decimal
+    worst = table2_agreement(rows)["largest_relative"]
+    t3z = next(r for r in rows if (r["trajectory"], r["axis"]) == ("T3", "z"))
+    assert worst["entry"] == "T3 z max" and worst["verdict"] == "yes"
+    assert worst["relative"] == (t3z["max_mm"] - 0.2) / 0.2 and -0.2 < worst["relative"] < -0.19
+    assert all(abs(r[f"{k}_relative_difference"]) <= abs(worst["relative"])
+               for r in rows for k in ("max", "mean"))
+
+
+def test_certified_table_applies_the_strict_rule_to_the_brackets(tmp_path, rows):
+    """table2_certified.md and reproduce's stdout print the rounding rule on the whole bracket:
+    T5's mean |dz| bracket at reproduce's width 1e-4 straddles 0.885 and is never 'yes', though
+    the loose closeness test (± half a unit + 20 %) accepts it."""
+    from orthoglide_cas import _certify_stage as stage
+    from orthoglide_cas.paper import table2_tolerance
+
+    context = {"summary": [], "samples": 2001, "table2_rows": rows, "certify_samples": 3}
+    stage.stage_certificates(tmp_path, context)
+    data = json.loads((tmp_path / "certificates.json").read_text())
+    checked = 0
+    for r in data["table2_certified"]:
+        for kind in ("max", "mean"):
+            lo, hi = r[f"{kind}_lower_mm"], r[f"{kind}_upper_mm"]
+            printed = r[f"paper_{kind}"]
+            d = table2_decimals(printed)
+            ends = {Decimal(v).quantize(Decimal(1).scaleb(-d), ROUND_HALF_EVEN) for v in (lo, hi)}
+            expected = ("yes" if ends == {Decimal(printed)} else
+                        "straddles" if len(ends) > 1 and min(ends) <= Decimal(printed) <= max(ends)
+                        else "no")
+            assert r[f"paper_{kind}_verdict"] == expected
+            # the loose test is only closeness: it may say True where the rule does not
+            tol = table2_tolerance(printed)
+            assert r[f"paper_{kind}_consistent"] == (lo <= float(printed) + tol
+                                                     and hi >= float(printed) - tol)
+            checked += 1
+    assert checked == 30
+    t5z = next(r for r in data["table2_certified"] if (r["trajectory"], r["axis"]) == ("T5", "z"))
+    assert t5z["paper_mean_verdict"] == "straddles" and t5z["paper_mean_consistent"]
+    line = next(x for x in (tmp_path / "table2_certified.md").read_text().splitlines()
+                if x.startswith("| T5 | z |"))
+    cells = [c.strip() for c in line.strip("|").split("|")]
+    assert cells[-1] == "straddles" and cells[-2] == "+0.6 %"
+    assert "within its rounding" not in "\n".join(context["summary"])
+    stdout = next(b for b in context["summary"] if b.startswith("Certified bounds"))
+    assert "| straddles |" in stdout and "consistent" not in stdout
 
 
 def test_brackets_stage_refines_a_straddling_entry(tmp_path, rows):
@@ -233,6 +281,9 @@ def test_brackets_stage_refines_a_straddling_entry(tmp_path, rows):
     text = (tmp_path / "table2.md").read_text()
     assert text.count("| T") == 15 and "certified mean" in text and "straddled at 0.0001" in text
     assert context["table2_agreement"]["straddles"] == 0
+    # reproduce's stdout ends with the verdict on the brackets, not the coarse 'straddles'
+    [line] = [b for b in context["summary"] if b.startswith("Table 2 with the certified")]
+    assert "T5 z mean straddled at 0.0001" in line and ", yes" in line and "NO" not in line
 
 
 def test_docs_tables_are_the_librarys(rows):
@@ -325,6 +376,18 @@ def test_eliminations_lead_with_a_summary_and_the_polynomials_go_to_an_appendix(
     assert "`(rho1**2-1)`" not in section and "`(rho1**2-1)`" in text  # polynomial in appendix
     assert "T1: T1" not in text and "#### T1\n" in text
     assert "T1, T2: 8 solutions of Υ each" in section
+
+
+def test_report_cites_the_paper_and_links_no_missing_page(tmp_path):
+    stage_report_md(tmp_path, {"summary": []})
+    text = (tmp_path / "report.md").read_text()
+    assert "R. Jha, D. Chablat, F. Rouillier, G. Moroz" in text and "hal-01309190" in text
+    assert "shared/" not in text
+    # every relative Markdown link of the report points at a file of the results folder
+    import re
+    for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", text):
+        if "://" not in target:
+            assert (tmp_path / target).exists(), target
 
 
 def test_report_findings_and_sections_from_the_stages(tmp_path):

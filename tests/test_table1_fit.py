@@ -202,3 +202,27 @@ def test_bad_inputs_are_refused(motions):
     with pytest.raises(InputError, match="needs"):
         fit_statistics([{"trajectory": "T1", "drho1": {"min_um": 1.0}, "drho2": {},
                          "drho3": {}}], motions)
+
+
+def test_statistics_of_a_point_are_its_own_after_the_memo(motions):
+    """The fit keeps the last point's statistics (a residual and its Jacobian share one
+    evaluation): alternating points must each get their own values, equal to an independent
+    numpy evaluation of min, max and trapezoid mean |Δρ| (µm)."""
+    from orthoglide_cas.fitting._summary import _blocks, _terms
+
+    blocks = _blocks(table1_statistics(), motions, _terms("paper"))
+    points = [np.array([40.0, 0.5, 0.24]), np.array([10.0, -0.2, 0.05])]
+    for c in (points[0], points[1], points[0], points[0].copy(), points[1]):
+        values, jac, _ = blocks.statistics(c)
+        ref = []
+        for motion in motions.values():
+            t = np.asarray(motion.t)
+            for i in range(3):
+                d = c[0] + c[1] * motion.rhod[i] + c[2] * motion.rhodd[i]
+                mean = float(np.sum(0.5 * (np.abs(d[1:]) + np.abs(d[:-1])) * np.diff(t))
+                             / (t[-1] - t[0]))
+                ref += [d.min(), d.max(), mean]
+        np.testing.assert_allclose(values, ref, rtol=1e-12, atol=1e-9)
+        # the Jacobian is that of a linear model: values = jac @ c where no sign changes
+        assert jac.shape == (len(ref), 3)
+        np.testing.assert_allclose(jac[0::3] @ c, values[0::3], rtol=1e-12, atol=1e-9)

@@ -89,7 +89,20 @@ class _Blocks:
     w: list
 
     def statistics(self, c: np.ndarray):
-        """Statistics (3 per block, µm) and their Jacobian at ``c``, with the active set."""
+        """Statistics (3 per block, µm) and their Jacobian at ``c``, with the active set.
+
+        The last point's answer is kept: a least-squares step asks for the residual and
+        then the Jacobian at the same point, and both come from this one evaluation.
+        """
+        key = np.asarray(c, dtype=float).tobytes()
+        memo = self.__dict__.get("_last")
+        if memo is not None and memo[0] == key:
+            return memo[1]
+        out = self._statistics(c)
+        object.__setattr__(self, "_last", (key, out))
+        return out
+
+    def _statistics(self, c: np.ndarray):
         values, jac, active = [], [], []
         for A, w in zip(self.A, self.w, strict=True):
             v = A @ c

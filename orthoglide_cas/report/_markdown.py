@@ -39,11 +39,30 @@ from .. import __version__
 from ._table1 import format_constant
 from ._table2 import table2_agreement, table2_headline
 
-__all__ = ["stage_report_md", "demote_headings"]
+__all__ = ["stage_report_md", "demote_headings", "unlink_pages", "PAPER_CITATION"]
 
 _TITLE = ("Reproducing *Influence of the trajectory planning on the accuracy of the "
           "Orthoglide 5-axis*")
 _SOURCE_DOCS = Path(__file__).resolve().parents[2] / "docs"
+#: The paper the report reproduces, as the report cites it.
+PAPER_CITATION = ("R. Jha, D. Chablat, F. Rouillier, G. Moroz, *Influence of the trajectory "
+                  "planning on the accuracy of the Orthoglide 5-axis*, ASME IDETC/CIE 2016, "
+                  "Charlotte, NC (HAL hal-01309190, https://hal.science/hal-01309190)")
+_PAGE_LINK = re.compile(r"\[([^\]]+)\]\(([A-Za-z0-9_-]+)\.md(#[^)\s]*)?\)")
+
+
+def unlink_pages(text: str) -> str:
+    """A docs page's links to other pages (``[x](page.md#a)``), which a results folder does
+    not have, as text naming the page of the source tree.
+
+    Examples
+    --------
+    >>> unlink_pages("see the [glossary](glossary.md), [Table 2](reproducing.md#table-2)")
+    'see the glossary (docs/glossary.md), Table 2 (docs/reproducing.md)'
+    >>> unlink_pages("[code](code/x.c) and <https://hal.science/hal-01309190>")
+    '[code](code/x.c) and <https://hal.science/hal-01309190>'
+    """
+    return _PAGE_LINK.sub(lambda m: f"{m.group(1)} (docs/{m.group(2)}.md)", text)
 
 
 def demote_headings(text: str, levels: int = 1, drop_title: bool = True) -> str:
@@ -343,7 +362,7 @@ def stage_report_md(out: Path, context: dict) -> list[str]:
     """
     out = Path(out)
     samples = context.get("samples")
-    parts = [f"# {_TITLE}", "",
+    parts = [f"# {_TITLE}", "", f"The paper: {PAPER_CITATION}.", "",
              f"Written by `orthoglide-cas reproduce` (orthoglide-cas {__version__}"
              + (f", {samples} samples per trajectory" if samples else "") + "). "
              "Errors follow the paper's Table 2 convention: 10³ × the output of Eq. 15 with the "
@@ -372,9 +391,11 @@ def stage_report_md(out: Path, context: dict) -> list[str]:
                      demote_headings(certified.read_text(), 2), ""]
         elif certified.is_file():
             body += ["Every certified bound is also in [`table2_certified.md`]"
-                     "(table2_certified.md) and its CSV; their 'paper consistent' column asks "
-                     "whether the bracket meets the entry ± (half a unit + 20 %), a weaker "
-                     "test than the rounding rule above.", ""]
+                     "(table2_certified.md) and its CSV, with the same rule applied to the "
+                     "brackets at the certification width (an entry that straddles there is "
+                     "decided above, at the finer width); the CSV's `paper_*_consistent` "
+                     "columns are a weaker closeness test (the bracket meets the entry ± "
+                     "(half a unit + 20 %)), not the rule.", ""]
         sections.append(("Table 2 beside the paper", body))
 
     for name, title in (("table1.md", "Table 1 and Fig. 8: the error model against the "
@@ -424,7 +445,8 @@ def stage_report_md(out: Path, context: dict) -> list[str]:
 
     errata = _errata_path(out)
     if errata is not None:
-        sections.append(("Errata in the paper", [demote_headings(errata.read_text()), ""]))
+        sections.append(("Errata in the paper",
+                         [unlink_pages(demote_headings(errata.read_text())), ""]))
     if appendix:
         sections.append(("Appendix: the eliminated polynomials", appendix))
 

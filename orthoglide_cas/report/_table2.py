@@ -43,11 +43,24 @@ def _compare(row: dict) -> dict:
         bracket = row.get(f"{kind}_certified_mm")
         check = check_entry(tuple(bracket) if bracket else row[f"{kind}_mm"], printed)
         row[f"{kind}_difference_mm"] = row[f"{kind}_mm"] - table2_value(printed)
+        row[f"{kind}_relative_difference"] = _relative(row[f"{kind}_mm"], printed)
         row[f"{kind}_decimals"] = check.decimals
         row[f"{kind}_rounded"] = check.rounded_text()
         row[f"{kind}_verdict"] = check.verdict
         row[f"{kind}_tie"] = check.tie
     return row
+
+
+def _relative(value: float, printed: str) -> float | None:
+    """(reproduced − printed) / printed, None for an entry printed as zero.
+
+    Examples
+    --------
+    >>> round(_relative(0.1613693769632822, "0.20"), 4)
+    -0.1932
+    """
+    paper = table2_value(printed)
+    return None if paper == 0 else (value - paper) / paper
 
 
 def table2_rows(samples: int = DEFAULT_SAMPLES, results: dict | None = None,
@@ -57,6 +70,7 @@ def table2_rows(samples: int = DEFAULT_SAMPLES, results: dict | None = None,
     Each row holds the reproduced ``max_mm`` and ``mean_mm``, the printed entries
     (``paper_max``, ``paper_mean``, strings) and their values, and the comparison of
     :func:`~orthoglide_cas.paper.check_entry`: ``*_difference_mm`` (reproduced − printed),
+    ``*_relative_difference`` (the same over the printed value, None for a zero entry),
     ``*_decimals`` (significant decimals of the entry), ``*_rounded`` (the reproduced value
     at those decimals), ``*_verdict`` (``yes``, ``no``, ``straddles``) and ``*_tie``.
 
@@ -125,7 +139,8 @@ def table2_agreement(rows: list[dict]) -> dict:
 
     ``face_value`` counts the entries the reproduced value matches when every entry is read
     with its two printed decimals; ``closest`` is the entry whose reproduced value lies
-    nearest a rounding boundary of its entry's decimals (distance in mm).
+    nearest a rounding boundary of its entry's decimals (distance in mm);
+    ``largest_relative`` the entry farthest from its printed value relative to it.
 
     Examples
     --------
@@ -135,7 +150,7 @@ def table2_agreement(rows: list[dict]) -> dict:
     """
     out = {"entries": 0, "padded": 0, "padded_agree": 0, "two_decimal": 0,
            "two_decimal_agree": 0, "straddles": 0, "ties": 0, "face_value": 0,
-           "two_decimal_entries": [], "disagree": [], "closest": None}
+           "two_decimal_entries": [], "disagree": [], "closest": None, "largest_relative": None}
     for r in rows:
         for kind in ("max", "mean"):
             printed, value = r[f"paper_{kind}"], r[f"{kind}_mm"]
@@ -153,6 +168,12 @@ def table2_agreement(rows: list[dict]) -> dict:
                 out["two_decimal_entries"].append(printed)
             if not ok:
                 out["disagree"].append(f"{label} ({r[f'{kind}_verdict']})")
+            rel = _relative(value, printed)
+            big = out["largest_relative"]
+            if rel is not None and (big is None or abs(rel) > abs(big["relative"])):
+                out["largest_relative"] = {"entry": label, "printed": printed,
+                                           "value_mm": value, "relative": rel,
+                                           "verdict": r[f"{kind}_verdict"]}
             step = 10.0 ** -r[f"{kind}_decimals"]
             distance = abs((value / step) % 1.0 - 0.5) * step
             if out["closest"] is None or distance < out["closest"]["distance_mm"]:
@@ -231,6 +252,17 @@ def _cell_bracket(row: dict, kind: str) -> str:
     return f"[{a}, {z}]"
 
 
+def _percent(value: float | None) -> str:
+    """``-19.3 %``, ``+0.6 %``; ``—`` for no value (an entry printed as zero).
+
+    Examples
+    --------
+    >>> _percent(-0.19324), _percent(0.0056), _percent(None), _percent(-0.00001)
+    ('-19.3 %', '+0.6 %', '—', '+0.0 %')
+    """
+    return "—" if value is None else _signed(100.0 * value, 1) + " %"
+
+
 def _verdict(row: dict, kind: str) -> str:
     v = row[f"{kind}_verdict"]
     text = {"yes": "yes", "no": "NO", "straddles": "straddles"}[v]
@@ -241,19 +273,22 @@ def format_table2(rows: list[dict]) -> str:
     """Markdown table: ours beside the paper's, the difference, the rounded value, the verdict.
 
     Per statistic: the reproduced value, its certified bracket (a column only when the rows
-    carry ``*_certified_mm``), the printed entry, reproduced − printed, the reproduced value
-    (bracket) rounded to the entry's significant decimals, and whether it equals the entry.
+    carry ``*_certified_mm``), the printed entry, reproduced − printed in mm and relative to
+    the entry ("rel."), the reproduced value (bracket) rounded to the entry's significant
+    decimals, and whether it equals the entry (:func:`~orthoglide_cas.paper.check_entry`:
+    ``yes``, ``NO``, or ``straddles`` for a bracket whose ends round differently).
 
     Examples
     --------
-    >>> print(format_table2(table2_rows(samples=201))[:74])
-    | trajectory | axis | max (mm) | paper | − paper | rounded | agrees | mean
+    >>> print(format_table2(table2_rows(samples=201))[:82])
+    | trajectory | axis | max (mm) | paper | − paper | rel. | rounded | agrees | mean
     """
     certified = any(r.get("max_certified_mm") for r in rows)
-    cols = ["max (mm)", *(["certified max"] if certified else []), "paper", "− paper",
+    cols = ["max (mm)", *(["certified max"] if certified else []), "paper", "− paper", "rel.",
             "rounded", "agrees", "mean (mm)", *(["certified mean"] if certified else []),
-            "paper", "− paper", "rounded", "agrees"]
-    align = ["---:", *(["---"] if certified else []), "---:", "---:", "---:", ":---:"] * 2
+            "paper", "− paper", "rel.", "rounded", "agrees"]
+    align = ["---:", *(["---"] if certified else []), "---:", "---:", "---:", "---:",
+             ":---:"] * 2
     lines = ["| trajectory | axis | " + " | ".join(cols) + " |",
              "|---|---|" + "|".join(align) + "|"]
     for r in rows:
@@ -262,6 +297,8 @@ def format_table2(rows: list[dict]) -> str:
             cells += [_display(r[f"{kind}_mm"], r[f"{kind}_decimals"]),
                       *([_cell_bracket(r, kind)] if certified else []),
                       r[f"paper_{kind}"], _signed(r[f"{kind}_difference_mm"], 3),
+                      _percent(r.get(f"{kind}_relative_difference",
+                                     _relative(r[f"{kind}_mm"], r[f"paper_{kind}"]))),
                       r[f"{kind}_rounded"], _verdict(r, kind)]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
@@ -277,11 +314,14 @@ TABLE2_RULE = (
     "('straddles' if they round differently). Rounding is exact (the float's binary value) "
     "and half to even, as Python's `round` and `format` do, so the 'rounded' column is the "
     "value compared; a value exactly at a half would be marked '(tie)', since the paper does "
-    "not say how it rounded. '− paper' is the reproduced value minus the printed entry.")
+    "not say how it rounded. '− paper' is the reproduced value minus the printed entry, 'rel.' "
+    "the same over the entry: an entry with one significant decimal admits a wide relative "
+    "range (0.20 stands for [0.15, 0.25], ±25 %).")
 
 
 _ROUNDING_COLUMNS = ("trajectory", "axis", "statistic", "reproduced_mm", "certified_lower_mm",
-                     "certified_upper_mm", "paper", "decimals", "difference_mm", "rounded",
+                     "certified_upper_mm", "paper", "decimals", "difference_mm",
+                     "relative_difference", "rounded",
                      "verdict", "tie")
 
 
@@ -297,7 +337,10 @@ def _write_table2(out: Path, context: dict, rows: list[dict], note: str = "") ->
                 writer.writerow([r["trajectory"], r["axis"], kind, f"{r[f'{kind}_mm']:.9f}",
                                  *(f"{v:.9f}" if v != "" else "" for v in b),
                                  r[f"paper_{kind}"], r[f"{kind}_decimals"],
-                                 f"{r[f'{kind}_difference_mm']:.9f}", r[f"{kind}_rounded"],
+                                 f"{r[f'{kind}_difference_mm']:.9f}",
+                                 "" if r.get(f"{kind}_relative_difference") is None
+                                 else f"{r[f'{kind}_relative_difference']:.6f}",
+                                 r[f"{kind}_rounded"],
                                  r[f"{kind}_verdict"], r[f"{kind}_tie"]])
     close = agreement["closest"]
     md = [
@@ -316,6 +359,11 @@ def _write_table2(out: Path, context: dict, rows: list[dict], note: str = "") ->
         f"The value nearest a rounding boundary is {close['entry']} "
         f"({close['value_mm']:.6f} mm against {close['printed']}): "
         f"{close['distance_mm']:.1e} mm from it." + (f" {note}" if note else ""),
+        "",
+        *([f"The largest relative difference is {big['entry']}: {big['value_mm']:.3f} mm "
+           f"against {big['printed']}, {_percent(big['relative'])} (verdict: "
+           f"{big['verdict']})."]
+          if (big := agreement["largest_relative"]) else []),
         "",
     ]
     (out / "table2.md").write_text("\n".join(md))
@@ -390,4 +438,7 @@ def _stage_table2_brackets(out: Path, context: dict) -> list[str]:
             for f in refined)
     _write_table2(out, context, rows, note + ".")
     context["table2_refined"] = refined
+    context["summary"].append("Table 2 with the certified brackets (table2.md): "
+                              + table2_headline(context["table2_agreement"]).replace("**", "")
+                              + f" {note}.")
     return []

@@ -1,7 +1,8 @@
 """The ``certify`` subcommand: every claim about a trajectory, proved, disproved or undecided.
 
 Exit status 0 only if every claim was proved, 1 if any was disproved or undecided, 2 on bad
-input (one line on stderr, from :func:`orthoglide_cas.cli.main`).
+input or an engine that crashes or lies, 3 past ``--timeout`` (default 600 s; one line on
+stderr, from :func:`orthoglide_cas.cli.main`).
 
 ``--robot NAME|FILE.toml`` and ``--param NAME=VALUE`` (:mod:`orthoglide_cas._cli_robot`)
 certify a circle for any mechanism: ``--center`` then takes one value per pose coordinate of
@@ -52,7 +53,8 @@ def register(subparsers) -> None:
         "workspace and away from parallel and serial singularities for ALL t in [0, T], "
         "bound the maxima and means of the Eq. 15 errors rigorously, and check the numeric "
         "IKP/DKP and the projections at samples. Each claim is reported as proved, disproved "
-        "or undecided. Exit 0 iff all are proved, 1 otherwise, 2 on bad input. "
+        "or undecided. Exit 0 iff all are proved, 1 otherwise, 2 on bad input or a broken "
+        "engine, 3 past --timeout. "
         + PAPER_CONVENTION_HELP)
     which = p.add_mutually_exclusive_group(required=True)
     which.add_argument("--trajectory", choices=("T1", "T2", "T3", "T4", "T5"),

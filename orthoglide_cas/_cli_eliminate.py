@@ -18,7 +18,15 @@ import sympy as sp
 from .exceptions import InputError
 from .paper import LEG_LENGTH
 
-__all__ = ["register", "parse_length", "DEFAULT_LENGTH"]
+__all__ = ["register", "parse_length", "DEFAULT_LENGTH", "DEFAULT_TIMEOUT",
+           "ENGINE_COMMANDS", "add_timeout_argument", "seconds"]
+
+#: ``--timeout``'s default (seconds) for every command that can run an elimination engine.
+DEFAULT_TIMEOUT = 600.0
+
+#: The subcommands that can run an engine; each gets ``--timeout`` (:func:`add_timeout_argument`).
+ENGINE_COMMANDS = ("eliminate", "errors", "certify", "map", "place", "sections", "cusp", "ikp",
+                   "dkp")
 
 #: ``--l``'s default: the prototype's leg length (:data:`orthoglide_cas.paper.LEG_LENGTH`).
 DEFAULT_LENGTH = Fraction(LEG_LENGTH)
@@ -166,12 +174,12 @@ def _cmd(args) -> int:
             results = _projections(args)
             checks = _verify(results) if args.verify else {}
     except EliminationTimeout as exc:
-        print(f"orthoglide-cas eliminate: stopped: {exc}", file=sys.stderr)
+        print(f"orthoglide-cas eliminate: {exc} (--timeout)", file=sys.stderr)
         return 3
     except EngineError as exc:
         print(f"orthoglide-cas eliminate: engine error: {' '.join(str(exc).split())}",
               file=sys.stderr)
-        return 1
+        return 2
     if args.json:
         out = [r.as_dict() for r in results]
         doc = out[0] if len(out) == 1 else out
@@ -192,7 +200,14 @@ def _cmd(args) -> int:
     return 0
 
 
-def _seconds(text: str) -> float:
+def seconds(text: str) -> float:
+    """``--timeout``: a positive number of seconds below 10⁹.
+
+    Examples
+    --------
+    >>> seconds("2.5")
+    2.5
+    """
     import argparse
     import math
 
@@ -200,9 +215,40 @@ def _seconds(text: str) -> float:
         value = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"not a number of seconds: {text!r}") from None
-    if not (math.isfinite(value) and value > 0):
-        raise argparse.ArgumentTypeError(f"--timeout must be positive, got {text!r}")
+    if not (math.isfinite(value) and 0 < value < 1e9):
+        raise argparse.ArgumentTypeError(f"--timeout must be positive (and below 1e9), got "
+                                         f"{text!r}")
     return value
+
+
+_seconds = seconds
+
+
+def add_timeout_argument(parser) -> bool:
+    """Give ``parser`` the ``--timeout SECONDS`` option (default :data:`DEFAULT_TIMEOUT`);
+    False when it has one already.
+
+    :func:`orthoglide_cas.cli.main` runs the command within
+    :func:`~orthoglide_cas.elimination.time_limit` of that many seconds: past it the command
+    stops with one line on stderr naming the limit and exit status 3.
+
+    Examples
+    --------
+    >>> import argparse
+    >>> p = argparse.ArgumentParser()
+    >>> add_timeout_argument(p), add_timeout_argument(p), p.parse_args([]).timeout
+    (True, False, 600.0)
+    """
+    import argparse
+
+    try:
+        parser.add_argument("--timeout", type=seconds, default=DEFAULT_TIMEOUT,
+                            metavar="SECONDS",
+                            help="stop after this many seconds: one line naming the limit, "
+                                 f"exit status 3 (default {DEFAULT_TIMEOUT:g})")
+    except argparse.ArgumentError:
+        return False
+    return True
 
 
 def register(subparsers) -> None:
@@ -251,6 +297,5 @@ def register(subparsers) -> None:
                    help="check each result independently: membership and minimality (exact), "
                         "completeness proven or cross-checked by a second engine; exit 1 if "
                         "a check fails")
-    p.add_argument("--timeout", type=_seconds, default=None, metavar="SECONDS",
-                   help="stop an elimination that runs longer (one line, exit status 3)")
+    add_timeout_argument(p)
     p.set_defaults(func=_cmd)

@@ -26,6 +26,8 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import hashlib
 import json
 import logging
@@ -35,7 +37,7 @@ import re
 from pathlib import Path
 
 __all__ = ["Cache", "default_directory", "elimination_key", "FORMAT", "BadEntry",
-           "MAX_DIGITS", "MAX_DEGREE", "MAX_FILE_BYTES"]
+           "MAX_DIGITS", "MAX_DEGREE", "MAX_FILE_BYTES", "MAX_SECONDS"]
 
 #: The format tag written into every cache file (2: files carry a sha256 checksum).
 FORMAT = "orthoglide-cas-cache/2"
@@ -44,14 +46,50 @@ MAX_DIGITS = 100_000
 #: Highest total degree accepted from a file whatever the input's degrees (sympy's dense
 #: representations of a degree-10¹² polynomial exhaust memory: the process aborts).
 MAX_DEGREE = 10_000
-#: Larger files are not read.
+#: Larger files are not read (refused by ``fstat`` size before any byte is read).
 MAX_FILE_BYTES = 256 * 2**20
+#: Largest recorded compute time accepted from a file (a year; the check's budget is derived
+#: from it).
+MAX_SECONDS = 3.2e7
 _KEY = re.compile(r"[0-9a-f]{64}")
 _LOG = logging.getLogger(__name__)
 
 
 class BadEntry(ValueError):
     """A cache file that exists but fails a check; the message says which."""
+
+
+def _read_regular(path: Path, limit: int) -> bytes | None:
+    """The bytes of a regular file of at most ``limit`` bytes; None when absent.
+
+    Opened with ``O_NOFOLLOW | O_NONBLOCK`` (a symlink, a FIFO or a device is refused without
+    blocking), checked with ``fstat`` on the opened descriptor (no race with a rename), refused
+    by size before reading, and read at most ``limit + 1`` bytes (a file growing meanwhile).
+    """
+    import stat
+
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+    except FileNotFoundError:
+        return None
+    except OSError as exc:
+        reason = "a symbolic link" if getattr(exc, "errno", None) == errno.ELOOP else \
+            f"unreadable: {type(exc).__name__}"
+        raise BadEntry(reason) from None
+    info = os.fstat(fd)
+    if not stat.S_ISREG(info.st_mode):
+        os.close(fd)
+        raise BadEntry("not a regular file")
+    with os.fdopen(fd, "rb") as f:
+        if info.st_size > limit:
+            raise BadEntry(f"larger than {limit} bytes")
+        try:
+            raw = f.read(limit + 1)
+        except OSError as exc:
+            raise BadEntry(f"unreadable: {type(exc).__name__}") from None
+    if len(raw) > limit:
+        raise BadEntry(f"larger than {limit} bytes")
+    return raw
 
 
 def _warn(key: str, reason: str) -> None:
@@ -146,7 +184,8 @@ class Cache:
     def read(self, key: str):
         """The checked stored value; None when absent; :class:`BadEntry` when present but bad.
 
-        Checks: readable UTF-8 JSON of at most :data:`MAX_FILE_BYTES`, an object with exactly
+        Checks: a regular file (not a symbolic link, FIFO or device), readable UTF-8 JSON of
+        at most :data:`MAX_FILE_BYTES` (refused by size before reading), an object with exactly
         the fields ``format``, ``key``, ``value``, ``sha256``, this format tag and key, and the
         checksum of :meth:`checksum`.
 
@@ -162,14 +201,9 @@ class Cache:
         orthoglide_cas.cache.BadEntry: not JSON
         """
         path = self.path(key)
-        try:
-            if path.stat().st_size > MAX_FILE_BYTES:
-                raise BadEntry(f"larger than {MAX_FILE_BYTES} bytes")
-            raw = path.read_bytes()
-        except FileNotFoundError:
+        raw = _read_regular(path, MAX_FILE_BYTES)
+        if raw is None:
             return None
-        except OSError as exc:
-            raise BadEntry(f"unreadable: {type(exc).__name__}") from None
         try:
             data = json.loads(raw.decode("utf-8"))
         except (ValueError, UnicodeDecodeError, RecursionError):
@@ -218,7 +252,11 @@ class Cache:
         try:
             self.directory.mkdir(parents=True, exist_ok=True)
             tmp = path.with_suffix(f".tmp{os.getpid()}")
-            tmp.write_text(json.dumps(data, ensure_ascii=True))
+            with contextlib.suppress(FileNotFoundError):
+                tmp.unlink()  # a leftover (or a planted link) is never written through
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW, 0o644)
+            with os.fdopen(fd, "w", encoding="ascii") as f:
+                f.write(json.dumps(data, ensure_ascii=True))
             tmp.replace(path)
         except OSError:
             pass  # a read-only cache directory only costs time
@@ -250,7 +288,7 @@ class Cache:
         exponents ``nvars`` plain integers (``bool`` refused) with total degree at most
         ``max_degree`` (capped by :data:`MAX_DEGREE`), coefficients non-zero canonical ASCII
         decimal strings of at most :data:`MAX_DIGITS` digits, no monomial twice; ``method`` a
-        short printable ASCII string, ``seconds`` a finite non-negative number.  A bad entry
+        short printable ASCII string, ``seconds`` a number in ``[0, MAX_SECONDS]``.  A bad entry
         is reported in one line and None returned.
 
         Examples
@@ -299,8 +337,9 @@ def _elimination_value(value, nvars: int, max_degree: int):
     if not (isinstance(method, str) and method.isascii() and method.isprintable()
             and 0 < len(method) <= 200):
         raise BadEntry("method must be a short printable ASCII string")
-    if type(seconds) not in (int, float) or not math.isfinite(seconds) or seconds < 0:
-        raise BadEntry("seconds must be a finite non-negative number")
+    if type(seconds) not in (int, float) or not math.isfinite(seconds) or \
+            not 0 <= seconds <= MAX_SECONDS:
+        raise BadEntry(f"seconds must be a number in [0, {MAX_SECONDS:g}]")
     if not isinstance(polys, list):
         raise BadEntry("basis must be a list")
     basis = []

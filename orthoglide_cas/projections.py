@@ -74,6 +74,20 @@ def dkp(l=None, engine: str = "flint", cache=None, **_) -> Projection:
     assembly modes (``a = 4 M(ρ)``); its discriminant is ``b² - 4ac = -16 ρ1²ρ2² · ε(ρ)``, so
     the two DKP solutions merge exactly on the parallel singularities (away from ρ1ρ2 = 0).
 
+    Parameters
+    ----------
+    l : int, rational or None
+        Leg length; ``None`` keeps the symbol ``l``.
+    engine : str
+        Any engine of :data:`orthoglide_cas.elimination.ENGINES`.
+    cache : see :func:`orthoglide_cas.elimination.eliminate`
+
+    Returns
+    -------
+    Projection
+        The eliminations (``parts``, the lex basis among them) and, in ``facts``, the
+        z-discriminant and its quotient by ε(ρ).
+
     Examples
     --------
     >>> p = dkp(310)

@@ -48,6 +48,16 @@ PAPER_EQ5: sp.Expr = (
 def det_a(l=None) -> sp.Expr:
     """det(A), A = ∂F/∂X, expanded (it does not depend on l).
 
+    Parameters
+    ----------
+    l : int, rational or None, optional
+        Unused: det(A) does not depend on the leg length (kept for a uniform signature).
+
+    Returns
+    -------
+    sympy.Expr
+        det(A), a polynomial in x, y, z and ρ1, ρ2, ρ3 with integer coefficients.
+
     Examples
     --------
     >>> sp.Poly(det_a(), *RHO_SYMBOLS).coeff_monomial(_r1 * _r2 * _r3)
@@ -60,6 +70,16 @@ def det_a(l=None) -> sp.Expr:
 
 def det_b(l=None) -> sp.Expr:
     """det(B), B = ∂F/∂ρ (diagonal), expanded.
+
+    Parameters
+    ----------
+    l : int, rational or None, optional
+        Unused: det(B) does not depend on the leg length (kept for a uniform signature).
+
+    Returns
+    -------
+    sympy.Expr
+        det(B) = −8 ∏ (X_i − ρ_i), expanded.
 
     Examples
     --------
@@ -82,6 +102,11 @@ def epsilon(l=None, engine: str = "flint", cache=None) -> Elimination:
         Any engine of :data:`orthoglide_cas.elimination.ENGINES`.
     cache : see :func:`orthoglide_cas.elimination.eliminate`
 
+    Returns
+    -------
+    Elimination
+        The elimination ideal in ρ1, ρ2, ρ3 (its generators, engine, timing).
+
     Examples
     --------
     >>> sp.expand(epsilon().generators[0] - epsilon_formula()) == 0
@@ -96,6 +121,19 @@ def xi(l=None, engine: str = "flint", cache=None) -> Elimination:
 
     The generator has degree 18 (the paper's degree) and factors as a degree-14 surface times
     the square of the sphere ``x² + y² + z² = l²``.
+
+    Parameters
+    ----------
+    l : int, rational or None
+        Leg length; ``None`` keeps the symbol ``l``.
+    engine : str
+        Any engine of :data:`orthoglide_cas.elimination.ENGINES`.
+    cache : see :func:`orthoglide_cas.elimination.eliminate`
+
+    Returns
+    -------
+    Elimination
+        The elimination ideal in x, y, z (its generators, engine, timing).
 
     Examples
     --------

@@ -270,3 +270,90 @@ def test_degree_bound_follows_the_input(tmp_path):
     c.put_elimination("7" * 64, [{(6,): 1, (0,): -1}], "m", 0.1)
     assert c.get_elimination("7" * 64, 1, max_degree=6) is not None
     assert c.get_elimination("7" * 64, 1, max_degree=5) is None
+
+
+# --- issue 20: the check establishes what the entry claims; files that are not plain files -----
+
+#: Not triangular (no norm criterion), two kept variables: before issue 20 only membership
+#: was checked here, so a strict multiple of the generator passed.
+NON_TRIANGULAR = [t**2 * a - b, t**3 + t - a]
+
+
+def _mul(p: dict, q: dict) -> dict:
+    out: dict = {}
+    for m1, c1 in p.items():
+        for m2, c2 in q.items():
+            m = tuple(x + y for x, y in zip(m1, m2, strict=True))
+            out[m] = out.get(m, 0) + c1 * c2
+    return {m: c for m, c in out.items() if c}
+
+
+@pytest.mark.parametrize("factor", [{(1, 0): 1, (0, 0): 1}, {(0, 1): 1}, {(2, 0): 1, (0, 1): 3}],
+                         ids=["(a+1)", "b", "a^2+3b"])
+def test_a_strict_multiple_fails_the_cache_check_without_the_norm_criterion(tmp_path, factor):
+    cache = Cache(tmp_path)
+    good = eliminate(NON_TRIANGULAR, [t], [a, b], cache=cache)
+    assert len(good.int_polys) == 1
+    # independent reference: sympy's lex basis
+    assert good.int_polys == eliminate(NON_TRIANGULAR, [t], [a, b], engine="sympy").int_polys
+    times = _mul(good.int_polys[0], factor)
+    _poison(_only_file(tmp_path), lambda v: v.__setitem__("basis", [_terms(times)]), True)
+    again = eliminate(NON_TRIANGULAR, [t], [a, b], cache=cache)
+    assert not again.cached and again.int_polys == good.int_polys
+
+
+def test_twice_the_generator_fails_the_cache_check(tmp_path):
+    cache = Cache(tmp_path)
+    good = eliminate(NON_TRIANGULAR, [t], [a, b], cache=cache)
+    twice = {m: 2 * c for m, c in good.int_polys[0].items()}
+    _poison(_only_file(tmp_path), lambda v: v.__setitem__("basis", [_terms(twice)]), True)
+    again = eliminate(NON_TRIANGULAR, [t], [a, b], cache=cache)
+    assert not again.cached and again.int_polys == good.int_polys
+
+
+def test_a_cache_hit_reports_what_was_checked(tmp_path):
+    cache = Cache(tmp_path)
+    eliminate(NON_TRIANGULAR, [t], [a, b], cache=cache)
+    hit = eliminate(NON_TRIANGULAR, [t], [a, b], cache=cache)
+    assert hit.cached and hit.checked in ("proven", "members")
+
+
+def _replace_entry(tmp_path, make):
+    cache = Cache(tmp_path)
+    good = eliminate(SYSTEM, [t], [a, b], cache=cache)
+    path = _only_file(tmp_path)
+    path.unlink()
+    make(path)
+    return cache, good
+
+
+@pytest.mark.parametrize("kind", ["symlink to /dev/zero", "FIFO", "250 MiB", "directory"])
+def test_an_entry_that_is_not_a_small_regular_file_is_refused_unread(tmp_path, caplog, kind):
+    import os
+
+    makers = {
+        "symlink to /dev/zero": lambda p: p.symlink_to("/dev/zero"),
+        "FIFO": lambda p: os.mkfifo(p),
+        "250 MiB": lambda p: os.truncate(p.open("wb").name, 250 * 2**20 + 1) or None,
+        "directory": lambda p: p.mkdir(),
+    }
+    cache, good = _replace_entry(tmp_path, makers[kind])
+    path = next(tmp_path.glob("*.json"))
+    with caplog.at_level("WARNING", logger="orthoglide_cas.cache"):
+        key = path.stem
+        assert cache.get(key) is None
+    assert len(caplog.records) == 1 and "\n" not in caplog.records[0].getMessage()
+    if kind != "directory":  # a directory cannot be replaced by the new entry
+        again = eliminate(SYSTEM, [t], [a, b], cache=cache)
+        assert again.int_polys == good.int_polys and not again.cached
+
+
+@pytest.mark.parametrize("seconds", [1e300, 1e8, -1.0])
+def test_an_absurd_recorded_time_is_refused(tmp_path, caplog, seconds):
+    cache = Cache(tmp_path)
+    good = eliminate(SYSTEM, [t], [a, b], cache=cache)
+    _poison(_only_file(tmp_path), lambda v: v.__setitem__("seconds", seconds), True)
+    with caplog.at_level("WARNING", logger="orthoglide_cas.cache"):
+        again = eliminate(SYSTEM, [t], [a, b], cache=cache)
+    assert not again.cached and again.int_polys == good.int_polys
+    assert any("seconds" in r.getMessage() for r in caplog.records)

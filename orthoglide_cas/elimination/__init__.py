@@ -46,11 +46,19 @@ from ..exceptions import InputError
 from . import _flint, _msolve, _singular, _sympy
 from ._inputs import _expression, _flint_factor, _internal, _sequence, _symbol_list, to_int_polys
 from ._poly import IntPoly, format_polynomial, is_reduced_basis, normalize_basis
-from ._process import _TIME_LIMIT, EliminationTimeout, EngineError, _run_in_process, time_limit
+from ._process import (
+    EliminationTimeout,
+    EngineError,
+    _limit_message,
+    _run_in_process,
+    remaining,
+    time_limit,
+)
 
 __all__ = ["eliminate", "Elimination", "ENGINES", "available_engines", "engine_versions",
-           "to_int_polys", "membership", "verify_generator", "check_basis", "verify",
-           "time_limit", "EliminationTimeout", "EngineError"]
+           "to_int_polys", "membership", "verify_generator", "check_basis", "check_result",
+           "verify",
+           "time_limit", "remaining", "EliminationTimeout", "EngineError", "CHECKED"]
 
 _LOG = logging.getLogger(__name__)
 
@@ -138,6 +146,11 @@ class Elimination:
         True when the basis came from the disk cache.
     system : tuple
         The input as integer dicts over ``eliminated + variables`` (for :func:`verify`).
+    checked : str
+        What is established about the basis (:data:`CHECKED`): ``"exact"`` (an exact
+        engine), ``"proven"`` or ``"members"`` (msolve's answer or a cache entry, checked
+        exactly), ``"probabilistic"`` (msolve's answer, unchecked: only with
+        ``engine="msolve"``; never cached, never a proof).
     """
 
     int_polys: tuple
@@ -148,6 +161,7 @@ class Elimination:
     seconds: float
     cached: bool = False
     system: tuple = dataclasses.field(default=(), repr=False, compare=False)
+    checked: str = dataclasses.field(default="exact", compare=False)
 
     @cached_property
     def generators(self) -> tuple:
@@ -212,6 +226,7 @@ class Elimination:
             "method": self.method,
             "seconds": self.seconds,
             "cached": self.cached,
+            "checked": self.checked,
             "generators": gens,
         }
 
@@ -312,10 +327,12 @@ def eliminate(polys: Sequence, eliminate: Sequence, keep: Sequence | None = None
     if method is not None and method not in METHODS.get(engine, ()):
         raise InputError(f"method {method!r} is not one of engine {engine!r}'s methods "
                          f"{list(METHODS.get(engine, ()))}")
-    timeout = _TIME_LIMIT.get() if timeout is None else timeout
     if timeout is not None and (isinstance(timeout, bool) or not isinstance(timeout, (int, float))
-                                or not timeout > 0):
+                                or not 0 < timeout < 1e9):
         raise InputError(f"timeout must be a positive number of seconds, got {timeout!r}")
+    if timeout is not None:  # one deadline for the engine, the checks and a fallback
+        with time_limit(timeout):
+            return _ELIMINATE(polys, eliminate, keep, engine, method=method, cache=cache)
     if cache is not None and not isinstance(cache, bool):
         from ..cache import Cache
 
@@ -347,14 +364,19 @@ def eliminate(polys: Sequence, eliminate: Sequence, keep: Sequence | None = None
         hit = store.get_elimination(key, len(kept), max_degree=bound)
         if hit is not None:
             basis, meth, seconds = hit
-            problem = check_basis(basis, ints, names, len(elim),
-                                  budget=max(MIN_CHECK_SECONDS, seconds))
-            if problem is None:
+            left = remaining(timeout)[0]
+            budget = max(MIN_CHECK_SECONDS, CACHE_CHECK_FACTOR * seconds)
+            problem, checked = check_result(basis, ints, names, len(elim),
+                                            budget=budget if left is None else min(budget, left))
+            if problem is None and checked != "probabilistic":
                 ran = engine if not meth.startswith("auto: ") else \
                     ("msolve" if "msolve" in meth else "flint")
                 return _result(basis, kept, elim, ran, meth, seconds, cached=True,
-                               system=ints)
-            store.discard(key, problem)
+                               system=ints, checked=checked)
+            if problem is not None:
+                store.discard(key, problem)
+            else:
+                _LOG.debug("cache entry %s not used: its check did not finish", key[:16])
     start = time.perf_counter()
     out = _run_engine(engine, ints, names, len(elim), method, timeout)
     seconds = time.perf_counter() - start
@@ -364,39 +386,78 @@ def eliminate(polys: Sequence, eliminate: Sequence, keep: Sequence | None = None
     if len(out) > 3:
         ran = out[3]
     basis = normalize_basis(basis)
-    if store is not None:
+    checked = "exact"
+    if ran == "msolve":
+        basis, meth, ran, checked = _checked_msolve(engine, basis, meth, ints, names, len(elim),
+                                                    method, timeout)
+    if store is not None and checked != "probabilistic":
         degree = max((sum(m) for p in basis for m in p), default=0)
         if degree <= bound and is_reduced_basis(basis) is None:
             store.put_elimination(key, basis, meth, seconds)
         else:  # it would be refused on reading: storing it only costs a warning later
             _LOG.debug("not cached: degree %s (bound %s) or not reduced", degree, bound)
-    return _result(basis, kept, elim, ran, meth, seconds, system=ints)
+    return _result(basis, kept, elim, ran, meth, seconds, system=ints, checked=checked)
+
+
+_ELIMINATE = eliminate  # the parameter ``eliminate`` shadows the function inside it
+
+
+#: A cache hit's exact check may take this many times the recorded compute time (at least
+#: :data:`MIN_CHECK_SECONDS`); past it the entry is not used and the result recomputed.
+CACHE_CHECK_FACTOR = 4.0
+
+
+def _checked_msolve(engine, basis, meth, ints, names, n_elim, method, timeout):
+    """msolve's multi-modular answer, checked exactly (:func:`check_result`) before anything
+    uses it.  A failed check: ``auto`` recomputes with flint and says so in the method, the
+    ``msolve`` engine raises :class:`EngineError`.  An unfinished check (past the limits):
+    ``auto`` recomputes with flint, ``msolve`` returns the answer as ``"probabilistic"``
+    (never cached)."""
+    left = remaining(timeout)[0]
+    problem, checked = check_result(basis, ints, names, n_elim, budget=left)
+    if left is not None and checked == "probabilistic":
+        remaining(timeout)  # the deadline passed during the check: one line, exit 3
+    if problem is None and checked != "probabilistic":
+        return basis, meth + f"; checked: {checked}", "msolve", checked
+    if engine == "msolve":
+        if problem is not None:
+            raise EngineError(f"msolve's answer fails the exact check ({problem}); it is "
+                              "not used and not cached")
+        return basis, meth + "; unchecked (probabilistic)", "msolve", "probabilistic"
+    why = f"msolve's answer failed the exact check: {problem}" if problem else \
+        "msolve's answer could not be checked"
+    _LOG.warning("orthoglide-cas elimination: %s; recomputing with flint", why)
+    out = _run_engine("flint", ints, names, n_elim, "groebner", timeout)
+    return normalize_basis(out[0]), f"auto: {out[1]} ({why})", "flint", "exact"
 
 
 def _run_engine(engine, ints, names, n_elim, method, timeout):
+    left, limit = remaining(timeout)
     try:
         if engine == "auto":
-            return _auto(ints, names, n_elim, method, timeout)
+            return _auto(ints, names, n_elim, method, left)
         if engine in _EXTERNAL:
-            return ENGINES[engine](ints, names, n_elim, method, timeout=timeout)
-        return _run_in_process(ENGINES[engine], ints, names, n_elim, method, timeout)
+            return ENGINES[engine](ints, names, n_elim, method, timeout=left)
+        return _run_in_process(ENGINES[engine], ints, names, n_elim, method, left)
     except subprocess.TimeoutExpired:
-        raise EliminationTimeout(f"elimination stopped after the time limit of {timeout:g} s "
-                                 f"(engine {engine!r})") from None
+        raise EliminationTimeout(_limit_message(limit) + f" (engine {engine!r})") from None
     except (_msolve.MsolveError, _singular.SingularError) as exc:
         raise EngineError(str(exc)) from None
 
 
-def _result(basis, kept, elim, engine, meth, seconds, cached=False, system=()) -> Elimination:
+def _result(basis, kept, elim, engine, meth, seconds, cached=False, system=(),
+            checked="exact") -> Elimination:
     return Elimination(tuple(basis), tuple(kept), tuple(elim), engine, meth, float(seconds),
-                       cached, tuple(system))
+                       cached, tuple(system), checked)
 
 
 # the checks use the engines and Elimination above: imported last
 from ._verify import (  # noqa: E402
+    CHECKED,
     GREVLEX_LIMITS,  # noqa: F401 - re-exported, documented in check_basis
     MIN_CHECK_SECONDS,
     check_basis,
+    check_result,
     membership,
     verify,
     verify_generator,

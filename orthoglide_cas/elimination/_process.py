@@ -10,11 +10,13 @@ from __future__ import annotations
 import contextlib
 import contextvars
 import json
+import signal
 import subprocess
+import time
 
 from ..exceptions import InputError
 
-__all__ = ["EliminationTimeout", "EngineError", "time_limit"]
+__all__ = ["EliminationTimeout", "EngineError", "time_limit", "remaining"]
 
 
 class EliminationTimeout(TimeoutError):
@@ -26,14 +28,59 @@ class EngineError(RuntimeError):
     """An external engine failed or printed something that is not a basis."""
 
 
-_TIME_LIMIT: contextvars.ContextVar[float | None] = contextvars.ContextVar(
-    "orthoglide_cas_elimination_time_limit", default=None)
+#: ``(monotonic deadline, the limit in seconds as stated)`` of the enclosing :func:`time_limit`.
+_DEADLINE: contextvars.ContextVar[tuple[float, float] | None] = contextvars.ContextVar(
+    "orthoglide_cas_elimination_deadline", default=None)
+
+
+def _limit_message(limit: float) -> str:
+    return f"stopped at the time limit of {limit:g} s"
+
+
+def remaining(timeout: float | None = None) -> tuple[float | None, float | None]:
+    """``(seconds left, the limit as stated)`` for a step that may take ``timeout`` seconds
+    within the enclosing :func:`time_limit`; ``(None, None)`` without any limit.
+
+    Raises :class:`EliminationTimeout` when the enclosing deadline has passed.
+
+    Examples
+    --------
+    >>> remaining()
+    (None, None)
+    >>> with time_limit(60):
+    ...     left, limit = remaining(5)
+    >>> 0 < left <= 5, limit
+    (True, 5)
+    """
+    if timeout is not None and (isinstance(timeout, bool) or not isinstance(
+            timeout, (int, float)) or not timeout > 0):
+        raise InputError(f"timeout must be a positive number of seconds, got {timeout!r}")
+    outer = _DEADLINE.get()
+    if outer is None:
+        return timeout, timeout
+    left = outer[0] - time.monotonic()
+    if left <= 0:
+        raise EliminationTimeout(_limit_message(outer[1]))
+    if timeout is not None and timeout <= left:
+        return timeout, timeout
+    return left, outer[1]
+
+
+def _on_alarm(signum, frame):  # pragma: no cover - exercised through the CLI tests
+    outer = _DEADLINE.get()
+    raise EliminationTimeout(_limit_message(outer[1] if outer else 0))
 
 
 @contextlib.contextmanager
-def time_limit(seconds: float | None):
-    """Within the block, every :func:`eliminate` call without its own ``timeout`` stops after
-    ``seconds`` with :class:`EliminationTimeout` (``None``: no limit).
+def time_limit(seconds: float | None, *, alarm: bool = False):
+    """One deadline, ``seconds`` from now, for everything in the block: each
+    :func:`eliminate` call (and each exact check of an engine's answer) stops with
+    :class:`EliminationTimeout` when it is reached (``None``: no new limit; nested limits:
+    the earliest deadline wins).
+
+    With ``alarm=True`` (the CLI's), a ``SIGALRM`` timer also interrupts the Python code
+    between engine runs (a sympy determinant or expansion) at the deadline, and every second
+    after it; only in the main thread, and only when no other timer is set.
 
     Examples
     --------
@@ -44,13 +91,36 @@ def time_limit(seconds: float | None):
     ...     eliminate([a**2 - b, a - 3], [a]).generators
     (b - 9,)
     """
-    if seconds is not None and not (isinstance(seconds, (int, float)) and seconds > 0):
-        raise InputError(f"time limit must be a positive number of seconds, got {seconds!r}")
-    token = _TIME_LIMIT.set(seconds)
+    if seconds is not None and (isinstance(seconds, bool) or not isinstance(
+            seconds, (int, float)) or not 0 < seconds < 1e9):
+        raise InputError(f"time limit must be a positive number of seconds (below 1e9), got "
+                         f"{seconds!r}")
+    if seconds is None:
+        yield
+        return
+    outer = _DEADLINE.get()
+    mine = (time.monotonic() + seconds, seconds)
+    token = _DEADLINE.set(mine if outer is None or mine[0] < outer[0] else outer)
+    old = _arm(seconds) if alarm else None
     try:
         yield
     finally:
-        _TIME_LIMIT.reset(token)
+        if old is not None:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, old)
+        _DEADLINE.reset(token)
+
+
+def _arm(seconds: float):
+    """Install the SIGALRM handler and timer; the previous handler, or None when not armed."""
+    import threading
+
+    if threading.current_thread() is not threading.main_thread() or \
+            signal.getitimer(signal.ITIMER_REAL) != (0.0, 0.0):
+        return None
+    old = signal.signal(signal.SIGALRM, _on_alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds, 1.0)
+    return old
 
 
 def _child(fn, args, conn):  # pragma: no cover - runs in the forked process

@@ -15,9 +15,9 @@ from ..exceptions import InputError
 from . import _flint
 from ._inputs import _expression, _flint_factor, _internal, _sequence, _symbol_list, to_int_polys
 from ._poly import IntPoly, is_reduced_basis, normalize_basis
-from ._process import _OVER_BUDGET, _TIME_LIMIT, _with_budget
+from ._process import _OVER_BUDGET, _with_budget, remaining
 
-__all__ = ["membership", "verify_generator", "check_basis", "verify"]
+__all__ = ["membership", "verify_generator", "check_basis", "check_result", "verify", "CHECKED"]
 
 _LOG = logging.getLogger("orthoglide_cas.elimination")
 
@@ -155,11 +155,13 @@ def check_basis(basis: list[IntPoly], polys: list[IntPoly], names: tuple[str, ..
        true generator passes.
     3. Otherwise a grevlex Gröbner basis of ``polys`` (python-flint, within
        :data:`GREVLEX_LIMITS`, kept in memory per system): every generator must reduce to 0
-       (membership), and an empty basis needs ``dim (polys) ≥`` the number of kept variables.
-       A basis missing some generators, or other members of the ideal in their place, is
-       *not* detected here.  Past the limits, or past ``budget`` seconds (the cache gives
-       the recorded compute time, at least :data:`MIN_CHECK_SECONDS`, so a hit never costs
-       much more than recomputing), only the form is checked.
+       (membership), a single generator ``g`` must be minimal (no ``g / p`` reduces to 0:
+       a strict multiple such as ``g·(x + 1)`` fails), and an empty basis needs
+       ``dim (polys) ≥`` the number of kept variables.  With one kept variable this is
+       complete (ℚ[t] is a PID); otherwise a basis of several generators missing some of
+       them is *not* detected.  Past the limits, or past ``budget`` seconds, nothing beyond
+       the form is established: :func:`check_result` says so (``"probabilistic"``), and the
+       cache then recomputes instead of using the entry.
 
     Examples
     --------
@@ -173,9 +175,68 @@ def check_basis(basis: list[IntPoly], polys: list[IntPoly], names: tuple[str, ..
     >>> check_basis([], [{(1, 1, 0): 1, (0, 0, 1): -1}], ("t", "a", "b"), 1) is None  # ta - b
     True
     """
+    return check_result(basis, polys, names, n_elim, budget)[0]
+
+
+#: What an exact check established about a basis (``Elimination.checked``):
+#:
+#: ``"exact"``
+#:     computed by an exact engine (flint, sympy, Singular), not re-checked;
+#: ``"proven"``
+#:     checked to be *the* reduced lex basis of the elimination ideal (a triangular system's
+#:     norm criterion, one kept variable — ℚ[t] is a PID — or nothing eliminated);
+#: ``"members"``
+#:     every generator checked to lie in the ideal (so its zero set contains the projection)
+#:     and a single generator checked minimal (no ``g / p`` lies in it); that no generator is
+#:     missing is not proven;
+#: ``"probabilistic"``
+#:     msolve's multi-modular answer, unchecked (the check was past its limits).
+CHECKED = ("exact", "proven", "members", "probabilistic")
+
+
+def check_result(basis: list[IntPoly], polys: list[IntPoly], names: tuple[str, ...],
+                 n_elim: int, budget: float | None = None) -> tuple[str | None, str]:
+    """``(problem, checked)``: why ``basis`` is not the reduced lex basis of
+    ``(polys) ∩ ℚ[names[n_elim:]]`` (None when no check fails), and what the exact checks
+    established (``"proven"``, ``"members"`` or ``"probabilistic"`` when they could not run:
+    past :data:`GREVLEX_LIMITS` or ``budget`` seconds); see :data:`CHECKED`.
+
+    This is what a fresh msolve answer and every cache hit go through.  Membership and
+    minimality are decided by the norm criterion for triangular systems, else by reduction
+    modulo a python-flint grevlex Gröbner basis of ``polys``, computed in a forked child
+    killed after ``budget`` seconds.  A basis with one coefficient changed is never in the
+    ideal (its difference to the true generator would be a non-zero constant-free member of
+    lower leading term, or a constant); a strict multiple ``g·q`` of a single generator fails
+    minimality.
+
+    Parameters
+    ----------
+    basis, polys : lists of integer dicts (see :func:`check_basis`)
+    names : tuple of str
+        Eliminated variables first.
+    n_elim : int
+    budget : float, optional
+        Seconds for the Gröbner-basis part (None: no limit, in this process).
+
+    Returns
+    -------
+    tuple
+        ``(problem or None, checked)``.
+
+    Examples
+    --------
+    >>> sys = [{(1, 1, 0): 1, (0, 0, 0): -1}, {(2, 0, 0): -1, (0, 0, 1): 1}]  # tx - 1, y - t²
+    >>> check_result([{(2, 1): 1, (0, 0): -1}], sys, ("t", "x", "y"), 1)  # x²y - 1
+    (None, 'proven')
+    >>> check_result([{(3, 1): 1, (1, 0): -1, (2, 1): 1, (0, 0): -1}], sys, ("t", "x", "y"), 1)
+    ('generator 0 is a strict multiple of the generator', 'proven')
+    >>> check_result([{(2, 1): 1, (0, 0): -2}], sys, ("t", "x", "y"), 1)
+    ('generator 0 is not in the ideal', 'proven')
+    """
     form = is_reduced_basis(basis)
     if form is not None:
-        return form
+        return form, "members"
+    nkeep = len(names) - n_elim
     if n_elim and basis:
         facs = [f for f, _m in _flint_factor(basis[0], names[n_elim:])[1]] \
             if len(basis) == 1 else []
@@ -183,22 +244,68 @@ def check_basis(basis: list[IntPoly], polys: list[IntPoly], names: tuple[str, ..
         answers = _flint.norm_membership(polys, names, n_elim, candidates)
         if answers is not None:
             if len(basis) != 1:
-                return f"{len(basis)} generators where the ideal is principal"
+                return f"{len(basis)} generators where the ideal is principal", "proven"
             if not answers[0]:
-                return "generator 0 is not in the ideal"
+                return "generator 0 is not in the ideal", "proven"
             if any(answers[1:]):
-                return "generator 0 is a strict multiple of the generator"
-            return None
+                return "generator 0 is a strict multiple of the generator", "proven"
+            return None, "proven"
     if n_elim and not basis and _flint.norm_membership(polys, names, n_elim, []) is not None:
-        return "empty basis where the ideal is principal and non-zero"
+        return "empty basis where the ideal is principal and non-zero", "proven"
+    args = (basis, polys, names, n_elim)
     if budget is None:
-        return _membership_problem(basis, polys, names, n_elim)
-    answer = _with_budget(_membership_problem, (basis, polys, names, n_elim), budget)
-    if answer is _OVER_BUDGET:
-        _LOG.debug("cache check: membership past its %.2f s budget; only the form was checked",
-                   budget)
-        return None
-    return answer
+        answer = _exact_problem(*args)
+    else:
+        answer = _with_budget(_exact_problem, args, budget)
+        if answer is _OVER_BUDGET:
+            _LOG.debug("check: past its %.2f s budget", budget)
+            return None, "probabilistic"
+    problem, complete = answer
+    if complete is None:
+        return None, "probabilistic"
+    return problem, "proven" if complete or (nkeep == 1 and len(basis) == 1) else "members"
+
+
+def _exact_problem(basis, polys, names, n_elim):
+    """``[problem, complete]`` by the grevlex basis (``complete`` None: past the limits)."""
+    decide, _how = _decider(polys, names, n_elim) if n_elim else (None, None)
+    if not n_elim:
+        return _whole_ideal_problem(basis, polys, names)
+    if decide is None:
+        return [None, None]
+    if basis:
+        answers = decide(basis)
+        for i, ok in enumerate(answers):
+            if not ok:
+                return [f"generator {i} is not in the ideal", False]
+        if len(basis) == 1:
+            facs = [f for f, _m in _flint_factor(basis[0], names[n_elim:])[1]]
+            quotients = [_quotient(basis[0], f, names[n_elim:]) for f in facs]
+            if quotients and any(decide(quotients)):
+                return ["generator 0 is a strict multiple of the generator", False]
+        return [None, False]
+    problem = _membership_problem(basis, polys, names, n_elim)
+    return [problem, False]
+
+
+def _whole_ideal_problem(basis, polys, names):
+    """Nothing eliminated: ``(basis) = (polys)`` exactly — ``basis`` is a lex Gröbner basis,
+    every input reduces to 0 by it, and every generator reduces to 0 by a grevlex basis."""
+    import flint
+
+    lex = flint.fmpz_mpoly_ctx.get(tuple(names), "lex")
+    vec = flint.fmpz_mpoly_vec([lex.from_dict(dict(p)) for p in basis], lex)
+    if basis and not vec.is_groebner():
+        return ["the basis is not a lex Gröbner basis", True]
+    for i, p in enumerate(polys):
+        f = lex.from_dict(dict(p))
+        if basis and not f.reduction_primitive_part(vec).is_zero() or not basis and f != 0:
+            return [f"input {i} is not in the ideal of the basis", True]
+    problem = _membership_problem(basis, polys, names, 0) if basis else None
+    if problem is None and basis and _grevlex_basis(
+            tuple(tuple(sorted(p.items())) for p in polys), tuple(names)) is None:
+        return [None, None]
+    return [problem, True]
 
 
 def _membership_problem(basis, polys, names, n_elim):
@@ -298,7 +405,7 @@ def verify(result, cross_check: str | None = "auto") -> dict:
             other = pool[0]
         if other not in available_engines():
             raise InputError(f"cross_check engine {other!r} is not available here")
-        again = _run_engine(other, system, names, n_elim, None, _TIME_LIMIT.get())
+        again = _run_engine(other, system, names, n_elim, None, remaining()[0])
         same = normalize_basis(again[0]) == basis
         out["complete"] = f"agrees with {other}" if same else f"differs from {other}"
     failed = out["form"] is False or out["member"] is False or out["minimal"] is False or \

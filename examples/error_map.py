@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
+from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
 import orthoglide_cas as og
 from orthoglide_cas.accuracy_map import Grid, compute_map
@@ -60,7 +61,12 @@ def main(argv=None) -> int:
     top = max(min(np.nanmax(worst), 20.0), 1.01 * np.nanmin(worst))
     mesh = ax.pcolormesh(grid, grid, worst, shading="nearest", cmap="viridis",
                          norm=LogNorm(vmin=np.nanmin(worst), vmax=top))
-    fig.colorbar(mesh, ax=ax, extend="max", label="max over t and axes of |ΔX| (mm, log scale)")
+    bar = fig.colorbar(mesh, ax=ax, extend="max",
+                       label="max over t and axes of |ΔX| (mm, log scale)")
+    # ticks at 1, 2, 5 × 10^k written as plain numbers (not "2×10⁰"), unlabelled minor ticks
+    bar.ax.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+    bar.ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    bar.ax.yaxis.set_minor_formatter(NullFormatter())
     ax.plot(grid[j], grid[i], "w*", markersize=12, mec="k", label="best centre")
     for name, c in PAPER_CENTERS.items():
         if c[2] == args.z:

@@ -19,6 +19,27 @@ def _pyplot():
     return plt
 
 
+def _plain_log_ticks(axis) -> None:
+    """A log axis ticked at 1, 2, 5 × 10^k, written as plain numbers (``2``, ``50``, ``0.1``:
+    not matplotlib's ``2×10⁰``); the other decade subdivisions as unlabelled minor ticks.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> ax = Figure().add_subplot()
+    >>> ax.set_yscale("log")
+    >>> _ = ax.set_ylim(1.1, 20)
+    >>> _plain_log_ticks(ax.yaxis)
+    >>> [ax.yaxis.get_major_formatter()(v) for v in (2.0, 10.0, 0.05)]
+    ['2', '10', '0.05']
+    """
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    axis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+    axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    axis.set_minor_formatter(NullFormatter())
+
+
 def plot_map(amap, path) -> Path:
     """Heat map of the worst-axis max error per centre; marked centres are not ``ok``.
 
@@ -88,8 +109,10 @@ def plot_map(amap, path) -> Path:
         fig.legend(list(seen.values()), list(seen), loc="outside lower center",
                    ncol=len(seen), fontsize=8)
     if image is not None:
-        fig.colorbar(image, ax=axs.ravel().tolist(), shrink=0.8,
-                     label="worst-axis max error (mm, Table 2 convention)")
+        bar = fig.colorbar(image, ax=axs.ravel().tolist(), shrink=0.8,
+                           label="worst-axis max error (mm, Table 2 convention)")
+        if norm is not None:
+            _plain_log_ticks(bar.ax.yaxis)
     p = amap.params
     if "robot" in p:  # a mechanism other than the Orthoglide
         plane = p["circle_plane"]

@@ -1,13 +1,14 @@
 """The figure of :mod:`orthoglide_cas.cuspidal` (private): a certified non-singular change of
 assembly mode of a 3-RPR around a cusp.
 
-Left, the joint-space section (the two free joints, mm): the singular curve (the image of the
-pose-space singular set, :func:`~orthoglide_cas.cuspidal.singular_trace`), the certified
-cusps, and an inset around the chosen cusp with the loop (its start and direction).  Right,
-the section's pose space: with one leg's length fixed its platform point runs on a circle,
-so a pose is ``(θ, φ)`` (θ the polar angle of that leg, φ the platform's, rad); the singular
-set's trace, the lifted path (direction arrow), the assembly modes at the loop's joints and
-the start and end modes, labelled.
+(a) The joint-space section (the two free joints, mm): the singular curve (the image of the
+pose-space singular set, :func:`~orthoglide_cas.cuspidal.singular_trace`) and the certified
+cusps.  (b) The section's pose space: with one leg's length fixed its platform point runs on a
+circle, so a pose is ``(θ, φ)`` (θ the polar angle of that leg, φ the platform's, rad); the
+singular set's trace, the lifted path (direction arrows), the assembly modes at the loop's
+joints and the start and end modes, labelled.  (c) The loop around the chosen cusp, to scale
+(its start and direction).  (d) |det A| along the lifted path, with the certified lower bound
+of each segment: the path that runs close to the singular set in (b) stays clear of it.
 
 Like :mod:`orthoglide_cas.plotting`: a bare :class:`matplotlib.figure.Figure` (no pyplot
 state, any backend, Agg included) unless ``fig=`` is given; the numbers come from
@@ -21,6 +22,8 @@ Examples
 >>> fig = plot_cusp_loop(change)
 >>> [ax.get_xlabel() for ax in fig.axes[:2]]
 ['ρ2 (mm)', 'θ, polar angle of A1B1 (rad)']
+>>> fig.axes[3].get_ylabel()
+'|det A| (mm⁴)'
 """
 
 from __future__ import annotations
@@ -59,9 +62,49 @@ def _centred(theta: np.ndarray, ref: float) -> np.ndarray:
     return ref + np.mod(theta - ref + np.pi, 2 * np.pi) - np.pi
 
 
+def _det_trace(change, mech) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """|det A| along the lifted path: ``(t, float |det A| at the samples, segment edges,
+    certified lower bound per segment)``; ``t`` is the fraction of the loop from its start.
+
+    The bound is the ball-arithmetic enclosure of det A on the chain of boxes holding each
+    segment's poses (:attr:`ModeChange.det_bounds`): the smallest ``|bound|`` of the
+    segment's boxes where none contains 0, else 0 (nothing certified)."""
+    n = change.rho.shape[1] - 1
+    t = np.arange(n + 1) / n
+    with np.errstate(all="ignore"):
+        values = np.abs(np.asarray(mech.det_a(change.poses, change.rho), dtype=float))
+    lower = np.full(n, np.nan)
+    bounds = np.asarray(change.det_bounds, dtype=float).reshape(-1, 2)
+    segs = np.asarray(change.box_segment, dtype=int).ravel()
+    for k in range(n):
+        b = bounds[segs == k]
+        if b.size:
+            sure = np.all(b[:, 0] * b[:, 1] > 0)
+            lower[k] = float(np.min(np.abs(b))) if sure else 0.0
+    return t, values, np.arange(n + 1) / n, lower
+
+
+def _label_offset(u: float, v: float, avoid, span: tuple[float, float]):
+    """Where to write a mode's label: up and left by default; away from a marker of
+    ``avoid`` that is within 8 % of the window (``span``: its width, height), on the far side
+    of it horizontally.  Returns ``(xytext, ha, va)``."""
+    for a, b in avoid:
+        dx, dy = (u - a) / span[0], (v - b) / span[1]
+        if np.hypot(dx, dy) < 0.08:
+            return ((-12, 0), "right", "center") if dx <= 0 else ((12, 0), "left", "center")
+    return (-7, 5), "right", "bottom"
+
+
 def plot_cusp_loop(change, cusps=None, *, cusp: int | None = None, trace=None,
                    fig: Figure | None = None) -> Figure:
-    """The section with its cusps and the loop (left), the lifted path in pose space (right).
+    """The section with its cusps, the lifted path in pose space, the loop, |det A| on it.
+
+    Four panels: (a) the joint-space section with the singular curve and the cusps; (b) the
+    section's pose space with the singular set, the lifted path and the assembly modes;
+    (c) the loop around its cusp, to scale; (d) |det A| along the lifted path against the
+    loop's parameter, with its certified lower bound per segment (ball arithmetic on the
+    chain of boxes) and det A = 0: how far from singular the path that looks close to the
+    singular set in (b) stays.
 
     Parameters
     ----------
@@ -80,7 +123,7 @@ def plot_cusp_loop(change, cusps=None, *, cusp: int | None = None, trace=None,
     Returns
     -------
     matplotlib.figure.Figure
-        Axes: the section, the pose space, the section's inset.
+        Axes: (a) the section, (b) the pose space, (c) the loop, (d) |det A| along the path.
     """
     from .cuspidal import singular_trace
 
@@ -102,12 +145,16 @@ def plot_cusp_loop(change, cusps=None, *, cusp: int | None = None, trace=None,
         phis = np.concatenate([np.linspace(-np.pi, np.pi, 3001)[1:],
                                np.mod(fine + np.pi, 2 * np.pi) - np.pi])
         trace = singular_trace(mech, names[fixed], repr(value), phis=phis)
-    fig = new_figure(fig, (12.0, 6.0))
-    ax, bx = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.0, 1.15]})
+    fig = new_figure(fig, (13.0, 11.6))
+    grid = fig.add_gridspec(2, 2, width_ratios=[1.0, 1.15], height_ratios=[1.3, 1.0])
+    ax = fig.add_subplot(grid[0, 0])
+    bx = fig.add_subplot(grid[0, 1])
+    ins = fig.add_subplot(grid[1, 0])
+    dx = fig.add_subplot(grid[1, 1])
 
-    # -- left: the joint-space section --------------------------------------------------
+    # -- (a) the joint-space section ----------------------------------------------------
     ax.plot(trace.joints[p], trace.joints[q], ".", color=SINGULAR_COLOR, ms=0.6,
-            rasterized=True)
+            rasterized=True, label="_singular")
     ax.plot([], [], "-", color=SINGULAR_COLOR, label="singular curve (det A = 0)")
     centre = change.center[[p, q]]
     if cusps is not None and len(cusps):
@@ -119,7 +166,10 @@ def plot_cusp_loop(change, cusps=None, *, cusp: int | None = None, trace=None,
             ax.annotate(str(k + 1), (u, v), textcoords="offset points", xytext=(5, 4),
                         fontsize=9)
     ax.plot(*change.rho[[p, q]], "-", color=PATH_COLOR, lw=2.0,
-            label=f"loop, radius {change.radius:g} mm")
+            label=f"loop, radius {change.radius:g} mm (c)")
+    ax.annotate("(c)", centre, textcoords="offset points", xytext=(22, -22), fontsize=9,
+                color=PATH_COLOR, arrowprops={"arrowstyle": "-", "color": PATH_COLOR,
+                                              "lw": 0.8, "shrinkB": 4})
     lim = np.nanmax(np.abs(trace.joints[[p, q]])) if trace.joints.size else 40.0
     lim = 1.05 * min(lim, 4 * value)
     ax.set_xlim(0, lim)
@@ -127,34 +177,37 @@ def plot_cusp_loop(change, cusps=None, *, cusp: int | None = None, trace=None,
     ax.set_aspect("equal")
     ax.set_xlabel(f"{joint_label(names[p])} (mm)")
     ax.set_ylabel(f"{joint_label(names[q])} (mm)")
-    ax.set_title(f"joint space: section {joint_label(names[fixed])} = {value:g} mm")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.11), ncol=3, fontsize=8,
+    ax.set_title(f"(a) joint space: section {joint_label(names[fixed])} = {value:g} mm")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=3, fontsize=8,
               frameon=False)
-    # the inset: the loop around its cusp
+
+    # -- (c) the loop around its cusp, to scale -------------------------------------------
     half = 3.0 * change.radius
-    ins = ax.inset_axes([0.11, 0.655, 0.31, 0.31])
     near = (np.abs(trace.joints[p] - centre[0]) < 1.5 * half) & \
         (np.abs(trace.joints[q] - centre[1]) < 1.5 * half)
-    ins.plot(trace.joints[p][near], trace.joints[q][near], ".", color=SINGULAR_COLOR, ms=1.2)
+    ins.plot(trace.joints[p][near], trace.joints[q][near], ".", color=SINGULAR_COLOR, ms=1.6,
+             label="singular curve (det A = 0)")
     xs, ys = change.rho[p], change.rho[q]
-    ins.plot(xs, ys, "-", color=PATH_COLOR, lw=1.6)
+    ins.plot(xs, ys, "-", color=PATH_COLOR, lw=1.8, label="the loop")
     _arrow(ins, xs, ys, 0.3, PATH_COLOR)
     _arrow(ins, xs, ys, 0.8, PATH_COLOR)
-    ins.plot(xs[0], ys[0], "o", color=_START, ms=6, zorder=5)
-    ins.annotate("start = end", (xs[0], ys[0]), textcoords="offset points", xytext=(6, -10),
+    ins.plot(xs[0], ys[0], "o", color=_START, ms=7, zorder=5, label="start = end")
+    ins.annotate("start = end", (xs[0], ys[0]), textcoords="offset points", xytext=(8, -12),
                  fontsize=8, color=_START)
-    ins.plot(*centre, "k^", ms=7)
+    ins.plot(*centre, "k^", ms=8, label=f"cusp {cusp}" if cusp is not None else "the cusp")
     ins.set_xlim(centre[0] - half, centre[0] + half)
     ins.set_ylim(centre[1] - half, centre[1] + half)
     ins.set_aspect("equal")
-    ins.tick_params(labelsize=7)
-    ins.xaxis.set_major_locator(MaxNLocator(4))
-    ins.yaxis.set_major_locator(MaxNLocator(4))
-    ins.text(0.04, 0.96, f"cusp {cusp}: the loop" if cusp is not None else "the loop",
-             transform=ins.transAxes, va="top", fontsize=8)
-    ax.indicate_inset_zoom(ins, edgecolor="0.3")
+    ins.xaxis.set_major_locator(MaxNLocator(5))
+    ins.yaxis.set_major_locator(MaxNLocator(5))
+    ins.set_xlabel(f"{joint_label(names[p])} (mm)")
+    ins.set_ylabel(f"{joint_label(names[q])} (mm)")
+    ins.grid(alpha=0.3)
+    ins.set_title(f"(c) the loop around cusp {cusp}, to scale" if cusp is not None else
+                  "(c) the loop, to scale")
+    ins.legend(loc="lower right", fontsize=8, framealpha=0.9)
 
-    # -- right: the section's pose space (θ, φ) -------------------------------------------
+    # -- (b) the section's pose space (θ, φ) ----------------------------------------------
     th = trace.leg_angle(change.poses[:, good])
     ref = float(np.angle(np.mean(np.exp(1j * th))))
     th = _centred(th, ref)
@@ -167,33 +220,36 @@ def plot_cusp_loop(change, cusps=None, *, cusp: int | None = None, trace=None,
     pad_y = 0.35 * max(np.ptp(ph), 0.05)
     x0, x1 = th.min() - pad_x, th.max() + pad_x
     y0, y1 = ph.min() - pad_y, ph.max() + pad_y
-    xs_all, ys_all = np.array([x0, x1]), np.array([y0, y1])
-    pad_x = pad_y = 0.0
     shown = (mth >= x0) & (mth <= x1) & (mph >= y0) & (mph <= y1)
     tt = _centred(trace.theta, ref)
-    win = (tt > xs_all.min() - pad_x) & (tt < xs_all.max() + pad_x) & \
-        (trace.phi > ys_all.min() - pad_y) & (trace.phi < ys_all.max() + pad_y)
+    win = (tt > x0) & (tt < x1) & (trace.phi > y0) & (trace.phi < y1)
     bx.plot(tt[win], trace.phi[win], ".", color=SINGULAR_COLOR, ms=0.8, alpha=0.7,
             rasterized=True)
     bx.plot([], [], "-", color=SINGULAR_COLOR, label="singular set (det A = 0)")
-    bx.plot(th, ph, "-", color=PATH_COLOR, lw=1.6, zorder=3, label="lifted path (certified)")
+    bx.plot(th, ph, "-", color=PATH_COLOR, lw=1.6, zorder=3,
+            label="lifted path (certified; |det A| along it in (d))")
     for f in (0.15, 0.5, 0.85):
         _arrow(bx, th, ph, f, PATH_COLOR)
     sign = {"+": "det A > 0", "-": "det A < 0"}
+    avoid = []
+    if cusps is not None and cusp is not None:
+        c = cusps[cusp - 1]
+        cu = _centred(trace.leg_angle(c.pose[:, None]), ref)[0]
+        # hollow and behind the modes: a mode at the cusp's pose stays visible
+        bx.plot(cu, c.phi, "^", ms=11, mfc="none", mec="k", mew=1.3, zorder=4,
+                label=f"cusp {cusp}'s pose (triple root)")
+        avoid.append((cu, c.phi))
     first = True
     for k, (u, v) in enumerate(zip(mth, mph, strict=True)):
         if not shown[k]:
             continue
-        bx.plot(u, v, "o", color="0.35", ms=5, zorder=4,
+        bx.plot(u, v, "o", color="0.35", ms=5, zorder=6,
                 label=f"assembly modes at the loop's joints ({int(shown.sum())} of "
                       f"{len(modes)} in view)" if first else None)
         first = False
-        bx.annotate(f"mode {k + 1}", (u, v), textcoords="offset points", xytext=(-7, 5),
-                    ha="right", fontsize=8, color="0.25")
-    if cusps is not None and cusp is not None:
-        c = cusps[cusp - 1]
-        cu = _centred(trace.leg_angle(c.pose[:, None]), ref)[0]
-        bx.plot(cu, c.phi, "k^", ms=7, zorder=4, label=f"cusp {cusp}'s pose (triple root)")
+        xytext, ha, va = _label_offset(u, v, avoid, (x1 - x0, y1 - y0))
+        bx.annotate(f"mode {k + 1}", (u, v), textcoords="offset points", xytext=xytext,
+                    ha=ha, va=va, fontsize=8, color="0.25")
     for k, color, what in ((change.start_mode, _START, "start"),
                            (change.end_mode, _END, "end")):
         if k is None:
@@ -201,15 +257,43 @@ def plot_cusp_loop(change, cusps=None, *, cusp: int | None = None, trace=None,
         u, v = mth[k - 1], mph[k - 1]
         bx.plot(u, v, "o", color=color, ms=9, zorder=5,
                 label=f"{what}: mode {k}, φ = {v:+.4f} rad, {sign.get(modes[k - 1].label, '')}")
-    bx.set_xlim(xs_all.min() - pad_x, xs_all.max() + pad_x)
-    bx.set_ylim(ys_all.min() - pad_y, ys_all.max() + pad_y)
+    bx.set_xlim(x0, x1)
+    bx.set_ylim(y0, y1)
     bx.set_xlabel(f"θ, polar angle of A{fixed + 1}B{fixed + 1} (rad)")
     bx.set_ylabel("φ, platform orientation (rad)")
     verdict = {"proved": "change of assembly mode proved",
                "returned": "the loop returns to its start mode",
                "undecided": "not certified"}[change.status]
-    bx.set_title(f"pose space at {joint_label(names[fixed])} = {value:g} mm: {verdict}")
-    bx.legend(loc="upper center", bbox_to_anchor=(0.5, -0.11), ncol=2, fontsize=8,
+    bx.set_title(f"(b) pose space at {joint_label(names[fixed])} = {value:g} mm: {verdict}")
+    bx.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, fontsize=8,
+              frameon=False)
+
+    # -- (d) |det A| along the lifted path -------------------------------------------------
+    t, values, edges, lower = _det_trace(change, mech)
+    dx.plot(t, values, "-", color=PATH_COLOR, lw=1.6, label="|det A| at the path's samples")
+    ok = np.isfinite(lower)
+    if ok.any():
+        dx.stairs(np.where(ok, lower, 0.0), edges, baseline=0.0, fill=True, color="tab:green",
+                  alpha=0.25, label="certified: |det A| ≥ this on the segment (ball arithmetic)")
+        m = float(np.nanmin(lower))
+        dx.axhline(m, color="tab:green", lw=0.9, ls="--", label=f"min of the bound: {m:.4g}")
+    dx.axhline(0.0, color=SINGULAR_COLOR, lw=1.6, label="det A = 0")
+    if np.isfinite(values).any():
+        k = int(np.nanargmin(values))
+        dx.plot(t[k], values[k], "D", color=PATH_COLOR, ms=6, zorder=5,
+                label=f"smallest at a sample: {values[k]:.4g} (t = {t[k]:.2f}; ◆ in (b))")
+        if good[k]:
+            j = int(np.count_nonzero(good[:k]))
+            bx.plot(th[j], ph[j], "D", color=PATH_COLOR, mec="white", ms=6, zorder=6,
+                    label="_min_det")
+    top = float(np.nanmax(values)) if np.isfinite(values).any() else 1.0
+    dx.set_ylim(-0.04 * top, 1.1 * top)
+    dx.set_xlim(0.0, 1.0)
+    dx.set_xlabel("loop parameter t (fraction of the circle from its start)")
+    dx.set_ylabel("|det A| (mm⁴)")
+    dx.grid(alpha=0.3)
+    dx.set_title("(d) |det A| along the lifted path: never 0")
+    dx.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, fontsize=8,
               frameon=False)
     return fig
 

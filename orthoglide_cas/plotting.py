@@ -85,7 +85,13 @@ _JOINT_COLORS = ("tab:blue", "tab:orange", "tab:green")
 # no red: red is the singular surface of Fig. 3 and the model of Fig. 8
 _TRAJ_COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:cyan",
                 "tab:brown", "tab:pink", "tab:gray", "tab:olive", "black")
-_TRAJ_STYLES = ("-", "--", "-.", ":", (0, (5, 1, 1, 1)))
+# five dash patterns told apart at a glance (each has its own number of dashes per period or
+# its own on/off ratio): solid, dashed, dash-dot, dotted, dash-dot-dot; each period is short
+# enough to show whole in a legend's handle (_HANDLE_LENGTH)
+_TRAJ_STYLES = ("-", (0, (4.0, 1.8)), (0, (5.0, 1.5, 1.0, 1.5)), (0, (1.0, 1.5)),
+                (0, (5.0, 1.5, 1.0, 1.5, 1.0, 1.5)))
+#: Legend handle length (font sizes) of the trajectories' legends: two periods of a pattern.
+_HANDLE_LENGTH = 3.2
 
 
 def new_figure(fig: Figure | None, size: tuple[float, float],
@@ -108,22 +114,28 @@ def new_figure(fig: Figure | None, size: tuple[float, float],
     return fig
 
 
+#: The height (inches) of a second line of a suptitle at fontsize 10.
+_TITLE_LINE = 0.19
+
+
 def _grid_adjust(fig: Figure, rows: int, legend: bool = False, left: float = 0.07,
-                 right: float = 0.985) -> None:
-    """Place a grid of panels; ``legend`` leaves a band under the suptitle for
-    :func:`_band_legend`."""
+                 right: float = 0.985, title_lines: int = 1, hspace: float = 0.3) -> None:
+    """Place a grid of panels; ``legend`` leaves a band under the suptitle (of
+    ``title_lines`` lines) for :func:`_band_legend`."""
     height = fig.get_figheight()
-    top = (0.62 if rows > 1 else 0.72) + (0.3 if legend else 0.0)
+    top = ((0.62 if rows > 1 else 0.72) + (0.3 if legend else 0.0)
+           + _TITLE_LINE * (title_lines - 1))
     fig.subplots_adjust(left=left, right=right, bottom=0.5 / height, top=1 - top / height,
-                        wspace=0.26, hspace=0.3)
+                        wspace=0.26, hspace=hspace)
 
 
-def _band_legend(fig: Figure, handles, ncols: int | None = None):
+def _band_legend(fig: Figure, handles, ncols: int | None = None, title_lines: int = 1):
     """One legend for the whole figure, in the band between the suptitle and the panels
     (left by :func:`_grid_adjust` with ``legend=True``): never over data."""
+    y = 1 - (0.43 + _TITLE_LINE * (title_lines - 1)) / fig.get_figheight()
     return fig.legend(handles=handles, loc="center", ncols=ncols or len(handles), fontsize=8,
-                      frameon=False, bbox_to_anchor=(0.5, 1 - 0.43 / fig.get_figheight()),
-                      bbox_transform=fig.transFigure)
+                      frameon=False, bbox_to_anchor=(0.5, y), bbox_transform=fig.transFigure,
+                      handlelength=_HANDLE_LENGTH)
 
 
 def _named(motions) -> dict[str, JointMotion]:
@@ -142,12 +154,19 @@ def _named(motions) -> dict[str, JointMotion]:
 
 
 def _center_text(m: JointMotion) -> str:
-    """``[cx, cy, cz]`` for a circle (the centre of its bounding box), ``""`` otherwise."""
+    """``at [cx, cy, cz] mm`` for a circle (the centre of its bounding box), ``""`` otherwise.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.trajectory import paper_trajectory
+    >>> _center_text(joint_motion(paper_trajectory("T1"), samples=21))
+    'at [-80, -80, -140] mm'
+    """
     if not (m.label in TABLE2 or m.label.startswith("circle")):
         return ""
     c = 0.5 * (m.X.min(axis=1) + m.X.max(axis=1))
     c = np.where(np.abs(c) < 1e-9, 0.0, np.round(c, 6))
-    return "[" + ", ".join(f"{v:.5g}" for v in c) + "]"
+    return "at [" + ", ".join(f"{v:.5g}" for v in c) + "] mm"
 
 
 # --------------------------------------------------------------------------------------------
@@ -625,8 +644,10 @@ def _cartesian_rates(motions, attr: str, what: str, unit: str, number: str,
                     linestyle="-" if merged else _TRAJ_STYLES[idx % len(_TRAJ_STYLES)],
                     label=_group_label(group))
         if groups != shown:  # a legend where the grouping differs from the last one shown
-            ax.legend(fontsize=8)
+            # long handles only where dash patterns tell the lines apart
+            ax.legend(fontsize=8, handlelength=_HANDLE_LENGTH if len(groups) > 1 else None)
             shown = groups
+    axes[0].set_xlim(*_time_range(motions))
     note = " (identical for all the trajectories)" if len(motions) > 1 and _identical(
         motions, attr) else ""
     fig.suptitle(f"Fig. {number}: Cartesian {what} along {', '.join(motions)}{note}",
@@ -666,6 +687,43 @@ def plot_cartesian_accelerations(motions, fig: Figure | None = None) -> Figure:
 # Fig. 6: joint motion
 
 
+def _time_grid(fig: Figure, motions: dict) -> np.ndarray:
+    """The n × 3 panels of Figs. 6 and 8, one row per motion, each row's time axis exactly its
+    motion's ``[t0, t1]``: shared by every panel when the motions have the same time range,
+    else per row (a 0.8 s path is never drawn on a 1.2 s axis), each row with its ticks.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.trajectory import Segment
+    >>> ms = {n: joint_motion(Segment((0, 0, 0), (10, 0, 0), duration=d), samples=11)
+    ...       for n, d in (("a", 1.2), ("b", 0.8))}
+    >>> axes = _time_grid(new_figure(None, (6.0, 4.0), layout=None), ms)
+    >>> [tuple(float(v) for v in axes[r, 2].get_xlim()) for r in range(2)]
+    [(0.0, 1.2), (0.0, 0.8)]
+    """
+    spans = [_span(m) for m in motions.values()]
+    axes = fig.subplots(len(motions), 3, sharex=True if _same_span(motions) else "row",
+                        squeeze=False)
+    for r, (t0, t1) in enumerate(spans):
+        axes[r, 0].set_xlim(t0, t1)
+    return axes
+
+
+def _span(m: JointMotion) -> tuple[float, float]:
+    return float(m.t[0]), float(m.t[-1])
+
+
+def _time_range(motions: dict) -> tuple[float, float]:
+    """The time axis of panels that draw every motion: from the first start to the last end."""
+    spans = [_span(m) for m in motions.values()]
+    return min(a for a, _ in spans), max(b for _, b in spans)
+
+
+def _same_span(motions: dict) -> bool:
+    """Whether every motion runs over the same time interval."""
+    return len({_span(m) for m in motions.values()}) == 1
+
+
 def plot_joint_motion(motions, fig: Figure | None = None) -> Figure:
     """Fig. 6: ρ_i (mm), ρ̇_i (mm/s), ρ̈_i (mm/s²) per trajectory: a grid of n × 3 panels.
 
@@ -683,8 +741,8 @@ def plot_joint_motion(motions, fig: Figure | None = None) -> Figure:
     motions = _named(motions)
     n = len(motions)
     fig = new_figure(fig, (12.0, 2.5 * n + 0.8), layout=None)
-    axes = fig.subplots(n, 3, sharex=True, squeeze=False)
-    _grid_adjust(fig, n, legend=True)
+    axes = _time_grid(fig, motions)
+    _grid_adjust(fig, n, legend=True, hspace=0.3 if _same_span(motions) else 0.4)
     columns = (("rho", "ρ", "mm", "positions"), ("rhod", "ρ̇", "mm/s", "velocities"),
                ("rhodd", "ρ̈", "mm/s²", "accelerations"))
     for r, (name, m) in enumerate(motions.items()):
@@ -717,16 +775,39 @@ def _unit(scale: float) -> str:
     return "mm" if scale == PAPER_SCALE else f"{scale:g} × k-units"
 
 
-def _model_ylabel(symbol: str, scale: float) -> str:
-    """The y label of a modeled joint error: which multiple of Eq. 12 is drawn, in what unit."""
+def _model_ylabel(scale: float) -> str:
+    """What Fig. 8's panels draw, said once for the grid (its ``supylabel``): which multiple
+    of Eq. 12, in what unit, and in the paper's scale what the Table 2 convention is.
+
+    Examples
+    --------
+    >>> _model_ylabel(1.0)
+    'Δρᵐ = 1 × Eq. 12 (k-units)'
+    """
     if scale == PAPER_SCALE:
-        return f"{symbol}ᵐ = 10³ × Eq. 12 (mm)"
-    return f"{symbol}ᵐ = {scale:g} × Eq. 12 (k-units)"
+        return ("Δρᵐ = 10³ × Eq. 12 (mm), the Table 2 convention: Eq. 12's output (k's of "
+                "Eq. 13 on ρ̇ in mm/s, ρ̈ in mm/s²) taken as metres, drawn in mm")
+    return f"Δρᵐ = {scale:g} × Eq. 12 (k-units)"
 
 
-#: What the paper's Table 2 convention is, said next to the axes it applies to.
-_TABLE2_CONVENTION = ("Table 2 convention: Eq. 12's output (k's of Eq. 13 on ρ̇ in mm/s, "
-                      "ρ̈ in mm/s²) taken as metres, drawn in mm (× 10³)")
+def _k_text(model, scale: float) -> str:
+    """The model's constants with their units: with ρ̇ in mm/s and ρ̈ in mm/s², k1 is in the
+    output's unit u, k2 in u per mm/s, k3 in u per mm/s²; u is the metre in the Table 2
+    convention (``scale`` = 10³, the output drawn in mm), the k's own unit otherwise.
+
+    Examples
+    --------
+    >>> _k_text(PAPER_MODEL, PAPER_SCALE)
+    'k1 = 4e-05 m, k2 = 5e-07 m·s/mm, k3 = 2.4e-07 m·s²/mm'
+    >>> _k_text(ErrorModel(1, 2, 3), 1.0)
+    'k1 = 1 u, k2 = 2 u·s/mm, k3 = 3 u·s²/mm (u: the unit of the output)'
+    """
+    k = getattr(model, "k", None)
+    if k is None:
+        return f"model {getattr(model, '__name__', type(model).__name__)}"
+    u = "m" if scale == PAPER_SCALE else "u"
+    text = f"k1 = {k[0]:g} {u}, k2 = {k[1]:g} {u}·s/mm, k3 = {k[2]:g} {u}·s²/mm"
+    return text if scale == PAPER_SCALE else text + " (u: the unit of the output)"
 
 
 def plot_joint_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float = PAPER_SCALE,
@@ -737,21 +818,23 @@ def plot_joint_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float = P
     convention (``scale`` × the model with the k's as printed, labelled mm).  The measured
     series of the paper's Fig. 8 are not published; with ``show_table1`` the measured minimum
     and maximum of Table 1 (µm, converted to mm) are drawn as dotted lines for the paper's
-    trajectories, for comparison.  The y labels say which multiple of Eq. 12 is drawn
-    (``Δρ₁ᵐ = 10³ × Eq. 12 (mm)``) and the figure's left edge states the convention.
+    trajectories, for comparison.  The unit is said once per row (``Δρᵐ (mm)``, left column);
+    the figure's left edge says which multiple of Eq. 12 is drawn and states the convention,
+    the title gives the k's with their units.
 
     Examples
     --------
     >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
     >>> fig = plot_joint_errors({"T2": joint_motion(paper_trajectory("T2"), 51)})
-    >>> fig.axes[1].get_ylabel()
-    'Δρ₂ᵐ = 10³ × Eq. 12 (mm)'
+    >>> [ax.get_ylabel() for ax in fig.axes]
+    ['Δρᵐ (mm)', '', '']
     """
     motions = _named(motions)
     n = len(motions)
     fig = new_figure(fig, (12.0, 2.5 * n + 1.1), layout=None)
-    axes = fig.subplots(n, 3, sharex=True, squeeze=False)
-    _grid_adjust(fig, n, legend=True, left=0.085)
+    axes = _time_grid(fig, motions)
+    _grid_adjust(fig, n, legend=True, left=0.085, title_lines=2,
+                 hspace=0.3 if _same_span(motions) else 0.4)
     table1 = False
     for r, (name, m) in enumerate(motions.items()):
         e = scale * joint_errors(m, model)
@@ -765,8 +848,9 @@ def plot_joint_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float = P
                                label="_table1")
                 table1 = True
             ax.set_title(f"({'abc'[i]}{r + 1}) {name} {_center_text(m)}".rstrip()
-                         + f": Δρ{'₁₂₃'[i]}", fontsize=9)
-            ax.set_ylabel(_model_ylabel(f"Δρ{'₁₂₃'[i]}", scale))
+                         + f": Δρ{'₁₂₃'[i]}ᵐ", fontsize=9)
+            if i == 0:  # one unit for the whole grid: said once per row, on the left
+                ax.set_ylabel(f"Δρᵐ ({_unit(scale)})")
             ax.grid(alpha=0.3)
             if r == n - 1:
                 ax.set_xlabel("t (s)")
@@ -774,14 +858,14 @@ def plot_joint_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float = P
     if table1:
         handles.append(Line2D([], [], color="k", linestyle=":", linewidth=1.2,
                               label="Table 1: measured min and max (µm, drawn in mm)"))
-    _band_legend(fig, handles)
-    if scale == PAPER_SCALE:
-        fig.supylabel(_TABLE2_CONVENTION, x=0.006, fontsize=9, ha="left")
+    _band_legend(fig, handles, title_lines=2)
+    fig.supylabel(_model_ylabel(scale), x=0.006, fontsize=9, ha="left")
     what = ("10³ × model, labelled mm: the convention of Table 2" if scale == PAPER_SCALE
             else f"{scale:g} × model")
     fig.suptitle(
-        f"Fig. 8: modeled joint errors Δρᵐ = k1 + k2 ρ̇ + k3 ρ̈, k = {model.k}, along "
-        f"{', '.join(motions)} ({what})", fontsize=10, y=1 - 0.12 / fig.get_figheight())
+        f"Fig. 8: modeled joint errors Δρᵐ = k1 + k2 ρ̇ + k3 ρ̈ (Eq. 12) along "
+        f"{', '.join(motions)}\n{what}; {_k_text(model, scale)}", fontsize=10,
+        y=1 - 0.12 / fig.get_figheight())
     return fig
 
 
@@ -857,7 +941,7 @@ def plot_cartesian_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float
     dX = {name: trajectory_errors(m, model, scale).series["dX"] for name, m in motions.items()}
     fig = new_figure(fig, (12.0, 4.6), layout=None)
     axes = fig.subplots(1, 3, sharex=True)
-    _grid_adjust(fig, 1, legend=True, right=0.965)
+    _grid_adjust(fig, 1, legend=True, right=0.965, title_lines=2)
     fig.subplots_adjust(wspace=0.34)
     unit = _unit(scale)
     published = show_table2 and scale == PAPER_SCALE and any(n in TABLE2 for n in motions)
@@ -873,15 +957,16 @@ def plot_cartesian_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float
         ax.set_ylabel(f"Δ{_AXES[k]} ({unit})")
         ax.grid(alpha=0.3)
         _published_maxima(ax, marks)
+    axes[0].set_xlim(*_time_range(motions))
     handles = [line for line in axes[0].lines if line.get_label() in motions]
     if published:
         handles.append(Line2D([], [], linestyle="none", marker="<", markersize=5.5, color="k",
                               markeredgewidth=0, label="Table 2 (published max)"))
-    _band_legend(fig, handles)
+    _band_legend(fig, handles, title_lines=2)
     what = ("10³ × output, labelled mm: the convention of Table 2" if scale == PAPER_SCALE
             else f"{scale:g} × output")
-    fig.suptitle(f"Fig. 9: Cartesian errors (Eq. 15, {what}, k = {model.k}) along "
-                 f"{', '.join(motions)}", fontsize=10, y=1 - 0.12 / fig.get_figheight())
+    fig.suptitle(f"Fig. 9: Cartesian errors (Eq. 15) along {', '.join(motions)}\n{what}; "
+                 f"{_k_text(model, scale)}", fontsize=10, y=1 - 0.12 / fig.get_figheight())
     return fig
 
 

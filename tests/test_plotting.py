@@ -187,9 +187,14 @@ def test_every_axis_has_units_and_every_title_names_the_trajectory(name, small_m
     fig = FIGURES[name](small_motions)
     assert isinstance(fig, Figure)
     assert fig.get_suptitle().startswith(f"Fig. {name[3:]}")
+    first_column = fig.axes[::3] if len(fig.axes) > 3 else fig.axes
     for ax in fig.axes:
         assert ax.get_xlabel() in ("t (s)", "")
-        assert "(" in ax.get_ylabel() and ax.get_ylabel().endswith(")")
+        # Fig. 8 says its one unit once per row (left column); every other panel has its own
+        if ax in first_column or name != "fig8":
+            assert "(" in ax.get_ylabel() and ax.get_ylabel().endswith(")")
+        else:
+            assert ax.get_ylabel() == ""
         assert any(t in ax.get_title() for t in small_motions)
     assert fig.legends or any(ax.get_legend() is not None for ax in fig.axes)
     assert fig.axes[-1].get_xlabel() == "t (s)"
@@ -349,15 +354,195 @@ def test_fig45_groups_only_what_coincides():
     assert [li.get_label() for li in fig.axes[2].lines] == ["T1, T5, small (identical)", "seg"]
 
 
-def test_fig8_y_label_names_the_table2_convention(small_motions):
+def test_fig8_y_label_once_per_row_and_the_convention_once(small_motions):
+    """Issue 20: the y label was repeated on all 15 panels.  One unit for the grid, said on
+    the left column; which multiple of Eq. 12 and the Table 2 convention said once, at the
+    figure's left edge; each panel's title names its joint."""
     fig = P.plot_joint_errors(small_motions)
     for i, ax in enumerate(fig.axes):
-        assert ax.get_ylabel() == f"Δρ{'₁₂₃'[i % 3]}ᵐ = 10³ × Eq. 12 (mm)"
-    assert fig.get_supylabel().startswith("Table 2 convention")
-    assert "metres" in fig.get_supylabel()
+        assert ax.get_ylabel() == ("Δρᵐ (mm)" if i % 3 == 0 else "")
+        assert ax.get_title().endswith(f"Δρ{'₁₂₃'[i % 3]}ᵐ")
+    label = fig.get_supylabel()
+    assert "10³ × Eq. 12 (mm)" in label and "Table 2 convention" in label and "metres" in label
     raw = P.plot_joint_errors(small_motions, scale=1.0)
-    assert raw.axes[0].get_ylabel() == "Δρ₁ᵐ = 1 × Eq. 12 (k-units)"
+    assert raw.axes[0].get_ylabel() == "Δρᵐ (1 × k-units)"
+    assert raw.get_supylabel() == "Δρᵐ = 1 × Eq. 12 (k-units)"
     assert "Table 2" not in raw.get_supylabel()
+
+
+def _unit_text(k, unit):
+    """The k's with their units, written here from Eq. 12: Δρ = k1 + k2 ρ̇ + k3 ρ̈ with ρ̇ in
+    mm/s and ρ̈ in mm/s², the output in ``unit``: k1 in unit, k2 in unit per (mm/s), k3 in
+    unit per (mm/s²)."""
+    return [f"k1 = {k[0]:g} {unit}", f"k2 = {k[1]:g} {unit}·s/mm", f"k3 = {k[2]:g} {unit}·s²/mm"]
+
+
+@pytest.mark.parametrize("plot", [P.plot_joint_errors, P.plot_cartesian_errors])
+def test_fig8_fig9_give_the_k_with_units(plot, small_motions):
+    """Issue 20: the titles gave k = (4e-05, 5e-07, 2.4e-07) without units.  In the Table 2
+    convention the output is read as metres."""
+    from orthoglide_cas.errors import PAPER_MODEL
+
+    title = plot(small_motions).get_suptitle()
+    assert "k = (" not in title
+    for part in _unit_text(PAPER_MODEL.k, "m"):
+        assert part in title, (part, title)
+    model = ErrorModel(1e-5, 2e-7, 1e-7)
+    raw = plot(small_motions, model=model, scale=1.0).get_suptitle()
+    for part in _unit_text(model.k, "u"):
+        assert part in raw, (part, raw)
+
+
+@pytest.mark.parametrize("plot", [P.plot_joint_motion, P.plot_joint_errors])
+def test_panel_centres_have_units(plot, small_motions):
+    fig = plot(small_motions)
+    for r, name in enumerate(small_motions):
+        c = paper_trajectory(name).center
+        for ax in fig.axes[3 * r:3 * r + 3]:
+            assert f"{name} at [{c[0]:.0f}, {c[1]:.0f}, {c[2]:.0f}] mm:" in ax.get_title()
+
+
+def _dashes(line):
+    """The line's dash pattern in points (on, off, ...) at its width, or None for solid."""
+    offset, seq = line._dash_pattern
+    return None if seq is None else tuple(float(v) for v in seq)
+
+
+def _alike(a, b, tol=0.15):
+    """Two dash patterns that look the same: both solid, or the same number of dashes with
+    on/off fractions of the period within ``tol``."""
+    if a is None or b is None:
+        return a is b
+    if len(a) != len(b):
+        return False
+    return bool(np.max(np.abs(np.array(a) / sum(a) - np.array(b) / sum(b))) < tol)
+
+
+def test_fig9_every_trajectory_has_its_own_line_style(small_motions):
+    """Issue 20: T3 ('-.') and T5 ((5, 1, 1, 1), a dash-dot too) looked the same.  Every pair
+    of trajectories differs in line style (not only in colour), and each legend handle is
+    long enough to show a whole period of its pattern."""
+    fig = P.plot_cartesian_errors(small_motions)
+    legend = fig.legends[0]
+    renderer = _renderer(fig)
+    for ax in fig.axes:
+        lines = [li for li in ax.lines if li.get_label() in small_motions]
+        assert [li.get_label() for li in lines] == list(small_motions)
+        for a in range(len(lines)):
+            for b in range(a + 1, len(lines)):
+                pa, pb = _dashes(lines[a]), _dashes(lines[b])
+                assert not _alike(pa, pb), (lines[a].get_label(), lines[b].get_label(), pa, pb)
+                assert lines[a].get_color() != lines[b].get_color()
+    handles = {t.get_text(): h for h, t in zip(legend.legend_handles, legend.get_texts(),
+                                               strict=True)}
+    length = legend.handlelength * legend.prop.get_size_in_points()
+    for name in small_motions:
+        line = next(li for li in fig.axes[0].lines if li.get_label() == name)
+        assert handles[name].get_linestyle() == line.get_linestyle()
+        pattern = _dashes(line)
+        assert pattern is None or sum(pattern) <= length, (name, pattern, length)
+    assert renderer is not None
+
+
+def test_rows_of_different_durations_get_their_own_time_axis():
+    """Issue 20: custom_trajectory.py drew a 0.8 s segment on a 1.2 s axis (shared x)."""
+    motions = {"circle": joint_motion(Circle((40, 0, -60), radius=70, plane="yz",
+                                             duration=1.2), 101),
+               "segment": joint_motion(Segment((-100, -50, 0), (120, 80, 60), duration=0.8),
+                                       101)}
+    for plot in (P.plot_joint_motion, P.plot_joint_errors):
+        fig = plot(motions)
+        axes = np.array(fig.axes).reshape(2, 3)
+        for r, duration in enumerate((1.2, 0.8)):
+            for ax in axes[r]:
+                assert ax.get_xlim() == pytest.approx((0.0, duration))
+                assert ax.lines[0].get_xdata()[-1] == pytest.approx(duration)
+    # panels that draw both: from the first start to the last end
+    for ax in P.plot_cartesian_errors(motions).axes:
+        assert ax.get_xlim() == pytest.approx((0.0, 1.2))
+    # the paper's five circles (1 s each) still share one axis, without margins
+    same = {n: joint_motion(paper_trajectory(n), 21) for n in ("T1", "T2")}
+    fig = P.plot_joint_motion(same)
+    assert all(ax.get_xlim() == pytest.approx((0.0, 1.0)) for ax in fig.axes)
+    assert fig.axes[0].get_shared_x_axes().joined(fig.axes[0], fig.axes[-1])
+
+
+def _example(name):
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent.parent / "examples" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _saved_figures(monkeypatch):
+    """Every Figure saved from now on (not written)."""
+    saved = []
+    monkeypatch.setattr(Figure, "savefig", lambda fig, *a, **k: saved.append(fig))
+    return saved
+
+
+def test_custom_trajectory_example_time_axes_equal_the_durations(monkeypatch, tmp_path,
+                                                                 capsys):
+    saved = _saved_figures(monkeypatch)
+    assert _example("custom_trajectory").main(["--out", str(tmp_path)]) == 0
+    motion_fig, errors_fig = saved
+    axes = np.array(motion_fig.axes).reshape(-1, 3)
+    for row in axes:
+        for ax in row:
+            t = ax.lines[0].get_xdata()
+            assert ax.get_xlim() == pytest.approx((t[0], t[-1]))
+    assert {round(row[0].get_xlim()[1], 9) for row in axes} == {1.2, 0.8}
+    ends = [li.get_xdata()[-1] for li in errors_fig.axes[0].lines if li.get_label()[0] != "_"]
+    assert errors_fig.axes[0].get_xlim() == pytest.approx((0.0, max(ends)))
+
+
+def _tick_texts(axis, renderer):
+    """The tick labels drawn on ``axis`` (major and minor, inside the view), as text."""
+    lo, hi = sorted(axis.get_view_interval())
+    out = []
+    for tick in axis.get_major_ticks() + axis.get_minor_ticks():
+        for label in (tick.label1, tick.label2):   # a colour bar labels its right side
+            if label.get_visible() and label.get_text() and \
+                    lo * (1 - 1e-9) <= tick.get_loc() <= hi * (1 + 1e-9):
+                out.append((tick.get_loc(), label.get_text()))
+    return out
+
+
+def _check_plain_log_ticks(bar_axis, renderer):
+    texts = _tick_texts(bar_axis, renderer)
+    assert len(texts) >= 2, texts
+    for value, text in texts:
+        assert "×" not in text and "10^" not in text and "$" not in text, text
+        assert float(text.replace("\u2212", "-")) == pytest.approx(value, rel=1e-9), text
+
+
+def test_error_map_colour_bar_reads_plain_numbers(monkeypatch, tmp_path, capsys):
+    """Issue 20: the log colour bar read "2×10⁰"."""
+    saved = _saved_figures(monkeypatch)
+    assert _example("error_map").main(["--n", "7", "--out", str(tmp_path)]) == 0
+    (fig,) = saved
+    renderer = _renderer(fig)
+    _check_plain_log_ticks(fig.axes[1].yaxis, renderer)
+
+
+def test_design_map_colour_bar_reads_plain_numbers(monkeypatch, tmp_path):
+    from orthoglide_cas._design_plot import plot_map
+    from orthoglide_cas.accuracy_map import Grid, compute_map
+
+    grid = np.linspace(-200, 200, 11)   # reaches centres near the singular surface
+    amap = compute_map(Grid({"x": grid, "y": grid}, {"z": 80.0}), radius=40, samples=101)
+    finite = amap.worst_max_mm[np.isfinite(amap.worst_max_mm)]
+    assert finite.max() / finite.min() > 20          # the map is drawn on a log scale
+    saved = _saved_figures(monkeypatch)
+    plot_map(amap, tmp_path / "map.png")
+    (fig,) = saved
+    bar = next(ax for ax in fig.axes if ax.get_label() == "<colorbar>")
+    assert bar.yaxis.get_scale() == "log"
+    _check_plain_log_ticks(bar.yaxis, _renderer(fig))
 
 
 def test_fig9_published_maxima_are_markers_outside_the_data(small_motions):
@@ -512,3 +697,183 @@ def test_cli_figure_format_option():
     with pytest.raises(SystemExit) as exc:
         parser.parse_args(["reproduce", "--figure-format", "gif"])
     assert exc.value.code == 2
+
+
+# ------------------------------------------------ the 3-RPR's figures (issue 20: readable)
+
+RHO1 = "14.98"
+#: Cusp 2 of the section ρ1 = 14.98 (docs/3rpr.md): joints, pose (x, y, φ), the horn's
+#: direction in (ρ2, ρ3); inputs of the figure, rounded from `orthoglide-cas cusp`.
+CUSP2 = {"joints": (14.98, 13.85146, 6.2601004), "xy": (-14.9637, 0.698219), "phi": -0.045376,
+         "horn": (-0.0531, 0.9986)}
+
+
+@pytest.fixture(scope="module")
+def cusp_figure():
+    """The cusp figure of a loop of 0.1 mm around cusp 2, from its horn, mode 4 first (the
+    CLI's default loop), drawn once."""
+    from types import SimpleNamespace
+
+    from orthoglide_cas import cuspidal
+    from orthoglide_cas._plot_cuspidal import plot_cusp_loop
+    from orthoglide_cas.mechanisms import RPR3
+
+    change = cuspidal.assembly_mode_change(
+        RPR3, list(CUSP2["joints"]), 0.1, 100, plane=(1, 2), start=4,
+        start_angle=float(np.arctan2(CUSP2["horn"][1], CUSP2["horn"][0])))
+    x, y = CUSP2["xy"]
+    phi = CUSP2["phi"]
+    cusp = SimpleNamespace(joints=np.array(CUSP2["joints"]), phi=phi,
+                           pose=np.array([x, y, np.cos(phi), np.sin(phi)]))
+    trace = cuspidal.singular_trace(RPR3, "rho1", RHO1,
+                                    phis=np.linspace(-np.pi, np.pi, 1501)[1:])
+    fig = plot_cusp_loop(change, [cusp], cusp=1, trace=trace)
+    return change, fig, _renderer(fig)
+
+
+def test_cusp_figure_panels_do_not_hide_each_other(cusp_figure):
+    """Issue 20: the loop's inset sat on the section and hid its singular curve.  The loop is
+    its own panel now: no two panels overlap, and no point of the singular curve drawn in (a)
+    lies under another panel."""
+    _, fig, renderer = cusp_figure
+    assert len(fig.axes) == 4
+    boxes = [ax.get_window_extent(renderer) for ax in fig.axes]
+    for a in range(4):
+        for b in range(a + 1, 4):
+            assert not boxes[a].overlaps(boxes[b]), (fig.axes[a].get_title(),
+                                                     fig.axes[b].get_title())
+    ax = fig.axes[0]
+    curve = next(li for li in ax.lines if li.get_label() == "_singular")
+    xy = curve.get_transform().transform(curve.get_xydata())
+    frame = boxes[0]
+    shown = xy[(xy[:, 0] >= frame.x0) & (xy[:, 0] <= frame.x1)
+               & (xy[:, 1] >= frame.y0) & (xy[:, 1] <= frame.y1)]
+    assert len(shown) > 1000
+    for box in boxes[1:]:
+        under = ((shown[:, 0] > box.x0) & (shown[:, 0] < box.x1)
+                 & (shown[:, 1] > box.y0) & (shown[:, 1] < box.y1))
+        assert not under.any()
+
+
+def _marker_box(line, renderer, k=0):
+    from matplotlib.transforms import Bbox
+
+    (x, y), = line.get_transform().transform(line.get_xydata()[k:k + 1])
+    r = line.get_markersize() * line.get_figure().dpi / 72 / 2
+    return Bbox.from_extents(x - r, y - r, x + r, y + r)
+
+
+def test_cusp_figure_modes_stay_visible_next_to_the_cusp(cusp_figure):
+    """Issue 20: "mode 2" (its marker at the cusp's pose, 0.0002 rad away) was hidden under
+    the cusp's marker.  The cusp's marker is hollow or below every mode's marker it touches,
+    and no mode's label overlaps the cusp's marker."""
+    _, fig, renderer = cusp_figure
+    bx = fig.axes[1]
+    cusp = next(li for li in bx.lines if "cusp" in li.get_label())
+    cbox = _marker_box(cusp, renderer)
+    hollow = cusp.get_markerfacecolor() == "none"
+    modes = [li for li in bx.lines if li.get_marker() == "o"]
+    touching = [li for li in modes if _marker_box(li, renderer).overlaps(cbox)]
+    assert touching, "the figure no longer shows a mode at the cusp's pose"
+    for li in touching:
+        assert hollow or li.get_zorder() > cusp.get_zorder()
+    labels = [t for t in bx.texts if t.get_text().startswith("mode ")]
+    assert len(labels) >= 3
+    for t in labels:
+        assert not t.get_window_extent(renderer).overlaps(cbox), t.get_text()
+
+
+def _det_by_differences(mech, X, rho, h=1e-6):
+    """det of ∂(F, c² + s² − 1)/∂(x, y, c, s) by central differences of the constraint
+    values (an independent reference for mech.det_a)."""
+    n = X.shape[1]
+    J = np.empty((n, 4, 4))
+    for k in range(4):
+        e = np.zeros((4, 1))
+        e[k] = h
+        up = np.vstack([mech.constraint_values(X + e, rho), (X + e)[2] ** 2 + (X + e)[3] ** 2])
+        dn = np.vstack([mech.constraint_values(X - e, rho), (X - e)[2] ** 2 + (X - e)[3] ** 2])
+        J[:, :, k] = ((up - dn) / (2 * h)).T
+    return np.linalg.det(J)
+
+
+def test_cusp_figure_traces_det_a_along_the_lifted_path(cusp_figure):
+    """Issue 20: near cusp 2 the lifted path and det A = 0 look touching in (b).  Panel (d)
+    draws |det A| along it (checked against a finite-difference Jacobian), the certified lower
+    bound per segment (below the samples, above 0 where proved) and the zero line."""
+    from orthoglide_cas.mechanisms import RPR3
+
+    change, fig, _ = cusp_figure
+    dx = fig.axes[3]
+    assert dx.get_ylabel() == "|det A| (mm⁴)" and dx.get_xlabel().startswith("loop parameter")
+    line = next(li for li in dx.lines if li.get_label().startswith("|det A|"))
+    t, values = line.get_xdata(), line.get_ydata()
+    assert np.array_equal(t, np.arange(change.samples + 1) / change.samples)
+    reference = np.abs(_det_by_differences(RPR3, change.poses, change.rho))
+    assert np.allclose(values, reference, rtol=1e-6)
+    zero = [li for li in dx.lines if li.get_label() == "det A = 0"]
+    assert zero and np.all(np.asarray(zero[0].get_ydata()) == 0)
+    (stairs,) = [p for p in dx.patches if "certified" in p.get_label()]
+    lower, edges, _ = stairs.get_data()
+    assert np.allclose(edges, t)
+    assert np.all(lower <= np.minimum(values[:-1], values[1:]) * (1 + 1e-9))
+    if change.claim("det A != 0").status == "proved":
+        assert np.all(lower > 0)
+    # the path's lowest |det A| is where it passes the cusp, far from 0 on the drawn scale
+    assert values.min() > 0.02 * values.max()
+    assert dx.get_ylim()[0] <= 0 < values.min()
+
+
+@pytest.fixture(scope="module")
+def section_figure():
+    from orthoglide_cas._plot_sections import plot_section
+    from orthoglide_cas.assembly_modes import count_real_modes, grid, singular_section
+    from orthoglide_cas.mechanisms import RPR3
+
+    sec = singular_section(RPR3, "rho1", RHO1)
+    mc = count_real_modes(RPR3, "rho1", RHO1, grid(2, 34, 4), grid(2, 34, 4))
+    fig = plot_section(sec, mc, point=("15.38", "12"), point_modes=6)
+    return sec, fig, _renderer(fig)
+
+
+def test_section_title_names_the_mechanism_not_its_identifier(section_figure):
+    _, fig, _ = section_figure
+    titles = [fig.get_suptitle()] + [ax.get_title() for ax in fig.axes]
+    assert not any("3rpr" in t for t in titles), titles
+    assert "3-RPR" in fig.get_suptitle()
+
+
+def test_section_point_drawn_at_its_place_clear_of_the_curve(section_figure):
+    """Issue 20: the star sat on the boundary it is 0.40 mm from.  Panel (b) draws it to scale
+    at its exact place, the marker clear of every curve point drawn there; the drawn gap ends
+    on the curve: the exact number of real modes changes across its end (6 before, 4 after),
+    and the star is on the six-mode side."""
+    from orthoglide_cas.assembly_modes import real_mode_count
+    from orthoglide_cas.mechanisms import RPR3
+
+    _, fig, renderer = section_figure
+    ax, zx = fig.axes
+    for axes in (ax, zx):
+        (star,) = [li for li in axes.lines if li.get_label() == "_point"]
+        assert star.get_xydata().tolist() == [[15.38, 12.0]]
+        lo_x, hi_x = axes.get_xlim()
+        lo_y, hi_y = axes.get_ylim()
+        assert lo_x < 15.38 < hi_x and lo_y < 12 < hi_y
+    (star,) = [li for li in zx.lines if li.get_label() == "_point"]
+    (curve,) = [li for li in zx.lines if li.get_label() == "_curve"]
+    centre = star.get_transform().transform(star.get_xydata())[0]
+    pts = curve.get_transform().transform(curve.get_xydata())
+    radius = star.get_markersize() * fig.dpi / 72 / 2
+    dot = curve.get_markersize() * fig.dpi / 72 / 2
+    assert len(pts) > 20
+    assert np.min(np.hypot(*(pts - centre).T)) > radius + dot
+    # the gap along ρ3 = 12: an arrow from the star to the curve, of the length it says
+    arrows = [t for t in zx.texts if t.arrow_patch is not None and t.get_text() == ""]
+    ends = [np.array(t.xy, dtype=float) for t in arrows]
+    (end,) = [e for e in ends if e[1] == 12.0]
+    assert 0.3 < end[0] - 15.38 < 0.5
+    assert any(f"{end[0] - 15.38:.2f} mm" in t.get_text() for t in zx.texts)
+    before = real_mode_count(RPR3, [RHO1, str(round(end[0] - 0.01, 6)), "12"])
+    after = real_mode_count(RPR3, [RHO1, str(round(end[0] + 0.01, 6)), "12"])
+    assert (before, after) == (6, 4)
+    assert real_mode_count(RPR3, [RHO1, "15.38", "12"]) == 6

@@ -277,8 +277,14 @@ def _cmd_map(args) -> int:
             print(f"note: {amap.params['feasibility_note']}")
     if best:
         c = ", ".join(f"{v:g}" for v in best["center"])
-        print(f"best grid centre [{c}]: worst-axis max error {best['worst_max_mm']:.4f}{unit} "
+        worst = best["worst_max_mm"]
+        if worst is None:  # a pose of angles only: the objective is in rad
+            worst, unit = best["worst_max_rad"], " rad"
+        print(f"best grid centre [{c}]: worst-axis max error {worst:.4f}{unit} "
               f"({names} max {', '.join(f'{v:.4f}' for v in best['max_mm'])})")
+        if "objective" in best:
+            print(f"objective: {best['objective']}; worst_max_rad = "
+                  f"{best['worst_max_rad']:.4g} rad")
     else:
         print("no feasible centre in the grid")
     for f in summary["files"]:
@@ -321,6 +327,9 @@ def _cmd_place(args) -> int:
               "(mm for lengths, rad for angles)")
     print(f"best centre [{c}]{unit}: worst-axis max error {res.worst_max_mm:.5f}{unit} "
           f"({res.params['samples']} samples), status {res.status}")
+    if res.worst_max_rad is not None:
+        print(f"  objective: {res.params['objective']}; worst_max_rad = "
+              f"{res.worst_max_rad:.5g} rad")
     print(f"  max {names}: " + ", ".join(f"{v:.5f}" for v in res.max_mm) + f"{unit};  mean: "
           + ", ".join(f"{v:.5f}" for v in res.mean_mm) + unit)
     print(f"  coarse grid: {res.coarse['points']} centres, best {res.coarse['best_mm']:.5f}{unit} "

@@ -56,11 +56,12 @@ from pathlib import Path
 import numpy as np
 
 from . import kinematics as kin
+from ._checks import flag, sequence, show
 from .errors import PAPER_MODEL, PAPER_SCALE, ErrorModel, _time_average, check_model, project_rss
 from .exceptions import InputError
 from .feasibility import branch_samples, decide_circle, orthoglide_samples
 from .limits import MAX_POINTS, check_centres, check_points, check_samples
-from .model import ORTHOGLIDE, ActuatorLimits, Orthoglide, check_robot
+from .model import ORTHOGLIDE, Orthoglide, check_robot
 from .numbers import bounded_int, finite_float
 from .robots import Robot
 from .solvers import follow_ikp_paths
@@ -71,6 +72,7 @@ __all__ = [
     "DEFAULT_SAMPLES",
     "DEFAULT_CHUNK",
     "Grid",
+    "objective_description",
     "plane_grid",
     "box_grid",
     "parse_plane",
@@ -173,11 +175,11 @@ def pose_names(pose=None) -> tuple[str, ...]:
 
         return interface_names(pose)
     if isinstance(pose, str | bytes) or not hasattr(pose, "__iter__"):
-        raise InputError(f"pose must be a robot or a sequence of names, got {pose!r:.60}")
+        raise InputError(f"pose must be a robot or a sequence of names, got {show(pose)}")
     names = tuple(pose)
     if not names or not all(isinstance(n, str) and n for n in names) or \
             len(set(names)) != len(names):
-        raise InputError(f"pose must be distinct non-empty names, got {pose!r:.60}")
+        raise InputError(f"pose must be distinct non-empty names, got {show(pose)}")
     return names
 
 
@@ -204,14 +206,14 @@ def parse_plane(text: str, pose=None) -> tuple[str, float]:
     names = pose_names(pose)
     example = f"{names[-1]}=0 ({_one_of(names)})"
     if not isinstance(text, str):
-        raise InputError(f"plane must look like {example}, got {text!r:.60}")
+        raise InputError(f"plane must look like {example}, got {show(text)}")
     name, sep, value = text.replace(" ", "").partition("=")
     try:
         number = float(value)
     except ValueError:
         number = math.nan
     if not sep or name not in names or not math.isfinite(number):
-        raise InputError(f"plane must look like {example}, got {text!r}")
+        raise InputError(f"plane must look like {example}, got {show(text)}")
     return name, number
 
 
@@ -222,6 +224,24 @@ def plane_grid(plane: str, bounds, step: float, pose=None) -> Grid:
     For a mechanism (``pose``: the robot or its pose names), ``plane`` fixes one pose
     variable and every other one varies: ``bounds`` is ``(lo, hi)`` for all of them or one
     pair per free axis, in pose order.
+
+    Parameters
+    ----------
+    plane : str
+        The fixed coordinate and its value, e.g. ``"z=0"``.
+    bounds : sequence of float
+        ``(lo, hi)`` for every free axis, or one pair per free axis, mm.
+    step : float
+        Grid step, mm.
+    pose : Mechanism or sequence of str, optional
+        For a mechanism: the robot or its pose variables' names (default: the Orthoglide's
+        x, y, z).
+
+    Returns
+    -------
+    Grid
+        The centres (``centers``, one column per centre), the grid's ``shape`` and the values
+        along each free axis (``axes``).
 
     Examples
     --------
@@ -254,6 +274,22 @@ def box_grid(box, step: float, pose=None) -> Grid:
     For a mechanism (``pose``: the robot or its pose names), one ``(min, max)`` pair per pose
     variable, in order.
 
+    Parameters
+    ----------
+    box : sequence of float
+        ``(min, max)`` per pose variable, in order, mm.
+    step : float
+        Grid step, mm.
+    pose : Mechanism or sequence of str, optional
+        For a mechanism: the robot or its pose variables' names (default: the Orthoglide's
+        x, y, z).
+
+    Returns
+    -------
+    Grid
+        The centres (``centers``, one column per centre), the grid's ``shape`` and the values
+        along each free axis (``axes``).
+
     Examples
     --------
     >>> box_grid((0, 10, 0, 0, -5, 5), 5).shape
@@ -274,9 +310,7 @@ def box_grid(box, step: float, pose=None) -> Grid:
 
 
 def _numbers(values, name: str) -> list[float]:
-    if isinstance(values, str | bytes) or not hasattr(values, "__iter__"):
-        raise InputError(f"{name} must be a sequence of numbers, got {values!r:.60}")
-    return [finite_float(v, name) for v in values]
+    return [finite_float(v, name) for v in sequence(values, name)]
 
 
 @dataclass
@@ -288,6 +322,12 @@ class CenterErrors:
     its path was decided for all t: ``exact`` or ``certified``
     (:func:`~orthoglide_cas.feasibility.decide_circle`), ``sampled`` (no decision available:
     the status is the sampled chain's), or ``""`` (refused by the samples already).
+
+    ``angle_rows`` are the rows of ``max_mm``/``mean_mm`` that are angles (a mechanism's φ,
+    in rad; the others are lengths in mm).  The **objective** of maps and placements never
+    mixes the two: :attr:`worst_max_mm` is the max over the length rows only (mm), and
+    :attr:`worst_max_rad` over the angle rows only (rad), reported beside it.  A pose with
+    no length coordinate (a pure orientation mechanism) takes the angle max as its objective.
     """
 
     max_mm: np.ndarray
@@ -296,11 +336,46 @@ class CenterErrors:
     peak_acceleration: np.ndarray
     status: np.ndarray
     feasibility: np.ndarray | None = None
+    angle_rows: tuple[int, ...] = ()
+
+    def _worst(self, angles: bool) -> np.ndarray:
+        rows = [i for i in range(self.max_mm.shape[0]) if (i in self.angle_rows) == angles]
+        if not rows:
+            return np.full(self.max_mm.shape[1:], np.nan)
+        return self.max_mm[rows].max(axis=0)
 
     @property
     def worst_max_mm(self) -> np.ndarray:
-        """max over the axes of the per-axis max (NaN where not computed)."""
-        return self.max_mm.max(axis=0)
+        """max over the length axes (mm) of the per-axis max; NaN where not computed, or when
+        the pose has no length axis.  Angle axes are not in it (see :attr:`worst_max_rad`)."""
+        return self._worst(False)
+
+    @property
+    def worst_max_rad(self) -> np.ndarray:
+        """max over the angle axes (rad) of the per-axis max; NaN where not computed or when
+        the pose has no angle."""
+        return self._worst(True)
+
+    @property
+    def objective_unit(self) -> str:
+        """``"mm"`` (the max over the length axes), or ``"rad"`` for a pose of angles only."""
+        return "rad" if len(self.angle_rows) == self.max_mm.shape[0] else "mm"
+
+    @property
+    def objective(self) -> np.ndarray:
+        """The worst-axis max that maps rank and placements minimise, in
+        :attr:`objective_unit`: :attr:`worst_max_mm`, or :attr:`worst_max_rad` when the pose
+        has no length axis.
+
+        Examples
+        --------
+        >>> res = CenterErrors(np.array([[1.0], [2.0], [0.5]]), np.zeros((3, 1)),
+        ...                    np.zeros((3, 1)), np.zeros((3, 1)), np.zeros(1, dtype=np.int8),
+        ...                    angle_rows=(2,))
+        >>> res.objective.tolist(), res.worst_max_rad.tolist(), res.objective_unit
+        ([2.0], [0.5], 'mm')
+        """
+        return self.worst_max_rad if self.objective_unit == "rad" else self.worst_max_mm
 
     @staticmethod
     def concatenate(parts: list[CenterErrors]) -> CenterErrors:
@@ -312,7 +387,7 @@ class CenterErrors:
             cat["feasibility"] = np.concatenate([
                 p.feasibility if p.feasibility is not None
                 else np.full(p.status.shape, "", dtype=object) for p in parts])
-        return CenterErrors(**cat)
+        return CenterErrors(**cat, angle_rows=parts[0].angle_rows)
 
 
 def _centres(centers, rows: int, what: str) -> np.ndarray:
@@ -355,7 +430,7 @@ def mode_label(mode, robot) -> str:
             for v in mode):
         mode = "".join("+" if v > 0 else "-" for v in mode)
     if not isinstance(mode, str) or len(mode) != k or set(mode) - {"+", "-"}:
-        raise InputError(f"mode for {mech.name} needs {k} signs (+ or -), got {mode!r:.40}")
+        raise InputError(f"mode for {mech.name} needs {k} signs (+ or -), got {show(mode)}")
     return mode
 
 
@@ -398,7 +473,7 @@ def evaluate_centers(
         (:func:`~orthoglide_cas.feasibility.mechanism_samples`), decides each surviving
         circle exactly where a decision is available (``CenterErrors.feasibility``) and takes
         the rates and dX/dρ from the mechanism's exact derivatives; its actuator limits are
-        the paper's (:class:`~orthoglide_cas.model.ActuatorLimits`).
+        those it declares (:attr:`Mechanism.actuator_limits`; none: no centre is flagged).
     engine : {"numpy", "c"}
         Who evaluates the rates and Eq. 15 once the feasibility checks (numpy) are done:
         numpy, or the C generated by :mod:`orthoglide_cas.codegen` (compiled on first use,
@@ -429,7 +504,7 @@ def evaluate_centers(
     from .robots import resolve
 
     if engine not in ("numpy", "c"):
-        raise InputError(f"engine must be 'numpy' or 'c', got {engine!r}")
+        raise InputError(f"engine must be 'numpy' or 'c', got {show(engine)}")
     if engine == "c" and not isinstance(model, ErrorModel):
         raise InputError("the C engine evaluates the paper's model form k1 + k2 rhod + k3 rhodd "
                          "only; use engine='numpy' for fitted models")
@@ -445,7 +520,7 @@ def evaluate_centers(
     check_robot(robot)
     scale = finite_float(scale, "scale", positive=True)
     if not isinstance(samples, int | np.integer) or samples < 2:
-        raise InputError(f"samples must be an integer >= 2, got {samples!r}")
+        raise InputError(f"samples must be an integer >= 2, got {show(samples)}")
     mode = kin.DEFAULT_MODE if mode is None else mode
     signs = kin.parse_mode(mode)
     m = centers.shape[1]
@@ -501,7 +576,7 @@ def _evaluate_mechanism(centers, radius, plane, duration, samples, model, scale,
     if engine == "c":
         raise InputError(f"the C engine is generated for the Orthoglide only; use "
                          f"engine='numpy' for {mech.name}")
-    from .angles import interface_jacobian, interface_names, to_pose
+    from .angles import angle_indices, interface_jacobian, interface_names, to_pose
 
     pose = list(interface_names(mech))
     dim, k = len(pose), len(mech.joints)
@@ -512,12 +587,13 @@ def _evaluate_mechanism(centers, radius, plane, duration, samples, model, scale,
     check_model(model)
     scale = finite_float(scale, "scale", positive=True)
     if not isinstance(samples, int | np.integer) or samples < 2:
-        raise InputError(f"samples must be an integer >= 2, got {samples!r}")
+        raise InputError(f"samples must be an integer >= 2, got {show(samples)}")
     label = mode_label(mode, mech)
     m = centers.shape[1]
     out = CenterErrors(np.full((dim, m), np.nan), np.full((dim, m), np.nan),
                        np.full((k, m), np.nan), np.full((k, m), np.nan),
-                       np.zeros(m, dtype=np.int8), np.full(m, "", dtype=object))
+                       np.zeros(m, dtype=np.int8), np.full(m, "", dtype=object),
+                       angle_rows=angle_indices(mech))
     circle = Circle((0.0,) * len(mech.pose), radius, plane, duration)
     if m == 0:
         return out
@@ -562,10 +638,9 @@ def _evaluate_mechanism(centers, radius, plane, duration, samples, model, scale,
     out.mean_mm[:, idx] = _time_average(dx.reshape(-1, dx.shape[-1])).reshape(dim, -1)
     out.peak_velocity[:, idx] = np.abs(rhod).max(axis=-1)
     out.peak_acceleration[:, idx] = np.abs(rhodd).max(axis=-1)
-    limits = ActuatorLimits()
-    over = ((out.peak_velocity[:, idx] > limits.max_velocity).any(axis=0)
-            | (out.peak_acceleration[:, idx] > limits.max_acceleration).any(axis=0))
-    out.status[idx[over]] = LIMITS
+    from .actuators import exceeded  # the mechanism's own declared limits, if any
+
+    out.status[idx[exceeded(mech, rhod, rhodd)]] = LIMITS
     return out
 
 
@@ -636,7 +711,13 @@ class AccuracyMap:
 
     @property
     def worst_max_mm(self) -> np.ndarray:
+        """See :attr:`CenterErrors.worst_max_mm` (the length axes only, mm)."""
         return self.result.worst_max_mm
+
+    @property
+    def worst_max_rad(self) -> np.ndarray:
+        """See :attr:`CenterErrors.worst_max_rad` (the angle axes only, rad)."""
+        return self.result.worst_max_rad
 
     def status_names(self) -> np.ndarray:
         """Status of each centre as strings.
@@ -652,22 +733,30 @@ class AccuracyMap:
         return {name: int(np.sum(self.status == code)) for code, name in enumerate(STATUS)}
 
     def best(self, feasible_only: bool = True) -> dict | None:
-        """The grid centre with the smallest worst-axis max error.
+        """The grid centre with the smallest worst-axis max error (:attr:`CenterErrors.objective`:
+        over the length axes in mm; a mechanism with angles also gets ``worst_max_rad``, the
+        max over its angle axes in rad, which is not part of the ranking).
 
         Examples
         --------
         >>> compute_map(plane_grid("z=0", (-40, 40), 40), samples=101).best()["status"]
         'ok'
         """
-        worst = self.worst_max_mm.copy()
+        worst = self.result.objective.copy()
         if feasible_only:
             worst[self.status != OK] = np.nan
         if np.all(np.isnan(worst)):
             return None
         i = int(np.nanargmin(worst))
-        return {"center": self.centers[:, i].tolist(), "worst_max_mm": float(worst[i]),
-                "max_mm": self.max_mm[:, i].tolist(), "mean_mm": self.mean_mm[:, i].tolist(),
-                "status": STATUS[self.status[i]]}
+        length = float(self.worst_max_mm[i])
+        out = {"center": self.centers[:, i].tolist(),
+               "worst_max_mm": length if np.isfinite(length) else None,
+               "max_mm": self.max_mm[:, i].tolist(), "mean_mm": self.mean_mm[:, i].tolist(),
+               "status": STATUS[self.status[i]]}
+        if self.result.angle_rows:
+            out["worst_max_rad"] = float(self.worst_max_rad[i])
+            out["objective"] = objective_description(self.grid.pose, self.result.angle_rows)
+        return out
 
     def summary(self) -> dict:
         return {"grid": self.grid.describe(), "centres": self.grid.size,
@@ -683,8 +772,9 @@ class AccuracyMap:
         joints = self.params.get("joints") or [
             f"rho{i + 1}" for i in range(self.result.peak_velocity.shape[0])]
         # each pose coordinate in its own unit (mm for lengths, rad for angles)
+        worst = ["worst_max_mm", "worst_max_rad"] if self.result.angle_rows else ["worst_max_mm"]
         return [*(f"c{a}" for a in pose), "status", "feasibility",
-                *(f"max_{a}" for a in pose), *(f"mean_{a}" for a in pose), "worst_max",
+                *(f"max_{a}" for a in pose), *(f"mean_{a}" for a in pose), *worst,
                 *(f"peak_v_{j}" for j in joints), *(f"peak_a_{j}" for j in joints)]
 
     def save(self, out_dir, stem: str = "accuracy_map", command=None, plot: bool = True
@@ -725,6 +815,7 @@ class AccuracyMap:
                 w.writerow([*(f"{v:.10g}" for v in c[:, i]), STATUS[r.status[i]], *how,
                             *(_fmt(v) for v in r.max_mm[:, i]),
                             *(_fmt(v) for v in r.mean_mm[:, i]), _fmt(r.worst_max_mm[i]),
+                            *([_fmt(r.worst_max_rad[i])] if r.angle_rows else []),
                             *(_fmt(v) for v in r.peak_velocity[:, i]),
                             *(_fmt(v) for v in r.peak_acceleration[:, i])])
         plot = plot and len(self.shape) in (2, 3)  # a heat map per plane of two axes
@@ -744,6 +835,25 @@ class AccuracyMap:
         }
         (out / names[2]).write_text(dump_json(sidecar))
         return names
+
+
+def objective_description(pose, angle_rows) -> str:
+    """What the worst-axis objective is over ``pose`` (names) with angles at ``angle_rows``.
+
+    Examples
+    --------
+    >>> objective_description(("x", "y", "phi"), (2,))
+    'max over the length axes (x, y) of max over t of |dX_i|, mm; the angle axes (phi) ...'
+    """
+    lengths = [p for i, p in enumerate(pose) if i not in angle_rows]
+    angles = [p for i, p in enumerate(pose) if i in angle_rows]
+    if not angles:
+        return "max over the axes of max over t of |dX_i| (mm, Table 2 convention)"
+    if not lengths:
+        return (f"max over the angle axes ({', '.join(angles)}) of max over t of |dX_i|, rad "
+                "(the pose has no length axis)")
+    return (f"max over the length axes ({', '.join(lengths)}) of max over t of |dX_i|, mm; "
+            f"the angle axes ({', '.join(angles)}) are not in it: their max is worst_max_rad, rad")
 
 
 def _fmt(v: float) -> str:
@@ -778,6 +888,19 @@ def compute_map(
     ----------
     grid : Grid
         From :func:`plane_grid` or :func:`box_grid`.
+    radius : float
+        Circle radius, mm (default 40, the paper's).
+    plane : str
+        Plane of the circle: ``"xy"``, ``"yz"`` or ``"zx"`` (for a mechanism, two pose
+        variables).
+    duration : float
+        Duration of one revolution, s.
+    samples : int
+        Samples per circle.
+    model : ErrorModel
+        The constants of Eq. 12 (default Eq. 13's).
+    scale : float
+        Factor applied to the errors reported (default Table 2's convention).
     chunk : int
         Centres per vectorised block (and per Dask task); lowered, if need be, so that a
         block holds at most :data:`~orthoglide_cas.limits.MAX_POINTS` centre-samples (the
@@ -793,6 +916,12 @@ def compute_map(
     mode, robot : the working mode and the robot (see :func:`evaluate_centers`); for a
         mechanism the grid's coordinates are its pose variables (``pose=robot`` in
         :func:`plane_grid` / :func:`box_grid`).
+
+    Returns
+    -------
+    AccuracyMap
+        The grid, the results per centre (``result``: the errors of its circle, or why it
+        is infeasible) and the inputs that made them (``params``).
 
     Examples
     --------
@@ -810,7 +939,7 @@ def compute_map(
     from .robots import resolve
 
     if not isinstance(grid, Grid):
-        raise InputError(f"grid must be a Grid (from plane_grid or box_grid), got {grid!r:.60}")
+        raise InputError(f"grid must be a Grid (from plane_grid or box_grid), got {show(grid)}")
     og, mech = resolve(robot)
     if og is None and len(mech.relations) > len(mech.angle_pairs):
         raise InputError(f"maps of {mech.name} are not implemented: its pose coordinates are "
@@ -824,6 +953,8 @@ def compute_map(
                              "with pose=robot")
     check_centres(grid.size)
     samples = check_samples(samples)
+    if progress is not None:
+        progress = flag(progress, "progress")
     # the same per-centre results whatever the chunk: keep chunk x samples within MAX_POINTS
     chunk = min(bounded_int(chunk, "chunk", 1), max(1, MAX_POINTS // samples))
     kwargs = dict(radius=radius, plane=plane, duration=duration, samples=samples, model=model,
@@ -852,7 +983,8 @@ def compute_map(
                   "chunk": int(chunk), "backend": "serial" if client is None else "dask",
                   "engine": engine}
         return AccuracyMap(grid, result, params, elapsed)
-    limits = ActuatorLimits()
+    from .actuators import summary
+
     methods = result.feasibility[result.feasibility != ""]
     counts = {k: int(np.sum(methods == k)) for k in ("exact", "certified", "sampled")}
     params = {"robot": mech.name, "robot_params": {k: str(v) for k, v in mech.params.items()},
@@ -861,8 +993,7 @@ def compute_map(
               "circle_plane": plane if isinstance(plane, str) else list(plane),
               "duration_s": float(duration), "samples": int(samples), "scale": float(scale),
               "model": _model_description(model), "mode": mode_label(mode, mech),
-              "max_velocity_mm_s": limits.max_velocity,
-              "max_acceleration_mm_s2": limits.max_acceleration,
+              "actuator_limits": summary(mech),
               "feasibility": {k: v for k, v in counts.items() if v},
               "chunk": int(chunk), "backend": "serial" if client is None else "dask",
               "engine": engine}

@@ -25,6 +25,7 @@ import numpy as np
 
 from . import angles
 from . import kinematics as kin
+from ._checks import show
 from .exceptions import InputError
 from .numbers import finite_float
 from .paper import K as PAPER_K_EXACT
@@ -77,7 +78,45 @@ class ErrorModel:
         return (self.k1, self.k2, self.k3)
 
     def __call__(self, rhod, rhodd) -> np.ndarray:
-        return self.k1 + self.k2 * np.asarray(rhod) + self.k3 * np.asarray(rhodd)
+        """The joint errors at joint velocities ``rhod`` and accelerations ``rhodd``.
+
+        Both are arrays of finite reals of the same shape (any shape); an error that
+        overflows a float is refused.
+        """
+        rhod = _real_array(rhod, "rhod")
+        rhodd = _real_array(rhodd, "rhodd")
+        if rhod.shape != rhodd.shape:
+            raise InputError(f"rhod and rhodd must have the same shape, got {rhod.shape} and "
+                             f"{rhodd.shape}")
+        with np.errstate(over="ignore", invalid="ignore"):
+            out = self.k1 + self.k2 * rhod + self.k3 * rhodd
+        if not np.all(np.isfinite(out)):
+            raise InputError("the error model's joint errors overflow a float at these rhod, "
+                             "rhodd (constants or rates too large)")
+        return out
+
+
+def _real_array(values, name: str, max_abs: float | None = None) -> np.ndarray:
+    """Finite real floats of any shape, checked, naming ``name``."""
+    if isinstance(values, str | bytes | dict):
+        raise InputError(f"{name} must be an array of numbers, got {show(values)}")
+    try:
+        raw = np.asarray(values)
+        if raw.dtype.kind not in "iuf" and not (raw.dtype.kind == "O" and all(
+                isinstance(v, int | float | np.integer | np.floating)
+                and not isinstance(v, bool | np.bool_) for v in raw.ravel())):
+            raise InputError(f"{name} must be an array of real numbers, got {show(values)}")
+        arr = np.asarray(raw, dtype=float)
+    except (TypeError, ValueError, OverflowError) as exc:
+        if isinstance(exc, InputError):
+            raise
+        raise InputError(f"{name} must be an array of real numbers, got {show(values)}") from None
+    if not np.all(np.isfinite(arr)):
+        raise InputError(f"{name} contains a non-finite value (NaN, inf or beyond a float)")
+    if max_abs is not None and arr.size and float(np.max(np.abs(arr))) > max_abs:
+        raise InputError(f"{name} must have entries of magnitude at most {max_abs:g}, got "
+                         f"{float(np.max(np.abs(arr))):g}")
+    return arr
 
 
 #: The constants of Eq. 13.
@@ -87,6 +126,18 @@ PAPER_MODEL = ErrorModel(*(float(k) for k in PAPER_K_EXACT))
 def check_model(model, name: str = "model"):
     """Refuse an error model that is neither an :class:`ErrorModel` nor a callable
     ``(rhod, rhodd) -> e`` (such as a fitted model).
+
+    Parameters
+    ----------
+    model : ErrorModel or callable
+        The value to check.
+    name : str
+        The argument's name in the error message.
+
+    Returns
+    -------
+    ErrorModel or callable
+        ``model``, checked.
 
     Examples
     --------
@@ -100,7 +151,7 @@ def check_model(model, name: str = "model"):
     """
     if not (isinstance(model, ErrorModel) or callable(model)):
         raise InputError(f"{name} must be an ErrorModel or a callable (rhod, rhodd) -> e, got "
-                         f"{model!r:.60}; ErrorModel(k1, k2, k3) makes one from three constants")
+                         f"{show(model)}; ErrorModel(k1, k2, k3) makes one from three constants")
     return model
 
 
@@ -126,6 +177,18 @@ def _model_errors(motion: JointMotion, model) -> np.ndarray:
 def joint_errors(motion: JointMotion, model: ErrorModel = PAPER_MODEL) -> np.ndarray:
     """Modeled joint errors along a motion, shape (3, n), in the units of the k's.
 
+    Parameters
+    ----------
+    motion : JointMotion
+        From :func:`orthoglide_cas.trajectory.joint_motion`.
+    model : ErrorModel, optional
+        The constants k1, k2, k3 of Eq. 12 (default Eq. 13's, :data:`PAPER_MODEL`).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``e_j = k1 + k2 ρ̇_j + k3 ρ̈_j`` per joint and sample, shape (joints, n).
+
     Examples
     --------
     >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
@@ -135,13 +198,17 @@ def joint_errors(motion: JointMotion, model: ErrorModel = PAPER_MODEL) -> np.nda
     return _model_errors(motion, model)
 
 
+def _finite_projection(out: np.ndarray) -> np.ndarray:
+    if not np.all(np.isfinite(out)):
+        raise InputError("the projected errors overflow a float (dX/drho times the joint "
+                         "errors e beyond 1.8e308: constants or rates too large)")
+    return out
+
+
 def _jac_and_errors(jac, e) -> tuple[np.ndarray, np.ndarray]:
     """dX/dρ of shape (pose, joints, ...) and joint errors of shape (joints, ...), as floats."""
-    try:
-        jac = np.asarray(jac, dtype=float)
-        e = np.asarray(e, dtype=float)
-    except (TypeError, ValueError, OverflowError):
-        raise InputError("jac and e must be arrays of numbers") from None
+    jac = _real_array(jac, "jac")
+    e = _real_array(e, "e")
     if jac.ndim < 2:
         raise InputError(f"jac must have shape (pose, joints, ...), got {jac.shape}")
     if e.ndim < 1 or e.shape[0] != jac.shape[1] or e.shape[1:] != jac.shape[2:]:
@@ -153,6 +220,18 @@ def _jac_and_errors(jac, e) -> tuple[np.ndarray, np.ndarray]:
 def project_rss(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
     """Eq. 15: ``ΔX_i = sqrt(sum_j (∂X_i/∂ρ_j)² e_j²)`` (root-sum-square).
 
+    Parameters
+    ----------
+    jac : numpy.ndarray, shape (m, k) or (m, k, n)
+        dX/dρ (:func:`orthoglide_cas.kinematics.dx_drho`), one matrix per sample.
+    e : numpy.ndarray, shape (k,) or (k, n)
+        The joint errors (:func:`joint_errors`).
+
+    Returns
+    -------
+    numpy.ndarray
+        ΔX per pose coordinate (and sample), shape (m,) or (m, n), in the units of ``e``.
+
     Examples
     --------
     >>> project_rss(np.eye(3), np.array([3.0, 4.0, 0.0])).tolist()
@@ -161,11 +240,29 @@ def project_rss(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
     [5.0, 5.0, 5.0]
     """
     jac, e = _jac_and_errors(jac, e)
-    return np.sqrt(np.einsum("ij...,j...->i...", jac**2, e**2))
+    with np.errstate(over="ignore", invalid="ignore"):
+        terms = np.abs(jac) * np.abs(e)[None]  # squared only after scaling by the largest
+        peak = terms.max(axis=1, initial=0.0)
+        safe = np.where((peak > 0) & np.isfinite(peak), peak, 1.0)
+        out = peak * np.sqrt(np.sum((terms / safe[:, None]) ** 2, axis=1))
+    return _finite_projection(out)
 
 
 def project_worst_case(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
     """Worst-case bound ``sum_j |∂X_i/∂ρ_j| |e_j|`` (errors of unknown, independent sign).
+
+    Parameters
+    ----------
+    jac : numpy.ndarray, shape (m, k) or (m, k, n)
+        dX/dρ (:func:`orthoglide_cas.kinematics.dx_drho`), one matrix per sample.
+    e : numpy.ndarray, shape (k,) or (k, n)
+        The joint errors (:func:`joint_errors`).
+
+    Returns
+    -------
+    numpy.ndarray
+        The bound per pose coordinate (and sample), shape (m,) or (m, n), in the units of
+        ``e``.
 
     Examples
     --------
@@ -173,11 +270,24 @@ def project_worst_case(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
     [7.0, 7.0, 7.0]
     """
     jac, e = _jac_and_errors(jac, e)
-    return np.einsum("ij...,j...->i...", np.abs(jac), np.abs(e))
+    with np.errstate(over="ignore", invalid="ignore"):
+        return _finite_projection(np.einsum("ij...,j...->i...", np.abs(jac), np.abs(e)))
 
 
 def project_linear(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
     """Signed first-order error ``(dX/dρ) e``.
+
+    Parameters
+    ----------
+    jac : numpy.ndarray, shape (m, k) or (m, k, n)
+        dX/dρ, one matrix per sample.
+    e : numpy.ndarray, shape (k,) or (k, n)
+        The joint errors.
+
+    Returns
+    -------
+    numpy.ndarray
+        ΔX, shape (m,) or (m, n), signed, in the units of ``e``.
 
     Examples
     --------
@@ -185,7 +295,8 @@ def project_linear(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
     [-1.0, -1.0, -1.0]
     """
     jac, e = _jac_and_errors(jac, e)
-    return np.einsum("ij...,j...->i...", jac, e)
+    with np.errstate(over="ignore", invalid="ignore"):
+        return _finite_projection(np.einsum("ij...,j...->i...", jac, e))
 
 
 def exact_errors(
@@ -202,6 +313,25 @@ def exact_errors(
     of the motion itself: Newton on the DKP from each sample's pose
     (:func:`orthoglide_cas.solvers.dkp_near`).
 
+    Parameters
+    ----------
+    motion : JointMotion
+        From :func:`orthoglide_cas.trajectory.joint_motion`.
+    model : ErrorModel, optional
+        The constants k1, k2, k3 of Eq. 12 (default Eq. 13's, :data:`PAPER_MODEL`).
+    scale : float, optional
+        Factor applied to the joint errors (default :data:`PAPER_SCALE`, Table 2's
+        convention).
+    robot : Orthoglide or Mechanism, optional
+        Default the motion's.
+    assembly : int, optional
+        The Orthoglide's assembly mode, the sign of det(A) (default the home's, ``-1``).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``DKP(ρ + Δρ) − DKP(ρ)`` per pose coordinate and sample, shape (m, n), mm.
+
     Examples
     --------
     >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
@@ -211,6 +341,7 @@ def exact_errors(
     >>> bool(np.max(np.abs(exact_errors(m) - lin)) < 1e-2)
     True
     """
+    check_motion(motion)
     og, mech = resolve(motion.robot if robot is None else robot)
     delta = _scale(scale) * joint_errors(motion, model)
     if og is None:
@@ -222,6 +353,7 @@ def exact_errors(
         for k in angles.angle_indices(mech):
             diff[k] = np.angle(np.exp(1j * diff[k]))
         return diff
+    assembly = kin.check_assembly(assembly, "assembly")
     base = kin.dkp(motion.rho, assembly, og)
     return kin.dkp(motion.rho + delta, assembly, og) - base
 
@@ -250,6 +382,16 @@ def axis_statistics(values: np.ndarray) -> AxisStatistics:
     "mean" is the time average of ``|·|``: the trapezoid rule on the uniform samples, i.e. the
     limit of the plain sample mean as the sampling is refined (it converges as 1/n², the plain
     mean only as 1/n because of its end-point weights).
+
+    Parameters
+    ----------
+    values : numpy.ndarray, shape (rows, n)
+        One row per axis, uniformly sampled in t.
+
+    Returns
+    -------
+    AxisStatistics
+        Per row: minimum, maximum, max |·| and the time average of |·|.
 
     Examples
     --------
@@ -339,6 +481,12 @@ def trajectory_errors(
     robot : Orthoglide or Mechanism, optional
         Default the motion's (:attr:`JointMotion.robot`).  dX/dρ is the Orthoglide's closed
         form or the mechanism's exact ``-A⁻¹B``; one statistic per pose coordinate.
+
+    Returns
+    -------
+    TrajectoryErrors
+        Per pose coordinate: the max and mean of Eq. 15's error (``max_mm``, ``mean_mm``),
+        the worst-case bound, the joint statistics and the actuator-limit check.
 
     Examples
     --------

@@ -66,6 +66,11 @@ def ikp_expressions(mode: tuple[int, int, int] = (1, 1, 1), l=None) -> tuple[sp.
     l : number or None
         Leg length, ``None`` for the symbol ``l``.
 
+    Returns
+    -------
+    tuple of sympy.Expr
+        ρ1, ρ2, ρ3 as functions of x, y, z (a square root each).
+
     Examples
     --------
     >>> ikp_expressions((1, -1, 1), l=310)[1]
@@ -84,6 +89,16 @@ def dkp_basis(l=None) -> tuple[sp.Expr, ...]:
     """Reduced lex Gröbner basis of F in ``x > y > z`` over ℚ(ρ1, ρ2, ρ3, l).
 
     Two elements are linear in x and y; the last is a quadratic in z: two assembly modes.
+
+    Parameters
+    ----------
+    l : number or None
+        Leg length, ``None`` for the symbol ``l``.
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        The basis: two elements linear in x and y, the last quadratic in z.
 
     Examples
     --------
@@ -104,6 +119,16 @@ def dkp_radicand(l=None) -> sp.Expr:
 
     It is ``-ε(ρ)``: on the variety ``det(A)^2 = 16 E``, so E vanishes exactly on the parallel
     singularities and is negative where the DKP has no real solution.
+
+    Parameters
+    ----------
+    l : number or None
+        Leg length, ``None`` for the symbol ``l``.
+
+    Returns
+    -------
+    sympy.Expr
+        E(ρ), a polynomial in ρ1, ρ2, ρ3 (and ``l``).
 
     Examples
     --------
@@ -156,6 +181,11 @@ def dkp_expressions(assembly: int = -1, l=None) -> tuple[sp.Expr, sp.Expr, sp.Ex
     l : number or None
         Leg length, ``None`` for the symbol ``l``.
 
+    Returns
+    -------
+    tuple of sympy.Expr
+        x, y, z as functions of ρ1, ρ2, ρ3 (through the square root of :func:`dkp_radicand`).
+
     Examples
     --------
     >>> r = {s: 310 for s in RHO_SYMBOLS}
@@ -176,6 +206,16 @@ def dkp_expressions(assembly: int = -1, l=None) -> tuple[sp.Expr, sp.Expr, sp.Ex
 def det_a_on_branch(l=None) -> sp.Expr:
     """``det(A) / sqrt(E)`` on the ``assembly = +1`` branch: a positive constant.
 
+    Parameters
+    ----------
+    l : number or None
+        Leg length, ``None`` for the symbol ``l``.
+
+    Returns
+    -------
+    sympy.Expr
+        The constant ``det(A) / sqrt(E)`` (4).
+
     Examples
     --------
     >>> det_a_on_branch(310)
@@ -187,6 +227,16 @@ def det_a_on_branch(l=None) -> sp.Expr:
 @lru_cache(maxsize=8)
 def jacobian_a(l=None) -> sp.Matrix:
     """A = ∂F/∂X (direct-kinematics Jacobian).
+
+    Parameters
+    ----------
+    l : int, rational or None, optional
+        Leg length; ``None`` keeps the symbol ``l`` (A does not depend on it).
+
+    Returns
+    -------
+    sympy.Matrix
+        A, 3 × 3, polynomial in X and ρ.
 
     Examples
     --------
@@ -200,6 +250,16 @@ def jacobian_a(l=None) -> sp.Matrix:
 def jacobian_b(l=None) -> sp.Matrix:
     """B = ∂F/∂ρ (inverse-kinematics Jacobian), diagonal.
 
+    Parameters
+    ----------
+    l : int, rational or None, optional
+        Leg length; ``None`` keeps the symbol ``l`` (B does not depend on it).
+
+    Returns
+    -------
+    sympy.Matrix
+        B, 3 × 3 and diagonal, polynomial in X and ρ.
+
     Examples
     --------
     >>> jacobian_b().is_diagonal()
@@ -211,6 +271,16 @@ def jacobian_b(l=None) -> sp.Matrix:
 @lru_cache(maxsize=8)
 def dx_drho(l=None) -> sp.Matrix:
     """dX/dρ = -A⁻¹B as rational functions of (X, ρ).
+
+    Parameters
+    ----------
+    l : int, rational or None, optional
+        Leg length; ``None`` keeps the symbol ``l`` (dX/dρ does not depend on it).
+
+    Returns
+    -------
+    sympy.Matrix
+        dX/dρ, 3 × 3, rational functions of X and ρ.
 
     Examples
     --------
@@ -227,6 +297,16 @@ def dx_drho(l=None) -> sp.Matrix:
 def joint_velocity_expressions(l=None) -> tuple[sp.Expr, ...]:
     """ρ̇ = -B⁻¹AẊ in terms of X, ρ and Ẋ.
 
+    Parameters
+    ----------
+    l : number or None
+        The expressions do not depend on the leg length (kept for a uniform signature).
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        ρ̇1, ρ̇2, ρ̇3 as rational functions of X, ρ and Ẋ (symbols ``xd``, ``yd``, ``zd``).
+
     Examples
     --------
     >>> joint_velocity_expressions()[0]
@@ -241,6 +321,16 @@ def joint_acceleration_expressions(l=None) -> tuple[sp.Expr, ...]:
     """ρ̈ from the second time derivative of F, in terms of X, ρ, Ẋ, ρ̇ and Ẍ.
 
     ``d²F_i/dt² = 0`` is linear in ρ̈_i; solving it is exact (no finite differences).
+
+    Parameters
+    ----------
+    l : number or None
+        The expressions do not depend on the leg length (kept for a uniform signature).
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        ρ̈1, ρ̈2, ρ̈3 as rational functions of X, ρ, Ẋ, ρ̇ (``rhod1``…) and Ẍ (``xdd``…).
 
     Examples
     --------
@@ -277,6 +367,11 @@ def joint_error_expressions(k=None) -> tuple[sp.Expr, ...]:
     k : tuple of three numbers or None
         ``None`` keeps the symbols k1, k2, k3.
 
+    Returns
+    -------
+    tuple of sympy.Expr
+        Δρ1, Δρ2, Δρ3 in the joint rates ``rhod_i`` and accelerations ``rhodd_i``.
+
     Examples
     --------
     >>> joint_error_expressions()[0]
@@ -292,6 +387,18 @@ def joint_error_expressions(k=None) -> tuple[sp.Expr, ...]:
 
 def projection_expressions(l=None, k=None) -> tuple[sp.Expr, ...]:
     """Eq. 15: ``ΔX_i = sqrt(sum_j (∂X_i/∂ρ_j)² e_j²)`` with ``e = Δρ`` of Eq. 12.
+
+    Parameters
+    ----------
+    l : number or None
+        Leg length, ``None`` for the symbol ``l``.
+    k : tuple of three numbers or None
+        The constants of Eq. 12; ``None`` keeps the symbols k1, k2, k3.
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        ΔX_x, ΔX_y, ΔX_z as functions of X, ρ, ρ̇ and ρ̈.
 
     Examples
     --------

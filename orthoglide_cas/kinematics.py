@@ -16,15 +16,19 @@ True
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 from itertools import product
 
 import numpy as np
 import sympy as sp
 
+from ._checks import coordinate_arrays, flag, show
 from .exceptions import InputError, SingularityError, WorkspaceError
+from .limits import MAX_LENGTH
 from .mechanism import as_coords
 from .model import ORTHOGLIDE, Orthoglide, check_robot
+from .numbers import finite_float
 
 __all__ = [
     "WORKING_MODES",
@@ -32,6 +36,7 @@ __all__ = [
     "DEFAULT_ASSEMBLY",
     "parse_mode",
     "mode_string",
+    "check_assembly",
     "ikp",
     "ikp_all",
     "dkp",
@@ -61,6 +66,16 @@ DEFAULT_ASSEMBLY: int = -1
 def parse_mode(mode: str | tuple[int, int, int] | list[int]) -> tuple[int, int, int]:
     """A working mode from a string of three signs (``"+-+"``) or a sign tuple.
 
+    Parameters
+    ----------
+    mode : str or sequence of int
+        Three signs, ``"+-+"``, or three values of ±1.
+
+    Returns
+    -------
+    tuple of int
+        The three signs as ±1.
+
     Examples
     --------
     >>> parse_mode("+-+")
@@ -77,22 +92,33 @@ def parse_mode(mode: str | tuple[int, int, int] | list[int]) -> tuple[int, int, 
     """
     if isinstance(mode, str):
         if len(mode) != 3 or any(c not in "+-" for c in mode):
-            raise InputError(f"working mode must be three signs such as '+-+', got {mode!r}")
+            raise InputError(f"working mode must be three signs such as '+-+', got "
+                             f"{show(mode)}")
         return tuple(1 if c == "+" else -1 for c in mode)  # type: ignore[return-value]
     try:
         values = tuple(mode)
     except TypeError:
         raise InputError(f"working mode must be three signs such as '+-+' or (1, -1, 1), got "
-                         f"{mode!r}") from None
+                         f"{show(mode)}") from None
     if len(values) != 3 or not all(
             isinstance(s, int | float | np.integer | np.floating)
             and not isinstance(s, bool | np.bool_) and s in (1, -1) for s in values):
-        raise InputError(f"working mode must be three values of +1/-1, got {mode!r}")
+        raise InputError(f"working mode must be three values of +1/-1, got {show(mode)}")
     return tuple(int(s) for s in values)  # type: ignore[return-value]
 
 
 def mode_string(mode: tuple[int, int, int]) -> str:
     """``(1, -1, 1)`` → ``"+-+"``.
+
+    Parameters
+    ----------
+    mode : tuple of int
+        Three values of ±1.
+
+    Returns
+    -------
+    str
+        The signs as ``+`` and ``-``.
 
     Examples
     --------
@@ -103,7 +129,49 @@ def mode_string(mode: tuple[int, int, int]) -> str:
 
 
 def _as_coords(values, name: str) -> np.ndarray:
-    return as_coords(values, 3, name, max_ndim=None)
+    """Finite real coordinates, 3 rows first (any magnitude: ikp and dkp say where a huge
+    value is outside the workspace)."""
+    return coordinate_arrays(3, max_abs=math.inf, **{name: values})[0]
+
+
+def check_assembly(assembly, name: str = "assembly mode") -> int:
+    """An assembly mode of the Orthoglide: the sign -1 or +1 (not a bool, not an array).
+
+    Parameters
+    ----------
+    assembly : int
+        The value to check.
+    name : str
+        The argument's name in the error message.
+
+    Returns
+    -------
+    int
+        ``-1`` or ``+1``.
+
+    Examples
+    --------
+    >>> check_assembly(1.0)
+    1
+    >>> check_assembly(np.ones(2))
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: assembly mode must be -1 or +1, got array([1., 1.])
+    """
+    if (isinstance(assembly, bool | np.bool_)
+            or not isinstance(assembly, int | float | np.integer | np.floating)
+            or assembly not in (-1, 1)):
+        raise InputError(f"{name} must be -1 or +1, got {show(assembly)}")
+    return int(assembly)
+
+
+def _finite_rates(values: np.ndarray, X: np.ndarray, what: str, why: str) -> np.ndarray:
+    """``values`` if all finite, else the SingularityError of the first sample that is not."""
+    if np.all(np.isfinite(values)):
+        return values
+    bad = ~np.isfinite(values).reshape((-1,) + values.shape[values.ndim - X.ndim + 1:])
+    raise SingularityError(f"{what} is not representable as a float ({why}) "
+                           f"{_where(X, bad.any(axis=0))}")
 
 
 def _where(arr: np.ndarray, mask: np.ndarray) -> str:
@@ -118,16 +186,33 @@ def radicands(X, l: float) -> np.ndarray:
     """The three IKP radicands ``l² − X_j² − X_k²`` (j, k the other two axes), shape (3, ...).
 
     Negative where leg i cannot reach X: the workspace of every working mode is where all
-    three are non-negative.
+    three are non-negative.  A radicand below the most negative float (a coordinate past
+    ~1e154 mm) is that float, so the result is always finite; ``l`` is at most 1e6 mm.
+
+    Parameters
+    ----------
+    X : array_like, shape (3,) or (3, n)
+        Tool-centre position(s), mm.
+    l : float
+        Leg length, mm.
+
+    Returns
+    -------
+    numpy.ndarray
+        The radicands, shape (3,) or (3, n), mm².
 
     Examples
     --------
     >>> radicands([0.0, 0.0, 300.0], 310.0).tolist()
     [6100.0, 6100.0, 96100.0]
     """
-    x, y, z = np.asarray(X, dtype=float)
-    with np.errstate(over="ignore"):  # a huge coordinate gives -inf: outside, said by the caller
-        return np.stack([l * l - y * y - z * z, l * l - x * x - z * z, l * l - x * x - y * y])
+    x, y, z = _as_coords(X, "X")
+    l = finite_float(l, "leg length l", positive=True, maximum=MAX_LENGTH)
+    with np.errstate(over="ignore", invalid="ignore"):
+        rad = np.stack([l * l - y * y - z * z, l * l - x * x - z * z, l * l - x * x - y * y])
+    # a coordinate past ~1e154 overflows the squares: the radicand is below the most negative
+    # float, and saturates there (still negative: outside, said by the caller)
+    return np.maximum(rad, -np.finfo(float).max)
 
 
 def _generic(robot):
@@ -201,6 +286,19 @@ def ikp(
 
 def ikp_all(X, robot: Orthoglide = ORTHOGLIDE) -> dict[str, np.ndarray]:
     """All eight working modes, keyed by sign string.
+
+    Parameters
+    ----------
+    X : array_like, shape (3,) or (3, n)
+        Tool-centre position(s) (x, y, z), mm.
+    robot : Orthoglide or Mechanism
+        The Orthoglide (default: the paper's, l = 310 mm), or any mechanism.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Working mode (``"+++"`` … ``"---"``, the sign of each ``X_i - rho_i``) to the joint
+        values ρ, shape (3,) or (3, n), mm.
 
     Examples
     --------
@@ -280,6 +378,11 @@ def dkp(rho, assembly: int | None = None, robot: Orthoglide = ORTHOGLIDE) -> np.
         The Orthoglide, or any mechanism: then :func:`orthoglide_cas.solvers.dkp`
         (``assembly`` its label or ±1, default the home's).
 
+    Returns
+    -------
+    numpy.ndarray
+        The pose X, shape (3,) or (3, n), mm.
+
     Raises
     ------
     WorkspaceError
@@ -301,14 +404,12 @@ def dkp(rho, assembly: int | None = None, robot: Orthoglide = ORTHOGLIDE) -> np.
         from . import solvers
 
         return solvers.dkp(mech, rho, assembly)
-    assembly = DEFAULT_ASSEMBLY if assembly is None else assembly
-    if isinstance(assembly, bool) or assembly not in (-1, 1):
-        raise InputError(f"assembly mode must be -1 or +1, got {assembly!r}")
+    assembly = check_assembly(DEFAULT_ASSEMBLY if assembly is None else assembly)
     robot = check_robot(robot)
     rho = _as_coords(rho, "rho")
     two_zero = (rho == 0).sum(axis=0) >= 2
     if np.any(two_zero):
-        raise InputError("two zero joints: the direct kinematics has a circle of solutions "
+        raise InputError("rho has two zero joints: the direct kinematics has a circle of solutions "
                          f"{_where(rho, two_zero)}")
     X_minus, X_plus, disc = _dkp_both(rho, robot.l)
     flat = rho.reshape(3, -1)
@@ -338,6 +439,18 @@ def dkp(rho, assembly: int | None = None, robot: Orthoglide = ORTHOGLIDE) -> np.
 def dkp_all(rho, robot: Orthoglide = ORTHOGLIDE) -> dict:
     """Both assembly modes, keyed by the sign of det(A).
 
+    Parameters
+    ----------
+    rho : array_like, shape (3,) or (3, n)
+        Joint values (ρ1, ρ2, ρ3), mm.
+    robot : Orthoglide or Mechanism
+        The Orthoglide (default: the paper's, l = 310 mm), or any mechanism.
+
+    Returns
+    -------
+    dict
+        Sign of det(A) (``-1``, ``+1``) to the pose X, shape (3,) or (3, n), mm.
+
     Examples
     --------
     >>> sorted(dkp_all([310.0, 310.0, 310.0]))
@@ -356,12 +469,24 @@ def dkp_all(rho, robot: Orthoglide = ORTHOGLIDE) -> dict:
 def leg_vectors(X, rho) -> np.ndarray:
     """Leg vectors ``v_i = X - rho_i e_i`` stacked as rows: shape (3, 3, ...).
 
+    Parameters
+    ----------
+    X : array_like, shape (3,) or (3, n)
+        Tool-centre position(s), mm.
+    rho : array_like, shape (3,) or (3, n)
+        Joint values, mm, on the same samples as ``X``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``v[i]`` the leg vector of joint i, shape (3, 3) or (3, 3, n), mm.
+
     Examples
     --------
     >>> leg_vectors(np.zeros(3), np.full(3, 310.0))[0].tolist()
     [-310.0, 0.0, 0.0]
     """
-    X, rho = np.asarray(X, dtype=float), np.asarray(rho, dtype=float)
+    X, rho = coordinate_arrays(3, X=X, rho=rho)
     legs = np.broadcast_to(X, (3,) + X.shape).copy()
     for i in range(3):
         legs[i, i] = X[i] - rho[i]
@@ -374,36 +499,75 @@ def relative_det_a(X, rho) -> np.ndarray:
     Its sign is the assembly mode's; near 0 the pose is near a parallel singularity, whatever
     the scale of X.
 
+    Parameters
+    ----------
+    X : array_like, shape (3,) or (3, n)
+        Tool-centre position(s), mm.
+    rho : array_like, shape (3,) or (3, n)
+        Joint values, mm, on the same samples as ``X``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The relative volume, in [-1, 1], a scalar array or shape (n,).
+
     Examples
     --------
     >>> float(relative_det_a(np.zeros(3), np.full(3, 310.0)))
     -1.0
     """
     legs = leg_vectors(X, rho)
-    return det3(legs) / np.prod(np.linalg.norm(legs, axis=1), axis=0)
+    norms = np.prod(np.linalg.norm(legs, axis=1), axis=0)
+    if np.any(norms == 0):
+        X = coordinate_arrays(3, X=X, rho=rho)[0]
+        raise SingularityError(f"a leg vector X - rho_i e_i is zero {_where(X, norms == 0)}")
+    return det3(legs) / norms
 
 
 def jacobian_a(X, rho) -> np.ndarray:
     """A = ∂F/∂X, shape (3, 3) or (3, 3, n): row i is ``2 (X - rho_i e_i)``.
+
+    Parameters
+    ----------
+    X : array_like, shape (3,) or (3, n)
+        Tool-centre position(s) (x, y, z), mm.
+    rho : array_like, shape (3,) or (3, n)
+        Joint values (ρ1, ρ2, ρ3), mm, on the same samples as ``X``.
+
+    Returns
+    -------
+    numpy.ndarray
+        A, shape (3, 3) or (3, 3, n), mm.
 
     Examples
     --------
     >>> jacobian_a([0.0, 0.0, 0.0], [310.0, 310.0, 310.0])[0]
     array([-620.,    0.,    0.])
     """
-    X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
     return 2.0 * leg_vectors(X, rho)
 
 
 def jacobian_b(X, rho) -> np.ndarray:
     """B = ∂F/∂ρ, diagonal with ``B_ii = -2 (X_i - rho_i)``.
 
+    Parameters
+    ----------
+    X : array_like, shape (3,) or (3, n)
+        Tool-centre position(s) (x, y, z), mm.
+    rho : array_like, shape (3,) or (3, n)
+        Joint values (ρ1, ρ2, ρ3), mm, on the same samples as ``X``.
+
+    Returns
+    -------
+    numpy.ndarray
+        B, shape (3, 3) or (3, 3, n), mm.
+
     Examples
     --------
     >>> jacobian_b([0.0, 0.0, 0.0], [310.0, 310.0, 310.0]).diagonal().tolist()
     [620.0, 620.0, 620.0]
     """
-    X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
+    X, rho = coordinate_arrays(3, X=X, rho=rho)
     out = np.zeros((3, 3) + X.shape[1:])
     for i in range(3):
         out[i, i] = -2.0 * (X[i] - rho[i])
@@ -413,11 +577,27 @@ def jacobian_b(X, rho) -> np.ndarray:
 def det3(m) -> np.ndarray:
     """The determinant of 3×3 matrices stacked as ``m[i, j, ...]`` (vectorised cofactors).
 
+    Parameters
+    ----------
+    m : array_like, shape (3, 3) or (3, 3, n)
+        The matrices.
+
+    Returns
+    -------
+    numpy.ndarray
+        Their determinants, a scalar array or shape (n,).
+
     Examples
     --------
     >>> float(det3(np.diag([1.0, 2.0, 3.0])))
     6.0
     """
+    m = as_coords(m, 3, "m", max_ndim=None)
+    if m.ndim < 2 or m.shape[1] != 3:
+        raise InputError(f"m must be 3x3 matrices stacked as m[i, j, ...], got shape {m.shape}")
+    if np.max(np.abs(m), initial=0.0) > 1e100:
+        raise InputError("m must have entries of magnitude at most 1e+100 (a float product of "
+                         "three stays finite)")
     return (
         m[0, 0] * (m[1, 1] * m[2, 2] - m[1, 2] * m[2, 1])
         - m[0, 1] * (m[1, 0] * m[2, 2] - m[1, 2] * m[2, 0])
@@ -427,6 +607,18 @@ def det3(m) -> np.ndarray:
 
 def det_a(X, rho) -> np.ndarray:
     """det(A); zero on parallel singularities.
+
+    Parameters
+    ----------
+    X : array_like, shape (3,) or (3, n)
+        Tool-centre position(s) (x, y, z), mm.
+    rho : array_like, shape (3,) or (3, n)
+        Joint values (ρ1, ρ2, ρ3), mm, on the same samples as ``X``.
+
+    Returns
+    -------
+    numpy.ndarray
+        det(A), a scalar array or shape (n,), mm³.
 
     Examples
     --------
@@ -439,18 +631,32 @@ def det_a(X, rho) -> np.ndarray:
 def det_b(X, rho) -> np.ndarray:
     """det(B) = -8 prod(X_i - rho_i); zero on serial singularities.
 
+    Parameters
+    ----------
+    X : array_like, shape (3,) or (3, n)
+        Tool-centre position(s) (x, y, z), mm.
+    rho : array_like, shape (3,) or (3, n)
+        Joint values (ρ1, ρ2, ρ3), mm, on the same samples as ``X``.
+
+    Returns
+    -------
+    numpy.ndarray
+        det(B), a scalar array or shape (n,), mm³.
+
     Examples
     --------
     >>> float(det_b([0.0, 0.0, 0.0], [310.0, 310.0, 310.0])) == 8 * 310.0**3
     True
     """
-    X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
+    X, rho = coordinate_arrays(3, X=X, rho=rho)
     return -8.0 * np.prod(X - rho, axis=0)
 
 
 def dx_drho(X, rho, check: bool = True) -> np.ndarray:
     """dX/dρ = -A⁻¹B, shape (3, 3) or (3, 3, n), in closed form (no matrix solve).
 
+    Each sample is first scaled by a power of two to magnitude ~1 (exact; dX/dρ does not
+    change), so tiny and huge configurations are as accurate as ordinary ones.
     With ``d_i = X_i - rho_i`` and the leg vectors ``v_i = X - rho_i e_i`` (the rows of A/2),
     ``A⁻¹`` has columns ``v_2×v_3, v_3×v_1, v_1×v_2`` over ``2 det V`` and ``B = diag(-2 d)``,
     so column j of dX/dρ is ``d_j (v_{j+1} × v_{j+2}) / det V``.  Written out::
@@ -459,10 +665,29 @@ def dx_drho(X, rho, check: bool = True) -> np.ndarray:
                          [x rho3 d1,         (d1 d3 - x z) d2,  z rho1 d3       ],
                          [x rho2 d1,         y rho1 d2,         (d1 d2 - x y) d3]]
 
+    Parameters
+    ----------
+    X : array_like, shape (3,) or (3, n)
+        Tool-centre position(s) (x, y, z), mm.
+    rho : array_like, shape (3,) or (3, n)
+        Joint values (ρ1, ρ2, ρ3), mm, on the same samples as ``X``.
+    check : bool, optional
+        Raise :class:`~orthoglide_cas.exceptions.SingularityError` at a singular sample
+        (default) instead of returning non-finite entries.
+
+    Returns
+    -------
+    numpy.ndarray
+        dX/dρ, shape (3, 3) or (3, 3, n), dimensionless (mm per mm).
+
     Raises
     ------
+    InputError
+        A coordinate that is not a finite real number; shapes that do not match; ``check``
+        not a bool.
     SingularityError
-        If ``check`` and det(A) = 0 at a sample.
+        If ``check`` and det(A) = 0 at a sample, or so close to 0 that an entry is not
+        representable as a float.  With ``check=False`` such entries are ±inf or NaN.
 
     Examples
     --------
@@ -471,42 +696,71 @@ def dx_drho(X, rho, check: bool = True) -> np.ndarray:
            [0., 1., 0.],
            [0., 0., 1.]])
     """
-    X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
-    x, y, z = X
-    r1, r2, r3 = rho
+    check = flag(check, "check")
+    X, rho = coordinate_arrays(3, max_abs=math.inf, X=X, rho=rho)
+    # dX/drho is homogeneous of degree 0 in (X, rho): scale each sample by a power of two
+    # (exact) to magnitude ~1, so that no product of three overflows or goes subnormal
+    peak = np.maximum(np.abs(X).max(axis=0), np.abs(rho).max(axis=0))
+    shift = np.where(peak > 0, np.frexp(peak)[1], 0)
+    x, y, z = np.ldexp(X, -shift)
+    r1, r2, r3 = np.ldexp(rho, -shift)
     d1, d2, d3 = x - r1, y - r2, z - r3
     c11, c22, c33 = d2 * d3 - y * z, d1 * d3 - x * z, d1 * d2 - x * y
     det = d1 * c11 + x * (y * r3 + z * r2)
     if check and np.any(det == 0):
         raise SingularityError(f"parallel singularity, det(A) = 0 {_where(X, det == 0)}")
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(all="ignore"):
         e1, e2, e3 = d1 / det, d2 / det, d3 / det
-        return np.array([
+        out = np.array([
             [c11 * e1, y * r3 * e2, z * r2 * e3],
             [x * r3 * e1, c22 * e2, z * r1 * e3],
             [x * r2 * e1, y * r1 * e2, c33 * e3],
         ])
+    if check:
+        _finite_rates(out, X, "dX/drho", "det(A) too close to 0: near a parallel singularity")
+    return out
 
 
 def joint_velocities(X, rho, Xd) -> np.ndarray:
     """ρ̇ = -B⁻¹AẊ, i.e. ``rho_dot_i = (v_i · Ẋ) / (X_i - rho_i)``.
 
+    Parameters
+    ----------
+    X : array_like, shape (3,) or (3, n)
+        Tool-centre position(s) (x, y, z), mm.
+    rho : array_like, shape (3,) or (3, n)
+        Joint values (ρ1, ρ2, ρ3), mm, on the same samples as ``X``.
+    Xd : array_like, shape (3,) or (3, n)
+        Tool velocity Ẋ, mm/s.
+
+    Returns
+    -------
+    numpy.ndarray
+        Joint velocities ρ̇, shape (3,) or (3, n), mm/s.
+
     Raises
     ------
+    InputError
+        A coordinate that is not a finite real number, or of magnitude over 1e100; shapes
+        that do not match.
     SingularityError
-        If det(B) = 0 (a leg orthogonal to its actuator axis) at a sample.
+        If det(B) = 0 (a leg orthogonal to its actuator axis) at a sample, or so close to 0
+        that a joint velocity is not representable as a float.
 
     Examples
     --------
     >>> joint_velocities([0.0, 0.0, 0.0], [310.0, 310.0, 310.0], [1.0, 2.0, 3.0])
     array([1., 2., 3.])
     """
-    X, rho, Xd = _as_coords(X, "X"), _as_coords(rho, "rho"), _as_coords(Xd, "Xd")
+    X, rho, Xd = coordinate_arrays(3, X=X, rho=rho, Xd=Xd)
     v = leg_vectors(X, rho)
     denom = X - rho
     if np.any(denom == 0):
         raise SingularityError(f"serial singularity, det(B) = 0 {_where(X, (denom == 0).any(0))}")
-    return np.einsum("ij...,j...->i...", v, Xd) / denom
+    with np.errstate(all="ignore"):
+        out = np.einsum("ij...,j...->i...", v, Xd) / denom
+    return _finite_rates(out, X, "a joint velocity", "X_i - rho_i too close to 0: near a "
+                         "serial singularity")
 
 
 def joint_accelerations(X, rho, Xd, rhod, Xdd) -> np.ndarray:
@@ -514,18 +768,47 @@ def joint_accelerations(X, rho, Xd, rhod, Xdd) -> np.ndarray:
 
     Exact: it differentiates the velocity relation, no finite differences.
 
+    Parameters
+    ----------
+    X : array_like, shape (3,) or (3, n)
+        Tool-centre position(s) (x, y, z), mm.
+    rho : array_like, shape (3,) or (3, n)
+        Joint values (ρ1, ρ2, ρ3), mm, on the same samples as ``X``.
+    Xd : array_like, shape (3,) or (3, n)
+        Tool velocity Ẋ, mm/s.
+    rhod : array_like, shape (3,) or (3, n)
+        Joint velocities ρ̇ (:func:`joint_velocities`), mm/s.
+    Xdd : array_like, shape (3,) or (3, n)
+        Tool acceleration Ẍ, mm/s².
+
+    Returns
+    -------
+    numpy.ndarray
+        Joint accelerations ρ̈, shape (3,) or (3, n), mm/s².
+
+    Raises
+    ------
+    InputError
+        A coordinate that is not a finite real number, or of magnitude over 1e100; shapes
+        that do not match.
+    SingularityError
+        If det(B) = 0 at a sample, or so close to 0 that an acceleration is not
+        representable as a float.
+
     Examples
     --------
     >>> joint_accelerations([0.0, 0.0, 0.0], [310.0, 310.0, 310.0],
     ...                     [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [1.0, 2.0, 3.0])
     array([1., 2., 3.])
     """
-    X, rho = _as_coords(X, "X"), _as_coords(rho, "rho")
-    Xd, rhod, Xdd = _as_coords(Xd, "Xd"), _as_coords(rhod, "rhod"), _as_coords(Xdd, "Xdd")
+    X, rho, Xd, rhod, Xdd = coordinate_arrays(3, X=X, rho=rho, Xd=Xd, rhod=rhod, Xdd=Xdd)
     v = leg_vectors(X, rho)
     w = leg_vectors(Xd, rhod)  # Xd - rhod_i e_i
     denom = X - rho
     if np.any(denom == 0):
         raise SingularityError(f"serial singularity, det(B) = 0 {_where(X, (denom == 0).any(0))}")
-    num = np.einsum("ij...,ij...->i...", w, w) + np.einsum("ij...,j...->i...", v, Xdd)
-    return num / denom
+    with np.errstate(all="ignore"):
+        num = np.einsum("ij...,ij...->i...", w, w) + np.einsum("ij...,j...->i...", v, Xdd)
+        out = num / denom
+    return _finite_rates(out, X, "a joint acceleration", "X_i - rho_i too close to 0: near a "
+                         "serial singularity")

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from ._checks import sequence, show
 from .exceptions import InputError
 from .limits import MAX_LENGTH, MIN_LENGTH
 from .numbers import exact_rational, finite_float
@@ -117,14 +118,16 @@ class Orthoglide:
         object.__setattr__(self, "l", exact_rational(self.l, "leg length l", minimum=MIN_LENGTH,
                                                      maximum=MAX_LENGTH))
         if not isinstance(self.limits, ActuatorLimits):
-            raise InputError(f"limits must be an ActuatorLimits, got {self.limits!r}")
+            raise InputError(f"limits must be an ActuatorLimits, got {show(self.limits)}")
         if self.joint_range is not None:
-            if isinstance(self.joint_range, str) or len(tuple(self.joint_range)) != 2:
+            given = sequence(self.joint_range, "joint_range", "two numbers (min, max)")
+            if len(given) != 2:
                 raise InputError(f"joint_range must be two numbers (min, max), got "
-                                 f"{self.joint_range!r}")
-            lo, hi = (finite_float(v, "joint_range") for v in self.joint_range)
+                                 f"{show(self.joint_range)}")
+            lo, hi = (finite_float(v, "joint_range") for v in given)
             if not lo < hi:
-                raise InputError(f"joint_range must satisfy min < max, got {self.joint_range}")
+                raise InputError(f"joint_range must satisfy min < max, got "
+                                 f"{show(self.joint_range)}")
             object.__setattr__(self, "joint_range", (lo, hi))
 
     @property
@@ -150,6 +153,18 @@ ORTHOGLIDE = Orthoglide()
 def check_robot(robot, name: str = "robot") -> Orthoglide:
     """Refuse anything that is not an :class:`Orthoglide`.
 
+    Parameters
+    ----------
+    robot : Orthoglide or Mechanism
+        The value to check.
+    name : str
+        The argument's name in the error message.
+
+    Returns
+    -------
+    Orthoglide
+        ``robot``, checked.
+
     Examples
     --------
     >>> check_robot(ORTHOGLIDE).l
@@ -160,7 +175,7 @@ def check_robot(robot, name: str = "robot") -> Orthoglide:
     orthoglide_cas.exceptions.InputError: robot must be an Orthoglide, got 'x' (a str)
     """
     if not isinstance(robot, Orthoglide):
-        raise InputError(f"{name} must be an Orthoglide, got {robot!r:.60} "
+        raise InputError(f"{name} must be an Orthoglide, got {show(robot)} "
                          f"(a {type(robot).__name__})")
     return robot
 
@@ -196,7 +211,19 @@ def constraints(l: sp.Expr | int | None = None) -> list[sp.Expr]:
 def exact_length(l) -> sp.Expr:
     """A leg length for the polynomials: ``None`` is the symbol :data:`L`, a sympy expression
     is kept as given, anything else becomes an exact positive rational by
-    :func:`orthoglide_cas.numbers.exact_rational` (a string is parsed, never evaluated).
+    :func:`orthoglide_cas.numbers.exact_rational` (a string is parsed, never evaluated) in
+    [:data:`~orthoglide_cas.limits.MIN_LENGTH`, :data:`~orthoglide_cas.limits.MAX_LENGTH`]
+    mm, as the Orthoglide's.
+
+    Parameters
+    ----------
+    l : None, sympy.Expr, number or str
+        The leg length, mm.
+
+    Returns
+    -------
+    sympy.Expr
+        The symbol ``l``, the expression as given, or an exact positive rational.
 
     Examples
     --------
@@ -207,7 +234,10 @@ def exact_length(l) -> sp.Expr:
         return L
     if isinstance(l, sp.Basic) and not isinstance(l, sp.Number):
         return l
-    return exact_rational(l, "leg length l", positive=True)
+    # the Orthoglide's range (1e-3 to 1e6 mm): a length of 10**5000 would make the
+    # eliminations' integers thousands of digits long (minutes), 1e-320 is no robot
+    return exact_rational(l, "leg length l", positive=True, minimum=MIN_LENGTH,
+                          maximum=MAX_LENGTH)
 
 
 def flint_constraints(l: int | None = LEG_LENGTH):

@@ -44,6 +44,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import limits
+from ._checks import flag, sequence
 from .accuracy_map import (
     DEFAULT_SAMPLES,
     LIMITS,
@@ -54,6 +55,7 @@ from .accuracy_map import (
     compute_map,
     evaluate_centers,
     mode_label,
+    objective_description,
     pose_names,
 )
 from .errors import PAPER_MODEL, PAPER_SCALE
@@ -67,13 +69,16 @@ __all__ = ["Placement", "objective", "nelder_mead", "place"]
 
 def _objective_values(res: CenterErrors, allow_limits: bool) -> np.ndarray:
     ok = (res.status == OK) | ((res.status == LIMITS) if allow_limits else False)
-    worst = res.worst_max_mm
+    worst = res.objective  # the length axes in mm; never a rad value in a mm max
     return np.where(ok, worst, np.inf)
 
 
 def objective(centers, allow_limits: bool = False, **kwargs) -> np.ndarray:
     """Worst-axis max error per centre, ``inf`` where infeasible.
 
+    The max is over the pose's length axes, in mm (:attr:`CenterErrors.objective
+    <orthoglide_cas.accuracy_map.CenterErrors.objective>`): a mechanism's angle axes (rad) are
+    not mixed into it (a pose of angles only: the max over its angles, rad).
     ``kwargs`` are those of :func:`~orthoglide_cas.accuracy_map.evaluate_centers`.
 
     Examples
@@ -128,7 +133,13 @@ def nelder_mead(func, x0, step, lower, upper, xtol: float = 1e-3, ftol: float = 
 
 @dataclass
 class Placement:
-    """The result of :func:`place`; :meth:`as_dict` is JSON-able."""
+    """The result of :func:`place`; :meth:`as_dict` is JSON-able.
+
+    ``worst_max_mm`` is the minimised objective: the max over the length axes, mm (for a pose
+    of angles only, the max over its angles, rad; ``params["objective"]`` says which).  A
+    mechanism with angle axes also gets ``worst_max_rad``, their max at the optimum, rad,
+    reported beside the objective and not part of it.
+    """
 
     center: list[float]
     worst_max_mm: float
@@ -142,6 +153,7 @@ class Placement:
     check: dict = field(default_factory=dict)
     params: dict = field(default_factory=dict)
     elapsed_s: float = 0.0
+    worst_max_rad: float | None = None
 
     def as_dict(self) -> dict:
         """JSON-able (``worst_max_mm`` is ``None`` when nothing is feasible)."""
@@ -150,6 +162,9 @@ class Placement:
             "coarse", "refinement", "check", "params", "elapsed_s")}
         if not math.isfinite(out["worst_max_mm"]):
             out["worst_max_mm"] = None
+        if self.worst_max_rad is not None:
+            out["worst_max_rad"] = (self.worst_max_rad if math.isfinite(self.worst_max_rad)
+                                    else None)
         return out
 
 
@@ -197,8 +212,8 @@ def _check_optimum(center, f0, coarse_steps, free, box, kwargs, allow_limits, ch
     j = int(np.argmin(vals))
     out = {
         "dense_samples": int(check_samples),
-        "dense_worst_max_mm": float(dense.worst_max_mm[0]),
-        "dense_minus_sampled_mm": float(dense.worst_max_mm[0] - f0),
+        "dense_worst_max_mm": float(dense.objective[0]),
+        "dense_minus_sampled_mm": float(dense.objective[0] - f0),
         "local_grid_points": int(grid.size),
         "local_grid_half_width_mm": [float(coarse_steps[i]) if i in free else 0.0
                                      for i in range(len(names))],
@@ -280,6 +295,19 @@ def place(
 
     Parameters
     ----------
+    radius : float
+        Circle radius, mm (default 40, the paper's).
+    plane : str
+        Plane of the circle: ``"xy"``, ``"yz"`` or ``"zx"`` (for a mechanism, two pose
+        variables).
+    duration : float
+        Duration of one revolution, s.
+    samples : int
+        Samples per circle in the search.
+    model : ErrorModel
+        The constants of Eq. 12 (default Eq. 13's).
+    scale : float
+        Factor applied to the errors reported (default Table 2's convention).
     box : (xmin, xmax, ymin, ymax, zmin, zmax), mm
         A degenerate interval (``min == max``) fixes that coordinate.  For a mechanism, one
         ``(min, max)`` pair per pose variable, in order.
@@ -300,6 +328,14 @@ def place(
         :mod:`orthoglide_cas.certify`; ``None`` skips it).
     client : dask.distributed.Client, optional
         Evaluate the grids and run the starts on Dask; the result equals the serial one.
+    progress : bool or None
+        tqdm progress bar; ``None`` shows it on a terminal only.
+
+    Returns
+    -------
+    Placement
+        The best centre, its worst-axis max error, the runs, and the verification of the
+        optimum (a finer check, and a certified enclosure when ``certify_width`` is set).
 
     Examples
     --------
@@ -321,18 +357,21 @@ def place(
     names = pose_names(og if og is not None else mech)
     dim = len(names)
     bounds = " ".join(f"{a.upper()}MIN {a.upper()}MAX" for a in names)
-    if isinstance(box, str | bytes) or not hasattr(box, "__iter__"):
-        raise InputError(f"box must be {2 * dim} finite numbers {bounds}, got {box!r:.60}")
-    box = [finite_float(b, "box") for b in box]
+    box = [finite_float(b, "box")
+           for b in sequence(box, "box", f"{2 * dim} finite numbers {bounds}")]
     if len(box) != 2 * dim:
         raise InputError(f"box must be {2 * dim} finite numbers {bounds}"
                          + ("" if og is not None else f" (one pair per pose variable of "
                             f"{mech.name}), got {len(box)}"))
     if any(box[2 * i] > box[2 * i + 1] for i in range(dim)):
         raise InputError(f"box must satisfy min <= max on every axis, got {box}")
-    coarse = bounded_int(coarse, "coarse", 2)
+    allow_limits = flag(allow_limits, "allow_limits")
+    check = flag(check, "check")
+    if progress is not None:
+        progress = flag(progress, "progress")
+    coarse = bounded_int(coarse, "coarse", 2, limits.MAX_CENTRES)
     starts = bounded_int(starts, "starts", 1, 100)
-    check_points = bounded_int(check_points, "check_points", 2)
+    check_points = bounded_int(check_points, "check_points", 2, limits.MAX_CENTRES)
     samples = limits.check_samples(samples)
     check_samples = limits.check_samples(check_samples, "check_samples")
     xtol = finite_float(xtol, "xtol", positive=True)
@@ -358,7 +397,7 @@ def place(
     params = {"radius_mm": float(radius), "circle_plane": plane, "duration_s": float(duration),
               "samples": int(samples), "scale": float(scale),
               "mode": mode_label(mode, robot), "allow_limits": allow_limits,
-              "objective": "max over axes of max over t of |dX_i| (mm, Table 2 convention)",
+              "objective": objective_description(names, amap.result.angle_rows),
               "method": "coarse grid + Nelder-Mead (scipy.optimize, bounded by the box)"}
     if og is None:
         params = {"robot": mech.name, "pose": list(names),
@@ -394,6 +433,7 @@ def place(
         max_mm=final.max_mm[:, 0].tolist(), mean_mm=final.mean_mm[:, 0].tolist(),
         status=STATUS[code], feasible=bool(code == OK or (allow_limits and code == LIMITS)),
         box=box, coarse=coarse_info, refinement=runs, params=params,
+        worst_max_rad=(float(final.worst_max_rad[0]) if final.angle_rows else None),
     )
     if check:
         result.check = _check_optimum(c, result.worst_max_mm, steps, free, box, kwargs,

@@ -231,3 +231,47 @@ def test_generated_c_engine_agrees_with_numpy():
 
         evaluate_centers(np.zeros((3, 1)), engine="c",
                          model=FittedModel("rate", ("1", "rhod"), ((1.0, 0.0),) * 3))
+
+
+# ------------------------------------------------- issue 20: no rad value in a mm objective
+
+def test_objective_keeps_angles_out_of_the_mm_max():
+    from orthoglide_cas.accuracy_map import CenterErrors
+
+    # phi's error (rad) is the largest number: a mixed max would pick it
+    max_mm = np.array([[0.2, np.nan], [0.1, np.nan], [0.7, np.nan]])
+    res = CenterErrors(max_mm, max_mm / 2, np.zeros((3, 2)), np.zeros((3, 2)),
+                       np.array([0, 1], dtype=np.int8), angle_rows=(2,))
+    assert res.worst_max_mm[0] == 0.2 and res.worst_max_rad[0] == 0.7
+    assert res.objective[0] == 0.2 and res.objective_unit == "mm"
+    assert np.isnan(res.objective[1])
+    angles_only = CenterErrors(max_mm[2:], max_mm[2:], np.zeros((3, 2)), np.zeros((3, 2)),
+                               np.array([0, 1], dtype=np.int8), angle_rows=(0,))
+    assert angles_only.objective_unit == "rad" and angles_only.objective[0] == 0.7
+    assert np.isnan(angles_only.worst_max_mm[0])
+    both = CenterErrors.concatenate([res, res])
+    assert both.angle_rows == (2,) and both.worst_max_mm.tolist()[::2] == [0.2, 0.2]
+
+
+def test_3rpr_map_objective_is_over_the_length_axes(tmp_path):
+    from orthoglide_cas.angles import interface_names, unit
+    from orthoglide_cas.mechanisms import RPR3
+    from orthoglide_cas.placement import _objective_values
+
+    grid = plane_grid("phi=0.9", (14.92, 14.92, -1.34, -1.34), 1, pose=RPR3)
+    amap = compute_map(grid, radius=1, samples=21, robot=RPR3, progress=False)
+    assert amap.counts()["ok"] == 1
+    names = interface_names(RPR3)
+    lengths = [i for i, n in enumerate(names) if unit(n) == "mm"]
+    angles = [i for i, n in enumerate(names) if unit(n) == "rad"]
+    assert lengths == [0, 1] and angles == [2]
+    best = amap.best()
+    assert best["worst_max_mm"] == max(amap.max_mm[i, 0] for i in lengths)
+    assert best["worst_max_rad"] == amap.max_mm[2, 0]
+    assert "length axes (x, y)" in best["objective"] and "(phi)" in best["objective"]
+    assert _objective_values(amap.result, False)[0] == best["worst_max_mm"]
+    amap.save(tmp_path, plot=False)
+    with open(tmp_path / "accuracy_map.csv") as fh:
+        row = next(csv.DictReader(fh))
+    assert float(row["worst_max_mm"]) == pytest.approx(best["worst_max_mm"], rel=1e-9)
+    assert float(row["worst_max_rad"]) == pytest.approx(best["worst_max_rad"], rel=1e-9)

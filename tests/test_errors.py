@@ -104,3 +104,33 @@ def test_error_model_rejects_non_numbers():
         ErrorModel("a", 0, 0)
     with pytest.raises(InputError):
         ErrorModel(float("nan"), 0, 0)
+
+
+# ------------------------------------------------------------------ issue 20: bad values
+
+def test_error_model_call_checks_its_rates():
+    with pytest.raises(InputError, match="rhod"):
+        PAPER_MODEL(None, [1.0, 2.0, 3.0])
+    with pytest.raises(InputError, match="rhodd contains a non-finite"):
+        PAPER_MODEL([1.0, 2.0, 3.0], [np.nan, 0.0, 0.0])
+    with pytest.raises(InputError, match="rhod and rhodd must have the same shape"):
+        PAPER_MODEL(np.zeros(3), np.zeros((3, 2, 2)))
+    with pytest.raises(InputError, match="overflow"):
+        ErrorModel(1e300, 1e300, 1e300)([1e300] * 3, [1e300] * 3)
+
+
+def test_project_rss_does_not_overflow_where_the_result_is_a_float():
+    # jac e ~ 1e160: the squares overflow, the root-sum-square does not; numpy reference
+    jac = np.array([[3e80, 4e80], [1.0, 0.0]])
+    e = np.array([1e80, 1e80])
+    got = project_rss(jac, e)
+    assert got[0] == pytest.approx(5e160, rel=1e-15) and got[1] == pytest.approx(1e80)
+    small = np.array([[3.0, 4.0], [1.0, 0.0]]), np.array([1.0, 1.0])
+    assert np.allclose(project_rss(*small), np.sqrt((small[0] ** 2) @ (small[1] ** 2)))
+    with pytest.raises(InputError, match="e contains a non-finite"):
+        project_rss(np.eye(2), [np.nan, 0.0])
+
+
+def test_exact_errors_refuses_a_non_motion():
+    with pytest.raises(InputError, match="motion must be a JointMotion"):
+        exact_errors("T3")

@@ -447,3 +447,15 @@ def test_student_t_quantiles_against_closed_forms(p):
     assert student_t_ppf(p, 2) == pytest.approx((2 * p - 1) / math.sqrt(2 * p * (1 - p)),
                                                 rel=1e-10)
     assert student_t_cdf(student_t_ppf(p, 7), 7) == pytest.approx(p, abs=1e-12)
+
+
+def test_fit_and_read_refuse_bad_flags_and_paths():
+    # issue 20: per_joint=array raised numpy's ValueError, per_joint=nan fitted (truthy);
+    # a path of None / 3 raised os.stat's TypeError
+    meas = simulate_measurements(["T1"], samples=41, noise_um=1, seed=0)
+    for bad in (np.ones(3), math.nan, "yes"):
+        with pytest.raises(InputError, match="per_joint must be True or False"):
+            fit_error_model(meas, per_joint=bad)
+    for bad in (None, 3, ["a.csv"]):
+        with pytest.raises(InputError, match="path must be a file name"):
+            read_measurements(bad)

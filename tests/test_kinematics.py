@@ -291,3 +291,76 @@ def test_dkp_matches_the_derived_groebner_expressions_in_every_orthant(rho, asse
     values = dict(zip(RHO_SYMBOLS, rho.tolist(), strict=True))
     ref = np.array([float(e.subs(values)) for e in exprs])
     np.testing.assert_allclose(X, ref, rtol=1e-7, atol=1e-7)
+
+
+# ------------------------------------------------------------------ issue 20: bad values, no NaN
+
+def _exact_det3(m) -> float:
+    """det of a 3x3 matrix of floats in exact rationals (independent of kin.det3)."""
+    from fractions import Fraction
+
+    a = [[Fraction(float(v)) for v in row] for row in m]
+    return float(a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+                 - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+                 + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]))
+
+
+@pytest.mark.parametrize("call", [
+    lambda X: kin.det_a(X, [0.0, 0.0, 1.0]),
+    lambda X: kin.det_b(X, [0.0, 0.0, 1.0]),
+    lambda X: kin.jacobian_a(X, [0.0, 0.0, 1.0]),
+    lambda X: kin.joint_velocities(X, [0.0, 0.0, 1.0], [1.0, 2.0, 3.0]),
+    lambda X: kin.joint_accelerations(X, [0.0, 0.0, 1.0], [1.0, 2.0, 3.0], [1.0, 2.0, 3.0],
+                                      [1.0, 2.0, 3.0]),
+])
+def test_rates_at_1e308_are_refused_naming_x_not_nan(call):
+    # the old code returned NaN (inf - inf in the products of three coordinates)
+    with pytest.raises(InputError, match="X must have coordinates of magnitude at most"):
+        call([1e308, -1e308, 1e308])
+
+
+def test_det_a_large_but_representable_is_exact_to_rounding():
+    rng = np.random.default_rng(20)
+    for _ in range(20):
+        X, rho = rng.uniform(-1, 1, 3) * 10.0**99, rng.uniform(-1, 1, 3) * 10.0**99
+        legs = [[X[j] - (rho[i] if i == j else 0.0) for j in range(3)] for i in range(3)]
+        exact = 8 * _exact_det3(legs)
+        got = float(kin.det_a(X, rho))
+        assert np.isfinite(got)
+        assert got == pytest.approx(exact, rel=1e-9, abs=1e-9 * 8 * 1e297)
+
+
+@pytest.mark.parametrize("s", [1e-110, 1e-200, 1e-300, 1e150, 1e300])
+def test_dx_drho_is_scale_free(s):
+    # dX/drho is homogeneous of degree 0: at the scaled home pose it is the identity; the old
+    # code lost it to subnormal det(A) (1e-110: entries off by ~1e-2) or overflowed to NaN
+    got = kin.dx_drho(np.zeros(3), np.full(3, 310.0 * s))
+    assert np.allclose(got, np.eye(3), atol=1e-12)
+    X = np.array([10.0, -20.0, 30.0])
+    rho = kin.ikp(X)
+    assert np.allclose(kin.dx_drho(X * s, rho * s), kin.dx_drho(X, rho), rtol=1e-12, atol=1e-15)
+
+
+def test_joint_velocity_overflow_is_a_singularity_error():
+    # X_i - rho_i = 5e-324: rho_dot_i = (v_i . Xd) / 5e-324 is beyond a float
+    X = np.array([5e-324, 1.0, 1.0])
+    rho = np.array([0.0, -1.0, -1.0])
+    with pytest.raises(SingularityError, match="joint velocity is not representable"):
+        kin.joint_velocities(X, rho, [1.0, 1.0, 1.0])
+
+
+def test_bad_values_are_named():
+    with pytest.raises(InputError, match="check must be True or False"):
+        kin.dx_drho([0.0, 0.0, 0.0], [310.0] * 3, check=np.ones(3))
+    with pytest.raises(InputError, match="assembly mode must be -1 or"):
+        kin.dkp([310.0] * 3, assembly=np.ones(7))
+    with pytest.raises(InputError, match="X must be real numbers, got complex"):
+        kin.ikp([1 + 2j, 0.0, 0.0])
+    with pytest.raises(InputError, match="X and rho must have the same samples"):
+        kin.det_b(np.zeros((3, 2)), np.ones((3, 5)))
+    with pytest.raises(InputError, match="working mode"):
+        kin.parse_mode((10**5000, 1, 1))
+    assert kin.det_b(np.zeros((3, 2, 2)), [1.0, 1.0, 1.0]).shape == (2, 2)
+    with pytest.raises(InputError, match="leg length l"):
+        kin.radicands([0.0, 0.0, 0.0], 1e308)
+    assert np.all(kin.radicands([1e200, 0.0, 0.0], 310.0)[1:] == -np.finfo(float).max)

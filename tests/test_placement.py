@@ -140,3 +140,20 @@ def test_optimum_certified_by_ball_arithmetic():
     assert res.worst_max_mm <= hi and res.check["dense_worst_max_mm"] <= hi
     assert res.check["dense_worst_max_mm"] >= res.worst_max_mm
     assert lo - res.check["dense_worst_max_mm"] < 1e-4 * hi
+
+
+def test_place_flags_and_counts_are_checked_up_front():
+    # issue 20: a truthy string ran the 729-centre check; an array raised numpy's ValueError
+    for kwargs, what in [({"check": "no"}, "check must be True or False"),
+                         ({"allow_limits": np.ones(3)}, "allow_limits must be True or False"),
+                         ({"progress": 1}, "progress must be True or False"),
+                         ({"coarse": 10**7}, "coarse must be at most"),
+                         ({"box": np.float64(3.0)}, "box must be")]:
+        with pytest.raises(InputError, match=what):
+            place(**{"box": (-20, 20, -20, 20, 0, 0), "coarse": 2, "samples": 11, **kwargs})
+
+
+def test_place_objective_is_described_and_orthoglide_has_no_rad():
+    res = place(box=(-20, 20, -20, 20, 0, 0), coarse=2, samples=21, starts=1, check=False)
+    assert res.params["objective"].startswith("max over the axes")
+    assert res.worst_max_rad is None and "worst_max_rad" not in res.as_dict()

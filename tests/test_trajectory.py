@@ -131,3 +131,16 @@ def test_bad_parameters():
         joint_motion(Circle((0, 0)))
     with pytest.raises(InputError, match="samples"):
         joint_motion(paper_trajectory("T1"), samples=1)
+
+
+def test_points_refuse_0d_arrays_and_huge_ints_with_a_named_error():
+    # issue 20: np.float64(0.) has __iter__ but is no sequence (TypeError before); a 5001-digit
+    # integer could not be shown in the message (ValueError of the integer-string limit)
+    with pytest.raises(InputError, match="centre must be a sequence"):
+        Circle(np.array(0.0))
+    with pytest.raises(InputError, match="start must be a sequence"):
+        Segment(np.float64(1.0), (0.0, 0.0, 0.0))
+    with pytest.raises(InputError, match="end must be 3 numbers"):
+        Segment((0.0, 0.0, 0.0), np.ones(7))
+    with pytest.raises(InputError, match="an integer of 5001 digits"):
+        Circle((0.0, 0.0, 0.0), plane=10**5000)

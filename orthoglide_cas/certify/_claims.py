@@ -11,7 +11,31 @@ import numpy as np
 
 #: Default relative width of the certified extrema and means.
 DEFAULT_WIDTH = 1e-6
+#: Smallest relative width accepted: ball arithmetic at double-like working precision reaches
+#: it on the paper's circles (T3 at 1e-12: ~30 s), a narrower one would only exhaust the nodes.
+MIN_WIDTH = 1e-12
 STATUSES = ("proved", "disproved", "undecided")
+
+
+def check_width(width, name: str = "width") -> float:
+    """A relative enclosure width: a finite real number in [:data:`MIN_WIDTH`, 1).
+
+    Examples
+    --------
+    >>> check_width(1e-6)
+    1e-06
+    >>> check_width(1e-320)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: width must be at least 1e-12, got 1e-320
+    """
+    from ..exceptions import InputError
+    from ..numbers import finite_float
+
+    value = finite_float(width, name, minimum=MIN_WIDTH)
+    if not value < 1.0:
+        raise InputError(f"{name} must be less than 1, got {value:g}")
+    return value
 
 
 

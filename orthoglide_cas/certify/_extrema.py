@@ -15,9 +15,8 @@ from flint import arb
 
 from .._arb import bounds, lower, upper
 from ..errors import PAPER_SCALE
-from ..exceptions import InputError
 from ..model import ORTHOGLIDE
-from ._claims import DEFAULT_WIDTH, Claim, _fmt_t
+from ._claims import DEFAULT_WIDTH, Claim, _fmt_t, check_width
 from ._path import certify_path
 from ._taylor import _AXES, _UNDEFINED_DEPTH, _model_k, _Node, _Path, _Tree
 
@@ -159,8 +158,7 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode=None,
     >>> mx.status, [round(v, 2) for v in mx.data["upper_mm"]]
     ('proved', [1.26, 1.22, 0.16])
     """
-    if not (isinstance(width, float | int) and 0 < width < 1):
-        raise InputError(f"width must be a number in (0, 1), got {width!r}")
+    width = check_width(width)
     if _tree is None:
         from ..robots import resolve
 

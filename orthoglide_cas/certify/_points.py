@@ -16,9 +16,9 @@ from flint import arb, arb_mat
 
 from .. import kinematics as kin
 from .._arb import to_arb
+from .._checks import coordinate_arrays
 from ..exceptions import InputError
 from ..krawczyk import box_radius, krawczyk, preconditioner
-from ..mechanism import as_coords
 from ..model import ORTHOGLIDE, check_robot
 from ._geometry import _det_a, _legs
 
@@ -67,7 +67,7 @@ def _as_balls(values, name: str) -> list[list[arb]]:
     if isinstance(values, list | tuple) and values and isinstance(values[0], list | tuple) \
             and values[0] and isinstance(values[0][0], arb):
         return [list(v) for v in values]
-    arr = as_coords(values, 3, name, max_ndim=None).reshape(3, -1)
+    arr = coordinate_arrays(3, max_abs=math.inf, **{name: values})[0].reshape(3, -1)
     return [[arb(float(v)) for v in arr[:, n]] for n in range(arr.shape[1])]
 
 
@@ -120,6 +120,12 @@ def certify_ikp(X, rho=None, mode=None, robot=ORTHOGLIDE) -> PointCertificates:
         Any other mechanism than the Orthoglide goes through the generic solvers
         (:func:`~._mechanism.certify_mechanism_ikp`: ``X`` one value per pose coordinate).
 
+    Returns
+    -------
+    PointCertificates
+        Per pose: ``proved``, ``disproved`` or ``undecided``, with the certified box of the
+        joints and the solution it contains.
+
     Examples
     --------
     >>> cert = certify_ikp(np.array([[10.0, 250.0], [-20.0, 0.0], [30.0, 0.0]]))
@@ -149,7 +155,7 @@ def _certify_points(kind, given, guess, names, solve, prove, branch, robot):
     if guess is None:
         mids = np.array([[float(b.mid()) for b in triple] for triple in balls]).T
         guess = solve(mids)
-    guess = as_coords(guess, 3, guess_name, max_ndim=None).reshape(3, -1)
+    guess = coordinate_arrays(3, max_abs=math.inf, **{guess_name: guess})[0].reshape(3, -1)
     if guess.shape[1] != len(balls):
         raise InputError(f"{given_name} has {len(balls)} {what} but {guess_name} has "
                          f"{guess.shape[1]}")
@@ -204,6 +210,12 @@ def certify_dkp(rho, X=None, assembly: int | None = None, robot=ORTHOGLIDE) -> P
         Any other mechanism than the Orthoglide goes through the generic solvers
         (:func:`~._mechanism.certify_mechanism_dkp`).
 
+    Returns
+    -------
+    PointCertificates
+        Per joint vector: ``proved``, ``disproved`` or ``undecided``, with the certified box
+        of the pose and the solution it contains.
+
     Examples
     --------
     >>> certify_dkp([310.0, 310.0, 310.0]).status.tolist()
@@ -219,9 +231,7 @@ def certify_dkp(rho, X=None, assembly: int | None = None, robot=ORTHOGLIDE) -> P
 
         return certify_mechanism_dkp(rho, X, assembly, mech)
     robot = og
-    assembly = kin.DEFAULT_ASSEMBLY if assembly is None else assembly
-    if assembly not in (-1, 1):
-        raise InputError(f"assembly mode must be -1 or +1, got {assembly!r}")
+    assembly = kin.check_assembly(kin.DEFAULT_ASSEMBLY if assembly is None else assembly)
     return _certify_points("dkp", rho, X, ("rho", "joint vectors", "X"),
                            lambda mids: kin.dkp(mids, assembly, robot), _krawczyk_dkp, assembly,
                            robot)

@@ -21,7 +21,7 @@ from ..model import ORTHOGLIDE
 from ..numbers import bounded_int
 from ..robots import resolve
 from ..trajectory import Circle, paper_trajectory
-from ._claims import DEFAULT_WIDTH, TrajectoryCertificate
+from ._claims import DEFAULT_WIDTH, TrajectoryCertificate, check_width
 from ._extrema import certify_extrema
 from ._path import certify_path
 from ._projections import locate_parallel_singularity, projection_certificates
@@ -106,6 +106,15 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode=None,
         :func:`~orthoglide_cas.certify.certify_mechanism_extrema` (``max_nodes`` its budget)
         and the IKP/DKP point certificates at the samples (an angle pair's errors as φ in
         rad, :mod:`orthoglide_cas.angles`).
+    scale : float
+        Factor applied to the certified errors (default Table 2's convention,
+        :data:`~orthoglide_cas.errors.PAPER_SCALE`).
+
+    Returns
+    -------
+    TrajectoryCertificate
+        Every claim (workspace, det A and det B nonzero, the error extrema and means, the
+        point certificates), each ``proved``, ``disproved`` or ``undecided``.
 
     Examples
     --------
@@ -115,8 +124,7 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode=None,
     """
     if isinstance(traj, str):
         traj = paper_trajectory(traj)
-    if not (isinstance(width, float | int) and 0 < width < 1):
-        raise InputError(f"width must be a number in (0, 1), got {width!r}")
+    width = check_width(width)
     samples = check_samples(samples, maximum=MAX_CERTIFY_SAMPLES)
     max_nodes = bounded_int(max_nodes, "max_nodes", 1, 10**6)
     start = time.perf_counter()

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .._checks import flag, show
 from ..exceptions import InputError
 from ..numbers import finite_float
 from ._measurements import Measurements
@@ -143,7 +144,7 @@ def _loglik(rss_list, n_list, y: np.ndarray) -> float:
 
 def _check_measurements(meas) -> None:
     if not isinstance(meas, Measurements):
-        raise InputError(f"meas must be Measurements (from read_measurements), got {meas!r:.60}")
+        raise InputError(f"meas must be Measurements (from read_measurements), got {show(meas)}")
 
 
 def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = False,
@@ -163,6 +164,12 @@ def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = 
     level : float
         Confidence level of the intervals (Student t with ``n - p`` degrees of freedom).
 
+    Returns
+    -------
+    FitResult
+        The constants ``k`` with their standard errors and confidence intervals, R², the
+        residual statistics per joint, AIC and BIC.
+
     Notes
     -----
     The standard errors assume independent residuals of equal variance (per joint for a
@@ -180,10 +187,11 @@ def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = 
     ((3, 3), True)
     """
     _check_measurements(meas)
+    per_joint = flag(per_joint, "per_joint")
     if not isinstance(model, str) or model not in MODELS:
-        raise InputError(f"unknown model {model!r}; choose one of {', '.join(MODELS)}")
+        raise InputError(f"unknown model {show(model)}; choose one of {', '.join(MODELS)}")
     if not isinstance(k_unit, str) or k_unit not in K_UNITS:
-        raise InputError(f"unknown k unit {k_unit!r}; choose one of {', '.join(K_UNITS)}")
+        raise InputError(f"unknown k unit {show(k_unit)}; choose one of {', '.join(K_UNITS)}")
     level = finite_float(level, "confidence level")
     if not 0.0 < level < 1.0:
         raise InputError(f"confidence level must be in (0, 1), got {level}")
@@ -251,6 +259,21 @@ def fit_error_model(meas: Measurements, model: str = "paper", per_joint: bool = 
 
 def compare_models(meas: Measurements, models=None, per_joint=(False, True)) -> list[dict]:
     """AIC and BIC of several models on the same data, best (lowest BIC) first.
+
+    Parameters
+    ----------
+    meas : Measurements
+        From :func:`read_measurements` or :func:`simulate_measurements`.
+    models : sequence of str, optional
+        Keys of :data:`MODELS` (default: all of them).
+    per_joint : sequence of bool
+        Fit each model shared by the joints (False), per joint (True), or both (default).
+
+    Returns
+    -------
+    list of dict
+        One row per model fitted: ``model``, ``per_joint``, ``params``, ``r2``,
+        ``sigma_um``, ``aic``, ``bic``, ``delta_aic``, ``delta_bic``, ``akaike_weight``.
 
     Examples
     --------

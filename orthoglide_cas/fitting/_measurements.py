@@ -24,6 +24,7 @@ import numpy as np
 
 from .. import kinematics as kin
 from .. import limits
+from .._checks import check_path, show
 from ..errors import PAPER_MODEL
 from ..exceptions import InputError
 from ..model import ORTHOGLIDE
@@ -75,7 +76,7 @@ def _parse_units(units) -> dict[str, str]:
             continue
         key, sep, value = part.partition("=")
         if not sep:
-            raise InputError(f"units must look like 't=s,rho=mm,drho=um', got {units!r}")
+            raise InputError(f"units must look like 't=s,rho=mm,drho=um', got {show(units)}")
         out[key.strip().lower()] = value.strip()
     return out
 
@@ -85,7 +86,7 @@ def _factor(column: str, unit: str | None, where: str) -> float:
     if unit is None or unit == "":
         return 1.0
     if unit not in table:
-        raise InputError(f"{where}: unknown unit {unit!r} for column {column!r}; "
+        raise InputError(f"{where}: unknown unit {show(unit)} for column {show(column)}; "
                          f"use one of {', '.join(table)}")
     return table[unit]
 
@@ -141,6 +142,12 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
         ``mode``, followed by Newton continuation along each run
         (:func:`orthoglide_cas.solvers.follow_ikp`).
 
+    Returns
+    -------
+    Measurements
+        ρ, ρ̇, ρ̈ and the measured Δρ per joint and sample (mm, s), the runs, and the pose
+        where the file gives it.
+
     Raises
     ------
     InputError
@@ -164,7 +171,7 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
     og, mech, joint_cols, pose_cols = _columns(robot)
     error_cols = tuple(f"d{j}" for j in joint_cols)
     max_bytes = limits.MAX_MEASUREMENT_BYTES  # read at the call: the limit can be lowered
-    path = limits.check_input_file(path, max_bytes, "measurement file")
+    path = limits.check_input_file(check_path(path), max_bytes, "measurement file")
     name = path.name
     user_units = _parse_units(units)
     window = bounded_int(window, "window", 1)
@@ -190,11 +197,11 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
     for j, cell in enumerate(rows[0]):
         m = _HEADER.match(cell)
         if not m:
-            raise InputError(f"{name}: header (line 1), column {j + 1}: cannot read {cell!r} "
+            raise InputError(f"{name}: header (line 1), column {j + 1}: cannot read {show(cell)} "
                              "(expected a name such as drho1[um])")
         col = m.group(1).lower()
         if col in columns:
-            raise InputError(f"{name}: header (line 1): duplicate column {col!r}")
+            raise InputError(f"{name}: header (line 1): duplicate column {show(col)}")
         columns.append(col)
         header_units[col] = m.group(2)
     has_rho = all(c in columns for c in joint_cols)
@@ -203,7 +210,7 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
     need = ["t", *(joint_cols if use_joints else pose_cols), *error_cols]
     for col in need:
         if col not in columns:
-            raise InputError(f"{name}: header (line 1): missing column {col!r} "
+            raise InputError(f"{name}: header (line 1): missing column {show(col)} "
                              f"(need {_need_text(joint_cols, pose_cols)})")
     group_col = "trajectory" if "trajectory" in columns else None
     data = {c: np.empty(len(rows) - 1) for c in need}
@@ -219,11 +226,11 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
             try:
                 value = float(text)
             except ValueError:
-                raise InputError(f"{name}: row {r} (line {r + 1}), column {col!r}: "
-                                 f"not a number: {text!r}") from None
+                raise InputError(f"{name}: row {r} (line {r + 1}), column {show(col)}: "
+                                 f"not a number: {show(text)}") from None
             if not math.isfinite(value):
-                raise InputError(f"{name}: row {r} (line {r + 1}), column {col!r}: "
-                                 f"not a finite number: {text!r}")
+                raise InputError(f"{name}: row {r} (line {r + 1}), column {show(col)}: "
+                                 f"not a finite number: {show(text)}")
             data[col][r - 1] = value
         labels.append(row[columns.index(group_col)].strip() if group_col else "")
     if len(rows) < 2:
@@ -337,7 +344,7 @@ def write_measurements(meas: Measurements, path, columns: str = "rho",
     og, mech, joint_cols, pose_cols = _columns(robot)
     path = Path(path)
     if drho_unit not in _LENGTH_UNITS:
-        raise InputError(f"unknown unit {drho_unit!r}; use one of {', '.join(_LENGTH_UNITS)}")
+        raise InputError(f"unknown unit {show(drho_unit)}; use one of {', '.join(_LENGTH_UNITS)}")
     f = 1.0 / _LENGTH_UNITS[drho_unit]
     if meas.rho.shape[0] != len(joint_cols):
         raise InputError(f"the measurements have {meas.rho.shape[0]} joints, "
@@ -353,7 +360,7 @@ def write_measurements(meas: Measurements, path, columns: str = "rho",
                              "columns='rho'")
         pos, names = meas.X, list(pose_cols)
     else:
-        raise InputError(f"columns must be 'rho' or 'xyz', got {columns!r}")
+        raise InputError(f"columns must be 'rho' or 'xyz', got {show(columns)}")
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["trajectory", "t[s]", *names,
@@ -393,7 +400,7 @@ def simulate_measurements(trajectories=("T1", "T2", "T3", "T4", "T5"), model=PAP
     og, mech, joint_cols, pose_cols = _columns(robot)
     if isinstance(trajectories, str) or not hasattr(trajectories, "__iter__"):
         raise InputError(f"trajectories must be a list of names or paths, got "
-                         f"{trajectories!r:.60}")
+                         f"{show(trajectories)}")
     trajectories = list(trajectories)
     rng = np.random.default_rng(seed)
     parts = []

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .._checks import check_path
 from ..exceptions import InputError
 from ..limits import MAX_JSON_BYTES, check_input_file
 
@@ -121,7 +122,7 @@ def load_fitted_model(path) -> FittedModel:
     >>> load_fitted_model(p).terms
     ('1', 'rhod', 'rhodd')
     """
-    path = check_input_file(path, MAX_JSON_BYTES, "fitted-model file")
+    path = check_input_file(check_path(path), MAX_JSON_BYTES, "fitted-model file")
     try:
         data = json.loads(Path(path).read_text())
     except (OSError, ValueError, RecursionError) as exc:

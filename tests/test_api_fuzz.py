@@ -1,0 +1,459 @@
+"""Bad values into the public Python API, one argument at a time (issue 20).
+
+Every public callable of :data:`CASES` is called with valid arguments except one, which gets a
+bad value: ``None``, text (``"abc"``, ``"1e5"``, Arabic-Indic digits, ``"nan"``), NaN, ±inf,
+±1e308, 1e-320, ``10**5000``, negative counts, booleans, complex numbers, dicts, empty, ragged,
+3-D and wrongly shaped arrays.  An outcome is acceptable when it is
+
+* a result whose every number (floats, numpy float arrays, dataclass fields, dict values) is
+  finite, except the fields a case lists in ``nan_ok`` (documented markers of infeasible
+  centres); or
+* an :class:`~orthoglide_cas.exceptions.InputError` (or another
+  :class:`~orthoglide_cas.exceptions.OrthoglideError`) whose message names the argument (its
+  name or one of the case's aliases), or a
+  :class:`~orthoglide_cas.exceptions.WorkspaceError` /
+  :class:`~orthoglide_cas.exceptions.SingularityError` (a valid value outside the workspace
+  or on a singularity: the message names the point).
+
+Anything else fails: another exception class (``TypeError``, ``AttributeError``, a numpy
+``ValueError``, ``OverflowError``, the integer-string limit), a warning, a NaN, a call that
+takes more than :data:`CALL_SECONDS`.
+
+:func:`test_bad_values_fixed` tries every value of :data:`BAD` on every argument;
+:func:`test_bad_values_hypothesis` draws further ones (random floats, random-shape arrays,
+huge integers, text) with hypothesis.  :data:`KNOWN_FOREIGN` lists the calls that still fail
+because of code this test's owner does not own; each is checked to still fail (remove it when
+its fix lands).  :func:`test_public_surface_is_covered` keeps :data:`CASES` in step with the
+modules' ``__all__``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import importlib
+import inspect
+import math
+import signal
+import warnings
+from collections.abc import Callable
+from contextlib import contextmanager
+from functools import cache
+
+import numpy as np
+import pytest
+
+hypothesis = pytest.importorskip("hypothesis")
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+from hypothesis.extra import numpy as hnp  # noqa: E402
+
+import orthoglide_cas as og  # noqa: E402
+from orthoglide_cas.exceptions import (  # noqa: E402
+    OrthoglideError,
+    SingularityError,
+    WorkspaceError,
+)
+
+settings.register_profile(
+    "api-fuzz", max_examples=12, deadline=None, database=None, derandomize=True,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+FUZZ = settings.get_profile("api-fuzz")
+#: One call's time bound, seconds (a bad value must be refused, not computed on).
+CALL_SECONDS = 20.0
+
+#: The fixed bad values, by name.
+BAD: dict[str, object] = {
+    "None": None,
+    "text": "abc",
+    "text-1e5": "1e5",
+    "text-arabic": "\u0661\u0662",
+    "text-nan": "nan",
+    "nan": math.nan,
+    "inf": math.inf,
+    "-inf": -math.inf,
+    "1e308": 1e308,
+    "-1e308": -1e308,
+    "1e-320": 1e-320,
+    "huge-int": 10**5000,
+    "-huge-int": -(10**5000),
+    "-1": -1,
+    "0": 0,
+    "true": True,
+    "complex": 1 + 2j,
+    "dict": {"a": 1},
+    "empty-list": [],
+    "ragged": [[1.0, 2.0], [3.0]],
+    "3d": np.zeros((3, 2, 2)),
+    "shape-7": np.ones(7),
+    "list-1e308": [1e308, 1e308, 1e308],
+    "list-nan": [math.nan, 0.0, 0.0],
+    "list-huge": [10**5000, 0, 0],
+    "list-text": ["1", "2", "3"],
+}
+
+
+# ------------------------------------------------------------------------------- valid inputs
+
+@cache
+def _motion():
+    return og.joint_motion(og.paper_trajectory("T3"), samples=9)
+
+
+@cache
+def _measurements():
+    from orthoglide_cas.fitting import simulate_measurements
+
+    return simulate_measurements(["T1"], samples=41, noise_um=1, seed=0)
+
+
+@cache
+def _csv_file() -> str:
+    import tempfile
+
+    from orthoglide_cas.fitting import write_measurements
+
+    folder = tempfile.mkdtemp(prefix="og-fuzz-")
+    return str(write_measurements(_measurements(), f"{folder}/meas.csv"))
+
+
+@cache
+def _grid():
+    return og.plane_grid("z=0", (-10, 10), 10)
+
+
+@cache
+def _rpr3():
+    from orthoglide_cas.mechanisms import get
+
+    return get("3rpr")
+
+
+X0 = [10.0, -20.0, 30.0]
+
+
+def _rho0():
+    return og.ikp(X0).tolist()
+
+
+@dataclasses.dataclass(frozen=True)
+class Case:
+    """One callable, its valid arguments and the arguments to fuzz."""
+
+    name: str
+    func: Callable
+    valid: Callable[[], dict]
+    fuzz: tuple[str, ...] | None = None  # None: every argument of valid()
+    aliases: dict = dataclasses.field(default_factory=dict)
+    nan_ok: tuple[str, ...] = ()
+    fixed_only: tuple[str, ...] = ()  # arguments where a random valid value is slow
+
+    def params(self) -> tuple[str, ...]:
+        return tuple(self.valid()) if self.fuzz is None else self.fuzz
+
+
+def _kin(name, **extra):
+    return Case(name, getattr(og, name), lambda: {"X": X0, "rho": _rho0(), **extra})
+
+
+CASES: list[Case] = [
+    # the mechanism
+    Case("ActuatorLimits", og.ActuatorLimits,
+         lambda: {"max_velocity": 1200.0, "max_acceleration": 13000.0}),
+    Case("Orthoglide", og.Orthoglide, lambda: {"l": 310, "joint_range": (-500, 500)},
+         aliases={"l": ("leg length",)}),
+    Case("constraints", og.constraints, lambda: {"l": 310}, aliases={"l": ("leg length",)}),
+    # kinematics
+    Case("ikp", og.ikp, lambda: {"X": X0, "mode": "+++"}, aliases={"mode": ("working mode",)}),
+    Case("ikp_all", og.ikp_all, lambda: {"X": X0}),
+    Case("dkp", og.dkp, lambda: {"rho": _rho0(), "assembly": -1},
+         aliases={"assembly": ("assembly mode",)}),
+    Case("dkp_all", og.dkp_all, lambda: {"rho": _rho0()}),
+    _kin("jacobian_a"), _kin("jacobian_b"), _kin("det_a"), _kin("det_b"),
+    _kin("dx_drho", check=True),
+    Case("joint_velocities", og.joint_velocities,
+         lambda: {"X": X0, "rho": _rho0(), "Xd": [1.0, 2.0, 3.0]}),
+    Case("joint_accelerations", og.joint_accelerations,
+         lambda: {"X": X0, "rho": _rho0(), "Xd": [1.0, 2.0, 3.0], "rhod": [1.0, 2.0, 3.0],
+                  "Xdd": [1.0, 2.0, 3.0]}),
+    Case("kinematics.relative_det_a", importlib.import_module("orthoglide_cas.kinematics")
+         .relative_det_a, lambda: {"X": X0, "rho": _rho0()}),
+    Case("kinematics.radicands", importlib.import_module("orthoglide_cas.kinematics")
+         .radicands, lambda: {"X": X0, "l": 310.0}, aliases={"l": ("leg length",)}),
+    Case("kinematics.parse_mode", importlib.import_module("orthoglide_cas.kinematics")
+         .parse_mode, lambda: {"mode": "+-+"}, aliases={"mode": ("working mode",)}),
+    Case("mechanism.as_coords", importlib.import_module("orthoglide_cas.mechanism").as_coords,
+         lambda: {"values": [1.0, 2.0, 3.0], "rows": 3, "name": "X"}, fuzz=("values",),
+         aliases={"values": ("X",)}),
+    # trajectories
+    Case("QuinticTimeLaw", og.QuinticTimeLaw, lambda: {"duration": 1.0}),
+    Case("Circle", og.Circle,
+         lambda: {"center": (0.0, 0.0, 0.0), "radius": 40.0, "plane": "xy", "duration": 1.0,
+                  "name": "c"}, aliases={"center": ("centre",)}),
+    Case("Segment", og.Segment,
+         lambda: {"start": (0.0, 0.0, 0.0), "end": (10.0, 0.0, 0.0), "duration": 1.0}),
+    Case("paper_trajectory", og.paper_trajectory, lambda: {"name": "T1"},
+         aliases={"name": ("trajectory",)}),
+    Case("joint_motion", og.joint_motion,
+         lambda: {"trajectory": og.paper_trajectory("T3"), "samples": 9, "mode": "+++"},
+         aliases={"mode": ("working mode",)}),
+    Case("check_limits", og.check_limits, lambda: {"motion": _motion()}),
+    # errors
+    Case("ErrorModel", og.ErrorModel, lambda: {"k1": 4e-5, "k2": 5e-7, "k3": 2.4e-7}),
+    Case("PAPER_MODEL", og.PAPER_MODEL,
+         lambda: {"rhod": [100.0, 200.0, 300.0], "rhodd": [1000.0, 2000.0, 3000.0]}),
+    Case("joint_errors", og.joint_errors, lambda: {"motion": _motion(), "model": og.PAPER_MODEL}),
+    Case("project_rss", og.project_rss,
+         lambda: {"jac": np.eye(3), "e": [1.0, 2.0, 3.0]}),
+    Case("project_worst_case", og.project_worst_case,
+         lambda: {"jac": np.eye(3), "e": [1.0, 2.0, 3.0]}),
+    Case("exact_errors", og.exact_errors,
+         lambda: {"motion": _motion(), "model": og.PAPER_MODEL, "scale": 1000.0}),
+    Case("trajectory_errors", og.trajectory_errors,
+         lambda: {"motion": _motion(), "model": og.PAPER_MODEL, "scale": 1000.0}),
+    # fitting
+    Case("fit_error_model", og.fit_error_model,
+         lambda: {"meas": _measurements(), "model": "paper", "per_joint": False,
+                  "k_unit": "m", "level": 0.95},
+         aliases={"level": ("confidence level",), "k_unit": ("k unit",)}),
+    Case("compare_models", og.compare_models, lambda: {"meas": _measurements()}),
+    Case("read_measurements", og.read_measurements, lambda: {"path": _csv_file()},
+         aliases={"path": ("cannot read",)}),
+    # design tools
+    Case("plane_grid", og.plane_grid, lambda: {"plane": "z=0", "bounds": (-10, 10), "step": 10},
+         aliases={"bounds": ("range",)}),
+    Case("box_grid", og.box_grid, lambda: {"box": (-10, 10) * 3, "step": 10}),
+    Case("compute_map", og.compute_map,
+         lambda: {"grid": _grid(), "radius": 40.0, "plane": "xy", "duration": 1.0,
+                  "samples": 21, "model": og.PAPER_MODEL, "scale": 1000.0, "mode": "+++",
+                  "chunk": 16},
+         aliases={"mode": ("working mode",)}, nan_ok=("max_mm", "mean_mm", "peak_velocity",
+                                                       "peak_acceleration")),
+    Case("place", og.place,
+         lambda: {"radius": 20.0, "box": (-20, 20) * 3, "plane": "xy", "duration": 1.0,
+                  "samples": 21, "scale": 1000.0, "coarse": 2, "starts": 1, "xtol": 1.0,
+                  "check": False, "check_samples": 21, "check_points": 2,
+                  "certify_width": None},
+         aliases={"coarse": ("coarse grid",), "certify_width": ("certify width",)}),
+    # eliminations, singularities, certification
+    Case("epsilon", og.epsilon, lambda: {"l": 310}, aliases={"l": ("leg length",)}),
+    Case("xi", og.xi, lambda: {"l": 310}, aliases={"l": ("leg length",)}),
+    Case("certify_ikp", og.certify_ikp, lambda: {"X": X0, "mode": "+++"},
+         aliases={"mode": ("working mode",)}),
+    Case("certify_dkp", og.certify_dkp, lambda: {"rho": _rho0(), "assembly": -1},
+         aliases={"assembly": ("assembly mode",)}),
+    Case("certify_path", og.certify_path,
+         lambda: {"traj": og.paper_trajectory("T3"), "mode": "+++"},
+         aliases={"traj": ("trajectory", "cannot certify"), "mode": ("working mode",)}),
+    Case("certify_trajectory", og.certify_trajectory,
+         lambda: {"traj": og.paper_trajectory("T3"), "width": 1e-3, "samples": 5},
+         aliases={"traj": ("trajectory", "cannot certify")},
+         fixed_only=("width",)),  # a valid width of 1e-11 takes ~25 s
+]
+CASES_BY_NAME = {c.name: c for c in CASES}
+
+#: Failures raised in code this test's owner does not own, by where the foreign exception is
+#: raised (``(file under orthoglide_cas/, function)`` of the innermost package frame), each
+#: with one failing call; reported to the lead.  A failure raised there is skipped by the
+#: fuzz tests, and :func:`test_known_foreign_still_fails` checks that each still happens:
+#: remove an entry when its fix lands.
+KNOWN_FOREIGN: dict[tuple[str, str], dict] = {
+    ("numbers.py", "finite_float"): {
+        "call": ("plane_grid", "step", "huge-int"),
+        "why": "len(str(abs(int(value)))) of a 5001-digit int: the integer-string limit "
+               "(ValueError)"},
+    ("numbers.py", "bounded_int"): {
+        "call": ("compute_map", "chunk", "-huge-int"),
+        "why": "f'... got {number}' of a 5001-digit int: the integer-string limit"},
+    ("numbers.py", "exact_fraction"): {
+        "call": ("epsilon", "l", "-huge-int"),
+        "why": "_show(value) = repr(value) of a 5001-digit int: the integer-string limit"},
+    ("numbers.py", "_show"): {
+        "call": ("ErrorModel", "k1", "list-huge"),
+        "why": "repr() of a container holding a 5001-digit int: the integer-string limit"},
+    ("limits.py", "check_samples"): {
+        "call": ("compute_map", "samples", "huge-int"),
+        "why": "f'... got {n}' of a 5001-digit int: the integer-string limit"},
+    ("mechanism.py", "as_coords"): {
+        "call": ("mechanism.as_coords", "values", "complex"),
+        "why": "np.asarray(complex, dtype=float) warns ComplexWarning and drops the "
+               "imaginary part: a complex coordinate is taken as its real part"},
+}
+
+
+# ------------------------------------------------------------------------------- the contract
+
+@contextmanager
+def _time_limit(seconds: float):
+    def alarm(signum, frame):
+        raise TimeoutError(f"call took more than {seconds} s")
+
+    old = signal.signal(signal.SIGALRM, alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
+def _non_finite(obj, path: str = "result", depth: int = 0, nan_ok=()) -> str | None:
+    """Where a promised number is NaN or infinite (None: nowhere)."""
+    if depth > 6:
+        return None
+    if isinstance(obj, bool | np.bool_ | str | bytes | type(None)):
+        return None
+    if isinstance(obj, float | np.floating):
+        return None if math.isfinite(float(obj)) else path
+    if isinstance(obj, np.ndarray):
+        if obj.dtype.kind in "fc" and not np.all(np.isfinite(obj)):
+            return path
+        return None
+    if isinstance(obj, dict):
+        for key, value in obj.items():
+            where = _non_finite(value, f"{path}[{key!r}]", depth + 1, nan_ok)
+            if where:
+                return where
+        return None
+    if isinstance(obj, list | tuple):
+        for i, value in enumerate(obj[:1000]):
+            where = _non_finite(value, f"{path}[{i}]", depth + 1, nan_ok)
+            if where:
+                return where
+        return None
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        for field in dataclasses.fields(obj):
+            if field.name in nan_ok:
+                continue
+            where = _non_finite(getattr(obj, field.name), f"{path}.{field.name}", depth + 1,
+                                nan_ok)
+            if where:
+                return where
+    return None
+
+
+def _raised_in(exc: BaseException) -> tuple[str, str] | None:
+    """``(file under orthoglide_cas/, function)`` of the innermost package frame of ``exc``."""
+    import traceback
+
+    where = None
+    for frame in traceback.extract_tb(exc.__traceback__):
+        path = frame.filename.replace("\\", "/")
+        if "/orthoglide_cas/" in path:
+            where = (path.split("/orthoglide_cas/", 1)[1], frame.name)
+    return where
+
+
+def outcome(case: Case, param: str, bad) -> str | None:
+    """None if calling ``case`` with ``param=bad`` is acceptable, else what went wrong."""
+    problem, _ = classified(case, param, bad)
+    return problem
+
+
+def classified(case: Case, param: str, bad) -> tuple[str | None, tuple[str, str] | None]:
+    """(what went wrong or None, where a foreign exception was raised or None)."""
+    kwargs = case.valid()
+    kwargs[param] = bad
+    names = (param, *case.aliases.get(param, ()))
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            with _time_limit(CALL_SECONDS):
+                result = case.func(**kwargs)
+    except (WorkspaceError, SingularityError):
+        return None, None
+    except OrthoglideError as exc:
+        text = str(exc)
+        if any(name in text for name in names):
+            return None, None
+        return f"{type(exc).__name__} not naming {param!r}: {text[:200]}", None
+    except Exception as exc:  # noqa: BLE001 - the point: anything else is a failure
+        return (f"foreign {type(exc).__module__}.{type(exc).__name__}: {str(exc)[:200]}",
+                _raised_in(exc))
+    where = _non_finite(result, nan_ok=case.nan_ok)
+    if where:
+        return f"non-finite value at {where}", None
+    return None, None
+
+
+def _ids(case: Case) -> list:
+    return [pytest.param(case, p, id=f"{case.name}-{p}") for p in case.params()]
+
+
+PAIRS = [pair for case in CASES for pair in _ids(case)]
+
+
+@pytest.mark.parametrize("case, param", PAIRS)
+def test_bad_values_fixed(case, param):
+    failures = {}
+    for key, bad in BAD.items():
+        problem, where = classified(case, param, bad)
+        if problem and where not in KNOWN_FOREIGN:
+            failures[key] = problem
+    assert not failures, failures
+
+
+def _random_bad():
+    return st.one_of(
+        st.floats(allow_nan=True, allow_infinity=True),
+        st.integers(min_value=-(10**400), max_value=10**400),
+        st.text(max_size=8),
+        st.complex_numbers(allow_nan=True, allow_infinity=True),
+        hnp.arrays(np.float64, hnp.array_shapes(min_dims=0, max_dims=3, max_side=4),
+                   elements=st.floats(allow_nan=True, allow_infinity=True)),
+        st.lists(st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.none(),
+                           st.text(max_size=3)), max_size=4),
+    )
+
+
+@pytest.mark.parametrize("case, param", PAIRS)
+@FUZZ
+@given(bad=_random_bad())
+def test_bad_values_hypothesis(case, param, bad):
+    if param in case.fixed_only:
+        return
+    problem, where = classified(case, param, bad)
+    assert problem is None or where in KNOWN_FOREIGN, (
+        f"{case.name}({param}={_show(bad)}): {problem}")
+
+
+def _show(value) -> str:
+    from orthoglide_cas._checks import show
+
+    return show(value, 80)
+
+
+@pytest.mark.parametrize("where", sorted(KNOWN_FOREIGN))
+def test_known_foreign_still_fails(where):
+    """Each known foreign failure is real: when this fails, remove the entry."""
+    name, param, key = KNOWN_FOREIGN[where]["call"]
+    problem, raised = classified(CASES_BY_NAME[name], param, BAD[key])
+    assert problem is not None and raised == where, (problem, raised)
+
+
+def test_valid_calls_are_acceptable():
+    """The valid arguments of each case are valid (else the fuzz tests nothing)."""
+    for case in CASES:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            result = case.func(**case.valid())
+        assert _non_finite(result, nan_ok=case.nan_ok) is None, case.name
+
+
+#: Public callables not fuzzed here, and why (each has its own tests elsewhere).
+NOT_FUZZED = {
+    "paper_trajectories": "no arguments",
+    "Mechanism": "a file's mechanism: tests/test_mechanism.py and the TOML parser's tests",
+    "eliminate": "engine inputs: tests/test_elimination.py",
+    "Elimination": "a result record, built by eliminate",
+    "certify_extrema": "slow (seconds a call); its inputs are those of certify_trajectory",
+}
+
+
+def test_public_surface_is_covered():
+    """Every callable of ``orthoglide_cas.__all__`` is fuzzed or listed in NOT_FUZZED."""
+    covered = {c.name for c in CASES} | set(NOT_FUZZED)
+    missing = [n for n in og.__all__
+               if callable(getattr(og, n)) and n not in covered
+               and not (inspect.isclass(getattr(og, n))
+                        and issubclass(getattr(og, n), BaseException))]
+    assert not missing, missing

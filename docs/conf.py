@@ -18,7 +18,17 @@ written yet never break the build:
 * the gallery of ``examples/`` (sphinx-gallery, ``_generated/gallery/``): the scripts are run
   when the pages are built and their output and figures shown (``gallery_conf.py``);
 * the figures of ``reproducing.md``, drawn by :func:`orthoglide_cas.plotting.save_figures`
-  into ``_generated/figures/`` when the build starts (a few seconds).
+  into ``_generated/figures/`` when the build starts (a few seconds), before the gallery,
+  whose examples without a figure of their own take one of them as thumbnail;
+* the command-line reference of ``cli.md``, from the program's argparse parser
+  (``_ext/cli_reference.py``).
+
+Every cross-reference must resolve (``nitpicky``): to this site's objects, written in full or
+relative to the package (:func:`_resolve_shortened`), or through intersphinx to Python,
+NumPy, SymPy, python-flint, Matplotlib and SciPy, from the inventories of ``_inv/`` (local
+files: the build never fetches one; :data:`INVENTORIES`). The highlighted source of each
+module is linked from its objects (``sphinx.ext.viewcode``); each code block has a copy
+button (``sphinx-copybutton``) that leaves out the ``>>>``/``$`` prompts and the output.
 """
 
 from __future__ import annotations
@@ -36,6 +46,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 sys.path.insert(0, str(HERE))  # gallery_conf, named by string in sphinx_gallery_conf
+sys.path.insert(0, str(HERE / "_ext"))  # this site's own Sphinx extensions
 
 import orthoglide_cas  # noqa: E402
 
@@ -53,6 +64,10 @@ extensions = [
     "sphinx-mathjax-offline",
     "numpydoc",
     "sphinx_gallery.gen_gallery",
+    "sphinx.ext.intersphinx",  # from the local inventories of _inv/ only: see INVENTORIES
+    "sphinx.ext.viewcode",
+    "sphinx_copybutton",
+    "cli_reference",  # _ext/cli_reference.py: cli.md's reference, from the argparse parser
 ]
 source_suffix = {".md": "markdown", ".rst": "restructuredtext"}  # .rst: autosummary, gallery
 root_doc = "index"
@@ -69,18 +84,80 @@ pygments_style = "sphinx"
 # default ``members`` made ``automodule:: orthoglide_cas`` document every re-exported object a
 # second time, beside its own module's copy.
 autodoc_default_options = {"member-order": "bysource"}
-autodoc_typehints = "none"
+# the type hints in the signatures, with short names (``ndarray``, not ``numpy.ndarray``)
+autodoc_typehints = "signature"
+autodoc_typehints_format = "short"
 # the stubs are written by _generate_api_stubs (autosummary's generator, our list of modules)
 autosummary_generate = False
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
 
+# -- cross-references: every one must resolve (nitpicky), from local inventories only ----------
+
+nitpicky = True
+#: The intersphinx inventories, all read from ``_inv/`` (nothing is fetched, at build time or
+#: ever): project -> (the documentation's address, the inventory's file in ``_inv/``). The
+#: ``.inv`` files are the projects' own (Python's from Debian's python3.11-doc, SymPy's from
+#: python-sympy-doc); a ``.txt`` file is a plain-text inventory of the names these pages
+#: cite, pointing at the upstream pages, compressed into ``_generated/inv/`` by
+#: :func:`_local_inventory` when the build starts.
+INVENTORIES = {
+    "python": ("https://docs.python.org/3", "python.inv"),
+    "sympy": ("https://docs.sympy.org/latest", "sympy.inv"),
+    "numpy": ("https://numpy.org/doc/stable", "numpy.txt"),
+    "matplotlib": ("https://matplotlib.org/stable", "matplotlib.txt"),
+    "flint": ("https://python-flint.readthedocs.io/en/latest", "flint.txt"),
+    "scipy": ("https://docs.scipy.org/doc/scipy", "scipy.txt"),
+    "contourpy": ("https://contourpy.readthedocs.io/en/stable", "contourpy.txt"),
+}
+INV_DIR = HERE / "_inv"
+
+
+def _local_inventory(source: Path) -> Path:
+    """The inventory file for ``source``: itself (``.inv``), or its ``.txt`` compressed.
+
+    A ``.txt`` inventory is the plain text of Sphinx's version-2 format: the four header lines,
+    then one ``name domain:role priority uri dispname`` line per object.
+    """
+    if source.suffix == ".inv":
+        return source
+    import zlib
+
+    lines = source.read_text(encoding="utf-8").splitlines(keepends=True)
+    header = [line for line in lines[:4] if line.startswith("#")]
+    body = "".join(line for line in lines[len(header):] if line.strip()
+                   and not line.startswith("#"))
+    target = HERE / "_generated" / "inv" / f"{source.stem}.inv"
+    target.parent.mkdir(parents=True, exist_ok=True)
+    data = "".join(header).encode() + zlib.compress(body.encode())
+    if not target.is_file() or target.read_bytes() != data:
+        target.write_bytes(data)
+    return target
+
+
+intersphinx_mapping = {name: (url, str(_local_inventory(INV_DIR / inv)))
+                       for name, (url, inv) in INVENTORIES.items() if (INV_DIR / inv).is_file()}
+intersphinx_timeout = 1  # never used: every inventory above is a local file
+#: References left as text without a warning, each (role, regular expression), each for a
+#: reason: private names (a part starting with ``_``) are not documented, by design: the
+#: docstrings name them for a reader of the source; ``tuple[str``, ``tuple[float``: the
+#: halves Sphinx makes of a dataclass field's ``tuple[X, ...]`` annotation (the whole is shown).
+nitpick_ignore_regex = [
+    (r"py:.*", r"(.*\.)?_[A-Za-z0-9].*"),
+    (r"py:class", r"tuple\[\w+"),
+]
+# copy buttons: the prompts (">>> ", "... ", "$ ") are not copied, nor the output lines
+copybutton_prompt_text = r">>> |\.\.\. |\$ "
+copybutton_prompt_is_regexp = True
+copybutton_only_copy_prompt_lines = True  # a block with prompts: the commands only
+copybutton_line_continuation_character = "\\"  # a command continued with \ is copied whole
+
 #: Pages in reading order; pages that do not exist (yet) are left out, others are appended.
 PAGE_ORDER = [
     "getting-started", "model", "reproducing", "gallery", "eliminations", "certification",
-    "codegen", "design-tools", "mechanisms", "3rpr", "guarantees", "glossary", "errata", "api",
-    "benchmarks",
+    "codegen", "design-tools", "mechanisms", "3rpr", "guarantees", "glossary", "errata", "cli",
+    "api", "benchmarks",
 ]
 #: The gallery's index, listed in the table of contents where PAGE_ORDER says "gallery".
 GALLERY_INDEX = "_generated/gallery/index"
@@ -386,7 +463,140 @@ def _plain_docstring(app, what, name, obj, options, lines):
                 in_literal = True
         out.append(line)
         i += 1
-    lines[:] = out
+    lines[:] = _join_split_roles(out)
+
+
+_ROLE_OPEN = re.compile(r":[a-z:]+:`[^`]*$")
+
+
+def _join_split_roles(lines: list[str]) -> list[str]:
+    """A role broken over two lines (``:func:`~pkg.`` / ``name```) made one line again.
+
+    docutils does not join them: the target would end at the line break (``pkg.``).
+    """
+    out: list[str] = []
+    for line in lines:
+        if out and _ROLE_OPEN.search(out[-1]) and line.strip():
+            head = out.pop()
+            glue = "" if head.endswith((".", "_")) else " "
+            line = head + glue + line.lstrip()
+        out.append(line)
+    return out
+
+
+def _name_pattern(target: str) -> re.Pattern:
+    """``solvers.track`` matches ``orthoglide_cas.solvers.track``, ``sympy.cse`` matches
+    ``sympy.simplify.cse_main.cse``: the target's parts in order, other parts allowed between
+    them (and before the first, unless it is a top-level package)."""
+    parts = target.split(".")
+    body = r"\.(?:.+\.)?".join(re.escape(p) for p in parts)
+    return re.compile(rf"^(?:.+\.)?{body}$")
+
+
+def _best(names: list[str], module: str) -> str | None:
+    """The one name closest to the referring module (the longest common dotted prefix)."""
+    if not names:
+        return None
+
+    def shared(name: str) -> int:
+        n = 0
+        for a, b in zip(name.split("."), module.split("."), strict=False):
+            if a != b:
+                break
+            n += 1
+        return n
+
+    best = max(shared(n) for n in names)
+    closest = sorted({n for n in names if shared(n) == best})
+    if len(closest) == 1:
+        return closest[0]
+    exact = [n for n in closest if n.count(".") == min(c.count(".") for c in closest)]
+    return exact[0] if len(exact) == 1 else None
+
+
+def _undocumented_name(target: str, module: str) -> bool:
+    """Whether ``target`` names an object that exists in the package but is not public.
+
+    Such an object (a helper in a private ``_part.py``, a constant left out of ``__all__``) has
+    no page: a docstring that names it for the source's reader is shown as text. The name is
+    looked up for real (the referring module, its parents, then every loaded module of the
+    package), so a misspelt or removed name still warns.
+    """
+    parts = module.split(".")
+    scopes = [".".join(parts[:i]) for i in range(len(parts), 0, -1)]
+    scopes += sorted(name for name in sys.modules if name.startswith("orthoglide_cas"))
+    head, *rest = target.split(".")
+    for scope in dict.fromkeys([*scopes, ""]):
+        base = sys.modules.get(scope) if scope else None
+        obj = getattr(base, head, None) if base is not None else sys.modules.get(head)
+        if obj is None and not scope:
+            continue
+        for attr in rest:
+            obj = getattr(obj, attr, None)
+        if obj is not None:
+            return True
+    return False
+
+
+def _resolve_shortened(app, env, node, contnode):
+    """Resolve a Python reference written relative to the package (``solvers.track``,
+    ``Mechanism.over_q``, ``ZeroIfBelow``, ``sympy.cse``), when Sphinx and intersphinx found no
+    object under the name as written.
+
+    The target is matched against the documented objects of this site, then against the
+    intersphinx inventories (:func:`_name_pattern`); one match closest to the referring module
+    (:func:`_best`) is linked, several equally close are not (the warning stays). A name that
+    exists in the package but is not public stays text (:func:`_undocumented_name`). An
+    attribute or method that is not documented on its own (a dataclass field) links to its
+    class, whose signature lists it. Anything else stays a warning, which ``-W`` makes an
+    error.
+    """
+    from sphinx.util.nodes import make_refnode
+
+    if node.get("refdomain") != "py":
+        return None
+    target = node["reftarget"].lstrip(".~")
+    if not target or target.endswith("."):
+        return None
+    domain = env.get_domain("py")
+    objtypes = set(domain.objtypes_for_role(node["reftype"]) or ())
+    # the class whose docstring refers counts as the closest scope
+    module = ".".join(filter(None, [node.get("py:module"), node.get("py:class")]))
+    pattern = _name_pattern(target)
+    ours = [name for name, entry in domain.objects.items()
+            if entry.objtype in objtypes and not entry.aliased and pattern.match(name)]
+    found = _best(ours, module)
+    if found:
+        entry = domain.objects[found]
+        return make_refnode(app.builder, node["refdoc"], entry.docname, entry.node_id,
+                            contnode, found)
+    from sphinx.ext.intersphinx import resolve_reference_any_inventory
+    from sphinx.ext.intersphinx._shared import InventoryAdapter
+
+    inventory = InventoryAdapter(env).main_inventory
+    theirs = [name for objtype in objtypes for name in inventory.get(f"py:{objtype}", {})
+              if pattern.match(name)]
+    found = _best(theirs, module)
+    if found:
+        node["reftarget"] = found
+        try:
+            return resolve_reference_any_inventory(env, False, node, contnode)
+        finally:
+            node["reftarget"] = target
+    if _undocumented_name(target, node.get("py:module") or ""):
+        return contnode  # a private helper named for the source's reader: text, no link
+    if node["reftype"] in ("attr", "meth"):
+        owner = target.rpartition(".")[0] or node.get("py:class") or ""
+        if owner:
+            classes = [name for name, entry in domain.objects.items()
+                       if entry.objtype in ("class", "exception") and not entry.aliased
+                       and _name_pattern(owner).match(name)]
+            found = _best(classes, module)
+            if found:
+                entry = domain.objects[found]
+                return make_refnode(app.builder, node["refdoc"], entry.docname,
+                                    entry.node_id, contnode, found)
+    return None
 
 
 def _source_read(app, docname, source):
@@ -436,6 +646,9 @@ sphinx_gallery_conf = {
     "show_memory": False,
     "show_signature": False,
     "backreferences_dir": None,
+    # the "# sphinx_gallery_thumbnail_path = ..." line staged into a script (gallery_conf)
+    # is not shown on its page
+    "remove_config_comments": True,
 }
 
 
@@ -446,7 +659,7 @@ def _stage_examples(app, config):
     named in the build's output); the pages of scripts no longer staged are removed, so that
     no orphan page is left behind to fail the build.
     """
-    from gallery_conf import gallery_problems
+    from gallery_conf import gallery_problems, staged_text
     from sphinx.util import logging
 
     logger = logging.getLogger(__name__)
@@ -460,8 +673,13 @@ def _stage_examples(app, config):
             continue
         staged.add(script.stem)
         target = GALLERY_SRC / script.name
-        if not target.is_file() or target.read_bytes() != script.read_bytes():
-            shutil.copy2(script, target)
+        text = staged_text(script)  # with its thumbnail, if it draws no figure
+        if not target.is_file() or target.read_text(encoding="utf-8") != text:
+            target.write_text(text, encoding="utf-8")
+    for data in sorted(EXAMPLES.glob("*.toml")):  # the mechanism files the examples load
+        target = GALLERY_SRC / data.name
+        if not target.is_file() or target.read_bytes() != data.read_bytes():
+            shutil.copy2(data, target)
     header = GALLERY_HEADER
     if left_out:
         names = ", ".join(f"``{name}``" for name in left_out)
@@ -482,8 +700,9 @@ def _stage_examples(app, config):
 
 
 def _always_reread(app, env, added, changed, removed):
-    # their generated parts (the table of contents, the module list) depend on other files
-    return ["index", "api"]
+    # their generated parts (the table of contents, the module list, the CLI reference) depend
+    # on other files
+    return ["index", "api", "cli"]
 
 
 def setup(app):
@@ -494,9 +713,12 @@ def setup(app):
                                             "Eqs.", "Fig.", "Figs.", "cf.", "resp.")
 
     app.connect("config-inited", _stage_examples, priority=100)
-    app.connect("builder-inited", _draw_figures)
+    # before the gallery (priority 500): its thumbnails use these figures (gallery_conf)
+    app.connect("builder-inited", _draw_figures, priority=300)
     app.connect("builder-inited", _generate_api_stubs, priority=400)
     app.connect("source-read", _source_read)
     app.connect("env-get-outdated", _always_reread)
     app.connect("autodoc-process-docstring", _plain_docstring, priority=600)
+    # after intersphinx (priority 500): names written relative to the package
+    app.connect("missing-reference", _resolve_shortened, priority=900)
     return {"parallel_read_safe": True}

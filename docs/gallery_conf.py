@@ -34,6 +34,19 @@ EXTRA_ARGS = {
     # the figures at the resolution of the reproducing page (the script's default is 110)
     "paper_figures.py": ["--dpi", "90"],
 }
+#: The thumbnail of an example that draws no figure of its own (file name -> image, relative to
+#: ``docs/``): a figure of the build (``_generated/figures/``, drawn before the gallery runs)
+#: that shows what the example computes; without one sphinx-gallery shows a placeholder.
+THUMBNAILS = {
+    # proves the Table 2 errors (max |ΔX_i| over t) of a paper circle: Fig. 9's quantities
+    "certify_trajectory.py": "_generated/figures/fig9_cartesian_errors.png",
+    # generates the IKP, the rates and Eq. 15 of the joint motion as C
+    "export_c.py": "_generated/figures/fig6_joint_motion.png",
+    # Eq. 12's joint errors with other k's: Fig. 8's quantities
+    "new_circle_other_k.py": "_generated/figures/fig8_joint_errors.png",
+    # how close the circles come to det A = 0: Fig. 3's singular sheets and circles
+    "singularity_margin.py": "_generated/figures/fig3_workspace.png",
+}
 _UNDERLINE = re.compile(r"^([=\-~^\"'`#*+])\1{2,}\s*$")
 
 
@@ -85,6 +98,26 @@ def gallery_problems(path) -> list[str]:
         problems.append('indexes __doc__: the gallery runs the code with __doc__ == "", '
                         'so use __doc__.partition("\\n")[0], not __doc__.splitlines()[0]')
     return problems
+
+
+def staged_text(path) -> str:
+    """The script ``path`` as the gallery runs it: as written, plus the thumbnail line of
+    :data:`THUMBNAILS` (``# sphinx_gallery_thumbnail_path = ...``) if it has one.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> script = Path(tempfile.mkdtemp()) / "export_c.py"
+    >>> _ = script.write_text("print(1)\\n")
+    >>> staged_text(script).splitlines()[-1]
+    '# sphinx_gallery_thumbnail_path = "_generated/figures/fig6_joint_motion.png"'
+    """
+    path = Path(path)
+    text = path.read_text(encoding="utf-8")
+    thumb = THUMBNAILS.get(path.name)
+    if thumb and "sphinx_gallery_thumbnail" not in text:
+        text = text.rstrip("\n") + f'\n\n# sphinx_gallery_thumbnail_path = "{thumb}"\n'
+    return text
 
 
 def _indexes_doc(value) -> bool:

@@ -47,6 +47,18 @@ def as_orthoglide(robot, name: str = "robot") -> Orthoglide | None:
     variables (:attr:`~orthoglide_cas.mechanism.Mechanism.structure_key`) and no limits
     other than one common joint range.
 
+    Parameters
+    ----------
+    robot : Orthoglide or Mechanism
+        A stage's ``robot`` argument.
+    name : str
+        The argument's name in the error message.
+
+    Returns
+    -------
+    Orthoglide or None
+        The Orthoglide (with its leg length and limits), or None.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
@@ -72,6 +84,18 @@ def as_orthoglide(robot, name: str = "robot") -> Orthoglide | None:
 
 def as_mechanism(robot, name: str = "robot") -> Mechanism:
     """``robot`` as a Mechanism (an Orthoglide becomes the built-in with its ``l``).
+
+    Parameters
+    ----------
+    robot : Orthoglide or Mechanism
+        A stage's ``robot`` argument.
+    name : str
+        The argument's name in the error message.
+
+    Returns
+    -------
+    Mechanism
+        ``robot`` itself, or the built-in Orthoglide mechanism with its ``l``.
 
     Examples
     --------
@@ -108,6 +132,19 @@ def _orthoglide_mechanism(l, joint_range) -> Mechanism:
 def resolve(robot, name: str = "robot") -> tuple[Orthoglide | None, Mechanism]:
     """``(orthoglide or None, mechanism)`` for a stage's ``robot`` argument.
 
+    Parameters
+    ----------
+    robot : Orthoglide or Mechanism
+        A stage's ``robot`` argument.
+    name : str
+        The argument's name in the error message.
+
+    Returns
+    -------
+    tuple
+        ``(orthoglide, mechanism)``: the :class:`~orthoglide_cas.model.Orthoglide` that
+        ``robot`` is (or None for another mechanism), and ``robot`` as a Mechanism.
+
     Examples
     --------
     >>> from orthoglide_cas.model import ORTHOGLIDE
@@ -123,6 +160,16 @@ def resolve(robot, name: str = "robot") -> tuple[Orthoglide | None, Mechanism]:
 
 def robot_name(robot) -> str:
     """The name a stage shows for ``robot``.
+
+    Parameters
+    ----------
+    robot : Orthoglide or Mechanism
+        Any robot.
+
+    Returns
+    -------
+    str
+        Its name, e.g. ``"orthoglide"``.
 
     Examples
     --------

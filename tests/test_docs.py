@@ -17,7 +17,8 @@ ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs"
 #: What the build needs (``pip install -e '.[docs]'``); sphinx-mathjax-offline's module name
 #: has dashes, as its extension name does.
-TOOLCHAIN = ("sphinx", "myst_parser", "numpydoc", "sphinx_gallery", "sphinx-mathjax-offline")
+TOOLCHAIN = ("sphinx", "myst_parser", "numpydoc", "sphinx_gallery", "sphinx-mathjax-offline",
+             "sphinx_copybutton")
 MISSING = [m for m in TOOLCHAIN if importlib.util.find_spec(m) is None]
 needs_toolchain = pytest.mark.skipif(
     bool(MISSING), reason=f"docs toolchain not installed: {', '.join(MISSING)} "
@@ -44,7 +45,13 @@ def html(tmp_path_factory):
     if MISSING:
         pytest.skip(f"docs toolchain not installed: {', '.join(MISSING)}")
     tmp = tmp_path_factory.mktemp("docs")
-    env = dict(os.environ, MPLBACKEND="Agg", PYTHONPATH=str(ROOT))
+    # offline: any fetch (an intersphinx inventory, an image) goes to a closed port, fails,
+    # and is a warning that -W turns into an error; conf.py sets nitpicky (every reference
+    # must resolve, from the local inventories of docs/_inv/)
+    closed = "http://127.0.0.1:9"
+    env = dict(os.environ, MPLBACKEND="Agg", PYTHONPATH=str(ROOT), http_proxy=closed,
+               https_proxy=closed, HTTP_PROXY=closed, HTTPS_PROXY=closed, no_proxy="",
+               NO_PROXY="")
     proc = subprocess.run(
         [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html",
          "-d", str(tmp / "doctrees"), str(DOCS), str(tmp / "html")],
@@ -68,6 +75,27 @@ def test_docs_build_without_warnings(html):
     assert 'href="_generated/gallery/index.html"' in index
     # the figures of the reproducing page were drawn and copied
     assert (html / "_images" / "fig3_workspace.png").is_file()
+
+
+@needs_toolchain
+def test_cli_reference_copy_buttons_and_source_links(html):
+    """cli.md's reference is generated (docs/_ext/cli_reference.py), code blocks get a copy
+    button, API pages link to their highlighted source (viewcode) and to Python's and numpy's
+    pages (intersphinx, from docs/_inv/)."""
+    from orthoglide_cas.cli import build_parser
+
+    cli = (html / "cli.html").read_text(encoding="utf-8")
+    assert "<!-- cli-reference -->" not in cli
+    for action in build_parser()._actions:
+        for name in getattr(action, "choices", None) or ():
+            assert f'id="cli-{name}"' in cli or f'id="orthoglide-cas-{name}"' in cli, name
+    assert 'id="cmdoption-orthoglide-cas-map-step"' in cli
+    assert (html / "_static" / "copybutton.js").is_file()
+    assert re.search(r'<script[^>]*src="_static/copybutton\.js', cli)
+    page = (html / "_generated" / "api" / "orthoglide_cas.kinematics.dx_drho.html").read_text()
+    assert "_modules/orthoglide_cas/kinematics.html" in page
+    assert 'href="https://numpy.org/doc/stable/reference/generated/numpy.ndarray.html' in page
+    assert (html / "_modules" / "orthoglide_cas" / "kinematics.html").is_file()
 
 
 @needs_toolchain

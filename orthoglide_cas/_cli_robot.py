@@ -24,12 +24,12 @@ import argparse
 import math
 from dataclasses import dataclass
 
-from .exceptions import InputError, WorkspaceError
+from .exceptions import InputError, SingularityError, WorkspaceError
 
 __all__ = ["register", "add_robot_arguments", "add_coordinates", "param_assignment",
            "add_circle_arguments", "plane_of", "robot_circle",
            "selected_mechanism", "robot_command", "robot_projections", "ROBOT_PROJECTIONS",
-           "CoordsFormatter", "describe", "angles", "ROBOT_ONLY_PROJECTIONS"]
+           "CoordsFormatter", "describe", "angles", "ROBOT_ONLY_PROJECTIONS", "errors_json"]
 
 DEFAULT_ROBOT = "orthoglide"
 
@@ -122,7 +122,8 @@ def add_coordinates(parser, names: tuple[str, ...], what: str) -> None:
 
     parser.add_argument("values", nargs="+", type=number, metavar=" ".join(names),
                         help=f"{', '.join(names)} (mm); with --robot, one value per {what} "
-                             "of the mechanism, in its order")
+                             "of the mechanism, in its order (a length in mm, an angle phi "
+                             "in rad)")
 
 
 def add_circle_arguments(parser) -> None:
@@ -132,7 +133,9 @@ def add_circle_arguments(parser) -> None:
     parser.add_argument("--center", nargs="+", type=number, required=True, metavar="C",
                         help="the circle's centre: CX CY CZ for the Orthoglide; with --robot, "
                              "one value per pose coordinate, in the mechanism's order")
-    parser.add_argument("--radius", type=number, default=40.0, help="mm (default 40)")
+    parser.add_argument("--radius", type=number, default=40.0,
+                        help="mm (default 40); with --robot, in the unit of the two pose "
+                             "coordinates moved")
     parser.add_argument("--duration", type=number, default=1.0, help="s (default 1)")
     parser.add_argument("--plane", default="xy",
                         help="the two coordinates the circle moves: xy, yz or zx (default xy); "
@@ -296,6 +299,15 @@ def _keyed(solutions) -> dict:
     return out
 
 
+def _solve(solve, mech, values, what: str):
+    """``solve(mech, values)``, a singular case (infinitely many solutions) named with the
+    mechanism and the input."""
+    try:
+        return solve(mech, values)
+    except SingularityError as exc:
+        raise SingularityError(f"{mech.name}: {what}: {exc}") from None
+
+
 def _ikp(args, mech) -> int:
     import numpy as np
 
@@ -306,7 +318,7 @@ def _ikp(args, mech) -> int:
     pose, joints = interface_names(mech), _names(mech.joints)
     given = np.array(_values(args, pose, "ikp", mech.name, "pose coordinates"))
     X = to_pose(mech, given)
-    sols = solvers.ikp_solutions(mech, X)
+    sols = _solve(solvers.ikp_solutions, mech, X, f"IKP at ({', '.join(pose)}) = {_fmt(given)}")
     if args.mode is not None:
         if len(args.mode) != len(joints):
             raise InputError(f"--mode for {mech.name} needs {len(joints)} signs, got "
@@ -343,7 +355,8 @@ def _dkp(args, mech) -> int:
 
     pose, joints = _names(mech.pose), _names(mech.joints)
     rho = np.array(_values(args, joints, "dkp", mech.name, "joint values"))
-    sols = solvers.dkp_solutions(mech, rho)
+    sols = _solve(solvers.dkp_solutions, mech, rho, f"DKP at ({', '.join(joints)}) = "
+                  f"{_fmt(rho)}")
     if not sols:
         raise WorkspaceError(f"no real direct kinematics of {mech.name} at "
                              f"({', '.join(joints)}) = {_fmt(rho)}")
@@ -362,10 +375,13 @@ def _dkp(args, mech) -> int:
              "default": s.label == default and not cuspidal, "certified": s.status}
             for k, s in enumerate(sols)]}))
         return 0
+    order = "phi, then the pose" if pairs else "the pose"
     print(f"{mech.name}: DKP at ({', '.join(joints)}) = {_fmt(rho)}: {len(sols)} real "
           "solution(s), label = sign of det A"
-          + (" (the same sign for several modes: the modes are numbered by phi)"
-             if cuspidal else ""))
+          + (f" (the same label for several modes: the modes are numbered by {order})"
+             if cuspidal else "")
+          + ("; 0: det A rounds to 0 in floats, its sign not decided" if "0" in labels
+             else ""))
     for k, s in enumerate(sols):
         mark = "  (default)" if s.label == default and not cuspidal else ""
         shown = "".join(f"  phi({pose[i]},{pose[j]}) = {a:.9g} rad" for (i, j), a in
@@ -373,6 +389,57 @@ def _dkp(args, mech) -> int:
         key = f"{k + 1} ({s.label})" if cuspidal else s.label
         print(f"{key}  ({', '.join(pose)}) = {_fmt(s.value)}{shown}  {s.status}{mark}")
     return 0
+
+
+#: ``errors --json`` keys that name mm, and their unit-neutral names for a mechanism.
+_UNIT_FREE_KEYS = {"max_mm": "max", "mean_mm": "mean", "worst_case_max_mm": "worst_case_max",
+                   "worst_case_mean_mm": "worst_case_mean", "joint_errors_mm": "joint_errors",
+                   "joint_positions_mm": "joint_positions",
+                   "joint_velocities_mm_s": "joint_velocities",
+                   "joint_accelerations_mm_s2": "joint_accelerations"}
+
+
+def errors_json(mech, motion, res) -> dict:
+    """``errors --json`` for a mechanism: unit-neutral keys, and ``units`` from its variables
+    (:mod:`orthoglide_cas.actuators`: an angle in rad, a length in mm).
+
+    Parameters
+    ----------
+    mech : Mechanism
+    motion : JointMotion
+    res : TrajectoryErrors
+
+    Returns
+    -------
+    dict
+
+    Examples
+    --------
+    >>> from orthoglide_cas.errors import trajectory_errors
+    >>> from orthoglide_cas.mechanisms import RPR3
+    >>> from orthoglide_cas.trajectory import joint_motion
+    >>> circle = interface_circle(RPR3, [14.92, -1.34, 0.5], 0.2, "xy", 1)
+    >>> m = joint_motion(circle, samples=21, robot=RPR3)
+    >>> out = errors_json(RPR3, m, trajectory_errors(m))
+    >>> out["units"]["axes"], "max_mm" in out, out["actuator_limits"]["note"]
+    ({'x': 'mm', 'y': 'mm', 'phi': 'rad'}, False, 'no actuator limits declared')
+    """
+    from .actuators import joint_units, pose_units
+
+    axes, joints = list(res.axes), list(_names(mech.joints))
+    ju = joint_units(mech)
+    out = {"robot": mech.name, "pose": list(_names(mech.pose)), "axes": axes,
+           "joints": joints, "mode": motion.mode, "feasibility": motion.feasibility}
+    for key, value in res.as_dict().items():
+        out[_UNIT_FREE_KEYS.get(key, key)] = value
+    out["convention"] = ("value = scale * Eq.15 output (k's as printed, joint rates in the "
+                         "joints' units per s and per s^2), each axis in its unit (units.axes)")
+    out["units"] = {"axes": dict(zip(axes, pose_units(mech), strict=True)),
+                    "joints": dict(zip(joints, ju, strict=True)),
+                    "joint_velocities": {j: f"{u}/s" for j, u in zip(joints, ju, strict=True)},
+                    "joint_accelerations": {j: f"{u}/s^2"
+                                            for j, u in zip(joints, ju, strict=True)}}
+    return out
 
 
 def angles(pairs, X) -> list[float]:

@@ -160,6 +160,18 @@ def pose_names(pose=None) -> tuple[str, ...]:
     """The coordinate names of a grid: x, y, z (the Orthoglide, ``None``), a mechanism's pose
     variables (a robot), or the given names.
 
+    Parameters
+    ----------
+    pose : None, Orthoglide, Mechanism or sequence of str, optional
+        ``None`` or an :class:`~orthoglide_cas.kinematics.Orthoglide`: x, y, z; a mechanism:
+        its interface coordinates (:func:`orthoglide_cas.angles.interface_names`); else the
+        distinct non-empty names themselves.
+
+    Returns
+    -------
+    tuple of str
+        The coordinate names, in order.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
@@ -191,6 +203,20 @@ def parse_plane(text: str, pose=None) -> tuple[str, float]:
     """``"z=0"`` → ``("z", 0.0)``: the fixed coordinate of a plane of centres.
 
     ``pose`` names the coordinates (default x, y, z; a mechanism: its pose variables).
+
+    Parameters
+    ----------
+    text : str
+        ``"<name>=<number>"``, spaces allowed; the number finite (mm, or rad for an angle).
+    pose : None, Orthoglide, Mechanism or sequence of str, optional
+        What names the coordinates (:func:`pose_names`); default x, y, z.
+
+    Returns
+    -------
+    name : str
+        The fixed coordinate, one of ``pose_names(pose)``.
+    value : float
+        Its value.
 
     Examples
     --------
@@ -405,6 +431,19 @@ def _centres(centers, rows: int, what: str) -> np.ndarray:
 def mode_label(mode, robot) -> str:
     """The working mode as a sign string: the Orthoglide's (default ``+++``) or a
     mechanism's IKP label (one sign per joint; default the home's).
+
+    Parameters
+    ----------
+    mode : None, str or sequence of int
+        ``None`` (the default mode), a sign string such as ``"+-+"``, or one sign per joint
+        as ±1 integers.
+    robot : Orthoglide or Mechanism or str
+        The robot (anything :func:`orthoglide_cas.robots.resolve` accepts).
+
+    Returns
+    -------
+    str
+        One ``+`` or ``-`` per joint.
 
     Examples
     --------
@@ -839,6 +878,18 @@ class AccuracyMap:
 
 def objective_description(pose, angle_rows) -> str:
     """What the worst-axis objective is over ``pose`` (names) with angles at ``angle_rows``.
+
+    Parameters
+    ----------
+    pose : sequence of str
+        The interface coordinate names (:func:`pose_names`).
+    angle_rows : collection of int
+        The positions in ``pose`` of the angle coordinates (rad); the others are lengths (mm).
+
+    Returns
+    -------
+    str
+        One sentence naming the axes the objective maximises over and their unit.
 
     Examples
     --------

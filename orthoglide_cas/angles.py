@@ -45,6 +45,16 @@ def _pairs(mech) -> tuple[tuple[int, int], ...]:
 def interface_names(mech) -> tuple[str, ...]:
     """The interface coordinates: the pose names with each ``(c, s)`` pair replaced by φ.
 
+    Parameters
+    ----------
+    mech : Mechanism
+
+    Returns
+    -------
+    tuple of str
+        The pose names in order, each angle pair as one name ``phi`` (``phi1``, ``phi2``… when
+        there are several).
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
@@ -67,6 +77,16 @@ def unit(name: str) -> str:
     """The unit of an interface coordinate by its name: ``rad`` for the angles this module
     names (``phi``, ``phi1``…), else ``mm``.
 
+    Parameters
+    ----------
+    name : str
+        An interface coordinate name (:func:`interface_names`).
+
+    Returns
+    -------
+    str
+        ``"rad"`` or ``"mm"``.
+
     Examples
     --------
     >>> unit("phi"), unit("phi2"), unit("x")
@@ -77,6 +97,16 @@ def unit(name: str) -> str:
 
 def angle_indices(mech) -> tuple[int, ...]:
     """The positions of the angles among the interface coordinates.
+
+    Parameters
+    ----------
+    mech : Mechanism
+
+    Returns
+    -------
+    tuple of int
+        Indices into ``interface_names(mech)`` of the angles φ (rad); empty without
+        angle pairs.
 
     Examples
     --------
@@ -104,6 +134,18 @@ def to_pose(mech, values) -> np.ndarray:
     """Interface values (φ in rad) → the pose, ``c = cos φ``, ``s = sin φ`` (floats).
 
     ``values`` is one point or an array with the interface coordinates first.
+
+    Parameters
+    ----------
+    mech : Mechanism
+    values : array_like, shape (interface, ...)
+        One value per interface coordinate (:func:`interface_names`): lengths in mm, angles in
+        rad.
+
+    Returns
+    -------
+    numpy.ndarray, shape (pose, ...)
+        The pose (floats), each angle φ as its pair ``(cos φ, sin φ)``.
 
     Raises
     ------
@@ -135,6 +177,18 @@ def to_pose(mech, values) -> np.ndarray:
 def from_pose(mech, X) -> np.ndarray:
     """The pose → interface values, ``φ = atan2(s, c)`` in ``(−π, π]``.
 
+    Parameters
+    ----------
+    mech : Mechanism
+    X : array_like, shape (pose, ...)
+        Pose values (mm; each angle pair as ``(c, s)``), the pose coordinates first.
+
+    Returns
+    -------
+    numpy.ndarray, shape (interface, ...)
+        The interface values (:func:`interface_names`): the lengths unchanged, each pair as φ in
+        rad.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import RPR3
@@ -154,6 +208,16 @@ def rational_point(phi) -> tuple[Fraction, Fraction]:
     Stereographic: ``t = tan(φ/2)`` (or ``tan((φ − π)/2)`` past ±π/2, the other pole) as the
     binary fraction it is, then ``c = (1 − t²)/(1 + t²)``, ``s = 2t/(1 + t²)`` (negated for
     the other pole): ``c² + s² = 1`` exactly and ``atan2(s, c)`` within a few ulps of φ.
+
+    Parameters
+    ----------
+    phi : float
+        The angle, rad; finite (reduced modulo 2π first).
+
+    Returns
+    -------
+    c, s : Fraction
+        Exact, with ``c² + s² = 1``.
 
     Examples
     --------
@@ -179,6 +243,19 @@ def exact_point(mech, values, fixed=None) -> list[Fraction]:
     each angle pair that floats put only *near* the unit circle moved onto it exactly
     (:func:`rational_point` of its ``atan2``); pairs already on it exactly are kept, and so
     are pairs not both in ``fixed`` (the coordinates a path keeps constant; default all).
+
+    Parameters
+    ----------
+    mech : Mechanism
+    values : sequence of float or rational
+        The pose coordinates (mechanism order, an angle pair as its ``(c, s)``).
+    fixed : collection of int, optional
+        Pose indices whose angle pairs may be moved onto the circle; default all.
+
+    Returns
+    -------
+    list of Fraction
+        The exact pose, one value per pose coordinate; every moved pair has ``c² + s² = 1``.
 
     Raises
     ------
@@ -214,12 +291,17 @@ def interface_jacobian(mech, X, jac) -> np.ndarray:
 
     Parameters
     ----------
+    mech : Mechanism
     X : array_like, shape (pose, ...)
+        The pose the Jacobian is taken at (each angle pair as ``(c, s)``).
     jac : array_like, shape (pose, joints, ...)
+        ``∂X/∂ρ``, one row per pose coordinate.
 
     Returns
     -------
     numpy.ndarray, shape (interface, joints, ...)
+        One row per interface coordinate (:func:`interface_names`): the length rows
+        unchanged, each angle pair's two rows replaced by the row of ``∂φ/∂ρ``.
 
     Examples
     --------

@@ -73,10 +73,12 @@ def number(text: str) -> float:
     ...
     argparse.ArgumentTypeError: not a finite number: 'nan'
     """
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    from .numbers import is_decimal_text
+
+    if not is_decimal_text(text) and text.strip().lstrip("+-").lower() not in (
+            "nan", "inf", "infinity"):  # ASCII digits only, the one rule (numbers.py)
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}")
+    value = float(text)
     if not math.isfinite(value):
         raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
     return value
@@ -137,7 +139,7 @@ def count_in(minimum: int, maximum: int, what: str = "value"):
 
 def _integer_at_least(text: str, minimum: int, message: str) -> int:
     stripped = text.strip()
-    if not re.fullmatch(r"[+-]?\d+", stripped):
+    if not re.fullmatch(r"[+-]?[0-9]+", stripped):  # ASCII digits only
         raise argparse.ArgumentTypeError(f"not an integer: {text!r:.40}")
     if len(stripped) > 30:
         raise argparse.ArgumentTypeError(f"an integer of {len(stripped)} digits is too large")
@@ -175,11 +177,10 @@ def _cmd_errors(args) -> int:
     res = trajectory_errors(motion, model)
     if args.json:
         out = res.as_dict()
-        if mech is not None:
-            out = {"robot": mech.name, "pose": [s.name for s in mech.pose],
-                   "axes": list(res.axes),
-                   "joints": [s.name for s in mech.joints], "mode": motion.mode,
-                   "feasibility": motion.feasibility, **out}
+        if mech is not None:  # keys and units from the mechanism's variables
+            from ._cli_robot import errors_json
+
+            out = errors_json(mech, motion, res)
         print(dump_json(out))
         return 0
     axes = "xyz" if mech is None else res.axes
@@ -201,6 +202,9 @@ def _cmd_errors(args) -> int:
                           for k, a in enumerate(axes))
         print(f"(each coordinate in its own unit, 1e3 x Eq. 15: {units})")
     lim = res.limits
+    if mech is not None and hasattr(lim, "lines"):  # a mechanism's own declared limits
+        print("\n".join(lim.lines()))
+        return 0
     names = [f"joint {i + 1}" for i in range(len(lim.peak_velocity))] if mech is None else \
         [s.name for s in mech.joints]
     for i, name in enumerate(names):
@@ -339,6 +343,11 @@ def build_parser() -> argparse.ArgumentParser:
     for entry in EXTENSIONS:
         module, func = entry.split(":")
         getattr(importlib.import_module(module), func)(sub)
+    from ._cli_eliminate import ENGINE_COMMANDS, add_timeout_argument
+
+    for name in ENGINE_COMMANDS:  # every command that can run an engine has a time limit
+        if name in sub.choices:
+            add_timeout_argument(sub.choices[name])
     return parser
 
 
@@ -353,8 +362,18 @@ def main(argv: list[str] | None = None) -> int:
     """
     parser = build_parser()
     args = parser.parse_args(argv)
+    from .elimination._process import EliminationTimeout, EngineError, time_limit
+
     try:
-        return int(args.func(args) or 0)
+        with time_limit(getattr(args, "timeout", None), alarm=True):
+            return int(args.func(args) or 0)
+    except EliminationTimeout as exc:  # --timeout: one line naming the limit, exit 3
+        print(f"orthoglide-cas {args.command}: {_one_line(exc)} (--timeout)", file=sys.stderr)
+        return 3
+    except EngineError as exc:
+        print(f"orthoglide-cas {args.command}: engine error: {_one_line(exc)}",
+              file=sys.stderr)
+        return 2
     except OrthoglideError as exc:
         print(f"orthoglide-cas {args.command}: error: {_one_line(exc)}", file=sys.stderr)
         return 2

@@ -390,6 +390,17 @@ def _exact_number(v) -> sp.Expr:
     return sp.Rational(v) if v.is_Rational else v
 
 
+def _jacobian(exprs, variables) -> sp.Matrix:
+    """The expanded Jacobian, a derivative taken only where the variable occurs (a sparse
+    system of n variables costs its nonzero entries, not n² differentiations)."""
+    rows = []
+    for e in exprs:
+        present = e.free_symbols
+        rows.append([sp.expand(sp.diff(e, v)) if v in present else sp.S.Zero
+                     for v in variables])
+    return sp.Matrix(len(rows), len(variables), [c for row in rows for c in row])
+
+
 def _floated(e):
     """``e`` with each ``CRootOf`` (no radical form) replaced by its float, for lambdify."""
     if not isinstance(e, sp.Basic):
@@ -426,7 +437,12 @@ class Mechanism:
         Polynomials in pose variables and parameters only; the pose dimension must equal the
         number of joints plus the number of relations.
     limits : mapping of str to (low, high), optional
-        Ranges of joint or pose variables (exact); the home must lie within them.
+        Ranges of joint or pose variables (exact); the home must lie within them.  A joint's
+        *actuator limits* are ranges of its rates, keyed ``<joint>_dot`` (velocity, in the
+        joint's unit per s) and ``<joint>_ddot`` (acceleration, per s²): ``rho1_dot =
+        [-1200, 1200]``.  Only declared actuator limits are checked
+        (:attr:`actuator_limits`, :func:`orthoglide_cas.trajectory.check_limits`); they are
+        kept apart, :attr:`limits` holds the variables' ranges only.
 
     Raises
     ------
@@ -516,7 +532,12 @@ class Mechanism:
         set_(self, "relations", rels)
         home_exprs = self._home(symbols, set(pnames))
         set_(self, "home", types.MappingProxyType(home_exprs))
-        set_(self, "limits", self._limits(symbols))
+        limits = self._limits(symbols)
+        # the rate ranges (actuator limits) apart: ``limits`` keeps the variables' ranges
+        set_(self, "_actuator", types.MappingProxyType(
+            {k: v for k, v in (limits or {}).items() if k not in symbols}))
+        set_(self, "limits", None if limits is None else types.MappingProxyType(
+            {k: v for k, v in limits.items() if k in symbols}))
         self._check_home()
 
     # -- construction helpers ------------------------------------------------------------
@@ -588,11 +609,13 @@ class Mechanism:
             raise InputError(f"limits must be a mapping name -> (low, high), got "
                              f"{_show(self.limits)}")
         variables = {s.name for s in (*self.joints, *self.pose)}
+        rates = {f"{s.name}_{k}" for s in self.joints for k in ("dot", "ddot")}
         out = {}
         for n, pair in self.limits.items():
             key = f"limits.{n}"
-            if n not in variables:
-                raise InputError(f"{key}: not a joint or pose variable")
+            if n not in variables | rates:
+                raise InputError(f"{key}: not a joint or pose variable, nor a joint's rate "
+                                 "(<joint>_dot, <joint>_ddot: an actuator limit)")
             if isinstance(pair, str | bytes) or not isinstance(pair, Sequence) or len(pair) != 2:
                 raise InputError(f"{key} must be two numbers [low, high], got {_show(pair)}")
             lo, hi = (exact_rational(v, key) for v in pair)
@@ -710,8 +733,9 @@ class Mechanism:
 
     @cached_property
     def angle_pairs(self) -> tuple[tuple[int, int], ...]:
-        """Pose index pairs ``(i, j)`` with a relation ``X_i² + X_j² − 1``: a cosine and a sine
-        (the first in pose order is the cosine), so ``φ = atan2(X_j, X_i)``.
+        """Pose index pairs ``(i, j)`` with a relation ``k (X_i² + X_j² − 1)`` (``k`` a non-zero
+        number: ``2*c^2 + 2*s^2 - 2`` is the unit circle too): a cosine and a sine (the first
+        in pose order is the cosine), so ``φ = atan2(X_j, X_i)``.
 
         Examples
         --------
@@ -723,9 +747,13 @@ class Mechanism:
         """
         out = []
         for r in self.R:
+            r = sp.expand(r)
             for i, a in enumerate(self.pose):
+                k = r.coeff(a, 2)
+                if k == 0 or not k.is_number:
+                    continue
                 for j in range(i + 1, len(self.pose)):
-                    if sp.expand(r - (a**2 + self.pose[j] ** 2 - 1)) == 0:
+                    if sp.expand(r - k * (a**2 + self.pose[j] ** 2 - 1)) == 0:
                         out.append((i, j))
         return tuple(out)
 
@@ -774,7 +802,32 @@ class Mechanism:
                          constraints=self.constraints, params=params,
                          home=dict(self.home) if home is None else home,
                          relations=self.relations,
-                         limits=None if self.limits is None else dict(self.limits))
+                         limits=None if self.limits is None else {**self.limits,
+                                                                  **self._actuator})
+
+    @property
+    def actuator_limits(self) -> dict[str, dict[str, tuple | None]]:
+        """Joint name → ``{"velocity": (low, high) or None, "acceleration": ...}`` for the
+        joints with a declared rate range (:attr:`limits` keys ``<joint>_dot``,
+        ``<joint>_ddot``); empty when none is declared (then none is checked).
+
+        Examples
+        --------
+        >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+        >>> LINEAR_DELTA.actuator_limits
+        {}
+        >>> slider = Mechanism(name="slider", joints=["r"], pose=["x"], constraints=["x - r"],
+        ...                    home={"x": 0, "r": 0}, limits={"r_dot": [-2, 2]})
+        >>> slider.actuator_limits
+        {'r': {'velocity': (-2, 2), 'acceleration': None}}
+        """
+        out = {}
+        for s in self.joints:
+            pair = {k: self._actuator.get(f"{s.name}_{suffix}")
+                    for k, suffix in (("velocity", "dot"), ("acceleration", "ddot"))}
+            if any(v is not None for v in pair.values()):
+                out[s.name] = pair
+        return out
 
     @cached_property
     def home_point(self) -> dict:
@@ -877,7 +930,7 @@ class Mechanism:
         >>> ORTHOGLIDE.A_symbolic[0, :]
         Matrix([[-2*rho1 + 2*x, 2*y, 2*z]])
         """
-        return sp.Matrix(self.constraints).jacobian(self.pose).applyfunc(sp.expand)
+        return _jacobian(self.constraints, self.pose)
 
     @cached_property
     def B_symbolic(self) -> sp.Matrix:
@@ -889,7 +942,7 @@ class Mechanism:
         >>> ORTHOGLIDE.B_symbolic[0, 0]
         2*rho1 - 2*x
         """
-        return sp.Matrix(self.constraints).jacobian(self.joints).applyfunc(sp.expand)
+        return _jacobian(self.constraints, self.joints)
 
     @cached_property
     def A_square_symbolic(self) -> sp.Matrix:
@@ -901,8 +954,7 @@ class Mechanism:
         >>> ORTHOGLIDE.A_square_symbolic == ORTHOGLIDE.A_symbolic
         True
         """
-        return sp.Matrix([*self.constraints, *self.relations]).jacobian(self.pose).applyfunc(
-            sp.expand)
+        return _jacobian((*self.constraints, *self.relations), self.pose)
 
     @cached_property
     def A(self) -> sp.Matrix:

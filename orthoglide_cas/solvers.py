@@ -50,17 +50,18 @@ import numpy as np
 import sympy as sp
 from flint import arb, arb_mat
 
-from ._arb import eval_terms, sympy_terms, working_precision
+from ._arb import eval_terms, hull, sympy_terms, working_precision
 from .elimination import eliminate
 from .exceptions import InputError, SingularityError, WorkspaceError
 from .krawczyk import MAX_BOX_RADIUS, box_radius, krawczyk, preconditioner
-from .mechanism import Mechanism, as_coords
+from .mechanism import Mechanism, _floated, as_coords
 
 __all__ = ["Branch", "Branches", "follow_ikp", "follow_ikp_paths", "label_determines_solution",
            "dkp_near", "Solution", "ClosedForm", "Track", "ROUTES",
            "register_closed_form", "closed_form",
            "home_label", "real_solutions", "ikp_solutions", "dkp_solutions", "ikp_all",
-           "dkp_all", "ikp", "dkp", "certify_solution", "track", "MAX_BOX_RADIUS"]
+           "dkp_all", "ikp", "dkp", "certify_solution", "track", "MAX_BOX_RADIUS",
+           "MIN_MAGNITUDE", "MAX_MAGNITUDE"]
 
 ROUTES = ("auto", "generic", "closed")
 
@@ -206,6 +207,11 @@ class _Problem:
             jac = mech.A_square
         gens = (*self.unknowns, *self.givens)
         self.jac = jac
+        # det A_square as its expanded polynomial: its sign where the float determinant of the
+        # matrix cancels to 0 (entries of 1e29 whose products cancel) and on a Krawczyk box
+        self.det_num = None if kind == "ikp" else sp.lambdify(
+            gens, _floated(mech.det_A), modules="numpy", dummify=True)
+        self.det_terms = None if kind == "ikp" else sympy_terms(mech.det_A, gens)
         self.f_num = sp.lambdify(gens, list(self.exprs), modules="numpy", dummify=True)
         self.j_num = sp.lambdify(gens, jac.tolist(), modules="numpy", dummify=True)
         self.f_terms = [sympy_terms(e, gens) for e in self.exprs]
@@ -222,7 +228,21 @@ class _Problem:
         J = self.J(y, g)
         if self.kind == "ikp":
             return "".join(_sign_char(float(J[i, i])) for i in range(self.n))
-        return _sign_char(float(np.linalg.det(J)))
+        d = float(np.linalg.det(J))
+        if d == 0 or not np.isfinite(d):  # cancelled: the expanded polynomial instead
+            with np.errstate(all="ignore"):
+                d = float(self.det_num(*y, *g))
+        return _sign_char(d) if np.isfinite(d) else "0"
+
+    def label_box(self, lower, upper, gballs) -> str | None:
+        """The DKP label on the box ``[lower, upper]`` from det A's expanded polynomial in
+        balls (no cancellation between the matrix entries), or None when not certain."""
+        if self.kind == "ikp" or not np.all(np.isfinite(lower)) or \
+                not np.all(np.isfinite(upper)):
+            return None
+        box = [hull(float(a), float(b)) for a, b in zip(lower, upper, strict=True)]
+        d = eval_terms(self.det_terms, [*box, *gballs])
+        return "+" if d > 0 else "-" if d < 0 else None
 
     def label_ball(self, JY: arb_mat) -> str | None:
         """The label on a box from the ball Jacobian, or None when a sign is not certain."""
@@ -237,10 +257,13 @@ class _Problem:
                 return None
         return "".join(out)
 
-    def exact_system(self, given: np.ndarray) -> list[sp.Expr]:
-        """The system with the float givens substituted as the exact rationals they are."""
-        subs = {s: sp.Rational(*Fraction(float(v)).as_integer_ratio())
-                for s, v in zip(self.givens, given, strict=True)}
+    def exact_system(self, given: np.ndarray, exact=None) -> list[sp.Expr]:
+        """The system with the givens substituted exactly: ``exact`` (Fractions) when given,
+        else the float givens as the exact rationals they are."""
+        if exact is None:
+            exact = [Fraction(float(v)) for v in given]
+        subs = {s: sp.Rational(v.numerator, v.denominator)
+                for s, v in zip(self.givens, exact, strict=True)}
         return [sp.expand(e.xreplace(subs)) for e in self.exprs]
 
 
@@ -265,6 +288,12 @@ def home_label(mech: Mechanism, problem: str) -> str:
     ----------
     mech : Mechanism
     problem : {"ikp", "dkp"}
+
+    Returns
+    -------
+    str
+        The IKP label (signs of ∂F_i/∂ρ_i) or the DKP label (sign of det A, or a number) of
+        the home configuration.
 
     Examples
     --------
@@ -342,8 +371,11 @@ def _radical(system, unknowns, engine):
         others = [v for j, v in enumerate(unknowns) if j != i]
         res = eliminate(system, eliminate=others, keep=[u], engine=engine) if others else None
         gens = res.int_polys if res is not None else None
-        if res is None:
-            poly = sp.Poly(sp.gcd_list([sp.Poly(e, u) for e in system]), u)
+        if res is None:  # one unknown: the gcd of the (univariate) polynomials
+            polys = [sp.Poly(e, u, domain=sp.QQ) for e in system if sp.expand(e) != 0]
+            poly = polys[0]
+            for q in polys[1:]:
+                poly = poly.gcd(q)
             coeffs = [int(c) for c in reversed(poly.clear_denoms()[1].all_coeffs())]
         else:
             if len(gens) != 1:
@@ -390,7 +422,11 @@ def real_solutions(polys, unknowns, engine: str = "flint") -> list[np.ndarray]:
     """
     unknowns = list(unknowns)
     n = len(unknowns)
-    system = list(polys)
+    # a zero polynomial (a constraint that vanishes identically at these givens) says nothing:
+    # the engines are not given it (python-flint aborts the process on a zero divisor)
+    system = [e for e in (sp.expand(p) for p in polys) if e != 0]
+    if not system:
+        raise SingularityError(_INFINITE.format(what="every equation vanishes identically"))
     radical = False
     for c in _trials(n):
         lin = _SEP - sum(ci * u for ci, u in zip(c, unknowns, strict=True))
@@ -401,14 +437,42 @@ def real_solutions(polys, unknowns, engine: str = "flint") -> list[np.ndarray]:
         basis = list(res.int_polys)
         if len(basis) == 1 and set(basis[0]) == {(0,) * (n + 1)}:
             return []
-        if not basis or _univariate(basis[-1], n) is None:
-            raise SingularityError("the solution set is not finite (positive-dimensional)")
+        free = _free_variable(basis, n + 1)
+        if free is not None:
+            name = str(unknowns[free]) if free < n else "the separating form t"
+            raise SingularityError(_INFINITE.format(
+                what=f"no leading term of its lex Groebner basis is a pure power of {name}"))
         shape = _shape(basis, n)
         if shape is not None and _squarefree(shape[0]):
             return _points(*shape)
         if not radical:
             system, radical = _radical(system, unknowns, engine), True
     raise SingularityError("no separating linear form found among the trials")
+
+
+_INFINITE = ("the solution set is not finite: infinitely many solutions, a positive-"
+             "dimensional set (decided exactly: {what})")
+
+
+def _free_variable(basis: list[dict], nvars: int) -> int | None:
+    """The index of a variable that no leading monomial of the lex Gröbner basis ``basis`` is
+    a pure power of, or None: the ideal is zero-dimensional iff every variable has one
+    (the finiteness criterion).
+
+    Examples
+    --------
+    >>> _free_variable([{(1, 0): 1, (0, 1): -1}, {(0, 2): 1, (0, 0): -1}], 2) is None
+    True
+    >>> _free_variable([{(1, 0): 1, (0, 1): -1}], 2)
+    1
+    """
+    pure = set()
+    for p in basis:
+        lead = max(p)  # lex: exponent tuples compare as the variable order u_1 > ... > t
+        used = [i for i, e in enumerate(lead) if e]
+        if len(used) == 1:
+            pure.add(used[0])
+    return next((i for i in range(nvars) if i not in pure), None)
 
 
 def _points(h: list[int], gs) -> list[np.ndarray]:
@@ -494,6 +558,8 @@ def _krawczyk(problem: _Problem, y: np.ndarray, gballs: list[arb], gmid: np.ndar
             return "disproved", lo, hi, None
         if test.status == "proved":
             label = problem.label_ball(test.jacobian)
+            if label is None:
+                label = problem.label_box(lo, hi, gballs)
             return ("proved" if label is not None else "undecided"), lo, hi, label
         r *= 16.0
         if r > MAX_BOX_RADIUS * scale:
@@ -563,23 +629,87 @@ def _route(mech: Mechanism, route: str, kind: str) -> Callable | None:
     return fn
 
 
-def _solutions(mech, kind, given, route, certify, engine) -> list[Solution]:
+#: The magnitudes a given value of :func:`ikp_solutions` / :func:`dkp_solutions` may have:
+#: ``|v| <= MAX_MAGNITUDE``, and for the DKP's joints 0 or ``|v| >= MIN_MAGNITUDE``.
+#: Beyond ``1e9`` the float Newton polish and the Krawczyk test lose the solutions (the
+#: 3-RPR at ``rho = 1e12`` in each joint: all its poses collapse to (0, 0); ``1e15``: boxes
+#: disproved; certificates are already undecided from ``1e6``, the values still right).  A
+#: DKP joint below ``1e-30``: its exact binary value has a denominator of more than 100
+#: bits, and the 3-RPR's exact DKP at ``1e-300`` (1000-bit denominators, near-double roots
+#: of its sextic to isolate) ran for minutes.  The IKP keeps tiny values (the Orthoglide's
+#: generic IKP at ``x = 5e-324`` takes milliseconds).
+MIN_MAGNITUDE = 1e-30
+MAX_MAGNITUDE = 1e9
+
+
+def _check_magnitudes(mech: Mechanism, kind: str, g: np.ndarray) -> None:
+    """Refuse a given value outside the documented range (:data:`MAX_MAGNITUDE`)."""
+    names = [s.name for s in (mech.pose if kind == "ikp" else mech.joints)]
+    low = MIN_MAGNITUDE if kind == "dkp" else 0.0
+    for name, v in zip(names, g, strict=True):
+        a = abs(float(v))
+        if a > MAX_MAGNITUDE or 0 < a < low:
+            rule = (f"0 or |value| in [{MIN_MAGNITUDE:g}, {MAX_MAGNITUDE:g}]" if low else
+                    f"|value| <= {MAX_MAGNITUDE:g}")
+            raise InputError(f"{name} = {float(v):g} is outside the range the solvers accept "
+                             f"({rule}: beyond it the float polish and the certificates lose "
+                             "precision, or the exact data grow too large)")
+
+
+def _exact_given(mech: Mechanism, kind: str, g: np.ndarray,
+                 checked: bool = False) -> list[Fraction]:
+    """The exact givens: each float as the binary fraction it is; for the IKP every relation
+    of the mechanism checked exactly at the pose.
+
+    A recognised (cos, sin) pair (:attr:`Mechanism.angle_pairs`) within 1e-9 of the unit
+    circle is moved onto it exactly (:func:`orthoglide_cas.angles.exact_point`: the
+    rational point of its angle), farther away refused.  Any other relation must vanish
+    exactly at the exact values of the floats given (decided exactly; no tolerance): a pose
+    off it is no configuration of the mechanism, and is refused with an
+    :class:`InputError`.  ``checked``: the caller already checked the relations on sampled
+    path points (:func:`_check_relations`, to 1e-9 relative: the continuation's own rule),
+    so only the angle pairs are moved onto the circle."""
+    if kind != "ikp" or not mech.R:
+        return [Fraction(float(v)) for v in g]
+    from .angles import exact_point
+    from .mechanism import exactly_zero
+
+    exact = exact_point(mech, [float(v) for v in g])
+    point = {s: sp.Rational(v.numerator, v.denominator)
+             for s, v in zip(mech.pose, exact, strict=True)}
+    for r in () if checked else mech.R:
+        value = sp.expand(r.xreplace(point))
+        if not exactly_zero(value):
+            shown = ", ".join(f"{s.name} = {float(v):.17g}" for s, v in
+                              zip(mech.pose, g, strict=True))
+            raise InputError(f"the pose ({shown}) is not on {mech.name}'s relation "
+                             f"{sp.sstr(r)} = 0 (it evaluates to {float(value):.3g}, decided "
+                             "exactly at the given floats): no configuration of the mechanism")
+    return exact
+
+
+def _solutions(mech, kind, given, route, certify, engine,
+               checked: bool = False) -> list[Solution]:
     prob = _problem(_check_mech(mech), kind)
     g = as_coords(given, len(prob.givens), "X" if kind == "ikp" else "rho")
     if g.ndim != 1:
         raise InputError(f"{kind}_solutions takes one point, got shape {g.shape}; use "
                          f"{kind}_all for samples")
+    _check_magnitudes(mech, kind, g)
+    exact = _exact_given(mech, kind, g, checked)
     fast = _route(mech, route, kind)
     if fast is not None:
         values = [np.asarray(v, dtype=float) for v in fast(mech, g).values()]
         values = [v for v in values if np.all(np.isfinite(v))]
         how = "closed form"
     else:
-        values = [_newton(prob, y, g) for y in
-                  real_solutions(prob.exact_system(g), prob.unknowns, engine)]
+        # Newton at the floats of the exact givens (an angle pair moved onto the circle)
+        gn = np.array([float(v) for v in exact])
+        values = [_newton(prob, y, gn) for y in
+                  real_solutions(prob.exact_system(g, exact), prob.unknowns, engine)]
         how = "generic"
     out = []
-    gballs = [arb(float(v)) for v in g]
+    gballs = [arb(flint.fmpq(v.numerator, v.denominator)) for v in exact]
     for y in values:
         if certify:
             status, lo, hi, label = _krawczyk(prob, y, gballs, g, _scale(y, g))
@@ -588,7 +718,24 @@ def _solutions(mech, kind, given, route, certify, engine) -> list[Solution]:
                 np.full(prob.n, np.nan), None
         out.append(Solution(y, label if label is not None else prob.label_float(y, g),
                             status, lo, hi, how))
+    _check_distinct(mech, kind, g, out)
     return sorted(out, key=lambda s: (s.label, tuple(s.value)))
+
+
+def _check_distinct(mech: Mechanism, kind: str, g: np.ndarray, sols: list[Solution]) -> None:
+    """Refuse floats that lost the solutions: a proved solution listed twice (a proved box
+    holds exactly one solution, so a second copy is a solution lost to rounding; copies at a
+    double root, never proved, are kept)."""
+    seen: dict = {}
+    for s in sols:
+        key = tuple(float(v) for v in s.value)
+        if key in seen and "proved" in (s.status, seen[key]):
+            what = "joints" if kind == "dkp" else "pose"
+            shown = ", ".join(f"{float(v):g}" for v in g)
+            raise InputError(f"{mech.name}: the {kind.upper()} at the {what} ({shown}) cannot "
+                             "be computed to float accuracy (two solutions round to the same "
+                             "floats): the values are too far from the mechanism's scale")
+        seen[key] = s.status
 
 
 def ikp_solutions(mech: Mechanism, X, *, route: str = "auto", certify: bool = True,
@@ -612,6 +759,18 @@ def ikp_solutions(mech: Mechanism, X, *, route: str = "auto", certify: bool = Tr
     list of Solution
         Sorted by label; empty when the pose has no real solution.
 
+    Raises
+    ------
+    InputError
+        A pose off one of the mechanism's relations, decided exactly at the exact values of
+        the floats: a recognised (cos, sin) pair within 1e-9 of the unit circle is moved onto
+        it exactly (:func:`orthoglide_cas.angles.exact_point`) and solved there, farther
+        away refused; every other relation (a quaternion's, say) must vanish exactly at the
+        given floats, or the pose is refused (no configuration of the mechanism).  A value
+        of magnitude above :data:`MAX_MAGNITUDE`.
+    SingularityError
+        Infinitely many solutions (decided exactly on the Gröbner basis).
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
@@ -627,12 +786,33 @@ def dkp_solutions(mech: Mechanism, rho, *, route: str = "auto", certify: bool = 
                   engine: str = "flint") -> list[Solution]:
     """Every real DKP solution at one joint vector, labelled by sign det A and certified.
 
-    Parameters are those of :func:`ikp_solutions`, with joints ``rho`` given.
+    Parameters
+    ----------
+    mech : Mechanism
+        Any mechanism (:mod:`orthoglide_cas.mechanisms`).
+    rho : array_like, shape (joints,)
+        The joint values (floats taken as exact binary numbers).
+    route : {"auto", "generic", "closed"}
+        ``auto``: a registered closed form when there is one, else the generic route.
+    certify : bool
+        Krawczyk-certify each solution (default True).
+    engine : str
+        Elimination engine of the generic route.
+
+    Returns
+    -------
+    list of Solution
+        One per real solution: its label, the pose, and the certified box around it.
 
     Raises
     ------
     SingularityError
-        When the joints admit infinitely many poses (generic route).
+        When the joints admit infinitely many poses (generic route; decided exactly: a
+        variable without a pure power among the leading terms of the lex Gröbner basis).
+    InputError
+        A joint value outside the documented range (:data:`MAX_MAGNITUDE`,
+        :data:`MIN_MAGNITUDE`), or floats that lost the solutions (two proved solutions
+        rounding to the same floats).
 
     Examples
     --------
@@ -672,6 +852,23 @@ def ikp_all(mech: Mechanism, X, *, route: str = "auto",
             engine: str = "flint") -> dict[str, np.ndarray]:
     """Every real IKP branch over samples: label → joints ``(joints[, n])``, NaN where absent.
 
+    Parameters
+    ----------
+    mech : Mechanism
+        Any mechanism (:mod:`orthoglide_cas.mechanisms`).
+    X : array_like, shape (pose,) or (pose, n)
+        Pose(s), one row per pose variable.
+    route : {"auto", "generic", "closed"}
+        ``auto``: a registered closed form when there is one, else the generic route.
+    engine : str
+        Elimination engine of the generic route.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        IKP label (signs of ∂F_i/∂ρ_i) to the joints, shape (joints,) or (joints, n); NaN at
+        the samples where that branch has no real solution.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
@@ -685,6 +882,23 @@ def ikp_all(mech: Mechanism, X, *, route: str = "auto",
 def dkp_all(mech: Mechanism, rho, *, route: str = "auto",
             engine: str = "flint") -> dict[str, np.ndarray]:
     """Every real DKP branch over samples: label → pose ``(pose[, n])``, NaN where absent.
+
+    Parameters
+    ----------
+    mech : Mechanism
+        Any mechanism (:mod:`orthoglide_cas.mechanisms`).
+    rho : array_like, shape (joints,) or (joints, n)
+        Joint values, one row per joint.
+    route : {"auto", "generic", "closed"}
+        ``auto``: a registered closed form when there is one, else the generic route.
+    engine : str
+        Elimination engine of the generic route.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        DKP label (sign of det A, or a number) to the pose, shape (pose,) or (pose, n); NaN at
+        the samples where that branch has no real solution.
 
     Examples
     --------
@@ -727,6 +941,24 @@ def ikp(mech: Mechanism, X, label=None, *, route: str = "auto",
         engine: str = "flint") -> np.ndarray:
     """The IKP on one working mode (default: the home's), vectorised over samples.
 
+    Parameters
+    ----------
+    mech : Mechanism
+        Any mechanism (:mod:`orthoglide_cas.mechanisms`).
+    X : array_like, shape (pose,) or (pose, n)
+        Pose(s), one row per pose variable.
+    label : str, optional
+        The working mode's IKP label (default: the home's).
+    route : {"auto", "generic", "closed"}
+        ``auto``: a registered closed form when there is one, else the generic route.
+    engine : str
+        Elimination engine of the generic route.
+
+    Returns
+    -------
+    numpy.ndarray
+        The joints, shape (joints,) or (joints, n).
+
     Raises
     ------
     WorkspaceError
@@ -747,6 +979,25 @@ def dkp(mech: Mechanism, rho, label=None, *, route: str = "auto",
 
     A mechanism whose fast route numbers its solutions (the 3-RPR: ``"1"``… by φ, since the
     sign of det A does not tell its assembly modes apart) takes the number.
+
+    Parameters
+    ----------
+    mech : Mechanism
+        Any mechanism (:mod:`orthoglide_cas.mechanisms`).
+    rho : array_like, shape (joints,) or (joints, n)
+        Joint values, one row per joint.
+    label : str or int, optional
+        The assembly mode: ``"+"``/``"-"`` or ±1 (the sign of det A), or the number of a
+        numbered solution (default: the home's).
+    route : {"auto", "generic", "closed"}
+        ``auto``: a registered closed form when there is one, else the generic route.
+    engine : str
+        Elimination engine of the generic route.
+
+    Returns
+    -------
+    numpy.ndarray
+        The pose, shape (pose,) or (pose, n).
 
     Examples
     --------
@@ -951,7 +1202,8 @@ def follow_ikp(mech: Mechanism, X_path, label=None, *, start=None, steps: int = 
     n = X.shape[1]
     if start is None:
         want = _label(label, "ikp", mech)
-        sols = [s for s in ikp_solutions(mech, X[:, 0], certify=False) if s.label == want]
+        sols = [s for s in _solutions(mech, "ikp", X[:, 0], "auto", False, "flint", True)
+                if s.label == want]
         if not sols:
             return Branch(np.full((prob.n, n), np.nan), want, 0)
         y = sols[0].value
@@ -1193,7 +1445,8 @@ def _start_joints(prob: _Problem, mech: Mechanism, X0: np.ndarray, want: str, st
             conv &= _labels_match(prob, yc, X0[:, idx], want)
             y[:, idx[conv]], how[idx[conv]], todo[idx[conv]] = yc[:, conv], "closed form", False
     for p in np.flatnonzero(todo):  # the exact solve, as follow_ikp
-        sols = [s for s in ikp_solutions(mech, X0[:, p], certify=False) if s.label == want]
+        sols = [s for s in _solutions(mech, "ikp", X0[:, p], "auto", False, "flint", True)
+                if s.label == want]
         if sols:
             y[:, p] = sols[0].value
         else:

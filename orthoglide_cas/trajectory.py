@@ -20,6 +20,7 @@ import numpy as np
 import sympy as sp
 
 from . import kinematics as kin
+from ._checks import sequence, show
 from .exceptions import InputError, SingularityError, WorkspaceError
 from .feasibility import (
     SINGULAR_TOLERANCE,
@@ -72,14 +73,13 @@ def _positive(value, name: str, maximum: float, minimum: float | None = None) ->
 MAX_POSE_DIM = 12
 
 
-def _point(value, name: str, dim: int | None = None) -> tuple[float, ...]:
+def _point(value, name: str, dim: int | None = None, other: str = "") -> tuple[float, ...]:
     """Finite coordinates (mm) from a sequence: ``dim`` of them, or 1 to :data:`MAX_POSE_DIM`
     when ``dim`` is None; a string, a bool or a wrong length is refused."""
-    if isinstance(value, str | bytes) or not hasattr(value, "__iter__"):
-        raise InputError(f"{name} must be a sequence of numbers, got {value!r:.60}")
-    coords = tuple(value)
+    coords = sequence(value, name)
     if dim is not None and len(coords) != dim:
-        raise InputError(f"{name} must be {dim} numbers, got {len(coords)}: {value!r:.60}")
+        raise InputError(f"{name} must be {dim} numbers (as many as {other}), got "
+                         f"{len(coords)}: {show(value)}")
     if not 1 <= len(coords) <= MAX_POSE_DIM:
         raise InputError(f"{name} must have 1 to {MAX_POSE_DIM} coordinates, got "
                          f"{len(coords)}")
@@ -97,6 +97,18 @@ def plane_axes(plane, dim: int) -> tuple[int, int]:
     ``"zx"``, or reversed) or two distinct coordinate indices ``(i, j)``.  Coordinate i gets
     ``r sin θ`` and j ``r cos θ``.
 
+    Parameters
+    ----------
+    plane : str or tuple of int
+        ``"xy"``, ``"yz"``, ``"zx"`` (or reversed), or two coordinate indices.
+    dim : int
+        The number of pose coordinates.
+
+    Returns
+    -------
+    tuple of int
+        The two coordinate indices ``(i, j)``.
+
     Examples
     --------
     >>> plane_axes("zx", 3), plane_axes((1, 3), 4)
@@ -109,30 +121,43 @@ def plane_axes(plane, dim: int) -> tuple[int, int]:
     if isinstance(plane, str):
         if len(plane) != 2 or any(c not in _AXIS_LETTERS for c in plane):
             raise InputError(f"plane must be two of x, y, z (xy, yz, zx) or two coordinate "
-                             f"indices, got {plane!r:.40}")
+                             f"indices, got {show(plane)}")
         axes = tuple(_AXIS_LETTERS.index(c) for c in plane)
     elif isinstance(plane, tuple | list) and len(plane) == 2 and all(
             isinstance(a, int | np.integer) and not isinstance(a, bool) for a in plane):
         axes = tuple(int(a) for a in plane)
     else:
         raise InputError(f"plane must be two of x, y, z (xy, yz, zx) or two coordinate "
-                         f"indices, got {plane!r:.40}")
+                         f"indices, got {show(plane)}")
     if axes[0] == axes[1] or min(axes) < 0:
-        raise InputError(f"plane must name two different coordinates, got {plane!r}")
+        raise InputError(f"plane must name two different coordinates, got {show(plane)}")
     if max(axes) >= dim:
-        raise InputError(f"plane {plane!r} needs coordinate {max(axes)}, but the pose has {dim}")
+        raise InputError(f"plane {show(plane)} needs coordinate {max(axes)}, but the pose has "
+                         f"{dim}")
     return axes  # type: ignore[return-value]
 
 
 def _label(name) -> str:
     if not isinstance(name, str):
-        raise InputError(f"name must be a string, got {name!r}")
+        raise InputError(f"name must be a string, got {show(name)}")
     return name
 
 
 def check_trajectory(trajectory, name: str = "trajectory"):
     """Refuse an object that is not a path: it needs ``duration``, ``position``, ``velocity``
     and ``acceleration`` (a :class:`Circle`, a :class:`Segment` or a compatible object).
+
+    Parameters
+    ----------
+    trajectory : Circle, Segment or path-like object
+        The value to check.
+    name : str
+        The argument's name in the error message.
+
+    Returns
+    -------
+    object
+        ``trajectory``, checked (its duration finite and positive).
 
     Examples
     --------
@@ -147,7 +172,7 @@ def check_trajectory(trajectory, name: str = "trajectory"):
     if isinstance(trajectory, str) or not all(
             hasattr(trajectory, a) for a in ("duration", "position", "velocity", "acceleration")):
         raise InputError(f"{name} must be a path (Circle, Segment, or an object with duration, "
-                         f"position, velocity, acceleration), got {trajectory!r:.80}")
+                         f"position, velocity, acceleration), got {show(trajectory)}")
     finite_float(trajectory.duration, f"{name}.duration", positive=True, maximum=MAX_DURATION)
     return trajectory
 
@@ -330,12 +355,12 @@ class Segment:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "start", _point(self.start, "start"))
-        object.__setattr__(self, "end", _point(self.end, "end", len(self.start)))
+        object.__setattr__(self, "end", _point(self.end, "end", len(self.start), "start"))
         _label(self.name)
         length = math.hypot(*(e - s for s, e in zip(self.start, self.end, strict=True)))
         if not length <= MAX_LENGTH:
-            raise InputError(f"segment length must be at most {MAX_LENGTH:g} mm, got "
-                             f"{length:g} mm")
+            raise InputError(f"segment length |end - start| must be at most {MAX_LENGTH:g} mm, "
+                             f"got {length:g} mm")
         object.__setattr__(self, "law", QuinticTimeLaw(self.duration))
         object.__setattr__(self, "duration", self.law.duration)
 
@@ -360,6 +385,16 @@ class Segment:
 def paper_trajectory(name: str) -> Circle:
     """One of the paper's circles T1…T5 (radius 40 mm, 1 s, xy plane).
 
+    Parameters
+    ----------
+    name : str
+        ``"T1"`` … ``"T5"``.
+
+    Returns
+    -------
+    Circle
+        The circle of Table 2, its centre as printed in the paper, mm.
+
     Examples
     --------
     >>> paper_trajectory("T5").center
@@ -371,12 +406,18 @@ def paper_trajectory(name: str) -> Circle:
     """
     key = name.upper() if isinstance(name, str) else None
     if key not in PAPER_CENTERS:
-        raise InputError(f"unknown trajectory {name!r}; choose one of {', '.join(PAPER_CENTERS)}")
+        raise InputError(f"unknown trajectory {show(name)}; choose one of "
+                         f"{', '.join(PAPER_CENTERS)}")
     return Circle(PAPER_CENTERS[key], PAPER_RADIUS, "xy", PAPER_DURATION, name=key)
 
 
 def paper_trajectories() -> dict[str, Circle]:
     """All five, by name.
+
+    Returns
+    -------
+    dict of str to Circle
+        ``"T1"`` … ``"T5"`` to their circles (:func:`paper_trajectory`), in that order.
 
     Examples
     --------
@@ -413,6 +454,18 @@ class JointMotion:
 def check_motion(motion, name: str = "motion") -> JointMotion:
     """Refuse anything that is not a :class:`JointMotion` (from :func:`joint_motion`).
 
+    Parameters
+    ----------
+    motion : JointMotion
+        The value to check.
+    name : str
+        The argument's name in the error message.
+
+    Returns
+    -------
+    JointMotion
+        ``motion``, checked.
+
     Examples
     --------
     >>> check_motion(None)
@@ -422,7 +475,7 @@ def check_motion(motion, name: str = "motion") -> JointMotion:
     None
     """
     if not isinstance(motion, JointMotion):
-        raise InputError(f"{name} must be a JointMotion (from joint_motion), got {motion!r:.60}")
+        raise InputError(f"{name} must be a JointMotion (from joint_motion), got {show(motion)}")
     return motion
 
 
@@ -456,6 +509,12 @@ def joint_motion(
         ``generic`` takes the mechanism's route even for the Orthoglide (to cross-check the
         closed forms; the motion remembers it, and :func:`orthoglide_cas.errors.
         trajectory_errors` then uses the mechanism's dX/dρ too).
+
+    Returns
+    -------
+    JointMotion
+        The samples ``t``, the poses ``X`` and their rates, the joints ``rho`` and their
+        exact rates ``rhod``, ``rhodd``, with the mode and how feasibility was decided.
 
     Raises
     ------
@@ -516,13 +575,13 @@ def joint_motion(
     check_trajectory(trajectory)
     og, mech = resolve(robot)
     if route not in ("auto", "generic"):
-        raise InputError(f"route must be 'auto' or 'generic', got {route!r:.40}")
+        raise InputError(f"route must be 'auto' or 'generic', got {show(route)}")
     if route == "generic":
         og, robot = None, mech
     if og is not None:
         mode = kin.parse_mode(kin.DEFAULT_MODE if mode is None else mode)
     if not isinstance(samples, int | np.integer) or samples < 2:
-        raise InputError(f"samples must be an integer >= 2, got {samples!r}")
+        raise InputError(f"samples must be an integer >= 2, got {show(samples)}")
     label = getattr(trajectory, "label", "trajectory")
     t = np.linspace(0.0, float(trajectory.duration), int(samples))
     X = np.asarray(trajectory.position(t), dtype=float)
@@ -539,7 +598,11 @@ def joint_motion(
         mode, mode_text, rho = branch.label, branch.label, branch.rho[:, None]
         verdict = branch_samples(mech, X[:, None], rho, [branch.lost])
     if not verdict.ok[0]:
-        _refuse(verdict, t, X, rho[:, 0], label, mode_text)
+        # the exact / certified decision decides, the samples only observe (issue 20): a
+        # failure it finds is raised as its own; when it proves the path feasible, the
+        # sampled failure is raised saying so (numerically singular, or a lost continuation)
+        decided = _decide_exactly(trajectory, mode, robot, label, mode_text, "")
+        _refuse(verdict, t, X, rho[:, 0], label, mode_text, decided)
     rho = rho[:, 0]
     feasibility = _decide_exactly(trajectory, mode, robot, label, mode_text)
     if og is not None:
@@ -552,11 +615,18 @@ def joint_motion(
                        route)
 
 
-def _refuse(verdict, t, X, rho, label: str, mode: str):
-    """The sampled chain's first failure as the exception joint_motion raises."""
+def _refuse(verdict, t, X, rho, label: str, mode: str, decided: str = "sampled"):
+    """The sampled chain's first failure as the exception joint_motion raises (``decided``:
+    the method of an exact decision that found the path feasible, then named as such)."""
     k, status, detail = int(verdict.index[0]), verdict.status[0], verdict.detail[0]
     at = f"at t = {t[k]:.6g} s"
     point = f"X = {np.array2string(X[:, k], precision=4)}"
+    if decided != "sampled":
+        point += (f" (a sampled observation: the {decided} decision proves the path inside the "
+                  "workspace with det(A) != 0 and det(B) != 0 for all t, but the samples fail "
+                  f"here: numerically singular (relative determinant below "
+                  f"{SINGULAR_TOLERANCE:g}) or the continuation lost the branch; try more "
+                  "samples)")
     if status == "workspace":
         raise WorkspaceError(f"{label} leaves the workspace of mode {mode} {at}, {point}: "
                              f"no real inverse kinematics ({detail})")
@@ -574,7 +644,8 @@ _FEASIBILITY_ERRORS = {"workspace": WorkspaceError, "joint_range": WorkspaceErro
                        "serial": SingularityError, "singular": SingularityError}
 
 
-def _decide_exactly(trajectory, mode, robot, label: str, mode_text: str) -> str:
+def _decide_exactly(trajectory, mode, robot, label: str, mode_text: str,
+                    where: str = ", between the samples") -> str:
     """The decision of :mod:`orthoglide_cas.feasibility` for circles and segments (raises on
     a failing path): its method, ``"certified"`` or ``"exact"``; ``"sampled"`` for other
     path objects."""
@@ -583,7 +654,7 @@ def _decide_exactly(trajectory, mode, robot, label: str, mode_text: str) -> str:
         return "sampled"
     if not verdict.ok:
         raise _FEASIBILITY_ERRORS[verdict.status](
-            f"{label} {verdict.detail}, between the samples (mode {mode_text})")
+            f"{label} {verdict.detail}{where} (mode {mode_text})")
     return verdict.method
 
 
@@ -624,8 +695,15 @@ def check_limits(motion: JointMotion, robot: Robot | None = None,
     robot : Orthoglide or Mechanism, optional
         Default the motion's.  An Orthoglide brings its own limits.
     limits : ActuatorLimits, optional
-        Default the Orthoglide's, or for another mechanism the paper's actuators
-        (:class:`~orthoglide_cas.model.ActuatorLimits`: 1.2 m/s, 13 m/s²).
+        Default the Orthoglide's.  For another mechanism without ``limits``: the actuator
+        limits it declares (:attr:`Mechanism.actuator_limits`), in its units, and none when
+        it declares none (a :class:`~orthoglide_cas.actuators.MechanismLimitCheck` whose
+        ``ok`` is None: "no actuator limits declared").
+
+    Returns
+    -------
+    LimitCheck
+        The peaks, the limits and ``ok`` (True, False, or None when no limits are declared).
 
     Examples
     --------
@@ -634,9 +712,13 @@ def check_limits(motion: JointMotion, robot: Robot | None = None,
     """
     check_motion(motion)
     robot = motion.robot if robot is None else robot
-    og, _ = resolve(robot)
+    og, mech = resolve(robot)
+    if limits is None and og is None:
+        from .actuators import check_mechanism_limits
+
+        return check_mechanism_limits(motion, mech)
     if limits is None:
-        limits = og.limits if og is not None else ActuatorLimits()
+        limits = og.limits
     elif not isinstance(limits, ActuatorLimits):
         raise InputError(f"limits must be an ActuatorLimits, got {limits!r:.60}")
     return LimitCheck(

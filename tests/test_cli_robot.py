@@ -205,3 +205,164 @@ def test_wrong_number_of_values_for_a_robot(capsys, biglide):
     assert status == 2 and "takes 2 joint values (rho1 rho2), got 1" in err
     status, _, err = run(capsys, "ikp", "900", "0", "--robot", biglide)
     assert status == 2 and "no real inverse kinematics of biglide" in err
+
+
+# ----------------------------------------------------------------------------------------
+# issue 20: ikp/dkp/errors at the edges, units and actuator limits of a mechanism
+# ----------------------------------------------------------------------------------------
+
+#: A pose with a unit quaternion: a relation the (cos, sin) rule does not know.
+QUATERNION = """
+name = "quaternion"
+joints = ["r1", "r2", "r3"]
+pose = ["a", "b", "c", "d"]
+constraints = ["r1 - (a + b)", "r2 - (b + 2*c)", "r3 - (c + 3*d)"]
+relations = ["a^2 + b^2 + c^2 + d^2 - 1"]
+[home]
+a = "1/2"
+b = "1/2"
+c = "1/2"
+d = "1/2"
+r1 = "1"
+r2 = "3/2"
+r3 = "2"
+"""
+
+#: The issue's rigid 3-RPR written with its angle relation scaled by 2: recognised as phi.
+SCALED_3RPR = """
+name = "scaled3rpr"
+joints = ["rho1", "rho2", "rho3"]
+pose = ["x", "y", "c", "s"]
+constraints = ["rho1^2 - (x^2 + y^2)", "rho2^2 - ((x + 10*c - 13)^2 + (y + 10*s)^2)",
+               "rho3^2 - ((x - 10*s)^2 + (y + 10*c - 10)^2)"]
+relations = ["2*c^2 + 2*s^2 - 2"]
+[home]
+x = "3"
+y = "4"
+c = "1"
+s = "0"
+rho1 = "5"
+rho2 = "4"
+rho3 = "5"
+"""
+
+NO_ANGLE = """
+name = "cubic"
+joints = ["r1"]
+pose = ["x"]
+constraints = ["x^3 - 3*x - r1"]
+[home]
+x = "2"
+r1 = "2"
+"""
+
+
+def _file(tmp_path, name, text):
+    path = tmp_path / name
+    path.write_text(text)
+    return str(path)
+
+
+def test_ikp_off_the_relations_is_refused_whatever_their_form(capsys, tmp_path):
+    quat = _file(tmp_path, "quat.toml", QUATERNION)
+    out = run_json(capsys, "ikp", "0.5", "0.5", "0.5", "0.5", "--robot", quat)
+    assert out["solutions"] == {"+++": [1.0, 1.5, 2.0]}
+    status, out, err = run(capsys, "ikp", "0.5", "0.5", "0.5", "0", "--robot", quat)
+    assert status == 2 and not out and "not on quaternion's relation" in err
+    assert len(err.strip().splitlines()) == 1
+    scaled = _file(tmp_path, "scaled.toml", SCALED_3RPR)
+    # the scaled circle is an angle: the interface is (x, y, phi); the joints are distances
+    # to the three platform points, against plain numpy
+    out = run_json(capsys, "ikp", "3", "4", "0.3", "--robot", scaled)
+    assert out["interface"] == {"x": 3.0, "y": 4.0, "phi": 0.3}
+    c, s = np.cos(0.3), np.sin(0.3)
+    want = [5.0, np.hypot(3 + 10 * c - 13, 4 + 10 * s), np.hypot(3 - 10 * s, 4 + 10 * c - 10)]
+    np.testing.assert_allclose(out["solutions"]["+++"], want, rtol=1e-12)
+
+
+def test_dkp_corners_are_one_line_or_right(capsys, tmp_path):
+    infinite = _file(tmp_path, "inf.toml", "\n".join([
+        'name = "infinite"', 'joints = ["r1", "r2"]', 'pose = ["x", "y"]',
+        'constraints = ["r1*(x - r1)", "y - r2"]', "[home]", 'x = "1"', 'y = "1"',
+        'r1 = "1"', 'r2 = "1"']))
+    status, out, err = run(capsys, "dkp", "0", "0", "--robot", infinite)
+    assert status == 2 and not out and "infinitely many solutions" in err
+    assert "infinite: DKP at (r1, r2) = [0, 0]" in err and len(err.strip().splitlines()) == 1
+    double = _file(tmp_path, "double.toml", "\n".join([
+        'name = "double"', 'joints = ["r1"]', 'pose = ["x"]', 'constraints = ["x^2 - r1"]',
+        "[home]", 'x = "2"', 'r1 = "4"']))
+    out = run_json(capsys, "dkp", "0", "--robot", double)
+    assert [s["X"] for s in out["solutions"]] == [[0.0]]
+    for rho in (["1e20", "1e20", "1e20"], ["1e-300", "1e-300", "1e-300"], ["-1e-320", "0", "0"],
+                ["1e308", "0", "0"]):
+        status, out, err = run(capsys, "dkp", *rho, "--robot", "3rpr")
+        assert status == 2 and not out and "outside the range the solvers accept" in err
+
+
+def test_dkp_wording_without_an_angle(capsys, tmp_path):
+    cubic = _file(tmp_path, "cubic.toml", NO_ANGLE)
+    status, out, _ = run(capsys, "dkp", "0", "--robot", cubic)
+    assert status == 0 and "numbered by the pose" in out and "phi" not in out
+    # the three roots of x^3 - 3x: -sqrt(3), 0, sqrt(3), numbered in that order
+    values = [float(line.split("= [")[1].split("]")[0]) for line in out.splitlines()[1:]]
+    np.testing.assert_allclose(values, [-np.sqrt(3), 0, np.sqrt(3)], atol=1e-15)
+    status, out, _ = run(capsys, "dkp", "14.98", "15.38", "12", "--robot", "3rpr")
+    assert status == 0 and "numbered by phi" in out
+
+
+def test_errors_units_come_from_the_mechanism(capsys):
+    out = run_json(capsys, "errors", "--robot", "3rpr", "--center", "14.92", "-1.34", "0.5",
+                   "--radius", "0.2", "--samples", "101")
+    assert out["units"]["axes"] == {"x": "mm", "y": "mm", "phi": "rad"}
+    assert out["units"]["joint_velocities"] == {f"rho{i}": "mm/s" for i in (1, 2, 3)}
+    assert not [k for k in out if k.endswith(("_mm", "_mm_s", "_mm_s2"))]
+    assert len(out["max"]) == 3 and out["mean"][2] <= out["max"][2]
+    limits = out["actuator_limits"]
+    assert limits["declared"] is False and limits["ok"] is None
+    assert limits["note"] == "no actuator limits declared"
+    status, text, _ = run(capsys, "errors", "--robot", "3rpr", "--center", "14.92", "-1.34",
+                          "0.5", "--radius", "0.2", "--samples", "101")
+    assert status == 0 and "no actuator limits declared" in text
+    assert "respected" not in text and "limit 1200" not in text
+
+
+@pytest.mark.parametrize("bound, ok", [("100", False), ("1000", True)])
+def test_declared_actuator_limits_are_checked(capsys, tmp_path, bound, ok):
+    text = BIGLIDE + f'[limits]\nrho1_dot = ["-{bound}", "{bound}"]\n'
+    path = _file(tmp_path, "limited.toml", text)
+    out = run_json(capsys, "errors", "--robot", path, "--center", "0", "0", "--radius", "20",
+                   "--samples", "201")
+    # the independent reference: on the '+' branch rho1 = x + sqrt(l^2 - y^2), so
+    # rho1' = x' - y y' / sqrt(l^2 - y^2) along x = 20 sin(2 pi s(t)), y = 20 cos(...) (Eq. 8)
+    t = np.linspace(0, 1, 201)
+    law = 10 * t**3 - 15 * t**4 + 6 * t**5  # the fifth-degree time law of the circles
+    dlaw = 30 * t**2 - 60 * t**3 + 30 * t**4
+    th = 2 * np.pi * law
+    x, y = 20 * np.sin(th), 20 * np.cos(th)
+    xd, yd = y * 2 * np.pi * dlaw, -x * 2 * np.pi * dlaw
+    rho1d = xd - y * yd / np.sqrt(310.0**2 - y**2)
+    joint = out["actuator_limits"]["joints"]["rho1"]
+    assert joint["peak_velocity"] == pytest.approx(np.abs(rho1d).max(), rel=1e-9)
+    assert joint["velocity_ok"] is ok and out["actuator_limits"]["ok"] is ok
+    assert joint["velocity_limit"] == [f"-{bound}", bound] and joint["unit"] == "mm"
+    assert out["actuator_limits"]["joints"]["rho2"]["velocity_ok"] is None
+
+
+def test_dkp_labels_of_a_huge_mechanism_are_the_exact_signs(capsys, tmp_path):
+    # l = 1e29: the float determinant of A cancels to 0; the label is the sign of det A's
+    # polynomial 4 rho1 rho2 - 4 rho1 y - 4 rho2 x, here checked in exact rationals
+    from fractions import Fraction
+
+    text = BIGLIDE.replace('rho1 = "310"', 'rho1 = "l"').replace('rho2 = "310"', 'rho2 = "l"')
+    path = _file(tmp_path, "big.toml", text)
+    status, out, _ = run(capsys, "dkp", "1", "1", "--robot", path, "--param", "l=1e29")
+    assert status == 0 and "numbered" not in out
+    doc = run_json(capsys, "dkp", "1", "1", "--robot", path, "--param", "l=1e29")
+    labels = []
+    for sol in doc["solutions"]:
+        x, y = (Fraction(v) for v in sol["X"])
+        det = 4 - 4 * y - 4 * x
+        assert sol["assembly"] == ("+" if det > 0 else "-")
+        assert abs(x * x + (y - 1) ** 2 - Fraction(10) ** 58) <= Fraction(10) ** 44
+        labels.append(sol["assembly"])
+    assert sorted(labels) == ["+", "-"]

@@ -281,3 +281,33 @@ def test_mechanism_with_an_algebraic_parameter():
     with pytest.raises(InputError, match="home is not on constraints"):
         Mechanism(name="slider", joints=["rho"], pose=["x"], constraints=["rho^2 - x^2 - h^2"],
                   params={"h": h}, home={"x": 1, "rho": sp.sqrt(3) + sp.Rational(1, 10**30)})
+
+
+# ----------------------------------------------------------------------------------------
+# issue 20: a scaled circle is an angle; actuator limits are the mechanism's own
+# ----------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("relation, point, pairs", [
+    ("2*c^2 + 2*s^2 - 2", ("3/5", "4/5"), ((0, 1),)),
+    ("-c^2/3 - s^2/3 + 1/3", ("3/5", "4/5"), ((0, 1),)),
+    ("c^2 + 2*s^2 - 1", ("1/3", "2/3"), ()), ("c^2 + s^2 - 2", ("7/5", "1/5"), ())])
+def test_a_scaled_unit_circle_is_an_angle_pair(relation, point, pairs):
+    c, s = (sp.Rational(v) for v in point)
+    mech = Mechanism(name="crank", joints=["rho"], pose=["c", "s"], constraints=["rho - c - s"],
+                     relations=[relation], home={"c": c, "s": s, "rho": c + s})
+    assert mech.angle_pairs == pairs
+
+
+def test_actuator_limits_are_kept_apart_from_the_ranges():
+    mech = Mechanism(name="slider", joints=["r"], pose=["x"], constraints=["x - r"],
+                     home={"x": 0, "r": 0},
+                     limits={"r": [-5, 5], "r_dot": ["-1/2", 2], "r_ddot": [-3, 3]})
+    assert dict(mech.limits) == {"r": (-5, 5)}
+    assert mech.actuator_limits == {"r": {"velocity": (sp.Rational(-1, 2), 2),
+                                          "acceleration": (-3, 3)}}
+    assert mech.with_params().actuator_limits == mech.actuator_limits
+    for bad, match in (({"x_dot": [0, 1]}, "not a joint or pose variable"),
+                       ({"r_dot": [1, 0]}, "low < high")):
+        with pytest.raises(InputError, match=match):
+            Mechanism(name="slider", joints=["r"], pose=["x"], constraints=["x - r"],
+                      home={"x": 0, "r": 0}, limits=bad)

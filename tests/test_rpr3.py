@@ -202,7 +202,7 @@ def test_a_regular_circle_is_proved_with_brackets_around_the_sampled_errors(
     cert = regular_certificate
     assert cert.all_proved, [c.line() for c in cert.claims if not c.proved]
     motion = joint_motion(_circle((14.92, -1.34, 0.5), 1.0), samples=2001, robot=RPR3)
-    assert motion.feasibility == "exact"
+    assert motion.feasibility in ("certified", "exact")
     res = trajectory_errors(motion)
     assert res.axes == ("x", "y", "phi")
     mx = next(c for c in cert.claims if c.claim == "max_abs_error").data
@@ -274,3 +274,28 @@ def test_the_trajectory_projection_over_q_h_vanishes_along_the_motion():
         values = np.asarray(f(*m.rho, cos_t, sin_t, hv), dtype=float)
         scale = np.asarray(sizes(*np.abs(m.rho), np.abs(cos_t), np.abs(sin_t), hv), dtype=float)
         assert np.max(np.abs(values) / scale) < 1e-12
+
+
+# ----------------------------------------------------------------------------------------
+# issue 20: the DKP at the corners (huge and tiny joints)
+# ----------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("rho", [[1e20, 1e20, 1e20], [1e-300, 1e-300, 1e-300],
+                                 [-1e-320, 0.0, 0.0], [1e308, 0.0, 0.0]])
+def test_dkp_joints_outside_the_documented_range_are_refused(rho):
+    with pytest.raises(InputError, match="outside the range the solvers accept"):
+        solvers.dkp_solutions(RPR3, rho)
+
+
+def test_dkp_at_the_edges_of_the_range_is_right():
+    # 1e-30 added to a joint is the same float: the six literature modes; at 1e9 in every
+    # joint four modes, each on the constraints (relative to rho^2) and all distinct
+    assert len(solvers.dkp_solutions(RPR3, [14.98 + 1e-30, 15.38, 12.0])) == 6
+    rho = np.array([solvers.MAX_MAGNITUDE] * 3)
+    sols = solvers.dkp_solutions(RPR3, rho)
+    assert len(sols) == 4
+    assert len({tuple(s.value) for s in sols}) == 4
+    for s in sols:
+        assert np.max(np.abs(RPR3.constraint_values(s.value, rho))) <= 1e-6 * rho[0] ** 2
+        assert np.hypot(*s.value[:2]) > 0.9 * rho[0]  # far from the base, not (0, 0)
+    assert solvers.dkp_solutions(RPR3, [1e-30, 1e-30, 1e-30]) == []

@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 from orthoglide_cas import kinematics as kin
 from orthoglide_cas import solvers
 from orthoglide_cas.exceptions import InputError, SingularityError, WorkspaceError
+from orthoglide_cas.mechanism import Mechanism
 from orthoglide_cas.mechanisms import BUILTINS, LINEAR_DELTA, ORTHOGLIDE, load, make_linear_delta
 from orthoglide_cas.mechanisms.toml import reads
 
@@ -290,3 +291,97 @@ def test_bad_arguments():
         solvers.home_label(ORTHOGLIDE, "fkp")
     with pytest.raises(InputError, match="3 rows"):
         solvers.dkp(ORTHOGLIDE, [1.0, 2.0])
+
+
+# ----------------------------------------------------------------------------------------
+# issue 20: the solvers at the edges
+# ----------------------------------------------------------------------------------------
+
+#: A pose with a unit quaternion (a, b, c, d): a relation the (cos, sin) rule does not know.
+QUATERNION = """
+name = "quaternion"
+joints = ["r1", "r2", "r3"]
+pose = ["a", "b", "c", "d"]
+constraints = ["r1 - (a + b)", "r2 - (b + 2*c)", "r3 - (c + 3*d)"]
+relations = ["a^2 + b^2 + c^2 + d^2 - 1"]
+[home]
+a = "1/2"
+b = "1/2"
+c = "1/2"
+d = "1/2"
+r1 = "1"
+r2 = "3/2"
+r3 = "2"
+"""
+
+#: A crank whose angle relation is the unit circle scaled by 2.
+SCALED_CIRCLE = """
+name = "scaled"
+joints = ["rho"]
+pose = ["c", "s"]
+constraints = ["(rho - 5*c)^2 + (5*s)^2 - 25"]
+relations = ["2*c^2 + 2*s^2 - 2"]
+[home]
+c = "3/5"
+s = "4/5"
+rho = "6"
+"""
+
+
+def test_ikp_refuses_a_pose_off_a_relation_of_any_form():
+    quat = reads(QUATERNION)
+    # on the relation exactly (1/2 is a binary fraction): the IKP, checked by the constraints
+    sols = solvers.ikp_solutions(quat, [0.5, 0.5, 0.5, 0.5])
+    assert [s.value.tolist() for s in sols] == [[1.0, 1.5, 2.0]]
+    for X in ([0.5, 0.5, 0.5, 0.0], [0.5, 0.5, 0.5, 0.5000001],
+              [0.5, 0.5, np.sqrt(0.25), np.nextafter(0.5, 1.0)]):
+        with pytest.raises(InputError, match="not on quaternion's relation"):
+            solvers.ikp_solutions(quat, X)
+    scaled = reads(SCALED_CIRCLE)
+    assert scaled.angle_pairs == ((0, 1),)  # recognised: c, s are an angle
+    with pytest.raises(InputError, match="not a point of the unit circle"):
+        solvers.ikp_solutions(scaled, [np.sqrt(0.25), np.sqrt(0.25)])  # c^2 + s^2 = 0.5
+
+
+@given(st.floats(-3.1, 3.1))
+@example(2.0)
+@example(4.5597762801451856e-265)
+@SETTINGS
+def test_scaled_circle_ikp_is_on_the_circle(phi):
+    # near the circle (floats of cos, sin): moved onto it exactly, where rho = 5c ± 5|c|: the
+    # two roots 10 c and 0, against the float formula
+    scaled = reads(SCALED_CIRCLE)
+    sols = solvers.ikp_solutions(scaled, [np.cos(phi), np.sin(phi)])
+    got = sorted(s.value[0] for s in sols)
+    want = sorted([10 * np.cos(phi), 0.0])
+    assert np.allclose(got, want, atol=1e-12, rtol=1e-12)
+    assert all(s.status == "proved" for s in sols)
+
+
+def test_dkp_with_infinitely_many_solutions_is_refused():
+    mech = Mechanism(name="infinite", joints=["r1", "r2"], pose=["x", "y"],
+                     constraints=["r1*(x - r1)", "y - r2"],
+                     home={"x": 1, "y": 1, "r1": 1, "r2": 1})
+    with pytest.raises(SingularityError, match="not finite.*positive-dimensional"):
+        solvers.dkp_solutions(mech, [0.0, 0.0])
+    assert [s.value.tolist() for s in solvers.dkp_solutions(mech, [1.0, 0.5])] == [[1.0, 0.5]]
+    x, y = sp.symbols("x y")
+    with pytest.raises(SingularityError, match="not finite"):
+        solvers.real_solutions([sp.Integer(0), y], [x, y])
+    with pytest.raises(SingularityError, match="not finite"):
+        solvers.real_solutions([x * y, x * (y - 1)], [x, y])  # a line and a point
+    assert solvers._free_variable([{(1, 0): 1}, {(0, 1): 1}], 2) is None
+
+
+def test_one_dof_double_roots():
+    double = Mechanism(name="double", joints=["r1"], pose=["x"], constraints=["x^2 - r1"],
+                       home={"x": 2, "r1": 4})
+    sols = solvers.dkp_solutions(double, [0.0])
+    assert [s.value.tolist() for s in sols] == [[0.0]] and sols[0].status == "undecided"
+    assert sorted(s.value[0] for s in solvers.dkp_solutions(double, [9.0])) == [-3.0, 3.0]
+    serial = Mechanism(name="serial", joints=["r1"], pose=["x"], constraints=["r1^2 - x"],
+                       home={"x": 4, "r1": 2})
+    sols = solvers.ikp_solutions(serial, [0.0])  # the IKP's double root r1 = 0
+    assert [s.value.tolist() for s in sols] == [[0.0]] and sols[0].label == "0"
+    x = sp.Symbol("x")
+    assert [s.tolist() for s in solvers.real_solutions([x**2, x**3], [x])] == [[0.0]]

@@ -241,10 +241,14 @@ def project_rss(jac: np.ndarray, e: np.ndarray) -> np.ndarray:
     """
     jac, e = _jac_and_errors(jac, e)
     with np.errstate(over="ignore", invalid="ignore"):
-        terms = np.abs(jac) * np.abs(e)[None]  # squared only after scaling by the largest
-        peak = terms.max(axis=1, initial=0.0)
-        safe = np.where((peak > 0) & np.isfinite(peak), peak, 1.0)
-        out = peak * np.sqrt(np.sum((terms / safe[:, None]) ** 2, axis=1))
+        out = np.sqrt(np.einsum("ij...,j...->i...", jac**2, e**2))
+        overflow = ~np.isfinite(out)
+        if overflow.any():  # only there, squared after scaling by the largest term
+            terms = np.abs(jac) * np.abs(e)[None]
+            peak = terms.max(axis=1, initial=0.0)
+            safe = np.where((peak > 0) & np.isfinite(peak), peak, 1.0)
+            scaled = peak * np.sqrt(np.sum((terms / safe[:, None]) ** 2, axis=1))
+            out = np.where(overflow, scaled, out)
     return _finite_projection(out)
 
 

@@ -77,6 +77,11 @@ def parse_polynomial(text: str, symbols: Mapping[str, sp.Symbol], key: str = "te
     key : str
         The name of the input, for the error message.
 
+    Returns
+    -------
+    sympy.Expr
+        The polynomial, exact (rational coefficients).
+
     Raises
     ------
     InputError
@@ -107,6 +112,22 @@ def as_coords(values, rows: int, name: str, max_ndim: int | None = 2) -> np.ndar
     """Finite floats of shape ``(rows,)`` or ``(rows, n)`` (coordinates first), checked
     (``max_ndim=None``: any number of sample axes after the first, ``(rows, m, n)``...).
 
+    Parameters
+    ----------
+    values : array_like
+        Numbers, the coordinate first.
+    rows : int
+        The number of coordinates required.
+    name : str
+        The argument's name, for the error message.
+    max_ndim : int or None, optional
+        The most dimensions accepted (None: any).
+
+    Returns
+    -------
+    numpy.ndarray
+        Float array of shape ``(rows, ...)``.
+
     Raises
     ------
     InputError
@@ -128,6 +149,9 @@ def as_coords(values, rows: int, name: str, max_ndim: int | None = 2) -> np.ndar
         if raw.dtype.kind in "USVb" or (raw.dtype.kind == "O" and any(
                 isinstance(v, str | bytes | bool | np.bool_) for v in raw.ravel())):
             raise InputError(f"{name} must be numbers, got {_show(values)} (dtype {raw.dtype})")
+        if raw.dtype.kind == "c" or (raw.dtype.kind == "O" and any(
+                isinstance(v, complex | np.complexfloating) for v in raw.ravel())):
+            raise InputError(f"{name} must be real numbers, got a complex value")
         arr = np.asarray(raw, dtype=float)
     except OverflowError:
         raise InputError(f"{name} has a value too large for a float") from None
@@ -342,6 +366,16 @@ class RealAlgebraic:
 def exactly_zero(value) -> bool:
     """Whether an exact number (rational or real algebraic sympy expression) is 0, decided
     exactly: by its minimal polynomial when it is not a rational.
+
+    Parameters
+    ----------
+    value : sympy.Expr or number
+        A rational or a real algebraic number.
+
+    Returns
+    -------
+    bool
+        True iff ``value`` is exactly 0.
 
     Examples
     --------

@@ -273,10 +273,6 @@ KNOWN_FOREIGN: dict[tuple[str, str], dict] = {
     ("limits.py", "check_samples"): {
         "call": ("compute_map", "samples", "huge-int"),
         "why": "f'... got {n}' of a 5001-digit int: the integer-string limit"},
-    ("mechanism.py", "as_coords"): {
-        "call": ("mechanism.as_coords", "values", "complex"),
-        "why": "np.asarray(complex, dtype=float) warns ComplexWarning and drops the "
-               "imaginary part: a complex coordinate is taken as its real part"},
 }
 
 

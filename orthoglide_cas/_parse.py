@@ -18,8 +18,12 @@ normalised integer dicts without building a sympy object.  Both read their text 
   ``/`` only by a non-zero constant, so the result is always a polynomial.
 
 Nothing is evaluated: tokens become ``sympy.Integer``/``Rational``/``Symbol`` and are combined
-by ``sympy.Add``/``Mul``/``Pow``.  Text length, nesting depth, exponents and the total degree
-are bounded, so no input can exhaust memory.
+by ``sympy.Add``/``Mul``/``Pow``.  Text length, nesting depth and the digits of a number are
+bounded, and so are the total degree, the number of terms after expansion and the bits of the
+coefficients: upper bounds of these (:class:`_Size`) are carried along and checked *before*
+each sum, product or power is built, so ``((10^999)^999)^999`` or ``(x + y + z - r)^64`` is
+refused at once, with the limit (:mod:`orthoglide_cas.limits`) in the message.  A run of
+unary signs is read in a loop, not by recursion.
 
 Examples
 --------
@@ -31,18 +35,23 @@ Examples
 
 from __future__ import annotations
 
+import math
 import re
 from fractions import Fraction
 
 import sympy as sp
 
-__all__ = ["parse", "tokens", "Token", "MAX_TEXT", "MAX_DEPTH", "MAX_DEGREE", "MAX_DIGITS"]
+from .limits import (
+    MAX_COEFFICIENT_BITS,
+    MAX_DEGREE,
+    MAX_DEPTH,
+    MAX_DIGITS,
+    MAX_TERMS,
+    MAX_TEXT,
+)
 
-#: Longest accepted text, deepest parenthesis nesting, largest total degree, longest number.
-MAX_TEXT = 20000
-MAX_DEPTH = 64
-MAX_DEGREE = 64
-MAX_DIGITS = 400
+__all__ = ["parse", "tokens", "Token", "MAX_TEXT", "MAX_DEPTH", "MAX_DEGREE", "MAX_DIGITS",
+           "MAX_TERMS", "MAX_COEFFICIENT_BITS"]
 
 #: ``(kind, text, position)``: kind ``"num"`` (ASCII digits, optionally ``.digits``), ``"name"``
 #: or ``"op"`` (one of ``+ - * / ^ ( )``; ``**`` is given as ``^``).
@@ -85,6 +94,84 @@ def tokens(text: str) -> list[Token]:
     return out
 
 
+class _Size:
+    """Upper bounds on what a parsed polynomial expands to, computed before it is built.
+
+    ``deg`` total degree, ``names`` the names it contains, ``terms`` the number of monomials
+    after expansion, and its coefficients written over one denominator: every numerator at most
+    ``num`` in absolute value, the common denominator dividing ``den``.
+    """
+
+    __slots__ = ("deg", "names", "terms", "num", "den")
+
+    def __init__(self, deg: int, names: frozenset, terms: int, num: int, den: int) -> None:
+        self.deg, self.names, self.terms, self.num, self.den = deg, names, terms, num, den
+
+    @classmethod
+    def number(cls, frac: Fraction) -> _Size:
+        return cls(0, frozenset(), 1, abs(frac.numerator), frac.denominator)
+
+    @classmethod
+    def name(cls, text: str) -> _Size:
+        return cls(1, frozenset([text]), 1, 1, 1)
+
+
+def _dense(names: frozenset, deg: int) -> int:
+    """Monomials of total degree at most ``deg`` in ``len(names)`` variables."""
+    return math.comb(len(names) + deg, deg)
+
+
+def _check(size: _Size) -> _Size:
+    if size.deg > MAX_DEGREE:
+        raise ValueError(f"total degree {size.deg} above the limit of {MAX_DEGREE}")
+    if size.terms > MAX_TERMS:
+        raise ValueError(f"expands to up to {size.terms} terms, above the limit of "
+                         f"{MAX_TERMS}")
+    bits = size.num.bit_length() + size.den.bit_length()
+    if bits > MAX_COEFFICIENT_BITS:
+        raise ValueError(f"coefficients of up to {bits} bits, above the limit of "
+                         f"{MAX_COEFFICIENT_BITS} bits")
+    return size
+
+
+def _bits_before(bits: int) -> None:
+    """Refuse a coefficient bound of ``bits`` bits *before* computing it."""
+    if bits > MAX_COEFFICIENT_BITS:
+        raise ValueError(f"coefficients of up to {bits} bits, above the limit of "
+                         f"{MAX_COEFFICIENT_BITS} bits")
+
+
+def _add(a: _Size, b: _Size) -> _Size:
+    names, deg = a.names | b.names, max(a.deg, b.deg)
+    den = math.lcm(a.den, b.den)
+    num = a.num * (den // a.den) + b.num * (den // b.den)
+    return _check(_Size(deg, names, min(a.terms + b.terms, _dense(names, deg)), num, den))
+
+
+def _mul(a: _Size, b: _Size) -> _Size:
+    names, deg = a.names | b.names, a.deg + b.deg
+    if deg > MAX_DEGREE:
+        raise ValueError(f"total degree {deg} above the limit of {MAX_DEGREE}")
+    fewer = min(a.terms, b.terms)
+    _bits_before(a.num.bit_length() + b.num.bit_length() + fewer.bit_length()
+                 + a.den.bit_length() + b.den.bit_length())
+    return _check(_Size(deg, names, min(a.terms * b.terms, _dense(names, deg)),
+                        a.num * b.num * fewer, a.den * b.den))
+
+
+def _pow(a: _Size, n: int) -> _Size:
+    deg = a.deg * n
+    if deg > MAX_DEGREE:
+        raise ValueError(f"total degree {deg} above the limit of {MAX_DEGREE}")
+    if n == 0:
+        return _Size(0, frozenset(), 1, 1, 1)
+    _bits_before(n * ((a.num * a.terms).bit_length() + a.den.bit_length()))
+    terms = min(math.comb(a.terms + n - 1, n), _dense(a.names, deg))
+    if terms > MAX_TERMS:
+        raise ValueError(f"expands to up to {terms} terms, above the limit of {MAX_TERMS}")
+    return _check(_Size(deg, a.names, terms, (a.num * a.terms) ** n, a.den**n))
+
+
 class _Parser:
     def __init__(self, toks, symbols) -> None:
         self.toks, self.i, self.symbols, self.depth = toks, 0, symbols, 0
@@ -98,62 +185,66 @@ class _Parser:
         return tok
 
     def expr(self):
-        value, deg = self.term()
+        value, size = self.term()
         while self.peek() in (("op", "+"), ("op", "-")):
             op = self.take()[1]
-            rhs, rdeg = self.term()
+            rhs, rsize = self.term()
+            size = _add(size, rsize)
             value = value + rhs if op == "+" else value - rhs
-            deg = max(deg, rdeg)
-        return value, deg
+        return value, size
 
     def term(self):
-        value, deg = self.unary()
+        value, size = self.unary()
         while self.peek() in (("op", "*"), ("op", "/")):
             op = self.take()[1]
-            rhs, rdeg = self.unary()
+            rhs, rsize = self.unary()
             if op == "*":
-                value, deg = value * rhs, deg + rdeg
+                size = _mul(size, rsize)
+                value = value * rhs
             else:
-                if rdeg != 0 or not rhs.is_Rational:
+                if rsize.deg != 0 or not rhs.is_Rational:
                     raise ValueError("division only by a number (the result must be a "
                                      "polynomial)")
                 if rhs == 0:
                     raise ValueError("division by zero")
+                inverse = _Size(0, frozenset(), 1, int(rhs.q), abs(int(rhs.p)))
+                size = _mul(size, inverse)
                 value = value / rhs
-            if deg > MAX_DEGREE:
-                raise ValueError(f"total degree above {MAX_DEGREE}")
-        return value, deg
+        return value, size
 
     def unary(self):
-        if self.peek() in (("op", "+"), ("op", "-")):
-            op = self.take()[1]
-            value, deg = self.unary()
-            return (-value if op == "-" else value), deg
-        return self.power()
+        # iterative: a run of signs costs no recursion (1000 minus signs are one sign)
+        negative = False
+        while self.peek() in (("op", "+"), ("op", "-")):
+            negative ^= self.take()[1] == "-"
+        value, size = self.power()
+        return (-value if negative else value), size
 
     def power(self):
-        base, deg = self.atom()
+        base, size = self.atom()
         if self.peek() == ("op", "^"):
             self.take()
             kind, text = self.take()
             if kind != "num" or "." in text:
                 raise ValueError("an exponent must be a non-negative integer")
-            if len(text) > 3 or deg * int(text) > MAX_DEGREE:
-                raise ValueError(f"total degree above {MAX_DEGREE}")
-            base, deg = sp.Pow(base, sp.Integer(int(text))), deg * int(text)
+            if len(text) > 3:
+                raise ValueError(f"exponent {text[:12]} too large (at most 999)")
+            n = int(text)
+            size = _pow(size, n)
+            base = sp.Pow(base, sp.Integer(n))
             if self.peek() == ("op", "^"):
                 raise ValueError("chained powers a^b^c are ambiguous: add parentheses")
-        return base, deg
+        return base, size
 
     def atom(self):
         kind, text = self.take()
         if kind == "num":
             frac = Fraction(text)
-            return sp.Rational(frac.numerator, frac.denominator), 0
+            return sp.Rational(frac.numerator, frac.denominator), _Size.number(frac)
         if kind == "name":
             if text not in self.symbols:
                 raise ValueError(f"unknown symbol {text!r}")
-            return self.symbols[text], 1
+            return self.symbols[text], _Size.name(text)
         if (kind, text) == ("op", "("):
             self.depth += 1
             if self.depth > MAX_DEPTH:
@@ -196,7 +287,7 @@ def parse(text: str, symbols: dict[str, sp.Symbol]) -> sp.Expr:
     if any(kind == "num" and len(num) > MAX_DIGITS for kind, num, _ in toks):
         raise ValueError(f"number longer than {MAX_DIGITS} digits")
     parser = _Parser(toks, symbols)
-    value, _deg = parser.expr()
+    value, _size = parser.expr()
     if parser.i != len(toks):
         raise ValueError(f"unexpected {parser.peek()[1]!r} after a complete expression "
                          "(write * for a product)")

@@ -64,6 +64,16 @@ class _Parser(argparse.ArgumentParser):
 def number(text: str) -> float:
     """A finite float from the command line.
 
+    Parameters
+    ----------
+    text : str
+        The command-line word.
+
+    Returns
+    -------
+    float
+        The value, finite.
+
     Examples
     --------
     >>> number("1.5")
@@ -87,6 +97,16 @@ def number(text: str) -> float:
 def positive_int(text: str) -> int:
     """A positive integer from the command line.
 
+    Parameters
+    ----------
+    text : str
+        The command-line word.
+
+    Returns
+    -------
+    int
+        The value, at least 1.
+
     Examples
     --------
     >>> positive_int("3")
@@ -97,6 +117,16 @@ def positive_int(text: str) -> int:
 
 def sample_count(text: str) -> int:
     """A number of samples (an integer in [2, :data:`~orthoglide_cas.limits.MAX_SAMPLES`]).
+
+    Parameters
+    ----------
+    text : str
+        The command-line word.
+
+    Returns
+    -------
+    int
+        The number of samples.
 
     Examples
     --------
@@ -119,6 +149,18 @@ def sample_count(text: str) -> int:
 
 def count_in(minimum: int, maximum: int, what: str = "value"):
     """An argparse type: an integer in ``[minimum, maximum]``, the limit named when refused.
+
+    Parameters
+    ----------
+    minimum, maximum : int
+        The inclusive range.
+    what : str, optional
+        What is counted, for the error message.
+
+    Returns
+    -------
+    callable
+        ``str → int``, raising :class:`argparse.ArgumentTypeError` outside the range.
 
     Examples
     --------
@@ -266,6 +308,16 @@ def working_mode(text: str) -> str:
     Three signs for the Orthoglide; with ``--robot``, one sign per joint (the count is checked
     against the mechanism when it is known).
 
+    Parameters
+    ----------
+    text : str
+        The command-line word.
+
+    Returns
+    -------
+    str
+        ``text``, unchanged.
+
     Examples
     --------
     >>> working_mode("+-+"), working_mode("+-")
@@ -284,6 +336,11 @@ def working_mode(text: str) -> str:
 
 def build_parser() -> argparse.ArgumentParser:
     """The full argument parser, extensions included.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        ``orthoglide-cas`` with every subcommand.
 
     Examples
     --------
@@ -353,6 +410,17 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point; returns the exit status.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after the program name (default :data:`sys.argv`).
+
+    Returns
+    -------
+    int
+        The command's status (0 on success), 2 for bad input, an engine error or an
+        unreadable path, 3 when ``--timeout`` is hit.
 
     Examples
     --------

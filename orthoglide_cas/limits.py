@@ -25,6 +25,26 @@ limit                            value          reason
 :data:`MAX_JSON_BYTES`           16 MiB         a fitted-model JSON file
 ===============================  =============  ============================================
 
+Sizes of a polynomial written as text (a mechanism file, a ``Mechanism`` given strings), checked
+by the parser :mod:`orthoglide_cas._parse` from bounds computed *before* anything is built or
+expanded, so that no text makes the derived Jacobians, determinants and eliminations
+intractable (``(x + y + z - r)^64`` expands to 814 385 terms, ``((10^999)^999)^999`` has a
+billion digits):
+
+===============================  =============  ============================================
+limit                            value          what
+===============================  =============  ============================================
+:data:`MAX_TEXT`                 20 000         characters of one polynomial
+:data:`MAX_DEPTH`                64             nesting of parentheses
+:data:`MAX_DIGITS`               400            digits of one number
+:data:`MAX_DEGREE`               16             total degree (parameters count as variables)
+:data:`MAX_TERMS`                1 000          monomials after expansion (a bound of the
+                                                expanded size of every sub-expression)
+:data:`MAX_COEFFICIENT_BITS`     8 192          bits of a coefficient's numerator plus
+                                                denominator (a bound; ~2 400 digits)
+:data:`MAX_VARIABLES`            64             joint + pose variables of a mechanism
+===============================  =============  ============================================
+
 Ranges of physical inputs (finite arithmetic stays finite inside them):
 
 * leg length ``l`` in [:data:`MIN_LENGTH`, :data:`MAX_LENGTH`] mm = [1e-3, 1e6] mm;
@@ -64,6 +84,13 @@ __all__ = [
     "MAX_LENGTH",
     "MIN_DURATION",
     "MAX_DURATION",
+    "MAX_TEXT",
+    "MAX_DEPTH",
+    "MAX_DIGITS",
+    "MAX_DEGREE",
+    "MAX_TERMS",
+    "MAX_COEFFICIENT_BITS",
+    "MAX_VARIABLES",
     "check_samples",
     "check_points",
     "check_centres",
@@ -91,6 +118,18 @@ MAX_LENGTH = 1e6
 MIN_DURATION = 1e-6
 MAX_DURATION = 1e6
 
+#: Polynomial text: characters, parenthesis nesting, digits of a number (``_parse``).
+MAX_TEXT = 20000
+MAX_DEPTH = 64
+MAX_DIGITS = 400
+#: Total degree, monomials after expansion, and bits of a coefficient (numerator plus
+#: denominator) of a polynomial written as text: bounds computed before it is built.
+MAX_DEGREE = 16
+MAX_TERMS = 1000
+MAX_COEFFICIENT_BITS = 8192
+#: Joint plus pose variables of a mechanism.
+MAX_VARIABLES = 64
+
 _WHY = {
     MAX_SAMPLES: "memory budget of 1 GiB, ~1 KiB a sample",
     MAX_CERTIFY_SAMPLES: "ball arithmetic at ~1 KiB and ~0.3 ms a sample",
@@ -99,6 +138,20 @@ _WHY = {
 
 def check_samples(value, name: str = "samples", maximum: int = MAX_SAMPLES) -> int:
     """A number of samples: an integer in ``[2, maximum]`` (default :data:`MAX_SAMPLES`).
+
+    Parameters
+    ----------
+    value : int
+        The number of samples (Python or numpy integer, not a bool).
+    name : str, optional
+        The argument's name, for the error message.
+    maximum : int, optional
+        The largest number accepted.
+
+    Returns
+    -------
+    int
+        ``value``.
 
     Examples
     --------
@@ -116,6 +169,15 @@ def check_samples(value, name: str = "samples", maximum: int = MAX_SAMPLES) -> i
 
 def check_points(centres: int, samples: int, what: str = "centres x samples") -> None:
     """Refuse a block of more than :data:`MAX_POINTS` centre-samples.
+
+    Parameters
+    ----------
+    centres : int
+        Centres in the block.
+    samples : int
+        Samples per centre.
+    what : str, optional
+        What is counted, for the error message.
 
     Examples
     --------
@@ -137,6 +199,13 @@ def check_points(centres: int, samples: int, what: str = "centres x samples") ->
 def check_centres(count: int, what: str = "grid") -> None:
     """Refuse a grid of more than :data:`MAX_CENTRES` centres.
 
+    Parameters
+    ----------
+    count : int
+        The number of centres.
+    what : str, optional
+        What the centres are, for the error message.
+
     Examples
     --------
     >>> check_centres(101**3)
@@ -153,6 +222,20 @@ def check_centres(count: int, what: str = "grid") -> None:
 
 def check_input_file(path, max_bytes: int, what: str = "input file") -> Path:
     """A regular file of at most ``max_bytes`` bytes (not a device, a FIFO or a folder).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    max_bytes : int
+        The largest size accepted, bytes.
+    what : str, optional
+        What the file is, for the error message.
+
+    Returns
+    -------
+    Path
+        ``path``.
 
     Raises
     ------

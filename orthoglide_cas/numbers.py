@@ -45,15 +45,40 @@ import sympy as sp
 from .exceptions import InputError
 
 __all__ = ["exact_rational", "exact_fraction", "finite_float", "bounded_int", "to_decimal",
-           "from_decimal"]
+           "from_decimal", "is_decimal_text"]
 
 #: A plain number as text: sign, digits with an optional point, an optional exponent; or p/q.
-_DECIMAL = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE]([+-]?\d+))?")
-_FRACTION = re.compile(r"[+-]?\d+/\d+")
+#: ASCII digits only, for every number a user gives (``\d``, ``int()``, ``float()`` and
+#: ``Fraction()`` also take Arabic-Indic ``١٢`` or fullwidth ``１２`` digits; the cache and the
+#: engines do not).
+_DECIMAL = re.compile(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE]([+-]?[0-9]+))?")
+_FRACTION = re.compile(r"[+-]?[0-9]+/[0-9]+")
 #: Longest accepted number text and largest decimal exponent (``1e999999999`` would make a
 #: billion-digit integer).
 _MAX_TEXT = 400
 _MAX_EXPONENT = 400
+
+
+def is_decimal_text(text: str) -> bool:
+    """Whether ``text`` is a plain decimal number in ASCII: sign, digits, an optional point and
+    exponent (the one rule for numbers typed by a user; ``"1_000"``, ``"0x10"``, ``"١٢"``,
+    ``"１２"`` are not).
+
+    Parameters
+    ----------
+    text : str
+        The text, surrounding spaces allowed.
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> is_decimal_text("-1.5e3"), is_decimal_text("\u0661\u0662"), is_decimal_text("\uff11")
+    (True, False, False)
+    """
+    return isinstance(text, str) and _DECIMAL.fullmatch(text.strip()) is not None
 
 
 def _kind(value) -> str:
@@ -93,6 +118,11 @@ def exact_fraction(value, name: str, *, positive: bool = False, minimum=None,
         Require ``value > 0``.
     minimum, maximum : number, optional
         Inclusive bounds.
+
+    Returns
+    -------
+    Fraction
+        The exact value.
 
     Raises
     ------
@@ -157,6 +187,16 @@ def exact_rational(value, name: str, *, positive: bool = False, minimum=None,
                    maximum=None) -> sp.Rational:
     """``value`` as an exact sympy ``Rational``; the checks of :func:`exact_fraction`.
 
+    Parameters
+    ----------
+    value, name, positive, minimum, maximum
+        As in :func:`exact_fraction`.
+
+    Returns
+    -------
+    sympy.Rational
+        The exact value.
+
     Examples
     --------
     >>> exact_rational(141.4213562373095, "l")
@@ -176,6 +216,22 @@ def exact_rational(value, name: str, *, positive: bool = False, minimum=None,
 def finite_float(value, name: str, *, positive: bool = False, minimum: float | None = None,
                  maximum: float | None = None) -> float:
     """A finite float from a real number (not a bool, not a string), optionally bounded.
+
+    Parameters
+    ----------
+    value : real number
+        int, float, numpy number, sympy Rational/Float or Decimal (not a bool, not text).
+    name : str
+        The argument's name, for the error message.
+    positive : bool, optional
+        Require ``value > 0``.
+    minimum, maximum : float, optional
+        Inclusive bounds.
+
+    Returns
+    -------
+    float
+        ``float(value)``, finite.
 
     Examples
     --------
@@ -217,6 +273,22 @@ def finite_float(value, name: str, *, positive: bool = False, minimum: float | N
 def bounded_int(value, name: str, minimum: int, maximum: int | None = None) -> int:
     """An integer (Python or numpy, not a bool, not a float) in ``[minimum, maximum]``.
 
+    Parameters
+    ----------
+    value : int
+        The value (Python or numpy integer).
+    name : str
+        The argument's name, for the error message.
+    minimum : int
+        Inclusive lower bound.
+    maximum : int, optional
+        Inclusive upper bound (None: none).
+
+    Returns
+    -------
+    int
+        ``value`` as a Python int.
+
     Examples
     --------
     >>> bounded_int(5, "samples", 2, 10)
@@ -243,6 +315,16 @@ _CANONICAL_INT = re.compile(r"-?(?:0|[1-9][0-9]*)")
 def to_decimal(n: int) -> str:
     """Decimal text of an integer of any size (``str(int)`` stops at 4300 digits).
 
+    Parameters
+    ----------
+    n : int
+        Any integer.
+
+    Returns
+    -------
+    str
+        Its decimal digits, ``-`` first when negative.
+
     Examples
     --------
     >>> to_decimal(-12), len(to_decimal(7**6000))
@@ -257,6 +339,16 @@ def from_decimal(text: str) -> int:
     """The integer written by :func:`to_decimal`: ASCII digits in canonical form only.
 
     Raises ``ValueError`` for anything else (non-ASCII digits, ``+``, ``_``, spaces, ``-0``).
+
+    Parameters
+    ----------
+    text : str
+        An optional ``-`` and ASCII digits, no leading zeros.
+
+    Returns
+    -------
+    int
+        The integer.
 
     Examples
     --------

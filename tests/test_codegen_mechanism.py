@@ -508,3 +508,58 @@ def test_cli_export_robot_bad_input(tmp_path, capsys, argv, message):
     assert main(["export", "--lang", "c", "--out", str(tmp_path), *argv]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and message in err[0], err
+
+
+# ------------------------------------------------------------------------------------------
+# names of the C headers and of the Python/Octave targets (issue 20)
+
+#: Names the C headers the generated code includes define (macros, types, functions): a
+#: parameter so named made ``export --lang c`` exit 0 with C that does not compile.
+LIBRARY_NAMES = ["M_PI", "M_E", "NULL", "INFINITY", "HUGE_VAL", "size_t", "DBL_EPSILON",
+                 "int32_t", "sqrtf", "FP_NAN", "bool", "EXIT_FAILURE", "np", "pi", "endwhile"]
+
+
+def _named_biglide(l_name: str) -> Mechanism:
+    """examples/biglide.toml with its leg length named ``l_name``."""
+    return Mechanism(name="named", joints=["rho1", "rho2"], pose=["x", "y"],
+                     constraints=[f"(x - rho1)^2 + y^2 - {l_name}^2",
+                                  f"x^2 + (y - rho2)^2 - {l_name}^2"],
+                     params={l_name: 310}, home={"x": 0, "y": 0, "rho1": 310, "rho2": 310})
+
+
+@pytest.mark.parametrize("name", LIBRARY_NAMES)
+@pytest.mark.parametrize("lang", ["c", "python", "octave"])
+def test_library_names_refused(tmp_path, capsys, name, lang):
+    path = tmp_path / "m.toml"
+    path.write_text('name = "named"\njoints = ["rho1", "rho2"]\npose = ["x", "y"]\n'
+                    f'constraints = ["(x - rho1)^2 + y^2 - {name}^2", '
+                    f'"x^2 + (y - rho2)^2 - {name}^2"]\n[params]\n{name} = "310"\n'
+                    '[home]\nx = "0"\ny = "0"\nrho1 = "310"\nrho2 = "310"\n')
+    assert main(["export", "--lang", lang, "--robot", str(path), "--out",
+                 str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and repr(name) in err[0] and "rename it" in err[0], err
+
+
+@needs_cc
+@pytest.mark.parametrize("name", ["MPI", "Null", "Infinity", "huge_val", "sizet", "M"])
+def test_near_library_names_compile_and_match(name, tmp_path):
+    # names next to the refused ones are kept: the C compiles warning-free and computes what
+    # the library computes
+    mech = _named_biglide(name)
+    files = cg.generate("c", robot=mech, params="args")
+    from orthoglide_cas.codegen._build import build_shared
+
+    build_shared(files, tmp_path, "named", (*cg.STRICT_CFLAGS, "-pedantic"))
+    lib = cg.compile_c(robot=mech, params="args")
+    X = np.array([[3.0, -20.0], [4.0, 15.0]])
+    rho = solvers.ikp(mech, X)
+    f = lib.functions["constraints"]
+    assert list(f.params) == [name]
+    *F, status = f(310.0, *X, *(rho + 1.0))
+    assert np.all(status == 0)
+    close(F, mech.constraint_values(X, rho + 1.0), "constraints")
+    for fn in ("det_a", "det_b"):
+        f = lib.functions[fn]
+        det, status = f(*[310.0] * len(f.params), *X, *rho)
+        close(det, getattr(mech, fn)(X, rho), fn)

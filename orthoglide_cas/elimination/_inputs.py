@@ -20,7 +20,9 @@ def _flint_factor(poly: IntPoly, names) -> tuple[int, list[tuple[IntPoly, int]]]
     import flint
 
     ctx = flint.fmpz_mpoly_ctx.get(_internal(len(names)), "lex")  # flint needs ASCII names
-    const, facs = ctx.from_dict(poly).factor()
+    from .._factor import factor_mpoly
+
+    const, facs = factor_mpoly(ctx.from_dict(poly))  # any coefficient size
     items = []
     for f, m in facs:
         items.append(({tuple(int(e) for e in k): int(c) for k, c in f.to_dict().items()},
@@ -73,6 +75,19 @@ def to_int_polys(polys, gens) -> list[IntPoly]:
 
     Raises :class:`~orthoglide_cas.exceptions.InputError` (a ``ValueError``) naming the bad
     argument for text, non-polynomial input or non-rational coefficients.
+
+    Parameters
+    ----------
+    polys : sequence of sympy.Expr
+        Polynomials with rational coefficients in ``gens``.
+    gens : sequence of sympy.Symbol
+        The variables, in exponent order (may be empty: then each poly is a rational constant).
+
+    Returns
+    -------
+    list of dict
+        Per polynomial: exponent tuple → int, the primitive integer multiple with a positive
+        leading coefficient.
 
     Examples
     --------

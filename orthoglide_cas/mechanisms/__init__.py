@@ -36,6 +36,16 @@ BUILTINS: dict[str, Mechanism] = {"orthoglide": ORTHOGLIDE, "linear_delta": LINE
 def get(name: str) -> Mechanism:
     """The built-in mechanism called ``name``.
 
+    Parameters
+    ----------
+    name : str
+        A built-in's name (``orthoglide-cas robots`` lists them).
+
+    Returns
+    -------
+    Mechanism
+        The built-in mechanism.
+
     Examples
     --------
     >>> get("linear_delta").name
@@ -54,6 +64,16 @@ def get(name: str) -> Mechanism:
 
 def load(path_or_name: str | os.PathLike) -> Mechanism:
     """A built-in by name, or a mechanism read from a TOML file.
+
+    Parameters
+    ----------
+    path_or_name : str or os.PathLike
+        A built-in's name, or the path of a TOML mechanism file (``docs/mechanisms.md``).
+
+    Returns
+    -------
+    Mechanism
+        The built-in, or the mechanism the file describes (checked exactly).
 
     Examples
     --------

@@ -48,15 +48,18 @@ import tomllib
 from pathlib import Path
 
 from ..exceptions import InputError
+from ..limits import MAX_VARIABLES
 from ..mechanism import Mechanism
 
-__all__ = ["read", "reads", "KEYS", "REQUIRED", "MAX_BYTES"]
+__all__ = ["read", "reads", "KEYS", "REQUIRED", "MAX_BYTES", "MAX_NAME"]
 
 #: Accepted top-level keys, and those that must be present.
 KEYS = ("name", "joints", "pose", "constraints", "relations", "params", "home", "limits")
 REQUIRED = ("name", "joints", "pose", "constraints", "home")
 #: Largest file accepted.
 MAX_BYTES = 1_000_000
+#: Longest ``name`` (it is printed in every output line).
+MAX_NAME = 100
 
 
 def _strings(data: dict, key: str, src: str) -> list[str]:
@@ -76,6 +79,17 @@ def _table(data: dict, key: str, src: str) -> dict:
     return value
 
 
+def _printable(text: str, key: str, src: str) -> None:
+    """Refuse a string the toolkit prints that holds a control or format character (a newline,
+    an ANSI escape, a bidirectional override) or is longer than :data:`MAX_NAME`."""
+    if len(text) > MAX_NAME:
+        raise InputError(f"{src}: {key} longer than {MAX_NAME} characters")
+    if not text.isprintable():
+        bad = next(c for c in text if not c.isprintable())
+        raise InputError(f"{src}: {key} {text[:40]!r} contains the control character "
+                         f"{bad!r}: a name must be printable text")
+
+
 def _number(v, key: str, src: str):
     if isinstance(v, bool) or not isinstance(v, str | int | float):
         raise InputError(f"{src}: {key} must be a number or a string, got {v!r:.60}")
@@ -91,6 +105,11 @@ def reads(text: str, source: str = "<string>") -> Mechanism:
         The file's content.
     source : str
         Its name, prefixed to error messages.
+
+    Returns
+    -------
+    Mechanism
+        The mechanism: its polynomials, parameters, home and limits, checked exactly.
 
     Examples
     --------
@@ -113,6 +132,14 @@ def reads(text: str, source: str = "<string>") -> Mechanism:
             raise InputError(f"{source}: missing key {key!r}")
     if not isinstance(data["name"], str):
         raise InputError(f"{source}: name must be a string")
+    _printable(data["name"], "name", source)
+    for key in ("params", "home", "limits"):
+        for k in _table(data, key, source):
+            _printable(k, f"a key of [{key}]", source)
+    count = len(_strings(data, "joints", source)) + len(_strings(data, "pose", source))
+    if count > MAX_VARIABLES:
+        raise InputError(f"{source}: {count} joint and pose variables, above the limit of "
+                         f"{MAX_VARIABLES} (orthoglide_cas.limits.MAX_VARIABLES)")
     params = {k: _number(v, f"params.{k}", source)
               for k, v in _table(data, "params", source).items()}
     home = {k: _number(v, f"home.{k}", source) for k, v in _table(data, "home", source).items()}
@@ -135,6 +162,16 @@ def reads(text: str, source: str = "<string>") -> Mechanism:
 
 def read(path: str | os.PathLike) -> Mechanism:
     """A mechanism from a TOML file (at most :data:`MAX_BYTES`).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The TOML file.
+
+    Returns
+    -------
+    Mechanism
+        The mechanism the file describes, as :func:`reads` makes it.
 
     Examples
     --------

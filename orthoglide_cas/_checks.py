@@ -19,11 +19,10 @@ orthoglide_cas.exceptions.InputError: check must be True or False, got 'yes' (a 
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from .exceptions import InputError
+from .numbers import show as _numbers_show
 
 __all__ = ["MAX_COORDINATE", "show", "flag", "check_path", "sequence", "coordinate_arrays"]
 
@@ -33,23 +32,15 @@ MAX_COORDINATE = 1e100
 
 
 def show(value, limit: int = 60) -> str:
-    """``repr(value)`` cut to ``limit`` characters, safe for integers of any size.
+    """``repr(value)`` cut to ``limit`` characters, safe for integers of any size
+    (:func:`orthoglide_cas.numbers.show`).
 
     Examples
     --------
     >>> show("abc"), show(-(10**5000))
     ("'abc'", 'an integer of 5001 digits')
     """
-    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 3000:
-        digits = math.floor(value.bit_length() * math.log10(2)) + 1
-        if abs(value) >= 10**(digits - 1) * 10:  # floor estimate one short
-            digits += 1
-        return f"an integer of {digits} digits"
-    try:
-        text = repr(value)
-    except (ValueError, OverflowError):  # a container of huge integers
-        text = f"a {type(value).__name__}"
-    return text if len(text) <= limit else text[:limit - 13] + "..." + text[-10:]
+    return _numbers_show(value, limit)
 
 
 def flag(value, name: str) -> bool:

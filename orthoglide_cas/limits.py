@@ -70,7 +70,7 @@ import stat
 from pathlib import Path
 
 from .exceptions import InputError
-from .numbers import bounded_int
+from .numbers import bounded_int, show
 
 __all__ = [
     "MEMORY_BUDGET",
@@ -163,7 +163,7 @@ def check_samples(value, name: str = "samples", maximum: int = MAX_SAMPLES) -> i
     n = bounded_int(value, name, 2)
     if n > maximum:
         why = _WHY.get(maximum, "memory budget")
-        raise InputError(f"{name} must be at most {maximum} ({why}), got {n}")
+        raise InputError(f"{name} must be at most {maximum} ({why}), got {show(n)}")
     return n
 
 

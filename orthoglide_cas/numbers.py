@@ -44,7 +44,7 @@ import sympy as sp
 
 from .exceptions import InputError
 
-__all__ = ["exact_rational", "exact_fraction", "finite_float", "bounded_int", "to_decimal",
+__all__ = ["show", "exact_rational", "exact_fraction", "finite_float", "bounded_int", "to_decimal",
            "from_decimal", "is_decimal_text"]
 
 #: A plain number as text: sign, digits with an optional point, an optional exponent; or p/q.
@@ -139,7 +139,7 @@ def exact_fraction(value, name: str, *, positive: bool = False, minimum=None,
     orthoglide_cas.exceptions.InputError: l must be a number, got a bool (True)
     """
     if isinstance(value, bool | np.bool_):
-        raise InputError(f"{name} must be a number, got a bool ({value!r})")
+        raise InputError(f"{name} must be a number, got a bool ({_show(value)})")
     if isinstance(value, str):
         frac = _parse_text(value, name)
     elif isinstance(value, Fraction):
@@ -148,17 +148,17 @@ def exact_fraction(value, name: str, *, positive: bool = False, minimum=None,
         frac = Fraction(int(value))
     elif isinstance(value, float | np.floating):
         if not math.isfinite(float(value)):
-            raise InputError(f"{name} must be finite, got {value!r}")
+            raise InputError(f"{name} must be finite, got {_show(value)}")
         frac = Fraction(repr(float(value)))
     elif isinstance(value, decimal.Decimal):
         if not value.is_finite():
-            raise InputError(f"{name} must be finite, got {value!r}")
+            raise InputError(f"{name} must be finite, got {_show(value)}")
         frac = Fraction(value)
     elif isinstance(value, sp.Rational):
         frac = Fraction(int(value.p), int(value.q))
     elif isinstance(value, sp.Float):
         if not value.is_finite:
-            raise InputError(f"{name} must be finite, got {value!r}")
+            raise InputError(f"{name} must be finite, got {_show(value)}")
         frac = _parse_text(str(value), name)
     elif isinstance(value, numbers.Rational):
         frac = Fraction(int(value.numerator), int(value.denominator))
@@ -167,10 +167,10 @@ def exact_fraction(value, name: str, *, positive: bool = False, minimum=None,
     elif _kind(value) == "fmpz":
         frac = Fraction(int(value))
     else:
-        raise InputError(f"{name} must be a rational number, got {value!r} "
+        raise InputError(f"{name} must be a rational number, got {_show(value)} "
                          f"(a {_kind(value)})")
     if positive and frac <= 0:
-        raise InputError(f"{name} must be positive, got {value!r}")
+        raise InputError(f"{name} must be positive, got {_show(value)}")
     if minimum is not None and frac < Fraction(minimum):
         raise InputError(f"{name} must be at least {minimum:g}, got {_show(value)}")
     if maximum is not None and frac > Fraction(maximum):
@@ -178,9 +178,46 @@ def exact_fraction(value, name: str, *, positive: bool = False, minimum=None,
     return frac
 
 
-def _show(value) -> str:
-    text = repr(value)
-    return text if len(text) <= 40 else text[:20] + "..." + text[-10:]
+def show(value, limit: int = 40) -> str:
+    """``repr(value)`` cut to ``limit`` characters, safe for integers of any size.
+
+    Parameters
+    ----------
+    value : object
+        What the user gave.
+    limit : int, optional
+        The longest text returned (default 40 characters).
+
+    Returns
+    -------
+    str
+        The value's repr, cut in the middle; "an integer of N digits" for an integer too large
+        to print (Python refuses ``repr`` of integers over 4300 digits).
+
+    Examples
+    --------
+    >>> show("abc"), show(-(10**5000))
+    ("'abc'", 'an integer of 5001 digits')
+    """
+    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 3000:
+        return f"an integer of {_digits(value)} digits"
+    try:
+        text = repr(value)
+    except (ValueError, OverflowError):  # a container of huge integers
+        text = f"a {type(value).__name__}"
+    return text if len(text) <= limit else text[:limit - 13] + "..." + text[-10:]
+
+
+def _digits(value: int) -> int:
+    """The number of decimal digits of ``abs(value)``, without converting it to text."""
+    value = abs(int(value))
+    digits = max(1, math.floor((value.bit_length() - 1) * math.log10(2)) + 1)
+    while value >= 10**digits:  # the estimate is at most one short
+        digits += 1
+    return digits
+
+
+_show = show
 
 
 def exact_rational(value, name: str, *, positive: bool = False, minimum=None,
@@ -247,7 +284,7 @@ def finite_float(value, name: str, *, positive: bool = False, minimum: float | N
     orthoglide_cas.exceptions.InputError: radius must be a number, got '1' (a str)
     """
     if isinstance(value, bool | np.bool_):
-        raise InputError(f"{name} must be a number, got a bool ({value!r})")
+        raise InputError(f"{name} must be a number, got a bool ({_show(value)})")
     if isinstance(value, str | bytes) or not isinstance(
             value, numbers.Real | np.floating | np.integer | sp.Rational | sp.Float
             | decimal.Decimal):
@@ -256,7 +293,7 @@ def finite_float(value, name: str, *, positive: bool = False, minimum: float | N
         number = float(value)
     except OverflowError:
         raise InputError(f"{name} must be a finite number, got an integer of "
-                         f"{len(str(abs(int(value))))} digits") from None
+                         f"{_digits(int(value))} digits") from None
     except (TypeError, ValueError) as exc:
         raise InputError(f"{name} must be a number, got {_show(value)}") from exc
     if not math.isfinite(number):
@@ -302,7 +339,7 @@ def bounded_int(value, name: str, minimum: int, maximum: int | None = None) -> i
         raise InputError(f"{name} must be an integer, got {_show(value)} (a {_kind(value)})")
     number = int(value)
     if number < minimum:
-        raise InputError(f"{name} must be at least {minimum}, got {number}")
+        raise InputError(f"{name} must be at least {minimum}, got {_show(number)}")
     if maximum is not None and number > maximum:
         raise InputError(f"{name} must be at most {maximum}, got {_show(number)}")
     return number

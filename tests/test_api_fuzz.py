@@ -21,10 +21,8 @@ takes more than :data:`CALL_SECONDS`.
 
 :func:`test_bad_values_fixed` tries every value of :data:`BAD` on every argument;
 :func:`test_bad_values_hypothesis` draws further ones (random floats, random-shape arrays,
-huge integers, text) with hypothesis.  :data:`KNOWN_FOREIGN` lists the calls that still fail
-because of code this test's owner does not own; each is checked to still fail (remove it when
-its fix lands).  :func:`test_public_surface_is_covered` keeps :data:`CASES` in step with the
-modules' ``__all__``.
+huge integers, text) with hypothesis.  :func:`test_public_surface_is_covered` keeps
+:data:`CASES` in step with the modules' ``__all__``.
 """
 
 from __future__ import annotations
@@ -251,31 +249,6 @@ CASES: list[Case] = [
 ]
 CASES_BY_NAME = {c.name: c for c in CASES}
 
-#: Failures raised in code this test's owner does not own, by where the foreign exception is
-#: raised (``(file under orthoglide_cas/, function)`` of the innermost package frame), each
-#: with one failing call; reported to the lead.  A failure raised there is skipped by the
-#: fuzz tests, and :func:`test_known_foreign_still_fails` checks that each still happens:
-#: remove an entry when its fix lands.
-KNOWN_FOREIGN: dict[tuple[str, str], dict] = {
-    ("numbers.py", "finite_float"): {
-        "call": ("plane_grid", "step", "huge-int"),
-        "why": "len(str(abs(int(value)))) of a 5001-digit int: the integer-string limit "
-               "(ValueError)"},
-    ("numbers.py", "bounded_int"): {
-        "call": ("compute_map", "chunk", "-huge-int"),
-        "why": "f'... got {number}' of a 5001-digit int: the integer-string limit"},
-    ("numbers.py", "exact_fraction"): {
-        "call": ("epsilon", "l", "-huge-int"),
-        "why": "_show(value) = repr(value) of a 5001-digit int: the integer-string limit"},
-    ("numbers.py", "_show"): {
-        "call": ("ErrorModel", "k1", "list-huge"),
-        "why": "repr() of a container holding a 5001-digit int: the integer-string limit"},
-    ("limits.py", "check_samples"): {
-        "call": ("compute_map", "samples", "huge-int"),
-        "why": "f'... got {n}' of a 5001-digit int: the integer-string limit"},
-}
-
-
 # ------------------------------------------------------------------------------- the contract
 
 @contextmanager
@@ -383,7 +356,7 @@ def test_bad_values_fixed(case, param):
     failures = {}
     for key, bad in BAD.items():
         problem, where = classified(case, param, bad)
-        if problem and where not in KNOWN_FOREIGN:
+        if problem:
             failures[key] = problem
     assert not failures, failures
 
@@ -408,7 +381,7 @@ def test_bad_values_hypothesis(case, param, bad):
     if param in case.fixed_only:
         return
     problem, where = classified(case, param, bad)
-    assert problem is None or where in KNOWN_FOREIGN, (
+    assert problem is None, (
         f"{case.name}({param}={_show(bad)}): {problem}")
 
 
@@ -416,14 +389,6 @@ def _show(value) -> str:
     from orthoglide_cas._checks import show
 
     return show(value, 80)
-
-
-@pytest.mark.parametrize("where", sorted(KNOWN_FOREIGN))
-def test_known_foreign_still_fails(where):
-    """Each known foreign failure is real: when this fails, remove the entry."""
-    name, param, key = KNOWN_FOREIGN[where]["call"]
-    problem, raised = classified(CASES_BY_NAME[name], param, BAD[key])
-    assert problem is not None and raised == where, (problem, raised)
 
 
 def test_valid_calls_are_acceptable():

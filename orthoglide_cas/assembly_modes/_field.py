@@ -14,6 +14,7 @@ from functools import cached_property
 import flint
 import sympy as sp
 
+from .._factor import factor_mpoly
 from ..elimination import Elimination
 from ..exceptions import InputError, WorkspaceError
 from ..mechanism import Mechanism, RealAlgebraic
@@ -261,7 +262,7 @@ class FieldPolynomial:
         """Irreducible factors of the norm over ℚ (python-flint), ``[(int dict, mult)]``,
         sorted by degree then terms."""
         ctx = flint.fmpz_mpoly_ctx.get(tuple(v.name for v in self.variables), "lex")
-        _c, facs = ctx.from_dict(self.norm).factor()
+        _c, facs = factor_mpoly(ctx.from_dict(self.norm))
         out = [(_primitive({m: int(c) for m, c in f.to_dict().items()}), int(e))
                for f, e in facs]
         return sorted(out, key=lambda fm: (max(sum(m) for m in fm[0]), len(fm[0])))
@@ -280,7 +281,7 @@ class FieldPolynomial:
         facs: list[tuple[dict, int]] = []
         methods = []
         if G.total_degree() > 0:
-            for g, e in G.factor()[1]:
+            for g, e in factor_mpoly(G)[1]:
                 split = self._sympy_factors({(*m, 0): int(c) for m, c in g.to_dict().items()})
                 facs += [(f, m * int(e)) for f, m in split]
             methods.append("the factor in Q[variables] (the gcd of the parts P_j, all of "
@@ -695,6 +696,11 @@ def field_projection(mech: Mechanism, name: str, *, engine: str = "auto",
     name : {"joint-singularity", "pose-singularity", "serial-singularity"}
     engine, cache : see :func:`orthoglide_cas.elimination.eliminate`
 
+    Returns
+    -------
+    FieldProjection
+        The projection's generators reduced modulo the field's minimal polynomial.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import RPR3
@@ -722,6 +728,20 @@ def joint_singularity(mech: Mechanism, *, engine: str = "auto", cache=True) -> F
     The 3-RPR's: one polynomial of degree 24 in ``(rho1, rho2, rho3)`` (even in each), 907
     terms ``P0 + b3y P1``, irreducible over ℚ(b3y); its norm has degree 48, 2925 terms and is
     irreducible over ℚ (``tests/test_assembly_modes.py`` and ``benchmarks/bench_rpr3.py``).
+
+    Parameters
+    ----------
+    mech : Mechanism
+    engine : str, optional
+        The elimination engine (see :func:`orthoglide_cas.elimination.eliminate`).
+    cache : bool, str or Path, optional
+        The elimination's disk cache (see :func:`orthoglide_cas.elimination.eliminate`).
+
+    Returns
+    -------
+    FieldProjection
+        The ``joint-singularity`` projection (:func:`field_projection`), the same object on
+        every later call with the same mechanism and engine.
 
     Examples
     --------

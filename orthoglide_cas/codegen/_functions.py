@@ -18,6 +18,7 @@ import flint
 import sympy as sp
 
 from .. import expressions as ex
+from .._factor import factor_mpoly
 from ..exceptions import InputError
 from ..model import RHO_SYMBOLS, X_SYMBOLS, L
 from ..paper import LEG_LENGTH
@@ -282,6 +283,11 @@ def function_spec(name: str, params: str = "args", l=LEG_LENGTH, k=tuple(PAPER_K
         Working mode of the IKP used wherever ρ is computed from X (default ``+++``).
     assembly : {-1, +1}
         Assembly mode of the DKP (sign of det A; default -1, the home-pose branch).
+
+    Returns
+    -------
+    FunctionSpec
+        Its inputs, parameters, stages and result expressions (exact sympy).
 
     Examples
     --------
@@ -589,7 +595,7 @@ def _flint_factor(e: sp.Expr) -> sp.Expr | None:
         return None
     denom, integral = poly.clear_denoms(convert=True)
     ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
-    content, factors = ctx.from_dict({m: int(c) for m, c in integral.terms()}).factor()
+    content, factors = factor_mpoly(ctx.from_dict({m: int(c) for m, c in integral.terms()}))
     product = sp.Mul(*(sp.Poly.from_dict({tuple(int(v) for v in m): int(c)
                                           for m, c in f.to_dict().items()}, *gens).as_expr()
                        ** int(k) for f, k in factors))
@@ -613,6 +619,17 @@ def lower(spec: FunctionSpec) -> Program:
     Two forms are lowered, the expressions as given and with :func:`_factor_pass` applied;
     the one with fewer divisions and square roots, then fewer additions and multiplications,
     is kept.
+
+    Parameters
+    ----------
+    spec : FunctionSpec
+        From :func:`function_spec`.
+
+    Returns
+    -------
+    Program
+        Steps (named radicands, roots, guarded denominators, reciprocals, common
+        subexpressions), outputs and the checks that set the status flags.
 
     Examples
     --------
@@ -745,6 +762,17 @@ def program(name: str, params: str = "args", l=LEG_LENGTH, k=tuple(PAPER_K), mod
             assembly: int = -1) -> Program:
     """:func:`lower` of :func:`function_spec`, cached.
 
+    Parameters
+    ----------
+    name, params, l, k, mode, assembly
+        As in :func:`function_spec` (``k`` a tuple or None, ``mode`` a sign tuple: the cache
+        needs hashable arguments).
+
+    Returns
+    -------
+    Program
+        The lowered function.
+
     Examples
     --------
     >>> len(program("joint_errors", "fixed").steps)
@@ -786,6 +814,16 @@ def operation_counts(prog: Program) -> dict[str, int]:
     Additions include subtractions; constant factors count as multiplications; powers count the
     multiplications of square-and-multiply; every reciprocal is one division.  The guards of
     the denominators (:class:`ZeroIfBelow`: a comparison and a select) are not counted.
+
+    Parameters
+    ----------
+    prog : Program
+        A lowered program.
+
+    Returns
+    -------
+    dict of str to int
+        ``mul``, ``add``, ``div``, ``sqrt``.
 
     Examples
     --------

@@ -61,6 +61,8 @@ class Polys:
     >>> x, y = sp.symbols("x y")
     >>> Polys([x**2 - y, sp.Rational(1, 3) * y], (x, y))([arb(2), arb(3)])[0]
     1.00000000000000
+    >>> Polys([sp.Rational(25, 4)], ())([])[0]      # no generator: a constant
+    6.25000000000000
     """
 
     def __init__(self, exprs, gens, algebraic=None) -> None:
@@ -69,8 +71,11 @@ class Polys:
         self.algebraic = dict(algebraic or {})
         gens = (*gens, *self.algebraic)
         self.terms = []
+        # no generators (a constant, e.g. g_i(X)/a_i at an exact pose): sympy's Poly needs
+        # one, so a dummy that never occurs stands in
+        poly_gens = gens or (sp.Dummy("c"),)
         for expr in exprs:
-            poly = sp.Poly(expr, *gens, domain=sp.QQ)
+            poly = sp.Poly(expr, *poly_gens, domain=sp.QQ)
             self.terms.append([(tuple((i, int(e)) for i, e in enumerate(m) if e),
                                 fmpq(int(c.p), int(c.q))) for m, c in poly.terms()])
         self.top = [0] * len(gens)
@@ -234,6 +239,15 @@ _SYSTEMS: dict[tuple, BranchSystem] = {}
 def branch_system(mech) -> BranchSystem:
     """The :class:`BranchSystem` of a mechanism, derived once per structure and parameters.
 
+    Parameters
+    ----------
+    mech : Mechanism
+
+    Returns
+    -------
+    BranchSystem
+        Shared by every mechanism with the same structure and parameters (a bounded cache).
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
@@ -252,6 +266,15 @@ def branch_system(mech) -> BranchSystem:
 def mids(balls) -> np.ndarray:
     """The midpoints of balls, as floats.
 
+    Parameters
+    ----------
+    balls : sequence of arb
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(balls),)
+        The midpoints.
+
     Examples
     --------
     >>> from flint import arb
@@ -268,6 +291,16 @@ def _scale(y, X) -> float:
 def inside(inner, outer) -> bool:
     """Whether every ball of ``inner`` lies in the matching ball of ``outer``.
 
+    Parameters
+    ----------
+    inner, outer : sequence of arb
+        Boxes of the same length.
+
+    Returns
+    -------
+    bool
+        True iff each ball of ``outer`` contains its ball of ``inner``.
+
     Examples
     --------
     >>> from flint import arb
@@ -280,6 +313,22 @@ def inside(inner, outer) -> bool:
 def newton(bs: BranchSystem, y, X, steps: int = 30) -> np.ndarray | None:
     """Newton's method in ρ on floats at the pose ``X`` (None when it does not converge to a
     relative step of 1e-13 within ``steps``).
+
+    Parameters
+    ----------
+    bs : BranchSystem
+        The mechanism's system (:func:`branch_system`).
+    y : array_like, shape (joints,)
+        The start (mm, rad for an angular joint).
+    X : array_like, shape (pose,)
+        The pose (floats).
+    steps : int, optional
+        The most Newton steps.
+
+    Returns
+    -------
+    numpy.ndarray, shape (joints,) or None
+        The converged joints, or None.
 
     Examples
     --------
@@ -305,6 +354,20 @@ def newton(bs: BranchSystem, y, X, steps: int = 30) -> np.ndarray | None:
 
 def point_box(bs: BranchSystem, X, y) -> list[arb] | None:
     """A Krawczyk box around ``y`` holding exactly one solution for every X in the balls.
+
+    Parameters
+    ----------
+    bs : BranchSystem
+        The mechanism's system (:func:`branch_system`).
+    X : sequence of arb
+        The poses, one ball per pose coordinate.
+    y : array_like, shape (joints,)
+        A float solution at the poses' midpoint.
+
+    Returns
+    -------
+    list of arb or None
+        The proved box, one ball per joint, or None when three growing radii all fail.
 
     Examples
     --------
@@ -334,6 +397,23 @@ def arc_box(bs: BranchSystem, Xbox, Xm, Xb, ya):
     """``(Y, yb)``: a box holding exactly one solution for every X in the balls ``Xbox`` (an
     arc's poses; ``Xm``, ``Xb`` its midpoint's and end's), followed by Newton from ``ya`` (a
     solution at the arc's start) to ``yb`` at its end; None when not proved.
+
+    Parameters
+    ----------
+    bs : BranchSystem
+        The mechanism's system (:func:`branch_system`).
+    Xbox : sequence of arb
+        The poses of the arc, one ball per pose coordinate.
+    Xm, Xb : sequence of arb
+        The arc's midpoint and end pose (balls).
+    ya : array_like, shape (joints,)
+        Floats: a solution at the arc's start.
+
+    Returns
+    -------
+    (list of arb, numpy.ndarray) or None
+        The proved box ``Y`` (one ball per joint) and the float solution ``yb`` at the arc's
+        end, or None.
 
     Examples
     --------
@@ -367,6 +447,27 @@ def contract(bs: BranchSystem, Y, X, Xm=None, *, rounds: int, ratio: float):
     mean-value form about ``Xm`` when given): every solution in ``Y`` for such an X stays
     inside; None when there is none.  Stops after ``rounds`` or when the widest radius
     shrinks by less than ``ratio``; at the current precision.
+
+    Parameters
+    ----------
+    bs : BranchSystem
+        The mechanism's system (:func:`branch_system`).
+    Y : sequence of arb
+        The box in ρ, one ball per joint.
+    X : sequence of arb
+        The poses, one ball per pose coordinate.
+    Xm : sequence of arb, optional
+        A point of ``X`` for the mean-value form of F.
+    rounds : int
+        The most iterations.
+    ratio : float
+        Stop when the widest radius shrinks by a factor above this.
+
+    Returns
+    -------
+    list of arb or None
+        The contracted box (``Y`` itself when the preconditioner is singular), or None when
+        ``Y`` provably holds no solution.
 
     Examples
     --------

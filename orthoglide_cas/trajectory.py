@@ -599,10 +599,15 @@ def joint_motion(
         verdict = branch_samples(mech, X[:, None], rho, [branch.lost])
     if not verdict.ok[0]:
         # the exact / certified decision decides, the samples only observe (issue 20): a
-        # failure it finds is raised as its own; when it proves the path feasible, the
-        # sampled failure is raised saying so (numerically singular, or a lost continuation)
-        decided = _decide_exactly(trajectory, mode, robot, label, mode_text, "")
-        _refuse(verdict, t, X, rho[:, 0], label, mode_text, decided)
+        # failure of another kind than the samples' is raised as its own; when it proves the
+        # path feasible, the sampled failure is raised saying so
+        decided = decide_path(trajectory, mode, robot)
+        if decided is not None and not decided.ok and _KIND[decided.status] != _KIND[
+                verdict.status[0]]:
+            raise _FEASIBILITY_ERRORS[decided.status](
+                f"{label} {decided.detail} (mode {mode_text})")
+        _refuse(verdict, t, X, rho[:, 0], label, mode_text,
+                "sampled" if decided is None or not decided.ok else decided.method)
     rho = rho[:, 0]
     feasibility = _decide_exactly(trajectory, mode, robot, label, mode_text)
     if og is not None:
@@ -642,10 +647,12 @@ def _refuse(verdict, t, X, rho, label: str, mode: str, decided: str = "sampled")
 
 _FEASIBILITY_ERRORS = {"workspace": WorkspaceError, "joint_range": WorkspaceError,
                        "serial": SingularityError, "singular": SingularityError}
+#: Sampled and exact failures of the same kind (leaving the workspace ends at det(B) = 0).
+_KIND = {"workspace": "boundary", "serial": "boundary", "joint_range": "joint_range",
+         "singular": "singular"}
 
 
-def _decide_exactly(trajectory, mode, robot, label: str, mode_text: str,
-                    where: str = ", between the samples") -> str:
+def _decide_exactly(trajectory, mode, robot, label: str, mode_text: str) -> str:
     """The decision of :mod:`orthoglide_cas.feasibility` for circles and segments (raises on
     a failing path): its method, ``"certified"`` or ``"exact"``; ``"sampled"`` for other
     path objects."""
@@ -654,7 +661,7 @@ def _decide_exactly(trajectory, mode, robot, label: str, mode_text: str,
         return "sampled"
     if not verdict.ok:
         raise _FEASIBILITY_ERRORS[verdict.status](
-            f"{label} {verdict.detail}{where} (mode {mode_text})")
+            f"{label} {verdict.detail}, between the samples (mode {mode_text})")
     return verdict.method
 
 

@@ -95,7 +95,9 @@ CASES = [
                          ids=[f"{m.name}-{s}-{c.radius:g}" for m, c, _, s in CASES])
 def test_decision_and_dense_sampling_agree(mech, circle, label, status):
     verdict = decide_path(circle, label, mech)
-    assert verdict.status == status and verdict.method == "exact", verdict
+    # a regular path is certified by the tube alone, a failing one decided exactly
+    assert verdict.status == status, verdict
+    assert verdict.method == ("certified" if status == "ok" else "exact"), verdict
     assert _sampled(circle, label, mech) == status
     if status != "ok":
         assert 0 < verdict.t < circle.duration
@@ -103,7 +105,7 @@ def test_decision_and_dense_sampling_agree(mech, circle, label, status):
 
 def test_the_singular_circle_is_refused_by_joint_motion_and_the_regular_one_exact():
     assert joint_motion(Circle((0, 0, 0), 20), samples=201, robot=LINEAR_DELTA).feasibility \
-        == "exact"
+        == "certified"
     with pytest.raises(Exception, match="parallel singularity"):
         joint_motion(Circle((0, 0, 0), 50), samples=2001, mode="++-", robot=LINEAR_DELTA)
 
@@ -212,3 +214,108 @@ def test_projections_are_computed_once_per_structure_and_parameters():
     for r in (10, 20, 30):
         assert decide_path(Circle((0, 0), r, XY), None, BIGLIDE).ok
     assert time.perf_counter() - start < 5.0
+
+
+# --------------------------------------------------------------------------------------
+# issue 20: the exact decision decides, the samples only observe
+# --------------------------------------------------------------------------------------
+
+def _cli(capsys, *argv):
+    from orthoglide_cas.cli import main
+
+    status = main(list(argv))
+    out = capsys.readouterr()
+    return status, out.out, out.err
+
+
+def _rpr3_det_a(center, radius, samples=20001):
+    """det of the 3-RPR's Jacobian in (x, y, phi), written here in numpy from its geometry."""
+    from orthoglide_cas.mechanisms import RPR3
+
+    P = {k: float(v) for k, v in RPR3.params.items()}
+    x0, y0, phi = center
+    circle = Circle((x0, y0, np.cos(phi), np.sin(phi)), radius=radius, plane=XY)
+    t = np.linspace(0.0, circle.duration, samples)
+    x, y = np.asarray(circle.position(t), dtype=float)[:2]
+    c, s = np.cos(phi), np.sin(phi)
+    rows = []
+    for i, (bx, by) in enumerate([(0.0, 0.0), (P["b2x"], P["b2y"]), (P["b3x"], P["b3y"])]):
+        dx = x + c * bx - s * by - P[f"a{i + 1}x"]
+        dy = y + s * bx + c * by - P[f"a{i + 1}y"]
+        rows.append([dx, dy, dx * (-s * bx - c * by) + dy * (c * bx - s * by)])
+    return t, np.linalg.det(np.moveaxis(np.array(rows), -1, 0))
+
+
+def test_the_3rpr_circle_is_refused_for_its_singularity_not_its_workspace(capsys):
+    """The +++ IKP of the 3-RPR is always real; this circle passes 7.6e-4 mm from A_2 (leg 2
+    almost of length 0), where the sampled continuation loses its branch.  It used to say
+    "no real inverse kinematics"; the exact decision now decides: det(A) = 0 at t = 0.445 s,
+    where numpy sees det A change sign, as certify says."""
+    argv = ("--robot", "3rpr", "--center", "-0.53", "0.8", "0", "--radius", "1")
+    status, _, err = _cli(capsys, "errors", *argv)
+    assert status == 2 and len(err.strip().splitlines()) == 1, err
+    assert "parallel singularity" in err and "no real inverse kinematics" not in err
+    found = float(err.split("near t = ")[1].split(" s")[0])
+    t, det = _rpr3_det_a((-0.53, 0.8, 0.0), 1)
+    crossings = t[np.flatnonzero(np.sign(det[1:]) != np.sign(det[:-1]))]
+    assert abs(found - crossings[0]) < 1e-3, (found, crossings)
+    status, out, _ = _cli(capsys, "certify", *argv, "--json")
+    import json
+
+    claims = {c["claim"]: c["status"] for c in json.loads(out)["claims"]}
+    assert status == 1 and claims["workspace"] == "proved"
+    assert claims["det_A_nonzero"] == "disproved"
+
+
+def _errors_verdict(circle, mech, label):
+    """``ok`` / ``refused`` / ``observed`` (refused at the samples while the exact decision
+    proves the path feasible, said in the message) for joint_motion, as errors runs it."""
+    from orthoglide_cas.exceptions import SingularityError, WorkspaceError
+
+    try:
+        m = joint_motion(circle, samples=2001, mode=label, robot=mech)
+    except (SingularityError, WorkspaceError) as exc:
+        return "observed" if "sampled observation" in str(exc) else "refused"
+    return "ok" if m.feasibility in ("exact", "certified") else "sampled"
+
+
+@settings(max_examples=8, deadline=None, derandomize=True)
+@given(center=st.tuples(*[st.integers(-150, 150).map(lambda v: v / 2)] * 2,
+                        st.integers(-60, 60)),
+       radius=st.integers(10, 200).map(lambda v: v / 2),
+       plane=st.sampled_from(["xy", "yz", "zx"]),
+       label=st.sampled_from(["+++", "++-", "-++"]))
+def test_errors_and_certify_agree_on_random_delta_circles(center, radius, plane, label):
+    from orthoglide_cas.certify import certify_mechanism_path
+
+    circle = Circle(center, radius=radius, plane=plane)
+    claims = {c.claim: c.status for c in certify_mechanism_path(circle, label, LINEAR_DELTA)}
+    verdict = _errors_verdict(circle, LINEAR_DELTA, label)
+    proved = all(s == "proved" for s in claims.values())
+    undecided = any(s == "undecided" for s in claims.values()) and not any(
+        s == "disproved" for s in claims.values())
+    if verdict in ("ok", "observed"):
+        assert proved, (verdict, claims)
+    elif verdict == "refused":
+        assert not proved, claims
+    else:
+        assert undecided, claims
+
+
+@settings(max_examples=5, deadline=None, derandomize=True)
+@given(center=st.tuples(*[st.integers(-40, 40).map(lambda v: v / 4)] * 2,
+                        st.integers(-6, 6).map(lambda v: v / 4)),
+       radius=st.integers(2, 16).map(lambda v: v / 4))
+def test_errors_and_certify_agree_on_random_3rpr_circles(center, radius):
+    from orthoglide_cas.certify import certify_mechanism_path
+    from orthoglide_cas.mechanisms import RPR3
+
+    x, y, phi = center
+    circle = Circle((x, y, float(np.cos(phi)), float(np.sin(phi))), radius=radius, plane=XY)
+    claims = {c.claim: c.status for c in certify_mechanism_path(circle, "+++", RPR3)}
+    verdict = _errors_verdict(circle, RPR3, "+++")
+    proved = all(s == "proved" for s in claims.values())
+    if verdict in ("ok", "observed"):
+        assert proved, (verdict, claims)
+    elif verdict == "refused":
+        assert not proved, claims

@@ -86,7 +86,7 @@ def test_delta_map_agrees_with_joint_motion(mode, z):
             np.testing.assert_allclose(amap.result.peak_velocity[:, i],
                                        res.limits.peak_velocity, rtol=1e-9)
             assert amap.result.feasibility[i] == motion.feasibility
-            assert (code == LIMITS) == (not res.limits.ok)
+            assert (code == LIMITS) == (res.limits.ok is False)
         elif status is WorkspaceError:
             assert code == WORKSPACE, (c, STATUS[code])
             assert np.isnan(amap.max_mm[:, i]).all()

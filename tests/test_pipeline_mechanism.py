@@ -155,15 +155,15 @@ def test_a_file_mechanism_through_ikp_dkp_eliminate_errors(capsys):
                                    "--robot", f, "--json"])
     assert status == 0
     res = json.loads(out)
-    assert res["pose"] == ["x", "y"] and len(res["max_mm"]) == 2 and len(res["mean_mm"]) == 2
+    assert res["pose"] == ["x", "y"] and len(res["max"]) == 2 and len(res["mean"]) == 2
     lib = trajectory_errors(joint_motion(Circle((0, 0), radius=20), robot=load(BIGLIDE)))
-    np.testing.assert_allclose(res["max_mm"], lib.max_mm, rtol=1e-12)
+    np.testing.assert_allclose(res["max"], lib.max_mm, rtol=1e-12)
 
 
 def test_errors_cli_for_the_delta_and_bad_input(capsys):
     status, out, _ = _run(capsys, ["errors", "--center", "0", "0", "0", "--robot",
                                    "linear_delta", "--plane", "zx", "--json"])
-    assert status == 0 and len(json.loads(out)["max_mm"]) == 3
+    assert status == 0 and len(json.loads(out)["max"]) == 3
     for argv, match in (
             (["--center", "0", "0"], "takes 3 values"),
             (["--center", "0", "0", "0", "--plane", "xw"], "pose variables are x, y, z"),
@@ -208,7 +208,7 @@ def test_stages_refuse_what_they_cannot_do_for_the_3rpr(capsys, tmp_path):
 
     m = joint_motion(Circle((5, 5, 1, 0), radius=1), samples=201, robot=RPR3)
     ds = 1e3 * project_rss(RPR3.dx_drho(m.X, m.rho), joint_errors(m))[3]
-    assert math.isclose(doc["max_mm"][2], float(np.max(ds)), rel_tol=1e-12)
+    assert math.isclose(doc["max"][2], float(np.max(ds)), rel_tol=1e-12)
 
 
 @pytest.mark.parametrize("name, center", [("biglide", (0, 0)), ("linear_delta", (10, -5, 20))])
@@ -226,3 +226,87 @@ def test_the_trajectory_projection_vanishes_along_the_motion(name, center):
         values = np.asarray(f(*m.rho, cos_t, sin_t), dtype=float)
         scale = max(float(np.max(np.abs(m.rho))), 1.0) ** sp.Poly(g).total_degree()
         assert np.max(np.abs(values)) < 1e-9 * scale
+
+
+# --------------------------------------------------------------------------------------
+# issue 20: Clavel's Delta with tan(theta/2) joints (tests/data/delta_tanhalf.toml)
+# --------------------------------------------------------------------------------------
+
+DELTA_TANHALF = str(Path(__file__).resolve().parent / "data" / "delta_tanhalf.toml")
+_D, _L1, _L2 = 144.0, 350.0, 800.0          # R - r, arms, forearms (mm)
+_U = np.array([[1.0, 0.0], [-451 / 901, 780 / 901], [-451 / 901, -780 / 901]])
+
+
+def _delta_gap(X, theta, i):
+    """|X - E_i(theta)|^2 - L2^2 from the geometry (elbow E_i), numpy."""
+    r = _D + _L1 * np.cos(theta)
+    E = np.array([r * _U[i, 0], r * _U[i, 1], -_L1 * np.sin(theta)])
+    return np.sum((X - E) ** 2, axis=0) - _L2**2
+
+
+def _delta_reference(center, radius, samples=2001):
+    """Eq. 15 (x1e3) of the tan-half Delta, mode ---, by numpy: each elbow angle from
+    a cos + b sin = c, t = tan(theta/2), Jacobians of the geometric gap by central
+    differences, dX/dt = -A^-1 B."""
+    circle = Circle(tuple(center), radius=radius)
+    tt = np.linspace(0.0, circle.duration, samples)
+    X = np.asarray(circle.position(tt), dtype=float)
+    joints = []
+    for i in range(3):
+        dot = _U[i, 0] * X[0] + _U[i, 1] * X[1]
+        K = np.sum(X**2, axis=0) - 2 * _D * dot + _D**2 + _L1**2 - _L2**2
+        a, b = -2 * _L1 * (dot - _D), 2 * _L1 * X[2]        # a cos + b sin = -K
+        base, half = np.arctan2(b, a), np.arccos(-K / np.hypot(a, b))
+        cands = np.tan(np.array([base + half, base - half]) / 2)
+        joints.append(cands[np.argmin(np.abs(cands - 1 / 7), axis=0), np.arange(samples)])
+    t = np.array(joints)
+    h = 1e-6
+    A = np.zeros((3, 3, samples))
+    B = np.zeros((3, 3, samples))
+    for i in range(3):
+        theta = 2 * np.arctan(t[i])
+        for j in range(3):
+            e = np.zeros((3, 1))
+            e[j] = h
+            A[i, j] = (_delta_gap(X + e, theta, i) - _delta_gap(X - e, theta, i)) / (2 * h)
+        B[i, i] = (_delta_gap(X, 2 * np.arctan(t[i] + h * 1e-3), i)
+                   - _delta_gap(X, 2 * np.arctan(t[i] - h * 1e-3), i)) / (2e-3 * h)
+    jac = -np.einsum("ijn,jkn->ikn",
+                     np.moveaxis(np.linalg.inv(np.moveaxis(A, -1, 0)), 0, -1), B)
+    td = np.gradient(t, tt, axis=1, edge_order=2)
+    e = 4e-5 + 5e-7 * td + 2.4e-7 * np.gradient(td, tt, axis=1, edge_order=2)
+    err = 1e3 * np.sqrt(np.sum((jac * e[None]) ** 2, axis=1))
+    return t, err.max(axis=1)
+
+
+def test_the_tan_half_delta_runs_errors_certify_and_map(capsys, tmp_path):
+    """It used to end in an OverflowError (big integers in the float paths) or run for more
+    than 10 minutes on its pose-singularity projection: a regular circle is now certified by
+    the branch's Krawczyk tube alone, and every number agrees with numpy."""
+    t, ref_max = _delta_reference((0, 0, -738), 50)
+    assert np.all(np.abs(t - 1 / 7) < 0.1)  # the home's branch (t = 1/7 at the centre)
+    status, out, err = _run(capsys, ["errors", "--robot", DELTA_TANHALF, "--center", "0", "0",
+                                     "-738", "--radius", "50", "--json"])
+    assert status == 0, err
+    res = json.loads(out)
+    assert res["mode"] == "---" and res["feasibility"] == "certified"
+    np.testing.assert_allclose(res["max"] if "max" in res else res["max_mm"], ref_max,
+                               rtol=1e-4)
+    status, out, err = _run(capsys, ["certify", "--robot", DELTA_TANHALF, "--center", "0",
+                                     "0", "-738", "--radius", "50", "--samples", "5",
+                                     "--width", "1e-4", "--json"])
+    assert status == 0, err
+    claims = {c["claim"]: c for c in json.loads(out)["claims"]}
+    assert all(c["status"] == "proved" for c in claims.values())
+    lo, hi = (np.array(claims["max_abs_error"][k]) for k in ("lower_mm", "upper_mm"))
+    assert np.all(lo <= ref_max * (1 + 1e-5)) and np.all(ref_max <= hi * (1 + 1e-5))
+    status, out, err = _run(capsys, ["map", "--robot", DELTA_TANHALF, "--plane", "z=-738",
+                                     "--range", "-20", "20", "0", "0", "--step", "40",
+                                     "--radius", "20",
+                                     "--samples", "201", "--no-plot", "--serial", "--out",
+                                     str(tmp_path), "--json"])
+    assert status == 0, err
+    data = np.load(tmp_path / "accuracy_map.npz")
+    for i, c in enumerate(data["centers"].T):
+        _, ref = _delta_reference(tuple(c), 20, samples=201)
+        np.testing.assert_allclose(data["max_mm"][:, i], ref, rtol=1e-3)

@@ -85,6 +85,12 @@ def certify_mechanism_path(traj, mode, mech: Mechanism) -> list[Claim]:
         here (:func:`~orthoglide_cas.certify.certify_path` sends those to the Orthoglide's
         own certificates).
 
+    Returns
+    -------
+    list of Claim
+        ``workspace``, ``det_A_nonzero`` and ``det_B_nonzero``, each ``proved``, ``disproved``
+        (``data["t_range"]`` where the first failure is known) or ``undecided``.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import load
@@ -190,6 +196,23 @@ def certify_mechanism_ikp(X, rho=None, mode=None, mech: Mechanism | None = None
     ``disproved`` when there is none; otherwise the given numeric solutions are certified
     and must carry that label.
 
+    Parameters
+    ----------
+    X : array_like, shape (pose,) or (pose, n)
+        Poses (mm; an angle pair as its ``(c, s)``), the pose coordinate first.
+    rho : array_like, shape (joints,) or (joints, n), optional
+        Numeric IKP solutions to certify, one per pose; default found exactly.
+    mode : str, sign tuple or None, optional
+        The IKP working mode (one sign per joint; None: the home's).
+    mech : Mechanism
+        The mechanism (required).
+
+    Returns
+    -------
+    PointCertificates
+        Per pose a status (``proved``, ``disproved``, ``undecided``) and a box
+        ``[lower, upper]`` around the joint ``solution``, shape (joints, n).
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import load
@@ -208,6 +231,23 @@ def certify_mechanism_dkp(rho, X=None, assembly=None, mech: Mechanism | None = N
 
     ``assembly`` is the sign of det(A) (``+1``/``-1`` or ``"+"``/``"-"``; None: the home's).
     Without ``X`` the real solution of that sign nearest the home pose is certified.
+
+    Parameters
+    ----------
+    rho : array_like, shape (joints,) or (joints, n)
+        Joint vectors (mm, or rad for an angular joint), the joint coordinate first.
+    X : array_like, shape (pose,) or (pose, n), optional
+        Numeric DKP solutions to certify, one per joint vector; default found exactly.
+    assembly : int, str or None, optional
+        The assembly mode: the sign of det(A).
+    mech : Mechanism
+        The mechanism (required).
+
+    Returns
+    -------
+    PointCertificates
+        Per joint vector a status (``proved``, ``disproved``, ``undecided``) and a box
+        ``[lower, upper]`` around the pose ``solution``, shape (pose, n).
 
     Examples
     --------

@@ -78,6 +78,24 @@ def decide_path(traj, mode=None, robot=ORTHOGLIDE) -> Feasibility | None:
 def decide_circle(center, radius, plane="xy", mode=None, robot=ORTHOGLIDE) -> Feasibility | None:
     """:func:`decide_path` for the circle of the given centre, radius and plane.
 
+    Parameters
+    ----------
+    center : sequence of float
+        The centre, mm.
+    radius : float
+        mm.
+    plane : str, optional
+        The circle's plane: two of the letters x, y, z (see :class:`~orthoglide_cas.trajectory.
+        Circle`).
+    mode : optional
+        The working mode (None: the default, or the mechanism's home mode).
+    robot : Orthoglide or Mechanism, optional
+
+    Returns
+    -------
+    Feasibility or None
+        As :func:`decide_path`.
+
     Examples
     --------
     >>> decide_circle((0, 0, 0), 40).ok

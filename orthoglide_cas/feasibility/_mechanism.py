@@ -37,9 +37,23 @@ exactly (python-flint).  Then:
   real continuation.  Otherwise (a tangency, say: there the arcs shrink like the square of
   the distance, and the tube gives up after a few hundred tests) the decision returns None.
 
+**The tube first.**  Before any projection, a Krawczyk tube is run from the start over the
+whole path; when it gets there and det(A) excludes 0 on each of its boxes (ball arithmetic),
+the path is ``ok`` with ``method == "certified"``: each arc box is a Krawczyk proof for every
+pose of its arc, so the branch stays real with det(B) != 0, and det(A) != 0 on it.  Only
+when this fails are the two projections computed (why: they are the expensive part, and
+grow fast with the degree — for Clavel's Delta written with tan(θ/2) joints the
+pose-singularity projection runs for more than 10 minutes, issue 20 — while a regular path
+needs none of them).
+
+A constraint in squared form ``a_i ρ_i² − g_i(X)`` (a cable, an RPR leg) is solved at an
+exact pose as ``±√(g_i(X)/a_i)``, the constant ``g_i(X)/a_i`` on balls
+(:class:`~orthoglide_cas.branch_boxes.Polys` with no generator: this used to raise sympy's
+``GeneratorsNeeded``, issue 20).
+
 The checks run in the order of :func:`~orthoglide_cas.feasibility.decide_path`: the serial
 roots first (``workspace``), then the parallel ones (``singular``); ``method == "exact"``
-(exact root isolation, certified evaluation).  Returns None, meaning "sampled only", for
+(exact root isolation, certified evaluation) for these.  Returns None, meaning "sampled only", for
 other path objects, mechanisms with relations or limits (not implemented here), a
 projection that vanishes along the whole path, data whose common denominator has more than
 256 bits (a coordinate of 1e-300 mm: root isolation would take minutes), and whatever the
@@ -169,7 +183,9 @@ def _factor_groups(el, pose) -> list[list[tuple[list, int]]] | None:
         if all(not any(e) for e in polys[0]):
             return []  # a nonzero constant: no zero at all
         ctx = flint.fmpz_mpoly_ctx.get(tuple(names), "lex")
-        _, factors = ctx.from_dict(polys[0]).factor()
+        from .._factor import factor_mpoly
+
+        _, factors = factor_mpoly(ctx.from_dict(polys[0]))  # any coefficient size
         return [[full({tuple(int(e) for e in k): int(c) for k, c in f.to_dict().items()})]
                 for f, _ in factors]
     return [[full(p) for p in polys]]
@@ -177,6 +193,30 @@ def _factor_groups(el, pose) -> list[list[tuple[list, int]]] | None:
 
 def _structure(mech) -> _Structure:
     return branch_system(mech).derived("feasibility", lambda: _Structure(mech))
+
+
+def _det_a_balls(mech) -> Polys:
+    """det(A) on balls, without the projections of :class:`_Structure`."""
+    return branch_system(mech).derived(
+        "feasibility_det_A",
+        lambda: Polys.of(mech, [mech.det_A_symbolic], (*mech.joints, *mech.pose)))
+
+
+def _tube_proves_regular(bs: BranchSystem, pm: _PathMap, y0, Z0, mech) -> bool:
+    """Whether a Krawczyk tube follows the branch over the whole path with det(A) excluding 0
+    on every box: then the branch stays real with det(B) != 0 (each arc box is a Krawczyk
+    proof for every pose of its arc) and det(A) != 0 for all t, with no projection at all
+    (the projections of ``_Structure`` are needed only where this fails: for the tan(θ/2)
+    Delta of issue 20 the pose-singularity projection runs for more than 10 minutes)."""
+    tube = _Tube(bs, pm, Fraction(0), y0, Z0, [_EXTEND_BUDGET])
+    if not tube.extend(Fraction(1), _EXTEND_BUDGET):
+        return False
+    det = _det_a_balls(mech)
+    for lo, hi, Y in tube.arcs:
+        d = det([*Y, *pm.box(lo, hi)])[0]
+        if d.contains(0):
+            return False
+    return True
 
 
 # --------------------------------------------------------------------------------------
@@ -638,8 +678,9 @@ def decide_mechanism_path(traj, label, mech) -> Feasibility | None:
     Feasibility or None
         ``workspace`` (the branch has no real solution at the start, or is proved to end at
         a zero of the serial-singularity projection), ``singular`` (its det(A) encloses 0 at
-        a zero of the pose-singularity projection) or ``ok``, all with ``method="exact"``;
-        None when not decided (see the module doc).
+        a zero of the pose-singularity projection), both with ``method="exact"``, or ``ok``
+        (``method="certified"`` when the tube alone proves it, else ``"exact"``); None when
+        not decided (see the module doc).
 
     Raises
     ------
@@ -651,9 +692,8 @@ def decide_mechanism_path(traj, label, mech) -> Feasibility | None:
     >>> from orthoglide_cas.mechanisms import load
     >>> from orthoglide_cas.trajectory import Circle
     >>> biglide = load("examples/biglide.toml")
-    >>> decide_mechanism_path(Circle((0, 0), radius=50, plane=(0, 1)), None, biglide).detail
-    'inside the workspace of working mode ++ with det(A) != 0 and det(B) != 0 for all t
-    (exact root counting, certified branch)'
+    >>> decide_mechanism_path(Circle((0, 0), radius=50, plane=(0, 1)), None, biglide).method
+    'certified'
     >>> res = decide_mechanism_path(Circle((200, 200), radius=50, plane=(0, 1)), "++", biglide)
     >>> res.status, res.method, round(res.t, 4)
     ('singular', 'exact', 0.387)
@@ -667,10 +707,7 @@ def decide_mechanism_path(traj, label, mech) -> Feasibility | None:
     want = _label(label, mech)
     if mech.limits or path.scale.bit_length() > _MAX_BITS or not _keeps(mech, path):
         return None
-    st = _structure(mech)
-    bs = st.system
-    if st.factors["serial"] is None or st.factors["pose"] is None:
-        return None
+    bs = branch_system(mech)
     pm = _PathMap(traj, path, exact)
     X0 = path.at(Fraction(0))
     sols = _solutions(bs, X0)
@@ -686,6 +723,14 @@ def decide_mechanism_path(traj, label, mech) -> Feasibility | None:
                            f"{want} at t = 0 s: no real inverse kinematics on that branch "
                            "(exact)", 0.0)
     y0, Z0 = min(mine, key=lambda s: tuple(s[0]))
+    if _tube_proves_regular(bs, pm, y0, Z0, mech):
+        return Feasibility("ok", "certified", f"inside the workspace of working mode {want} "
+                           "with det(A) != 0 and det(B) != 0 for all t (certified: a Krawczyk "
+                           "tube along the whole branch, det(A) excluding 0 on each of its "
+                           "boxes)")
+    st = _structure(mech)
+    if st.factors["serial"] is None or st.factors["pose"] is None:
+        return None
     serial = _events("serial", st.factors["serial"], path, pm)
     pose = _events("pose", st.factors["pose"], path, pm)
     if serial is None or pose is None:

@@ -81,6 +81,16 @@ def relative_det(M: np.ndarray) -> np.ndarray:
     Hadamard's inequality bounds it by 1 in absolute value; near 0 the rows are nearly
     dependent, whatever their scale.
 
+    Parameters
+    ----------
+    M : numpy.ndarray, shape (n, n, ...)
+        The matrices, rows and columns first.
+
+    Returns
+    -------
+    numpy.ndarray, shape (...)
+        The ratio per matrix (NaN for a zero row).
+
     Examples
     --------
     >>> float(relative_det(np.array([[2.0, 0.0], [1.0, 1e-12]])))
@@ -97,6 +107,18 @@ def relative_det_b(A: np.ndarray, B: np.ndarray) -> np.ndarray:
     """``det B / Π |[A B]_i|``: det B with each row scaled by the whole row of the Jacobian.
 
     (B's own rows would not do: for a diagonal B the Hadamard ratio is always ±1.)
+
+    Parameters
+    ----------
+    A : numpy.ndarray, shape (n, m, ...)
+        ∂F/∂X per sample.
+    B : numpy.ndarray, shape (n, n, ...)
+        ∂F/∂ρ per sample.
+
+    Returns
+    -------
+    numpy.ndarray, shape (...)
+        The ratio per sample, in [-1, 1].
 
     Examples
     --------
@@ -131,6 +153,22 @@ def _range(verdict: SampledVerdict, values: np.ndarray, lo, hi, what: str) -> No
 def orthoglide_samples(X: np.ndarray, signs, robot) -> tuple[np.ndarray, SampledVerdict]:
     """The chain for the Orthoglide's closed forms: ``ρ`` (NaN where a path fails) and the
     verdicts, for ``X`` of shape ``(3, paths, samples)``.
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (3, paths, samples)
+        The poses, mm.
+    signs : sequence of int
+        The working mode as three ±1.
+    robot : Orthoglide
+        Its leg length and joint range.
+
+    Returns
+    -------
+    rho : numpy.ndarray, shape (3, paths, samples)
+        The joints, mm; NaN on every failed path.
+    verdict : SampledVerdict
+        Per path the first failing check and its sample.
 
     Examples
     --------
@@ -181,6 +219,21 @@ def mechanism_samples(mech, X: np.ndarray, rho: np.ndarray,
     ``X`` and ``rho`` have shapes ``(pose, paths, samples)`` and ``(joints, paths, samples)``;
     a path whose IKP already failed comes in ``verdict`` (its ``rho`` may be NaN).
 
+    Parameters
+    ----------
+    mech : Mechanism
+    X : numpy.ndarray, shape (pose, paths, samples)
+        The poses.
+    rho : numpy.ndarray, shape (joints, paths, samples)
+        The IKP's joints.
+    verdict : SampledVerdict, optional
+        Failures found already (default: every path ok so far); updated in place.
+
+    Returns
+    -------
+    SampledVerdict
+        ``verdict`` (or a new one) with the first failure of each path.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
@@ -221,6 +274,21 @@ def branch_samples(mech, X: np.ndarray, rho: np.ndarray, lost) -> SampledVerdict
 
     ``X`` and ``rho`` have shapes ``(pose, paths, samples)`` and ``(joints, paths, samples)``;
     ``lost`` is one index per path (-1: followed to the end).
+
+    Parameters
+    ----------
+    mech : Mechanism
+    X : numpy.ndarray, shape (pose, paths, samples)
+        The poses.
+    rho : numpy.ndarray, shape (joints, paths, samples)
+        The joints of the followed branch (NaN after a loss).
+    lost : array_like of int, shape (paths,)
+        Per path the first sample where the branch was lost, or -1.
+
+    Returns
+    -------
+    SampledVerdict
+        Per path the first failing check and its sample.
 
     Examples
     --------

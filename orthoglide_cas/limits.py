@@ -73,6 +73,8 @@ from .exceptions import InputError
 from .numbers import bounded_int, show
 
 __all__ = [
+    "MAX_NAME",
+    "check_printable",
     "MEMORY_BUDGET",
     "MAX_SAMPLES",
     "MAX_POINTS",
@@ -250,6 +252,8 @@ def check_input_file(path, max_bytes: int, what: str = "input file") -> Path:
     ...
     orthoglide_cas.exceptions.InputError: cannot read /dev/zero: not a regular file
     """
+    if not isinstance(path, str | os.PathLike) or isinstance(path, bytes):
+        raise InputError(f"{what} must be a file name, got {show(path)}")
     path = Path(path)
     try:
         info = os.stat(path)
@@ -261,3 +265,43 @@ def check_input_file(path, max_bytes: int, what: str = "input file") -> Path:
         raise InputError(f"{path}: {what} of {info.st_size} bytes exceeds the limit of "
                          f"{max_bytes} bytes ({max_bytes // 2**20} MiB)")
     return path
+
+
+#: Longest mechanism ``name`` or table key (it is printed in every output line).
+MAX_NAME = 100
+
+
+def check_printable(text: str, what: str) -> str:
+    r"""A user string the toolkit prints: at most :data:`MAX_NAME` printable characters.
+
+    A newline, an ANSI escape, a bidirectional override or any other control or format
+    character would reach the terminal raw: it is refused.
+
+    Parameters
+    ----------
+    text : str
+        The string.
+    what : str
+        What it is, for the error message.
+
+    Returns
+    -------
+    str
+        ``text``.
+
+    Examples
+    --------
+    >>> check_printable("biglide", "name")
+    'biglide'
+    >>> check_printable("a\x1b[31mred", "name")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: name 'a\x1b[31mred' contains the control character ...
+    """
+    if len(text) > MAX_NAME:
+        raise InputError(f"{what} longer than {MAX_NAME} characters")
+    if not text.isprintable():
+        bad = next(c for c in text if not c.isprintable())
+        raise InputError(f"{what} {text[:40]!r} contains the control character "
+                         f"{bad!r}: a name must be printable text")
+    return text

@@ -55,6 +55,7 @@ import sympy as sp
 
 from . import _parse
 from .exceptions import InputError, SingularityError
+from .limits import check_printable
 from .numbers import exact_rational
 
 __all__ = ["Mechanism", "RealAlgebraic", "as_coords", "parse_polynomial", "exactly_zero", "NAME"]
@@ -513,6 +514,7 @@ class Mechanism:
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name.strip():
             raise InputError(f"name must be a non-empty string, got {_show(self.name)}")
+        check_printable(self.name.strip(), "name")
         given: dict[str, sp.Symbol] = {}
         joints = _names(self.joints, "joints", given)
         pose = _names(self.pose, "pose", given)

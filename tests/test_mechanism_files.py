@@ -103,3 +103,19 @@ def test_api_mechanism_shares_the_parser_limits():
     with pytest.raises(InputError, match=r"constraints\[0\]: .*bits"):
         Mechanism(name="m", joints=["r"], pose=["x"], constraints=["x - r + (10^999)^999"],
                   home={"x": 0, "r": 0})
+
+
+def test_api_mechanism_name_must_be_printable_too():
+    """The API refuses what the file reader refuses: a name printed raw would reach the
+    terminal with its escape sequences."""
+    import sympy as sp
+
+    from orthoglide_cas.exceptions import InputError
+    from orthoglide_cas.mechanism import Mechanism
+
+    r, x = sp.symbols("r x")
+    kwargs = dict(joints=[r], pose=[x], constraints=[r - x], home={"r": 1, "x": 1})
+    assert Mechanism(name="line", **kwargs).name == "line"
+    for bad in ("two\nlines", "red\x1b[31m", "x" * 101, "rtl\u202eoverride"):
+        with pytest.raises(InputError, match="name"):
+            Mechanism(name=bad, **kwargs)

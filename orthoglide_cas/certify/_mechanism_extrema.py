@@ -63,7 +63,7 @@ from ..errors import PAPER_SCALE
 from ..exceptions import InputError
 from ..feasibility._conic import exact_data
 from ..mechanism import Mechanism
-from ._claims import Claim, _fmt_t
+from ._claims import Claim, _fmt_t, check_width
 from ._taylor import _coeffs, _exact_number, _model_k, _Node, _Tree
 
 __all__ = ["GENERIC_WIDTH", "certify_mechanism_extrema"]
@@ -420,8 +420,7 @@ def certify_mechanism_extrema(traj, width: float = GENERIC_WIDTH, mode=None,
 
     if not isinstance(mech, Mechanism):
         raise InputError(f"mech must be a Mechanism, got {mech!r:.60}")
-    if not (isinstance(width, float | int) and 0 < width < 1):
-        raise InputError(f"width must be a number in (0, 1), got {width!r}")
+    width = check_width(width)
     if not isinstance(traj, Circle | Segment):
         raise InputError(f"cannot certify a {type(traj).__name__}: only Circle and Segment")
     label = _label(mode, mech)

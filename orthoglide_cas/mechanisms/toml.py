@@ -48,7 +48,7 @@ import tomllib
 from pathlib import Path
 
 from ..exceptions import InputError
-from ..limits import MAX_VARIABLES
+from ..limits import MAX_NAME, MAX_VARIABLES, check_printable
 from ..mechanism import Mechanism
 
 __all__ = ["read", "reads", "KEYS", "REQUIRED", "MAX_BYTES", "MAX_NAME"]
@@ -58,8 +58,6 @@ KEYS = ("name", "joints", "pose", "constraints", "relations", "params", "home", 
 REQUIRED = ("name", "joints", "pose", "constraints", "home")
 #: Largest file accepted.
 MAX_BYTES = 1_000_000
-#: Longest ``name`` (it is printed in every output line).
-MAX_NAME = 100
 
 
 def _strings(data: dict, key: str, src: str) -> list[str]:
@@ -80,14 +78,8 @@ def _table(data: dict, key: str, src: str) -> dict:
 
 
 def _printable(text: str, key: str, src: str) -> None:
-    """Refuse a string the toolkit prints that holds a control or format character (a newline,
-    an ANSI escape, a bidirectional override) or is longer than :data:`MAX_NAME`."""
-    if len(text) > MAX_NAME:
-        raise InputError(f"{src}: {key} longer than {MAX_NAME} characters")
-    if not text.isprintable():
-        bad = next(c for c in text if not c.isprintable())
-        raise InputError(f"{src}: {key} {text[:40]!r} contains the control character "
-                         f"{bad!r}: a name must be printable text")
+    """Refuse a string the toolkit prints that is not printable text (:func:`check_printable`)."""
+    check_printable(text, f"{src}: {key}")
 
 
 def _number(v, key: str, src: str):

@@ -420,7 +420,16 @@ def _time_average(values: np.ndarray) -> np.ndarray:
     n = values.shape[1]
     if n < 2:
         return values[:, 0]
-    return (values.sum(axis=1) - 0.5 * (values[:, 0] + values[:, -1])) / (n - 1)
+    with np.errstate(over="ignore", invalid="ignore"):
+        mean = (values.sum(axis=1) - 0.5 * (values[:, 0] + values[:, -1])) / (n - 1)
+    overflow = ~np.isfinite(mean)
+    if overflow.any():  # finite values near the float limit: average them scaled (rows >= 0)
+        peak = values.max(axis=1, keepdims=True)
+        peak = np.where(peak > 0, peak, 1.0)
+        scaled = values / peak
+        mean = np.where(overflow, peak[:, 0] * ((scaled.sum(axis=1) - 0.5 * (
+            scaled[:, 0] + scaled[:, -1])) / (n - 1)), mean)
+    return mean
 
 
 @dataclass(frozen=True)

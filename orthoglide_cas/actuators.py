@@ -35,6 +35,15 @@ NO_LIMITS = "no actuator limits declared"
 def joint_units(mech) -> tuple[str, ...]:
     """The unit of each joint of ``mech``: a length, ``mm``.
 
+    Parameters
+    ----------
+    mech : Mechanism
+
+    Returns
+    -------
+    tuple of str
+        ``"mm"`` per joint, in joint order.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import RPR3
@@ -46,6 +55,16 @@ def joint_units(mech) -> tuple[str, ...]:
 
 def pose_units(mech) -> tuple[str, ...]:
     """The unit of each interface coordinate of ``mech`` (φ in ``rad``, else ``mm``).
+
+    Parameters
+    ----------
+    mech : Mechanism
+
+    Returns
+    -------
+    tuple of str
+        ``"mm"`` or ``"rad"`` per interface coordinate (:func:`orthoglide_cas.angles.
+        interface_names`).
 
     Examples
     --------
@@ -239,6 +258,17 @@ def exceeded(mech, rhod, rhodd) -> np.ndarray:
 
 def summary(mech) -> dict | str:
     """The declared actuator limits as JSON-able text, or :data:`NO_LIMITS`.
+
+    Parameters
+    ----------
+    mech : Mechanism
+
+    Returns
+    -------
+    dict or str
+        Joint name → ``{"velocity": [low, high] or None, "acceleration": ...}``, the bounds
+        as exact text (:attr:`Mechanism.actuator_limits`), or :data:`NO_LIMITS` when none is
+        declared.
 
     Examples
     --------

@@ -100,6 +100,11 @@ def _warn(key: str, reason: str) -> None:
 def default_directory() -> Path:
     """``$ORTHOGLIDE_CAS_CACHE`` or ``./.orthoglide-cas-cache``.
 
+    Returns
+    -------
+    Path
+        The cache folder (not created here).
+
     Examples
     --------
     >>> default_directory().name in (".orthoglide-cas-cache", os.environ.get(
@@ -112,6 +117,26 @@ def default_directory() -> Path:
 
 def elimination_key(polys, names, n_elim, engine, method, versions) -> str:
     """sha256 of everything that determines an elimination's output.
+
+    Parameters
+    ----------
+    polys : sequence of dict
+        The system as integer polynomials (exponent tuple → coefficient).
+    names : sequence of str
+        The variables, the eliminated ones first.
+    n_elim : int
+        How many leading ``names`` are eliminated.
+    engine : str
+        The engine's name.
+    method : str or None
+        The engine's method option.
+    versions : dict
+        :func:`~orthoglide_cas.elimination.engine_versions` of the engine.
+
+    Returns
+    -------
+    str
+        64 hexadecimal digits.
 
     Examples
     --------

@@ -32,6 +32,11 @@ __all__ = ["available", "default_workers", "dask_client", "map_blocks"]
 def available() -> bool:
     """Whether ``dask.distributed`` can be imported.
 
+    Returns
+    -------
+    bool
+        True when the optional ``distributed`` package is installed.
+
     Examples
     --------
     >>> isinstance(available(), bool)
@@ -46,6 +51,11 @@ def available() -> bool:
 
 def default_workers() -> int:
     """One worker per core this process may use.
+
+    Returns
+    -------
+    int
+        At least 1: the CPUs of this process's affinity mask (else ``os.cpu_count()``).
 
     Examples
     --------
@@ -144,6 +154,24 @@ def dask_client(scheduler: str | None = None, workers: int | None = None,
 
 def map_blocks(client, func, blocks, kwargs: dict, progress: bool | None = None) -> list:
     """``[func(b, **kwargs) for b in blocks]`` computed on ``client``, in order.
+
+    Parameters
+    ----------
+    client : distributed.Client
+        A running client (:func:`dask_client`).
+    func : callable
+        ``func(block, **kwargs)``, picklable.
+    blocks : sequence
+        The work items.
+    kwargs : dict
+        Keyword arguments shared by every call (sent to the workers once).
+    progress : bool or None, optional
+        A tqdm bar: ``None`` shows it on a terminal only.
+
+    Returns
+    -------
+    list
+        ``func``'s results, in the order of ``blocks``.
 
     Examples
     --------

@@ -18,6 +18,16 @@ def dump_json(obj) -> str:
 
     Non-finite floats (which JSON cannot represent) become ``null``.
 
+    Parameters
+    ----------
+    obj : object
+        dicts, lists, tuples, numbers, strings, None, numpy arrays and scalars (nested).
+
+    Returns
+    -------
+    str
+        JSON text, indented by 2.
+
     Examples
     --------
     >>> dump_json({"a": np.arange(2), "b": np.float64(0.5), "c": [float("nan")]}).split()

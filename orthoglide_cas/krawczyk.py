@@ -61,6 +61,18 @@ def box_radius(step: float, scale: float) -> float:
     """A box radius for a Newton step of size ``step``: four steps, clamped to
     ``[1e-12, MAX_BOX_RADIUS] × scale``.
 
+    Parameters
+    ----------
+    step : float
+        The size of the last Newton step (same unit as the solution).
+    scale : float
+        The problem's length scale (e.g. the leg length, mm).
+
+    Returns
+    -------
+    float
+        The radius, in the unit of ``step``.
+
     Examples
     --------
     >>> box_radius(1e-9, 310.0)
@@ -73,6 +85,16 @@ def box_radius(step: float, scale: float) -> float:
 
 def preconditioner(jacobian) -> np.ndarray | None:
     """The float inverse of a float Jacobian, or None when it is singular or not finite.
+
+    Parameters
+    ----------
+    jacobian : array_like, shape (n, n)
+        The Jacobian at the midpoint, floats.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, n) or None
+        Its inverse, or None.
 
     Examples
     --------

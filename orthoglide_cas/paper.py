@@ -73,6 +73,16 @@ TABLE1: dict[str, dict[str, tuple[str, str, str]]] = {
 def table2_value(printed: str) -> float:
     """The number a printed entry stands for.
 
+    Parameters
+    ----------
+    printed : str
+        A Table 2 entry as printed (``"1.70"``).
+
+    Returns
+    -------
+    float
+        Its value, mm (Table 2's convention).
+
     Examples
     --------
     >>> table2_value("0.08")
@@ -89,6 +99,16 @@ def table2_tolerance(printed: str) -> float:
     package that should both land on the paper's value use it; it accepts 1.75 against
     ``"1.70"``, which rounds to 1.8, so the report compares by :func:`check_entry` instead.
 
+    Parameters
+    ----------
+    printed : str
+        A Table 2 entry as printed (``"1.70"``).
+
+    Returns
+    -------
+    float
+        The tolerance, mm (Table 2's convention).
+
     Examples
     --------
     >>> table2_tolerance("3.00")
@@ -99,6 +119,16 @@ def table2_tolerance(printed: str) -> float:
 
 def table2_decimals(printed: str) -> int:
     """Significant decimals of a printed entry: a padding zero in the second decimal is not.
+
+    Parameters
+    ----------
+    printed : str
+        A Table 2 entry as printed (``"1.70"``).
+
+    Returns
+    -------
+    int
+        The number of significant decimals.
 
     Examples
     --------
@@ -124,6 +154,18 @@ def round_half_even(value, decimals: int) -> Decimal:
     ``value`` may be a float (its exact binary value is rounded: ``1.65`` is stored as
     1.6499999999999999…), an int, a :class:`~fractions.Fraction`, a
     :class:`~decimal.Decimal` or a decimal string (``"1.65"``, an exact tie).
+
+    Parameters
+    ----------
+    value : float, int, Fraction, Decimal or str
+        The number, read exactly.
+    decimals : int
+        Decimals to keep.
+
+    Returns
+    -------
+    Decimal
+        The rounded value, with ``decimals`` decimals.
 
     Examples
     --------
@@ -188,6 +230,12 @@ def check_entry(value, printed: str) -> EntryCheck:
         A reproduced value, or a certified bracket (both ends are rounded).
     printed : str
         The entry as printed (``"1.70"``, ``"0.26"``).
+
+    Returns
+    -------
+    EntryCheck
+        The entry's significant ``decimals``, the ``rounded`` value(s), the ``verdict``
+        (``yes``, ``no``, ``straddles``) and ``tie``.
 
     Examples
     --------

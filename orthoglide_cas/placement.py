@@ -81,6 +81,22 @@ def objective(centers, allow_limits: bool = False, **kwargs) -> np.ndarray:
     not mixed into it (a pose of angles only: the max over its angles, rad).
     ``kwargs`` are those of :func:`~orthoglide_cas.accuracy_map.evaluate_centers`.
 
+    Parameters
+    ----------
+    centers : array_like, shape (pose, n)
+        Circle centres, mm, coordinates first: 3 for the Orthoglide, one per pose variable of
+        a mechanism.
+    allow_limits : bool, optional
+        Count centres whose path leaves the joint limits as feasible.
+    **kwargs
+        Options of :func:`~orthoglide_cas.accuracy_map.evaluate_centers` (``samples``,
+        ``robot``, ...).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+        The objective per centre, mm (rad for a pose of angles only), ``inf`` where infeasible.
+
     Examples
     --------
     >>> objective([[0.0, 280.0], [0.0, 0.0], [0.0, 100.0]], samples=101).round(3).tolist()
@@ -98,6 +114,21 @@ def nelder_mead(func, x0, step, lower, upper, xtol: float = 1e-3, ftol: float = 
     into ``[lower, upper]``), started from the simplex ``x0``, ``x0 ± step[i] e_i`` (the sign
     that stays in the box).  Stops when the simplex is smaller than ``xtol`` in every
     coordinate and its values agree within ``ftol``, or after ``max_iter`` iterations.
+
+    Parameters
+    ----------
+    func : callable
+        ``func(x)`` → float (``inf`` where infeasible), ``x`` a 1-D array.
+    x0 : array_like, shape (n,)
+        The start (clipped into the box).
+    step : array_like, shape (n,)
+        The initial simplex's edge along each coordinate.
+    lower, upper : array_like, shape (n,)
+        The box.
+    xtol, ftol : float, optional
+        Convergence tolerances on the simplex size (per coordinate) and its values.
+    max_iter : int, optional
+        Iteration limit.
 
     Returns
     -------

@@ -101,6 +101,20 @@ def new_figure(fig: Figure | None, size: tuple[float, float],
     ``layout=None`` for the big grids: constrained layout costs ~0.5 s per 15 panels, so
     those are placed by :meth:`Figure.subplots_adjust`.
 
+    Parameters
+    ----------
+    fig : Figure or None
+        The figure to reuse, or None for a new one.
+    size : tuple of float
+        ``(width, height)`` in inches.
+    layout : str or None, optional
+        The layout engine (``"constrained"`` by default; None for none).
+
+    Returns
+    -------
+    Figure
+        ``fig`` (resized, its layout engine set) or a new figure not registered with pyplot.
+
     Examples
     --------
     >>> new_figure(None, (4.0, 3.0)).get_size_inches().tolist()
@@ -413,6 +427,11 @@ def plot_workspace(trajectories=None, polynomial=None, mode=kin.DEFAULT_MODE,
     section : bool
         Draw panel (b), the section ``x = y``, and mark the closest approach.
 
+    Returns
+    -------
+    Figure
+        A matplotlib figure not registered with pyplot.
+
     Examples
     --------
     >>> fig = plot_workspace(levels=3, resolution=31)
@@ -659,6 +678,19 @@ def plot_cartesian_velocities(motions, fig: Figure | None = None) -> Figure:
     """Fig. 4: ẋ, ẏ, ż (mm/s) against t, one line per trajectory (coincident ones drawn once,
     named together: the paper's five circles give one curve, "T1–T5 (identical)", and ż = 0).
 
+    Parameters
+    ----------
+    motions : JointMotion, mapping of str to JointMotion, or sequence of JointMotion
+        The trajectories (:func:`~orthoglide_cas.trajectory.joint_motion`), named by the
+        mapping's keys or by their labels.
+    fig : Figure, optional
+        Draw into this figure (resized); default a new one.
+
+    Returns
+    -------
+    Figure
+        A matplotlib figure not registered with pyplot.
+
     Examples
     --------
     >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
@@ -672,6 +704,19 @@ def plot_cartesian_velocities(motions, fig: Figure | None = None) -> Figure:
 def plot_cartesian_accelerations(motions, fig: Figure | None = None) -> Figure:
     """Fig. 5: ẍ, ÿ, z̈ (mm/s²) against t, one line per trajectory (coincident ones drawn
     once, as in :func:`plot_cartesian_velocities`).
+
+    Parameters
+    ----------
+    motions : JointMotion, mapping of str to JointMotion, or sequence of JointMotion
+        The trajectories (:func:`~orthoglide_cas.trajectory.joint_motion`), named by the
+        mapping's keys or by their labels.
+    fig : Figure, optional
+        Draw into this figure (resized); default a new one.
+
+    Returns
+    -------
+    Figure
+        A matplotlib figure not registered with pyplot.
 
     Examples
     --------
@@ -730,6 +775,19 @@ def plot_joint_motion(motions, fig: Figure | None = None) -> Figure:
     Rows are trajectories (named in the panel titles with their centre), columns (a) joint
     positions, (b) velocities, (c) accelerations; three lines ρ1, ρ2, ρ3 per panel, in the
     same colour per joint everywhere, named once in a legend above the panels.
+
+    Parameters
+    ----------
+    motions : JointMotion, mapping of str to JointMotion, or sequence of JointMotion
+        The trajectories (:func:`~orthoglide_cas.trajectory.joint_motion`), named by the
+        mapping's keys or by their labels.
+    fig : Figure, optional
+        Draw into this figure (resized); default a new one.
+
+    Returns
+    -------
+    Figure
+        A matplotlib figure not registered with pyplot.
 
     Examples
     --------
@@ -821,6 +879,26 @@ def plot_joint_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float = P
     trajectories, for comparison.  The unit is said once per row (``Δρᵐ (mm)``, left column);
     the figure's left edge says which multiple of Eq. 12 is drawn and states the convention,
     the title gives the k's with their units.
+
+    Parameters
+    ----------
+    motions : JointMotion, mapping of str to JointMotion, or sequence of JointMotion
+        The trajectories (:func:`~orthoglide_cas.trajectory.joint_motion`), named by the
+        mapping's keys or by their labels.
+    model : ErrorModel, optional
+        The joint error model (default Eq. 12 with Eq. 13's constants).
+    scale : float, optional
+        The factor on the model's output (default the Table 2 convention, 10³: mm as labelled).
+    show_table1 : bool, optional
+        Draw Table 1's measured minimum and maximum of the paper's trajectories (only at the
+        default ``scale``).
+    fig : Figure, optional
+        Draw into this figure (resized); default a new one.
+
+    Returns
+    -------
+    Figure
+        A matplotlib figure not registered with pyplot.
 
     Examples
     --------
@@ -927,6 +1005,25 @@ def plot_cartesian_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float
     black triangles on each panel's right edge (outside the data), each named in its
     trajectory's colour; the legend calls them "Table 2 (published max)".
 
+    Parameters
+    ----------
+    motions : JointMotion, mapping of str to JointMotion, or sequence of JointMotion
+        The trajectories (:func:`~orthoglide_cas.trajectory.joint_motion`), named by the
+        mapping's keys or by their labels.
+    model : ErrorModel, optional
+        The joint error model (default Eq. 12 with Eq. 13's constants).
+    scale : float, optional
+        The factor on the model's output (default the Table 2 convention, 10³: mm as labelled).
+    show_table2 : bool, optional
+        Mark Table 2's published maxima of the paper's trajectories.
+    fig : Figure, optional
+        Draw into this figure (resized); default a new one.
+
+    Returns
+    -------
+    Figure
+        A matplotlib figure not registered with pyplot.
+
     Examples
     --------
     >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
@@ -977,6 +1074,18 @@ def plot_cartesian_errors(motions, model: ErrorModel = PAPER_MODEL, scale: float
 def paper_motions(samples: int = 2001, robot: Orthoglide = ORTHOGLIDE) -> dict[str, JointMotion]:
     """The joint motions of T1…T5, by name.
 
+    Parameters
+    ----------
+    samples : int, optional
+        Uniform samples per trajectory.
+    robot : Orthoglide, optional
+        The robot the trajectories run on (default the paper's prototype).
+
+    Returns
+    -------
+    dict of str to JointMotion
+        ``T1`` … ``T5`` → :func:`~orthoglide_cas.trajectory.joint_motion` of the paper's circle.
+
     Examples
     --------
     >>> list(paper_motions(samples=11))
@@ -1002,6 +1111,17 @@ def paper_figures(samples: int = 2001, polynomial=None, levels: int = 13,
     """Yield ``(stem, caption, figure)`` for each of the paper's figures, one at a time.
 
     ``only``: an optional collection of stems (``"fig3_workspace"``, ...) to draw.
+
+    Parameters
+    ----------
+    samples : int, optional
+        Samples per trajectory.
+    polynomial : sympy expression or callable, optional
+        ξ(X) for Fig. 3 (see :func:`plot_workspace`).
+    levels, resolution : int, optional
+        Fig. 3's slices per axis and grid points per slice.
+    only : collection of str, optional
+        Draw only these figures (stems such as ``"fig3_workspace"``); default all.
 
     Examples
     --------
@@ -1045,6 +1165,11 @@ def save_figures(out: str | Path, fmt: str = "png", dpi: int = 130, samples: int
         tqdm bar: ``None`` shows it on a terminal only.
     only : collection of str, optional
         Draw only these figures (stems as in the file names).
+
+    Returns
+    -------
+    list of dict
+        One per figure drawn, in order: ``file`` (its name in ``out``) and ``caption``.
 
     Examples
     --------
@@ -1092,6 +1217,16 @@ def xi_polynomial(robot: Orthoglide = ORTHOGLIDE):
     squared times a degree-14 surface; the square-free part (their product) changes sign across
     every sheet, which is what contouring needs.
 
+    Parameters
+    ----------
+    robot : Orthoglide, optional
+        Its leg length ``l`` (mm) enters ξ.
+
+    Returns
+    -------
+    sympy.Expr or None
+        A polynomial in x, y, z of degree 16 (:data:`X_SYMBOLS`), or None.
+
     Examples
     --------
     >>> import sympy as sp
@@ -1116,6 +1251,18 @@ def stage_figures(out: Path, context: dict) -> list[str]:
     ``context["samples"]`` and ``context["figure_xi"]`` (default True: overlay ξ(X) from
     :func:`xi_polynomial` when the elimination module is installed); leaves a JSON-able summary
     under ``context["figures"]``.
+
+    Parameters
+    ----------
+    out : Path
+        The reproduce run's output folder; the figures go into ``out/figures/``.
+    context : dict
+        The stages' shared context (read and updated as above; needs ``summary``, a list).
+
+    Returns
+    -------
+    list of str
+        The files written, relative to ``out`` (``figures/<stem>.<format>``).
 
     Examples
     --------

@@ -120,6 +120,22 @@ def serial(l=None, engine: str = "flint", cache=None, parts=("workspace", "joint
            **_) -> Projection:
     """det(B) and its projections into the workspace and the joint space (``parts``).
 
+    Parameters
+    ----------
+    l : int, Fraction or None, optional
+        The leg length, mm (None: the symbol ``l``).
+    engine : str, optional
+        The elimination engine.
+    cache : None, bool or Cache, optional
+        The elimination cache (see :func:`~orthoglide_cas.elimination.eliminate`).
+    parts : collection of str, optional
+        ``"workspace"`` (det B's projection onto X) and/or ``"joint"`` (onto ρ).
+
+    Returns
+    -------
+    Projection
+        Parts ``det_B_workspace`` and/or ``det_B_joint``; fact ``det_B`` (factored text).
+
     Examples
     --------
     >>> p = serial(310, parts=("workspace",))
@@ -146,6 +162,19 @@ def circle_system(circle, l=LEG_LENGTH) -> list[sp.Expr]:
     ``X - X(c, s)``, ``F(ρ, X)`` and ``c² + s² - 1`` where ``c = cos θ(t)``, ``s = sin θ(t)``;
     the centre and radius enter as the rationals the circle's floats stand for
     (``1.41421356237`` stays that decimal, it does not become ``sqrt(2)``).
+
+    Parameters
+    ----------
+    circle : Circle
+        The path (mm, s).
+    l : int, Fraction or None, optional
+        The leg length, mm (default the prototype's 310; None: the symbol ``l``).
+
+    Returns
+    -------
+    list of sympy.Expr
+        Seven polynomials in ``x, y, z, rho1, rho2, rho3, c, s``: three for the path, three
+        constraints, the circle ``c² + s² − 1``.
 
     Examples
     --------
@@ -240,6 +269,16 @@ def upsilon_solutions(upsilon: Elimination):
     Each ρ_i appears in one basis element, quadratic and monic in ρ_i:
     ``ρ_i² - 2 X_i ρ_i + …``, so ``ρ_i = X_i ± sqrt(…)``; the sign is the working-mode sign.
 
+    Parameters
+    ----------
+    upsilon : Elimination
+        Υ, from :func:`trajectory` (part ``upsilon``).
+
+    Returns
+    -------
+    dict of str to tuple of sympy.Expr
+        Working mode (``"+++"`` …) → ``(rho1, rho2, rho3)`` in ``c, s``.
+
     Examples
     --------
     >>> from orthoglide_cas.trajectory import paper_trajectory
@@ -256,6 +295,29 @@ def trajectory(circle, l=LEG_LENGTH, engine: str = "flint", cache=None, mode: st
 
     Υ is solved for ρ (8 solutions); the one of working mode ``mode`` is compared with the
     direct IKP substitution (the paper's second method) at ``samples`` instants.
+
+    Parameters
+    ----------
+    circle : Circle
+        The path (mm, s).
+    l : int, Fraction or None, optional
+        The leg length, mm (default the prototype's 310).
+    engine : str, optional
+        The elimination engine.
+    cache : None, bool or Cache, optional
+        The elimination cache (see :func:`~orthoglide_cas.elimination.eliminate`).
+    mode : str, optional
+        The working mode whose Υ solution is compared with the direct IKP.
+    samples : int, optional
+        Instants of that comparison (0: none).
+    parts : collection of str, optional
+        ``"upsilon"`` (Υ, x, y, z eliminated) and/or ``"curve"`` (also c, s eliminated).
+
+    Returns
+    -------
+    Projection
+        Parts ``upsilon`` and/or ``curve``; facts ``system``, ``label`` and with Υ
+        ``solutions``, ``solution_expressions`` and the comparison's ``max_abs_difference_mm``.
 
     Examples
     --------
@@ -311,6 +373,19 @@ PROJECTIONS = {"epsilon": _epsilon, "xi": _xi, "dkp": dkp, "serial": serial,
 def projection(name: str, **kwargs) -> Projection:
     """Run one of :data:`PROJECTIONS` by name.
 
+    Parameters
+    ----------
+    name : str
+        A key of :data:`PROJECTIONS`: ``epsilon``, ``xi``, ``dkp``, ``serial``,
+        ``trajectory``.
+    **kwargs
+        Passed to that projection (``l``, ``engine``, ``cache``, ...).
+
+    Returns
+    -------
+    Projection
+        Its eliminations (``parts``) and derived ``facts``.
+
     Examples
     --------
     >>> projection("xi", l=310).parts["xi"].as_dict()["generators"][0]["degree"]
@@ -323,6 +398,17 @@ def projection(name: str, **kwargs) -> Projection:
 
 def factored_text(gen: dict) -> str:
     """One generator of :meth:`Elimination.as_dict` as ``content · (factor)^multiplicity · …``.
+
+    Parameters
+    ----------
+    gen : dict
+        One entry of ``as_dict()["generators"]`` (``content`` and ``factors``, each with
+        ``factor`` and ``multiplicity``).
+
+    Returns
+    -------
+    str
+        The factorisation, factors as in ``gen``.
 
     Examples
     --------
@@ -350,6 +436,18 @@ def stage_eliminations(out, context: dict) -> list[str]:
     ε(ρ) (the prototype's l and symbolic, with the Eq. 5 misprint), ξ(X) factored, the DKP
     basis and its discriminant, det(B)'s projections, and Υ_i with the joint-space curve of
     T1…T5.
+
+    Parameters
+    ----------
+    out : str or Path
+        The reproduce run's output folder.
+    context : dict
+        The stages' shared context (needs ``summary``, a list; ``eliminations`` is set).
+
+    Returns
+    -------
+    list of str
+        ``["eliminations.md", "eliminations.json"]``, relative to ``out``.
 
     Examples
     --------

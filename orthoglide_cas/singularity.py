@@ -148,6 +148,20 @@ def xi(l=None, engine: str = "flint", cache=None) -> Elimination:
 def serial_workspace(l=None, engine: str = "flint", cache=None) -> Elimination:
     """det(B) projected into the workspace: the three cylinders ``l² = X_j² + X_k²``.
 
+    Parameters
+    ----------
+    l : int, Fraction, str or None, optional
+        The leg length, mm, exact (None: the symbol ``l``).
+    engine : str, optional
+        The elimination engine (:func:`~orthoglide_cas.elimination.eliminate`).
+    cache : None, bool or Cache, optional
+        The elimination cache (:func:`~orthoglide_cas.elimination.eliminate`).
+
+    Returns
+    -------
+    Elimination
+        Generators in ``x, y, z``.
+
     Examples
     --------
     >>> x, y, z = X_SYMBOLS
@@ -164,6 +178,20 @@ def serial_joint(l=None, engine: str = "flint", cache=None) -> Elimination:
 
     Slow in python-flint's Buchberger (1.5–2 s); Singular takes milliseconds (the
     "det(B) → ρ" row of docs/benchmarks.md).
+
+    Parameters
+    ----------
+    l : int, Fraction, str or None, optional
+        The leg length, mm, exact (None: the symbol ``l``).
+    engine : str, optional
+        The elimination engine (:func:`~orthoglide_cas.elimination.eliminate`).
+    cache : None, bool or Cache, optional
+        The elimination cache (:func:`~orthoglide_cas.elimination.eliminate`).
+
+    Returns
+    -------
+    Elimination
+        Generators in ``rho1, rho2, rho3``.
     """
     return eliminate([*constraints(exact_length(l)), det_b(l)], eliminate=X_SYMBOLS,
                      keep=RHO_SYMBOLS, engine=engine, cache=cache)
@@ -195,6 +223,12 @@ def mechanism_projection(mech, name: str, *, over: str = "field", engine: str = 
     over : {"field", "Q"}
     engine, cache : see :func:`orthoglide_cas.elimination.eliminate`
 
+    Returns
+    -------
+    Elimination
+        Generators in the kept variables (the joints or the pose, then the algebraic
+        parameters when ``over="field"``).
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import RPR3
@@ -223,6 +257,16 @@ def epsilon_formula(l=None) -> sp.Expr:
     """The closed form ``Q - 4 l² M`` of ε(ρ) (checked against the elimination in the tests).
 
     ``M = ρ1²ρ2² + ρ1²ρ3² + ρ2²ρ3²`` and ``Q`` is the sextic part of the paper's Eq. 5.
+
+    Parameters
+    ----------
+    l : int, Fraction, str or None, optional
+        The leg length, mm, exact (None: the symbol ``l``).
+
+    Returns
+    -------
+    sympy.Expr
+        ε in ``rho1, rho2, rho3`` (and ``l`` when symbolic).
 
     Examples
     --------
@@ -321,6 +365,20 @@ def rational_singular_points(l=LEG_LENGTH, bound: int = 12, limit: int = 8):
 
     Searches normals ``n`` with integer entries up to ``bound`` for which :func:`coplanar_point`
     has ``l²`` a rational square, then rescales to the wanted ``l``.
+
+    Parameters
+    ----------
+    l : int or Fraction, optional
+        The leg length, mm (default the prototype's 310).
+    bound : int, optional
+        The largest absolute entry of the normals searched.
+    limit : int, optional
+        The most points returned.
+
+    Returns
+    -------
+    list of tuple
+        ``(X, rho)`` pairs, each a tuple of three Fractions (mm).
 
     Examples
     --------

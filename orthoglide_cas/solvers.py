@@ -153,6 +153,14 @@ def register_closed_form(mech: Mechanism, *, ikp: Callable | None = None,
     The key is :attr:`Mechanism.structure_key` (the equations with symbolic parameters), so
     the closed forms must take the parameter values from the ``mech`` they are given.
 
+    Parameters
+    ----------
+    mech : Mechanism
+        Any mechanism of the family (its :attr:`Mechanism.structure_key` is the key).
+    ikp, dkp : callable, optional
+        ``(mech, values) -> {label: array}`` (see :class:`ClosedForm`); None leaves that
+        problem to the generic solvers.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
@@ -169,6 +177,16 @@ def register_closed_form(mech: Mechanism, *, ikp: Callable | None = None,
 
 def closed_form(mech: Mechanism) -> ClosedForm | None:
     """The closed forms registered for ``mech``'s equations, or None.
+
+    Parameters
+    ----------
+    mech : Mechanism
+
+    Returns
+    -------
+    ClosedForm or None
+        The registered ``ikp`` and ``dkp`` functions of ``mech``'s structure
+        (:func:`register_closed_form`), or None.
 
     Examples
     --------
@@ -1097,6 +1115,13 @@ def track(mech: Mechanism, rho_path, start_pose, *, max_depth: int = 8) -> Track
         Joint samples, ``n >= 1``.
     start_pose : array_like, shape (pose,)
         A pose near the solution at the first sample.
+    max_depth : int, optional
+        Bisections per segment, non-negative.
+
+    Returns
+    -------
+    Track
+        The poses per sample, the status per segment and the label per sample.
 
     Examples
     --------
@@ -1187,6 +1212,13 @@ def follow_ikp(mech: Mechanism, X_path, label=None, *, start=None, steps: int = 
         The working mode at the first sample.
     start : array_like, shape (joints,), optional
         Joints near the solution at the first sample (skips the exact solve).
+    steps : int, optional
+        The most Newton corrector steps per sample.
+
+    Returns
+    -------
+    Branch
+        The joints per sample (NaN from ``lost`` on), the label and ``lost``.
 
     Examples
     --------
@@ -1375,6 +1407,16 @@ def label_determines_solution(mech: Mechanism) -> bool:
     of that label (the shortcut :func:`follow_ikp_paths` takes for its first samples: the
     same solution as :func:`follow_ikp`'s exact solve).
 
+    Parameters
+    ----------
+    mech : Mechanism
+
+    Returns
+    -------
+    bool
+        True under the sufficient condition above (cached per mechanism); False does not
+        mean a label names several solutions.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
@@ -1518,6 +1560,13 @@ def follow_ikp_paths(mech: Mechanism, X_paths, label=None, *, start=None,
     start : array_like, shape (joints, paths), optional
         Joints near each path's first sample (Newton there; a path whose label is not
         ``label`` is lost at 0).
+    steps : int, optional
+        The most Newton corrector steps per sample, in [1, 100].
+
+    Returns
+    -------
+    Branches
+        The joints, shape (joints, paths, n), the label, ``lost`` and ``start`` per path.
 
     Examples
     --------
@@ -1567,6 +1616,13 @@ def dkp_near(mech: Mechanism, rho, X_guess, *, steps: int = 20) -> np.ndarray:
     mech : Mechanism
     rho : array_like, shape (joints[, n])
     X_guess : array_like, shape (pose[, n])
+    steps : int, optional
+        The most Newton steps per sample.
+
+    Returns
+    -------
+    numpy.ndarray, shape (pose[, n])
+        The poses, the shape of ``X_guess``.
 
     Raises
     ------

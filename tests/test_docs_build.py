@@ -23,7 +23,8 @@ MISSING = [m for m in ("sphinx", "numpydoc") if importlib.util.find_spec(m) is N
 needs_sphinx = pytest.mark.skipif(bool(MISSING), reason=f"not installed: {MISSING}")
 #: Unicode combining dot above / diaeresis (ρ̇, ρ̈): rendered displaced; the pages use $\dot\rho$.
 COMBINING_DOTS = re.compile("[\u0307\u0308]")
-MATH_PAGES = ("model.md", "mechanisms.md", "3rpr.md", "reproducing.md")
+MATH_PAGES = ("model.md", "mechanisms.md", "3rpr.md", "reproducing.md", "certification.md",
+              "codegen.md", "benchmarks.md")
 
 #: Public functions whose docstrings still lack a Parameters or Returns section (numpydoc's
 #: PR01, RT01), listed in tests/docstring_gaps.txt. The list may only shrink: a function

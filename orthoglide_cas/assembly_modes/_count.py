@@ -24,6 +24,15 @@ def has_dkp_univariate(mech: Mechanism) -> bool:
     """Whether ``mech`` has the 3-RPR's DKP univariate (three joints, a pose ``(x, y, c, s)``
     with ``c² + s² − 1``, ``F_1 − F_i`` linear in ``(x, y)``).
 
+    Parameters
+    ----------
+    mech : Mechanism
+
+    Returns
+    -------
+    bool
+        True when :func:`real_mode_count` and :func:`count_real_modes` apply to ``mech``.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import ORTHOGLIDE, RPR3
@@ -112,6 +121,18 @@ def real_mode_count(mech: Mechanism, rho) -> int:
     """The exact number of real assembly modes at the joints ``rho`` (rationals), by the real
     roots of the DKP univariate in ``t = tan(φ/2)`` (plus φ = π when the degree drops).
 
+    Parameters
+    ----------
+    mech : Mechanism
+        With a DKP univariate (:func:`has_dkp_univariate`).
+    rho : sequence of three rationals
+        The joint values (mechanism order), read exactly.
+
+    Returns
+    -------
+    int
+        The number of real solutions of the DKP at ``rho`` (exact).
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import RPR3
@@ -129,6 +150,19 @@ def real_mode_count(mech: Mechanism, rho) -> int:
 
 def grid(start, stop, step) -> tuple[Fraction, ...]:
     """Exact grid values ``start, start + step, … ≤ stop`` (decimals read exactly).
+
+    Parameters
+    ----------
+    start, stop : rational
+        The first value and the upper bound (ints, Fractions, decimal strings; a float means
+        its shortest decimal).
+    step : rational
+        Positive; at most 10001 values.
+
+    Returns
+    -------
+    tuple of Fraction
+        ``start + k·step`` for ``k = 0, 1, …`` while ``≤ stop``.
 
     Examples
     --------
@@ -331,7 +365,9 @@ def count_real_modes(mech: Mechanism, joint, value, grid_a, grid_b) -> ModeCount
     mech : Mechanism
         With a DKP univariate (:func:`has_dkp_univariate`).
     joint : str
-        The fixed joint; ``value`` its exact value.
+        The fixed joint's name.
+    value : rational
+        Its exact value (a float means its shortest decimal).
     grid_a, grid_b : sequences of rationals
         The values of the two other joints (mechanism order), exact (:func:`grid`).
 

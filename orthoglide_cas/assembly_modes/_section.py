@@ -190,6 +190,11 @@ def singular_section(mech: Mechanism, joint, value, *, via: str = "elimination",
         :func:`joint_singularity`'s polynomial (the full elimination, cached).
     engine, cache : see :func:`orthoglide_cas.elimination.eliminate`
 
+    Returns
+    -------
+    SingularSection
+        The curve in the two other joints (mechanism order) and how long it took.
+
     Raises
     ------
     InputError

@@ -262,6 +262,19 @@ def circle_workspace_exact(circle: Circle, robot: Orthoglide = ORTHOGLIDE) -> di
     ``R_i(π) > 0`` (u = ∞).  The time law maps [0, T] onto θ in [0, 2π], so this is the
     claim for all t.  ``real_roots`` counts multiplicities (-1: R_i vanishes identically).
 
+    Parameters
+    ----------
+    circle : Circle
+        The path (its centre and radius read exactly as the binary fractions they are, mm).
+    robot : Orthoglide, optional
+        Its leg length ``l`` (mm).
+
+    Returns
+    -------
+    dict
+        ``R1``, ``R2``, ``R3``: ``{"real_roots": int, "positive": bool}`` each, and
+        ``inside``: True iff every radicand is positive for all t.
+
     Examples
     --------
     >>> circle_workspace_exact(paper_trajectory("T5"))["inside"]

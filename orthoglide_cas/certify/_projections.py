@@ -49,6 +49,18 @@ def upsilon_polynomials(circle: Circle, robot: Orthoglide = ORTHOGLIDE):
     ``c = cos θ, s = sin θ``) is reduced by the shared elimination engine
     (:func:`orthoglide_cas.projections.trajectory`), x, y, z eliminated (Eq. 11).
 
+    Parameters
+    ----------
+    circle : Circle
+        The path (exact circle data, mm).
+    robot : Orthoglide, optional
+        Its leg length ``l`` (mm).
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        The elimination's generators in ``rho1, rho2, rho3, c, s``.
+
     Examples
     --------
     >>> polys = upsilon_polynomials(paper_trajectory("T3"))
@@ -78,6 +90,17 @@ def epsilon_polynomial(l=LEG_LENGTH):
     the derived direct kinematics, so ``det(A)² = -16 ε`` on the variety, and ε < 0 at
     regular configurations.  The paper's Eq. 5 prints ``-16 M`` where ``-4 l² M = -384400 M``
     belongs.
+
+    Parameters
+    ----------
+    l : int, Fraction or sympy.Rational, optional
+        The leg length, mm (default the prototype's 310).
+
+    Returns
+    -------
+    sympy.Expr
+        ε in ``rho1, rho2, rho3``, normalised so that the coefficient of ``rho1⁴ rho2²``
+        is 1.
 
     Examples
     --------
@@ -115,6 +138,11 @@ def xi_polynomial():
     (:func:`orthoglide_cas.singularity.xi`): degree 18 (the paper's degree), a degree-14
     surface times the square of the sphere ``x² + y² + z² = l²`` (on which the working mode
     whose ρ vanish has three equal legs).  Variables ``x, y, z, l``.
+
+    Returns
+    -------
+    sympy.Expr
+        ξ in ``x, y, z, l``.
 
     Examples
     --------
@@ -157,6 +185,22 @@ def projection_certificates(traj, samples: int = 101, mode="+++",
     must enclose 0 (Gröbner projection = substitution into the IKP), ``-16 ε(ρ) - det(A)²``
     must enclose 0 and ε must exclude it (regular), and ξ(X) must exclude 0 (no working mode
     singular).  The numeric DKP of the float ρ(t_k) gets a Krawczyk box too.
+
+    Parameters
+    ----------
+    traj : Circle or Segment
+        The path (mm, s).
+    samples : int, optional
+        Uniform samples on [0, T] (at most ``MAX_CERTIFY_SAMPLES``).
+    mode : str, optional
+        The working mode (three signs).
+    robot : Orthoglide, optional
+
+    Returns
+    -------
+    list of Claim
+        ``ikp_point_certificates``, ``dkp_point_certificates``, ``upsilon_encloses_zero``,
+        ``epsilon_regular``, ``xi_regular``, each about the samples only.
 
     Examples
     --------
@@ -251,6 +295,21 @@ def locate_parallel_singularity(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE
     Finds a t-interval on which det(A(t)) certifiably changes sign (so it contains a
     singular configuration), shrinks it, and evaluates ε(ρ) and ξ(X) on the balls of ρ and
     X over that interval: both must enclose 0.  Returns None if no crossing is certified.
+
+    Parameters
+    ----------
+    traj : Circle or Segment
+        The path (mm, s).
+    mode : str, optional
+        The working mode (three signs).
+    robot : Orthoglide, optional
+
+    Returns
+    -------
+    dict or None
+        ``t_range`` (s), the balls ``X`` and ``rho`` (mm) over it as ``[lower, upper]`` per
+        coordinate, ``epsilon`` and ``xi`` enclosures, and ``epsilon_encloses_zero``,
+        ``xi_encloses_zero`` (bool); None without a certified crossing.
 
     Examples
     --------

@@ -40,6 +40,28 @@ def enclose_at(traj, t: float, mode="+++", robot=ORTHOGLIDE, model=None,
     ``rhod``, ``rhodd``, ``detA``, ``detB``, ``dX`` (Eq. 15 × ``scale``); keys that are
     undefined at t (outside the workspace, singular) are missing.
 
+    Parameters
+    ----------
+    traj : Circle or Segment
+        The path (mm, s).
+    t : float
+        The time, s (read exactly).
+    mode : str, optional
+        The working mode (three signs).
+    robot : Orthoglide, optional
+        The Orthoglide (another mechanism is refused).
+    model : ErrorModel, optional
+        The joint error model of ``dX`` (default Eq. 12 with Eq. 13's constants).
+    scale : float, optional
+        The factor on Eq. 15 (default the Table 2 convention, 10³: ``dX`` in mm).
+
+    Returns
+    -------
+    dict
+        Key → ``(lower, upper)`` or a list of them, one per coordinate: ``X`` (mm), ``rho``
+        (mm), ``rhod`` (mm/s), ``rhodd`` (mm/s²), ``detA``, ``detB``, the radicands ``R1`` …
+        ``R3`` (mm²) and ``dX``.
+
     Examples
     --------
     >>> from orthoglide_cas.trajectory import joint_motion

@@ -131,6 +131,16 @@ _GENERATORS = {"c": generate_c, "python": generate_python, "octave": generate_oc
 def status_names(code: int) -> list[str]:
     """The names of the flags set in a status code (``["OK"]`` for 0).
 
+    Parameters
+    ----------
+    code : int
+        A status code returned by a generated function: a sum of distinct ``STATUS_*`` flags.
+
+    Returns
+    -------
+    list of str
+        The flags' names (``OUTSIDE_WORKSPACE``, ``SINGULAR``, ...), in flag order.
+
     Examples
     --------
     >>> status_names(0), status_names(STATUS_OUTSIDE_WORKSPACE | STATUS_SINGULAR)
@@ -199,6 +209,13 @@ def programs(functions=None, params: str = "args", l=None, k=tuple(PAPER_K), mod
         the Orthoglide (:func:`orthoglide_cas.robots.resolve`); any other gets
         :class:`Program` and :class:`NewtonProgram` objects of :mod:`._mechanism`.
 
+    Returns
+    -------
+    list of Program or NewtonProgram
+        One per requested function, in :data:`FUNCTION_NAMES` order (a mechanism's: in the
+        order of :func:`mechanism_function_names`, its Newton functions as
+        :class:`NewtonProgram`).
+
     Examples
     --------
     >>> [p.spec.name for p in programs("projection,ikp")]
@@ -251,6 +268,11 @@ def generate(lang: str, functions=None, params: str = "args", l=None, k=tuple(PA
         Prefix of the C symbols and file names (a C identifier); default ``orthoglide``, or
         a mechanism's name as a C identifier (:func:`c_identifier`).
 
+    Returns
+    -------
+    dict of str to str
+        File name → source text.
+
     Examples
     --------
     >>> src = generate("octave", ["joint_errors"], params="fixed")["orthoglide_joint_errors.m"]
@@ -271,6 +293,20 @@ def generate(lang: str, functions=None, params: str = "args", l=None, k=tuple(PA
 
 def write(lang: str, out, **options) -> list[Path]:
     """Write :func:`generate`'s files into the folder ``out`` (created); returns their paths.
+
+    Parameters
+    ----------
+    lang : {"c", "python", "octave"}
+        As in :func:`generate`.
+    out : str or Path
+        The folder (created; existing files of the same names are overwritten).
+    **options
+        The other arguments of :func:`generate` (``functions``, ``params``, ``robot``, ...).
+
+    Returns
+    -------
+    list of Path
+        The files written, in :func:`generate`'s order.
 
     Examples
     --------
@@ -296,6 +332,23 @@ def compile_c(functions=None, params: str = "args", l=None, k=tuple(PAPER_K), mo
 
     Each function is then an attribute taking ``(*params, *inputs)`` as numpy arrays (broadcast
     together) and returning ``(*outputs, status)``; see :class:`CFunction`.
+
+    Parameters
+    ----------
+    functions, params, l, k, mode, assembly, robot
+        As in :func:`programs`.
+    prefix : str, optional
+        Prefix of the C symbols (see :func:`generate`).
+    cflags : tuple of str, optional
+        Compiler flags (default ``-std=c99 -O3 -fno-math-errno``).
+    directory : str or Path, optional
+        Keep the sources and the shared object there (default a temporary folder, removed
+        once loaded).
+
+    Returns
+    -------
+    CLibrary
+        One :class:`CFunction` attribute per generated function.
 
     Raises
     ------

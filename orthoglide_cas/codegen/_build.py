@@ -30,6 +30,11 @@ class CompilerError(OrthoglideError):
 def c_compiler() -> str | None:
     """Path of the C compiler (``$CC`` or ``cc``), or None.
 
+    Returns
+    -------
+    str or None
+        The compiler's path, or None when it is not on ``PATH``.
+
     Examples
     --------
     >>> c_compiler() is None or Path(c_compiler()).exists()

@@ -149,6 +149,17 @@ def batch_reciprocals(prog: Program) -> Program:
     near-zero denominator makes the shared inverse infinite and every reciprocal of its group
     inf or NaN; the status code reports it as before.
 
+    Parameters
+    ----------
+    prog : Program
+        A lowered program (:func:`lower`).
+
+    Returns
+    -------
+    Program
+        ``prog`` itself when no level has two reciprocals, else a copy with each level's
+        reciprocals computed from one shared division.
+
     Examples
     --------
     >>> from orthoglide_cas.codegen import program

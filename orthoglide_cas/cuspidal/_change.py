@@ -211,6 +211,8 @@ def assembly_mode_change(mech: Mechanism, cusp, radius: float, samples: int = 10
         Direction around the circle (default counter-clockwise in the plane).
     max_depth : int
         Bisections per segment, in :func:`solvers.track` and in the second chain.
+    exhaustive : bool
+        Follow every start mode even after a change is proved (default: stop at the first).
 
     Returns
     -------
@@ -347,6 +349,8 @@ def choose_radius(mech: Mechanism, cusp, radii=DEFAULT_RADII, samples: int = 100
         As :func:`assembly_mode_change`.
     radii : sequence of float
         mm, tried in increasing order.
+    **options
+        Keyword options of :func:`assembly_mode_change` (``plane``, ``start``, ...).
 
     Returns
     -------

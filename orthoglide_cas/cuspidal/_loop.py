@@ -25,6 +25,26 @@ def loop_path(center, plane, radius: float, samples: int, *, start_angle: float 
     fixed at the centre's (bitwise), ``θ = start_angle ± 2πk/samples``; the closing column is
     a copy of the first, so start and end have exactly the same joints.
 
+    Parameters
+    ----------
+    center : array_like, shape (joints,)
+        The circle's centre in joint space (mm).
+    plane : (int, int)
+        The indices ``(p, q)`` of the two joints the circle moves.
+    radius : float
+        mm.
+    samples : int
+        Distinct points on the circle.
+    start_angle : float, optional
+        θ of the first point, rad.
+    clockwise : bool, optional
+        Run θ downwards.
+
+    Returns
+    -------
+    numpy.ndarray, shape (joints, samples + 1)
+        The joint vectors, the last column a copy of the first.
+
     Examples
     --------
     >>> P = loop_path([1.0, 2.0, 3.0], (1, 2), 0.5, 4)

@@ -93,6 +93,11 @@ def singular_trace(mech: Mechanism, joint="rho1", value="14.98", *,
     phis : array_like, optional
         rad (default 4000 values over (−π, π]).
 
+    Returns
+    -------
+    SingularTrace
+        The singular poses and their joints, in floats.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import RPR3

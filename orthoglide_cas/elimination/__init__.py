@@ -92,6 +92,11 @@ _EXTERNAL = {"singular": _singular, "msolve": _msolve}
 def available_engines() -> list[str]:
     """Engines usable on this machine (Singular and msolve only when their binaries exist).
 
+    Returns
+    -------
+    list of str
+        Names from :data:`ENGINES`, in its order, that :func:`eliminate` accepts here.
+
     Examples
     --------
     >>> available_engines()[:3]
@@ -102,6 +107,17 @@ def available_engines() -> list[str]:
 
 def engine_versions(engine: str) -> dict[str, str]:
     """Library versions that determine an engine's output (part of the cache key).
+
+    Parameters
+    ----------
+    engine : str
+        An engine name (:data:`ENGINES`).
+
+    Returns
+    -------
+    dict of str to str
+        Library name → version: ``orthoglide-cas`` and ``sympy`` always, and the engine's own
+        libraries or binaries.
 
     Examples
     --------

@@ -43,6 +43,18 @@ def remaining(timeout: float | None = None) -> tuple[float | None, float | None]
 
     Raises :class:`EliminationTimeout` when the enclosing deadline has passed.
 
+    Parameters
+    ----------
+    timeout : float, optional
+        The step's own limit, positive seconds; None: only the enclosing one.
+
+    Returns
+    -------
+    seconds_left : float or None
+        The smaller of ``timeout`` and the time to the enclosing deadline.
+    limit : float or None
+        The limit that ``seconds_left`` comes from, as stated (for the error message).
+
     Examples
     --------
     >>> remaining()
@@ -81,6 +93,13 @@ def time_limit(seconds: float | None, *, alarm: bool = False):
     With ``alarm=True`` (the CLI's), a ``SIGALRM`` timer also interrupts the Python code
     between engine runs (a sympy determinant or expansion) at the deadline, and every second
     after it; only in the main thread, and only when no other timer is set.
+
+    Parameters
+    ----------
+    seconds : float or None
+        The limit, positive and below 1e9; None: no new limit.
+    alarm : bool, optional
+        Also interrupt Python code with ``SIGALRM`` at the deadline.
 
     Examples
     --------

@@ -308,6 +308,20 @@ def compare_models(meas: Measurements, models=None, per_joint=(False, True)) -> 
 def plot_fit(meas: Measurements, fit: FitResult, path) -> Path:
     """The paper's Fig. 8: measured (black dots) and modeled (red) Δρ_i per joint and run.
 
+    Parameters
+    ----------
+    meas : Measurements
+        The measurements the model was fitted to.
+    fit : FitResult
+        From :func:`fit_error_model` on ``meas``.
+    path : str or Path
+        The image file to write (its suffix chooses the format).
+
+    Returns
+    -------
+    Path
+        ``path``.
+
     Examples
     --------
     >>> import tempfile, os

@@ -333,6 +333,25 @@ def write_measurements(meas: Measurements, path, columns: str = "rho",
     ``meas.X``, which simulated and pose data carry).  A mechanism's joint and pose columns
     are written without a unit (each variable in its own: mm for lengths, rad for angles).
 
+    Parameters
+    ----------
+    meas : Measurements
+    path : str or Path
+        The CSV file to write (overwritten).
+    columns : {"rho", "xyz"}, optional
+        The position columns: the joints or the pose.
+    drho_unit : {"m", "mm", "um", "µm"}, optional
+        Unit of the error columns (default µm).
+    mode : optional
+        Not used: the Orthoglide's pose columns come from its DKP in the default assembly.
+    robot : Orthoglide or Mechanism, optional
+        The robot that names the columns and computes the Orthoglide's pose by its DKP.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
     Examples
     --------
     >>> import tempfile, os
@@ -383,6 +402,33 @@ def simulate_measurements(trajectories=("T1", "T2", "T3", "T4", "T5"), model=PAP
     ``robot`` (the paper's Orthoglide by default, or any mechanism; ``mode`` its working
     mode).  ``trajectories`` are the paper's names (T1…T5, 3-D poses) or path objects in the
     robot's pose space (a :class:`~orthoglide_cas.trajectory.Circle`, ...).
+
+    Parameters
+    ----------
+    trajectories : sequence of str or paths, optional
+        The paper's names (``T1`` … ``T5``) or path objects; default all five.
+    model : callable, optional
+        ``model(rhod, rhodd)`` → Δρ in ``k_unit`` (default Eq. 12 with Eq. 13's constants).
+    friction_mm : float, optional
+        Amplitude of a Coulomb term ``sign(ρ̇_i)``, mm.
+    noise_um : float, optional
+        Standard deviation of the Gaussian noise, µm.
+    samples : int, optional
+        Uniform samples per run.
+    seed : int, optional
+        Seed of the noise generator.
+    k_unit : {"m", "mm", "um"}, optional
+        Unit of the model's output (default "m", Eq. 13's convention).
+    robot : Orthoglide or Mechanism, optional
+        The robot (default the paper's prototype).
+    mode : optional
+        A mechanism's working mode (None: its home's).
+
+    Returns
+    -------
+    Measurements
+        ``drho`` in mm, the exact rates, one run per trajectory; a mechanism's also carry the
+        pose ``X``.
 
     Examples
     --------

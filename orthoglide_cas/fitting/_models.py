@@ -112,6 +112,17 @@ class FittedModel:
 def load_fitted_model(path) -> FittedModel:
     """A :class:`FittedModel` from a ``fit --json`` output file.
 
+    Parameters
+    ----------
+    path : str or Path
+        A JSON file: ``fit --json``'s output (its ``fit`` or ``model_for_maps`` entry) or a
+        bare :meth:`FittedModel.as_dict`.
+
+    Returns
+    -------
+    FittedModel
+        The model, callable on ``(rhod, rhodd)`` like :data:`~orthoglide_cas.errors.PAPER_MODEL`.
+
     Examples
     --------
     >>> import tempfile, os

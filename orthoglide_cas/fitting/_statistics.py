@@ -28,6 +28,17 @@ def data_statistics(meas: Measurements) -> list[dict]:
     """Table 1 of the data: min, max and mean |Δρ_i| (time average) per run, in µm; one entry
     ``d<joint>`` per joint (``drho1..3`` for the Orthoglide).
 
+    Parameters
+    ----------
+    meas : Measurements
+        The measured (or simulated) joint errors, ``drho`` in mm.
+
+    Returns
+    -------
+    list of dict
+        One per run, in order: ``trajectory`` (its label), ``samples`` (int) and per joint
+        ``d<joint>`` → ``{"min_um", "max_um", "mean_abs_um"}`` (floats, µm).
+
     Examples
     --------
     >>> from orthoglide_cas.fitting import simulate_measurements
@@ -52,6 +63,18 @@ def data_statistics(meas: Measurements) -> list[dict]:
 def student_t_cdf(x: float, df: float) -> float:
     """CDF of Student's t distribution with ``df`` degrees of freedom (:func:`scipy.special.stdtr`).
 
+    Parameters
+    ----------
+    x : float
+        The point.
+    df : float
+        Degrees of freedom, positive.
+
+    Returns
+    -------
+    float
+        ``P(T ≤ x)``.
+
     Examples
     --------
     >>> import math
@@ -67,6 +90,18 @@ def student_t_cdf(x: float, df: float) -> float:
 
 def student_t_ppf(p: float, df: float) -> float:
     """Quantile of Student's t with ``df`` degrees of freedom (:func:`scipy.special.stdtrit`).
+
+    Parameters
+    ----------
+    p : float
+        The probability, in (0, 1).
+    df : float
+        Degrees of freedom, positive.
+
+    Returns
+    -------
+    float
+        The ``x`` with ``P(T ≤ x) = p``.
 
     Examples
     --------

@@ -50,6 +50,12 @@ def table1_statistics() -> list[dict]:
     One entry per trajectory, ``drho1..3`` each with ``min_um``, ``max_um`` and
     ``mean_abs_um`` (µm, the printed numbers as floats; ``samples`` is None: unpublished).
 
+    Returns
+    -------
+    list of dict
+        ``T1`` … ``T5``, each ``trajectory``, ``samples`` (None) and ``drho1``, ``drho2``,
+        ``drho3`` → ``{"min_um", "max_um", "mean_abs_um"}``.
+
     Examples
     --------
     >>> rows = table1_statistics()
@@ -172,6 +178,14 @@ def model_statistics(k, motions: dict, model: str = "paper", k_unit: str = "m",
         A key of :data:`~orthoglide_cas.fitting.MODELS`.
     joints : sequence of str
         The joints' names (``d<name>`` keys of the result).
+    k_unit : {"m", "mm", "um"}
+        Unit of the Δρ the constants produce (default "m", Eq. 13's convention).
+
+    Returns
+    -------
+    list of dict
+        One per motion, in order: ``trajectory``, ``samples`` and per joint ``d<joint>`` →
+        ``{"min_um", "max_um", "mean_abs_um"}`` (floats, µm).
 
     Examples
     --------
@@ -384,6 +398,14 @@ def fit_statistics(targets: list[dict], motions: dict | None = None, model: str 
     grid : int
         Starting points per constant (``grid ** p`` starts, each constant at
         ``-1, ..., 1`` × the targets' RMS over its regressor's RMS).
+    samples : int, optional
+        Uniform samples per default motion (ignored when ``motions`` is given).
+
+    Returns
+    -------
+    StatisticsFit
+        The constants ``k`` (in ``k_unit``) with their profile intervals ``low``, ``high``,
+        the statistics' targets, fitted values and residuals (µm) and ``rms_um``.
 
     Notes
     -----

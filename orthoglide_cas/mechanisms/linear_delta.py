@@ -89,6 +89,13 @@ def make_linear_delta(directions=_AXES, origins=None, offsets=None, l=LEG_LENGTH
     home_joints : 3-vector or None
         The home joints; by default the ``+`` root of each leg at the home pose, which must
         be rational (then symbolic in ``l`` where possible, so ``with_params(l=...)`` works).
+    name : str
+        The mechanism's name.
+
+    Returns
+    -------
+    Mechanism
+        Joints ``rho1..3``, pose ``x, y, z``, parameter ``l``.
 
     Examples
     --------

@@ -29,6 +29,17 @@ __all__ = ["ORTHOGLIDE", "make_orthoglide"]
 def make_orthoglide(l=310) -> Mechanism:
     """The Orthoglide with leg length ``l`` (mm, exact) as a Mechanism.
 
+    Parameters
+    ----------
+    l : int, Fraction or str, optional
+        The leg length, mm, read exactly (default the prototype's 310).
+
+    Returns
+    -------
+    Mechanism
+        Joints ``rho1..3``, pose ``x, y, z``, parameter ``l``, home pose ``(0, 0, 0)`` with
+        the joints at ``l``.
+
     Examples
     --------
     >>> make_orthoglide("621/2").home_joints

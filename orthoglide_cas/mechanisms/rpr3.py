@@ -154,6 +154,13 @@ def make_3rpr(base=LITERATURE_BASE, platform=None, sides=None, *, home_pose=None
         A rational home pose on the unit circle (default ``(14.92, −1.34)``, ``t = tan(φ/2)
         = 11/20``: near an assembly mode at ρ = (14.98, 15.38, 12)); the home joints are its
         exact ``+++`` IKP.
+    name : str
+        The mechanism's name.
+
+    Returns
+    -------
+    Mechanism
+        Joints ``rho1..3``, pose ``(x, y, c, s)`` with the angle pair ``(c, s)``.
 
     Raises
     ------
@@ -207,6 +214,16 @@ def make_3rpr(base=LITERATURE_BASE, platform=None, sides=None, *, home_pose=None
 
 def phi(X) -> np.ndarray:
     """φ = atan2(s, c) in (−π, π] from poses ``(x, y, c, s)`` (coordinates first).
+
+    Parameters
+    ----------
+    X : array_like, shape (4, ...)
+        Poses ``(x, y, c, s)``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (...)
+        φ, rad.
 
     Examples
     --------
@@ -334,6 +351,18 @@ def field_norm(terms, algebraic: RealAlgebraic | None) -> flint.fmpz_poly:
 
     Its roots are the roots of ``P`` and of its conjugates (``h`` replaced by the other roots of
     the minimal polynomial); without ``h`` it is ``P`` with its denominators cleared.
+
+    Parameters
+    ----------
+    terms : mapping of (int, int) to rational
+        ``(i, j) → c_ij``, the coefficients of ``u^i h^j``.
+    algebraic : RealAlgebraic or None
+        ``h`` (its minimal polynomial); None when no term has a power of ``h``.
+
+    Returns
+    -------
+    flint.fmpz_poly
+        The norm in ``u``, integer coefficients.
 
     Examples
     --------

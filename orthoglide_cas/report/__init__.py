@@ -92,6 +92,12 @@ Stage = Callable[[Path, dict], list[str]]
 def versions() -> dict[str, str]:
     """Versions of the toolkit and of the libraries that compute its results.
 
+    Returns
+    -------
+    dict of str to str
+        Package name (``orthoglide-cas``, ``python``, ``sympy``, ``python-flint``, ``numpy``,
+        ``matplotlib``) → its version.
+
     Examples
     --------
     >>> sorted(versions())[:3]
@@ -141,6 +147,28 @@ def reproduce(out: str | Path = "results", samples: int = DEFAULT_SAMPLES,
 
     ``options`` are copied into the stages' context (e.g. ``{"figure_format": "svg"}``).
     ``samples`` is at most :data:`~orthoglide_cas.limits.MAX_SAMPLES`.
+
+    Parameters
+    ----------
+    out : str or Path, optional
+        The folder the files go into (created).
+    samples : int, optional
+        Uniform samples per trajectory.
+    argv : list of str, optional
+        The command line recorded in the report (default :data:`sys.argv`).
+    stages : sequence of str, optional
+        ``"module:function"`` entries of :data:`STAGES` to run, in order (default all).
+    echo : callable, optional
+        Called with each stage's summary text and the final line (default :func:`print`).
+    options : dict, optional
+        Copied into the stages' context.
+
+    Returns
+    -------
+    dict
+        The report written to ``out/report.json``: ``command``, ``inputs``, ``versions``,
+        ``timings_s`` (s per stage), ``files`` (written, relative to ``out``), ``table2``,
+        ``trajectories`` and the stages' own sections.
 
     Raises
     ------

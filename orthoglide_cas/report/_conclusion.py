@@ -21,6 +21,16 @@ def singularity_margins(motions: dict) -> dict[str, float]:
     parallel singularity (:func:`orthoglide_cas.kinematics.relative_det_a`, the sine-like
     volume of the three legs the feasibility chain tests).
 
+    Parameters
+    ----------
+    motions : dict
+        Trajectory name → its :class:`~orthoglide_cas.trajectory.JointMotion`.
+
+    Returns
+    -------
+    dict of str to float
+        Name → the minimum over the samples of |relative det A|, in [0, 1].
+
     Examples
     --------
     >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
@@ -39,6 +49,20 @@ def conclusion_rows(margins: dict, errors: dict[str, dict[str, float]]) -> list[
 
     ``errors`` maps a source name (``"paper"``, ``"Eq. 13"``, ...) to {trajectory: max mm}.
 
+    Parameters
+    ----------
+    margins : dict
+        Trajectory name → its singularity margin (:func:`singularity_margins`).
+    errors : dict of str to dict of str to float
+        Source name → {trajectory: largest Table 2 maximum, mm}; every source has every
+        trajectory of ``margins``.
+
+    Returns
+    -------
+    list of dict
+        One row per trajectory, smallest margin first: ``trajectory``, ``margin`` and one key
+        per source with its error (mm).
+
     Examples
     --------
     >>> rows = conclusion_rows({"T3": 0.9, "T1": 0.3}, {"paper": {"T1": 1.8, "T3": 1.3}})
@@ -53,6 +77,20 @@ def conclusion_rows(margins: dict, errors: dict[str, dict[str, float]]) -> list[
 def conclusion_verdict(rows: list[dict], source: str) -> dict:
     """Does ``source``'s largest error sit at the smallest margin, its smallest at the largest,
     and do the errors fall as the margin grows?  Rows as from :func:`conclusion_rows`.
+
+    Parameters
+    ----------
+    rows : list of dict
+        From :func:`conclusion_rows` (smallest margin first).
+    source : str
+        The error source to judge (a key of the rows).
+
+    Returns
+    -------
+    dict
+        ``largest_at_smallest_margin`` and ``smallest_at_largest_margin`` (bool), and
+        ``inversions``: the pairs of consecutive trajectories ``(a, b)`` whose error grows
+        from ``a`` to ``b`` although ``b``'s margin is larger.
 
     Examples
     --------
@@ -72,6 +110,21 @@ def conclusion_verdict(rows: list[dict], source: str) -> dict:
 
 def format_conclusion(rows: list[dict], centers: dict, sources: list[str]) -> str:
     """Markdown: trajectory → margin → largest Table 2 maximum, and whether the ordering holds.
+
+    Parameters
+    ----------
+    rows : list of dict
+        From :func:`conclusion_rows`.
+    centers : dict
+        Trajectory name → its centre (mm, three numbers).
+    sources : list of str
+        The error sources to show, in column order (``"paper"`` printed with two decimals).
+
+    Returns
+    -------
+    str
+        A Markdown table, a blank line, then one verdict line per source
+        (:func:`conclusion_verdict`).
 
     Examples
     --------

@@ -52,6 +52,21 @@ def table1_comparison(model: list[dict], table1: list[dict]) -> list[dict]:
     is None where the two have opposite signs; ``constant`` marks a model that is constant
     along the run (T3's Δρ3: the joint is at rest, the model is k1).
 
+    Parameters
+    ----------
+    model : list of dict
+        The model's statistics per trajectory
+        (:func:`orthoglide_cas.fitting.model_statistics`), µm.
+    table1 : list of dict
+        Table 1's (:func:`orthoglide_cas.fitting.table1_statistics`), µm; trajectories
+        missing here are skipped.
+
+    Returns
+    -------
+    list of dict
+        One per trajectory and joint: ``trajectory``, ``joint``, ``model_um``, ``table1_um``
+        and ``ratio`` (statistic → float or None), ``constant`` (bool).
+
     Examples
     --------
     >>> from orthoglide_cas.fitting import model_statistics, table1_statistics
@@ -91,6 +106,17 @@ def _ratio(value) -> str:
 def format_table1_comparison(comparison: list[dict]) -> str:
     """Markdown: the model's min, max, mean |Δρ| beside Table 1's, µm, and their ratio.
 
+    Parameters
+    ----------
+    comparison : list of dict
+        From :func:`table1_comparison`.
+
+    Returns
+    -------
+    str
+        A Markdown table, one row per trajectory and joint: per statistic Table 1's value, the
+        model's (µm) and their ratio.
+
     Examples
     --------
     >>> row = {"trajectory": "T1", "joint": "drho1", "ratio": {"min_um": 2.0},
@@ -118,6 +144,16 @@ def table1_ratio_ranges(comparison: list[dict]) -> dict:
 
     Runs where the model is constant (a joint at rest) are left out: there the model is k1
     alone, and its ratio says nothing about the rate terms.
+
+    Parameters
+    ----------
+    comparison : list of dict
+        From :func:`table1_comparison`.
+
+    Returns
+    -------
+    dict
+        Joint → statistic → ``(smallest, largest)`` ratio, or None where no run has a ratio.
 
     Examples
     --------
@@ -151,6 +187,19 @@ def format_constant(value: float, low: float, high: float) -> str:
     """A fitted constant to the precision its interval supports: a tenth of the leading
     decimal of the interval's half-width (the digits beyond are optimiser noise).
 
+    Parameters
+    ----------
+    value : float
+        The fitted constant.
+    low, high : float
+        Its interval; a non-finite or empty width prints ``value`` to three significant digits.
+
+    Returns
+    -------
+    str
+        ``value`` rounded to a tenth of the half-width's leading decimal (``"0"`` when that
+        rounds to zero), in exponent notation.
+
     Examples
     --------
     >>> format_constant(9.9065e-06, -1.27e-05, 3.31e-05)
@@ -177,6 +226,19 @@ def format_statistics_fit(fit, paper_rms_um: float) -> str:
 
     ``fit`` is a :class:`orthoglide_cas.fitting.StatisticsFit` (k in m, Eq. 13's unit);
     ``paper_rms_um`` the RMS misfit of Eq. 13's constants on the same statistics.
+
+    Parameters
+    ----------
+    fit : StatisticsFit
+        From :func:`orthoglide_cas.fitting.fit_statistics`.
+    paper_rms_um : float
+        The RMS misfit of Eq. 13's constants on the same statistics, µm.
+
+    Returns
+    -------
+    str
+        A Markdown table (constant, Eq. 13's value, the fitted value, its profile interval,
+        unit), a blank line and one paragraph on the fit's quality.
 
     Examples
     --------
@@ -217,6 +279,17 @@ def format_statistics_fit(fit, paper_rms_um: float) -> str:
 def format_fit_residuals(fit) -> str:
     """Markdown: Table 1 against the fitted model, statistic by statistic (µm).
 
+    Parameters
+    ----------
+    fit : StatisticsFit
+        From :func:`orthoglide_cas.fitting.fit_statistics`.
+
+    Returns
+    -------
+    str
+        A Markdown table, one row per trajectory and joint: per statistic Table 1's value, the
+        fitted model's and the residual (µm).
+
     Examples
     --------
     >>> from orthoglide_cas.fitting import fit_statistics, model_statistics
@@ -244,6 +317,20 @@ def format_fit_residuals(fit) -> str:
 def fitted_table2_rows(model, motions: dict) -> list[dict]:
     """Table 2 under another error model (same convention), beside the paper and Eq. 13.
 
+    Parameters
+    ----------
+    model : ErrorModel
+        The joint error model (Eq. 12 constants, the Table 2 convention of
+        :func:`~orthoglide_cas.errors.trajectory_errors`).
+    motions : dict
+        Trajectory name (``T1`` … ``T5``) → its :class:`~orthoglide_cas.trajectory.JointMotion`.
+
+    Returns
+    -------
+    list of dict
+        One row per trajectory and axis: ``trajectory``, ``axis``, ``max_mm`` and ``mean_mm``
+        under ``model`` (floats), ``paper_max`` and ``paper_mean`` (Table 2's printed strings).
+
     Examples
     --------
     >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
@@ -263,6 +350,20 @@ def fitted_table2_rows(model, motions: dict) -> list[dict]:
 
 def format_table2_fitted(fitted: list[dict], eq13: list[dict]) -> str:
     """Markdown: the paper's Table 2, Eq. 13's reproduction and the fitted model's, side by side.
+
+    Parameters
+    ----------
+    fitted : list of dict
+        From :func:`fitted_table2_rows` under the fitted model.
+    eq13 : list of dict
+        The same rows under Eq. 13's constants (:func:`table2_rows` or
+        :func:`fitted_table2_rows`), matched by trajectory and axis.
+
+    Returns
+    -------
+    str
+        A Markdown table: per trajectory and axis the max and mean of the paper, Eq. 13 and
+        the fitted model (mm).
 
     Examples
     --------

@@ -83,6 +83,11 @@ def table2_rows(samples: int = DEFAULT_SAMPLES, results: dict | None = None,
     robot : Orthoglide
         The robot the trajectories run on (default the paper's prototype).
 
+    Returns
+    -------
+    list of dict
+        Fifteen rows, T1 … T5 by x, y, z, with the keys above (mm).
+
     Examples
     --------
     >>> r = table2_rows(samples=201)[3]
@@ -116,6 +121,18 @@ def within_rounding(row: dict) -> tuple[bool, bool]:
     its certified bracket ``*_certified_mm`` where the row has one), rounded half-even to the
     entry's significant decimals (one for a padded entry such as ``1.70``), equals the entry.
 
+    Parameters
+    ----------
+    row : dict
+        A Table 2 row (:func:`table2_rows`): ``max_mm``, ``mean_mm``, ``paper_max``,
+        ``paper_mean`` and optionally the brackets ``max_certified_mm``,
+        ``mean_certified_mm``.
+
+    Returns
+    -------
+    max_agrees, mean_agrees : bool
+        Whether the max, the mean rounds to its entry.
+
     Examples
     --------
     >>> within_rounding({"max_mm": 1.75, "paper_max": "1.70",
@@ -141,6 +158,19 @@ def table2_agreement(rows: list[dict]) -> dict:
     with its two printed decimals; ``closest`` is the entry whose reproduced value lies
     nearest a rounding boundary of its entry's decimals (distance in mm);
     ``largest_relative`` the entry farthest from its printed value relative to it.
+
+    Parameters
+    ----------
+    rows : list of dict
+        From :func:`table2_rows`.
+
+    Returns
+    -------
+    dict
+        Counts ``entries``, ``padded``, ``padded_agree``, ``two_decimal``,
+        ``two_decimal_agree``, ``straddles``, ``ties``, ``face_value``; the lists
+        ``two_decimal_entries`` and ``disagree``; the dicts ``closest`` and
+        ``largest_relative`` (None without rows).
 
     Examples
     --------
@@ -184,6 +214,16 @@ def table2_agreement(rows: list[dict]) -> dict:
 
 def table2_headline(agreement: dict) -> str:
     """The verdict as one sentence, from :func:`table2_agreement`.
+
+    Parameters
+    ----------
+    agreement : dict
+        From :func:`table2_agreement`.
+
+    Returns
+    -------
+    str
+        One Markdown paragraph (bold counts).
 
     Examples
     --------
@@ -277,6 +317,16 @@ def format_table2(rows: list[dict]) -> str:
     the entry ("rel."), the reproduced value (bracket) rounded to the entry's significant
     decimals, and whether it equals the entry (:func:`~orthoglide_cas.paper.check_entry`:
     ``yes``, ``NO``, or ``straddles`` for a bracket whose ends round differently).
+
+    Parameters
+    ----------
+    rows : list of dict
+        From :func:`table2_rows` (optionally with ``*_certified_mm`` brackets).
+
+    Returns
+    -------
+    str
+        The Markdown table, one row per trajectory and axis.
 
     Examples
     --------

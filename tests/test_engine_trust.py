@@ -210,9 +210,11 @@ def test_broken_msolve_output_is_one_line_and_exit_2(tmp_path, monkeypatch, caps
     assert "msolve" in _one_line(capsys.readouterr().err)
 
 
+#: Circles whose decision needs the singularity projections (at radius 250 the Krawczyk tube
+#: alone does not prove the biglide's path regular, so the exact route, and msolve, run).
 @pytest.mark.parametrize("command", [
-    ["errors", "--robot", BIGLIDE, "--center", "0", "0", "--radius", "50", "--samples", "20"],
-    ["certify", "--robot", BIGLIDE, "--center", "0", "0", "--radius", "50", "--samples", "3"],
+    ["errors", "--robot", BIGLIDE, "--center", "0", "0", "--radius", "250", "--samples", "20"],
+    ["certify", "--robot", BIGLIDE, "--center", "0", "0", "--radius", "250", "--samples", "3"],
 ])
 def test_errors_and_certify_with_a_crashing_msolve_exit_2(tmp_path, monkeypatch, capsys,
                                                           command):
@@ -224,9 +226,11 @@ def test_errors_and_certify_with_a_crashing_msolve_exit_2(tmp_path, monkeypatch,
 
 # --- time limits: one line naming the limit, exit 3 -----------------------------------------
 
+#: Circles whose decision needs the singularity projections (at radius 250 the Krawczyk tube
+#: alone does not prove the biglide's path regular, so the exact route, and msolve, run).
 @pytest.mark.parametrize("command", [
-    ["errors", "--robot", BIGLIDE, "--center", "0", "0", "--radius", "50", "--samples", "20"],
-    ["certify", "--robot", BIGLIDE, "--center", "0", "0", "--radius", "50", "--samples", "3"],
+    ["errors", "--robot", BIGLIDE, "--center", "0", "0", "--radius", "250", "--samples", "20"],
+    ["certify", "--robot", BIGLIDE, "--center", "0", "0", "--radius", "250", "--samples", "3"],
     ["eliminate", "pose-singularity", "--robot", BIGLIDE, "--no-cache"],
 ])
 def test_a_hanging_msolve_stops_at_the_timeout(tmp_path, monkeypatch, capsys, command):
@@ -379,8 +383,8 @@ def test_clavel_delta_pose_singularity_stops_at_its_limit(tmp_path):
 
 
 @needs_msolve
-def test_an_uncheckable_msolve_answer_is_probabilistic_never_cached_never_auto(tmp_path,
-                                                                             monkeypatch):
+def test_an_uncheckable_msolve_answer_is_probabilistic_and_never_cached(tmp_path,
+                                                                      monkeypatch):
     from orthoglide_cas.elimination import _verify
 
     monkeypatch.setattr(_verify, "GREVLEX_LIMITS", (1, 1, 1))  # the check cannot finish
@@ -392,8 +396,8 @@ def test_an_uncheckable_msolve_answer_is_probabilistic_never_cached_never_auto(t
         assert _json_files(tmp_path / "cache") == []
         _route_to_msolve(monkeypatch)
         auto = eliminate(SYSTEM, [t], [a, b], cache=cache)
-        assert auto.engine == "flint" and auto.checked == "exact"
-        assert "could not be checked" in auto.method
-        assert auto.int_polys == eliminate(SYSTEM, [t], [a, b], engine="sympy").int_polys
+        assert auto.engine == "msolve" and auto.checked == "probabilistic"
+        assert "probabilistic" in auto.method
+        assert _json_files(tmp_path / "cache") == []
     finally:
         _verify._grevlex_basis.cache_clear()

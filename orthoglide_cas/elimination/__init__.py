@@ -427,21 +427,21 @@ def _checked_msolve(engine, basis, meth, ints, names, n_elim, method, timeout):
     """msolve's multi-modular answer, checked exactly (:func:`check_result`) before anything
     uses it.  A failed check: ``auto`` recomputes with flint and says so in the method, the
     ``msolve`` engine raises :class:`EngineError`.  An unfinished check (past the limits):
-    ``auto`` recomputes with flint, ``msolve`` returns the answer as ``"probabilistic"``
-    (never cached)."""
+    both return the answer as ``"probabilistic"``, never cached; a consumer that decides a
+    yes/no question from an elimination refuses such an answer (flint's exact Buchberger,
+    the alternative, does not finish these systems in minutes: the 3-RPR's, the cusps')."""
     left = remaining(timeout)[0]
     problem, checked = check_result(basis, ints, names, n_elim, budget=left)
     if left is not None and checked == "probabilistic":
         remaining(timeout)  # the deadline passed during the check: one line, exit 3
     if problem is None and checked != "probabilistic":
         return basis, meth + f"; checked: {checked}", "msolve", checked
-    if engine == "msolve":
-        if problem is not None:
-            raise EngineError(f"msolve's answer fails the exact check ({problem}); it is "
-                              "not used and not cached")
+    if problem is None:
         return basis, meth + "; unchecked (probabilistic)", "msolve", "probabilistic"
-    why = f"msolve's answer failed the exact check: {problem}" if problem else \
-        "msolve's answer could not be checked"
+    if engine == "msolve":
+        raise EngineError(f"msolve's answer fails the exact check ({problem}); it is "
+                          "not used and not cached")
+    why = f"msolve's answer failed the exact check: {problem}"
     _LOG.warning("orthoglide-cas elimination: %s; recomputing with flint", why)
     out = _run_engine("flint", ints, names, n_elim, "groebner", timeout)
     return normalize_basis(out[0]), f"auto: {out[1]} ({why})", "flint", "exact"

@@ -153,8 +153,13 @@ class _Structure:
     def __init__(self, mech) -> None:
         self.system = branch_system(mech)
         self.det_A = Polys.of(mech, [mech.det_A_symbolic], (*mech.joints, *mech.pose))
-        self.factors = {which: _factor_groups(singularity_projection(mech, which), mech.pose)
-                        for which in ("serial", "pose")}
+        self.factors = {}
+        for which in ("serial", "pose"):
+            el = singularity_projection(mech, which)
+            # an msolve answer whose exact check could not finish decides nothing: no exact
+            # decision from it (None, as for the zero ideal), only the tube or the samples
+            self.factors[which] = None if el.checked == "probabilistic" else \
+                _factor_groups(el, mech.pose)
 
 
 def _factor_groups(el, pose) -> list[list[tuple[list, int]]] | None:

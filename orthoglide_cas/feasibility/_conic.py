@@ -49,6 +49,13 @@ class ConicPath:
     duration: float
 
     @property
+    def bits(self) -> int:
+        """The size of the data: the most bits of the common denominator D or of any integer
+        coefficient of the numerators (root isolation slows down with both)."""
+        coeffs = (int(c) for n in self.numerators for c in n.coeffs())
+        return max([self.scale.bit_length(), *(abs(c).bit_length() for c in coeffs)])
+
+    @property
     def w(self) -> fmpz_poly:
         return fmpz_poly([1, 0, 1])
 

@@ -710,7 +710,7 @@ def decide_mechanism_path(traj, label, mech) -> Feasibility | None:
     if path is None:
         return None
     want = _label(label, mech)
-    if mech.limits or path.scale.bit_length() > _MAX_BITS or not _keeps(mech, path):
+    if mech.limits or path.bits > _MAX_BITS or not _keeps(mech, path):
         return None
     bs = branch_system(mech)
     pm = _PathMap(traj, path, exact)

@@ -466,6 +466,8 @@ def decide_orthoglide_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> 
         verdict = _interval_decision(traj, l, signs)
         if verdict is not None:
             return verdict
+    if path.bits - bits > 64:
+        return None  # coordinates beyond ~1e19 mm: root isolation on them takes minutes
     for verdict in (_workspace(path, l),
                     _joint_range(path, l, signs, bounds) if bounds else None,
                     _det_a(path, l, signs)):

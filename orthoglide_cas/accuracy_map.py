@@ -538,7 +538,7 @@ def evaluate_centers(
     >>> res = evaluate_centers([[0.0, 300.0], [0.0, 0.0], [0.0, 0.0]], radius=20, samples=51,
     ...                        robot=LINEAR_DELTA)
     >>> [STATUS[s] for s in res.status], res.feasibility.tolist()
-    (['ok', 'workspace'], ['exact', ''])
+    (['ok', 'workspace'], ['certified', ''])
     """
     from .robots import resolve
 
@@ -983,7 +983,7 @@ def compute_map(
     >>> delta = compute_map(plane_grid("z=0", (-20, 20), 20, pose=LINEAR_DELTA), radius=20,
     ...                     samples=51, robot=LINEAR_DELTA)
     >>> delta.counts()["ok"], delta.params["robot"], delta.params["feasibility"]
-    (9, 'linear_delta', {'exact': 9})
+    (9, 'linear_delta', {'certified': 9})
     """
     from tqdm import tqdm
 

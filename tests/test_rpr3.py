@@ -242,7 +242,7 @@ def test_the_map_at_fixed_phi_equals_the_errors_of_each_circle(tmp_path):
     grid = plane_grid("phi=0.5", (12, 16, -3, 1), 2, pose=RPR3)
     assert grid.pose == ("x", "y", "phi") and grid.shape == (3, 3)
     amap = compute_map(grid, radius=1.0, samples=201, robot=RPR3)
-    assert np.all(amap.status == OK) and amap.params["feasibility"] == {"exact": 9}
+    assert np.all(amap.status == OK) and amap.params["feasibility"] == {"certified": 9}
     k = 4  # the centre (14, -1, 0.5)
     assert grid.centers[:, k].tolist() == [14.0, -1.0, 0.5]
     ref = trajectory_errors(joint_motion(_circle((14.0, -1.0, 0.5), 1.0), samples=201,

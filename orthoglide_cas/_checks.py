@@ -24,7 +24,8 @@ import numpy as np
 from .exceptions import InputError
 from .numbers import show as _numbers_show
 
-__all__ = ["MAX_COORDINATE", "show", "flag", "check_path", "sequence", "coordinate_arrays"]
+__all__ = ["MAX_COORDINATE", "show", "as_coords", "flag", "check_path", "sequence",
+           "coordinate_arrays"]
 
 #: Largest coordinate magnitude (mm, mm/s, mm/s²) the rate and Jacobian functions take: their
 #: formulas are products of up to three coordinates, which stay finite (< 1e301) below it.
@@ -130,8 +131,6 @@ def coordinate_arrays(rows: int, max_abs: float = MAX_COORDINATE,
     orthoglide_cas.exceptions.InputError: X and rho must have the same samples, got shapes
     (3, 2) and (3, 5)
     """
-    from .mechanism import as_coords
-
     out = []
     for name, value in arrays.items():
         raw = value if isinstance(value, np.ndarray) else None
@@ -158,3 +157,62 @@ def coordinate_arrays(rows: int, max_abs: float = MAX_COORDINATE,
     pad = len(samples)
     return [np.broadcast_to(a.reshape((rows,) + (1,) * (pad + 1 - a.ndim) + a.shape[1:]),
                             (rows,) + samples) for a in out]
+
+
+def as_coords(values, rows: int, name: str, max_ndim: int | None = 2) -> np.ndarray:
+    """Finite floats of shape ``(rows,)`` or ``(rows, n)`` (coordinates first), checked
+    (``max_ndim=None``: any number of sample axes after the first, ``(rows, m, n)``...).
+
+    Parameters
+    ----------
+    values : array_like
+        Numbers, the coordinate first.
+    rows : int
+        The number of coordinates required.
+    name : str
+        The argument's name, for the error message.
+    max_ndim : int or None, optional
+        The most dimensions accepted (None: any).
+
+    Returns
+    -------
+    numpy.ndarray
+        Float array of shape ``(rows, ...)``.
+
+    Raises
+    ------
+    InputError
+        Text, booleans, a wrong number of rows, NaN or infinity, naming ``name``.
+
+    Examples
+    --------
+    >>> as_coords([1, 2], 2, "X")
+    array([1., 2.])
+    >>> as_coords([1, 2, 3], 2, "X")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.exceptions.InputError: X must have 2 rows (coordinates first), got shape (3,)
+    """
+    if isinstance(values, str | bytes):
+        raise InputError(f"{name} must be numbers, got a string {show(values, 70)}")
+    try:
+        raw = np.asarray(values)
+        if raw.dtype.kind in "USVb" or (raw.dtype.kind == "O" and any(
+                isinstance(v, str | bytes | bool | np.bool_) for v in raw.ravel())):
+            raise InputError(f"{name} must be numbers, got {show(values, 70)} (dtype {raw.dtype})")
+        if raw.dtype.kind == "c" or (raw.dtype.kind == "O" and any(
+                isinstance(v, complex | np.complexfloating) for v in raw.ravel())):
+            raise InputError(f"{name} must be real numbers, got a complex value")
+        arr = np.asarray(raw, dtype=float)
+    except OverflowError:
+        raise InputError(f"{name} has a value too large for a float") from None
+    except (TypeError, ValueError) as exc:
+        if isinstance(exc, InputError):
+            raise
+        raise InputError(f"{name} must be numbers, got {show(values, 70)}") from exc
+    if arr.ndim == 0 or (max_ndim is not None and arr.ndim > max_ndim) or arr.shape[0] != rows:
+        raise InputError(f"{name} must have {rows} rows (coordinates first), got shape "
+                         f"{arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise InputError(f"{name} contains a non-finite value")
+    return arr

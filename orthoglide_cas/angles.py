@@ -33,6 +33,7 @@ from fractions import Fraction
 import numpy as np
 
 from .exceptions import InputError
+from .numbers import binary_fraction
 
 __all__ = ["angle_indices", "exact_point", "from_pose", "interface_jacobian", "interface_names",
            "rational_point", "to_pose", "unit"]
@@ -270,9 +271,7 @@ def exact_point(mech, values, fixed=None) -> list[Fraction]:
     >>> p[2] ** 2 + p[3] ** 2 == 1
     True
     """
-    from .feasibility._conic import exact_fraction
-
-    out = [exact_fraction(v) for v in values]
+    out = [binary_fraction(v) for v in values]
     for i, j in _pairs(mech):
         if fixed is not None and not {i, j} <= set(fixed):
             continue

@@ -54,6 +54,7 @@ import numpy as np
 import sympy as sp
 
 from . import _parse
+from ._checks import as_coords
 from .exceptions import InputError, SingularityError
 from .limits import check_printable
 from .numbers import exact_rational
@@ -107,65 +108,6 @@ def parse_polynomial(text: str, symbols: Mapping[str, sp.Symbol], key: str = "te
 def _show(value) -> str:
     text = repr(value)
     return text if len(text) <= 70 else text[:50] + "..." + text[-12:]
-
-
-def as_coords(values, rows: int, name: str, max_ndim: int | None = 2) -> np.ndarray:
-    """Finite floats of shape ``(rows,)`` or ``(rows, n)`` (coordinates first), checked
-    (``max_ndim=None``: any number of sample axes after the first, ``(rows, m, n)``...).
-
-    Parameters
-    ----------
-    values : array_like
-        Numbers, the coordinate first.
-    rows : int
-        The number of coordinates required.
-    name : str
-        The argument's name, for the error message.
-    max_ndim : int or None, optional
-        The most dimensions accepted (None: any).
-
-    Returns
-    -------
-    numpy.ndarray
-        Float array of shape ``(rows, ...)``.
-
-    Raises
-    ------
-    InputError
-        Text, booleans, a wrong number of rows, NaN or infinity, naming ``name``.
-
-    Examples
-    --------
-    >>> as_coords([1, 2], 2, "X")
-    array([1., 2.])
-    >>> as_coords([1, 2, 3], 2, "X")
-    Traceback (most recent call last):
-    ...
-    orthoglide_cas.exceptions.InputError: X must have 2 rows (coordinates first), got shape (3,)
-    """
-    if isinstance(values, str | bytes):
-        raise InputError(f"{name} must be numbers, got a string {_show(values)}")
-    try:
-        raw = np.asarray(values)
-        if raw.dtype.kind in "USVb" or (raw.dtype.kind == "O" and any(
-                isinstance(v, str | bytes | bool | np.bool_) for v in raw.ravel())):
-            raise InputError(f"{name} must be numbers, got {_show(values)} (dtype {raw.dtype})")
-        if raw.dtype.kind == "c" or (raw.dtype.kind == "O" and any(
-                isinstance(v, complex | np.complexfloating) for v in raw.ravel())):
-            raise InputError(f"{name} must be real numbers, got a complex value")
-        arr = np.asarray(raw, dtype=float)
-    except OverflowError:
-        raise InputError(f"{name} has a value too large for a float") from None
-    except (TypeError, ValueError) as exc:
-        if isinstance(exc, InputError):
-            raise
-        raise InputError(f"{name} must be numbers, got {_show(values)}") from exc
-    if arr.ndim == 0 or (max_ndim is not None and arr.ndim > max_ndim) or arr.shape[0] != rows:
-        raise InputError(f"{name} must have {rows} rows (coordinates first), got shape "
-                         f"{arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        raise InputError(f"{name} contains a non-finite value")
-    return arr
 
 
 def _where(arr: np.ndarray, mask) -> str:

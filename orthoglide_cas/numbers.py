@@ -44,8 +44,8 @@ import sympy as sp
 
 from .exceptions import InputError
 
-__all__ = ["show", "exact_rational", "exact_fraction", "finite_float", "bounded_int", "to_decimal",
-           "from_decimal", "is_decimal_text"]
+__all__ = ["show", "binary_fraction", "exact_rational", "exact_fraction", "finite_float",
+           "bounded_int", "to_decimal", "from_decimal", "is_decimal_text"]
 
 #: A plain number as text: sign, digits with an optional point, an optional exponent; or p/q.
 #: ASCII digits only, for every number a user gives (``\d``, ``int()``, ``float()`` and
@@ -401,3 +401,36 @@ def from_decimal(text: str) -> int:
     if not isinstance(text, str) or not _CANONICAL_INT.fullmatch(text) or text == "-0":
         raise ValueError(f"not a canonical ASCII decimal integer: {text!r}"[:200])
     return int(flint.fmpz(text))
+
+
+def binary_fraction(value) -> Fraction:
+    """A number as the exact Fraction the numeric stages use: a float as its binary value
+    (``0.1`` is 3602879701896397/36028797018963968), unlike :func:`exact_fraction`, which reads
+    a float as the decimal it prints.
+
+    Parameters
+    ----------
+    value : int, float, Fraction or sympy Rational
+        A finite number.
+
+    Returns
+    -------
+    fractions.Fraction
+        Its exact value.
+
+    Examples
+    --------
+    >>> binary_fraction(0.5), binary_fraction(3)
+    (Fraction(1, 2), Fraction(3, 1))
+    """
+    if isinstance(value, bool):
+        raise InputError(f"expected a number, got {value!r}")
+    if isinstance(value, Fraction | int):
+        return Fraction(value)
+    p, q = getattr(value, "p", None), getattr(value, "q", None)
+    if p is not None and q is not None:  # sympy Rational
+        return Fraction(int(p), int(q))
+    number = float(value)
+    if not math.isfinite(number):
+        raise InputError(f"expected a finite number, got {value!r}")
+    return Fraction(number)  # the exact binary value the numeric stages use

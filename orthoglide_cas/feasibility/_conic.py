@@ -33,7 +33,7 @@ from fractions import Fraction
 import flint
 from flint import arb, fmpq, fmpz_poly
 
-from ..exceptions import InputError
+from ..numbers import binary_fraction as exact_fraction
 
 __all__ = ["ConicPath", "Root", "conic_path", "exact_data", "exact_fraction", "coeff",
            "inverse_quintic", "sign_at", "real_roots", "pullback", "point_balls", "arb_fraction"]
@@ -114,27 +114,6 @@ def inverse_quintic(s: float) -> float:
         else:
             hi = mid
     return 0.5 * (lo + hi)
-
-
-def exact_fraction(value) -> Fraction:
-    """A number as the exact Fraction the numeric stages use (a float as its binary value).
-
-    Examples
-    --------
-    >>> exact_fraction(0.5), exact_fraction(3)
-    (Fraction(1, 2), Fraction(3, 1))
-    """
-    if isinstance(value, bool):
-        raise InputError(f"expected a number, got {value!r}")
-    if isinstance(value, Fraction | int):
-        return Fraction(value)
-    p, q = getattr(value, "p", None), getattr(value, "q", None)
-    if p is not None and q is not None:  # sympy Rational
-        return Fraction(int(p), int(q))
-    number = float(value)
-    if not math.isfinite(number):
-        raise InputError(f"expected a finite number, got {value!r}")
-    return Fraction(number)  # the exact binary value the numeric stages use
 
 
 def exact_data(traj, exact=None) -> dict:

@@ -212,21 +212,7 @@ def test_wrong_number_of_values_for_a_robot(capsys, biglide):
 # ----------------------------------------------------------------------------------------
 
 #: A pose with a unit quaternion: a relation the (cos, sin) rule does not know.
-QUATERNION = """
-name = "quaternion"
-joints = ["r1", "r2", "r3"]
-pose = ["a", "b", "c", "d"]
-constraints = ["r1 - (a + b)", "r2 - (b + 2*c)", "r3 - (c + 3*d)"]
-relations = ["a^2 + b^2 + c^2 + d^2 - 1"]
-[home]
-a = "1/2"
-b = "1/2"
-c = "1/2"
-d = "1/2"
-r1 = "1"
-r2 = "3/2"
-r3 = "2"
-"""
+QUATERNION = (Path(__file__).parent / "data" / "quaternion_pose.toml").read_text()
 
 #: The issue's rigid 3-RPR written with its angle relation scaled by 2: recognised as phi.
 SCALED_3RPR = """

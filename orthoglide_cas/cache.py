@@ -27,7 +27,6 @@ Examples
 from __future__ import annotations
 
 import contextlib
-import errno
 import hashlib
 import json
 import logging
@@ -35,6 +34,8 @@ import math
 import os
 import re
 from pathlib import Path
+
+from .limits import UnsafeFile, read_regular
 
 __all__ = ["Cache", "default_directory", "elimination_key", "FORMAT", "BadEntry",
            "MAX_DIGITS", "MAX_DEGREE", "MAX_FILE_BYTES", "MAX_SECONDS"]
@@ -60,36 +61,14 @@ class BadEntry(ValueError):
 
 
 def _read_regular(path: Path, limit: int) -> bytes | None:
-    """The bytes of a regular file of at most ``limit`` bytes; None when absent.
-
-    Opened with ``O_NOFOLLOW | O_NONBLOCK`` (a symlink, a FIFO or a device is refused without
-    blocking), checked with ``fstat`` on the opened descriptor (no race with a rename), refused
-    by size before reading, and read at most ``limit + 1`` bytes (a file growing meanwhile).
-    """
-    import stat
-
+    """The bytes of a regular file of at most ``limit`` bytes (:func:`read_regular`); None
+    when absent; :class:`BadEntry` when it is refused."""
     try:
-        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+        return read_regular(path, limit)
     except FileNotFoundError:
         return None
-    except OSError as exc:
-        reason = "a symbolic link" if getattr(exc, "errno", None) == errno.ELOOP else \
-            f"unreadable: {type(exc).__name__}"
-        raise BadEntry(reason) from None
-    info = os.fstat(fd)
-    if not stat.S_ISREG(info.st_mode):
-        os.close(fd)
-        raise BadEntry("not a regular file")
-    with os.fdopen(fd, "rb") as f:
-        if info.st_size > limit:
-            raise BadEntry(f"larger than {limit} bytes")
-        try:
-            raw = f.read(limit + 1)
-        except OSError as exc:
-            raise BadEntry(f"unreadable: {type(exc).__name__}") from None
-    if len(raw) > limit:
-        raise BadEntry(f"larger than {limit} bytes")
-    return raw
+    except UnsafeFile as exc:
+        raise BadEntry(str(exc)) from None
 
 
 def _warn(key: str, reason: str) -> None:

@@ -73,6 +73,8 @@ from .exceptions import InputError
 from .numbers import bounded_int, show
 
 __all__ = [
+    "UnsafeFile",
+    "read_regular",
     "MAX_NAME",
     "check_printable",
     "MEMORY_BUDGET",
@@ -305,3 +307,69 @@ def check_printable(text: str, what: str) -> str:
         raise InputError(f"{what} {text[:40]!r} contains the control character "
                          f"{bad!r}: a name must be printable text")
     return text
+
+
+class UnsafeFile(ValueError):
+    """A file :func:`read_regular` refuses; ``str(exc)`` says why."""
+
+
+def read_regular(path, limit: int, *, tail: bool = False) -> bytes:
+    """The bytes of a regular file of at most ``limit`` bytes, read without following a link.
+
+    Opened with ``O_NOFOLLOW | O_NONBLOCK`` (a symlink, a FIFO or a device is refused without
+    blocking), checked with ``fstat`` on the opened descriptor (no race with a rename), refused
+    by size before reading, and read at most ``limit + 1`` bytes (a file growing meanwhile).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    limit : int
+        The most bytes accepted.
+    tail : bool, optional
+        Return the last ``limit`` bytes of a larger file instead of refusing it.
+
+    Returns
+    -------
+    bytes
+        The content.
+
+    Raises
+    ------
+    FileNotFoundError
+        There is no such file.
+    UnsafeFile
+        A symbolic link, not a regular file, unreadable, or larger than ``limit`` bytes.
+
+    Examples
+    --------
+    >>> read_regular("/dev/zero", 100)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.limits.UnsafeFile: not a regular file
+    """
+    import errno
+
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+    except FileNotFoundError:
+        raise
+    except OSError as exc:
+        raise UnsafeFile("a symbolic link" if exc.errno == errno.ELOOP
+                         else f"unreadable: {type(exc).__name__}") from None
+    info = os.fstat(fd)
+    if not stat.S_ISREG(info.st_mode):
+        os.close(fd)
+        raise UnsafeFile("not a regular file")
+    with os.fdopen(fd, "rb") as f:
+        if info.st_size > limit:
+            if not tail:
+                raise UnsafeFile(f"larger than {limit} bytes")
+            f.seek(info.st_size - limit)
+        try:
+            raw = f.read(limit + 1)
+        except OSError as exc:
+            raise UnsafeFile(f"unreadable: {type(exc).__name__}") from None
+    if len(raw) > limit and not tail:
+        raise UnsafeFile(f"larger than {limit} bytes")
+    return raw[-limit:] if tail else raw

@@ -37,6 +37,7 @@ import time
 from functools import lru_cache
 from pathlib import Path
 
+from ..limits import UnsafeFile, read_regular
 from ._poly import IntPoly, format_polynomial, normalize_basis, parse_polynomial
 
 __all__ = ["executable", "version", "run", "MsolveError", "parse_output", "input_text"]
@@ -161,26 +162,14 @@ def _run_group(cmd: list[str], errf, timeout: float) -> subprocess.CompletedProc
 
 def _read_capped(path: Path, limit: int, tail: bool = False) -> str:
     """At most ``limit`` bytes of a regular file as ASCII text; :class:`MsolveError` when the
-    file is larger (``tail``: its last ``limit`` bytes instead) or not a regular file."""
-    import stat
-
+    file is larger (``tail``: its last ``limit`` bytes instead) or not a regular file
+    (:func:`~orthoglide_cas.limits.read_regular`)."""
     try:
-        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
-    except OSError as exc:
-        raise MsolveError(f"msolve output unreadable: {type(exc).__name__}") from None
-    info = os.fstat(fd)
-    if not stat.S_ISREG(info.st_mode):
-        os.close(fd)
-        raise MsolveError("msolve output is not a regular file")
-    with os.fdopen(fd, "rb") as f:
-        if info.st_size > limit:
-            if not tail:
-                raise MsolveError(f"msolve output larger than {limit} bytes")
-            f.seek(info.st_size - limit)
-        data = f.read(limit + 1)
-    if len(data) > limit and not tail:
-        raise MsolveError(f"msolve output larger than {limit} bytes")
-    return data[-limit:].decode("ascii", errors="replace")
+        data = read_regular(path, limit, tail=tail)
+    except (OSError, UnsafeFile) as exc:
+        why = str(exc) if isinstance(exc, UnsafeFile) else f"unreadable: {type(exc).__name__}"
+        raise MsolveError(f"msolve output {why}") from None
+    return data.decode("ascii", errors="replace")
 
 
 def input_text(polys: list[IntPoly], nvars: int) -> str:

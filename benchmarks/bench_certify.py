@@ -20,9 +20,9 @@ from _common import timed
 
 from orthoglide_cas import certify as C
 from orthoglide_cas import kinematics as kin
+from orthoglide_cas.base.paper import TABLE2
 from orthoglide_cas.errors import trajectory_errors
-from orthoglide_cas.paper import TABLE2
-from orthoglide_cas.trajectory import joint_motion, paper_trajectories
+from orthoglide_cas.path.trajectory import joint_motion, paper_trajectories
 
 
 def bounds_rows(name, cert, sampled) -> list[str]:
@@ -102,10 +102,10 @@ def main(repeat: int = 3) -> str:
 
 def mechanism_table(repeat: int = 3) -> str:
     """Any mechanism: the generic decision and certified extrema against the numeric run."""
-    from orthoglide_cas.angles import to_pose
-    from orthoglide_cas.feasibility import decide_path
+    from orthoglide_cas.mechanism.angles import to_pose
     from orthoglide_cas.mechanisms import LINEAR_DELTA, RPR3, load
-    from orthoglide_cas.trajectory import Circle
+    from orthoglide_cas.path.feasibility import decide_path
+    from orthoglide_cas.path.trajectory import Circle
 
     cases = [("linear Delta, circle r = 40 at 0", LINEAR_DELTA, Circle((0, 0, 0), 40)),
              ("biglide, circle r = 50 at 0", load(_common.ROOT / "examples" / "biglide.toml"),

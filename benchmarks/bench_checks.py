@@ -2,10 +2,11 @@
 check (membership and minimality), against the unchecked runs measured in the same run.
 
 For each system routed to msolve (the general systems of
-``orthoglide_cas.elimination._systems`` and the 3-RPR's serial-singularity projection over ℚ):
+``orthoglide_cas.algebra.elimination._systems`` and the 3-RPR's serial-singularity projection over
+ℚ):
 
 * ``msolve`` — ``_msolve.run`` alone: the multi-modular answer, unchecked (the baseline);
-* ``check`` — :func:`orthoglide_cas.elimination.check_result` on that answer (the grevlex
+* ``check`` — :func:`orthoglide_cas.algebra.elimination.check_result` on that answer (the grevlex
   Gröbner basis of the system by python-flint, each generator reduced by it, a single
   generator's quotients by its factors too), in a fresh process state (its in-memory basis
   cache cleared);
@@ -26,11 +27,11 @@ import tempfile
 
 import _common
 
-from orthoglide_cas.cache import Cache
-from orthoglide_cas.elimination import _msolve, check_result, eliminate, to_int_polys
-from orthoglide_cas.elimination._inputs import _internal
-from orthoglide_cas.elimination._systems import SYSTEMS
-from orthoglide_cas.elimination._verify import _grevlex_basis
+from orthoglide_cas.algebra.cache import Cache
+from orthoglide_cas.algebra.elimination import _msolve, check_result, eliminate, to_int_polys
+from orthoglide_cas.algebra.elimination._inputs import _internal
+from orthoglide_cas.algebra.elimination._systems import SYSTEMS
+from orthoglide_cas.algebra.elimination._verify import _grevlex_basis
 
 HEADING = "## Exact checks of engine answers and cache hits (issue 20)"
 

@@ -36,10 +36,11 @@ sys.path.insert(0, str(ROOT))
 
 import _common  # noqa: E402
 
-from orthoglide_cas import angles, solvers  # noqa: E402
 from orthoglide_cas import codegen as cg  # noqa: E402
 from orthoglide_cas.codegen import _schedule  # noqa: E402
 from orthoglide_cas.errors import PAPER_MODEL, project_rss  # noqa: E402
+from orthoglide_cas.kinematics import solvers  # noqa: E402
+from orthoglide_cas.mechanism import angles  # noqa: E402
 from orthoglide_cas.mechanisms import RPR3  # noqa: E402
 
 FUNCTIONS = ("ikp", "joint_velocities", "joint_accelerations", "dx_drho", "projection")

@@ -20,12 +20,12 @@ import numpy as np
 import sympy as sp
 from _common import median_time
 
-from orthoglide_cas import expressions as ex
 from orthoglide_cas import kinematics as kin
 from orthoglide_cas.errors import PAPER_MODEL, project_rss
-from orthoglide_cas.model import RHO_SYMBOLS, X_SYMBOLS
+from orthoglide_cas.mechanisms import _orthoglide_symbolic as ex
+from orthoglide_cas.mechanisms._orthoglide_model import RHO_SYMBOLS, X_SYMBOLS
+from orthoglide_cas.path.trajectory import Circle, joint_motion
 from orthoglide_cas.report import reproduce
-from orthoglide_cas.trajectory import Circle, joint_motion
 
 
 def main() -> str:

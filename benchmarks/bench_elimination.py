@@ -6,7 +6,7 @@ around the engine call, conversions included; Singular by its own ``rtimer`` aro
 ``eliminate`` + reduced ``std``, start-up excluded — its wall time including the process start
 is a separate column).  Ratios are against flint measured in the same run.
 
-The second table runs the general systems of ``orthoglide_cas.elimination._systems``
+The second table runs the general systems of ``orthoglide_cas.algebra.elimination._systems``
 (katsura-5/6, cyclic-5, the 3-RPR joint-space singularity, the inclined-rail Delta) under every
 engine side by side with Singular, flint and sympy capped by ``--cap`` seconds (the engine is
 stopped past it), and checks every finishing engine's basis equal to Singular's.
@@ -26,17 +26,17 @@ import _common
 import flint
 import sympy as sp
 
-from orthoglide_cas import singularity as sg
-from orthoglide_cas.elimination import (
+from orthoglide_cas.algebra.elimination import (
     EliminationTimeout,
     available_engines,
     eliminate,
     to_int_polys,
 )
-from orthoglide_cas.elimination._systems import SYSTEMS
-from orthoglide_cas.model import RHO_SYMBOLS, X_SYMBOLS, constraints
-from orthoglide_cas.projections import C, S, circle_system
-from orthoglide_cas.trajectory import paper_trajectories
+from orthoglide_cas.algebra.elimination._systems import SYSTEMS
+from orthoglide_cas.kinematics import singularity as sg
+from orthoglide_cas.mechanisms._orthoglide_model import RHO_SYMBOLS, X_SYMBOLS, constraints
+from orthoglide_cas.path.projections import C, S, circle_system
+from orthoglide_cas.path.trajectory import paper_trajectories
 
 HEADING = "## Elimination"
 #: (engine, task) pairs too slow to repeat: run once, or not at all (None).
@@ -254,7 +254,7 @@ def measure_capped(engine, system, repeat, cap):
 
 
 def _singular_version():
-    from orthoglide_cas.elimination._singular import version
+    from orthoglide_cas.algebra.elimination._singular import version
 
     return version()
 

@@ -33,7 +33,7 @@ sys.path.insert(0, str(ROOT))
 
 import _common  # noqa: E402
 
-from orthoglide_cas.accuracy_map import compute_map, plane_grid  # noqa: E402
+from orthoglide_cas.maps.accuracy_map import compute_map, plane_grid  # noqa: E402
 
 HEADING = "## Accuracy maps"
 
@@ -69,7 +69,7 @@ def _check(base, other, exact: bool) -> None:
 def _robot_rows(args, kw, mock, amap_module) -> list:
     """Rows for ``--robot``: the same grid in its pose variables, with and without the exact
     decision (the statuses may differ where the samples miss a crossing)."""
-    from orthoglide_cas.accuracy_map import box_grid
+    from orthoglide_cas.maps.accuracy_map import box_grid
     from orthoglide_cas.mechanisms import load
 
     mech = load(args.robot)
@@ -115,7 +115,7 @@ def main(argv=None) -> int:
     # mode the package offers; the statuses may differ where samples miss a crossing)
     from unittest import mock
 
-    import orthoglide_cas.accuracy_map as amap_module
+    import orthoglide_cas.maps.accuracy_map as amap_module
 
     with mock.patch.object(amap_module, "_exact_status", lambda *a, **k: amap_module.OK):
         s_t, _ = _time(lambda: compute_map(grid, **kw), args.repeats)
@@ -138,7 +138,7 @@ def main(argv=None) -> int:
         rows.append(("serial, generated C", None, "omitted: no orthoglide_cas.codegen or no cc"))
 
     dask_rows = []
-    from orthoglide_cas.distributed import available, dask_client
+    from orthoglide_cas.maps.distributed import available, dask_client
 
     if available():
         start = time.perf_counter()

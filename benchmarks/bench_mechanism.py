@@ -1,7 +1,8 @@
 """The Mechanism layer: generic IKP/DKP and the pipeline, against the Orthoglide closed forms.
 
 Two tables.  The solvers: one point and ``--points`` points (default 1000), for the closed
-forms of :mod:`orthoglide_cas.kinematics`, the generic route of :mod:`orthoglide_cas.solvers`
+forms of :mod:`orthoglide_cas.kinematics`, the generic route of
+:mod:`orthoglide_cas.kinematics.solvers`
 without certification (exact elimination per point), and with Krawczyk certificates.  The
 pipeline: a circle's joint motion (2001 samples) and its Eq. 15 statistics on the closed
 forms, on the generic route of the same robot, and on the linear Delta; Eq. 15 on 2·10⁵
@@ -20,11 +21,12 @@ import time
 import numpy as np
 from _common import write_section
 
-from orthoglide_cas import codegen, solvers
+from orthoglide_cas import codegen
 from orthoglide_cas import kinematics as kin
 from orthoglide_cas.errors import PAPER_MODEL, project_rss, trajectory_errors
+from orthoglide_cas.kinematics import solvers
 from orthoglide_cas.mechanisms import LINEAR_DELTA, ORTHOGLIDE
-from orthoglide_cas.trajectory import Circle, joint_motion, paper_trajectory
+from orthoglide_cas.path.trajectory import Circle, joint_motion, paper_trajectory
 
 
 def _time(fn, repeat: int) -> float:

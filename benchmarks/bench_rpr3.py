@@ -1,7 +1,7 @@
 """The 3-RPR's singular curves: the joint-singularity elimination over Q(h), section, counts.
 
 Three tables.  The elimination of the pose from ``(F, c² + s² − 1, det A, minpoly(h))``
-keeping ``(ρ1, ρ2, ρ3, h)`` (:func:`orthoglide_cas.singularity.mechanism_projection`,
+keeping ``(ρ1, ρ2, ρ3, h)`` (:func:`orthoglide_cas.kinematics.singularity.mechanism_projection`,
 ``over="field"``): msolve (the baseline), Singular natively over ℚ(h) (``ring (0, h)``
 with ``minpoly``; the result compared with msolve's inside Singular: same ideal of
 ℚ(h)[ρ]), Singular over ℚ with ``h`` a variable (the ``singular`` engine), and flint within
@@ -30,18 +30,18 @@ from pathlib import Path
 import sympy as sp
 from _common import write_section
 
-from orthoglide_cas import solvers
-from orthoglide_cas.assembly_modes import (
+from orthoglide_cas.algebra.elimination import EliminationTimeout, time_limit
+from orthoglide_cas.analysis.assembly_modes import (
     FieldProjection,
     count_real_modes,
     grid,
     real_mode_count,
     singular_section,
 )
-from orthoglide_cas.elimination import EliminationTimeout, time_limit
+from orthoglide_cas.kinematics import solvers
+from orthoglide_cas.kinematics.singularity import mechanism_projection
 from orthoglide_cas.mechanisms import RPR3
 from orthoglide_cas.mechanisms.rpr3 import dkp_univariate
-from orthoglide_cas.singularity import mechanism_projection
 
 NAME = "joint-singularity"
 RHO1 = "14.98"

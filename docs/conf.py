@@ -168,36 +168,39 @@ GALLERY_INDEX = "_generated/gallery/index"
 API_LAYERS = [
     ("Mechanism", "The input of every stage: exact polynomials F(ρ, X, p), parameters, home; "
      "the Orthoglide and the other built-ins; the exact expressions derived from them.",
-     ["orthoglide_cas.model", "orthoglide_cas.mechanism", "orthoglide_cas.mechanisms",
-      "orthoglide_cas.mechanisms.orthoglide", "orthoglide_cas.mechanisms.linear_delta",
-      "orthoglide_cas.mechanisms.rpr3", "orthoglide_cas.mechanisms.toml",
-      "orthoglide_cas.robots", "orthoglide_cas.expressions", "orthoglide_cas.angles"]),
+     ["orthoglide_cas.mechanisms._orthoglide_model", "orthoglide_cas.mechanism",
+      "orthoglide_cas.mechanisms", "orthoglide_cas.mechanisms.orthoglide",
+      "orthoglide_cas.mechanisms.linear_delta", "orthoglide_cas.mechanisms.rpr3",
+      "orthoglide_cas.mechanism.toml", "orthoglide_cas.kinematics.robots",
+      "orthoglide_cas.mechanisms._orthoglide_symbolic", "orthoglide_cas.mechanism.angles"]),
     ("Kinematics", "Inverse and direct kinematics, numbers and vectorised, every branch "
      "labelled (working and assembly modes); Jacobians and rate maps.",
-     ["orthoglide_cas.kinematics", "orthoglide_cas.solvers", "orthoglide_cas.assembly_modes",
-      "orthoglide_cas.cuspidal"]),
+     ["orthoglide_cas.kinematics", "orthoglide_cas.kinematics.solvers",
+      "orthoglide_cas.analysis.assembly_modes", "orthoglide_cas.analysis.cuspidal"]),
     ("Trajectory", "Time laws and paths in pose space, the paper's five circles, the joint "
      "motion, and the one feasibility chain.",
-     ["orthoglide_cas.trajectory", "orthoglide_cas.feasibility"]),
+     ["orthoglide_cas.path.trajectory", "orthoglide_cas.path.feasibility"]),
     ("Errors", "The joint-error model (Eq. 12), its projection (Eq. 15) and statistics; "
      "fitting the model to measurements; the paper's published numbers.",
-     ["orthoglide_cas.errors", "orthoglide_cas.fitting", "orthoglide_cas.paper"]),
+     ["orthoglide_cas.errors", "orthoglide_cas.errors.fitting", "orthoglide_cas.base.paper"]),
     ("Elimination", "Elimination ideals behind one interface and several engines, and the "
      "paper's named projections.",
-     ["orthoglide_cas.elimination", "orthoglide_cas.projections"]),
+     ["orthoglide_cas.algebra.elimination", "orthoglide_cas.path.projections"]),
     ("Singularity", "det A, det B and their projections ε(ρ), ξ(X); margins.",
-     ["orthoglide_cas.singularity"]),
+     ["orthoglide_cas.kinematics.singularity"]),
     ("Certify", "Ball arithmetic: proofs about what the numeric stages computed.",
-     ["orthoglide_cas.certify", "orthoglide_cas.krawczyk", "orthoglide_cas.branch_boxes"]),
+     ["orthoglide_cas.certify", "orthoglide_cas.algebra.krawczyk",
+      "orthoglide_cas.algebra.branch_boxes"]),
     ("Code generation", "C, Python/numpy and Octave from the mechanism's expressions.",
      ["orthoglide_cas.codegen"]),
     ("Design tools", "Accuracy maps, placement, and running both on Dask.",
-     ["orthoglide_cas.accuracy_map", "orthoglide_cas.placement", "orthoglide_cas.distributed"]),
+     ["orthoglide_cas.maps.accuracy_map", "orthoglide_cas.maps.placement",
+      "orthoglide_cas.maps.distributed"]),
     ("Plotting, report, command line", "What a person sees; no mathematics lives here.",
      ["orthoglide_cas.plotting", "orthoglide_cas.report", "orthoglide_cas.cli"]),
     ("Support", "Exceptions, strict number parsing, size limits, JSON, the disk cache.",
-     ["orthoglide_cas.exceptions", "orthoglide_cas.numbers", "orthoglide_cas.limits",
-      "orthoglide_cas.jsonio", "orthoglide_cas.cache"]),
+     ["orthoglide_cas.base.exceptions", "orthoglide_cas.base.numbers", "orthoglide_cas.base.limits",
+      "orthoglide_cas.base.jsonio", "orthoglide_cas.algebra.cache"]),
 ]
 #: Where the module and object pages are written (regenerated at every build).
 API_DIR = HERE / "_generated" / "api"
@@ -485,7 +488,7 @@ def _join_split_roles(lines: list[str]) -> list[str]:
 
 
 def _name_pattern(target: str) -> re.Pattern:
-    """``solvers.track`` matches ``orthoglide_cas.solvers.track``, ``sympy.cse`` matches
+    """``solvers.track`` matches ``orthoglide_cas.kinematics.solvers.track``, ``sympy.cse`` matches
     ``sympy.simplify.cse_main.cse``: the target's parts in order, other parts allowed between
     them (and before the first, unless it is a top-level package)."""
     parts = target.split(".")

@@ -6,7 +6,7 @@ A map of the maximum projected error over circle centres in a plane.
 Every centre (cx, cy) of a grid in the plane z = Z gets the paper's circle (radius 40 mm, 1 s,
 quintic time law) and the worst axis of its Eq. 15 maximum (the paper's convention, mm).
 Centres whose circle leaves the workspace or meets a singularity are left blank.  All circles
-are evaluated together by :func:`orthoglide_cas.accuracy_map.compute_map` (the engine of
+are evaluated together by :func:`orthoglide_cas.maps.accuracy_map.compute_map` (the engine of
 ``orthoglide-cas map``, which also writes NPZ/CSV and can run on Dask); each centre's numbers
 equal those of ``joint_motion`` + ``trajectory_errors`` for its circle.
 
@@ -26,8 +26,8 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
 import orthoglide_cas as og
-from orthoglide_cas.accuracy_map import Grid, compute_map
-from orthoglide_cas.trajectory import PAPER_CENTERS
+from orthoglide_cas.maps.accuracy_map import Grid, compute_map
+from orthoglide_cas.path.trajectory import PAPER_CENTERS
 
 
 def error_map(z: float, n: int, half_width: float, samples: int = 201):

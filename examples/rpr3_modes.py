@@ -5,8 +5,9 @@ The literature's 3-RPR (the built-in ``3rpr``, :data:`orthoglide_cas.mechanisms.
 joints ρ = (14.98, 15.38, 12) mm has six real solutions of its direct kinematics, each
 certified by a Krawczyk box. Crossing the joint-space singular curves changes how many there
 are: this script prints the six poses, counts the real assembly modes exactly on a grid of the
-section ρ1 = 14.98 (:func:`orthoglide_cas.assembly_modes.count_real_modes`) and draws the
-section's exact curve points (:func:`orthoglide_cas.assembly_modes.singular_section`) over the
+section ρ1 = 14.98 (:func:`orthoglide_cas.analysis.assembly_modes.count_real_modes`) and draws the
+section's exact curve points (:func:`orthoglide_cas.analysis.assembly_modes.singular_section`) over
+the
 regions coloured by that count, and the six platform poses.
 
 Run it as::
@@ -21,8 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
-from orthoglide_cas import solvers
-from orthoglide_cas.assembly_modes import count_real_modes, grid, singular_section
+from orthoglide_cas.analysis.assembly_modes import count_real_modes, grid, singular_section
+from orthoglide_cas.kinematics import solvers
 from orthoglide_cas.mechanisms import RPR3
 from orthoglide_cas.mechanisms.rpr3 import phi
 from orthoglide_cas.plotting import new_figure

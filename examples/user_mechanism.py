@@ -23,11 +23,12 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from orthoglide_cas import mechanisms, solvers
+from orthoglide_cas import mechanisms
 from orthoglide_cas.errors import trajectory_errors
-from orthoglide_cas.feasibility import decide_path
+from orthoglide_cas.kinematics import solvers
+from orthoglide_cas.path.feasibility import decide_path
+from orthoglide_cas.path.trajectory import Circle, joint_motion
 from orthoglide_cas.plotting import new_figure
-from orthoglide_cas.trajectory import Circle, joint_motion
 
 # the folder of this script (the gallery of the docs runs it with no __file__, in the folder
 # it copied the script and biglide.toml to)

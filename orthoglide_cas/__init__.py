@@ -7,18 +7,22 @@ Examples
 [310.0, 310.0, 310.0]
 """
 
-__version__ = "0.1.0"
-
-from .accuracy_map import box_grid, compute_map, plane_grid  # noqa: E402
-from .certify import (  # noqa: E402
+from orthoglide_cas.algebra.elimination import ENGINES, Elimination, eliminate  # noqa: E402
+from orthoglide_cas.base.exceptions import (  # noqa: E402
+    InputError,
+    OrthoglideError,
+    SingularityError,
+    WorkspaceError,
+)
+from orthoglide_cas.base.version import __version__  # noqa: E402
+from orthoglide_cas.certify import (  # noqa: E402  # noqa: E402
     certify_dkp,
     certify_extrema,
     certify_ikp,
     certify_path,
     certify_trajectory,
 )
-from .elimination import ENGINES, Elimination, eliminate  # noqa: E402
-from .errors import (  # noqa: E402
+from orthoglide_cas.errors import (  # noqa: E402  # noqa: E402
     PAPER_MODEL,
     PAPER_SCALE,
     ErrorModel,
@@ -28,9 +32,8 @@ from .errors import (  # noqa: E402
     project_worst_case,
     trajectory_errors,
 )
-from .exceptions import InputError, OrthoglideError, SingularityError, WorkspaceError  # noqa: E402
-from .fitting import compare_models, fit_error_model, read_measurements  # noqa: E402
-from .kinematics import (  # noqa: E402
+from orthoglide_cas.errors.fitting import compare_models, fit_error_model, read_measurements  # noqa: E402
+from orthoglide_cas.kinematics import (  # noqa: E402  # noqa: E402
     DEFAULT_ASSEMBLY,
     DEFAULT_MODE,
     WORKING_MODES,
@@ -46,11 +49,17 @@ from .kinematics import (  # noqa: E402
     joint_accelerations,
     joint_velocities,
 )
-from .mechanism import Mechanism  # noqa: E402
-from .model import ORTHOGLIDE, ActuatorLimits, Orthoglide, constraints  # noqa: E402
-from .placement import place  # noqa: E402
-from .singularity import epsilon, xi  # noqa: E402
-from .trajectory import (  # noqa: E402
+from orthoglide_cas.kinematics.singularity import epsilon, xi  # noqa: E402
+from orthoglide_cas.maps.accuracy_map import box_grid, compute_map, plane_grid  # noqa: E402
+from orthoglide_cas.maps.placement import place  # noqa: E402
+from orthoglide_cas.mechanism import Mechanism  # noqa: E402
+from orthoglide_cas.mechanisms._orthoglide_model import (  # noqa: E402
+    ORTHOGLIDE,
+    ActuatorLimits,
+    Orthoglide,
+    constraints,
+)
+from orthoglide_cas.path.trajectory import (  # noqa: E402  # noqa: E402
     Circle,
     QuinticTimeLaw,
     Segment,

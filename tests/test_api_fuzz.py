@@ -8,11 +8,11 @@ bad value: ``None``, text (``"abc"``, ``"1e5"``, Arabic-Indic digits, ``"nan"``)
 * a result whose every number (floats, numpy float arrays, dataclass fields, dict values) is
   finite, except the fields a case lists in ``nan_ok`` (documented markers of infeasible
   centres); or
-* an :class:`~orthoglide_cas.exceptions.InputError` (or another
-  :class:`~orthoglide_cas.exceptions.OrthoglideError`) whose message names the argument (its
+* an :class:`~orthoglide_cas.base.exceptions.InputError` (or another
+  :class:`~orthoglide_cas.base.exceptions.OrthoglideError`) whose message names the argument (its
   name or one of the case's aliases), or a
-  :class:`~orthoglide_cas.exceptions.WorkspaceError` /
-  :class:`~orthoglide_cas.exceptions.SingularityError` (a valid value outside the workspace
+  :class:`~orthoglide_cas.base.exceptions.WorkspaceError` /
+  :class:`~orthoglide_cas.base.exceptions.SingularityError` (a valid value outside the workspace
   or on a singularity: the message names the point).
 
 Anything else fails: another exception class (``TypeError``, ``AttributeError``, a numpy
@@ -46,7 +46,7 @@ from hypothesis import strategies as st  # noqa: E402
 from hypothesis.extra import numpy as hnp  # noqa: E402
 
 import orthoglide_cas as og  # noqa: E402
-from orthoglide_cas.exceptions import (  # noqa: E402
+from orthoglide_cas.base.exceptions import (  # noqa: E402  # noqa: E402
     OrthoglideError,
     SingularityError,
     WorkspaceError,
@@ -99,7 +99,7 @@ def _motion():
 
 @cache
 def _measurements():
-    from orthoglide_cas.fitting import simulate_measurements
+    from orthoglide_cas.errors.fitting import simulate_measurements
 
     return simulate_measurements(["T1"], samples=41, noise_um=1, seed=0)
 
@@ -108,7 +108,7 @@ def _measurements():
 def _csv_file() -> str:
     import tempfile
 
-    from orthoglide_cas.fitting import write_measurements
+    from orthoglide_cas.errors.fitting import write_measurements
 
     folder = tempfile.mkdtemp(prefix="og-fuzz-")
     return str(write_measurements(_measurements(), f"{folder}/meas.csv"))
@@ -386,7 +386,7 @@ def test_bad_values_hypothesis(case, param, bad):
 
 
 def _show(value) -> str:
-    from orthoglide_cas._checks import show
+    from orthoglide_cas.base.checks import show
 
     return show(value, 80)
 
@@ -403,8 +403,9 @@ def test_valid_calls_are_acceptable():
 #: Public callables not fuzzed here, and why (each has its own tests elsewhere).
 NOT_FUZZED = {
     "paper_trajectories": "no arguments",
-    "Mechanism": "a file's mechanism: tests/test_mechanism.py and the TOML parser's tests",
-    "eliminate": "engine inputs: tests/test_elimination.py",
+    "Mechanism": ("a file's mechanism: tests/mechanism/test_mechanism.py and the TOML "
+                  "parser's tests"),
+    "eliminate": "engine inputs: tests/algebra/test_elimination.py",
     "Elimination": "a result record, built by eliminate",
     "certify_extrema": "slow (seconds a call); its inputs are those of certify_trajectory",
 }

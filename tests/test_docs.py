@@ -13,6 +13,9 @@ from pathlib import Path
 
 import pytest
 
+#: The slow tier (`-m "not slow"` skips it).
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs"
 #: What the build needs (``pip install -e '.[docs]'``); sphinx-mathjax-offline's module name
@@ -130,7 +133,7 @@ def test_one_page_per_public_object_each_documented_once(html):
     api = html / "_generated" / "api"
     kinematics = api / "orthoglide_cas.kinematics.html"
     assert kinematics.is_file() and (api / "orthoglide_cas.kinematics.ikp.html").is_file()
-    assert (api / "orthoglide_cas.trajectory.Circle.html").is_file()
+    assert (api / "orthoglide_cas.path.trajectory.Circle.html").is_file()
     ids = []
     for page in [html / "api.html", *api.glob("*.html")]:
         ids += re.findall(r'<dt class="sig sig-object py" id="([^"]+)"', page.read_text())
@@ -338,7 +341,7 @@ def test_every_surname_cited_in_the_3rpr_page_is_in_the_references():
 
 
 def test_mechanisms_page_lists_every_toml_key():
-    from orthoglide_cas.mechanisms.toml import KEYS, REQUIRED
+    from orthoglide_cas.mechanism.toml import KEYS, REQUIRED
 
     page = (DOCS / "mechanisms.md").read_text()
     section = page[page.index("### Every key of a mechanism file"):]

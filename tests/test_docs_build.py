@@ -17,6 +17,9 @@ from pathlib import Path
 
 import pytest
 
+#: The slow tier (`-m "not slow"` skips it).
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs"
 MISSING = [m for m in ("sphinx", "numpydoc") if importlib.util.find_spec(m) is None]

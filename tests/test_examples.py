@@ -10,6 +10,9 @@ from pathlib import Path
 
 import pytest
 
+#: The slow tier (`-m "not slow"` skips it).
+pytestmark = pytest.mark.slow
+
 EXAMPLES = sorted((Path(__file__).resolve().parent.parent / "examples").glob("*.py"))
 ROOT = Path(__file__).resolve().parent.parent
 #: Smaller settings for the slowest defaults, to keep the suite fast; every code path still runs.

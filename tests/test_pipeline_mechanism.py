@@ -14,7 +14,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from orthoglide_cas import kinematics as kin
-from orthoglide_cas import solvers
+from orthoglide_cas.base.exceptions import SingularityError, WorkspaceError
+from orthoglide_cas.base.paper import TABLE2, table2_tolerance, table2_value
 from orthoglide_cas.cli import main
 from orthoglide_cas.errors import (
     PAPER_SCALE,
@@ -23,12 +24,11 @@ from orthoglide_cas.errors import (
     project_linear,
     trajectory_errors,
 )
-from orthoglide_cas.exceptions import SingularityError, WorkspaceError
+from orthoglide_cas.kinematics import solvers
+from orthoglide_cas.kinematics.robots import resolve
 from orthoglide_cas.mechanisms import BUILTINS, LINEAR_DELTA, ORTHOGLIDE, load, make_linear_delta
-from orthoglide_cas.model import Orthoglide
-from orthoglide_cas.paper import TABLE2, table2_tolerance, table2_value
-from orthoglide_cas.robots import resolve
-from orthoglide_cas.trajectory import Circle, joint_motion, paper_trajectories
+from orthoglide_cas.mechanisms._orthoglide_model import Orthoglide
+from orthoglide_cas.path.trajectory import Circle, joint_motion, paper_trajectories
 
 BIGLIDE = Path(__file__).resolve().parents[1] / "examples" / "biglide.toml"
 MECHANISMS = {**BUILTINS, "biglide": load(BIGLIDE)}
@@ -213,7 +213,7 @@ def test_stages_refuse_what_they_cannot_do_for_the_3rpr(capsys, tmp_path):
 
 @pytest.mark.parametrize("name, center", [("biglide", (0, 0)), ("linear_delta", (10, -5, 20))])
 def test_the_trajectory_projection_vanishes_along_the_motion(name, center):
-    from orthoglide_cas.projections import C_PATH, S_PATH, mechanism_trajectory
+    from orthoglide_cas.path.projections import C_PATH, S_PATH, mechanism_trajectory
 
     mech = MECHANISMS[name]
     circle = Circle(center, radius=30)

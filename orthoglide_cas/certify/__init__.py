@@ -30,10 +30,10 @@ Four kinds of certificate:
 The parts, each importing only parts named before it: ``_claims`` (claims and results),
 ``_geometry`` (the legs on balls), ``_taylor`` (the path as Taylor series in t and the shared
 subdivision), ``_path`` (workspace, det A, det B for all t), ``_extrema`` (certified max and
-mean), ``_points`` (Krawczyk point certificates, on :mod:`orthoglide_cas.krawczyk`),
+mean), ``_points`` (Krawczyk point certificates, on :mod:`orthoglide_cas.algebra.krawczyk`),
 ``_projections`` (Υ, ε, ξ), ``_mechanism`` (any other mechanism: the path claims from
-:func:`orthoglide_cas.feasibility.decide_path`, point boxes from
-:mod:`orthoglide_cas.solvers`; ``_path`` and ``_points`` call it lazily for those),
+:func:`orthoglide_cas.path.feasibility.decide_path`, point boxes from
+:mod:`orthoglide_cas.kinematics.solvers`; ``_path`` and ``_points`` call it lazily for those),
 ``_mechanism_extrema`` (any other mechanism's certified max and mean, on the searches of
 ``_extrema``, which calls it lazily),
 ``_trajectory`` (everything about one trajectory).
@@ -49,7 +49,7 @@ Krawczyk boxes in t; default width :data:`GENERIC_WIDTH` = 1e-3 when called dire
 
 Examples
 --------
->>> from orthoglide_cas.trajectory import paper_trajectory
+>>> from orthoglide_cas.path.trajectory import paper_trajectory
 >>> cert = certify_path(paper_trajectory("T3"))
 >>> [c.status for c in cert]
 ['proved', 'proved', 'proved']
@@ -57,16 +57,24 @@ Examples
 
 from __future__ import annotations
 
-from .. import kinematics as kin  # noqa: F401 - ``certify.kin``, used by the docs
-from ..krawczyk import MAX_BOX_RADIUS  # noqa: F401
-from . import _claims
-from ._claims import STATUSES, Claim, TrajectoryCertificate  # noqa: F401
-from ._extrema import certify_extrema
-from ._mechanism import certify_mechanism_dkp, certify_mechanism_ikp, certify_mechanism_path
-from ._mechanism_extrema import GENERIC_WIDTH, certify_mechanism_extrema
-from ._path import _claim_workspace_subdivision, certify_path, circle_workspace_exact  # noqa: F401
-from ._points import PointCertificates, certify_dkp, certify_ikp
-from ._projections import (  # noqa: F401
+from orthoglide_cas import kinematics as kin  # noqa: F401 - ``certify.kin``, used by the docs
+from orthoglide_cas.algebra.krawczyk import MAX_BOX_RADIUS  # noqa: F401
+from orthoglide_cas.certify import _claims
+from orthoglide_cas.certify._claims import STATUSES, Claim, TrajectoryCertificate  # noqa: F401
+from orthoglide_cas.certify._extrema import certify_extrema
+from orthoglide_cas.certify._mechanism import (
+    certify_mechanism_dkp,
+    certify_mechanism_ikp,
+    certify_mechanism_path,
+)
+from orthoglide_cas.certify._mechanism_extrema import GENERIC_WIDTH, certify_mechanism_extrema
+from orthoglide_cas.certify._path import (  # noqa: F401
+    _claim_workspace_subdivision,
+    certify_path,
+    circle_workspace_exact,
+)
+from orthoglide_cas.certify._points import PointCertificates, certify_dkp, certify_ikp
+from orthoglide_cas.certify._projections import (  # noqa: F401  # noqa: F401
     _xi_terms,
     epsilon_polynomial,
     locate_parallel_singularity,
@@ -74,8 +82,8 @@ from ._projections import (  # noqa: F401
     upsilon_polynomials,
     xi_polynomial,
 )
-from ._taylor import _Path, _Tree  # noqa: F401 - used by the tests and the benchmark
-from ._trajectory import certify_trajectory, enclose_at
+from orthoglide_cas.certify._taylor import _Path, _Tree  # noqa: F401 - used by the tests and the benchmark
+from orthoglide_cas.certify._trajectory import certify_trajectory, enclose_at
 
 #: Default relative width of the certified extrema and means.
 DEFAULT_WIDTH = _claims.DEFAULT_WIDTH

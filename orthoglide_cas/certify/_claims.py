@@ -27,10 +27,10 @@ def check_width(width, name: str = "width") -> float:
     >>> check_width(1e-320)
     Traceback (most recent call last):
     ...
-    orthoglide_cas.exceptions.InputError: width must be at least 1e-12, got 1e-320
+    orthoglide_cas.base.exceptions.InputError: width must be at least 1e-12, got 1e-320
     """
-    from ..exceptions import InputError
-    from ..numbers import finite_float
+    from orthoglide_cas.base.exceptions import InputError
+    from orthoglide_cas.base.numbers import finite_float
 
     value = finite_float(width, name, minimum=MIN_WIDTH)
     if not value < 1.0:

@@ -13,12 +13,12 @@ import math
 import numpy as np
 from flint import arb
 
-from .._arb import bounds, lower, upper
-from ..errors import PAPER_SCALE
-from ..model import ORTHOGLIDE
-from ._claims import DEFAULT_WIDTH, Claim, _fmt_t, check_width
-from ._path import certify_path
-from ._taylor import _AXES, _UNDEFINED_DEPTH, _model_k, _Node, _Path, _Tree
+from orthoglide_cas.algebra.balls import bounds, lower, upper
+from orthoglide_cas.certify._claims import DEFAULT_WIDTH, Claim, _fmt_t, check_width
+from orthoglide_cas.certify._path import certify_path
+from orthoglide_cas.certify._taylor import _AXES, _UNDEFINED_DEPTH, _model_k, _Node, _Path, _Tree
+from orthoglide_cas.errors import PAPER_SCALE
+from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
 
 
 def _max_search(tree: _Tree, key: str, width: float):
@@ -131,7 +131,7 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode=None,
         :func:`~orthoglide_cas.certify.certify_mechanism_extrema` (Taylor models of the
         generic IKP branch along a tube of Krawczyk boxes; ``path_claims`` then are
         :func:`~orthoglide_cas.certify.certify_mechanism_path`'s); one with relations raises
-        :class:`~orthoglide_cas.exceptions.InputError`.
+        :class:`~orthoglide_cas.base.exceptions.InputError`.
     model : ErrorModel, three numbers or None
         ``None`` uses the paper's Eq. 13 constants as exact rationals.  Floats are taken at
         their exact binary value (what the numeric stages compute with); ints, Fractions and
@@ -153,18 +153,18 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode=None,
 
     Examples
     --------
-    >>> from orthoglide_cas.trajectory import paper_trajectory
+    >>> from orthoglide_cas.path.trajectory import paper_trajectory
     >>> mx, mean = certify_extrema(paper_trajectory("T3"), width=1e-4)
     >>> mx.status, [round(v, 2) for v in mx.data["upper_mm"]]
     ('proved', [1.26, 1.22, 0.16])
     """
     width = check_width(width)
     if _tree is None:
-        from ..robots import resolve
+        from orthoglide_cas.kinematics.robots import resolve
 
         og, mech = resolve(robot)
         if og is None:
-            from ._mechanism_extrema import certify_mechanism_extrema
+            from orthoglide_cas.certify._mechanism_extrema import certify_mechanism_extrema
 
             return certify_mechanism_extrema(traj, width, mode, mech, model, scale,
                                              path_claims=path_claims)

@@ -7,13 +7,13 @@ comes here:
 
 * :func:`certify_mechanism_path`: the claims ``workspace``, ``det_A_nonzero`` and
   ``det_B_nonzero`` of :func:`~orthoglide_cas.certify.certify_path`, read from the exact
-  decision :func:`orthoglide_cas.feasibility.decide_path` (exact root isolation of the
+  decision :func:`orthoglide_cas.path.feasibility.decide_path` (exact root isolation of the
   serial- and pose-singularity projections on the path, a Krawczyk tube along the branch):
   ``proved`` when it says ``ok``, ``disproved`` with its detail where it finds the failure,
   ``undecided`` where it gives no decision;
 * :func:`certify_mechanism_ikp` / :func:`certify_mechanism_dkp`: the Krawczyk boxes of
-  :func:`orthoglide_cas.solvers.ikp_solutions` / ``dkp_solutions`` (or of a given numeric
-  solution, :func:`orthoglide_cas.solvers.certify_solution`) as
+  :func:`orthoglide_cas.kinematics.solvers.ikp_solutions` / ``dkp_solutions`` (or of a given numeric
+  solution, :func:`orthoglide_cas.kinematics.solvers.certify_solution`) as
   :class:`~._points.PointCertificates`;
 * :func:`mechanism_sample_claims`: ``ikp_point_certificates`` and ``dkp_point_certificates``
   at uniform samples along the branch.
@@ -26,7 +26,7 @@ claims made here.
 Examples
 --------
 >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
->>> from orthoglide_cas.trajectory import Circle
+>>> from orthoglide_cas.path.trajectory import Circle
 >>> [(c.claim, c.status) for c in certify_mechanism_path(Circle((0, 0, 0), 20), None,
 ...                                                      LINEAR_DELTA)]
 [('workspace', 'proved'), ('det_A_nonzero', 'proved'), ('det_B_nonzero', 'proved')]
@@ -36,10 +36,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..exceptions import InputError
-from ..mechanism import Mechanism, as_coords
-from ._claims import Claim, _fmt_t, _sample_claim
-from ._points import PointCertificates
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.certify._claims import Claim, _fmt_t, _sample_claim
+from orthoglide_cas.certify._points import PointCertificates
+from orthoglide_cas.mechanism import Mechanism, as_coords
 
 __all__ = ["certify_mechanism_path", "certify_mechanism_ikp", "certify_mechanism_dkp",
            "mechanism_sample_claims"]
@@ -53,7 +53,7 @@ _STATEMENTS = {
 
 
 def _label(mode, mech: Mechanism, problem: str = "ikp") -> str:
-    from ..solvers import home_label
+    from orthoglide_cas.kinematics.solvers import home_label
 
     if mode is None:
         return home_label(mech, problem)
@@ -94,14 +94,14 @@ def certify_mechanism_path(traj, mode, mech: Mechanism) -> list[Claim]:
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import load
-    >>> from orthoglide_cas.trajectory import Circle
+    >>> from orthoglide_cas.path.trajectory import Circle
     >>> claims = certify_mechanism_path(Circle((200, 200), 50, (0, 1)), None,
     ...                                 load("examples/biglide.toml"))
     >>> [(c.claim, c.status) for c in claims]
     [('workspace', 'proved'), ('det_A_nonzero', 'disproved'), ('det_B_nonzero', 'proved')]
     """
-    from ..feasibility import decide_mechanism_path
-    from ..trajectory import Circle, Segment
+    from orthoglide_cas.path.feasibility import decide_mechanism_path
+    from orthoglide_cas.path.trajectory import Circle, Segment
 
     if not isinstance(mech, Mechanism):
         raise InputError(f"mech must be a Mechanism, got {mech!r:.60}")
@@ -156,7 +156,7 @@ def _points(values, rows: int, name: str) -> np.ndarray:
 
 
 def _certify(kind: str, given, guess, label: str, mech: Mechanism) -> PointCertificates:
-    from .. import solvers
+    from orthoglide_cas.kinematics import solvers
 
     names = ("X", "rho") if kind == "ikp" else ("rho", "X")
     sizes = ((len(mech.pose), len(mech.joints)) if kind == "ikp"
@@ -191,7 +191,7 @@ def certify_mechanism_ikp(X, rho=None, mode=None, mech: Mechanism | None = None
                           ) -> PointCertificates:
     """Krawczyk certificates for any mechanism's IKP at each pose (coordinates first).
 
-    ``rho`` None: every real solution is found exactly (:func:`orthoglide_cas.solvers.
+    ``rho`` None: every real solution is found exactly (:func:`orthoglide_cas.kinematics.solvers.
     ikp_solutions`) and the one of working mode ``mode`` (None: the home's) certified —
     ``disproved`` when there is none; otherwise the given numeric solutions are certified
     and must carry that label.
@@ -263,17 +263,17 @@ def certify_mechanism_dkp(rho, X=None, assembly=None, mech: Mechanism | None = N
 
 def mechanism_sample_claims(traj, samples: int, mode, mech: Mechanism) -> list[Claim]:
     """``ikp_point_certificates`` and ``dkp_point_certificates`` at uniform samples along the
-    branch (followed by :func:`orthoglide_cas.solvers.follow_ikp`).
+    branch (followed by :func:`orthoglide_cas.kinematics.solvers.follow_ikp`).
 
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
-    >>> from orthoglide_cas.trajectory import Circle
+    >>> from orthoglide_cas.path.trajectory import Circle
     >>> [(c.claim, c.status) for c in mechanism_sample_claims(Circle((0, 0, 0), 20), 5, None,
     ...                                                       LINEAR_DELTA)]
     [('ikp_point_certificates', 'proved'), ('dkp_point_certificates', 'proved')]
     """
-    from ..solvers import follow_ikp
+    from orthoglide_cas.kinematics.solvers import follow_ikp
 
     label = _label(mode, mech)
     t = np.linspace(0.0, float(traj.duration), samples)

@@ -41,7 +41,7 @@ the mechanism's set-up included) and 2 s at 1e-6 (about 600); the biglide's circ
 Examples
 --------
 >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
->>> from orthoglide_cas.trajectory import Circle
+>>> from orthoglide_cas.path.trajectory import Circle
 >>> mx, mean = certify_mechanism_extrema(Circle((0, 0, 0), 40), 1e-2, None, LINEAR_DELTA)
 >>> mx.status, [round(v, 2) for v in mx.data["upper_mm"]]
 ('proved', [0.77, 0.94, 0.48])
@@ -55,16 +55,16 @@ import numpy as np
 import sympy as sp
 from flint import arb, arb_mat, arb_series
 
-from .. import branch_boxes as boxes
-from .._arb import coef, hull, series_cap, to_arb, upper
-from ..angles import angle_indices, exact_point, interface_names
-from ..branch_boxes import Polys, branch_system, inside, mids
-from ..errors import PAPER_SCALE
-from ..exceptions import InputError
-from ..feasibility._conic import exact_data
-from ..mechanism import Mechanism
-from ._claims import Claim, _fmt_t, check_width
-from ._taylor import _coeffs, _exact_number, _model_k, _Node, _Tree
+from orthoglide_cas.algebra import branch_boxes as boxes
+from orthoglide_cas.algebra.balls import coef, hull, series_cap, to_arb, upper
+from orthoglide_cas.algebra.branch_boxes import Polys, branch_system, inside, mids
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.certify._claims import Claim, _fmt_t, check_width
+from orthoglide_cas.certify._taylor import _coeffs, _exact_number, _model_k, _Node, _Tree
+from orthoglide_cas.errors import PAPER_SCALE
+from orthoglide_cas.mechanism import Mechanism
+from orthoglide_cas.mechanism.angles import angle_indices, exact_point, interface_names
+from orthoglide_cas.path.feasibility._conic import exact_data
 
 __all__ = ["GENERIC_WIDTH", "certify_mechanism_extrema"]
 
@@ -90,10 +90,10 @@ _NAMES = {"max": ("max_abs_error", "max over t in [0, T] of |dX_i(t)|"),
 
 def _eq15_polys(mech: Mechanism) -> Polys:
     """The numerators of dX/dρ = −adj(A_square) [B; 0] / det A_square at the interface
-    (row-major; an angle pair's rows become ``c ∂s − s ∂c``, :mod:`orthoglide_cas.angles`)
+    (row-major; an angle pair's rows become ``c ∂s − s ∂c``, :mod:`orthoglide_cas.mechanism.angles`)
     and det A_square, on balls and series, one table of powers; algebraic parameters exact
     (:meth:`Polys.of`)."""
-    from ..angles import _layout
+    from orthoglide_cas.mechanism.angles import _layout
 
     b_full = mech.B_symbolic.col_join(sp.zeros(len(mech.relations), len(mech.joints)))
     num = -mech.A_square_symbolic.adjugate(method="berkowitz") * b_full
@@ -117,7 +117,7 @@ class _MechPath:
     """X(t) on balls and series, the branch's boxes, and Eq. 15 as series in t."""
 
     def __init__(self, traj, label: str, mech: Mechanism, model, scale) -> None:
-        from ..trajectory import Circle
+        from orthoglide_cas.path.trajectory import Circle
 
         self.st = branch_system(mech)
         self.num_det = self.st.derived("eq15", lambda: _eq15_polys(mech))
@@ -289,7 +289,7 @@ class _MechTree(_Tree):
 
 def _start(path: _MechPath, mech: Mechanism):
     """The working mode's solution at X(0) as a Krawczyk box (None if not certified)."""
-    from ..solvers import ikp_solutions
+    from orthoglide_cas.kinematics.solvers import ikp_solutions
 
     X0 = path.pose(0.0)
     sols = [s for s in ikp_solutions(mech, mids(X0), certify=False) if s.label == path.label]
@@ -378,7 +378,7 @@ def certify_mechanism_extrema(traj, width: float = GENERIC_WIDTH, mode=None,
     mech : Mechanism
         Any mechanism; with relations dX/dρ is ``−A_square⁻¹ [B; 0]`` (the relations'
         gradients in A_square), an angle pair reported as φ in rad
-        (:func:`orthoglide_cas.angles.interface_jacobian`), the path's fixed angle pair
+        (:func:`orthoglide_cas.mechanism.angles.interface_jacobian`), the path's fixed angle pair
         exactly on the unit circle as in the decision.
     model : ErrorModel, three numbers or None
         As in :func:`~orthoglide_cas.certify.certify_extrema` (None: the paper's Eq. 13).
@@ -396,7 +396,7 @@ def certify_mechanism_extrema(traj, width: float = GENERIC_WIDTH, mode=None,
     list of Claim
         ``max_abs_error`` (with ``t_argmax_s``) and ``mean_abs_error``, each with
         ``lower_mm`` and ``upper_mm`` (lists in the order of the interface coordinates,
-        :func:`orthoglide_cas.angles.interface_names`), the
+        :func:`orthoglide_cas.mechanism.angles.interface_names`), the
         requested ``width`` and the ``achieved_width`` of each bracket.  ``proved`` when
         every bracket is rigorous and useful (relative width below 1);
         if the budget ran out first, the statement names the achieved width instead of the
@@ -406,7 +406,7 @@ def certify_mechanism_extrema(traj, width: float = GENERIC_WIDTH, mode=None,
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import load
-    >>> from orthoglide_cas.trajectory import Circle
+    >>> from orthoglide_cas.path.trajectory import Circle
     >>> biglide = load("examples/biglide.toml")
     >>> mx, mean = certify_mechanism_extrema(Circle((0, 0), 50, (0, 1)), 1e-2, mech=biglide)
     >>> mx.status, mean.status, [round(v, 3) for v in mean.data["upper_mm"]]
@@ -414,9 +414,9 @@ def certify_mechanism_extrema(traj, width: float = GENERIC_WIDTH, mode=None,
     >>> certify_mechanism_extrema(Circle((200, 200), 50, (0, 1)), mech=biglide)[0].status
     'undecided'
     """
-    from ..trajectory import Circle, Segment
-    from ._extrema import _integral_search, _max_search, _sqrt_bounds
-    from ._mechanism import _label, certify_mechanism_path
+    from orthoglide_cas.certify._extrema import _integral_search, _max_search, _sqrt_bounds
+    from orthoglide_cas.certify._mechanism import _label, certify_mechanism_path
+    from orthoglide_cas.path.trajectory import Circle, Segment
 
     if not isinstance(mech, Mechanism):
         raise InputError(f"mech must be a Mechanism, got {mech!r:.60}")

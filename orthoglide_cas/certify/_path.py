@@ -13,13 +13,13 @@ from fractions import Fraction
 
 from flint import arb
 
-from .. import kinematics as kin
-from .._arb import coef, lower, upper
-from ..exceptions import InputError
-from ..model import ORTHOGLIDE, Orthoglide
-from ..trajectory import Circle, paper_trajectory  # noqa: F401 - doctests
-from ._claims import Claim, _fmt_t, _merge
-from ._taylor import _Path, _Tree
+from orthoglide_cas import kinematics as kin
+from orthoglide_cas.algebra.balls import coef, lower, upper
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.certify._claims import Claim, _fmt_t, _merge
+from orthoglide_cas.certify._taylor import _Path, _Tree
+from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide
+from orthoglide_cas.path.trajectory import Circle, paper_trajectory  # noqa: F401 - doctests
 
 
 def _sign_search(tree: _Tree, key: str, min_width: float, max_depth: int = 48):
@@ -229,11 +229,11 @@ def certify_path(traj, mode=None, robot=ORTHOGLIDE, *, _tree=None) -> list[Claim
     True
     """
     if _tree is None:
-        from ..robots import resolve
+        from orthoglide_cas.kinematics.robots import resolve
 
         og, mech = resolve(robot)
         if og is None:
-            from ._mechanism import certify_mechanism_path
+            from orthoglide_cas.certify._mechanism import certify_mechanism_path
 
             return certify_mechanism_path(traj, mode, mech)
         robot = og

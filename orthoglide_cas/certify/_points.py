@@ -2,7 +2,7 @@
 
 :func:`certify_ikp` and :func:`certify_dkp` prove that a box around each float solution holds
 exactly one solution of ``F(ρ, X) = 0`` of the requested working / assembly mode, with the
-shared Krawczyk operator on ``arb_mat`` (:func:`orthoglide_cas.krawczyk.krawczyk`); the
+shared Krawczyk operator on ``arb_mat`` (:func:`orthoglide_cas.algebra.krawczyk.krawczyk`); the
 results are :class:`PointCertificates`.
 """
 
@@ -14,13 +14,13 @@ from dataclasses import dataclass
 import numpy as np
 from flint import arb, arb_mat
 
-from .. import kinematics as kin
-from .._arb import to_arb
-from .._checks import coordinate_arrays
-from ..exceptions import InputError
-from ..krawczyk import box_radius, krawczyk, preconditioner
-from ..model import ORTHOGLIDE, check_robot
-from ._geometry import _det_a, _legs
+from orthoglide_cas import kinematics as kin
+from orthoglide_cas.algebra.balls import to_arb
+from orthoglide_cas.algebra.krawczyk import box_radius, krawczyk, preconditioner
+from orthoglide_cas.base.checks import coordinate_arrays
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.certify._geometry import _det_a, _legs
+from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, check_robot
 
 
 @dataclass
@@ -134,11 +134,11 @@ def certify_ikp(X, rho=None, mode=None, robot=ORTHOGLIDE) -> PointCertificates:
     >>> certify_ikp([0.0, 0.0, 0.0], rho=[310.0, 310.0, 311.0]).status.tolist()
     ['disproved']
     """
-    from ..robots import resolve
+    from orthoglide_cas.kinematics.robots import resolve
 
     og, mech = resolve(robot)
     if og is None:
-        from ._mechanism import certify_mechanism_ikp
+        from orthoglide_cas.certify._mechanism import certify_mechanism_ikp
 
         return certify_mechanism_ikp(X, rho, mode, mech)
     robot = og
@@ -223,11 +223,11 @@ def certify_dkp(rho, X=None, assembly: int | None = None, robot=ORTHOGLIDE) -> P
     >>> certify_dkp([310.0, 310.0, 310.0], assembly=1).contains([620 / 3] * 3).tolist()
     [True]
     """
-    from ..robots import resolve
+    from orthoglide_cas.kinematics.robots import resolve
 
     og, mech = resolve(robot)
     if og is None:
-        from ._mechanism import certify_mechanism_dkp
+        from orthoglide_cas.certify._mechanism import certify_mechanism_dkp
 
         return certify_mechanism_dkp(rho, X, assembly, mech)
     robot = og

@@ -13,30 +13,30 @@ from functools import lru_cache
 import numpy as np
 from flint import arb
 
-from .. import kinematics as kin
-from .._arb import bounds, coef, eval_terms, hull, sympy_terms, to_arb
-from ..exceptions import InputError, OrthoglideError
-from ..limits import MAX_CERTIFY_SAMPLES, check_samples
-from ..model import ORTHOGLIDE, RHO_SYMBOLS, Orthoglide
-from ..paper import LEG_LENGTH
-from ..trajectory import Circle, paper_trajectory  # noqa: F401 - doctests
-from ._claims import Claim, _sample_claim
-from ._geometry import _det_a, _legs
-from ._path import _refine_bracket, _sign_change, _sign_search
-from ._points import certify_dkp, certify_ikp
-from ._taylor import _Path, _Tree
+from orthoglide_cas import kinematics as kin
+from orthoglide_cas.algebra.balls import bounds, coef, eval_terms, hull, sympy_terms, to_arb
+from orthoglide_cas.base.exceptions import InputError, OrthoglideError
+from orthoglide_cas.base.limits import MAX_CERTIFY_SAMPLES, check_samples
+from orthoglide_cas.base.paper import LEG_LENGTH
+from orthoglide_cas.certify._claims import Claim, _sample_claim
+from orthoglide_cas.certify._geometry import _det_a, _legs
+from orthoglide_cas.certify._path import _refine_bracket, _sign_change, _sign_search
+from orthoglide_cas.certify._points import certify_dkp, certify_ikp
+from orthoglide_cas.certify._taylor import _Path, _Tree
+from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, RHO_SYMBOLS, Orthoglide
+from orthoglide_cas.path.trajectory import Circle, paper_trajectory  # noqa: F401 - doctests
 
 
 def _cs_symbols():
-    from ..projections import C as cos_symbol
-    from ..projections import S as sin_symbol
+    from orthoglide_cas.path.projections import C as cos_symbol
+    from orthoglide_cas.path.projections import S as sin_symbol
 
     return cos_symbol, sin_symbol
 
 
 @lru_cache(maxsize=32)
 def _upsilon(center: tuple, radius, plane: str, duration, l):
-    from ..projections import trajectory
+    from orthoglide_cas.path.projections import trajectory
 
     circle = Circle(center, radius, plane, duration)
     return trajectory(circle, l=l, parts=("upsilon",), samples=0).parts["upsilon"]
@@ -47,7 +47,7 @@ def upsilon_polynomials(circle: Circle, robot: Orthoglide = ORTHOGLIDE):
 
     The system Ψ = [X - τ(c, s), F(ρ, X), c² + s² - 1] (the paper's Eq. 10 with
     ``c = cos θ, s = sin θ``) is reduced by the shared elimination engine
-    (:func:`orthoglide_cas.projections.trajectory`), x, y, z eliminated (Eq. 11).
+    (:func:`orthoglide_cas.path.projections.trajectory`), x, y, z eliminated (Eq. 11).
 
     Parameters
     ----------
@@ -86,7 +86,7 @@ def epsilon_polynomial(l=LEG_LENGTH):
     """ε(ρ) = Q - 4 l² M, the joint-space image of the parallel singularities.
 
     The generator of ``⟨F, det A⟩ ∩ ℚ[ρ]`` from the shared elimination engine
-    (:func:`orthoglide_cas.singularity.epsilon`).  It is ``-E(ρ)`` with E the radicand of
+    (:func:`orthoglide_cas.kinematics.singularity.epsilon`).  It is ``-E(ρ)`` with E the radicand of
     the derived direct kinematics, so ``det(A)² = -16 ε`` on the variety, and ε < 0 at
     regular configurations.  The paper's Eq. 5 prints ``-16 M`` where ``-4 l² M = -384400 M``
     belongs.
@@ -111,7 +111,7 @@ def epsilon_polynomial(l=LEG_LENGTH):
     """
     import sympy as sp
 
-    from ..singularity import epsilon
+    from orthoglide_cas.kinematics.singularity import epsilon
 
     (g,) = epsilon(l).generators
     r1, r2, _ = RHO_SYMBOLS
@@ -126,7 +126,7 @@ def _epsilon_terms(l):
 
 @lru_cache(maxsize=1)
 def _xi_elimination():
-    from ..singularity import xi
+    from orthoglide_cas.kinematics.singularity import xi
 
     return xi(None)
 
@@ -135,7 +135,7 @@ def xi_polynomial():
     """ξ(X, l): the Cartesian image of the parallel singularities of all 8 working modes.
 
     The generator of ``⟨F, det A⟩ ∩ ℚ[X, l]`` from the shared elimination engine
-    (:func:`orthoglide_cas.singularity.xi`): degree 18 (the paper's degree), a degree-14
+    (:func:`orthoglide_cas.kinematics.singularity.xi`): degree 18 (the paper's degree), a degree-14
     surface times the square of the sphere ``x² + y² + z² = l²`` (on which the working mode
     whose ρ vanish has three equal legs).  Variables ``x, y, z, l``.
 

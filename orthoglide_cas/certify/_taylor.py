@@ -14,15 +14,15 @@ import math
 import numpy as np
 from flint import arb, arb_series
 
-from .. import kinematics as kin
-from .._arb import coef, hull, series_cap, to_arb, upper
-from ..errors import PAPER_SCALE, ErrorModel
-from ..exceptions import InputError
-from ..model import ORTHOGLIDE, Orthoglide, check_robot
-from ..numbers import exact_fraction, finite_float
-from ..paper import K as PAPER_K
-from ..trajectory import Circle, Segment
-from ._geometry import _cross
+from orthoglide_cas import kinematics as kin
+from orthoglide_cas.algebra.balls import coef, hull, series_cap, to_arb, upper
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.base.numbers import exact_fraction, finite_float
+from orthoglide_cas.base.paper import K as PAPER_K
+from orthoglide_cas.certify._geometry import _cross
+from orthoglide_cas.errors import PAPER_SCALE, ErrorModel
+from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide, check_robot
+from orthoglide_cas.path.trajectory import Circle, Segment
 
 #: Series length in t: rho to order 8, so rho'' and Eq. 15 to order 6 (degree-6 Taylor forms).
 _SERIES_LENGTH = 9
@@ -99,7 +99,7 @@ class _Path:
             raise InputError(f"cannot certify a {type(traj).__name__}: only Circle and Segment")
 
     def law(self, t):
-        """s(t/T) of :class:`~orthoglide_cas.trajectory.QuinticTimeLaw`, on balls or series."""
+        """s(t/T) of :class:`~orthoglide_cas.path.trajectory.QuinticTimeLaw`, on balls or series."""
         tau = t * self.inv_duration
         return tau * tau * tau * (10 + tau * (-15 + 6 * tau))
 

@@ -12,20 +12,20 @@ import time
 
 from flint import arb
 
-from .. import kinematics as kin
-from .._arb import bounds, coef
-from ..errors import PAPER_SCALE
-from ..exceptions import InputError
-from ..limits import MAX_CERTIFY_SAMPLES, check_samples
-from ..model import ORTHOGLIDE
-from ..numbers import bounded_int
-from ..robots import resolve
-from ..trajectory import Circle, paper_trajectory
-from ._claims import DEFAULT_WIDTH, TrajectoryCertificate, check_width
-from ._extrema import certify_extrema
-from ._path import certify_path
-from ._projections import locate_parallel_singularity, projection_certificates
-from ._taylor import _AXES, _model_k, _Path, _Tree
+from orthoglide_cas import kinematics as kin
+from orthoglide_cas.algebra.balls import bounds, coef
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.base.limits import MAX_CERTIFY_SAMPLES, check_samples
+from orthoglide_cas.base.numbers import bounded_int
+from orthoglide_cas.certify._claims import DEFAULT_WIDTH, TrajectoryCertificate, check_width
+from orthoglide_cas.certify._extrema import certify_extrema
+from orthoglide_cas.certify._path import certify_path
+from orthoglide_cas.certify._projections import locate_parallel_singularity, projection_certificates
+from orthoglide_cas.certify._taylor import _AXES, _model_k, _Path, _Tree
+from orthoglide_cas.errors import PAPER_SCALE
+from orthoglide_cas.kinematics.robots import resolve
+from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+from orthoglide_cas.path.trajectory import Circle, paper_trajectory
 
 # --------------------------------------------------------------------------------------
 # Enclosures at given times (for checking the numeric code)
@@ -64,7 +64,7 @@ def enclose_at(traj, t: float, mode="+++", robot=ORTHOGLIDE, model=None,
 
     Examples
     --------
-    >>> from orthoglide_cas.trajectory import joint_motion
+    >>> from orthoglide_cas.path.trajectory import joint_motion
     >>> enc = enclose_at(paper_trajectory("T2"), 0.5)
     >>> m = joint_motion(paper_trajectory("T2"), samples=3)
     >>> lo, hi = enc["rho"][0]
@@ -113,7 +113,7 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode=None,
         Relative width of the certified extrema and means (default 1e-6).
     samples : int
         Samples for the point and projection certificates (at most
-        :data:`~orthoglide_cas.limits.MAX_CERTIFY_SAMPLES`).
+        :data:`~orthoglide_cas.base.limits.MAX_CERTIFY_SAMPLES`).
     max_nodes : int
         Subdivision budget (subintervals of [0, T], at most 1e6); past it, claims become
         undecided.
@@ -127,7 +127,7 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode=None,
         the certified extrema and means of
         :func:`~orthoglide_cas.certify.certify_mechanism_extrema` (``max_nodes`` its budget)
         and the IKP/DKP point certificates at the samples (an angle pair's errors as φ in
-        rad, :mod:`orthoglide_cas.angles`).
+        rad, :mod:`orthoglide_cas.mechanism.angles`).
     scale : float
         Factor applied to the certified errors (default Table 2's convention,
         :data:`~orthoglide_cas.errors.PAPER_SCALE`).
@@ -181,8 +181,8 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode=None,
 def _mechanism_certificate(traj, width, mode, mech, samples: int, start: float, model, scale,
                            max_nodes: int) -> TrajectoryCertificate:
     """:func:`certify_trajectory` for a mechanism other than the Orthoglide."""
-    from ._mechanism import certify_mechanism_path, mechanism_sample_claims
-    from ._mechanism_extrema import certify_mechanism_extrema
+    from orthoglide_cas.certify._mechanism import certify_mechanism_path, mechanism_sample_claims
+    from orthoglide_cas.certify._mechanism_extrema import certify_mechanism_extrema
 
     claims = certify_mechanism_path(traj, mode, mech)
     inputs = {"robot": mech.name, "params": {k: str(v) for k, v in mech.params.items()},
@@ -202,7 +202,7 @@ def _mechanism_certificate(traj, width, mode, mech, samples: int, start: float, 
 
 
 def _mode_text(mode, mech) -> str:
-    from ..solvers import home_label
+    from orthoglide_cas.kinematics.solvers import home_label
 
     if mode is None:
         return home_label(mech, "ikp")

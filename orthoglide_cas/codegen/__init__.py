@@ -4,7 +4,8 @@ The exported functions (:data:`FUNCTION_NAMES`) are the IKP (default working mod
 (default assembly mode), dX/dρ, the joint velocities and accelerations from (X, Ẋ, Ẍ), the
 joint-error model (Eq. 12) and the Eq. 15 projection, from (X, Ẋ, Ẍ) -- the whole pipeline a
 planning script needs -- and from (ρ, ρ̇, ρ̈), what a controller measures.  Each is generated from
-:mod:`orthoglide_cas.expressions`: square roots and divisions become named steps (so the code
+:mod:`orthoglide_cas.mechanisms._orthoglide_symbolic`: square roots and divisions become named steps
+(so the code
 can report points outside the workspace and singular points), common subexpressions are
 eliminated with :func:`sympy.cse`, integer powers are printed as products.
 
@@ -44,14 +45,21 @@ from pathlib import Path
 
 import sympy as sp
 
-from .. import __version__
-from ..exceptions import InputError
-from ..paper import LEG_LENGTH
-from ..paper import K as PAPER_K
-from ._build import DEFAULT_CFLAGS, STRICT_CFLAGS, CFunction, CLibrary, CompilerError, c_compiler
-from ._c import generate_c
-from ._common import select_functions
-from ._functions import (
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.base.paper import LEG_LENGTH
+from orthoglide_cas.base.paper import K as PAPER_K
+from orthoglide_cas.base.version import __version__
+from orthoglide_cas.codegen._build import (
+    DEFAULT_CFLAGS,
+    STRICT_CFLAGS,
+    CFunction,
+    CLibrary,
+    CompilerError,
+    c_compiler,
+)
+from orthoglide_cas.codegen._c import generate_c
+from orthoglide_cas.codegen._common import select_functions
+from orthoglide_cas.codegen._functions import (
     FUNCTION_NAMES,
     L_RANGE,
     NEAR_SINGULAR,
@@ -70,7 +78,7 @@ from ._functions import (
     operation_counts,
     program,
 )
-from ._mechanism import (
+from orthoglide_cas.codegen._mechanism import (
     MAX_DIMENSION,
     MECHANISM_FUNCTION_NAMES,
     c_identifier,
@@ -78,10 +86,10 @@ from ._mechanism import (
     mechanism_programs,
     mechanism_style,
 )
-from ._newton import NEWTON_MAX_ITERATIONS, NEWTON_RTOL, NewtonProgram
-from ._octave import generate_octave
-from ._python import generate_python
-from ._schedule import batch_reciprocals
+from orthoglide_cas.codegen._newton import NEWTON_MAX_ITERATIONS, NEWTON_RTOL, NewtonProgram
+from orthoglide_cas.codegen._octave import generate_octave
+from orthoglide_cas.codegen._python import generate_python
+from orthoglide_cas.codegen._schedule import batch_reciprocals
 
 __all__ = [
     "LANGUAGES",
@@ -150,7 +158,7 @@ def status_names(code: int) -> list[str]:
     >>> status_names(32)
     Traceback (most recent call last):
     ...
-    orthoglide_cas.exceptions.InputError: 32 is not a status code of the generated functions
+    orthoglide_cas.base.exceptions.InputError: 32 is not a status code of the generated functions
     """
     code = int(code)
     flags = [f for f in STATUS_NAMES if f and code & f]
@@ -165,10 +173,11 @@ def _names(functions) -> list[str]:
 
 def _route(robot, l, mode, assembly):
     """``("orthoglide", l)`` for the Orthoglide (``robot`` None, an Orthoglide, or a mechanism
-    with its equations, :func:`orthoglide_cas.robots.resolve`), else ``("mechanism", mech)``."""
+    with its equations, :func:`orthoglide_cas.kinematics.robots.resolve`), else ``("mechanism",
+    mech)``."""
     if robot is None:
         return "orthoglide", LEG_LENGTH if l is None else l
-    from ..robots import resolve
+    from orthoglide_cas.kinematics.robots import resolve
 
     og, mech = resolve(robot)
     if og is not None:
@@ -198,7 +207,7 @@ def programs(functions=None, params: str = "args", l=None, k=tuple(PAPER_K), mod
         ``l`` (the mechanism's parameter values) and ``k`` are built in.
     l, k : numbers, kept exact
         Used with ``params="fixed"``; ``l`` None: the robot's, by default the prototype's
-        (:data:`orthoglide_cas.paper.LEG_LENGTH`, 310 mm); ``k`` Eq. 13 by default.
+        (:data:`orthoglide_cas.base.paper.LEG_LENGTH`, 310 mm); ``k`` Eq. 13 by default.
     mode : str or sign tuple
         IKP working mode wherever ρ is computed from X (default ``+++``; the Orthoglide's),
         or of a mechanism's closed ``ikp`` (one sign per joint).
@@ -206,7 +215,7 @@ def programs(functions=None, params: str = "args", l=None, k=tuple(PAPER_K), mod
         DKP assembly mode, the sign of det(A) (default -1, the home pose's; the Orthoglide's).
     robot : Orthoglide or Mechanism, optional
         None: the Orthoglide.  A mechanism with the Orthoglide's equations (at any ``l``) is
-        the Orthoglide (:func:`orthoglide_cas.robots.resolve`); any other gets
+        the Orthoglide (:func:`orthoglide_cas.kinematics.robots.resolve`); any other gets
         :class:`Program` and :class:`NewtonProgram` objects of :mod:`._mechanism`.
 
     Returns
@@ -223,9 +232,9 @@ def programs(functions=None, params: str = "args", l=None, k=tuple(PAPER_K), mod
     >>> programs("nope")
     Traceback (most recent call last):
     ...
-    orthoglide_cas.exceptions.InputError: unknown function(s) nope; choose from ikp, dkp, ...
+    orthoglide_cas.base.exceptions.InputError: unknown function(s) nope; choose from ikp, dkp, ...
     """
-    from ..kinematics import parse_mode
+    from orthoglide_cas.kinematics import parse_mode
 
     kind, what = _route(robot, l, mode, assembly)
     if kind == "mechanism":

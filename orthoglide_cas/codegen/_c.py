@@ -6,12 +6,24 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.precedence import PRECEDENCE
 
-from ._common import ORTHOGLIDE_STYLE, Style, banner_lines, check_groups, param_checks, power
-from ._functions import (
+from orthoglide_cas.codegen._common import (
+    ORTHOGLIDE_STYLE,
+    Style,
+    banner_lines,
+    check_groups,
+    param_checks,
+    power,
+)
+from orthoglide_cas.codegen._functions import (
     STATUS_OUTSIDE_WORKSPACE,
     Program,
 )
-from ._schedule import batch_reciprocals, checks_show_in_outputs, hoist_by_level, phases
+from orthoglide_cas.codegen._schedule import (
+    batch_reciprocals,
+    checks_show_in_outputs,
+    hoist_by_level,
+    phases,
+)
 
 
 class CPrinter(C99CodePrinter):

@@ -8,8 +8,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..model import L
-from ._functions import (
+from orthoglide_cas.codegen._functions import (
     L_RANGE,
     NEAR_SINGULAR,
     ORTHOGLIDE_STATUS_NAMES,
@@ -21,6 +20,7 @@ from ._functions import (
     FunctionSpec,
     Program,
 )
+from orthoglide_cas.mechanisms._orthoglide_model import L
 
 GENERATOR = "orthoglide_cas.codegen"
 _TAU = f"{NEAR_SINGULAR:g}".replace("e-0", "e-")  # 1e-9, not 1e-09
@@ -149,7 +149,7 @@ def select_functions(functions, catalogue, where: str = "") -> list[str]:
     >>> select_functions("projection, ikp", ["ikp", "dkp", "projection"])
     ['ikp', 'projection']
     """
-    from ..exceptions import InputError
+    from orthoglide_cas.base.exceptions import InputError
 
     if functions is None:
         return list(catalogue)

@@ -33,9 +33,9 @@ from fractions import Fraction
 
 import sympy as sp
 
-from ..exceptions import InputError
-from ..mechanism import RealAlgebraic
-from ._functions import NamedConstant
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.codegen._functions import NamedConstant
+from orthoglide_cas.mechanism import RealAlgebraic
 
 __all__ = ["PRECISION", "constant_name", "named_constants", "nearest_double", "reducer"]
 

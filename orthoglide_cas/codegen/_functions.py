@@ -1,7 +1,8 @@
 """The exported functions, described once for every target language.
 
 Each :class:`FunctionSpec` names its inputs, parameters and outputs and says how its outputs are
-computed from :mod:`orthoglide_cas.expressions` -- the same exact sympy expressions the library
+computed from :mod:`orthoglide_cas.mechanisms._orthoglide_symbolic` -- the same exact sympy
+expressions the library
 evaluates.  :func:`lower` turns a spec into a :class:`Program`: a straight-line sequence of
 assignments in which every square root and every division is an explicit, named step (so that
 the printers can check radicands and denominators), common subexpressions are eliminated with
@@ -17,13 +18,13 @@ from functools import lru_cache
 import flint
 import sympy as sp
 
-from .. import expressions as ex
-from .._factor import factor_mpoly
-from ..exceptions import InputError
-from ..model import RHO_SYMBOLS, X_SYMBOLS, L
-from ..paper import LEG_LENGTH
-from ..paper import K as PAPER_K
-from ..trajectory import SINGULAR_TOLERANCE
+from orthoglide_cas.algebra.factor import factor_mpoly
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.base.paper import LEG_LENGTH
+from orthoglide_cas.base.paper import K as PAPER_K
+from orthoglide_cas.mechanisms import _orthoglide_symbolic as ex
+from orthoglide_cas.mechanisms._orthoglide_model import RHO_SYMBOLS, X_SYMBOLS, L
+from orthoglide_cas.path.trajectory import SINGULAR_TOLERANCE
 
 __all__ = [
     "FUNCTION_NAMES",
@@ -86,7 +87,7 @@ STATUS_NAMES: dict[int, str] = {**ORTHOGLIDE_STATUS_NAMES, STATUS_NOT_CONVERGED:
 #: Relative near-singular threshold: a denominator ``d`` that measures a singularity, of degree
 #: ``n`` in the lengths (1 for a leg term ``x_i - rho_i``, 3 for ``det V``), is taken as zero
 #: when ``|d| < NEAR_SINGULAR * l**n``.  It is the library's
-#: :data:`orthoglide_cas.trajectory.SINGULAR_TOLERANCE`: the legs have length ``l``, so
+#: :data:`orthoglide_cas.path.trajectory.SINGULAR_TOLERANCE`: the legs have length ``l``, so
 #: ``|det V| / l**3`` is the relative det(A) and ``|x_i - rho_i| / l`` the serial measure below
 #: which ``joint_motion`` and the accuracy maps refuse a sample; the generated code refuses what
 #: the library refuses.  At the threshold, Eq. 15 amplifies the joint errors about 1e9 times.
@@ -247,7 +248,7 @@ def _exact(value, name: str) -> sp.Rational:
 def _normalise(params: str, l, k, mode, assembly):
     if params not in ("args", "fixed"):
         raise InputError(f"params must be 'args' or 'fixed', got {params!r}")
-    from ..kinematics import parse_mode
+    from orthoglide_cas.kinematics import parse_mode
 
     mode = parse_mode(mode)
     if assembly not in (-1, 1):

@@ -3,7 +3,8 @@
 A mechanism with angle pairs (:attr:`~orthoglide_cas.mechanism.Mechanism.angle_pairs`: pose
 variables ``(c, s)`` with the relation ``c² + s² − 1``, the 3-RPR's orientation) keeps them
 inside its polynomials; a person gives φ.  So its generated functions take the **interface
-pose** of :mod:`orthoglide_cas.angles` (``x, y, phi``; rates ``phi_dot``, ``phi_ddot`` in rad/s,
+pose** of :mod:`orthoglide_cas.mechanism.angles` (``x, y, phi``; rates ``phi_dot``, ``phi_ddot`` in
+rad/s,
 rad/s²) and begin with ``c = cos(phi)``, ``s = sin(phi)`` -- computed once, the common
 subexpression of everything after them, which stays polynomial or rational as for any other
 mechanism:
@@ -12,7 +13,8 @@ mechanism:
   (substituted into the rate formulas, which are then expanded);
 * the interface Jacobian ``A_φ = ∂F/∂(x, y, φ)``: the column of φ is ``c ∂F/∂s − s ∂F/∂c``,
   so ``d(x, y, φ)/dρ = −A_φ⁻¹ B`` -- the rows ``∂φ/∂ρ = c ∂s/∂ρ − s ∂c/∂ρ`` of
-  :func:`orthoglide_cas.angles.interface_jacobian` (on the circle ``det A_square = −2 det A_φ``
+  :func:`orthoglide_cas.mechanism.angles.interface_jacobian` (on the circle ``det A_square = −2 det
+  A_φ``
   for one pair), solved 3 × 3 instead of 4 × 4;
 * the angle relations are identities at the interface: ``constraints`` reports the other
   relations only; a Newton DKP iterates on ``(x, y, c, s)`` from ``(cos φ0, sin φ0)`` and
@@ -36,9 +38,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..angles import interface_names
-from ..exceptions import InputError
-from ..mechanism import Mechanism
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.mechanism import Mechanism
+from orthoglide_cas.mechanism.angles import interface_names
 
 __all__ = ["Interface"]
 
@@ -49,7 +51,7 @@ class Interface:
     Attributes
     ----------
     names : tuple of str
-        :func:`orthoglide_cas.angles.interface_names`.
+        :func:`orthoglide_cas.mechanism.angles.interface_names`.
     symbols, dot, ddot : tuple of sympy.Symbol
         The interface coordinates and their rates (``phi``, ``phi_dot``, ``phi_ddot``; a
         coordinate that is not an angle keeps its pose symbol and rate symbols).

@@ -22,7 +22,7 @@ Orthoglide's (:func:`~orthoglide_cas.codegen.lower`, the printers of :mod:`._c`,
   :func:`orthoglide_cas.errors.project_rss`).
 
 **Angles** (:mod:`._interface`): a mechanism with angle pairs ``(c, s)`` takes and returns
-the interface pose of :mod:`orthoglide_cas.angles` -- ``(x, y, phi)``, rates ``phi_dot``,
+the interface pose of :mod:`orthoglide_cas.mechanism.angles` -- ``(x, y, phi)``, rates ``phi_dot``,
 ``phi_ddot`` -- and each function starts with ``c = cos(phi)``, ``s = sin(phi)``; its
 ``dx_drho`` and Eq. 15 give the rows ``∂φ/∂ρ`` (``dphi`` in rad), ``dkp_newton`` returns
 ``phi = atan2(s, c)``, and ``constraints`` omits the angle relations (identities there).
@@ -30,7 +30,7 @@ the interface pose of :mod:`orthoglide_cas.angles` -- ``(x, y, phi)``, rates ``p
 **Linear solves** are symbolic: ``M⁻¹ v = adj(M) v / det M``, the adjugate and determinant
 expanded exactly, then shared by :func:`sympy.cse`.  That is exact and cheap for the small
 systems of these robots; above :data:`MAX_DIMENSION` unknowns the expressions grow
-factorially and :class:`~orthoglide_cas.exceptions.InputError` refuses the mechanism.
+factorially and :class:`~orthoglide_cas.base.exceptions.InputError` refuses the mechanism.
 
 **Singularity**: every determinant the code divides by passes through a guard before its
 reciprocal, zero when ``|det M| < NEAR_SINGULAR · Π_i ‖M_i‖`` -- relative to Hadamard's bound
@@ -69,13 +69,11 @@ from functools import lru_cache, partial
 
 import sympy as sp
 
-from ..exceptions import InputError
-from ..expressions import K_SYMBOLS
-from ..mechanism import Mechanism
-from ..paper import K as PAPER_K
-from ._common import Style, select_functions
-from ._constants import constant_name, named_constants, reducer
-from ._functions import (
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.base.paper import K as PAPER_K
+from orthoglide_cas.codegen._common import Style, select_functions
+from orthoglide_cas.codegen._constants import constant_name, named_constants, reducer
+from orthoglide_cas.codegen._functions import (
     NEAR_SINGULAR,
     STATUS_INVALID_INPUT,
     STATUS_NAMES,
@@ -90,8 +88,10 @@ from ._functions import (
     _flint_factor,
     lower,
 )
-from ._interface import Interface
-from ._newton import NEWTON_MAX_ITERATIONS, NEWTON_RTOL, NewtonProgram
+from orthoglide_cas.codegen._interface import Interface
+from orthoglide_cas.codegen._newton import NEWTON_MAX_ITERATIONS, NEWTON_RTOL, NewtonProgram
+from orthoglide_cas.mechanism import Mechanism
+from orthoglide_cas.mechanisms._orthoglide_symbolic import K_SYMBOLS
 
 __all__ = ["MECHANISM_FUNCTION_NAMES", "MAX_DIMENSION", "c_identifier", "check_names",
            "mechanism_function_names", "mechanism_names", "mechanism_programs",
@@ -212,7 +212,7 @@ def _output_names(mech: Mechanism) -> set[str]:
     names |= {f"{j}_ddot" for j in joints} | {f"d{p}" for p in pose}
     names |= {f"e{i + 1}" for i in range(k)}
     if mech.angle_pairs:  # Eq. 15's dphi
-        from ..angles import interface_names
+        from orthoglide_cas.mechanism.angles import interface_names
 
         names |= {f"d{p}" for p in interface_names(mech)}
     return names
@@ -234,7 +234,7 @@ def check_names(mech: Mechanism, params: str = "fixed") -> None:
     >>> check_names(m)
     Traceback (most recent call last):
     ...
-    orthoglide_cas.exceptions.InputError: codegen: the variable name 't0' of m is a name of
+    orthoglide_cas.base.exceptions.InputError: codegen: the variable name 't0' of m is a name of
     the generated code (a temporary, a keyword or a function it uses, or a macro or type of the
     C headers, such as M_PI, NULL or size_t); rename it
     """

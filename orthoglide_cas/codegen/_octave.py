@@ -8,8 +8,15 @@ import sympy as sp
 from sympy.printing.octave import OctaveCodePrinter
 from sympy.printing.precedence import PRECEDENCE
 
-from ._common import ORTHOGLIDE_STYLE, Style, banner_lines, check_groups, param_checks, power
-from ._functions import (
+from orthoglide_cas.codegen._common import (
+    ORTHOGLIDE_STYLE,
+    Style,
+    banner_lines,
+    check_groups,
+    param_checks,
+    power,
+)
+from orthoglide_cas.codegen._functions import (
     STATUS_INVALID_INPUT,
     STATUS_NOT_CONVERGED,
     STATUS_OUTSIDE_WORKSPACE,

@@ -6,9 +6,17 @@ from pathlib import Path
 
 import numpy as np
 
-from ..paper import LEG_LENGTH
-from ..paper import K as PAPER_K
-from . import FUNCTION_NAMES, LANGUAGES, c_compiler, compile_c, operation_counts, programs, write
+from orthoglide_cas.base.paper import LEG_LENGTH
+from orthoglide_cas.base.paper import K as PAPER_K
+from orthoglide_cas.codegen import (
+    FUNCTION_NAMES,
+    LANGUAGES,
+    c_compiler,
+    compile_c,
+    operation_counts,
+    programs,
+    write,
+)
 
 __all__ = ["stage_codegen"]
 
@@ -54,8 +62,8 @@ def stage_codegen(out: Path, context: dict) -> list[str]:
 
 
 def _check_c(results: dict) -> dict:
-    from ..errors import trajectory_errors
-    from ..trajectory import joint_motion, paper_trajectory
+    from orthoglide_cas.errors import trajectory_errors
+    from orthoglide_cas.path.trajectory import joint_motion, paper_trajectory
 
     lib = compile_c(["projection"], params="fixed")
     worst, samples = 0.0, 0

@@ -2,7 +2,7 @@
 
 :data:`BUILTINS` maps a name to a :class:`~orthoglide_cas.mechanism.Mechanism`; :func:`get`
 looks one up and :func:`load` takes a built-in's name or the path of a TOML file
-(:mod:`orthoglide_cas.mechanisms.toml`).
+(:mod:`orthoglide_cas.mechanism.toml`).
 
 Examples
 --------
@@ -17,13 +17,13 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from ..exceptions import InputError
-from ..mechanism import Mechanism
-from .linear_delta import LINEAR_DELTA, make_linear_delta
-from .orthoglide import ORTHOGLIDE, make_orthoglide
-from .rpr3 import RPR3, make_3rpr
-from .toml import read as read_toml
-from .toml import reads as reads_toml
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.mechanism import Mechanism
+from orthoglide_cas.mechanism.toml import read as read_toml
+from orthoglide_cas.mechanism.toml import reads as reads_toml
+from orthoglide_cas.mechanisms.linear_delta import LINEAR_DELTA, make_linear_delta
+from orthoglide_cas.mechanisms.orthoglide import ORTHOGLIDE, make_orthoglide
+from orthoglide_cas.mechanisms.rpr3 import RPR3, make_3rpr
 
 __all__ = ["BUILTINS", "get", "load", "ORTHOGLIDE", "LINEAR_DELTA", "RPR3", "make_orthoglide",
            "make_linear_delta", "make_3rpr", "read_toml", "reads_toml"]
@@ -53,7 +53,7 @@ def get(name: str) -> Mechanism:
     >>> get("hexapod")
     Traceback (most recent call last):
     ...
-    orthoglide_cas.exceptions.InputError: no built-in mechanism 'hexapod'
+    orthoglide_cas.base.exceptions.InputError: no built-in mechanism 'hexapod'
     (built-ins: 3rpr, linear_delta, orthoglide)
     """
     if not isinstance(name, str) or name not in BUILTINS:
@@ -82,7 +82,7 @@ def load(path_or_name: str | os.PathLike) -> Mechanism:
     >>> load("no/such/file.toml")
     Traceback (most recent call last):
     ...
-    orthoglide_cas.exceptions.InputError: no built-in mechanism 'no/such/file.toml' and no
+    orthoglide_cas.base.exceptions.InputError: no built-in mechanism 'no/such/file.toml' and no
     such file (built-ins: 3rpr, linear_delta, orthoglide)
     """
     if isinstance(path_or_name, str) and path_or_name in BUILTINS:

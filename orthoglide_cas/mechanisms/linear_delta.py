@@ -26,11 +26,11 @@ from collections.abc import Sequence
 
 import sympy as sp
 
-from .. import model
-from ..exceptions import InputError
-from ..mechanism import Mechanism
-from ..numbers import exact_rational
-from ..paper import LEG_LENGTH
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.base.numbers import exact_rational
+from orthoglide_cas.base.paper import LEG_LENGTH
+from orthoglide_cas.mechanism import Mechanism
+from orthoglide_cas.mechanisms import _orthoglide_model as model
 
 __all__ = ["make_linear_delta", "LINEAR_DELTA"]
 
@@ -105,7 +105,7 @@ def make_linear_delta(directions=_AXES, origins=None, offsets=None, l=LEG_LENGTH
     >>> make_linear_delta([(0, 0, 0), (0, 1, 0), (0, 0, 1)])
     Traceback (most recent call last):
     ...
-    orthoglide_cas.exceptions.InputError: directions[0] is the zero vector
+    orthoglide_cas.base.exceptions.InputError: directions[0] is the zero vector
     """
     U = _vectors(directions, "directions", nonzero=True)
     Bv = _vectors(origins, "origins")

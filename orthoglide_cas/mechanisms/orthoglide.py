@@ -1,9 +1,11 @@
 """The Orthoglide 3-axis as a :class:`~orthoglide_cas.mechanism.Mechanism`, with its closed forms.
 
 Joints ``rho1..rho3``, pose ``x, y, z``, parameter ``l = 310`` (mm) and the constraints of
-:func:`orthoglide_cas.model.constraints` (the same symbols), ``F_i = |X − ρ_i e_i|² − l²``; home
+:func:`orthoglide_cas.mechanisms._orthoglide_model.constraints` (the same symbols), ``F_i = |X − ρ_i
+e_i|² − l²``; home
 ``X = 0``, ``ρ = (l, l, l)``.  The closed forms of :mod:`orthoglide_cas.kinematics` are
-registered as the fast route of :mod:`orthoglide_cas.solvers`, for every mechanism with these
+registered as the fast route of :mod:`orthoglide_cas.kinematics.solvers`, for every mechanism with
+these
 equations (at any ``l``).
 
 Examples
@@ -17,11 +19,11 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp  # noqa: F401 - used by the module's doctest
 
-from .. import kinematics as kin
-from .. import model
-from ..exceptions import WorkspaceError
-from ..mechanism import Mechanism
-from ..solvers import register_closed_form
+from orthoglide_cas import kinematics as kin
+from orthoglide_cas.base.exceptions import WorkspaceError
+from orthoglide_cas.kinematics.solvers import register_closed_form
+from orthoglide_cas.mechanism import Mechanism
+from orthoglide_cas.mechanisms import _orthoglide_model as model
 
 __all__ = ["ORTHOGLIDE", "make_orthoglide"]
 

@@ -35,7 +35,7 @@ The DKP.  ``F_1 − F_2`` and ``F_1 − F_3`` are linear in ``(x, y)``: Cramer g
 and leaves the classical sextic :func:`dkp_univariate` (its leading coefficient is ``G(−1, 0)``:
 it vanishes exactly when φ = π is a solution).  Its real roots are counted exactly (isolated
 through the norm over ℚ, each attributed to ``h`` or its conjugate in ball arithmetic); each
-gives a pose, polished by Newton and Krawczyk-certified by :mod:`orthoglide_cas.solvers`
+gives a pose, polished by Newton and Krawczyk-certified by :mod:`orthoglide_cas.kinematics.solvers`
 (registered as the 3-RPR's fast route, since the generic route eliminates over ℚ only).
 
 Examples
@@ -59,10 +59,10 @@ import flint
 import numpy as np
 import sympy as sp
 
-from ..exceptions import InputError, WorkspaceError
-from ..mechanism import Mechanism, RealAlgebraic
-from ..numbers import exact_rational
-from ..solvers import register_closed_form
+from orthoglide_cas.base.exceptions import InputError, WorkspaceError
+from orthoglide_cas.base.numbers import exact_rational
+from orthoglide_cas.kinematics.solvers import register_closed_form
+from orthoglide_cas.mechanism import Mechanism, RealAlgebraic
 
 __all__ = ["make_3rpr", "RPR3", "LITERATURE_BASE", "LITERATURE_SIDES", "LITERATURE_JOINTS",
            "dkp_univariate",
@@ -175,7 +175,7 @@ def make_3rpr(base=LITERATURE_BASE, platform=None, sides=None, *, home_pose=None
     >>> make_3rpr(sides=(1, 2, 4))
     Traceback (most recent call last):
     ...
-    orthoglide_cas.exceptions.InputError: sides 1, 2, 4 violate the triangle inequality (each
+    orthoglide_cas.base.exceptions.InputError: sides 1, 2, 4 violate the triangle inequality (each
     side must be shorter than the other two together)
     """
     A = _points(base, "base")

@@ -12,7 +12,7 @@ command line and every file written.
 The package's parts (the public names of the first three are re-exported here):
 
 * ``report._table2``: Table 2 beside the paper, compared by the rounding rule of
-  :func:`orthoglide_cas.paper.check_entry` (:data:`TABLE2_RULE`); its stages
+  :func:`orthoglide_cas.base.paper.check_entry` (:data:`TABLE2_RULE`); its stages
   ``_stage_table2`` (``table2.csv``, ``table2.md``, ``table2_rounding.csv``) and
   ``_stage_table2_brackets`` (after the certificates): Table 2 again, with the certified
   brackets, the rule applied to the whole bracket; an entry that straddles a rounding
@@ -45,15 +45,20 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from .. import __version__
-from ..errors import PAPER_MODEL, PAPER_SCALE
-from ..exceptions import InputError
-from ..limits import check_samples
-from ..model import ORTHOGLIDE
-from ..trajectory import paper_trajectories
-from ._conclusion import conclusion_rows, conclusion_verdict, format_conclusion, singularity_margins
-from ._table1 import _stage_table1 as _stage_table1
-from ._table1 import (
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.base.limits import check_samples
+from orthoglide_cas.base.version import __version__
+from orthoglide_cas.errors import PAPER_MODEL, PAPER_SCALE
+from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+from orthoglide_cas.path.trajectory import paper_trajectories
+from orthoglide_cas.report._conclusion import (
+    conclusion_rows,
+    conclusion_verdict,
+    format_conclusion,
+    singularity_margins,
+)
+from orthoglide_cas.report._table1 import _stage_table1 as _stage_table1
+from orthoglide_cas.report._table1 import (
     fitted_table2_rows,
     format_constant,
     format_fit_residuals,
@@ -64,7 +69,7 @@ from ._table1 import (
     table1_comparison,
     table1_ratio_ranges,
 )
-from ._table2 import (
+from orthoglide_cas.report._table2 import (
     DEFAULT_SAMPLES,
     TABLE2_COLUMNS,
     TABLE2_RULE,
@@ -74,9 +79,9 @@ from ._table2 import (
     table2_rows,
     within_rounding,
 )
-from ._table2 import FINEST_WIDTH as FINEST_WIDTH
-from ._table2 import _stage_table2 as _stage_table2
-from ._table2 import _stage_table2_brackets as _stage_table2_brackets
+from orthoglide_cas.report._table2 import FINEST_WIDTH as FINEST_WIDTH
+from orthoglide_cas.report._table2 import _stage_table2 as _stage_table2
+from orthoglide_cas.report._table2 import _stage_table2_brackets as _stage_table2_brackets
 
 __all__ = ["DEFAULT_SAMPLES", "TABLE2_COLUMNS", "TABLE2_RULE", "table2_rows", "within_rounding",
            "table2_agreement", "table2_headline", "format_table2",
@@ -128,8 +133,8 @@ STAGES: list[str] = ["orthoglide_cas.report._table2:_stage_table2",
                      "orthoglide_cas.report._table1:_stage_table1",
                      "orthoglide_cas.plotting:stage_figures",
                      "orthoglide_cas.codegen._stage:stage_codegen",
-                     "orthoglide_cas.projections:stage_eliminations",
-                     "orthoglide_cas._certify_stage:stage_certificates",
+                     "orthoglide_cas.path.projections:stage_eliminations",
+                     "orthoglide_cas.report.certify_stage:stage_certificates",
                      "orthoglide_cas.report._table2:_stage_table2_brackets",
                      # keep the report.md writer LAST: it assembles what the others wrote
                      "orthoglide_cas.report._markdown:stage_report_md"]
@@ -146,7 +151,7 @@ def reproduce(out: str | Path = "results", samples: int = DEFAULT_SAMPLES,
     """Run every stage into ``out`` and write ``report.json``; returns the report.
 
     ``options`` are copied into the stages' context (e.g. ``{"figure_format": "svg"}``).
-    ``samples`` is at most :data:`~orthoglide_cas.limits.MAX_SAMPLES`.
+    ``samples`` is at most :data:`~orthoglide_cas.base.limits.MAX_SAMPLES`.
 
     Parameters
     ----------

@@ -24,7 +24,7 @@ def singularity_margins(motions: dict) -> dict[str, float]:
     Parameters
     ----------
     motions : dict
-        Trajectory name → its :class:`~orthoglide_cas.trajectory.JointMotion`.
+        Trajectory name → its :class:`~orthoglide_cas.path.trajectory.JointMotion`.
 
     Returns
     -------
@@ -33,12 +33,12 @@ def singularity_margins(motions: dict) -> dict[str, float]:
 
     Examples
     --------
-    >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
+    >>> from orthoglide_cas.path.trajectory import joint_motion, paper_trajectory
     >>> m = {n: joint_motion(paper_trajectory(n), samples=201) for n in ("T3", "T5")}
     >>> {n: round(v, 3) for n, v in singularity_margins(m).items()}
     {'T3': 0.975, 'T5': 0.111}
     """
-    from .. import kinematics as kin
+    from orthoglide_cas import kinematics as kin
 
     return {name: float(np.abs(kin.relative_det_a(m.X, m.rho)).min())
             for name, m in motions.items()}

@@ -35,9 +35,9 @@ import json
 import re
 from pathlib import Path
 
-from .. import __version__
-from ._table1 import format_constant
-from ._table2 import table2_agreement, table2_headline
+from orthoglide_cas.base.version import __version__
+from orthoglide_cas.report._table1 import format_constant
+from orthoglide_cas.report._table2 import table2_agreement, table2_headline
 
 __all__ = ["stage_report_md", "demote_headings", "unlink_pages", "PAPER_CITATION"]
 

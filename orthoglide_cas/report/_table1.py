@@ -3,7 +3,7 @@
 * :func:`table1_comparison` and :func:`table1_ratio_ranges`: the model's min, max and mean
   |Δρ| against Table 1's, and their ratios (:func:`format_table1_comparison`);
 * :func:`format_constant`, :func:`format_statistics_fit`, :func:`format_fit_residuals`: the
-  constants fitted to Table 1 (:func:`orthoglide_cas.fitting.fit_statistics`), to the
+  constants fitted to Table 1 (:func:`orthoglide_cas.errors.fitting.fit_statistics`), to the
   precision their intervals support, and the residuals;
 * :func:`fitted_table2_rows` and :func:`format_table2_fitted`: Table 2 under the fitted
   constants, beside the paper's and Eq. 13's;
@@ -22,17 +22,17 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import PAPER_MODEL, trajectory_errors
-from ..paper import TABLE2
-from ..trajectory import joint_motion, paper_trajectories
-from ._conclusion import (
+from orthoglide_cas.base.paper import TABLE2
+from orthoglide_cas.errors import PAPER_MODEL, trajectory_errors
+from orthoglide_cas.path.trajectory import joint_motion, paper_trajectories
+from orthoglide_cas.report._conclusion import (
     _conclusion_markdown,
     _max_over_axes,
     conclusion_rows,
     conclusion_verdict,
     singularity_margins,
 )
-from ._table2 import DEFAULT_SAMPLES, _signed
+from orthoglide_cas.report._table2 import DEFAULT_SAMPLES, _signed
 
 __all__ = ["table1_comparison", "table1_ratio_ranges", "format_table1_comparison",
            "format_constant", "format_statistics_fit", "format_fit_residuals",
@@ -48,7 +48,7 @@ _STAT_CELL = {"min_um": "min", "max_um": "max", "mean_abs_um": "mean \\|·\\|"}
 def table1_comparison(model: list[dict], table1: list[dict]) -> list[dict]:
     """Model statistics against Table 1, per trajectory and joint, with model / Table 1.
 
-    Both in the format of :func:`orthoglide_cas.fitting.data_statistics` (µm).  ``ratio``
+    Both in the format of :func:`orthoglide_cas.errors.fitting.data_statistics` (µm).  ``ratio``
     is None where the two have opposite signs; ``constant`` marks a model that is constant
     along the run (T3's Δρ3: the joint is at rest, the model is k1).
 
@@ -56,9 +56,9 @@ def table1_comparison(model: list[dict], table1: list[dict]) -> list[dict]:
     ----------
     model : list of dict
         The model's statistics per trajectory
-        (:func:`orthoglide_cas.fitting.model_statistics`), µm.
+        (:func:`orthoglide_cas.errors.fitting.model_statistics`), µm.
     table1 : list of dict
-        Table 1's (:func:`orthoglide_cas.fitting.table1_statistics`), µm; trajectories
+        Table 1's (:func:`orthoglide_cas.errors.fitting.table1_statistics`), µm; trajectories
         missing here are skipped.
 
     Returns
@@ -69,8 +69,8 @@ def table1_comparison(model: list[dict], table1: list[dict]) -> list[dict]:
 
     Examples
     --------
-    >>> from orthoglide_cas.fitting import model_statistics, table1_statistics
-    >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
+    >>> from orthoglide_cas.errors.fitting import model_statistics, table1_statistics
+    >>> from orthoglide_cas.path.trajectory import joint_motion, paper_trajectory
     >>> m = model_statistics(PAPER_MODEL.k, {"T1": joint_motion(paper_trajectory("T1"))})
     >>> c = table1_comparison(m, table1_statistics())[0]
     >>> c["trajectory"], c["joint"], round(c["model_um"]["min_um"], 1), c["table1_um"]["min_um"]
@@ -224,13 +224,13 @@ def format_constant(value: float, low: float, high: float) -> str:
 def format_statistics_fit(fit, paper_rms_um: float) -> str:
     """Markdown: the constants fitted to Table 1's statistics beside Eq. 13's, and the quality.
 
-    ``fit`` is a :class:`orthoglide_cas.fitting.StatisticsFit` (k in m, Eq. 13's unit);
+    ``fit`` is a :class:`orthoglide_cas.errors.fitting.StatisticsFit` (k in m, Eq. 13's unit);
     ``paper_rms_um`` the RMS misfit of Eq. 13's constants on the same statistics.
 
     Parameters
     ----------
     fit : StatisticsFit
-        From :func:`orthoglide_cas.fitting.fit_statistics`.
+        From :func:`orthoglide_cas.errors.fitting.fit_statistics`.
     paper_rms_um : float
         The RMS misfit of Eq. 13's constants on the same statistics, µm.
 
@@ -242,8 +242,8 @@ def format_statistics_fit(fit, paper_rms_um: float) -> str:
 
     Examples
     --------
-    >>> from orthoglide_cas.fitting import fit_statistics, model_statistics
-    >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
+    >>> from orthoglide_cas.errors.fitting import fit_statistics, model_statistics
+    >>> from orthoglide_cas.path.trajectory import joint_motion, paper_trajectory
     >>> m = {"T3": joint_motion(paper_trajectory("T3"), samples=201)}
     >>> fit = fit_statistics(model_statistics((1e-5, 1e-6, 1e-7), m), m)
     >>> print(format_statistics_fit(fit, 100.0).splitlines()[2])
@@ -282,7 +282,7 @@ def format_fit_residuals(fit) -> str:
     Parameters
     ----------
     fit : StatisticsFit
-        From :func:`orthoglide_cas.fitting.fit_statistics`.
+        From :func:`orthoglide_cas.errors.fitting.fit_statistics`.
 
     Returns
     -------
@@ -292,8 +292,8 @@ def format_fit_residuals(fit) -> str:
 
     Examples
     --------
-    >>> from orthoglide_cas.fitting import fit_statistics, model_statistics
-    >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
+    >>> from orthoglide_cas.errors.fitting import fit_statistics, model_statistics
+    >>> from orthoglide_cas.path.trajectory import joint_motion, paper_trajectory
     >>> m = {"T3": joint_motion(paper_trajectory("T3"), samples=201)}
     >>> fit = fit_statistics(model_statistics((1e-5, 1e-6, 1e-7), m), m)
     >>> print(format_fit_residuals(fit).splitlines()[2])
@@ -323,7 +323,8 @@ def fitted_table2_rows(model, motions: dict) -> list[dict]:
         The joint error model (Eq. 12 constants, the Table 2 convention of
         :func:`~orthoglide_cas.errors.trajectory_errors`).
     motions : dict
-        Trajectory name (``T1`` … ``T5``) → its :class:`~orthoglide_cas.trajectory.JointMotion`.
+        Trajectory name (``T1`` … ``T5``) → its
+        :class:`~orthoglide_cas.path.trajectory.JointMotion`.
 
     Returns
     -------
@@ -333,7 +334,7 @@ def fitted_table2_rows(model, motions: dict) -> list[dict]:
 
     Examples
     --------
-    >>> from orthoglide_cas.trajectory import joint_motion, paper_trajectory
+    >>> from orthoglide_cas.path.trajectory import joint_motion, paper_trajectory
     >>> rows = fitted_table2_rows(PAPER_MODEL, {"T3": joint_motion(paper_trajectory("T3"))})
     >>> rows[0]["axis"], round(rows[0]["max_mm"], 3), rows[0]["paper_max"]
     ('x', 1.261, '1.30')
@@ -429,7 +430,7 @@ _NOT_REPRODUCIBLE = (
     "Fig. 7 (the joint errors measured on the prototype) and Table 1 (their min, max and mean "
     "|Δρ|) are measurements: the paper publishes neither the samples nor the controller "
     "settings that produced them, so no computation here reproduces them. Table 1 is used as "
-    "published data (`orthoglide_cas.paper.TABLE1`) to test the error model, and Fig. 8's "
+    "published data (`orthoglide_cas.base.paper.TABLE1`) to test the error model, and Fig. 8's "
     "measured curves cannot be redrawn: the figures stage draws the model with Table 1's min "
     "and max as lines.")
 
@@ -449,7 +450,7 @@ def table1_analysis(samples: int = DEFAULT_SAMPLES, table2: list[dict] | None = 
     dict
         ``motions``, ``comparison`` (:func:`table1_comparison`), ``ranges``
         (:func:`table1_ratio_ranges`), ``eq13_rms_um``, ``fit``
-        (:class:`~orthoglide_cas.fitting.StatisticsFit`), ``fitted`` and ``eq13``
+        (:class:`~orthoglide_cas.errors.fitting.StatisticsFit`), ``fitted`` and ``eq13``
         (Table 2 rows), ``margins``, ``conclusion`` (:func:`conclusion_rows`) and
         ``verdicts`` (:func:`conclusion_verdict` per source), ``centers``.
 
@@ -459,7 +460,7 @@ def table1_analysis(samples: int = DEFAULT_SAMPLES, table2: list[dict] | None = 
     >>> a["conclusion"][0]["trajectory"], a["conclusion"][-1]["trajectory"]
     ('T5', 'T3')
     """
-    from ..fitting import fit_statistics, model_statistics, table1_statistics
+    from orthoglide_cas.errors.fitting import fit_statistics, model_statistics, table1_statistics
 
     trajectories = paper_trajectories()
     motions = {n: joint_motion(t, samples=samples) for n, t in trajectories.items()}
@@ -519,7 +520,8 @@ def _table1_markdown(a: dict) -> str:
         "piecewise linear overall (mean |·| is not linear where Δρ changes sign). The squared "
         "residuals are minimised by nonlinear least squares (scipy `least_squares` from "
         f"{fit.starts} starts, then the exact active-set iteration; "
-        "`orthoglide_cas.fitting.fit_statistics`). Profile interval: where the best RSS over "
+        "`orthoglide_cas.errors.fitting.fit_statistics`). Profile interval: where the best RSS "
+        "over "
         f"the other constants has risen by RSS/({len(fit.labels)} − {len(fit.terms)}), about "
         "one standard deviation if the misfit were noise, which it is not.", "",
         format_statistics_fit(fit, a["eq13_rms_um"]), "",

@@ -1,7 +1,8 @@
 """Table 2 beside the paper: the rows, the rounding rule, the agreement, the tables, the stages.
 
 * :func:`table2_rows` recomputes Table 2 (Eq. 15 along T1…T5) and compares every entry by the
-  rule of :func:`orthoglide_cas.paper.check_entry` (:data:`TABLE2_RULE`; :func:`within_rounding`);
+  rule of :func:`orthoglide_cas.base.paper.check_entry` (:data:`TABLE2_RULE`;
+  :func:`within_rounding`);
 * :func:`table2_agreement` counts the comparison and :func:`table2_headline` states it;
 * :func:`format_table2` is the Markdown table (ours, the bracket, the paper, the difference,
   the rounded value, the verdict);
@@ -22,10 +23,10 @@ from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal
 from fractions import Fraction
 from pathlib import Path
 
-from ..errors import PAPER_MODEL, PAPER_SCALE, trajectory_errors
-from ..model import ORTHOGLIDE, Orthoglide
-from ..paper import TABLE2, check_entry, round_half_even, table2_value
-from ..trajectory import joint_motion, paper_trajectories
+from orthoglide_cas.base.paper import TABLE2, check_entry, round_half_even, table2_value
+from orthoglide_cas.errors import PAPER_MODEL, PAPER_SCALE, trajectory_errors
+from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide
+from orthoglide_cas.path.trajectory import joint_motion, paper_trajectories
 
 __all__ = ["DEFAULT_SAMPLES", "TABLE2_COLUMNS", "TABLE2_RULE", "FINEST_WIDTH", "table2_rows",
            "within_rounding", "table2_agreement", "table2_headline", "format_table2"]
@@ -69,7 +70,7 @@ def table2_rows(samples: int = DEFAULT_SAMPLES, results: dict | None = None,
 
     Each row holds the reproduced ``max_mm`` and ``mean_mm``, the printed entries
     (``paper_max``, ``paper_mean``, strings) and their values, and the comparison of
-    :func:`~orthoglide_cas.paper.check_entry`: ``*_difference_mm`` (reproduced − printed),
+    :func:`~orthoglide_cas.base.paper.check_entry`: ``*_difference_mm`` (reproduced − printed),
     ``*_relative_difference`` (the same over the printed value, None for a zero entry),
     ``*_decimals`` (significant decimals of the entry), ``*_rounded`` (the reproduced value
     at those decimals), ``*_verdict`` (``yes``, ``no``, ``straddles``) and ``*_tie``.
@@ -117,7 +118,7 @@ def table2_rows(samples: int = DEFAULT_SAMPLES, results: dict | None = None,
 def within_rounding(row: dict) -> tuple[bool, bool]:
     """Whether a Table 2 row's max and mean round to the paper's entries.
 
-    The rule of :func:`orthoglide_cas.paper.check_entry`: the reproduced value (both ends of
+    The rule of :func:`orthoglide_cas.base.paper.check_entry`: the reproduced value (both ends of
     its certified bracket ``*_certified_mm`` where the row has one), rounded half-even to the
     entry's significant decimals (one for a padded entry such as ``1.70``), equals the entry.
 
@@ -315,7 +316,7 @@ def format_table2(rows: list[dict]) -> str:
     Per statistic: the reproduced value, its certified bracket (a column only when the rows
     carry ``*_certified_mm``), the printed entry, reproduced − printed in mm and relative to
     the entry ("rel."), the reproduced value (bracket) rounded to the entry's significant
-    decimals, and whether it equals the entry (:func:`~orthoglide_cas.paper.check_entry`:
+    decimals, and whether it equals the entry (:func:`~orthoglide_cas.base.paper.check_entry`:
     ``yes``, ``NO``, or ``straddles`` for a bracket whose ends round differently).
 
     Parameters
@@ -465,7 +466,7 @@ def _stage_table2_brackets(out: Path, context: dict) -> list[str]:
         for kind in ("max", "mean"):
             w = r.get(f"{kind}_certified_width")
             while r.get(f"{kind}_verdict") == "straddles" and w and w / 100 >= FINEST_WIDTH:
-                from ..certify import certify_trajectory
+                from orthoglide_cas.certify import certify_trajectory
 
                 w = w / 100
                 claim = certify_trajectory(r["trajectory"], width=w, samples=3).claim(

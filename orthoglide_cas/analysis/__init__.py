@@ -1,0 +1,1 @@
+"""Analyses of a mechanism's solution sets: assembly modes and cuspidal changes."""

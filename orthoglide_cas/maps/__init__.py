@@ -1,0 +1,1 @@
+"""Accuracy over a workspace: maps, placement of a path, distributed evaluation."""

@@ -33,6 +33,7 @@ from orthoglide_cas.mechanisms._orthoglide_model import (
     constraints,
     exact_length,
 )
+from orthoglide_cas.path._curves import Circle
 
 __all__ = ["Projection", "PROJECTIONS", "projection", "dkp", "serial", "trajectory",
            "C", "S", "circle_system", "upsilon_solutions", "factored_text",
@@ -191,8 +192,6 @@ def circle_system(circle, l=LEG_LENGTH) -> list[sp.Expr]:
     >>> circle_system(Circle((2.718281828, 0, 0), 0.5, "yz"))[:3]
     [x - 679570457/250000000, -s/2 + y, -c/2 + z]
     """
-    from orthoglide_cas.path.trajectory import Circle
-
     th = 2 * sp.pi * circle.law.symbolic()
     unit = Circle((0, 0, 0), 1, circle.plane, circle.duration).symbolic()
     radius = _exact(circle.radius)
@@ -227,7 +226,6 @@ def mechanism_trajectory(mech, circle, engine: str = "auto", cache=None) -> dict
     [(6, 5)]
     """
     from orthoglide_cas.algebra.elimination import eliminate
-    from orthoglide_cas.path.trajectory import Circle
 
     if not isinstance(circle, Circle) or len(circle.center) != len(mech.pose):
         raise InputError(f"the trajectory projection of {mech.name} takes a circle with "

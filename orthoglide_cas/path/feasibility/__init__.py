@@ -22,6 +22,7 @@ Examples
 from __future__ import annotations
 
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+from orthoglide_cas.path._curves import Circle
 from orthoglide_cas.path.feasibility._mechanism import decide_mechanism_path
 from orthoglide_cas.path.feasibility._orthoglide import decide_orthoglide_path
 from orthoglide_cas.path.feasibility._sampled import (
@@ -101,6 +102,4 @@ def decide_circle(center, radius, plane="xy", mode=None, robot=ORTHOGLIDE) -> Fe
     >>> decide_circle((0, 0, 0), 40).ok
     True
     """
-    from orthoglide_cas.path.trajectory import Circle
-
     return decide_path(Circle(tuple(center), radius, plane), mode, robot)

@@ -33,9 +33,10 @@ from fractions import Fraction
 import flint
 from flint import arb, fmpq, fmpz_poly
 
-from orthoglide_cas.base.numbers import binary_fraction as exact_fraction
+from orthoglide_cas.base.numbers import binary_fraction
+from orthoglide_cas.path._curves import Circle, Segment
 
-__all__ = ["ConicPath", "Root", "conic_path", "exact_data", "exact_fraction", "coeff",
+__all__ = ["ConicPath", "Root", "conic_path", "exact_data", "coeff",
            "inverse_quintic", "sign_at", "real_roots", "pullback", "point_balls", "arb_fraction"]
 
 
@@ -122,15 +123,13 @@ def exact_data(traj, exact=None) -> dict:
     point (``fixed``: the coordinates the path keeps constant), if given — how a mechanism
     puts an angle pair that floats hold only near the unit circle exactly on it
     (:func:`orthoglide_cas.mechanism.angles.exact_point`)."""
-    from orthoglide_cas.path.trajectory import Circle
-
     if isinstance(traj, Circle):
-        center = [exact_fraction(c) for c in traj.center]
+        center = [binary_fraction(c) for c in traj.center]
         if exact is not None:
             center = exact(center, set(traj.fixed_axes))
-        return {"center": center, "radius": exact_fraction(traj.radius)}
-    start = [exact_fraction(v) for v in traj.start]
-    end = [exact_fraction(v) for v in traj.end]
+        return {"center": center, "radius": binary_fraction(traj.radius)}
+    start = [binary_fraction(v) for v in traj.start]
+    end = [binary_fraction(v) for v in traj.end]
     if exact is not None:
         fixed = {k for k, (a, b) in enumerate(zip(start, end, strict=True)) if a == b}
         start, end = exact(start, fixed), exact(end, fixed)
@@ -141,8 +140,6 @@ def conic_path(traj, extra: tuple[Fraction, ...], exact=None) -> ConicPath | Non
     """The rational parametrisation of a Circle or Segment (None for other paths); ``extra``
     are constants that must share the path's common denominator (``l``, bounds); ``exact``
     as in :func:`exact_data`."""
-    from orthoglide_cas.path.trajectory import Circle, Segment
-
     if not isinstance(traj, Circle | Segment):
         return None
     data = exact_data(traj, exact)

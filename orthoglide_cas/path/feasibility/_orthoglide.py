@@ -71,12 +71,13 @@ import flint
 from flint import arb, fmpq, fmpz_poly
 
 from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.base.numbers import binary_fraction
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide
+from orthoglide_cas.path._curves import Circle
 from orthoglide_cas.path.feasibility._conic import ConicPath as _ConicPath
 from orthoglide_cas.path.feasibility._conic import Root as _Root
 from orthoglide_cas.path.feasibility._conic import coeff as _coeff
 from orthoglide_cas.path.feasibility._conic import conic_path as _conic_path
-from orthoglide_cas.path.feasibility._conic import exact_fraction as _fraction
 from orthoglide_cas.path.feasibility._conic import inverse_quintic as _inverse_quintic
 from orthoglide_cas.path.feasibility._conic import point_balls as _point_balls
 from orthoglide_cas.path.feasibility._conic import pullback as _pullback
@@ -286,8 +287,6 @@ def _det_a(path: _ConicPath, l: Fraction, signs) -> Feasibility | None:
 
 def _path_box(traj) -> list[arb]:
     """Balls holding every point of the path: the circle's square, the segment's hull."""
-    from orthoglide_cas.path.trajectory import Circle
-
     if isinstance(traj, Circle):
         i, j = traj.axes
         out = [arb(float(c)) for c in traj.center]
@@ -299,8 +298,6 @@ def _path_box(traj) -> list[arb]:
 
 def _arc_box(traj, lo: Fraction, hi: Fraction) -> list[arb]:
     """Balls holding the points of the path for the time-law fraction s in [lo, hi]."""
-    from orthoglide_cas.path.trajectory import Circle
-
     mid, rad = (lo + hi) / 2, (hi - lo) / 2
     frac = arb(fmpq(mid.numerator, mid.denominator), fmpq(rad.numerator, rad.denominator))
     if isinstance(traj, Circle):
@@ -371,8 +368,6 @@ def _interval_decision(traj, l: Fraction, signs, budget: int = 4096) -> Feasibil
 
 
 def _closed_path(traj) -> bool:
-    from orthoglide_cas.path.trajectory import Circle
-
     return isinstance(traj, Circle)
 
 
@@ -448,11 +443,11 @@ def decide_orthoglide_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> 
     signs = parse_mode(mode)
     if not isinstance(robot, Orthoglide):
         raise InputError(f"robot must be an Orthoglide, got {robot!r}")
-    l = _fraction(robot.l)
+    l = binary_fraction(robot.l)
     extra = [l]
     bounds = None
     if robot.joint_range is not None:
-        bounds = tuple(_fraction(v) for v in robot.joint_range)
+        bounds = tuple(binary_fraction(v) for v in robot.joint_range)
         extra += list(bounds)
     path = _conic_path(traj, tuple(extra))
     if path is None:

@@ -1,0 +1,49 @@
+"""The path layer's structure: the geometry stands alone, the feasibility decision imports it
+(never :mod:`orthoglide_cas.path.trajectory`), and one meaning per name."""
+
+from __future__ import annotations
+
+import ast
+import importlib
+from pathlib import Path
+
+import orthoglide_cas.path as path_pkg
+from orthoglide_cas.base import numbers
+from orthoglide_cas.path import _curves, _time_law, trajectory
+
+PATH_DIR = Path(path_pkg.__file__).parent
+
+
+def _modules() -> dict[str, Path]:
+    return {".".join(("orthoglide_cas", "path", *p.relative_to(PATH_DIR).with_suffix("").parts))
+            .removesuffix(".__init__"): p for p in sorted(PATH_DIR.rglob("*.py"))}
+
+
+def _imported(path: Path) -> set[str]:
+    """Every module an import statement names, at the top or inside a function."""
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            out |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            out |= {node.module, *(f"{node.module}.{a.name}" for a in node.names)}
+    return out
+
+
+def test_trajectory_re_exports_the_geometry_itself():
+    for name in _curves.__all__:
+        assert getattr(trajectory, name) is getattr(_curves, name), name
+    assert trajectory.QuinticTimeLaw is _time_law.QuinticTimeLaw
+
+
+def test_the_geometry_and_the_decision_do_not_import_trajectory():
+    for name, path in _modules().items():
+        if name != "orthoglide_cas.path.trajectory" and "projections" not in name:
+            assert "orthoglide_cas.path.trajectory" not in _imported(path), name
+
+
+def test_exact_fraction_means_one_thing():
+    for name in _modules():
+        module = importlib.import_module(name)
+        if hasattr(module, "exact_fraction"):
+            assert module.exact_fraction is numbers.exact_fraction, name

@@ -40,6 +40,7 @@ import sympy as sp
 from flint import arb, arb_mat, fmpq
 
 from orthoglide_cas.algebra.krawczyk import box_radius, krawczyk, preconditioner
+from orthoglide_cas.algebra.newton import newton as _newton
 
 __all__ = ["BranchSystem", "Polys", "arc_box", "branch_system", "contract", "inside", "mids",
            "newton", "point_box"]
@@ -338,18 +339,12 @@ def newton(bs: BranchSystem, y, X, steps: int = 30) -> np.ndarray | None:
     [310.0, 310.0]
     """
     y = np.array(y, dtype=float)
-    scale = _scale(y, X)
-    for _ in range(steps):
-        try:
-            step = np.linalg.solve(bs.B_float(y, X), bs.F_float(y, X))
-        except np.linalg.LinAlgError:
-            return None
-        y = y - step
-        if not np.all(np.isfinite(y)):
-            return None
-        if float(np.max(np.abs(step))) <= 1e-13 * scale:
-            return y
-    return None
+
+    def solve(v):
+        return np.linalg.solve(bs.B_float(v, X), bs.F_float(v, X))
+
+    y, converged = _newton(solve, y, steps=steps, tol=1e-13, scale=_scale(y, X))
+    return y if converged else None
 
 
 def point_box(bs: BranchSystem, X, y) -> list[arb] | None:

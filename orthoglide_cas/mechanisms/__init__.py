@@ -2,7 +2,9 @@
 
 :data:`BUILTINS` maps a name to a :class:`~orthoglide_cas.mechanism.Mechanism`; :func:`get`
 looks one up and :func:`load` takes a built-in's name or the path of a TOML file
-(:mod:`orthoglide_cas.mechanism.toml`).
+(:mod:`orthoglide_cas.mechanism.toml`).  :func:`closed_forms` is where the fast routes are
+found: a mechanism's own :class:`~orthoglide_cas.mechanism.ClosedForms`, else those of the
+built-in with the same equations.
 
 Examples
 --------
@@ -18,15 +20,15 @@ import os
 from pathlib import Path
 
 from orthoglide_cas.base.exceptions import InputError
-from orthoglide_cas.mechanism import Mechanism
+from orthoglide_cas.mechanism import ClosedForms, Mechanism
 from orthoglide_cas.mechanism.toml import read as read_toml
 from orthoglide_cas.mechanism.toml import reads as reads_toml
 from orthoglide_cas.mechanisms.linear_delta import LINEAR_DELTA, make_linear_delta
 from orthoglide_cas.mechanisms.orthoglide import ORTHOGLIDE, make_orthoglide
 from orthoglide_cas.mechanisms.rpr3 import RPR3, make_3rpr
 
-__all__ = ["BUILTINS", "get", "load", "ORTHOGLIDE", "LINEAR_DELTA", "RPR3", "make_orthoglide",
-           "make_linear_delta", "make_3rpr", "read_toml", "reads_toml"]
+__all__ = ["BUILTINS", "get", "load", "closed_forms", "ORTHOGLIDE", "LINEAR_DELTA", "RPR3",
+           "make_orthoglide", "make_linear_delta", "make_3rpr", "read_toml", "reads_toml"]
 
 #: The built-in mechanisms by name.
 BUILTINS: dict[str, Mechanism] = {"orthoglide": ORTHOGLIDE, "linear_delta": LINEAR_DELTA,
@@ -94,3 +96,57 @@ def load(path_or_name: str | os.PathLike) -> Mechanism:
         raise InputError(f"no built-in mechanism {str(path_or_name)!r} and no such file "
                          f"(built-ins: {', '.join(sorted(BUILTINS))})")
     return read_toml(path)
+
+
+def _by_structure() -> dict[str, ClosedForms]:
+    """The built-ins' closed forms keyed by their :attr:`Mechanism.structure_key` (computed
+    once, on the first lookup)."""
+    if not _CLOSED_BY_KEY:
+        _CLOSED_BY_KEY.update({m.structure_key: m.closed_forms for m in BUILTINS.values()
+                               if m.closed_forms is not None})
+    return _CLOSED_BY_KEY
+
+
+_CLOSED_BY_KEY: dict[str, ClosedForms] = {}
+
+
+def closed_forms(mech: Mechanism) -> ClosedForms | None:
+    """The closed forms of ``mech``: its own, else those of the built-in with its equations.
+
+    A mechanism read from a file that writes the Orthoglide's equations (at any ``l``) gets
+    the Orthoglide's closed forms: the built-ins are compared by
+    :attr:`~orthoglide_cas.mechanism.Mechanism.structure_key` (the equations with the
+    parameters symbolic), a static table.
+
+    Parameters
+    ----------
+    mech : Mechanism
+        Any mechanism.
+
+    Returns
+    -------
+    ClosedForms or None
+        :attr:`Mechanism.closed_forms` when set, else the closed forms of the built-in with
+        the same structure key, else None (the generic solvers only).
+
+    Raises
+    ------
+    InputError
+        If ``mech`` is not a Mechanism.
+
+    Examples
+    --------
+    >>> closed_forms(ORTHOGLIDE) is ORTHOGLIDE.closed_forms, closed_forms(LINEAR_DELTA)
+    (True, None)
+    >>> same = Mechanism(name="copy", joints=ORTHOGLIDE.joints, pose=ORTHOGLIDE.pose,
+    ...                  constraints=ORTHOGLIDE.constraints, params={"l": 200},
+    ...                  home=dict(ORTHOGLIDE.home))
+    >>> closed_forms(same) is ORTHOGLIDE.closed_forms
+    True
+    """
+    if not isinstance(mech, Mechanism):
+        raise InputError(f"mech must be a Mechanism, got {mech!r:.60} "
+                         f"(a {type(mech).__name__})")
+    if mech.closed_forms is not None:
+        return mech.closed_forms
+    return _by_structure().get(mech.structure_key)

@@ -3,9 +3,10 @@
 Joints ``rho1..rho3``, pose ``x, y, z``, parameter ``l = 310`` (mm) and the constraints of
 :func:`orthoglide_cas.mechanisms._orthoglide_model.constraints` (the same symbols), ``F_i = |X − ρ_i
 e_i|² − l²``; home
-``X = 0``, ``ρ = (l, l, l)``.  The closed forms of :mod:`orthoglide_cas.kinematics` are
-registered as the fast route of :mod:`orthoglide_cas.kinematics.solvers`, for every mechanism with
-these
+``X = 0``, ``ρ = (l, l, l)``.  It carries the closed forms of
+:mod:`orthoglide_cas.mechanisms._orthoglide_closed` (:class:`~orthoglide_cas.mechanism.ClosedForms`)
+as the fast route of :mod:`orthoglide_cas.kinematics.solvers`, and
+:func:`orthoglide_cas.mechanisms.closed_forms` gives them to every mechanism with these
 equations (at any ``l``).
 
 Examples
@@ -19,13 +20,12 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp  # noqa: F401 - used by the module's doctest
 
-from orthoglide_cas import kinematics as kin
 from orthoglide_cas.base.exceptions import WorkspaceError
-from orthoglide_cas.kinematics.solvers import register_closed_form
-from orthoglide_cas.mechanism import Mechanism
+from orthoglide_cas.mechanism import ClosedForms, Mechanism
+from orthoglide_cas.mechanisms import _orthoglide_closed as kin
 from orthoglide_cas.mechanisms import _orthoglide_model as model
 
-__all__ = ["ORTHOGLIDE", "make_orthoglide"]
+__all__ = ["ORTHOGLIDE", "CLOSED_FORMS", "make_orthoglide"]
 
 
 def make_orthoglide(l=310) -> Mechanism:
@@ -50,11 +50,8 @@ def make_orthoglide(l=310) -> Mechanism:
     home = {s.name: 0 for s in model.X_SYMBOLS}
     home.update({s.name: model.L for s in model.RHO_SYMBOLS})
     return Mechanism(name="orthoglide", joints=model.RHO_SYMBOLS, pose=model.X_SYMBOLS,
-                     constraints=model.constraints(), params={"l": l}, home=home)
-
-
-#: The prototype of the paper, l = 310 mm.
-ORTHOGLIDE: Mechanism = make_orthoglide()
+                     constraints=model.constraints(), params={"l": l}, home=home,
+                     closed_forms=CLOSED_FORMS)
 
 
 def _robot(mech: Mechanism) -> model.Orthoglide:
@@ -99,4 +96,8 @@ def _closed_dkp(mech: Mechanism, rho: np.ndarray) -> dict[str, np.ndarray]:
         return _per_sample(both, rho, 3)
 
 
-register_closed_form(ORTHOGLIDE, ikp=_closed_ikp, dkp=_closed_dkp)
+#: The Orthoglide's closed-form IKP (8 working modes) and DKP (2 assembly modes), at any ``l``.
+CLOSED_FORMS = ClosedForms(ikp=_closed_ikp, dkp=_closed_dkp)
+
+#: The prototype of the paper, l = 310 mm.
+ORTHOGLIDE: Mechanism = make_orthoglide()

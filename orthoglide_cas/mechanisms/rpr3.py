@@ -36,13 +36,14 @@ and leaves the classical sextic :func:`dkp_univariate` (its leading coefficient 
 it vanishes exactly when φ = π is a solution).  Its real roots are counted exactly (isolated
 through the norm over ℚ, each attributed to ``h`` or its conjugate in ball arithmetic); each
 gives a pose, polished by Newton and Krawczyk-certified by :mod:`orthoglide_cas.kinematics.solvers`
-(registered as the 3-RPR's fast route, since the generic route eliminates over ℚ only).
+(carried as the 3-RPR's closed forms, its fast route, since the generic route eliminates over
+ℚ only).
 
 Examples
 --------
 >>> RPR3.params["b3y"].coeffs
 (-208982941167, 0, 806560000)
->>> from orthoglide_cas import solvers
+>>> from orthoglide_cas.kinematics import solvers
 >>> sols = solvers.dkp_solutions(RPR3, [14.98, 15.38, 12.0])
 >>> len(sols), all(s.proved for s in sols)
 (6, True)
@@ -61,8 +62,7 @@ import sympy as sp
 
 from orthoglide_cas.base.exceptions import InputError, WorkspaceError
 from orthoglide_cas.base.numbers import exact_rational
-from orthoglide_cas.kinematics.solvers import register_closed_form
-from orthoglide_cas.mechanism import Mechanism, RealAlgebraic
+from orthoglide_cas.mechanism import ClosedForms, Mechanism, RealAlgebraic
 
 __all__ = ["make_3rpr", "RPR3", "LITERATURE_BASE", "LITERATURE_SIDES", "LITERATURE_JOINTS",
            "dkp_univariate",
@@ -206,10 +206,9 @@ def make_3rpr(base=LITERATURE_BASE, platform=None, sides=None, *, home_pose=None
     for i, f in enumerate(cons):
         sq = sp.expand(_RHO[i] ** 2 - f.xreplace(point))
         home[_RHO[i].name] = sp.sqrt(sq)
-    mech = Mechanism(name=name, joints=_RHO, pose=_POSE, constraints=cons, params=params,
-                     home=home, relations=[_POSE[2] ** 2 + _POSE[3] ** 2 - 1])
-    register_closed_form(mech, ikp=_closed_ikp, dkp=_closed_dkp)
-    return mech
+    return Mechanism(name=name, joints=_RHO, pose=_POSE, constraints=cons, params=params,
+                     home=home, relations=[_POSE[2] ** 2 + _POSE[3] ** 2 - 1],
+                     closed_forms=ClosedForms(ikp=_closed_ikp, dkp=_closed_dkp))
 
 
 def phi(X) -> np.ndarray:

@@ -102,6 +102,40 @@ def test_outside_the_workspace():
     assert solvers.dkp_solutions(ORTHOGLIDE, [900.0, 900.0, 900.0], route="generic") == []
 
 
+def test_closed_forms_are_data_on_the_mechanism():
+    from orthoglide_cas.mechanism import ClosedForms
+    from orthoglide_cas.mechanisms import RPR3, closed_forms
+
+    calls = []
+
+    def slide(mech, X):
+        calls.append(mech.name)
+        return {"+": np.asarray(X, dtype=float) + float(mech.params["k"])}
+
+    slider = Mechanism(name="slider", joints=["r"], pose=["x"], constraints=["r - x - k"],
+                       params={"k": 1}, home={"x": 0, "r": "k"},
+                       closed_forms=ClosedForms(ikp=slide))
+    assert solvers.closed_form(slider) is slider.closed_forms
+    assert solvers.ikp(slider, [2.0], route="closed").tolist() == [3.0]
+    moved = slider.with_params(k=2)
+    assert moved.closed_forms is slider.closed_forms
+    assert solvers.ikp(moved, [2.0]).tolist() == [4.0] and calls == ["slider", "slider"]
+    with pytest.raises(InputError, match="no closed-form DKP"):
+        solvers.dkp(slider, [1.0], route="closed")
+    # no closed forms of its own: those of the built-in with the same equations
+    same = Mechanism(name="copy", joints=ORTHOGLIDE.joints, pose=ORTHOGLIDE.pose,
+                     constraints=ORTHOGLIDE.constraints, params={"l": 200},
+                     home=dict(ORTHOGLIDE.home))
+    assert same.closed_forms is None and closed_forms(same) is ORTHOGLIDE.closed_forms
+    assert RPR3.with_params(rehome=True).closed_forms is RPR3.closed_forms
+    assert closed_forms(TILTED) is None
+    with pytest.raises(InputError, match="closed_forms must be a ClosedForms"):
+        Mechanism(name="s", joints=["r"], pose=["x"], constraints=["r - x"],
+                  home={"x": 0, "r": 0}, closed_forms=slide)
+    with pytest.raises(InputError, match="mech must be a Mechanism"):
+        closed_forms("orthoglide")
+
+
 def test_routes():
     assert solvers.closed_form(ORTHOGLIDE) is not None
     assert solvers.closed_form(ORTHOGLIDE.with_params(l=200)) is not None

@@ -19,6 +19,7 @@ from flint import arb, arb_mat
 from orthoglide_cas.algebra.balls import hull, lower, upper
 from orthoglide_cas.algebra.branch_boxes import Polys
 from orthoglide_cas.algebra.krawczyk import krawczyk, preconditioner
+from orthoglide_cas.algebra.newton import newton
 from orthoglide_cas.base.exceptions import OrthoglideError
 from orthoglide_cas.kinematics import solvers
 from orthoglide_cas.mechanism import Mechanism
@@ -64,17 +65,12 @@ class _BallSystem:
         converges to a relative step of 1e-12."""
         y = np.array(y, dtype=float)
         scale = max(1.0, float(np.max(np.abs(y))), float(np.max(np.abs(g))))
-        for _ in range(steps):
-            try:
-                step = np.linalg.solve(self.jac(y, g), self.residual(y, g))
-            except np.linalg.LinAlgError:
-                return None
-            y = y - step
-            if not np.all(np.isfinite(y)):
-                return None
-            if float(np.max(np.abs(step))) <= 1e-12 * scale:
-                return y
-        return None
+
+        def solve(v):
+            return np.linalg.solve(self.jac(v, g), self.residual(v, g))
+
+        y, converged = newton(solve, y, steps=steps, tol=1e-12, scale=scale)
+        return y if converged else None
 
     def params(self) -> list:
         """Balls of the algebraic parameters at the current precision (isolated once)."""

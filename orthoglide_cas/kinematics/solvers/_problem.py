@@ -1,0 +1,186 @@
+"""The square system of one problem (IKP or DKP) of a mechanism, prepared once: evaluators,
+ball terms and branch labels; the float Newton polish and the Krawczyk certificate."""
+
+from __future__ import annotations
+
+import weakref
+from fractions import Fraction
+
+import numpy as np
+import sympy as sp
+from flint import arb, arb_mat
+
+from orthoglide_cas.algebra.balls import eval_terms, hull, sympy_terms
+from orthoglide_cas.algebra.krawczyk import MAX_BOX_RADIUS, box_radius, krawczyk, preconditioner
+from orthoglide_cas.algebra.newton import newton
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.mechanism import Mechanism, _floated
+
+
+def _check_mech(mech) -> Mechanism:
+    if not isinstance(mech, Mechanism):
+        raise InputError(f"mech must be a Mechanism, got {mech!r:.60} "
+                         f"(a {type(mech).__name__})")
+    return mech
+
+
+# ----------------------------------------------------------------------------------------
+# the two problems, prepared once per mechanism
+# ----------------------------------------------------------------------------------------
+
+class _Problem:
+    """The square system of one problem: unknowns, givens, equations, evaluators, terms."""
+
+    def __init__(self, mech: Mechanism, kind: str) -> None:
+        self.kind = kind
+        if kind == "ikp":
+            self.unknowns, self.givens = mech.joints, mech.pose
+            self.exprs = mech.F
+            jac = mech.B
+        else:
+            self.unknowns, self.givens = mech.pose, mech.joints
+            self.exprs = (*mech.F, *mech.R)
+            jac = mech.A_square
+        gens = (*self.unknowns, *self.givens)
+        self.jac = jac
+        # det A_square as its expanded polynomial: its sign where the float determinant of the
+        # matrix cancels to 0 (entries of 1e29 whose products cancel) and on a Krawczyk box
+        self.det_num = None if kind == "ikp" else sp.lambdify(
+            gens, _floated(mech.det_A), modules="numpy", dummify=True)
+        self.det_terms = None if kind == "ikp" else sympy_terms(mech.det_A, gens)
+        self.f_num = sp.lambdify(gens, list(self.exprs), modules="numpy", dummify=True)
+        self.j_num = sp.lambdify(gens, jac.tolist(), modules="numpy", dummify=True)
+        self.f_terms = [sympy_terms(e, gens) for e in self.exprs]
+        self.j_terms = [[sympy_terms(e, gens) for e in row] for row in jac.tolist()]
+        self.n = len(self.unknowns)
+
+    def F(self, y, g) -> np.ndarray:
+        return np.array(self.f_num(*y, *g), dtype=float)
+
+    def J(self, y, g) -> np.ndarray:
+        return np.array(self.j_num(*y, *g), dtype=float)
+
+    def label_float(self, y, g) -> str:
+        J = self.J(y, g)
+        if self.kind == "ikp":
+            return "".join(_sign_char(float(J[i, i])) for i in range(self.n))
+        d = float(np.linalg.det(J))
+        if d == 0 or not np.isfinite(d):  # cancelled: the expanded polynomial instead
+            with np.errstate(all="ignore"):
+                d = float(self.det_num(*y, *g))
+        return _sign_char(d) if np.isfinite(d) else "0"
+
+    def label_box(self, lower, upper, gballs) -> str | None:
+        """The DKP label on the box ``[lower, upper]`` from det A's expanded polynomial in
+        balls (no cancellation between the matrix entries), or None when not certain."""
+        if self.kind == "ikp" or not np.all(np.isfinite(lower)) or \
+                not np.all(np.isfinite(upper)):
+            return None
+        box = [hull(float(a), float(b)) for a, b in zip(lower, upper, strict=True)]
+        d = eval_terms(self.det_terms, [*box, *gballs])
+        return "+" if d > 0 else "-" if d < 0 else None
+
+    def label_ball(self, JY: arb_mat) -> str | None:
+        """The label on a box from the ball Jacobian, or None when a sign is not certain."""
+        balls = [JY[i, i] for i in range(self.n)] if self.kind == "ikp" else [JY.det()]
+        out = []
+        for b in balls:
+            if b > 0:
+                out.append("+")
+            elif b < 0:
+                out.append("-")
+            else:
+                return None
+        return "".join(out)
+
+    def exact_system(self, given: np.ndarray, exact=None) -> list[sp.Expr]:
+        """The system with the givens substituted exactly: ``exact`` (Fractions) when given,
+        else the float givens as the exact rationals they are."""
+        if exact is None:
+            exact = [Fraction(float(v)) for v in given]
+        subs = {s: sp.Rational(v.numerator, v.denominator)
+                for s, v in zip(self.givens, exact, strict=True)}
+        return [sp.expand(e.xreplace(subs)) for e in self.exprs]
+
+
+def _sign_char(v: float) -> str:
+    return "+" if v > 0 else "-" if v < 0 else "0"
+
+
+_PROBLEMS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _problem(mech: Mechanism, kind: str) -> _Problem:
+    per = _PROBLEMS.setdefault(mech, {})
+    if kind not in per:
+        per[kind] = _Problem(mech, kind)
+    return per[kind]
+
+
+# ----------------------------------------------------------------------------------------
+# Newton and Krawczyk
+# ----------------------------------------------------------------------------------------
+
+def _newton(problem: _Problem, y: np.ndarray, g: np.ndarray, steps: int = 4) -> np.ndarray:
+    """Newton in floats from ``y``; a step is kept only if it lowers the residual."""
+    def solve(v):
+        return np.linalg.solve(problem.J(v, g), problem.F(v, g))
+
+    def residual(v):
+        return float(np.max(np.abs(problem.F(v, g)))) if v.size else 0.0
+
+    return newton(solve, y, steps=steps, residual=residual)[0]
+
+
+def _ball_system(problem: _Problem, gballs: list[arb]):
+    """``F`` and ``J`` of the problem as functions of the unknowns' balls, givens fixed."""
+
+    def F(Y):
+        return [eval_terms(t, [*Y, *gballs]) for t in problem.f_terms]
+
+    def J(Y):
+        vals = [*Y, *gballs]
+        return arb_mat([[eval_terms(t, vals) for t in row] for row in problem.j_terms])
+
+    return F, J
+
+
+def _krawczyk(problem: _Problem, y: np.ndarray, gballs: list[arb], gmid: np.ndarray,
+              scale: float):
+    """``(status, lower, upper, label or None)`` for the box around ``y``."""
+    nan = np.full(problem.n, np.nan)
+    C = preconditioner(problem.J(y, gmid))
+    if C is None:
+        return "undecided", nan, nan, None
+    F, J = _ball_system(problem, gballs)
+    f0 = F([arb(float(v)) for v in y])
+    step = C @ np.array([float(v.mid()) for v in f0])
+    r = box_radius(float(np.max(np.abs(step))), scale)
+    lo = hi = nan
+    for _attempt in range(3):
+        test = krawczyk(F, J, y, r, C, f0=f0)
+        lo, hi = test.lower, test.upper
+        if test.status == "disproved":
+            return "disproved", lo, hi, None
+        if test.status == "proved":
+            label = problem.label_ball(test.jacobian)
+            if label is None:
+                label = problem.label_box(lo, hi, gballs)
+            return ("proved" if label is not None else "undecided"), lo, hi, label
+        r *= 16.0
+        if r > MAX_BOX_RADIUS * scale:
+            break
+    return "undecided", lo, hi, None
+
+
+def _scale(y: np.ndarray, g: np.ndarray) -> float:
+    return max(1.0, float(np.max(np.abs(y), initial=0.0)), float(np.max(np.abs(g), initial=0.0)))
+
+
+
+def _kind(problem) -> str:
+    if problem not in ("ikp", "dkp"):
+        raise InputError(f"problem must be 'ikp' or 'dkp', got {problem!r}")
+    return problem
+
+

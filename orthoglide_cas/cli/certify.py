@@ -18,14 +18,19 @@ from __future__ import annotations
 import sys
 
 from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.cli._common import (
+    PAPER_CONVENTION_HELP,
+    count_in,
+    dump_json,
+    number,
+    working_mode,
+)
 
 __all__ = ["register", "run"]
 
 
 def _width(text: str) -> float:
     import argparse
-
-    from orthoglide_cas.cli import number
 
     value = number(text)
     if not 0 < value < 1:
@@ -44,7 +49,6 @@ def register(subparsers) -> None:
     ('T2', 0.001)
     """
     from orthoglide_cas.base.limits import MAX_CERTIFY_SAMPLES
-    from orthoglide_cas.cli import PAPER_CONVENTION_HELP, count_in, number, working_mode
     from orthoglide_cas.cli.robot import add_robot_arguments
 
     p = subparsers.add_parser(
@@ -99,7 +103,6 @@ def run(args) -> int:
     0
     """
     from orthoglide_cas.certify import certify_trajectory
-    from orthoglide_cas.cli import dump_json
     from orthoglide_cas.cli.robot import interface_circle, selected_mechanism
     from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
     from orthoglide_cas.path.trajectory import Circle, paper_trajectory

@@ -19,10 +19,10 @@ Examples
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 
 from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.cli._common import count_in, dump_json, number
 
 __all__ = ["register", "DEFAULT_JOINT", "DEFAULT_SAMPLES", "joint_value"]
 
@@ -51,8 +51,6 @@ def joint_value(text: str) -> tuple[str, str]:
 
 
 def _radius(text: str) -> float:
-    from orthoglide_cas.cli import number
-
     value = number(text)
     if not value > 0:
         raise argparse.ArgumentTypeError(f"--radius must be positive (mm), got {text!r:.40}")
@@ -68,21 +66,13 @@ def _mechanism(args):
     return selected_mechanism(args) or mechanisms.get("orthoglide")
 
 
-def _nearest_to_home(mech, cusps) -> int:
-    """Index of the cusp nearest the robot's home joints in the section plane."""
-    home = [float(v) for v in mech.home_joints]
-    p, q = cusps[0].plane
-    return min(range(len(cusps)), key=lambda k: math.hypot(cusps[k].joints[p] - home[p],
-                                                           cusps[k].joints[q] - home[q]))
-
-
 def _fmt(values, digits: int = 6) -> str:
     return "(" + ", ".join(f"{float(v):.{digits}g}" for v in values) + ")"
 
 
 def _cmd(args) -> int:
     from orthoglide_cas.analysis import cuspidal
-    from orthoglide_cas.cli import dump_json
+    from orthoglide_cas.analysis.nearest_cusp import nearest_cusp
 
     mech = _mechanism(args)
     joint, text = args.joint
@@ -97,7 +87,7 @@ def _cmd(args) -> int:
                          "(the loop needs one)")
     if args.cusp is not None and not 1 <= args.cusp <= len(cusps):
         raise InputError(f"--cusp must be in 1..{len(cusps)}, got {args.cusp}")
-    k = args.cusp - 1 if args.cusp is not None else _nearest_to_home(mech, cusps)
+    k = args.cusp - 1 if args.cusp is not None else nearest_cusp(mech, cusps)
     cusp = cusps[k]
     options = {"start": args.start_mode, "exhaustive": args.all_modes}
     if args.radius is None:
@@ -184,7 +174,6 @@ def register(subparsers) -> None:
     (('rho1', '14.98'), 0.25, 100)
     """
     from orthoglide_cas.algebra.elimination import ENGINES
-    from orthoglide_cas.cli import count_in
     from orthoglide_cas.cli.robot import add_robot_arguments
 
     p = subparsers.add_parser(
@@ -220,9 +209,3 @@ def register(subparsers) -> None:
                    help="draw the section, the loop and the lifted path")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.set_defaults(func=_cmd)
-
-
-if __name__ == "__main__":  # pragma: no cover
-    from orthoglide_cas.cli import main
-
-    sys.exit(main(["cusp", *sys.argv[1:]]))

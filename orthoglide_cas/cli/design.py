@@ -9,7 +9,7 @@ from pathlib import Path
 
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.limits import MAX_CENTRES
-from orthoglide_cas.cli import count_in, dump_json, number, sample_count, working_mode
+from orthoglide_cas.cli._common import count_in, dump_json, number, sample_count, working_mode
 from orthoglide_cas.cli.robot import (
     CoordsFormatter,
     add_robot_arguments,

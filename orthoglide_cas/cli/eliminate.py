@@ -16,7 +16,8 @@ from fractions import Fraction
 import sympy as sp
 
 from orthoglide_cas.base.exceptions import InputError
-from orthoglide_cas.base.paper import LEG_LENGTH
+from orthoglide_cas.base.paper import LEG_LENGTH  # noqa: F401 - importable from here as before
+from orthoglide_cas.cli._common import DEFAULT_LENGTH, dump_json, number
 
 __all__ = ["register", "parse_length", "DEFAULT_LENGTH", "DEFAULT_TIMEOUT",
            "ENGINE_COMMANDS", "add_timeout_argument", "seconds"]
@@ -27,9 +28,6 @@ DEFAULT_TIMEOUT = 600.0
 #: The subcommands that can run an engine; each gets ``--timeout`` (:func:`add_timeout_argument`).
 ENGINE_COMMANDS = ("eliminate", "errors", "certify", "map", "place", "sections", "cusp", "ikp",
                    "dkp")
-
-#: ``--l``'s default: the prototype's leg length (:data:`orthoglide_cas.base.paper.LEG_LENGTH`).
-DEFAULT_LENGTH = Fraction(LEG_LENGTH)
 
 #: Digits allowed in the numerator and the denominator of ``--l`` (exact arithmetic on longer
 #: ones only makes the coefficients unprintable).
@@ -167,7 +165,6 @@ def _cmd(args) -> int:
     import sys
 
     from orthoglide_cas.algebra.elimination import EliminationTimeout, EngineError, time_limit
-    from orthoglide_cas.cli import dump_json
 
     try:
         with time_limit(args.timeout):
@@ -261,7 +258,6 @@ def register(subparsers) -> None:
     True
     """
     from orthoglide_cas.algebra.elimination import ENGINES
-    from orthoglide_cas.cli import number
     from orthoglide_cas.cli.robot import ROBOT_PROJECTIONS, add_robot_arguments
     from orthoglide_cas.path.projections import PROJECTIONS
     from orthoglide_cas.path.trajectory import PAPER_CENTERS

@@ -21,6 +21,7 @@ Examples
 from __future__ import annotations
 
 from orthoglide_cas.base.paper import LEG_LENGTH
+from orthoglide_cas.cli._common import number
 
 __all__ = ["register"]
 
@@ -51,8 +52,6 @@ _DEFAULT_L = _Default(str(LEG_LENGTH))
 
 def _exact_text(text: str) -> str:
     """A finite number, kept as its text so that it can be converted exactly."""
-    from orthoglide_cas.cli import number
-
     number(text)
     return text
 

@@ -22,9 +22,9 @@ from __future__ import annotations
 
 import argparse
 import math
-from dataclasses import dataclass
 
 from orthoglide_cas.base.exceptions import InputError, SingularityError, WorkspaceError
+from orthoglide_cas.cli._common import DEFAULT_LENGTH, dump_json, number
 
 __all__ = ["register", "add_robot_arguments", "add_coordinates", "param_assignment",
            "add_circle_arguments", "plane_of", "robot_circle",
@@ -118,8 +118,6 @@ def add_robot_arguments(parser, *, joints: bool | None = None) -> None:
 def add_coordinates(parser, names: tuple[str, ...], what: str) -> None:
     """The positional values of ``ikp``/``dkp``: the Orthoglide's ``names``, or one value per
     pose coordinate / joint of ``--robot`` (checked by :func:`robot_command`)."""
-    from orthoglide_cas.cli import number
-
     parser.add_argument("values", nargs="+", type=number, metavar=" ".join(names),
                         help=f"{', '.join(names)} (mm); with --robot, one value per {what} "
                              "of the mechanism, in its order (a length in mm, an angle phi "
@@ -128,8 +126,6 @@ def add_coordinates(parser, names: tuple[str, ...], what: str) -> None:
 
 def add_circle_arguments(parser) -> None:
     """``--center`` (one value per pose coordinate), ``--radius``, ``--duration``, ``--plane``."""
-    from orthoglide_cas.cli import number
-
     parser.add_argument("--center", nargs="+", type=number, required=True, metavar="C",
                         help="the circle's centre: CX CY CZ for the Orthoglide; with --robot, "
                              "one value per pose coordinate, in the mechanism's order")
@@ -311,7 +307,6 @@ def _solve(solve, mech, values, what: str):
 def _ikp(args, mech) -> int:
     import numpy as np
 
-    from orthoglide_cas.cli import dump_json
     from orthoglide_cas.kinematics import solvers
     from orthoglide_cas.mechanism.angles import interface_names, to_pose
 
@@ -350,7 +345,6 @@ def _ikp(args, mech) -> int:
 def _dkp(args, mech) -> int:
     import numpy as np
 
-    from orthoglide_cas.cli import dump_json
     from orthoglide_cas.kinematics import solvers
 
     pose, joints = _names(mech.pose), _names(mech.joints)
@@ -461,31 +455,10 @@ def angles(pairs, X) -> list[float]:
 # eliminate
 # ----------------------------------------------------------------------------------------
 
-def _projection_class():
-    from orthoglide_cas.path.projections import Projection
-
-    @dataclass
-    class RobotProjection(Projection):
-        """A projection of any mechanism: the robot and its parameters instead of ``l``."""
-
-        robot: str = ""
-        params: dict | None = None
-
-        @property
-        def heading(self) -> str:
-            ps = ", ".join(f"{k} = {v}" for k, v in (self.params or {}).items())
-            return f"{self.name} of {self.robot}" + (f" ({ps})" if ps else "")
-
-        def as_dict(self) -> dict:
-            return {"name": self.name, "robot": self.robot, "params": dict(self.params or {}),
-                    "parts": {k: v.as_dict() for k, v in self.parts.items()},
-                    "facts": self.facts}
-
-    return RobotProjection
-
-
 def robot_projections(args) -> list:
-    """The ``eliminate`` projections of ``--robot``: one of :data:`ROBOT_PROJECTIONS`.
+    """The ``eliminate`` projections of ``--robot``: one of :data:`ROBOT_PROJECTIONS`,
+    ``trajectory`` or ``dkp`` (:mod:`orthoglide_cas.analysis.robot_projection`,
+    :mod:`orthoglide_cas.analysis.dkp_projection`).
 
     Raises
     ------
@@ -494,8 +467,7 @@ def robot_projections(args) -> list:
         that do not apply.
     """
     from orthoglide_cas import mechanisms
-    from orthoglide_cas.cli.eliminate import DEFAULT_LENGTH
-    from orthoglide_cas.kinematics.singularity import mechanism_projection
+    from orthoglide_cas.analysis.robot_projection import robot_projection
 
     if args.name in ROBOT_ONLY_PROJECTIONS:
         return [_dkp_projection(args)]
@@ -510,107 +482,37 @@ def robot_projections(args) -> list:
         raise InputError(f"--l applies to the Orthoglide's projections; with {args.name} use "
                          "--param l=VALUE")
     mech = selected_mechanism(args) or mechanisms.get(DEFAULT_ROBOT)
-    cls = _projection_class()
-    params = {k: str(v) for k, v in mech.params.items()}
+    options = {"engine": args.engine, "cache": not args.no_cache}
     if args.name == "trajectory":
-        return [cls("trajectory", None, _robot_trajectory(args, mech), {}, robot=mech.name,
-                    params=params)]
+        return [robot_projection(mech, "trajectory", circle=_robot_circle(args, mech),
+                                 **options)]
     if mech.algebraic_params and (getattr(args, "verify", False) or
                                   getattr(args, "latex", False)):
         names = ", ".join(s.name for s in mech.algebraic_params)
         raise InputError(f"--verify and --latex apply to projections over Q; {mech.name}'s is "
                          f"over Q({names}) (use the text or --json output)")
-    el = mechanism_projection(mech, args.name, over="field", engine=args.engine,
-                              cache=not args.no_cache)
-    if not mech.algebraic_params:
-        return [cls(args.name, None, {args.name: el}, {}, robot=mech.name, params=params)]
-    # over Q(h): the generators other than the minimal polynomial, reduced modulo it, their
-    # degree, terms, factors over Q(h) (Trager) and norms over Q; the full polynomials go to
-    # the JSON only (the text output hides the facts' "derived" entries)
-    from orthoglide_cas.analysis.assembly_modes import FieldProjection
-
-    field = FieldProjection.from_elimination(mech, args.name, el)
-    return [cls(args.name, None, {}, field.facts(), robot=mech.name, params=params)]
+    return [robot_projection(mech, args.name, **options)]
 
 
-def _robot_trajectory(args, mech) -> dict:
-    """Υ and the joint-space curve of ``--center/--radius/--plane`` for a mechanism."""
-    from orthoglide_cas.path.projections import mechanism_trajectory
-
+def _robot_circle(args, mech):
+    """The circle of ``--center/--radius/--plane/--duration`` for a mechanism's trajectory."""
     if args.center is None or args.trajectory:
         raise InputError(f"the trajectory projection of {mech.name} takes --center (one value "
                          f"per pose coordinate: {' '.join(_names(mech.pose))}); --trajectory "
                          "names the Orthoglide's circles")
-    circle = interface_circle(mech, args.center, args.radius, args.plane, args.duration)
-    return mechanism_trajectory(mech, circle, engine=args.engine, cache=not args.no_cache)
+    return interface_circle(mech, args.center, args.radius, args.plane, args.duration)
 
 
 def _dkp_projection(args):
     """``eliminate dkp --robot R [--joints ...]``: the DKP's univariate and its factors."""
     from orthoglide_cas import mechanisms
-    from orthoglide_cas.algebra.elimination import eliminate
-    from orthoglide_cas.mechanisms.rpr3 import dkp_univariate
+    from orthoglide_cas.analysis.dkp_projection import dkp_projection
 
     if args.center is not None or args.trajectory:
         raise InputError("--center/--trajectory only apply to 'trajectory'")
     mech = selected_mechanism(args) or mechanisms.get(DEFAULT_ROBOT)
-    rho = getattr(args, "joints", None)
-    if rho is not None and len(rho) != len(mech.joints):
-        raise InputError(f"--joints for {mech.name} takes {len(mech.joints)} values "
-                         f"({' '.join(_names(mech.joints))}), got {len(rho)}")
-    facts: dict = {"joints": "symbolic" if rho is None else [str(v) for v in rho]}
-    parts: dict = {}
-    if mech.angle_pairs and len(mech.joints) == 3 and len(mech.pose) == 4:
-        uni = dkp_univariate(mech, rho)
-        facts.update(_univariate_facts(uni, rho is not None))
-    else:
-        if rho is None:
-            raise InputError(f"dkp of {mech.name}: give --joints (the generic univariate is "
-                             "computed at numeric joints)")
-        values = dict(zip(mech.joints, rho, strict=True))
-        polys = [e.xreplace(values) for e in (*mech.F, *mech.R)]
-        keep = mech.pose[-1:]
-        parts["dkp"] = eliminate(polys, eliminate=mech.pose[:-1], keep=keep,
-                                 engine=args.engine, cache=not args.no_cache)
-    cls = _projection_class()
-    return cls("dkp", None, parts, facts, robot=mech.name,
-               params={k: str(v) for k, v in mech.params.items()})
-
-
-def _univariate_facts(uni, numeric: bool) -> dict:
-    """The printed facts of a :class:`~orthoglide_cas.mechanisms.rpr3.Univariate`."""
-    import sympy as sp
-
-    def show(factors):
-        return " * ".join(f"({sp.sstr(f)})" + (f"^{m}" if m > 1 else "") for f, m in factors)
-
-    out = {"univariate": f"in t = tan(phi/2), over {uni.field}",
-           "degree": uni.degree, "terms": uni.terms}
-    if numeric:
-        facs = uni.factors()
-        out["factors over the field"] = [f"degree {sp.Poly(f, uni.t).degree()}"
-                                         + (f", multiplicity {m}" if m > 1 else "")
-                                         for f, m in facs]
-        out["polynomial"] = sp.sstr(uni.poly)
-        if uni.algebraic is not None:
-            nf = uni.norm_factors()
-            out["norm over Q"] = (f"degree {sp.Poly(uni.norm, uni.t).degree()}, factors of "
-                                  f"degree {[int(sp.Poly(f, uni.t).degree()) for f, _m in nf]}")
-        out["real roots"] = len(uni.real_roots())
-    else:
-        from orthoglide_cas.mechanisms.rpr3 import LITERATURE_JOINTS, dkp_univariate
-
-        out["polynomial"] = {"terms": uni.terms, "derived": sp.sstr(uni.poly)}
-        special = dkp_univariate(uni.mechanism, LITERATURE_JOINTS)
-        facs = special.factors()
-        if len(facs) == 1 and facs[0][1] == 1 and special.degree == uni.degree:
-            out["factors over the field"] = (
-                "irreducible in t (its specialisation at rho = "
-                f"{tuple(float(v) for v in LITERATURE_JOINTS)} is irreducible of degree "
-                f"{uni.degree})")
-        else:
-            out["factors over the field"] = "not decided symbolically"
-    return out
+    return dkp_projection(mech, getattr(args, "joints", None), engine=args.engine,
+                          cache=not args.no_cache, what="--joints")
 
 
 # ----------------------------------------------------------------------------------------
@@ -638,7 +540,6 @@ def describe(mech) -> dict:
 
 def _cmd_robots(args) -> int:
     from orthoglide_cas import mechanisms
-    from orthoglide_cas.cli import dump_json
 
     robots = [describe(mechanisms.BUILTINS[n]) for n in sorted(mechanisms.BUILTINS)]
     if args.json:

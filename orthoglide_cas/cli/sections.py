@@ -23,6 +23,7 @@ import argparse
 import sys
 
 from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.cli._common import count_in, dump_json
 
 __all__ = ["register", "joint_assignment", "DEFAULT_JOINT", "DEFAULT_RANGE", "DEFAULT_STEP"]
 
@@ -57,8 +58,6 @@ def joint_assignment(text: str) -> tuple[str, str]:
 def _check_count(text: str):
     if text.strip().lower() == "all":
         return None
-    from orthoglide_cas.cli import count_in
-
     return count_in(0, 100_000, "--check")(text)
 
 
@@ -71,7 +70,6 @@ def _exact(text: str, what: str):
 def _cmd(args) -> int:
     from orthoglide_cas import mechanisms
     from orthoglide_cas.analysis import assembly_modes as am
-    from orthoglide_cas.cli import dump_json
     from orthoglide_cas.cli.robot import selected_mechanism
 
     if args.output and not str(args.output).lower().endswith((".png", ".svg", ".pdf")):
@@ -172,7 +170,6 @@ def register(subparsers) -> None:
     (('rho1', '15'), '3rpr', '0.5')
     """
     from orthoglide_cas.algebra.elimination import ENGINES
-    from orthoglide_cas.cli import count_in
     from orthoglide_cas.cli.robot import param_assignment
 
     p = subparsers.add_parser(

@@ -19,7 +19,6 @@ Examples
 from __future__ import annotations
 
 import argparse
-import sys
 
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.cli._common import count_in, dump_json, number

@@ -1,4 +1,4 @@
-"""Small ball-arithmetic helpers on python-flint ``arb`` (private to :mod:`certify`).
+"""Small ball-arithmetic helpers on python-flint ``arb`` (used by :mod:`certify`).
 
 python-flint 0.9 pitfalls handled here: ``arb ** n`` is nan when the ball contains 0 (we
 multiply instead), ``fmpz_mpoly.__call__`` takes integers only (we evaluate term lists on
@@ -21,6 +21,26 @@ __all__ = ["to_arb", "lower", "upper", "bounds", "hull", "eval_terms", "sympy_te
 
 def to_arb(value) -> arb:
     """An ``arb`` ball containing ``value`` exactly (a point when it is a float or integer).
+
+    Parameters
+    ----------
+    value : arb, int, float, Fraction, flint.fmpq, flint.fmpz or sympy number
+        The number (numpy integers and floats and ``bool`` count as ``int`` / ``float``). An
+        ``arb`` is returned as is; a sympy ``Rational`` / ``Integer`` becomes an exact point;
+        any other constant sympy expression goes to :func:`algebraic_ball`.
+
+    Returns
+    -------
+    arb
+        A ball containing ``value`` exactly, at the context precision.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is a non-finite float (``nan``, ``inf``).
+    TypeError
+        If ``value`` is none of the above (or is a sympy constant :func:`algebraic_ball`
+        refuses).
 
     Examples
     --------
@@ -56,7 +76,23 @@ def algebraic_ball(expr) -> arb:
     """An ``arb`` ball containing an exact sympy constant built from rationals by ``+ *``,
     rational powers (``sqrt``) and ``CRootOf``, at the context precision.
 
-    Raises TypeError for anything else (a float, ``pi``, a symbol).
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A constant sympy expression: a ``Rational``, a sum or product of such expressions, a
+        rational power of one (a fractional power only of a base whose ball is ``>= 0``), or a
+        real ``CRootOf`` of a polynomial with rational coefficients.
+
+    Returns
+    -------
+    arb
+        A ball containing the exact value of ``expr``.
+
+    Raises
+    ------
+    TypeError
+        If ``expr`` (or a sub-expression) is of any other kind (a float, ``pi``, a symbol), or
+        the base of a fractional power is not provably ``>= 0``.
 
     Examples
     --------
@@ -106,6 +142,17 @@ def algebraic_ball(expr) -> arb:
 def lower(ball: arb) -> float:
     """A float ≤ every point of the ball (rounded outward).
 
+    Parameters
+    ----------
+    ball : arb
+        The ball.
+
+    Returns
+    -------
+    float
+        The ball's lower end, rounded to float and then moved one ulp down (kept as is when
+        it is not finite).
+
     Examples
     --------
     >>> lower(arb(1, 0.5)) <= 0.5
@@ -117,6 +164,17 @@ def lower(ball: arb) -> float:
 
 def upper(ball: arb) -> float:
     """A float ≥ every point of the ball (rounded outward).
+
+    Parameters
+    ----------
+    ball : arb
+        The ball.
+
+    Returns
+    -------
+    float
+        The ball's upper end, rounded to float and then moved one ulp up (kept as is when it
+        is not finite).
 
     Examples
     --------
@@ -130,6 +188,16 @@ def upper(ball: arb) -> float:
 def bounds(ball: arb) -> tuple[float, float]:
     """``(lower(ball), upper(ball))``.
 
+    Parameters
+    ----------
+    ball : arb
+        The ball.
+
+    Returns
+    -------
+    tuple of (float, float)
+        Outward-rounded lower and upper ends, as :func:`lower` and :func:`upper` give them.
+
     Examples
     --------
     >>> lo, hi = bounds(arb(2, 1e-3))
@@ -142,6 +210,17 @@ def bounds(ball: arb) -> tuple[float, float]:
 def hull(a: float, b: float) -> arb:
     """The ball containing the closed interval ``[a, b]`` (floats).
 
+    Parameters
+    ----------
+    a, b : float
+        The interval's ends (``a <= b`` is not required: the result is the union of the two
+        points' balls).
+
+    Returns
+    -------
+    arb
+        A ball containing both ``a`` and ``b`` and so every point between them.
+
     Examples
     --------
     >>> hull(0.0, 1.0).contains(arb(0.5)) and hull(0.0, 1.0).contains(arb(1))
@@ -152,6 +231,20 @@ def hull(a: float, b: float) -> arb:
 
 def sympy_terms(poly_expr, gens) -> list[tuple[tuple[int, ...], arb]]:
     """A sympy polynomial as ``[(exponents, coefficient ball), ...]`` in the order ``gens``.
+
+    Parameters
+    ----------
+    poly_expr : sympy.Expr
+        A polynomial in ``gens`` whose coefficients :func:`to_arb` accepts (rationals, or exact
+        algebraic constants).
+    gens : sequence of sympy.Symbol
+        The variables, in the order of the exponent tuples.
+
+    Returns
+    -------
+    list of (tuple of int, arb)
+        One ``(exponents, coefficient ball)`` per term of ``sympy.Poly(poly_expr, *gens)``,
+        exponents in the order of ``gens``, terms in sympy's order (``Poly.terms()``).
 
     Examples
     --------
@@ -168,6 +261,18 @@ def sympy_terms(poly_expr, gens) -> list[tuple[tuple[int, ...], arb]]:
 
 def eval_terms(terms, values):
     """Evaluate a term list on balls (or ``arb_series``), powers by multiplication.
+
+    Parameters
+    ----------
+    terms : sequence of (tuple of int, arb)
+        A term list such as :func:`sympy_terms` returns.
+    values : sequence of arb or flint.arb_series
+        One value per variable, in the order of the exponents.
+
+    Returns
+    -------
+    arb or flint.arb_series
+        The polynomial's value (an enclosure); ``arb(0)`` for an empty term list.
 
     Examples
     --------
@@ -202,7 +307,23 @@ def eval_terms(terms, values):
 def coef(series, k: int) -> arb:
     """Coefficient ``k`` of an ``arb_series`` (zero past the stored coefficients).
 
-    Raises ValueError if ``k`` is beyond the series' known precision.
+    Parameters
+    ----------
+    series : flint.arb_series
+        The power series.
+    k : int
+        The index of the coefficient (``k >= 0``).
+
+    Returns
+    -------
+    arb
+        The coefficient of ``x**k``; ``arb(0)`` when ``k`` is below the precision but past the
+        stored coefficients.
+
+    Raises
+    ------
+    ValueError
+        If ``k >= series.prec`` (beyond the series' known precision).
 
     Examples
     --------
@@ -218,6 +339,16 @@ def coef(series, k: int) -> arb:
 @contextlib.contextmanager
 def working_precision(bits: int):
     """Context manager: ``flint.ctx.prec`` set to ``bits``, restored on exit.
+
+    Parameters
+    ----------
+    bits : int
+        The working precision, in bits, while the ``with`` block runs.
+
+    Yields
+    ------
+    None
+        Nothing; the previous ``flint.ctx.prec`` is restored on exit, also on an exception.
 
     Examples
     --------

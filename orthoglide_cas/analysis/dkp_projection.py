@@ -29,6 +29,19 @@ def has_univariate(mech) -> bool:
     """Whether the DKP is taken as the 3-RPR's univariate in ``t = tan(φ/2)`` (an angle pair,
     three joints, a pose of four variables).
 
+    Parameters
+    ----------
+    mech : Mechanism
+        Any mechanism.
+
+    Returns
+    -------
+    bool
+        True when ``mech`` has an angle pair
+        (:attr:`~orthoglide_cas.mechanism.Mechanism.angle_pairs`), three joints and four pose
+        variables, so :func:`dkp_projection` uses the univariate (also for symbolic joints);
+        False otherwise.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import LINEAR_DELTA, RPR3

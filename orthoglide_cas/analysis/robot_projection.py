@@ -61,6 +61,17 @@ class RobotProjection(Projection):
 def mechanism_params(mech) -> dict:
     """The mechanism's parameters as exact text, name → value.
 
+    Parameters
+    ----------
+    mech : Mechanism
+        Any mechanism.
+
+    Returns
+    -------
+    dict of str to str
+        Each parameter's name mapped to ``str`` of its exact value, in the mechanism's order
+        (empty for a mechanism without parameters).
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import ORTHOGLIDE

@@ -37,6 +37,19 @@ def show(value, limit: int = 60) -> str:
     """``repr(value)`` cut to ``limit`` characters, safe for integers of any size
     (:func:`orthoglide_cas.base.numbers.show`).
 
+    Parameters
+    ----------
+    value : object
+        What the user gave.
+    limit : int, optional
+        The longest text returned (default 60 characters).
+
+    Returns
+    -------
+    str
+        The value's repr, cut in the middle when longer than ``limit``; "an integer of N
+        digits" for an integer too large to print.
+
     Examples
     --------
     >>> show("abc"), show(-(10**5000))
@@ -47,6 +60,24 @@ def show(value, limit: int = 60) -> str:
 
 def flag(value, name: str) -> bool:
     """A yes/no argument: a bool (Python or numpy), nothing else (no ``"no"``, no array).
+
+    Parameters
+    ----------
+    value : object
+        What the user gave.
+    name : str
+        The argument's name, for the error message.
+
+    Returns
+    -------
+    bool
+        ``value`` as a Python ``bool``.
+
+    Raises
+    ------
+    InputError
+        If ``value`` is not a ``bool`` or ``numpy.bool_`` (also for ``0``, ``1``, text or an
+        array).
 
     Examples
     --------
@@ -62,6 +93,29 @@ def flag(value, name: str) -> bool:
 def sequence(values, name: str, what: str = "a sequence of numbers",
              max_len: int = 10_000) -> tuple:
     """The items of a list-like argument: not text, a dict, a scalar or a 0-d array.
+
+    Parameters
+    ----------
+    values : object
+        What the user gave; the items themselves are not checked.
+    name : str
+        The argument's name, for the error message.
+    what : str, optional
+        What the argument must be, for the error message (default ``"a sequence of
+        numbers"``).
+    max_len : int, optional
+        The most items accepted when ``values`` has a length (default 10 000).
+
+    Returns
+    -------
+    tuple
+        The items of ``values``, in order.
+
+    Raises
+    ------
+    InputError
+        If ``values`` is text (``str`` / ``bytes``), a ``dict``, not iterable, a 0-d array,
+        longer than ``max_len``, or iterating it raises ``TypeError``.
 
     Examples
     --------
@@ -89,6 +143,24 @@ def sequence(values, name: str, what: str = "a sequence of numbers",
 def check_path(path, name: str = "path"):
     """A file name: a ``str`` or an :class:`os.PathLike` (not bytes, a number, None).
 
+    Parameters
+    ----------
+    path : object
+        What the user gave.
+    name : str, optional
+        The argument's name, for the error message (default ``"path"``).
+
+    Returns
+    -------
+    str or os.PathLike
+        ``path`` itself, unchanged.
+
+    Raises
+    ------
+    InputError
+        If ``path`` is neither a ``str`` nor an :class:`os.PathLike` (or is ``bytes``), or a
+        ``str`` containing a NUL character.
+
     Examples
     --------
     >>> check_path(None)
@@ -111,6 +183,22 @@ def coordinate_arrays(rows: int, max_abs: float = MAX_COORDINATE,
 
     Each is :func:`~orthoglide_cas.mechanism.as_coords` (finite floats, ``rows`` rows first,
     any sample axes), of magnitude at most ``max_abs``; the sample axes must broadcast.
+
+    Parameters
+    ----------
+    rows : int
+        The number of coordinates (the first axis) every array must have.
+    max_abs : float, optional
+        The largest coordinate magnitude accepted (default :data:`MAX_COORDINATE`, 1e100).
+    **arrays : array_like
+        The arrays to check, by argument name (the name is used in error messages), each of
+        shape ``(rows,)`` or ``(rows, ...)``.
+
+    Returns
+    -------
+    list of numpy.ndarray
+        The float arrays in the order of ``arrays``, each broadcast (a read-only view) to
+        ``(rows,) + samples``, ``samples`` being the broadcast of all the sample axes.
 
     Raises
     ------

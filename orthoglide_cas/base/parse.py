@@ -64,6 +64,22 @@ _TOKEN = re.compile(r"\s*(?:([0-9]+(?:\.[0-9]+)?)|([A-Za-z_][A-Za-z_0-9]*)|(\*\*
 def tokens(text: str) -> list[Token]:
     """Split polynomial text into tokens; ``ValueError`` at the first character that is none.
 
+    Parameters
+    ----------
+    text : str
+        Polynomial text; whitespace between tokens is skipped.
+
+    Returns
+    -------
+    list of Token
+        ``(kind, text, position)`` triples in order: kind ``"num"``, ``"name"`` or ``"op"``
+        (``**`` given as ``^``), position the token's 0-based index in ``text``.
+
+    Raises
+    ------
+    ValueError
+        At the first character that starts no token, giving it and its position.
+
     Examples
     --------
     >>> [kind + ":" + text for kind, text, _ in tokens("x**2 - 1/2")]
@@ -262,6 +278,26 @@ class _Parser:
 
 def parse(text: str, symbols: dict[str, sp.Symbol]) -> sp.Expr:
     """Parse polynomial ``text`` over the names of ``symbols``; ``ValueError`` if malformed.
+
+    Parameters
+    ----------
+    text : str
+        The polynomial, written with the syntax of this module (at most
+        :data:`~orthoglide_cas.base.limits.MAX_TEXT` characters).
+    symbols : dict of str to sympy.Symbol
+        The names allowed, each mapped to the symbol it stands for.
+
+    Returns
+    -------
+    sympy.Expr
+        The polynomial as written (numbers exact, not expanded or normalised).
+
+    Raises
+    ------
+    ValueError
+        If ``text`` is not a ``str``, empty, malformed, uses a name not in ``symbols``, divides
+        by a non-constant or by zero, or exceeds a limit of :mod:`orthoglide_cas.base.limits`
+        (length, nesting, digits, degree, terms, coefficient bits); the message says which.
 
     Examples
     --------

@@ -41,6 +41,13 @@ def _width(text: str) -> float:
 def register(subparsers) -> None:
     """Add ``certify`` to the ``orthoglide-cas`` parser.
 
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The subcommand action of the ``orthoglide-cas`` parser (what
+        ``ArgumentParser.add_subparsers`` returned, as in :func:`orthoglide_cas.cli.build_parser`);
+        the new parsers are added to it, each with its handler as ``func``.
+
     Examples
     --------
     >>> from orthoglide_cas.cli import build_parser
@@ -85,6 +92,29 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     """Handler of ``orthoglide-cas certify``; returns the exit status.
+
+    Prints the certificate on stdout: a summary line then one line per claim, or with
+    ``--json`` one JSON object (the certificate's ``as_dict()``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The arguments of the ``certify`` parser (:func:`register`).
+
+    Returns
+    -------
+    int
+        0 if every claim was proved, 1 if any was disproved or undecided.
+
+    Raises
+    ------
+    InputError
+        ``--radius``, ``--duration`` or ``--plane`` with ``--trajectory``, a ``--mode`` with
+        the wrong number of signs for the ``--robot`` mechanism, or a circle or mechanism the
+        library refuses.
+    SystemExit
+        With status 2 (after a usage line on stderr) when ``--center`` without ``--robot``
+        does not have 3 values.
 
     Examples
     --------

@@ -367,7 +367,22 @@ def _cmd_place(args) -> int:
 
 
 def register(sub) -> None:
-    """Add ``fit``, ``map`` and ``place`` to the ``orthoglide-cas`` parser."""
+    """Add ``fit``, ``map`` and ``place`` to the ``orthoglide-cas`` parser.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommand action of the ``orthoglide-cas`` parser (what
+        ``ArgumentParser.add_subparsers`` returned, as in :func:`orthoglide_cas.cli.build_parser`);
+        the new parsers are added to it, each with its handler as ``func``.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.cli import build_parser
+    >>> args = build_parser().parse_args(["fit", "data.csv"])
+    >>> args.data, args.model
+    ('data.csv', 'paper')
+    """
     from orthoglide_cas.errors.fitting import K_UNITS, MODELS
     from orthoglide_cas.maps.accuracy_map import DEFAULT_CHUNK
 

@@ -37,6 +37,23 @@ MAX_LENGTH_DIGITS = 30
 def parse_length(text: str):
     """``--l``: a positive rational (``310``, ``310.5``, ``621/2``) or ``symbolic`` (None).
 
+    Parameters
+    ----------
+    text : str
+        The option's value: anything :class:`fractions.Fraction` reads, or ``symbolic`` (any
+        case, surrounding spaces ignored).
+
+    Returns
+    -------
+    fractions.Fraction or None
+        The leg length (mm), exact; None for ``symbolic``.
+
+    Raises
+    ------
+    argparse.ArgumentTypeError
+        If ``text`` is not a rational number, not positive, or has a numerator or denominator
+        of 30 digits or more (``MAX_LENGTH_DIGITS``).
+
     Examples
     --------
     >>> parse_length("621/2"), parse_length("symbolic")
@@ -200,6 +217,21 @@ def _cmd(args) -> int:
 def seconds(text: str) -> float:
     """``--timeout``: a positive number of seconds below 10⁹.
 
+    Parameters
+    ----------
+    text : str
+        The option's value, anything :class:`float` reads.
+
+    Returns
+    -------
+    float
+        The time limit in seconds, ``0 < value < 1e9``.
+
+    Raises
+    ------
+    argparse.ArgumentTypeError
+        If ``text`` is not a number, or not finite, positive and below 10⁹.
+
     Examples
     --------
     >>> seconds("2.5")
@@ -229,6 +261,17 @@ def add_timeout_argument(parser) -> bool:
     :func:`~orthoglide_cas.algebra.elimination.time_limit` of that many seconds: past it the command
     stops with one line on stderr naming the limit and exit status 3.
 
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The (sub)command's parser; changed in place.
+
+    Returns
+    -------
+    bool
+        True if ``--timeout`` was added, False if ``parser`` has a ``--timeout`` already (it
+        is then left unchanged).
+
     Examples
     --------
     >>> import argparse
@@ -250,6 +293,13 @@ def add_timeout_argument(parser) -> bool:
 
 def register(subparsers) -> None:
     """Add the ``eliminate`` parser.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The subcommand action of the ``orthoglide-cas`` parser (what
+        ``ArgumentParser.add_subparsers`` returned, as in :func:`orthoglide_cas.cli.build_parser`);
+        the new parsers are added to it, each with its handler as ``func``.
 
     Examples
     --------

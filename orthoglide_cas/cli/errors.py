@@ -76,6 +76,13 @@ def _cmd_errors(args) -> int:
 def register(subparsers) -> None:
     """Add the ``errors`` parser.
 
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The subcommand action of the ``orthoglide-cas`` parser (what
+        ``ArgumentParser.add_subparsers`` returned, as in :func:`orthoglide_cas.cli.build_parser`);
+        the new parsers are added to it, each with its handler as ``func``.
+
     Examples
     --------
     >>> from orthoglide_cas.cli import build_parser

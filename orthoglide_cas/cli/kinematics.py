@@ -62,6 +62,13 @@ def _cmd_dkp(args) -> int:
 def register(subparsers) -> None:
     """Add the ``ikp`` and ``dkp`` parsers.
 
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The subcommand action of the ``orthoglide-cas`` parser (what
+        ``ArgumentParser.add_subparsers`` returned, as in :func:`orthoglide_cas.cli.build_parser`);
+        the new parsers are added to it, each with its handler as ``func``.
+
     Examples
     --------
     >>> from orthoglide_cas.cli import build_parser

@@ -68,6 +68,16 @@ class CoordsFormatter(argparse.HelpFormatter):
 def param_assignment(text: str) -> tuple[str, object]:
     """``--param NAME=VALUE``: the name and the exact value (never evaluated).
 
+    Parameters
+    ----------
+    text : str
+        ``NAME=VALUE``, VALUE read by :func:`~orthoglide_cas.base.numbers.exact_rational`.
+
+    Returns
+    -------
+    tuple of (str, sympy.Rational)
+        The name (checked against the mechanism later) and the exact value.
+
     Examples
     --------
     >>> param_assignment("l=621/2")
@@ -91,7 +101,15 @@ def param_assignment(text: str) -> tuple[str, object]:
 
 def add_robot_arguments(parser, *, joints: bool | None = None) -> None:
     """Add ``--robot`` and ``--param`` to a subcommand's parser (and ``--joints``, for
-    ``eliminate dkp``, when ``joints`` is true; None: for the ``eliminate`` parser)."""
+    ``eliminate dkp``, when ``joints`` is true; None: for the ``eliminate`` parser).
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The subcommand's parser, changed in place.
+    joints : bool or None, optional
+        Add ``--joints`` (exact values); None: if ``parser.prog`` ends with ``eliminate``.
+    """
     parser.add_argument("--robot", default=None, metavar="NAME|FILE.toml",
                         help="a built-in mechanism (see 'orthoglide-cas robots') or a "
                              "mechanism file (default orthoglide)")
@@ -117,7 +135,17 @@ def add_robot_arguments(parser, *, joints: bool | None = None) -> None:
 
 def add_coordinates(parser, names: tuple[str, ...], what: str) -> None:
     """The positional values of ``ikp``/``dkp``: the Orthoglide's ``names``, or one value per
-    pose coordinate / joint of ``--robot`` (checked by :func:`robot_command`)."""
+    pose coordinate / joint of ``--robot`` (checked by :func:`robot_command`).
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The subcommand's parser; given the positional ``values`` (one or more numbers).
+    names : tuple of str
+        The Orthoglide's coordinates, shown as the metavar (``("x", "y", "z")``).
+    what : str
+        What one value is for another mechanism, for the help (``"pose coordinate"``).
+    """
     parser.add_argument("values", nargs="+", type=number, metavar=" ".join(names),
                         help=f"{', '.join(names)} (mm); with --robot, one value per {what} "
                              "of the mechanism, in its order (a length in mm, an angle phi "
@@ -125,7 +153,13 @@ def add_coordinates(parser, names: tuple[str, ...], what: str) -> None:
 
 
 def add_circle_arguments(parser) -> None:
-    """``--center`` (one value per pose coordinate), ``--radius``, ``--duration``, ``--plane``."""
+    """``--center`` (one value per pose coordinate), ``--radius``, ``--duration``, ``--plane``.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The subcommand's parser, changed in place (defaults: radius 40, 1 s, ``"xy"``).
+    """
     parser.add_argument("--center", nargs="+", type=number, required=True, metavar="C",
                         help="the circle's centre: CX CY CZ for the Orthoglide; with --robot, "
                              "one value per pose coordinate, in the mechanism's order")
@@ -141,6 +175,18 @@ def add_circle_arguments(parser) -> None:
 def plane_of(mech, text: str) -> tuple[int, int]:
     """The pose indices of ``--plane`` for a mechanism: two pose names, ``"x,y"`` or, when
     both are one letter, ``"xy"``.
+
+    Parameters
+    ----------
+    mech : Mechanism
+        The ``--robot`` mechanism.
+    text : str
+        The option's value.
+
+    Returns
+    -------
+    tuple of (int, int)
+        The indices in ``mech.pose`` of the two variables, in the order given.
 
     Examples
     --------
@@ -166,6 +212,19 @@ def robot_circle(args, mech):
 
     ``mech`` None is the Orthoglide: three centre values and a plane xy, yz or zx, as
     before.  Otherwise one centre value per pose coordinate and the plane by pose names.
+    :class:`~orthoglide_cas.base.exceptions.InputError` for values that do not fit.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``center``, ``radius``, ``duration``, ``plane`` (:func:`add_circle_arguments`), ``mode``.
+    mech : Mechanism or None
+        The ``--robot`` mechanism (:func:`selected_mechanism`); None: the Orthoglide.
+
+    Returns
+    -------
+    tuple
+        The ``Circle``, the robot (the Orthoglide's model or ``mech``), the mode (or ``"+++"``).
     """
     from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
     from orthoglide_cas.path.trajectory import Circle
@@ -231,10 +290,25 @@ def pose_center(mech, values, option: str = "--center") -> tuple[float, ...]:
 def selected_mechanism(args):
     """The mechanism of ``--robot``/``--param``, or None for the Orthoglide's own path.
 
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``robot`` (a name, a TOML file or None) and ``param`` (:func:`param_assignment` pairs).
+
+    Returns
+    -------
+    Mechanism or None
+        :func:`orthoglide_cas.mechanisms.load` with the ``--param`` set; None: the Orthoglide.
+
     Raises
     ------
     InputError
         An unknown robot, a malformed file, a parameter it does not have, a parameter twice.
+
+    Examples
+    --------
+    >>> selected_mechanism(argparse.Namespace(robot="linear_delta", param=[])).name
+    'linear_delta'
     """
     from orthoglide_cas import mechanisms
 
@@ -268,7 +342,25 @@ def _values(args, names: tuple[str, ...], command: str, robot: str, what: str) -
 
 def robot_command(args, kind: str) -> int | None:
     """Run ``ikp``/``dkp`` for ``--robot``; None (after checking the count and setting the
-    Orthoglide's attributes ``x, y, z`` / ``rho1, rho2, rho3``) for today's path."""
+    Orthoglide's attributes ``x, y, z`` / ``rho1, rho2, rho3``) for today's path.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The ``ikp`` or ``dkp`` arguments (``values``, ``robot``, ``param``, ``mode``, ``json``).
+    kind : {"ikp", "dkp"}
+        The command.
+
+    Returns
+    -------
+    int or None
+        0 once a mechanism's solutions are printed on stdout; None for the Orthoglide.
+
+    Raises
+    ------
+    InputError, WorkspaceError, SingularityError
+        A wrong number of values or signs; no real solution; infinitely many.
+    """
     mech = selected_mechanism(args)
     if mech is None:
         names = ("x", "y", "z") if kind == "ikp" else ("rho1", "rho2", "rho3")
@@ -439,6 +531,18 @@ def errors_json(mech, motion, res) -> dict:
 def angles(pairs, X) -> list[float]:
     """φ = atan2(sin, cos) in (−π, π] for each (cosine, sine) pose pair of ``X``.
 
+    Parameters
+    ----------
+    pairs : sequence of (int, int)
+        The (cosine, sine) indices (:attr:`~orthoglide_cas.mechanism.Mechanism.angle_pairs`).
+    X : sequence of float
+        A pose.
+
+    Returns
+    -------
+    list of float
+        One angle (rad) per pair.
+
     Examples
     --------
     >>> angles(((0, 1),), [-1.0, -0.0])
@@ -459,6 +563,16 @@ def robot_projections(args) -> list:
     """The ``eliminate`` projections of ``--robot``: one of :data:`ROBOT_PROJECTIONS`,
     ``trajectory`` or ``dkp`` (:mod:`orthoglide_cas.analysis.robot_projection`,
     :mod:`orthoglide_cas.analysis.dkp_projection`).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The ``eliminate`` arguments.
+
+    Returns
+    -------
+    list of RobotProjection
+        One projection, labelled with the robot.
 
     Raises
     ------
@@ -522,6 +636,16 @@ def _dkp_projection(args):
 def describe(mech) -> dict:
     """A mechanism as JSON-able text: names, and exact values as strings.
 
+    Parameters
+    ----------
+    mech : Mechanism
+        Any mechanism.
+
+    Returns
+    -------
+    dict
+        ``name``, ``joints``, ``pose``, ``params``, ``home``, ``constraints``, ``relations``.
+
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
@@ -556,6 +680,11 @@ def _cmd_robots(args) -> int:
 
 def register(subparsers) -> None:
     """Add the ``robots`` parser.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``ArgumentParser.add_subparsers`` returned (:func:`orthoglide_cas.cli.build_parser`).
 
     Examples
     --------

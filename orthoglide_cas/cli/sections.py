@@ -40,6 +40,22 @@ DEFAULT_CHECK = 40
 def joint_assignment(text: str) -> tuple[str, str]:
     """``--joint NAME=VALUE``: the joint's name and its value as written (read exactly later).
 
+    Parameters
+    ----------
+    text : str
+        The option's value, ``NAME=VALUE``.
+
+    Returns
+    -------
+    tuple of (str, str)
+        The joint's name and its value, as text with the surrounding spaces stripped (the
+        name is checked against the mechanism, and the value read, later).
+
+    Raises
+    ------
+    argparse.ArgumentTypeError
+        If there is no ``=``, or the name or the value is empty.
+
     Examples
     --------
     >>> joint_assignment("rho1=14.98")
@@ -161,6 +177,13 @@ def _cmd(args) -> int:
 
 def register(subparsers) -> None:
     """Add the ``sections`` parser.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The subcommand action of the ``orthoglide-cas`` parser (what
+        ``ArgumentParser.add_subparsers`` returned, as in :func:`orthoglide_cas.cli.build_parser`);
+        the new parsers are added to it, each with its handler as ``func``.
 
     Examples
     --------

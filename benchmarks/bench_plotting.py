@@ -30,7 +30,12 @@ import matplotlib  # noqa: E402
 from _common import median_time  # noqa: E402
 
 from orthoglide_cas import plotting as P  # noqa: E402
-from orthoglide_cas.report import reproduce  # noqa: E402
+from orthoglide_cas.report import (  # noqa: E402
+    _stage_table2,
+    reproduce,
+    stage_figures,
+    stage_report_md,
+)
 
 HEADING = "## Figures and report"
 DOCS = Path(__file__).resolve().parent.parent / "docs" / "benchmarks.md"
@@ -82,8 +87,7 @@ def main(argv=None) -> int:
                             ("Fig. 9", lambda: P.plot_cartesian_errors(motions))):
             rows.append((f"{label}: build + save PNG", median_time(
                 lambda plot=plot: save(plot(), "f.png"), n), None))
-        stages = ["orthoglide_cas.report:_stage_table2", "orthoglide_cas.plotting:stage_figures",
-                  "orthoglide_cas.report._markdown:stage_report_md"]
+        stages = [_stage_table2, stage_figures, stage_report_md]
         total = median_time(lambda: reproduce(out / "r", stages=stages, echo=lambda *a: None), n)
         rows.append(("reproduce: Table 2 + all figures (PNG, 130 dpi) + report.md", total, None))
 

@@ -139,10 +139,11 @@ def test_one_page_per_public_object_each_documented_once(html):
         ids += re.findall(r'<dt class="sig sig-object py" id="([^"]+)"', page.read_text())
     duplicates = sorted({i for i in ids if ids.count(i) > 1})
     assert not duplicates, duplicates[:10]
-    # re-exports are links, not copies: og.ikp is documented as orthoglide_cas.kinematics.ikp
-    assert "orthoglide_cas.ikp" not in ids and "orthoglide_cas.kinematics.ikp" in ids
+    # re-exports are links, not copies: og.ikp is documented as kinematics.solvers.ikp
+    assert "orthoglide_cas.ikp" not in ids and "orthoglide_cas.kinematics.solvers.ikp" in ids
+    assert "orthoglide_cas.kinematics.ikp" in ids
     index = (html / "api.html").read_text()
-    assert "_generated/api/orthoglide_cas.kinematics.ikp.html" in index
+    assert "_generated/api/orthoglide_cas.kinematics.solvers.ikp.html" in index
     # no page near the size of the old single API page (740 KB and more)
     assert max(p.stat().st_size for p in api.glob("*.html")) < 300_000
 
@@ -239,7 +240,6 @@ def _matrix_rows() -> list[list[str]]:
 
 def _writes_in_reproduce(name: str) -> bool:
     """Whether ``reproduce`` writes ``name`` (a path in its folder), by the stages' own lists."""
-    import importlib
     import inspect
 
     from orthoglide_cas import plotting
@@ -253,7 +253,7 @@ def _writes_in_reproduce(name: str) -> bool:
         return len(path.parts) == 3 and path.parts[2] in generate(path.parts[1])
     if name == "report.json":
         return True  # written by reproduce itself (orthoglide_cas.report.reproduce)
-    sources = [inspect.getsource(importlib.import_module(e.split(":")[0])) for e in STAGES]
+    sources = [inspect.getsource(inspect.getmodule(stage)) for stage in STAGES]
     return any(f'"{name}"' in src for src in sources)
 
 

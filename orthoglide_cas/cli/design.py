@@ -68,7 +68,7 @@ def _cmd_fit(args) -> int:
               "command": _command(args)}
     files = []
     if args.plot:
-        from orthoglide_cas.errors.fitting import plot_fit
+        from orthoglide_cas.plotting.design import plot_fit
 
         with _writing(args.plot):
             plot_fit(meas, fit, args.plot)
@@ -266,7 +266,10 @@ def _cmd_map(args) -> int:
             amap.params["scheduler"] = args.scheduler or "local cluster"
             amap.params["workers"] = len(client.scheduler_info().get("workers", {}))
     with _writing(args.out):
-        files = amap.save(args.out, args.name, command=_command(args), plot=not args.no_plot)
+        from orthoglide_cas.plotting.design import plot_map
+
+        files = amap.save(args.out, args.name, command=_command(args),
+                          plot=None if args.no_plot else plot_map)
     summary = amap.summary()
     summary["files"] = [str(Path(args.out) / f) for f in files]
     if args.json:

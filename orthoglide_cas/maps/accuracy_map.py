@@ -46,20 +46,22 @@ Examples
 from __future__ import annotations
 
 import csv
-import math
 import sys
 import time
-from dataclasses import dataclass, field
-from functools import cached_property, lru_cache
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 
 from orthoglide_cas import kinematics as kin
-from orthoglide_cas.base.checks import flag, sequence, show
+from orthoglide_cas.base.checks import flag, show
 from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.base.jsonio import dump_json
 from orthoglide_cas.base.limits import MAX_POINTS, check_centres, check_points, check_samples
 from orthoglide_cas.base.numbers import bounded_int, finite_float
+from orthoglide_cas.base.provenance import versions
 from orthoglide_cas.errors import (
     PAPER_MODEL,
     PAPER_SCALE,
@@ -68,8 +70,11 @@ from orthoglide_cas.errors import (
     check_model,
     project_rss,
 )
+from orthoglide_cas.errors.modes import mode_label
 from orthoglide_cas.kinematics.robots import Robot
 from orthoglide_cas.kinematics.solvers import follow_ikp_paths
+from orthoglide_cas.maps._grids import Grid, box_grid, parse_plane, plane_grid, pose_names
+from orthoglide_cas.maps._results import CenterErrors, objective_description
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide, check_robot
 from orthoglide_cas.path.feasibility import branch_samples, decide_circle, orthoglide_samples
 from orthoglide_cas.path.trajectory import Circle
@@ -102,327 +107,6 @@ DEFAULT_SAMPLES = 401
 #: Centres per vectorised chunk (also the unit of work of a distributed task).
 DEFAULT_CHUNK = 128
 
-_AXES = "xyz"
-
-
-def _axis_values(lo: float, hi: float, step: float, name: str) -> np.ndarray:
-    if not (math.isfinite(lo) and math.isfinite(hi) and math.isfinite(step)):
-        raise InputError(f"{name}: range and step must be finite")
-    if step <= 0:
-        raise InputError(f"step must be positive, got {step:g}")
-    if hi < lo:
-        raise InputError(f"{name}: range must satisfy min <= max, got [{lo:g}, {hi:g}]")
-    span = (hi - lo) / step
-    if not span < 100000:  # also an overflow to inf (a step of 5e-324)
-        raise InputError(f"{name}: more than 100000 grid values from step {step:g}; use a "
-                         "larger step")
-    n = int(math.floor(span + 1e-9)) + 1
-    if n > 100000:
-        raise InputError(f"{name}: {n} grid values; use a larger step")
-    return lo + step * np.arange(n)
-
-
-@dataclass(frozen=True)
-class Grid:
-    """A rectangular grid of circle centres.
-
-    ``axes`` maps the varying coordinates (in grid order) to their values, ``fixed`` the fixed
-    ones; ``pose`` names every coordinate in order (the Orthoglide's x, y, z by default, or a
-    mechanism's pose variables); :attr:`centers` is ``(pose, m)`` in C order over
-    :attr:`shape` (computed once).
-    """
-
-    axes: dict
-    fixed: dict = field(default_factory=dict)
-    pose: tuple = tuple(_AXES)
-
-    @property
-    def shape(self) -> tuple[int, ...]:
-        return tuple(len(v) for v in self.axes.values())
-
-    @property
-    def size(self) -> int:
-        return int(np.prod(self.shape))
-
-    @cached_property
-    def centers(self) -> np.ndarray:
-        mesh = np.meshgrid(*self.axes.values(), indexing="ij")
-        out = np.empty((len(self.pose), self.size))
-        for i, name in enumerate(self.pose):
-            if name in self.axes:
-                out[i] = mesh[list(self.axes).index(name)].ravel()
-            else:
-                out[i] = self.fixed[name]
-        return out
-
-    def describe(self) -> dict:
-        out = {"axes": {k: [float(v[0]), float(v[-1]), len(v)] for k, v in self.axes.items()},
-               "fixed": {k: float(v) for k, v in self.fixed.items()}}
-        if tuple(self.pose) != tuple(_AXES):
-            out["pose"] = list(self.pose)
-        return out
-
-
-def pose_names(pose=None) -> tuple[str, ...]:
-    """The coordinate names of a grid: x, y, z (the Orthoglide, ``None``), a mechanism's pose
-    variables (a robot), or the given names.
-
-    Parameters
-    ----------
-    pose : None, Orthoglide, Mechanism or sequence of str, optional
-        ``None`` or an :class:`~orthoglide_cas.kinematics.Orthoglide`: x, y, z; a mechanism:
-        its interface coordinates (:func:`orthoglide_cas.mechanism.angles.interface_names`); else
-        the
-        distinct non-empty names themselves.
-
-    Returns
-    -------
-    tuple of str
-        The coordinate names, in order.
-
-    Examples
-    --------
-    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
-    >>> pose_names(), pose_names(LINEAR_DELTA), pose_names(["a", "b"])
-    (('x', 'y', 'z'), ('x', 'y', 'z'), ('a', 'b'))
-    """
-    from orthoglide_cas.mechanism import Mechanism
-
-    if pose is None or isinstance(pose, Orthoglide):
-        return tuple(_AXES)
-    if isinstance(pose, Mechanism):  # an angle pair (c, s) is one coordinate φ
-        from orthoglide_cas.mechanism.angles import interface_names
-
-        return interface_names(pose)
-    if isinstance(pose, str | bytes) or not hasattr(pose, "__iter__"):
-        raise InputError(f"pose must be a robot or a sequence of names, got {show(pose)}")
-    names = tuple(pose)
-    if not names or not all(isinstance(n, str) and n for n in names) or \
-            len(set(names)) != len(names):
-        raise InputError(f"pose must be distinct non-empty names, got {show(pose)}")
-    return names
-
-
-def _one_of(names) -> str:
-    return ", ".join(names[:-1]) + " or " + names[-1] if len(names) > 1 else names[0]
-
-
-def parse_plane(text: str, pose=None) -> tuple[str, float]:
-    """``"z=0"`` → ``("z", 0.0)``: the fixed coordinate of a plane of centres.
-
-    ``pose`` names the coordinates (default x, y, z; a mechanism: its pose variables).
-
-    Parameters
-    ----------
-    text : str
-        ``"<name>=<number>"``, spaces allowed; the number finite (mm, or rad for an angle).
-    pose : None, Orthoglide, Mechanism or sequence of str, optional
-        What names the coordinates (:func:`pose_names`); default x, y, z.
-
-    Returns
-    -------
-    name : str
-        The fixed coordinate, one of ``pose_names(pose)``.
-    value : float
-        Its value.
-
-    Examples
-    --------
-    >>> parse_plane("x = -20.5")
-    ('x', -20.5)
-    >>> parse_plane("w=1")
-    Traceback (most recent call last):
-    ...
-    orthoglide_cas.base.exceptions.InputError: plane must look like z=0 (x, y or z), got 'w=1'
-    >>> parse_plane("w=1", ["x", "y", "w"])
-    ('w', 1.0)
-    """
-    names = pose_names(pose)
-    example = f"{names[-1]}=0 ({_one_of(names)})"
-    if not isinstance(text, str):
-        raise InputError(f"plane must look like {example}, got {show(text)}")
-    name, sep, value = text.replace(" ", "").partition("=")
-    try:
-        number = float(value)
-    except ValueError:
-        number = math.nan
-    if not sep or name not in names or not math.isfinite(number):
-        raise InputError(f"plane must look like {example}, got {show(text)}")
-    return name, number
-
-
-def plane_grid(plane: str, bounds, step: float, pose=None) -> Grid:
-    """Centres on a coordinate plane: ``bounds`` is ``(lo, hi)`` for both free axes or
-    ``(lo1, hi1, lo2, hi2)``.
-
-    For a mechanism (``pose``: the robot or its pose names), ``plane`` fixes one pose
-    variable and every other one varies: ``bounds`` is ``(lo, hi)`` for all of them or one
-    pair per free axis, in pose order.
-
-    Parameters
-    ----------
-    plane : str
-        The fixed coordinate and its value, e.g. ``"z=0"``.
-    bounds : sequence of float
-        ``(lo, hi)`` for every free axis, or one pair per free axis, mm.
-    step : float
-        Grid step, mm.
-    pose : Mechanism or sequence of str, optional
-        For a mechanism: the robot or its pose variables' names (default: the Orthoglide's
-        x, y, z).
-
-    Returns
-    -------
-    Grid
-        The centres (``centers``, one column per centre), the grid's ``shape`` and the values
-        along each free axis (``axes``).
-
-    Examples
-    --------
-    >>> g = plane_grid("z=10", (-10, 10), step=10)
-    >>> g.shape, g.centers[:, 1].tolist()
-    ((3, 3), [-10.0, 0.0, 10.0])
-    >>> plane_grid("x=0", (0, 10, -5, 5), 5).axes["z"].tolist()
-    [-5.0, 0.0, 5.0]
-    >>> plane_grid("x=0", (-5, 5), 5, pose=["x", "y"]).centers.tolist()
-    [[0.0, 0.0, 0.0], [-5.0, 0.0, 5.0]]
-    """
-    names = pose_names(pose)
-    name, value = parse_plane(plane, names)
-    bounds = _numbers(bounds, "range")
-    step = finite_float(step, "step")
-    free = [a for a in names if a != name]
-    if len(bounds) == 2:
-        bounds = bounds * len(free)
-    if len(bounds) != 2 * len(free):
-        raise InputError(f"range must be 2 or {2 * len(free)} numbers, got {len(bounds)}")
-    axes = {a: _axis_values(bounds[2 * i], bounds[2 * i + 1], step, a)
-            for i, a in enumerate(free)}
-    check_centres(int(np.prod([len(v) for v in axes.values()])))
-    return Grid(axes, {name: value}, names)
-
-
-def box_grid(box, step: float, pose=None) -> Grid:
-    """Centres in a box ``(xmin, xmax, ymin, ymax, zmin, zmax)``.
-
-    For a mechanism (``pose``: the robot or its pose names), one ``(min, max)`` pair per pose
-    variable, in order.
-
-    Parameters
-    ----------
-    box : sequence of float
-        ``(min, max)`` per pose variable, in order, mm.
-    step : float
-        Grid step, mm.
-    pose : Mechanism or sequence of str, optional
-        For a mechanism: the robot or its pose variables' names (default: the Orthoglide's
-        x, y, z).
-
-    Returns
-    -------
-    Grid
-        The centres (``centers``, one column per centre), the grid's ``shape`` and the values
-        along each free axis (``axes``).
-
-    Examples
-    --------
-    >>> box_grid((0, 10, 0, 0, -5, 5), 5).shape
-    (3, 1, 3)
-    >>> box_grid((0, 10, -5, 5), 5, pose=["x", "y"]).shape
-    (3, 3)
-    """
-    names = pose_names(pose)
-    box = _numbers(box, "box")
-    step = finite_float(step, "step")
-    if len(box) != 2 * len(names):
-        bounds = " ".join(f"{a.upper()}MIN {a.upper()}MAX" for a in names)
-        raise InputError(f"box must be {2 * len(names)} numbers {bounds}, got {len(box)}")
-    grid = Grid({a: _axis_values(box[2 * i], box[2 * i + 1], step, a)
-                 for i, a in enumerate(names)}, {}, names)
-    check_centres(grid.size)
-    return grid
-
-
-def _numbers(values, name: str) -> list[float]:
-    return [finite_float(v, name) for v in sequence(values, name)]
-
-
-@dataclass
-class CenterErrors:
-    """Per-centre results, coordinate first: ``max_mm``, ``mean_mm`` are ``(pose, m)`` (the
-    Orthoglide's 3), the peaks ``(joints, m)``.
-
-    ``feasibility`` (a mechanism other than the Orthoglide; else None) says per centre how
-    its path was decided for all t: ``exact`` or ``certified``
-    (:func:`~orthoglide_cas.path.feasibility.decide_circle`), ``sampled`` (no decision available:
-    the status is the sampled chain's), or ``""`` (refused by the samples already).
-
-    ``angle_rows`` are the rows of ``max_mm``/``mean_mm`` that are angles (a mechanism's φ,
-    in rad; the others are lengths in mm).  The **objective** of maps and placements never
-    mixes the two: :attr:`worst_max_mm` is the max over the length rows only (mm), and
-    :attr:`worst_max_rad` over the angle rows only (rad), reported beside it.  A pose with
-    no length coordinate (a pure orientation mechanism) takes the angle max as its objective.
-    """
-
-    max_mm: np.ndarray
-    mean_mm: np.ndarray
-    peak_velocity: np.ndarray
-    peak_acceleration: np.ndarray
-    status: np.ndarray
-    feasibility: np.ndarray | None = None
-    angle_rows: tuple[int, ...] = ()
-
-    def _worst(self, angles: bool) -> np.ndarray:
-        rows = [i for i in range(self.max_mm.shape[0]) if (i in self.angle_rows) == angles]
-        if not rows:
-            return np.full(self.max_mm.shape[1:], np.nan)
-        return self.max_mm[rows].max(axis=0)
-
-    @property
-    def worst_max_mm(self) -> np.ndarray:
-        """max over the length axes (mm) of the per-axis max; NaN where not computed, or when
-        the pose has no length axis.  Angle axes are not in it (see :attr:`worst_max_rad`)."""
-        return self._worst(False)
-
-    @property
-    def worst_max_rad(self) -> np.ndarray:
-        """max over the angle axes (rad) of the per-axis max; NaN where not computed or when
-        the pose has no angle."""
-        return self._worst(True)
-
-    @property
-    def objective_unit(self) -> str:
-        """``"mm"`` (the max over the length axes), or ``"rad"`` for a pose of angles only."""
-        return "rad" if len(self.angle_rows) == self.max_mm.shape[0] else "mm"
-
-    @property
-    def objective(self) -> np.ndarray:
-        """The worst-axis max that maps rank and placements minimise, in
-        :attr:`objective_unit`: :attr:`worst_max_mm`, or :attr:`worst_max_rad` when the pose
-        has no length axis.
-
-        Examples
-        --------
-        >>> res = CenterErrors(np.array([[1.0], [2.0], [0.5]]), np.zeros((3, 1)),
-        ...                    np.zeros((3, 1)), np.zeros((3, 1)), np.zeros(1, dtype=np.int8),
-        ...                    angle_rows=(2,))
-        >>> res.objective.tolist(), res.worst_max_rad.tolist(), res.objective_unit
-        ([2.0], [0.5], 'mm')
-        """
-        return self.worst_max_rad if self.objective_unit == "rad" else self.worst_max_mm
-
-    @staticmethod
-    def concatenate(parts: list[CenterErrors]) -> CenterErrors:
-        if not parts:
-            raise InputError("no centres to evaluate")
-        cat = {name: np.concatenate([getattr(p, name) for p in parts], axis=-1)
-               for name in ("max_mm", "mean_mm", "peak_velocity", "peak_acceleration", "status")}
-        if any(p.feasibility is not None for p in parts):
-            cat["feasibility"] = np.concatenate([
-                p.feasibility if p.feasibility is not None
-                else np.full(p.status.shape, "", dtype=object) for p in parts])
-        return CenterErrors(**cat, angle_rows=parts[0].angle_rows)
-
 
 def _centres(centers, rows: int, what: str) -> np.ndarray:
     try:
@@ -434,52 +118,6 @@ def _centres(centers, rows: int, what: str) -> np.ndarray:
     if not np.all(np.isfinite(centers)):
         raise InputError("centers contain a non-finite value")
     return centers
-
-
-def mode_label(mode, robot) -> str:
-    """The working mode as a sign string: the Orthoglide's (default ``+++``) or a
-    mechanism's IKP label (one sign per joint; default the home's).
-
-    Parameters
-    ----------
-    mode : None, str or sequence of int
-        ``None`` (the default mode), a sign string such as ``"+-+"``, or one sign per joint
-        as ±1 integers.
-    robot : Orthoglide or Mechanism or str
-        The robot (anything :func:`orthoglide_cas.kinematics.robots.resolve` accepts).
-
-    Returns
-    -------
-    str
-        One ``+`` or ``-`` per joint.
-
-    Examples
-    --------
-    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
-    >>> mode_label(None, ORTHOGLIDE), mode_label((1, -1, 1), LINEAR_DELTA)
-    ('+++', '+-+')
-    >>> mode_label("++", LINEAR_DELTA)
-    Traceback (most recent call last):
-    ...
-    orthoglide_cas.base.exceptions.InputError: mode for linear_delta needs 3 signs (+ or -), got
-    '++'
-    """
-    from orthoglide_cas.kinematics.robots import resolve
-    from orthoglide_cas.kinematics.solvers import home_label
-
-    og, mech = resolve(robot)
-    if og is not None:
-        return kin.mode_string(kin.parse_mode(kin.DEFAULT_MODE if mode is None else mode))
-    k = len(mech.joints)
-    if mode is None:
-        return home_label(mech, "ikp")
-    if isinstance(mode, tuple | list) and all(
-            isinstance(v, int | np.integer) and not isinstance(v, bool) and v in (-1, 1)
-            for v in mode):
-        mode = "".join("+" if v > 0 else "-" for v in mode)
-    if not isinstance(mode, str) or len(mode) != k or set(mode) - {"+", "-"}:
-        raise InputError(f"mode for {mech.name} needs {k} signs (+ or -), got {show(mode)}")
-    return mode
 
 
 def evaluate_centers(
@@ -832,11 +470,28 @@ class AccuracyMap:
                 *(f"max_{a}" for a in pose), *(f"mean_{a}" for a in pose), *worst,
                 *(f"peak_v_{j}" for j in joints), *(f"peak_a_{j}" for j in joints)]
 
-    def save(self, out_dir, stem: str = "accuracy_map", command=None, plot: bool = True
-             ) -> list[str]:
-        """Write ``stem.npz``, ``stem.csv``, ``stem.json`` (sidecar) and ``stem.png``.
+    def save(self, out_dir, stem: str = "accuracy_map", command=None,
+             plot: Callable[[AccuracyMap, Path], Path] | None = None) -> list[str]:
+        """Write ``stem.npz``, ``stem.csv``, ``stem.json`` (sidecar) and, given ``plot``,
+        ``stem.png``.
 
-        Returns the file names written.
+        Parameters
+        ----------
+        out_dir : str or Path
+            The folder (created).
+        stem : str, optional
+            The files' name without suffix.
+        command : list of str, optional
+            The command line recorded in the sidecar (default :data:`sys.argv`).
+        plot : callable, optional
+            ``plot(amap, path)`` draws the heat map into ``path`` (``stem.png``), e.g.
+            :func:`orthoglide_cas.plotting.design.plot_map`: a map computes, it does not draw.
+            Only for a plane or a 3-D box; None (default) or False: no figure.
+
+        Returns
+        -------
+        list of str
+            The file names written.
 
         Examples
         --------
@@ -846,9 +501,9 @@ class AccuracyMap:
         ...     amap.save(d, plot=False)
         ['accuracy_map.npz', 'accuracy_map.csv', 'accuracy_map.json']
         """
-        from orthoglide_cas.base.jsonio import dump_json
-        from orthoglide_cas.report import versions
-
+        if plot is True:
+            raise TypeError("plot= takes the drawing function, e.g. "
+                            "orthoglide_cas.plotting.design.plot_map, not True")
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
         names = [f"{stem}.npz", f"{stem}.csv", f"{stem}.json"]
@@ -873,12 +528,9 @@ class AccuracyMap:
                             *([_fmt(r.worst_max_rad[i])] if r.angle_rows else []),
                             *(_fmt(v) for v in r.peak_velocity[:, i]),
                             *(_fmt(v) for v in r.peak_acceleration[:, i])])
-        plot = plot and len(self.shape) in (2, 3)  # a heat map per plane of two axes
-        if plot:
-            from orthoglide_cas.plotting.design import plot_map
-
+        if plot and len(self.shape) in (2, 3):  # a heat map per plane of two axes
             names.append(f"{stem}.png")
-            plot_map(self, out / names[-1])
+            plot(self, out / names[-1])
         sidecar = {
             "what": "workspace accuracy map (issue 7): Eq. 15 errors of a circle per centre",
             "convention": "mm = scale * Eq.15 output; k's applied to rates in mm/s, mm/s^2",
@@ -890,37 +542,6 @@ class AccuracyMap:
         }
         (out / names[2]).write_text(dump_json(sidecar))
         return names
-
-
-def objective_description(pose, angle_rows) -> str:
-    """What the worst-axis objective is over ``pose`` (names) with angles at ``angle_rows``.
-
-    Parameters
-    ----------
-    pose : sequence of str
-        The interface coordinate names (:func:`pose_names`).
-    angle_rows : collection of int
-        The positions in ``pose`` of the angle coordinates (rad); the others are lengths (mm).
-
-    Returns
-    -------
-    str
-        One sentence naming the axes the objective maximises over and their unit.
-
-    Examples
-    --------
-    >>> objective_description(("x", "y", "phi"), (2,))
-    'max over the length axes (x, y) of max over t of |dX_i|, mm; the angle axes (phi) ...'
-    """
-    lengths = [p for i, p in enumerate(pose) if i not in angle_rows]
-    angles = [p for i, p in enumerate(pose) if i in angle_rows]
-    if not angles:
-        return "max over the axes of max over t of |dX_i| (mm, Table 2 convention)"
-    if not lengths:
-        return (f"max over the angle axes ({', '.join(angles)}) of max over t of |dX_i|, rad "
-                "(the pose has no length axis)")
-    return (f"max over the length axes ({', '.join(lengths)}) of max over t of |dX_i|, mm; "
-            f"the angle axes ({', '.join(angles)}) are not in it: their max is worst_max_rad, rad")
 
 
 def _fmt(v: float) -> str:

@@ -35,7 +35,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
-from orthoglide_cas.plotting import new_figure
+from orthoglide_cas.plotting._figure import new_figure
 from orthoglide_cas.plotting.sections import joint_label
 
 __all__ = ["plot_cusp_loop", "save_figure", "SINGULAR_COLOR", "PATH_COLOR"]
@@ -302,6 +302,20 @@ def plot_cusp_loop(change, cusps=None, *, cusp: int | None = None, trace=None,
 
 def save_figure(fig: Figure, path, dpi: int = 130) -> Path:
     """Save ``fig`` (format from the suffix), creating the folder.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure to write.
+    path : str or os.PathLike
+        The file; its suffix (``.png``, ``.svg``, ``.pdf``) names the format.
+    dpi : int, optional
+        Resolution of raster formats (default 130).
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
 
     Examples
     --------

@@ -1,6 +1,8 @@
-"""Figures of the design tools (private): accuracy heat maps and the Fig. 8-like fit plot.
+"""Figures of the design tools: accuracy heat maps and the Fig. 8-like fit plot.
 
-Matplotlib with the Agg backend (no display needed); no mathematics lives here.
+Matplotlib with the Agg backend (no display needed); no mathematics lives here: each function
+draws what :mod:`orthoglide_cas.maps.accuracy_map` or :mod:`orthoglide_cas.errors.fitting`
+computed.  :func:`plot_map` is what ``AccuracyMap.save(..., plot=plot_map)`` calls.
 """
 
 from __future__ import annotations
@@ -8,6 +10,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+
+__all__ = ["plot_map", "plot_fit"]
 
 
 def _pyplot():
@@ -45,6 +49,26 @@ def plot_map(amap, path) -> Path:
 
     A plane map is one panel; a 3-D box one panel per level of its last axis (at most 9,
     evenly chosen).
+
+    Parameters
+    ----------
+    amap : AccuracyMap
+        From :func:`orthoglide_cas.maps.accuracy_map.compute_map` on a plane or a box.
+    path : str or Path
+        The image file to write (its suffix chooses the format).
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> from orthoglide_cas.maps.accuracy_map import compute_map, plane_grid
+    >>> amap = compute_map(plane_grid("z=0", (-40, 40), 40), samples=51)
+    >>> plot_map(amap, os.path.join(tempfile.mkdtemp(), "m.png")).stat().st_size > 1000
+    True
     """
     from orthoglide_cas.maps.accuracy_map import LIMITS, OK, SERIAL, SINGULAR, WORKSPACE
     from orthoglide_cas.mechanism.angles import unit
@@ -128,9 +152,35 @@ def plot_map(amap, path) -> Path:
     return path
 
 
-def plot_fit(meas, fit, path: Path) -> Path:
-    """Fig. 8 of the paper: measured Δρ_i (black dots) and the fitted model (red) per joint
-    (rows) and run (columns), in µm."""
+def plot_fit(meas, fit, path) -> Path:
+    """The paper's Fig. 8: measured (black dots) and modeled (red) Δρ_i per joint (rows) and
+    run (columns), in µm.
+
+    Parameters
+    ----------
+    meas : Measurements
+        The measurements the model was fitted to
+        (:class:`orthoglide_cas.errors.fitting.Measurements`).
+    fit : FitResult
+        From :func:`orthoglide_cas.errors.fitting.fit_error_model` on ``meas``.
+    path : str or Path
+        The image file to write (its suffix chooses the format).
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> from orthoglide_cas.errors.fitting import fit_error_model, simulate_measurements
+    >>> m = simulate_measurements(["T3"], samples=51, noise_um=5)
+    >>> p = plot_fit(m, fit_error_model(m), os.path.join(tempfile.mkdtemp(), "f.png"))
+    >>> p.stat().st_size > 1000
+    True
+    """
+    path = Path(path)
     plt = _pyplot()
     runs = meas.runs or [""]
     ncol = len(runs)

@@ -28,7 +28,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 
-from orthoglide_cas.plotting import new_figure
+from orthoglide_cas.plotting._figure import new_figure
 
 __all__ = ["plot_section", "save_section", "MODE_COLORS", "mechanism_title"]
 
@@ -47,6 +47,16 @@ def joint_label(name: str) -> str:
 
 def mechanism_title(name: str) -> str:
     """A mechanism's name as a title says it: ``3rpr`` → ``the 3-RPR``; others as they are.
+
+    Parameters
+    ----------
+    name : str
+        The mechanism's name (:attr:`orthoglide_cas.mechanism.Mechanism.name`).
+
+    Returns
+    -------
+    str
+        The name as a figure title says it.
 
     Examples
     --------
@@ -247,6 +257,25 @@ def _fmt(value) -> str:
 
 def save_section(fig: Figure, path, dpi: int = 130) -> Path:
     """Write the figure (format from the suffix: png, svg, pdf).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure to write.
+    path : str or os.PathLike
+        The file; it must end in ``.png``, ``.svg`` or ``.pdf``.
+    dpi : int, optional
+        Resolution of raster formats (default 130).
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+
+    Raises
+    ------
+    InputError
+        For another suffix.
 
     Examples
     --------

@@ -1,8 +1,8 @@
 """The ``reproduce`` pipeline: the paper's results in one folder.
 
-Each stage is a function ``stage(out_dir, context) -> list[str]`` (the files it wrote),
-named ``"module:function"`` in :data:`STAGES`; later parts of the toolkit (eliminations,
-certificates, generated code, figures) append theirs.  ``context`` carries ``samples``,
+Each stage is a function ``stage(out_dir, context) -> list[str]`` (the files it wrote), in
+order in :data:`STAGES`: Table 2, Table 1, the figures, the generated code, the eliminations,
+the certificates, Table 2's certified brackets and report.md.  ``context`` carries ``samples``,
 ``summary`` (a list of text blocks printed at the end), and what earlier stages left
 (``table2_rows``, ``trajectory_results``); a stage may add a JSON-able entry under its own key
 (``table2_agreement``, ``table1``, ``eliminations``, ``certificates``, ``codegen``,
@@ -24,8 +24,14 @@ The package's parts (the public names of the first three are re-exported here):
 * ``report._conclusion``: the singularity margins and the paper's conclusion
   (:func:`singularity_margins`, :func:`conclusion_rows`, :func:`conclusion_verdict`,
   :func:`format_conclusion`);
-* ``report._markdown``: ``stage_report_md``, the last stage (named in :data:`STAGES`, not
+* ``report._markdown``: ``stage_report_md``, the last stage (in :data:`STAGES`, not
   re-exported): ``report.md``, what the others wrote, read top to bottom.
+
+The other stages live in modules of their own: :mod:`orthoglide_cas.report.figures_stage`
+(the figures, drawn by :mod:`orthoglide_cas.plotting`), :mod:`orthoglide_cas.report.codegen_stage`
+(the generated code), :mod:`orthoglide_cas.report.certify_stage` (the certificates) and
+:func:`orthoglide_cas.path.projections.stage_eliminations` (the eliminations).
+:func:`versions` is :func:`orthoglide_cas.base.provenance.versions`, re-exported.
 
 Examples
 --------
@@ -37,19 +43,18 @@ Examples
 
 from __future__ import annotations
 
-import importlib
 import json
-import platform
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.limits import check_samples
-from orthoglide_cas.base.version import __version__
+from orthoglide_cas.base.provenance import versions
 from orthoglide_cas.errors import PAPER_MODEL, PAPER_SCALE
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+from orthoglide_cas.path.projections import stage_eliminations
 from orthoglide_cas.path.trajectory import paper_trajectories
 from orthoglide_cas.report._conclusion import (
     conclusion_rows,
@@ -57,6 +62,7 @@ from orthoglide_cas.report._conclusion import (
     format_conclusion,
     singularity_margins,
 )
+from orthoglide_cas.report._markdown import stage_report_md
 from orthoglide_cas.report._table1 import _stage_table1 as _stage_table1
 from orthoglide_cas.report._table1 import (
     fitted_table2_rows,
@@ -82,6 +88,9 @@ from orthoglide_cas.report._table2 import (
 from orthoglide_cas.report._table2 import FINEST_WIDTH as FINEST_WIDTH
 from orthoglide_cas.report._table2 import _stage_table2 as _stage_table2
 from orthoglide_cas.report._table2 import _stage_table2_brackets as _stage_table2_brackets
+from orthoglide_cas.report.certify_stage import stage_certificates
+from orthoglide_cas.report.codegen_stage import stage_codegen
+from orthoglide_cas.report.figures_stage import stage_figures
 
 __all__ = ["DEFAULT_SAMPLES", "TABLE2_COLUMNS", "TABLE2_RULE", "table2_rows", "within_rounding",
            "table2_agreement", "table2_headline", "format_table2",
@@ -94,59 +103,26 @@ __all__ = ["DEFAULT_SAMPLES", "TABLE2_COLUMNS", "TABLE2_RULE", "table2_rows", "w
 Stage = Callable[[Path, dict], list[str]]
 
 
-def versions() -> dict[str, str]:
-    """Versions of the toolkit and of the libraries that compute its results.
-
-    Returns
-    -------
-    dict of str to str
-        Package name (``orthoglide-cas``, ``python``, ``sympy``, ``python-flint``, ``numpy``,
-        ``matplotlib``) → its version.
-
-    Examples
-    --------
-    >>> sorted(versions())[:3]
-    ['matplotlib', 'numpy', 'orthoglide-cas']
-    """
-    import flint
-    import matplotlib
-    import numpy
-    import sympy
-
-    return {
-        "orthoglide-cas": __version__,
-        "python": platform.python_version(),
-        "sympy": sympy.__version__,
-        "python-flint": flint.__version__,
-        "numpy": numpy.__version__,
-        "matplotlib": matplotlib.__version__,
-    }
-
-
 def _json_number(q) -> int | float:
     """An exact rational for report.json: an int when integral, else the nearest float."""
     return int(q) if q.is_Integer else float(q)
 
 
-#: The stages of ``reproduce``, in order, as ``"module:function"``.  Later issues append theirs.
-STAGES: list[str] = ["orthoglide_cas.report._table2:_stage_table2",
-                     "orthoglide_cas.report._table1:_stage_table1",
-                     "orthoglide_cas.plotting:stage_figures",
-                     "orthoglide_cas.codegen._stage:stage_codegen",
-                     "orthoglide_cas.path.projections:stage_eliminations",
-                     "orthoglide_cas.report.certify_stage:stage_certificates",
-                     "orthoglide_cas.report._table2:_stage_table2_brackets",
-                     # keep the report.md writer LAST: it assembles what the others wrote
-                     "orthoglide_cas.report._markdown:stage_report_md"]
-
-
-def _load(entry: str) -> Stage:
-    module, func = entry.split(":")
-    return getattr(importlib.import_module(module), func)
+#: The stages of ``reproduce``, in order: functions ``stage(out_dir, context) -> list[str]``.
+STAGES: tuple[Stage, ...] = (
+    _stage_table2,
+    _stage_table1,
+    stage_figures,
+    stage_codegen,
+    stage_eliminations,
+    stage_certificates,
+    _stage_table2_brackets,
+    stage_report_md,  # keep the report.md writer LAST: it assembles what the others wrote
+)
 
 
 def reproduce(out: str | Path = "results", samples: int = DEFAULT_SAMPLES,
-              argv: list[str] | None = None, stages=None, echo=print,
+              argv: list[str] | None = None, stages: Sequence[Stage] | None = None, echo=print,
               options: dict | None = None) -> dict:
     """Run every stage into ``out`` and write ``report.json``; returns the report.
 
@@ -161,8 +137,9 @@ def reproduce(out: str | Path = "results", samples: int = DEFAULT_SAMPLES,
         Uniform samples per trajectory.
     argv : list of str, optional
         The command line recorded in the report (default :data:`sys.argv`).
-    stages : sequence of str, optional
-        ``"module:function"`` entries of :data:`STAGES` to run, in order (default all).
+    stages : sequence of callable, optional
+        The stages to run, in order (default all of :data:`STAGES`; a subset such as
+        ``STAGES[:1]``, or any function ``stage(out_dir, context) -> list[str]``).
     echo : callable, optional
         Called with each stage's summary text and the final line (default :func:`print`).
     options : dict, optional
@@ -204,11 +181,11 @@ def reproduce(out: str | Path = "results", samples: int = DEFAULT_SAMPLES,
     from tqdm import tqdm
 
     # A bar over the stages on a terminal; ``disable=None`` hides it where stderr is not a tty.
-    for entry in tqdm(stages if stages is not None else STAGES, desc="reproduce", unit="stage",
+    for stage in tqdm(stages if stages is not None else STAGES, desc="reproduce", unit="stage",
                       disable=None, leave=False):
         start = time.perf_counter()
-        files += _load(entry)(out, context)
-        timings[entry.split(":")[1].lstrip("_")] = round(time.perf_counter() - start, 4)
+        files += stage(out, context)
+        timings[stage.__name__.lstrip("_")] = round(time.perf_counter() - start, 4)
     report = {
         "command": argv if argv is not None else sys.argv,
         "inputs": {

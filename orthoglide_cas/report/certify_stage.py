@@ -116,6 +116,20 @@ def stage_certificates(out: Path, context: dict) -> list[str]:
     ``context["certify_width"]`` and ``context["certify_samples"]`` (e.g. from
     ``reproduce(options=...)``) override :data:`REPRODUCE_WIDTH` and :data:`REPRODUCE_SAMPLES`.
 
+    Parameters
+    ----------
+    out : pathlib.Path
+        The output folder of ``reproduce``.
+    context : dict
+        The run's shared context: read for the options above and the Table 2 stage's results,
+        written with ``context["certificates"]`` (the claims and whether all are proved) and a
+        line of ``context["summary"]``.
+
+    Returns
+    -------
+    list of str
+        The files written, relative to ``out``.
+
     Examples
     --------
     >>> import tempfile
@@ -128,7 +142,7 @@ def stage_certificates(out: Path, context: dict) -> list[str]:
     from orthoglide_cas.base.jsonio import dump_json
     from orthoglide_cas.certify import certify_trajectory
     from orthoglide_cas.path.trajectory import paper_trajectories
-    from orthoglide_cas.report import DEFAULT_SAMPLES
+    from orthoglide_cas.report._table2 import DEFAULT_SAMPLES
 
     width = float(context.get("certify_width", REPRODUCE_WIDTH))
     samples = int(context.get("certify_samples", REPRODUCE_SAMPLES))

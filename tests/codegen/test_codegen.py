@@ -913,7 +913,7 @@ def test_cli_export_bad_input(tmp_path, capsys):
 
 
 def test_reproduce_stage(tmp_path):
-    from orthoglide_cas.codegen._stage import stage_codegen
+    from orthoglide_cas.report.codegen_stage import stage_codegen
 
     context = {"summary": [], "samples": 201}
     files = stage_codegen(tmp_path, context)

@@ -28,6 +28,7 @@ from orthoglide_cas.maps.accuracy_map import (
     plane_grid,
 )
 from orthoglide_cas.path.trajectory import PAPER_CENTERS, Circle, check_limits, joint_motion
+from orthoglide_cas.plotting.design import plot_map
 
 PAPER_C = np.array(list(PAPER_CENTERS.values()), dtype=float).T
 
@@ -156,7 +157,7 @@ def test_actuator_limits_are_flagged():
 
 def test_save_writes_consistent_files(tmp_path):
     amap = compute_map(box_grid((-300, 100, -100, 100, 0, 100), 100), samples=51)
-    files = amap.save(tmp_path, command=["test"])
+    files = amap.save(tmp_path, command=["test"], plot=plot_map)
     assert files == ["accuracy_map.npz", "accuracy_map.csv", "accuracy_map.json",
                      "accuracy_map.png"]
     npz = np.load(tmp_path / "accuracy_map.npz")
@@ -174,6 +175,10 @@ def test_save_writes_consistent_files(tmp_path):
     assert side["command"] == ["test"] and "numpy" in side["versions"]
     assert sum(side["counts"].values()) == amap.grid.size
     assert (tmp_path / "accuracy_map.png").stat().st_size > 5000
+    # a map computes, it does not draw: the figure is the caller's drawing function
+    assert amap.save(tmp_path / "bare", command=["test"])[-1] == "accuracy_map.json"
+    with pytest.raises(TypeError, match="plot_map"):
+        amap.save(tmp_path / "bare", plot=True)
 
 
 def test_cli_map(tmp_path, capsys):

@@ -672,8 +672,9 @@ def test_save_figures_refuses_unknown_format_and_figure(tmp_path):
 
 
 def test_reproduce_stage_writes_every_figure_and_reports_it(tmp_path):
-    stages = ["orthoglide_cas.report:_stage_table2", "orthoglide_cas.plotting:stage_figures",
-              "orthoglide_cas.report._markdown:stage_report_md"]
+    from orthoglide_cas.report import _stage_table2, stage_figures, stage_report_md
+
+    stages = [_stage_table2, stage_figures, stage_report_md]
     rep = reproduce(tmp_path, samples=101, stages=stages, echo=lambda *a: None,
                     options={"figure_format": "svg", "figure_dpi": 20, "figure_levels": 3,
                              "figure_resolution": 31})

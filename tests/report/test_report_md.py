@@ -13,6 +13,8 @@ import pytest
 
 from orthoglide_cas.base.paper import TABLE2, check_entry, round_half_even, table2_decimals
 from orthoglide_cas.report import (
+    _stage_table1,
+    _stage_table2,
     _stage_table2_brackets,
     format_conclusion,
     format_fit_residuals,
@@ -324,8 +326,7 @@ def test_demote_headings(text, expected):
 
 
 def test_report_md_is_last_and_lists_every_stage_file(tmp_path):
-    stages = ["orthoglide_cas.report:_stage_table2",
-              "orthoglide_cas.report._markdown:stage_report_md"]
+    stages = [_stage_table2, stage_report_md]
     rep = reproduce(tmp_path, samples=201, stages=stages, echo=lambda *a: None)
     assert rep["files"][-2:] == ["report.md", "report.json"]
     text = (tmp_path / "report.md").read_text()
@@ -391,8 +392,7 @@ def test_report_cites_the_paper_and_links_no_missing_page(tmp_path):
 
 
 def test_report_findings_and_sections_from_the_stages(tmp_path):
-    stages = ["orthoglide_cas.report:_stage_table2", "orthoglide_cas.report:_stage_table1",
-              "orthoglide_cas.report._markdown:stage_report_md"]
+    stages = [_stage_table2, _stage_table1, stage_report_md]
     rep = reproduce(tmp_path, samples=401, stages=stages, echo=lambda *a: None)
     text = (tmp_path / "report.md").read_text()
     assert _headings(text)[:3] == [

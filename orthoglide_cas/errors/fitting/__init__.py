@@ -60,7 +60,6 @@ from orthoglide_cas.errors.fitting._fit import (
     FitResult,
     compare_models,
     fit_error_model,
-    plot_fit,
 )
 from orthoglide_cas.errors.fitting._measurements import (
     Measurements,
@@ -103,7 +102,6 @@ __all__ = [
     "compare_models",
     "student_t_cdf",
     "student_t_ppf",
-    "plot_fit",
     "load_fitted_model",
     "STATISTICS",
     "StatisticsFit",

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
@@ -304,33 +303,3 @@ def compare_models(meas: Measurements, models=None, per_joint=(False, True)) -> 
             r["akaike_weight"] = w / total
     return rows
 
-
-def plot_fit(meas: Measurements, fit: FitResult, path) -> Path:
-    """The paper's Fig. 8: measured (black dots) and modeled (red) Δρ_i per joint and run.
-
-    Parameters
-    ----------
-    meas : Measurements
-        The measurements the model was fitted to.
-    fit : FitResult
-        From :func:`fit_error_model` on ``meas``.
-    path : str or Path
-        The image file to write (its suffix chooses the format).
-
-    Returns
-    -------
-    Path
-        ``path``.
-
-    Examples
-    --------
-    >>> import tempfile, os
-    >>> from orthoglide_cas.errors.fitting import simulate_measurements
-    >>> m = simulate_measurements(["T3"], samples=51, noise_um=5)
-    >>> p = plot_fit(m, fit_error_model(m), os.path.join(tempfile.mkdtemp(), "f.png"))
-    >>> p.stat().st_size > 1000
-    True
-    """
-    from orthoglide_cas.plotting.design import plot_fit as _plot
-
-    return _plot(meas, fit, Path(path))

@@ -30,6 +30,7 @@ from orthoglide_cas.base.numbers import bounded_int
 from orthoglide_cas.errors import PAPER_MODEL
 from orthoglide_cas.errors.fitting._derivatives import local_polynomial_derivatives
 from orthoglide_cas.errors.fitting._models import K_UNITS, _sign
+from orthoglide_cas.errors.modes import mode_label
 from orthoglide_cas.kinematics.robots import Robot, resolve, robot_name
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
 
@@ -308,7 +309,6 @@ def _mechanism_ikp(mech, X, run, runs: int, mode, name: str, pose_cols):
     first row, followed by Newton continuation
     (:func:`~orthoglide_cas.kinematics.solvers.follow_ikp`)."""
     from orthoglide_cas.kinematics.solvers import follow_ikp
-    from orthoglide_cas.maps.accuracy_map import mode_label
 
     label = mode_label(mode, mech)
     rho = np.empty((len(mech.joints), X.shape[1]))

@@ -1,0 +1,63 @@
+"""The working mode a path's errors are computed in, as a sign string.
+
+An error model is evaluated on one IKP branch of a robot: the Orthoglide's working mode
+(default ``+++``) or a mechanism's IKP label (one sign per joint, default its home's).
+:func:`mode_label` turns what a caller passes (``None``, a sign string, ±1 integers) into that
+label, checked; measurements, accuracy maps and placements record it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from orthoglide_cas import kinematics as kin
+from orthoglide_cas.base.checks import show
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.kinematics.robots import resolve
+from orthoglide_cas.kinematics.solvers import home_label
+
+__all__ = ["mode_label"]
+
+
+def mode_label(mode, robot) -> str:
+    """The working mode as a sign string: the Orthoglide's (default ``+++``) or a
+    mechanism's IKP label (one sign per joint; default the home's).
+
+    Parameters
+    ----------
+    mode : None, str or sequence of int
+        ``None`` (the default mode), a sign string such as ``"+-+"``, or one sign per joint
+        as ±1 integers.
+    robot : Orthoglide or Mechanism or str
+        The robot (anything :func:`orthoglide_cas.kinematics.robots.resolve` accepts).
+
+    Returns
+    -------
+    str
+        One ``+`` or ``-`` per joint.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+    >>> mode_label(None, ORTHOGLIDE), mode_label((1, -1, 1), LINEAR_DELTA)
+    ('+++', '+-+')
+    >>> mode_label("++", LINEAR_DELTA)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.base.exceptions.InputError: mode for linear_delta needs 3 signs (+ or -), got
+    '++'
+    """
+    og, mech = resolve(robot)
+    if og is not None:
+        return kin.mode_string(kin.parse_mode(kin.DEFAULT_MODE if mode is None else mode))
+    k = len(mech.joints)
+    if mode is None:
+        return home_label(mech, "ikp")
+    if isinstance(mode, tuple | list) and all(
+            isinstance(v, int | np.integer) and not isinstance(v, bool) and v in (-1, 1)
+            for v in mode):
+        mode = "".join("+" if v > 0 else "-" for v in mode)
+    if not isinstance(mode, str) or len(mode) != k or set(mode) - {"+", "-"}:
+        raise InputError(f"mode for {mech.name} needs {k} signs (+ or -), got {show(mode)}")
+    return mode

@@ -18,14 +18,15 @@ from __future__ import annotations
 import numpy as np
 
 import orthoglide_cas as og
+from orthoglide_cas.kinematics import det_a, dx_drho
 
-L = og.ORTHOGLIDE.l_float
+L = float(og.ORTHOGLIDE.params["l"])  # the leg length, mm
 
 
 def margin(motion):
-    volume = og.det_a(motion.X, motion.rho) / (8 * L**3)
+    volume = det_a(motion.X, motion.rho) / (8 * L**3)
     k = int(np.argmin(np.abs(volume)))
-    gain = np.abs(og.dx_drho(motion.X, motion.rho)).max(axis=(0, 1))
+    gain = np.abs(dx_drho(motion.X, motion.rho)).max(axis=(0, 1))
     return float(np.abs(volume[k])), float(motion.t[k]), motion.X[:, k], float(gain.max())
 
 

@@ -46,10 +46,29 @@ from hypothesis import strategies as st  # noqa: E402
 from hypothesis.extra import numpy as hnp  # noqa: E402
 
 import orthoglide_cas as og  # noqa: E402
-from orthoglide_cas.base.exceptions import (  # noqa: E402  # noqa: E402
+from orthoglide_cas import kinematics  # noqa: E402
+from orthoglide_cas.base.exceptions import (  # noqa: E402
     OrthoglideError,
     SingularityError,
     WorkspaceError,
+)
+from orthoglide_cas.errors import (  # noqa: E402
+    exact_errors,
+    joint_errors,
+    project_rss,
+    project_worst_case,
+)
+from orthoglide_cas.errors.fitting import (  # noqa: E402
+    compare_models,
+    fit_error_model,
+    read_measurements,
+)
+from orthoglide_cas.kinematics.singularity import epsilon, xi  # noqa: E402
+from orthoglide_cas.maps.accuracy_map import box_grid, plane_grid  # noqa: E402
+from orthoglide_cas.mechanisms._orthoglide_model import (  # noqa: E402
+    ActuatorLimits,
+    Orthoglide,
+    constraints,
 )
 
 settings.register_profile(
@@ -116,7 +135,7 @@ def _csv_file() -> str:
 
 @cache
 def _grid():
-    return og.plane_grid("z=0", (-10, 10), 10)
+    return plane_grid("z=0", (-10, 10), 10)
 
 
 @cache
@@ -130,7 +149,7 @@ X0 = [10.0, -20.0, 30.0]
 
 
 def _rho0():
-    return og.ikp(X0).tolist()
+    return kinematics.ikp(X0).tolist()
 
 
 @dataclasses.dataclass(frozen=True)
@@ -150,27 +169,29 @@ class Case:
 
 
 def _kin(name, **extra):
-    return Case(name, getattr(og, name), lambda: {"X": X0, "rho": _rho0(), **extra})
+    return Case(f"kinematics.{name}", getattr(kinematics, name),
+                lambda: {"X": X0, "rho": _rho0(), **extra})
 
 
 CASES: list[Case] = [
     # the mechanism
-    Case("ActuatorLimits", og.ActuatorLimits,
+    Case("model.ActuatorLimits", ActuatorLimits,
          lambda: {"max_velocity": 1200.0, "max_acceleration": 13000.0}),
-    Case("Orthoglide", og.Orthoglide, lambda: {"l": 310, "joint_range": (-500, 500)},
+    Case("model.Orthoglide", Orthoglide, lambda: {"l": 310, "joint_range": (-500, 500)},
          aliases={"l": ("leg length",)}),
-    Case("constraints", og.constraints, lambda: {"l": 310}, aliases={"l": ("leg length",)}),
-    # kinematics
-    Case("ikp", og.ikp, lambda: {"X": X0, "mode": "+++"}, aliases={"mode": ("working mode",)}),
-    Case("ikp_all", og.ikp_all, lambda: {"X": X0}),
-    Case("dkp", og.dkp, lambda: {"rho": _rho0(), "assembly": -1},
+    Case("model.constraints", constraints, lambda: {"l": 310}, aliases={"l": ("leg length",)}),
+    # the Orthoglide's kinematics, X first (orthoglide_cas.kinematics)
+    Case("kinematics.ikp", kinematics.ikp, lambda: {"X": X0, "mode": "+++"},
+         aliases={"mode": ("working mode",)}),
+    Case("kinematics.ikp_all", kinematics.ikp_all, lambda: {"X": X0}),
+    Case("kinematics.dkp", kinematics.dkp, lambda: {"rho": _rho0(), "assembly": -1},
          aliases={"assembly": ("assembly mode",)}),
-    Case("dkp_all", og.dkp_all, lambda: {"rho": _rho0()}),
+    Case("kinematics.dkp_all", kinematics.dkp_all, lambda: {"rho": _rho0()}),
     _kin("jacobian_a"), _kin("jacobian_b"), _kin("det_a"), _kin("det_b"),
     _kin("dx_drho", check=True),
-    Case("joint_velocities", og.joint_velocities,
+    Case("kinematics.joint_velocities", kinematics.joint_velocities,
          lambda: {"X": X0, "rho": _rho0(), "Xd": [1.0, 2.0, 3.0]}),
-    Case("joint_accelerations", og.joint_accelerations,
+    Case("kinematics.joint_accelerations", kinematics.joint_accelerations,
          lambda: {"X": X0, "rho": _rho0(), "Xd": [1.0, 2.0, 3.0], "rhod": [1.0, 2.0, 3.0],
                   "Xdd": [1.0, 2.0, 3.0]}),
     Case("kinematics.relative_det_a", importlib.import_module("orthoglide_cas.kinematics")
@@ -182,6 +203,17 @@ CASES: list[Case] = [
     Case("mechanism.as_coords", importlib.import_module("orthoglide_cas.mechanism").as_coords,
          lambda: {"values": [1.0, 2.0, 3.0], "rows": 3, "name": "X"}, fuzz=("values",),
          aliases={"values": ("X",)}),
+    # the face: a robot and its kinematics, robot first (orthoglide_cas.kinematics.solvers)
+    Case("make_orthoglide", og.make_orthoglide, lambda: {"l": 310},
+         aliases={"l": ("leg length",)}),
+    Case("make_linear_delta", og.make_linear_delta, lambda: {"l": 310}),
+    Case("make_3rpr", og.make_3rpr, lambda: {"sides": None}),
+    Case("load", og.load, lambda: {"path_or_name": "orthoglide"},
+         aliases={"path_or_name": ("built-in",)}),
+    Case("ikp", og.ikp, lambda: {"mech": og.ORTHOGLIDE, "X": X0, "label": "+++"}),
+    Case("ikp_all", og.ikp_all, lambda: {"mech": og.ORTHOGLIDE, "X": X0}),
+    Case("dkp", og.dkp, lambda: {"mech": og.ORTHOGLIDE, "rho": _rho0(), "label": "-"}),
+    Case("dkp_all", og.dkp_all, lambda: {"mech": og.ORTHOGLIDE, "rho": _rho0()}),
     # trajectories
     Case("QuinticTimeLaw", og.QuinticTimeLaw, lambda: {"duration": 1.0}),
     Case("Circle", og.Circle,
@@ -199,27 +231,29 @@ CASES: list[Case] = [
     Case("ErrorModel", og.ErrorModel, lambda: {"k1": 4e-5, "k2": 5e-7, "k3": 2.4e-7}),
     Case("PAPER_MODEL", og.PAPER_MODEL,
          lambda: {"rhod": [100.0, 200.0, 300.0], "rhodd": [1000.0, 2000.0, 3000.0]}),
-    Case("joint_errors", og.joint_errors, lambda: {"motion": _motion(), "model": og.PAPER_MODEL}),
-    Case("project_rss", og.project_rss,
+    Case("errors.joint_errors", joint_errors,
+         lambda: {"motion": _motion(), "model": og.PAPER_MODEL}),
+    Case("errors.project_rss", project_rss,
          lambda: {"jac": np.eye(3), "e": [1.0, 2.0, 3.0]}),
-    Case("project_worst_case", og.project_worst_case,
+    Case("errors.project_worst_case", project_worst_case,
          lambda: {"jac": np.eye(3), "e": [1.0, 2.0, 3.0]}),
-    Case("exact_errors", og.exact_errors,
+    Case("errors.exact_errors", exact_errors,
          lambda: {"motion": _motion(), "model": og.PAPER_MODEL, "scale": 1000.0}),
     Case("trajectory_errors", og.trajectory_errors,
          lambda: {"motion": _motion(), "model": og.PAPER_MODEL, "scale": 1000.0}),
     # fitting
-    Case("fit_error_model", og.fit_error_model,
+    Case("fitting.fit_error_model", fit_error_model,
          lambda: {"meas": _measurements(), "model": "paper", "per_joint": False,
                   "k_unit": "m", "level": 0.95},
          aliases={"level": ("confidence level",), "k_unit": ("k unit",)}),
-    Case("compare_models", og.compare_models, lambda: {"meas": _measurements()}),
-    Case("read_measurements", og.read_measurements, lambda: {"path": _csv_file()},
+    Case("fitting.compare_models", compare_models, lambda: {"meas": _measurements()}),
+    Case("fitting.read_measurements", read_measurements, lambda: {"path": _csv_file()},
          aliases={"path": ("cannot read",)}),
     # design tools
-    Case("plane_grid", og.plane_grid, lambda: {"plane": "z=0", "bounds": (-10, 10), "step": 10},
+    Case("accuracy_map.plane_grid", plane_grid,
+         lambda: {"plane": "z=0", "bounds": (-10, 10), "step": 10},
          aliases={"bounds": ("range",)}),
-    Case("box_grid", og.box_grid, lambda: {"box": (-10, 10) * 3, "step": 10}),
+    Case("accuracy_map.box_grid", box_grid, lambda: {"box": (-10, 10) * 3, "step": 10}),
     Case("compute_map", og.compute_map,
          lambda: {"grid": _grid(), "radius": 40.0, "plane": "xy", "duration": 1.0,
                   "samples": 21, "model": og.PAPER_MODEL, "scale": 1000.0, "mode": "+++",
@@ -231,10 +265,11 @@ CASES: list[Case] = [
                   "samples": 21, "scale": 1000.0, "coarse": 2, "starts": 1, "xtol": 1.0,
                   "check": False, "check_samples": 21, "check_points": 2,
                   "certify_width": None},
-         aliases={"coarse": ("coarse grid",), "certify_width": ("certify width",)}),
+         aliases={"coarse": ("coarse grid",), "certify_width": ("certify width",)},
+         nan_ok=("worst_max_mm",)),  # inf when no centre is feasible (status "infeasible")
     # eliminations, singularities, certification
-    Case("epsilon", og.epsilon, lambda: {"l": 310}, aliases={"l": ("leg length",)}),
-    Case("xi", og.xi, lambda: {"l": 310}, aliases={"l": ("leg length",)}),
+    Case("singularity.epsilon", epsilon, lambda: {"l": 310}, aliases={"l": ("leg length",)}),
+    Case("singularity.xi", xi, lambda: {"l": 310}, aliases={"l": ("leg length",)}),
     Case("certify_ikp", og.certify_ikp, lambda: {"X": X0, "mode": "+++"},
          aliases={"mode": ("working mode",)}),
     Case("certify_dkp", og.certify_dkp, lambda: {"rho": _rho0(), "assembly": -1},
@@ -344,11 +379,20 @@ def classified(case: Case, param: str, bad) -> tuple[str | None, tuple[str, str]
     return None, None
 
 
-def _ids(case: Case) -> list:
-    return [pytest.param(case, p, id=f"{case.name}-{p}") for p in case.params()]
+#: Known defects outside this file, by (case, argument): each case is xfail until its fix lands.
+KNOWN: dict[tuple[str, str], str] = {}
+
+
+def _ids(case: Case, strict: bool = True) -> list:
+    return [pytest.param(case, p, id=f"{case.name}-{p}",
+                         marks=[pytest.mark.xfail(reason=KNOWN[case.name, p], strict=strict)]
+                         if (case.name, p) in KNOWN else [])
+            for p in case.params()]
 
 
 PAIRS = [pair for case in CASES for pair in _ids(case)]
+#: The same, for hypothesis: its draws may miss a known defect, so an xfail may pass.
+DRAWN_PAIRS = [pair for case in CASES for pair in _ids(case, strict=False)]
 
 
 @pytest.mark.parametrize("case, param", PAIRS)
@@ -374,7 +418,7 @@ def _random_bad():
     )
 
 
-@pytest.mark.parametrize("case, param", PAIRS)
+@pytest.mark.parametrize("case, param", DRAWN_PAIRS)
 @FUZZ
 @given(bad=_random_bad())
 def test_bad_values_hypothesis(case, param, bad):
@@ -408,6 +452,7 @@ NOT_FUZZED = {
     "eliminate": "engine inputs: tests/algebra/test_elimination.py",
     "Elimination": "a result record, built by eliminate",
     "certify_extrema": "slow (seconds a call); its inputs are those of certify_trajectory",
+    "reproduce": "writes a folder of results (minutes): tests/report and the CLI's tests",
 }
 
 

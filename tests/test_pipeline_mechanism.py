@@ -26,7 +26,14 @@ from orthoglide_cas.errors import (
 )
 from orthoglide_cas.kinematics import solvers
 from orthoglide_cas.kinematics.robots import resolve
-from orthoglide_cas.mechanisms import BUILTINS, LINEAR_DELTA, ORTHOGLIDE, load, make_linear_delta
+from orthoglide_cas.mechanisms import (
+    BUILTINS,
+    LINEAR_DELTA,
+    ORTHOGLIDE,
+    load,
+    make_linear_delta,
+    make_orthoglide,
+)
 from orthoglide_cas.mechanisms._orthoglide_model import Orthoglide
 from orthoglide_cas.path.trajectory import Circle, joint_motion, paper_trajectories
 
@@ -173,17 +180,23 @@ def test_errors_cli_for_the_delta_and_bad_input(capsys):
         assert status == 2 and match in err and err.count("\n") == 1 and not out
 
 
-def test_the_top_level_kinematics_take_any_mechanism():
+def test_the_kinematics_take_any_mechanism():
+    """``orthoglide_cas.kinematics`` (X first, ``robot=``) and the face (robot first)."""
     import orthoglide_cas as og
 
     X = np.array([10.0, -20.0, 30.0])
     for mech in (LINEAR_DELTA, make_linear_delta([(4, 0, 3), (0, 4, 3), (-12, -16, 15)], l=250)):
-        rho = og.ikp(X, robot=mech)
+        rho = kin.ikp(X, robot=mech)
         np.testing.assert_allclose(mech.constraint_values(X, rho), 0, atol=1e-7)
-        np.testing.assert_allclose(og.dkp(rho, robot=mech), X, atol=1e-7)
-        assert set(og.ikp_all(X, robot=mech)) >= {solvers.home_label(mech, "ikp")}
-    np.testing.assert_allclose(og.ikp(X, robot=Orthoglide(l=250)),
-                               kin.ikp(X, robot=Orthoglide(l=250)))
+        np.testing.assert_allclose(kin.dkp(rho, robot=mech), X, atol=1e-7)
+        assert set(kin.ikp_all(X, robot=mech)) >= {solvers.home_label(mech, "ikp")}
+        np.testing.assert_array_equal(og.ikp(mech, X), rho)
+        np.testing.assert_array_equal(og.dkp(mech, rho), kin.dkp(rho, robot=mech))
+        assert set(og.ikp_all(mech, X)) == set(kin.ikp_all(X, robot=mech))
+    np.testing.assert_array_equal(kin.ikp(X, robot=make_orthoglide(250)),
+                                  kin.ikp(X, robot=Orthoglide(l=250)))
+    np.testing.assert_array_equal(og.ikp(make_orthoglide(250), X),
+                                  kin.ikp(X, robot=Orthoglide(l=250)))
 
 
 def test_stages_refuse_what_they_cannot_do_for_the_3rpr(capsys, tmp_path):

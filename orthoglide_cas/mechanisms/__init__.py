@@ -20,15 +20,19 @@ import os
 from pathlib import Path
 
 from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.base.numbers import show
 from orthoglide_cas.mechanism import ClosedForms, Mechanism
 from orthoglide_cas.mechanism.toml import read as read_toml
 from orthoglide_cas.mechanism.toml import reads as reads_toml
+from orthoglide_cas.mechanisms._orthoglide_model import ActuatorLimits, Orthoglide
 from orthoglide_cas.mechanisms.linear_delta import LINEAR_DELTA, make_linear_delta
 from orthoglide_cas.mechanisms.orthoglide import ORTHOGLIDE, make_orthoglide
 from orthoglide_cas.mechanisms.rpr3 import RPR3, make_3rpr
 
 __all__ = ["BUILTINS", "get", "load", "closed_forms", "ORTHOGLIDE", "LINEAR_DELTA", "RPR3",
-           "make_orthoglide", "make_linear_delta", "make_3rpr", "read_toml", "reads_toml"]
+           "make_orthoglide", "make_linear_delta", "make_3rpr", "read_toml", "reads_toml",
+           # the Orthoglide's closed-form record and its actuators (the fast route's parameters)
+           "Orthoglide", "ActuatorLimits"]
 
 #: The built-in mechanisms by name.
 BUILTINS: dict[str, Mechanism] = {"orthoglide": ORTHOGLIDE, "linear_delta": LINEAR_DELTA,
@@ -90,7 +94,7 @@ def load(path_or_name: str | os.PathLike) -> Mechanism:
     if isinstance(path_or_name, str) and path_or_name in BUILTINS:
         return BUILTINS[path_or_name]
     if not isinstance(path_or_name, str | os.PathLike):
-        raise InputError(f"expected a built-in name or a path, got {path_or_name!r:.60}")
+        raise InputError(f"expected a built-in name or a path, got {show(path_or_name)}")
     path = Path(path_or_name)
     if not path.is_file():
         raise InputError(f"no built-in mechanism {str(path_or_name)!r} and no such file "
@@ -145,7 +149,7 @@ def closed_forms(mech: Mechanism) -> ClosedForms | None:
     True
     """
     if not isinstance(mech, Mechanism):
-        raise InputError(f"mech must be a Mechanism, got {mech!r:.60} "
+        raise InputError(f"mech must be a Mechanism, got {show(mech)} "
                          f"(a {type(mech).__name__})")
     if mech.closed_forms is not None:
         return mech.closed_forms

@@ -61,7 +61,7 @@ import numpy as np
 import sympy as sp
 
 from orthoglide_cas.base.exceptions import InputError, WorkspaceError
-from orthoglide_cas.base.numbers import exact_rational
+from orthoglide_cas.base.numbers import exact_rational, show
 from orthoglide_cas.mechanism import ClosedForms, Mechanism, RealAlgebraic
 
 __all__ = ["make_3rpr", "RPR3", "LITERATURE_BASE", "LITERATURE_SIDES", "LITERATURE_JOINTS",
@@ -84,11 +84,11 @@ _PLATFORM_NAMES = ("b2x", "b2y", "b3x", "b3y")
 
 def _points(value, key: str) -> list[tuple[sp.Rational, sp.Rational]]:
     if isinstance(value, str | bytes) or not isinstance(value, Sequence) or len(value) != 3:
-        raise InputError(f"{key} must be three points (x, y), got {value!r:.60}")
+        raise InputError(f"{key} must be three points (x, y), got {show(value)}")
     out = []
     for i, pt in enumerate(value):
         if isinstance(pt, str | bytes) or not isinstance(pt, Sequence) or len(pt) != 2:
-            raise InputError(f"{key}[{i}] must be a point (x, y), got {pt!r:.60}")
+            raise InputError(f"{key}[{i}] must be a point (x, y), got {show(pt)}")
         out.append(tuple(exact_rational(v, f"{key}[{i}]") for v in pt))
     return out
 
@@ -102,7 +102,7 @@ def _triangle(points, key: str) -> None:
 def _from_sides(sides) -> tuple:
     """``(b2x, b2y, b3x, b3y)`` from the sides B1B2, B2B3, B3B1, ``b3y`` algebraic if need be."""
     if isinstance(sides, str | bytes) or not isinstance(sides, Sequence) or len(sides) != 3:
-        raise InputError(f"sides must be three lengths B1B2, B2B3, B3B1, got {sides!r:.60}")
+        raise InputError(f"sides must be three lengths B1B2, B2B3, B3B1, got {show(sides)}")
     l12, l23, l31 = (exact_rational(v, f"sides[{i}]", positive=True)
                      for i, v in enumerate(sides))
     for a, b, c in ((l12, l23, l31), (l23, l31, l12), (l31, l12, l23)):
@@ -196,7 +196,7 @@ def make_3rpr(base=LITERATURE_BASE, platform=None, sides=None, *, home_pose=None
         home_pose = ("1492/100", "-134/100", *_unit("11/20"))
     if isinstance(home_pose, str | bytes) or not isinstance(home_pose, Sequence) \
             or len(home_pose) != 4:
-        raise InputError(f"home_pose must be (x, y, c, s), got {home_pose!r:.60}")
+        raise InputError(f"home_pose must be (x, y, c, s), got {show(home_pose)}")
     hp = [exact_rational(v, "home_pose") for v in home_pose]
     if hp[2] ** 2 + hp[3] ** 2 != 1:
         raise InputError(f"home_pose: c^2 + s^2 must be 1, got {hp[2] ** 2 + hp[3] ** 2}")
@@ -341,7 +341,7 @@ def _fmpq(value) -> flint.fmpq:
         return flint.fmpq(value.numerator, value.denominator)
     p, q = getattr(value, "p", None), getattr(value, "q", None)
     if p is None or q is None:
-        raise InputError(f"not an exact rational coefficient: {value!r:.60}")
+        raise InputError(f"not an exact rational coefficient: {show(value)}")
     return flint.fmpq(int(p), int(q))
 
 
@@ -572,7 +572,7 @@ def dkp_univariate(mech: Mechanism, rho=None) -> Univariate:
     if rho is not None:
         if isinstance(rho, str | bytes) or not isinstance(rho, Sequence | np.ndarray) \
                 or len(rho) != 3:
-            raise InputError(f"rho must be three joint values, got {rho!r:.60}")
+            raise InputError(f"rho must be three joint values, got {show(rho)}")
         rho = [exact_rational(v, f"rho[{i}]") for i, v in enumerate(rho)]
     poly, algebraic = _sextic(mech, rho)
     if algebraic is None:

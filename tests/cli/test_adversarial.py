@@ -30,8 +30,25 @@ from hypothesis import HealthCheck, assume, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 import orthoglide_cas as og  # noqa: E402
+from orthoglide_cas import kinematics as kin  # noqa: E402 - the Orthoglide's, X first
 from orthoglide_cas.base.exceptions import OrthoglideError  # noqa: E402
 from orthoglide_cas.cli import main  # noqa: E402
+from orthoglide_cas.errors import exact_errors, joint_errors  # noqa: E402
+from orthoglide_cas.errors.fitting import (  # noqa: E402
+    compare_models,
+    fit_error_model,
+    read_measurements,
+)
+from orthoglide_cas.kinematics.singularity import epsilon  # noqa: E402
+from orthoglide_cas.maps.accuracy_map import box_grid, plane_grid  # noqa: E402
+from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE as PROTOTYPE  # noqa: E402
+from orthoglide_cas.mechanisms._orthoglide_model import (  # noqa: E402
+    ActuatorLimits,
+    Orthoglide,
+    constraints,
+)
+
+#: PROTOTYPE is the Orthoglide record; og.ORTHOGLIDE is the Mechanism (both are robots).
 
 #: Examples per property; ``OG_FUZZ_SCALE=10`` runs ten times as many (a deeper search).
 _SCALE = int(os.environ.get("OG_FUZZ_SCALE", "1"))
@@ -347,7 +364,7 @@ def _finite_array(a) -> bool:
 @FAST
 @given(l=numbers_any())
 def test_api_leg_length(l):
-    robot = check_api(og.Orthoglide, l=l)
+    robot = check_api(Orthoglide, l=l)
     if robot is not None:
         assert robot.l.is_Rational and 1e-3 <= robot.l <= 1e6
         assert math.isfinite(robot.l_float)
@@ -356,13 +373,13 @@ def test_api_leg_length(l):
 
 
 def test_leg_length_is_exact_and_never_evaluated():
-    assert og.Orthoglide(l=141.4213562373095).l == Fraction("141.4213562373095")
-    assert str(og.Orthoglide(l=310.5).l) == "621/2"
-    assert str(og.Orthoglide(l="1241/4").l) == "1241/4"
+    assert Orthoglide(l=141.4213562373095).l == Fraction("141.4213562373095")
+    assert str(Orthoglide(l=310.5).l) == "621/2"
+    assert str(Orthoglide(l="1241/4").l) == "1241/4"
     for bad in ("__import__('os').getpid()", "310*2", "sqrt(2)", "1e999999999", True, False,
                 math.nan, math.inf, -310, 0, 10**400, "0x10", "", None, [310]):
         with pytest.raises(og.InputError, match="leg length l"):
-            og.Orthoglide(l=bad)
+            Orthoglide(l=bad)
 
 
 @FAST
@@ -389,7 +406,7 @@ def test_circle_and_mode_refuse_strings_and_non_integers():
     with pytest.raises(og.InputError, match="working mode"):
         og.joint_motion(og.paper_trajectory("T3"), samples=3, mode=(1.5, 1, 1))
     with pytest.raises(og.InputError, match="working mode"):
-        og.ikp([0.0, 0.0, 0.0], mode=(True, 1, 1))
+        kin.ikp([0.0, 0.0, 0.0], mode=(True, 1, 1))
     with pytest.raises(og.InputError, match="start"):
         og.Segment((0, 0, math.nan), (1, 0, 0))
     with pytest.raises(og.InputError, match="segment length"):
@@ -437,18 +454,53 @@ def test_api_error_model(k):
        mode=st.one_of(st.sampled_from(["+++", "-+-", "++", (1, -1, 1), (1.5, 1, 1), (True,) * 3,
                                        None, 7, "abc"])))
 def test_api_kinematics(X, mode):
-    rho = check_api(og.ikp, X, mode)
+    rho = check_api(kin.ikp, X, mode)
     if rho is not None:
         assert _finite_array(rho)
-        check_api(og.jacobian_a, X, rho)
-        check_api(og.jacobian_b, X, rho)
-        check_api(og.det_a, X, rho)
-        check_api(og.det_b, X, rho)
-        check_api(og.dx_drho, X, rho)
-        check_api(og.joint_velocities, X, rho, X)
-        check_api(og.joint_accelerations, X, rho, X, X, X)
-    check_api(og.ikp_all, X)
-    check_api(og.ikp, [0.0, 0.0, 0.0], robot=X)
+        check_api(kin.jacobian_a, X, rho)
+        check_api(kin.jacobian_b, X, rho)
+        check_api(kin.det_a, X, rho)
+        check_api(kin.det_b, X, rho)
+        check_api(kin.dx_drho, X, rho)
+        check_api(kin.joint_velocities, X, rho, X)
+        check_api(kin.joint_accelerations, X, rho, X, X, X)
+    check_api(kin.ikp_all, X)
+    check_api(kin.ikp, [0.0, 0.0, 0.0], robot=X)
+
+
+ROBOTS = st.sampled_from([og.ORTHOGLIDE, og.LINEAR_DELTA, PROTOTYPE, "orthoglide", None, 3])
+
+
+@FAST
+@given(X=st.one_of(st.lists(numbers_any(), min_size=0, max_size=4),
+                   st.lists(st.lists(st.sampled_from(EXTREME_FLOATS), min_size=2, max_size=2),
+                            min_size=3, max_size=3),
+                   numbers_any()),
+       label=st.sampled_from(["+++", "-+-", "++", "+", "-", (1, -1, 1), None, 7, -1, "abc"]),
+       robot=ROBOTS)
+def test_api_robot_first_kinematics(X, label, robot):
+    """The face's ikp/dkp (robot first): an answer that is finite, or a named refusal."""
+    rho = check_api(og.ikp, og.ORTHOGLIDE, X, label)
+    if rho is not None:
+        assert _finite_array(rho)
+        np.testing.assert_array_equal(rho, kin.ikp(X, label))  # the closed form, bit for bit
+        X2 = check_api(og.dkp, og.ORTHOGLIDE, rho)
+        assert X2 is None or _finite_array(X2)
+    check_api(og.ikp_all, og.ORTHOGLIDE, X)
+    check_api(og.dkp, og.ORTHOGLIDE, X, label)
+    check_api(og.dkp_all, og.ORTHOGLIDE, X)
+    check_api(og.ikp, robot, [0.0, 0.0, 0.0])
+    check_api(og.dkp, robot, [310.0, 310.0, 310.0])
+
+
+@FEW
+@given(l=numbers_any())
+def test_api_builtin_families(l):
+    mech = check_api(og.make_orthoglide, l)
+    if mech is not None:
+        assert isinstance(mech, og.Mechanism)
+    check_api(og.make_linear_delta, l=l)
+    check_api(og.load, l)
 
 
 @FAST
@@ -477,7 +529,8 @@ def _small_motion():
 
 
 GARBAGE = st.one_of(numbers_any(), st.sampled_from(["x", "T3", (0, 0, 0), [1, 2, 3], {}, object(),
-                                                    og.ORTHOGLIDE, og.PAPER_MODEL]))
+                                                    og.ORTHOGLIDE, PROTOTYPE,
+                                                    og.PAPER_MODEL]))
 
 
 @FAST
@@ -489,10 +542,10 @@ def test_api_trajectory_errors_garbage(motion, model, scale, robot):
     if res is not None:
         assert all(math.isfinite(v) for v in res.max_mm + res.mean_mm)
     check_api(og.trajectory_errors, _small_motion(), robot=robot)
-    check_api(og.joint_errors, motion)
+    check_api(joint_errors, motion)
     check_api(og.check_limits, motion)
     check_api(og.check_limits, _small_motion(), robot)
-    check_api(og.exact_errors, _small_motion(), robot=robot)
+    check_api(exact_errors, _small_motion(), robot=robot)
 
 
 @FAST
@@ -523,7 +576,7 @@ def test_api_joint_motion_garbage(traj, samples, robot):
 @given(model=st.one_of(GARBAGE, st.sampled_from([(0, 0, 0), (0.0, 0.0, 0.0), ("4e-5", "0", "0"),
                                                  (10**400, 0, 0), (1e308, 1e308, 1e308)])),
        scale=st.sampled_from([1e3, 0, -1, math.nan, 10**400, "1e3"]),
-       robot=st.sampled_from([og.ORTHOGLIDE, "x", None]),
+       robot=st.sampled_from([og.ORTHOGLIDE, PROTOTYPE, "x", None]),
        samples=st.sampled_from([3, 1, 10**11, 2.5]))
 def test_api_certify_garbage(model, scale, robot, samples):
     cert = check_api(og.certify_trajectory, "T3", width=1e-2, samples=3, model=model)
@@ -552,8 +605,8 @@ def test_certify_with_an_all_zero_model_proves_zero_errors():
        samples=st.sampled_from([11, 1, 10**11, 10**6]),
        chunk=st.sampled_from([128, 0, 10**9, -1]))
 def test_api_maps(plane, bounds, step, samples, chunk):
-    grid = check_api(og.plane_grid, plane, bounds, step)
-    check_api(og.box_grid, bounds, step)
+    grid = check_api(plane_grid, plane, bounds, step)
+    check_api(box_grid, bounds, step)
     if grid is not None and grid.size <= 100:
         amap = check_api(og.compute_map, grid, samples=samples, chunk=chunk, progress=False)
         if amap is not None:
@@ -582,21 +635,21 @@ def test_place_refuses_a_huge_coarse_grid_up_front():
 @given(l=numbers_any())
 def test_api_polynomials_never_evaluate_text(l):
     assume(not (isinstance(l, int) and not isinstance(l, bool) and 0 < l < 10**6))
-    check_api(og.constraints, l)
+    check_api(constraints, l)
     if not isinstance(l, float | Fraction):  # a valid float would run an elimination
-        check_api(og.epsilon, l)
+        check_api(epsilon, l)
 
 
 @FAST
 @given(meas=GARBAGE, model=st.sampled_from(["paper", "x", None, 3]),
        level=numbers_any())
 def test_api_fitting_garbage(meas, model, level):
-    check_api(og.fit_error_model, meas)
-    check_api(og.compare_models, meas)
-    check_api(og.read_measurements, meas)
+    check_api(fit_error_model, meas)
+    check_api(compare_models, meas)
+    check_api(read_measurements, meas)
     sim = _simulated()
-    check_api(og.fit_error_model, sim, model)
-    fit = check_api(og.fit_error_model, sim, level=level)
+    check_api(fit_error_model, sim, model)
+    fit = check_api(fit_error_model, sim, level=level)
     if fit is not None:
         assert all(math.isfinite(v) for v in np.ravel(fit.k))
 
@@ -620,14 +673,14 @@ def _motion():
 
 
 @pytest.mark.parametrize("call, fragment", [
-    (lambda: og.Orthoglide(l="__import__('os').getpid()"), "leg length l"),
-    (lambda: og.Orthoglide(l=10**400), "at most 1e+06"),
-    (lambda: og.Orthoglide(joint_range=(0, "1")), "joint_range"),
-    (lambda: og.Orthoglide(limits="fast"), "limits"),
-    (lambda: og.ActuatorLimits(max_velocity=-1), "max_velocity"),
-    (lambda: og.ActuatorLimits(max_acceleration=math.inf), "max_acceleration"),
-    (lambda: og.constraints("l**2"), "leg length l"),
-    (lambda: og.epsilon("__import__('os')"), "leg length l"),
+    (lambda: Orthoglide(l="__import__('os').getpid()"), "leg length l"),
+    (lambda: Orthoglide(l=10**400), "at most 1e+06"),
+    (lambda: Orthoglide(joint_range=(0, "1")), "joint_range"),
+    (lambda: Orthoglide(limits="fast"), "limits"),
+    (lambda: ActuatorLimits(max_velocity=-1), "max_velocity"),
+    (lambda: ActuatorLimits(max_acceleration=math.inf), "max_acceleration"),
+    (lambda: constraints("l**2"), "leg length l"),
+    (lambda: epsilon("__import__('os')"), "leg length l"),
     (lambda: og.ErrorModel(10**400, 0, 0), "k1"),
     (lambda: og.ErrorModel(0, "1e-5", 0), "k2"),
     (lambda: og.ErrorModel(0, 0, True), "k3"),
@@ -637,10 +690,15 @@ def _motion():
     (lambda: og.Circle((0, 0, 0), plane=["xy"]), "plane"),
     (lambda: og.Circle((0, 0, 0), name=5), "name"),
     (lambda: og.paper_trajectory(5), "unknown trajectory"),
-    (lambda: og.ikp([10**400, 0, 0]), "X"),
-    (lambda: og.ikp(["1", "2", "3"]), "X"),
-    (lambda: og.ikp([0.0, 0.0, 0.0], robot="x"), "robot"),
-    (lambda: og.ikp_all([0.0, 0.0, 0.0], robot=None), "robot"),
+    (lambda: kin.ikp([10**400, 0, 0]), "X"),
+    (lambda: kin.ikp(["1", "2", "3"]), "X"),
+    (lambda: kin.ikp([0.0, 0.0, 0.0], robot="x"), "robot"),
+    (lambda: kin.ikp_all([0.0, 0.0, 0.0], robot=None), "robot"),
+    (lambda: og.ikp("x", [0.0, 0.0, 0.0]), "mech"),
+    (lambda: og.ikp(og.ORTHOGLIDE, [0.0, 0.0, 0.0], 5), "label"),
+    (lambda: og.dkp_all(None, [310.0, 310.0, 310.0]), "mech"),
+    (lambda: og.load("hexapod"), "no built-in mechanism 'hexapod'"),
+    (lambda: og.make_orthoglide("__import__('os')"), "params.l"),
     (lambda: og.joint_motion("T3"), "trajectory"),
     (lambda: og.joint_motion(og.paper_trajectory("T3"), samples=10**11), "samples"),
     (lambda: og.joint_motion(og.paper_trajectory("T3"), samples=4 * 10**8), "samples"),
@@ -648,14 +706,14 @@ def _motion():
     (lambda: og.joint_motion(og.paper_trajectory("T3"), robot="x"), "robot"),
     (lambda: og.check_limits("x"), "motion"),
     (lambda: og.check_limits(_motion(), robot=1), "robot"),
-    (lambda: og.joint_errors(None), "motion"),
+    (lambda: joint_errors(None), "motion"),
     (lambda: og.trajectory_errors("x"), "motion"),
     (lambda: og.trajectory_errors(_motion(), robot="x"), "robot"),
     (lambda: og.trajectory_errors(_motion(), model=(0, 0, 0)), "model"),
     (lambda: og.trajectory_errors(_motion(), scale=math.nan), "scale"),
     (lambda: og.trajectory_errors(_motion(), og.ErrorModel(1e300, 1e300, 1e300), 1e300),
      "overflow"),
-    (lambda: og.exact_errors(_motion(), robot="x"), "robot"),
+    (lambda: exact_errors(_motion(), robot="x"), "robot"),
     (lambda: og.certify_trajectory("T3", robot="x"), "robot"),
     (lambda: og.certify_trajectory("T3", model=("__import__('os')", 0, 0)), "k1"),
     (lambda: og.certify_trajectory("T3", model=(10**400, 0, 0)), "k1"),
@@ -666,23 +724,23 @@ def _motion():
     (lambda: og.certify_path("T3"), "cannot certify"),
     (lambda: og.certify_ikp([0.0, 0.0, 0.0], robot="x"), "robot"),
     (lambda: og.certify_dkp([310.0, 310.0, 310.0], robot="x"), "robot"),
-    (lambda: og.plane_grid(5, (0, 1), 1), "plane"),
-    (lambda: og.plane_grid("z=0", (0, 10**400), 1), "range"),
-    (lambda: og.plane_grid("z=0", (-120, 120), 5e-324), "step"),
-    (lambda: og.box_grid("123456", 1), "box"),
-    (lambda: og.box_grid((-5e3, 5e3) * 3, 1.0), "grid of"),
+    (lambda: plane_grid(5, (0, 1), 1), "plane"),
+    (lambda: plane_grid("z=0", (0, 10**400), 1), "range"),
+    (lambda: plane_grid("z=0", (-120, 120), 5e-324), "step"),
+    (lambda: box_grid("123456", 1), "box"),
+    (lambda: box_grid((-5e3, 5e3) * 3, 1.0), "grid of"),
     (lambda: og.compute_map("grid"), "grid"),
-    (lambda: og.compute_map(og.plane_grid("z=0", (0, 0), 1), samples=10**11), "samples"),
-    (lambda: og.compute_map(og.plane_grid("z=0", (0, 0), 1), model=(0, 0, 0)), "model"),
+    (lambda: og.compute_map(plane_grid("z=0", (0, 0), 1), samples=10**11), "samples"),
+    (lambda: og.compute_map(plane_grid("z=0", (0, 0), 1), model=(0, 0, 0)), "model"),
     (lambda: og.place(box="abcdef"), "box"),
     (lambda: og.place(box=(-20, 20) * 3, coarse=100000), "coarse grid"),
     (lambda: og.place(box=(-20, 20) * 3, coarse=2.5), "coarse"),
     (lambda: og.place(box=(-20, 20) * 3, samples=10**11), "samples"),
     (lambda: og.place(box=(-20, 20) * 3, check_samples=10**11), "check_samples"),
-    (lambda: og.read_measurements("/dev/zero"), "not a regular file"),
-    (lambda: og.fit_error_model("x"), "meas"),
-    (lambda: og.compare_models(None), "meas"),
-    (lambda: og.fit_error_model(_simulated(), level=None), "confidence level"),
+    (lambda: read_measurements("/dev/zero"), "not a regular file"),
+    (lambda: fit_error_model("x"), "meas"),
+    (lambda: compare_models(None), "meas"),
+    (lambda: fit_error_model(_simulated(), level=None), "confidence level"),
 ])
 def test_api_refusals_name_the_argument(call, fragment):
     with pytest.raises(OrthoglideError, match=fragment.replace("+", r"\+")):
@@ -697,7 +755,7 @@ def test_evaluate_centers_refuses_a_block_too_large():
 
 
 def test_compute_map_lowers_the_chunk_to_fit_the_budget():
-    amap = og.compute_map(og.plane_grid("z=0", (0, 0), 1), samples=10**6 // 2, chunk=128,
+    amap = og.compute_map(plane_grid("z=0", (0, 0), 1), samples=10**6 // 2, chunk=128,
                           progress=False)
     assert amap.params["chunk"] == 2 and amap.status_names().tolist() == ["ok"]
 

@@ -14,12 +14,13 @@ from orthoglide_cas.algebra.balls import eval_terms, hull, sympy_terms
 from orthoglide_cas.algebra.krawczyk import MAX_BOX_RADIUS, box_radius, krawczyk, preconditioner
 from orthoglide_cas.algebra.newton import newton
 from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.base.numbers import show
 from orthoglide_cas.mechanism import Mechanism, _floated
 
 
 def _check_mech(mech) -> Mechanism:
     if not isinstance(mech, Mechanism):
-        raise InputError(f"mech must be a Mechanism, got {mech!r:.60} "
+        raise InputError(f"mech must be a Mechanism, got {show(mech)} "
                          f"(a {type(mech).__name__})")
     return mech
 

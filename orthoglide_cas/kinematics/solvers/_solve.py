@@ -3,9 +3,11 @@ every branch over samples, one branch; the fast route of a mechanism's closed fo
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
+from numbers import Integral, Real
 
 import flint
 import numpy as np
@@ -14,6 +16,7 @@ from flint import arb
 
 from orthoglide_cas.algebra.real_solving import real_solutions
 from orthoglide_cas.base.exceptions import InputError, WorkspaceError
+from orthoglide_cas.base.numbers import show
 from orthoglide_cas.kinematics.solvers._problem import (
     _check_mech,
     _kind,
@@ -450,12 +453,16 @@ def dkp_all(mech: Mechanism, rho, *, route: str = "auto",
 def _label(label, kind: str, mech: Mechanism) -> str:
     if label is None:
         return home_label(mech, kind)
-    if kind == "dkp" and not isinstance(label, bool) and label in (-1, 1):
+    if kind == "dkp" and isinstance(label, Integral) and not isinstance(label, bool) \
+            and label in (-1, 1):
         return "+" if label > 0 else "-"
     if isinstance(label, tuple | list):
-        return "".join("+" if s > 0 else "-" for s in label)
+        if label and all(isinstance(s, Real) and not isinstance(s, bool) and s != 0
+                         and (isinstance(s, Integral) or math.isfinite(s)) for s in label):
+            return "".join("+" if s > 0 else "-" for s in label)
+        raise InputError(f"label must be signs such as '+-+' or (1, -1, 1), got {show(label)}")
     if not isinstance(label, str):
-        raise InputError(f"label must be a string such as '+-+', got {label!r}")
+        raise InputError(f"label must be a string such as '+-+', got {show(label)}")
     return label
 
 

@@ -8,6 +8,7 @@ import sympy as sp
 
 from orthoglide_cas.algebra.real_solving import real_solutions
 from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.base.numbers import show
 
 
 def home_label(mech, problem: str) -> str:
@@ -30,10 +31,9 @@ def home_label(mech, problem: str) -> str:
     >>> home_label(ORTHOGLIDE, "ikp"), home_label(ORTHOGLIDE, "dkp")
     ('+++', '-')
     """
-    from orthoglide_cas.mechanism import Mechanism
-
-    if not isinstance(mech, Mechanism):
-        raise InputError(f"mech must be a Mechanism, got {mech!r:.60} "
+    if not all(hasattr(mech, a) for a in ("home_point", "B", "A_square", "joints")):
+        # what a Mechanism has (the class is not imported: this module is one of its parts)
+        raise InputError(f"mech must be a Mechanism, got {show(mech)} "
                          f"(a {type(mech).__name__})")
     point = mech.home_point
     if problem == "ikp":
@@ -48,7 +48,7 @@ def home_label(mech, problem: str) -> str:
 
 def with_params(mech, home, rehome: bool, values: dict):
     """:meth:`Mechanism.with_params`: a copy of ``mech`` with new parameter values."""
-    from orthoglide_cas.mechanism import Mechanism
+    Mechanism = type(mech)  # the class (not imported: this module is one of its parts)
 
     for k in values:
         if k not in mech.params:

@@ -316,7 +316,7 @@ from orthoglide_cas.algebra.elimination import (  # noqa: E402
     time_limit,
     verify,
 )
-from orthoglide_cas.algebra.elimination._systems import (  # noqa: E402  # noqa: E402
+from orthoglide_cas.algebra.elimination._systems import (  # noqa: E402
     SYSTEMS,
     cyclic,
     inclined_delta,

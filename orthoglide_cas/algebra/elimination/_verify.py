@@ -20,11 +20,11 @@ from orthoglide_cas.algebra.elimination._inputs import (
     _symbol_list,
     to_int_polys,
 )
-from orthoglide_cas.algebra.elimination._poly import IntPoly, is_reduced_basis, normalize_basis
-from orthoglide_cas.algebra.elimination._process import _OVER_BUDGET, _with_budget, remaining
+from orthoglide_cas.algebra.elimination._poly import IntPoly, is_reduced_basis
+from orthoglide_cas.algebra.elimination._process import _OVER_BUDGET, _with_budget
 from orthoglide_cas.base.exceptions import InputError
 
-__all__ = ["membership", "verify_generator", "check_basis", "check_result", "verify", "CHECKED"]
+__all__ = ["membership", "verify_generator", "check_basis", "check_result", "CHECKED"]
 
 _LOG = logging.getLogger("orthoglide_cas.algebra.elimination")
 
@@ -394,77 +394,3 @@ def _decider(system, names, n_elim):
         return [ctx.from_dict({pad + tuple(m): c for m, c in g.items()})
                 .reduction_primitive_part(vec).is_zero() for g in cands]
     return decide, "grevlex"
-
-
-def verify(result, cross_check: str | None = "auto") -> dict:
-    """Check an :class:`Elimination` independently of the engine that computed it.
-
-    * ``member`` — every generator lies in the input ideal (exact: the norm criterion for
-      triangular systems, else reduction by a python-flint grevlex Gröbner basis within
-      :data:`GREVLEX_LIMITS`; None when that basis is past them);
-    * ``minimal`` — for a single generator ``g``, no ``g/p`` (``p`` an irreducible factor) is a
-      member (exact), so no proper divisor generates the ideal;
-    * ``complete`` — ``"proven"`` when the elimination ideal is known to be principal (a
-      triangular system: the norm route's theorem; one kept variable: ℚ[t] is a PID) and
-      member and minimal hold; otherwise the result of a second, independent engine
-      (``cross_check``: ``"auto"`` picks Singular, else msolve, else flint, never the engine
-      that computed it; None skips it): ``"agrees with <engine>"`` or ``"differs from ..."``.
-
-    Returns a dict with these keys, ``criterion``, ``proven`` (all exact checks passed and
-    completeness is proven) and ``ok`` (nothing failed).
-
-    Parameters
-    ----------
-    result : Elimination
-        Returned by :func:`eliminate` (it carries its input system).
-    cross_check : str or None, optional
-        The second engine for ``complete`` (``"auto"``, an engine name, or None to skip).
-
-    Returns
-    -------
-    dict
-        ``form``, ``member``, ``minimal`` (bool or None: not checked), ``complete`` (str),
-        ``criterion`` (the membership test used, or None), ``proven`` and ``ok`` (bool).
-
-    Examples
-    --------
-    >>> from orthoglide_cas.algebra.elimination import eliminate
-    >>> a, b, t = sp.symbols("a b t")
-    >>> v = verify(eliminate([a - t**2, b - t**3], [t], [a, b]), cross_check=None)
-    >>> v["member"], v["minimal"], v["complete"], v["proven"]
-    (True, True, 'proven', True)
-    """
-    from orthoglide_cas.algebra.elimination import Elimination, _run_engine, available_engines
-
-    if not isinstance(result, Elimination) or not result.system:
-        raise InputError("result must be an Elimination returned by eliminate()")
-    names = _internal(len(result.eliminated) + len(result.variables))
-    n_elim, basis, system = len(result.eliminated), list(result.int_polys), list(result.system)
-    out = {"form": is_reduced_basis(basis) is None, "member": None, "minimal": None,
-           "complete": "not checked", "criterion": None}
-    decide, out["criterion"] = _decider(system, names, n_elim) if n_elim else (None, None)
-    if decide is not None and basis:
-        out["member"] = all(decide(basis))
-        if len(basis) == 1:
-            facs = [f for f, _m in _flint_factor(basis[0], names[n_elim:])[1]]
-            quotients = [_quotient(basis[0], f, names[n_elim:]) for f in facs]
-            out["minimal"] = not any(decide(quotients)) if quotients else True
-    principal = out["criterion"] == "norm" or len(result.variables) == 1
-    if principal and out["member"] and out["minimal"] and len(basis) == 1:
-        out["complete"] = "proven"
-    elif cross_check is not None:
-        other = cross_check
-        if other == "auto":
-            pool = [e for e in ("singular", "msolve", "flint") if e in available_engines()]
-            pool = [e for e in pool if e != result.engine] or pool
-            other = pool[0]
-        if other not in available_engines():
-            raise InputError(f"cross_check engine {other!r} is not available here")
-        again = _run_engine(other, system, names, n_elim, None, remaining()[0])
-        same = normalize_basis(again[0]) == basis
-        out["complete"] = f"agrees with {other}" if same else f"differs from {other}"
-    failed = out["form"] is False or out["member"] is False or out["minimal"] is False or \
-        out["complete"].startswith("differs")
-    out["ok"] = not failed
-    out["proven"] = not failed and out["complete"] == "proven"
-    return out

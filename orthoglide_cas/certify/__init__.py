@@ -27,16 +27,18 @@ Four kinds of certificate:
 
 :func:`certify_trajectory` runs them all and returns a :class:`TrajectoryCertificate`.
 
-The parts, each importing only parts named before it: ``_claims`` (claims and results),
-``_geometry`` (the legs on balls), ``_taylor`` (the path as Taylor series in t and the shared
-subdivision), ``_path`` (workspace, det A, det B for all t), ``_extrema`` (certified max and
-mean), ``_points`` (Krawczyk point certificates, on :mod:`orthoglide_cas.algebra.krawczyk`),
-``_projections`` (Υ, ε, ξ), ``_mechanism`` (any other mechanism: the path claims from
+The parts, each importing only parts named before it (lazy imports too): ``_claims`` (claims
+and results), ``_geometry`` (the legs on balls), ``_taylor`` (the path as Taylor series in t
+and the shared subdivision), ``_search`` (the branch and bound for a max and the rigorous
+quadrature on that subdivision), ``_point_certificates`` (:class:`PointCertificates`, what
+every point certificate returns), ``_mechanism`` (any other mechanism: the path claims from
 :func:`orthoglide_cas.path.feasibility.decide_path`, point boxes from
-:mod:`orthoglide_cas.kinematics.solvers`; ``_path`` and ``_points`` call it lazily for those),
-``_mechanism_extrema`` (any other mechanism's certified max and mean, on the searches of
-``_extrema``, which calls it lazily),
-``_trajectory`` (everything about one trajectory).
+:mod:`orthoglide_cas.kinematics.solvers`), ``_path`` (workspace, det A, det B for all t; calls
+``_mechanism`` lazily for another mechanism), ``_points`` (Krawczyk point certificates, on
+:mod:`orthoglide_cas.algebra.krawczyk`; likewise), ``_projections`` (Υ, ε, ξ),
+``_mechanism_extrema`` (any other mechanism's certified max and mean, on ``_search``),
+``_extrema`` (the certified max and mean, on ``_search``; calls ``_mechanism_extrema`` lazily
+for another mechanism), ``_trajectory`` (everything about one trajectory).
 
 Any mechanism: ``certify_path``, ``certify_ikp``, ``certify_dkp`` and ``certify_trajectory``
 take ``robot=`` any :class:`~orthoglide_cas.mechanism.Mechanism`; one with the Orthoglide's
@@ -74,7 +76,7 @@ from orthoglide_cas.certify._path import (  # noqa: F401
     circle_workspace_exact,
 )
 from orthoglide_cas.certify._points import PointCertificates, certify_dkp, certify_ikp
-from orthoglide_cas.certify._projections import (  # noqa: F401  # noqa: F401
+from orthoglide_cas.certify._projections import (  # noqa: F401
     _xi_terms,
     epsilon_polynomial,
     locate_parallel_singularity,

@@ -14,7 +14,7 @@ comes here:
 * :func:`certify_mechanism_ikp` / :func:`certify_mechanism_dkp`: the Krawczyk boxes of
   :func:`orthoglide_cas.kinematics.solvers.ikp_solutions` / ``dkp_solutions`` (or of a given numeric
   solution, :func:`orthoglide_cas.kinematics.solvers.certify_solution`) as
-  :class:`~._points.PointCertificates`;
+  :class:`~._point_certificates.PointCertificates`;
 * :func:`mechanism_sample_claims`: ``ikp_point_certificates`` and ``dkp_point_certificates``
   at uniform samples along the branch.
 
@@ -38,7 +38,7 @@ import numpy as np
 
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.certify._claims import Claim, _fmt_t, _sample_claim
-from orthoglide_cas.certify._points import PointCertificates
+from orthoglide_cas.certify._point_certificates import PointCertificates
 from orthoglide_cas.mechanism import Mechanism, as_coords
 
 __all__ = ["certify_mechanism_path", "certify_mechanism_ikp", "certify_mechanism_dkp",

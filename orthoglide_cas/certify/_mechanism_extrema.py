@@ -24,7 +24,7 @@ working mode, once the exact decision has proved the path feasible
   interval's Krawczyk box, which gives the Lagrange remainder of a degree-:data:`_DEGREE`
   Taylor form (the shape of the Orthoglide's :class:`~._taylor._Node`; the error of the
   bounds is O(h^(d+1)), not the O(h) of plain interval evaluation).
-* **Branch and bound and quadrature**: the Orthoglide's searches (:mod:`._extrema`) on this
+* **Branch and bound and quadrature**: the Orthoglide's searches (:mod:`._search`) on this
   subdivision: the max from point values (lower) and Taylor-form enclosures (upper), the
   means from rigorous integrals of the forms, refined where wide.
 
@@ -60,6 +60,7 @@ from orthoglide_cas.algebra.balls import coef, hull, series_cap, to_arb, upper
 from orthoglide_cas.algebra.branch_boxes import Polys, branch_system, inside, mids
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.certify._claims import Claim, _fmt_t, check_width
+from orthoglide_cas.certify._search import _integral_search, _max_search, _sqrt_bounds
 from orthoglide_cas.certify._taylor import _coeffs, _exact_number, _model_k, _Node, _Tree
 from orthoglide_cas.errors import PAPER_SCALE
 from orthoglide_cas.mechanism import Mechanism
@@ -414,7 +415,6 @@ def certify_mechanism_extrema(traj, width: float = GENERIC_WIDTH, mode=None,
     >>> certify_mechanism_extrema(Circle((200, 200), 50, (0, 1)), mech=biglide)[0].status
     'undecided'
     """
-    from orthoglide_cas.certify._extrema import _integral_search, _max_search, _sqrt_bounds
     from orthoglide_cas.certify._mechanism import _label, certify_mechanism_path
     from orthoglide_cas.path.trajectory import Circle, Segment
 

@@ -9,7 +9,6 @@ results are :class:`PointCertificates`.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 from flint import arb, arb_mat
@@ -20,46 +19,8 @@ from orthoglide_cas.algebra.krawczyk import box_radius, krawczyk, preconditioner
 from orthoglide_cas.base.checks import coordinate_arrays
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.certify._geometry import _det_a, _legs
+from orthoglide_cas.certify._point_certificates import PointCertificates
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, check_robot
-
-
-@dataclass
-class PointCertificates:
-    """Krawczyk certificates for an array of IKP or DKP solutions (coordinate first).
-
-    ``status[n]`` is ``proved`` (exactly one solution of the requested mode in the box
-    ``[lower[:, n], upper[:, n]]``, which contains ``solution[:, n]``), ``disproved`` (no
-    solution in the box: the float is not a solution) or ``undecided``.
-
-    Examples
-    --------
-    >>> cert = certify_ikp([0.0, 0.0, 0.0])
-    >>> cert.status.tolist(), bool(cert.contains(np.array([310.0, 310.0, 310.0]))[0])
-    (['proved'], True)
-    """
-
-    problem: str
-    status: np.ndarray
-    lower: np.ndarray
-    upper: np.ndarray
-    solution: np.ndarray
-
-    @property
-    def proved(self) -> np.ndarray:
-        return self.status == "proved"
-
-    @property
-    def all_proved(self) -> bool:
-        return bool(np.all(self.proved))
-
-    @property
-    def max_radius(self) -> float:
-        ok = self.proved
-        return float(np.max(self.upper[:, ok] - self.lower[:, ok]) / 2) if ok.any() else math.nan
-
-    def contains(self, values) -> np.ndarray:
-        values = np.asarray(values, dtype=float).reshape(self.lower.shape[0], -1)
-        return np.all((self.lower <= values) & (values <= self.upper), axis=0)
 
 
 def _as_balls(values, name: str) -> list[list[arb]]:

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from orthoglide_cas.base.exceptions import OrthoglideError
-from orthoglide_cas.codegen._functions import Program
+from orthoglide_cas.codegen._program import Program
 
 __all__ = ["CompilerError", "c_compiler", "DEFAULT_CFLAGS", "STRICT_CFLAGS", "build_shared",
            "CFunction", "CLibrary"]

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from orthoglide_cas.codegen._functions import (
+from orthoglide_cas.codegen._program import (
     L_RANGE,
     NEAR_SINGULAR,
     ORTHOGLIDE_STATUS_NAMES,

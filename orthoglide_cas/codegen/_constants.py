@@ -34,7 +34,7 @@ from fractions import Fraction
 import sympy as sp
 
 from orthoglide_cas.base.exceptions import InputError
-from orthoglide_cas.codegen._functions import NamedConstant
+from orthoglide_cas.codegen._program import NamedConstant
 from orthoglide_cas.mechanism import RealAlgebraic
 
 __all__ = ["PRECISION", "constant_name", "named_constants", "nearest_double", "reducer"]
@@ -105,7 +105,7 @@ def _comment(symbol: sp.Symbol, alg: RealAlgebraic) -> str:
 
 
 def named_constants(algebraic: Mapping[sp.Symbol, RealAlgebraic]) -> tuple[NamedConstant, ...]:
-    """The :class:`~._functions.NamedConstant` of each algebraic parameter (symbol order).
+    """The :class:`~._program.NamedConstant` of each algebraic parameter (symbol order).
 
     Examples
     --------

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from orthoglide_cas.codegen._functions import STATUS_SINGULAR, FunctionSpec, Program
+from orthoglide_cas.codegen._program import STATUS_SINGULAR, FunctionSpec, Program
 
 __all__ = ["NewtonProgram", "NEWTON_MAX_ITERATIONS", "NEWTON_RTOL"]
 

@@ -14,7 +14,7 @@ from orthoglide_cas.codegen._common import (
     param_checks,
     power,
 )
-from orthoglide_cas.codegen._functions import (
+from orthoglide_cas.codegen._program import (
     STATUS_INVALID_INPUT,
     STATUS_NOT_CONVERGED,
     STATUS_OUTSIDE_WORKSPACE,

@@ -47,7 +47,8 @@ import heapq
 
 import sympy as sp
 
-from orthoglide_cas.codegen._functions import _ELEMENTARY, Program, Step, _count, _free
+from orthoglide_cas.codegen._lowering import _ELEMENTARY, _count, _free
+from orthoglide_cas.codegen._program import Program, Step
 
 __all__ = ["batch_reciprocals", "hoist_by_level", "levels", "phases", "Phase",
            "checks_show_in_outputs"]

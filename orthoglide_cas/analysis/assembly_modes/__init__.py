@@ -26,9 +26,11 @@ joint-singularity polynomial (its elimination takes ~20–30 s once, then the di
 specialised ideal contains the specialised polynomial, so the first divides the second; the
 tests check that both are equal at ρ1 = 14.98 (up to a constant).
 
-The parts, each importing only parts named before it: ``_field`` (:class:`FieldPolynomial`,
-:class:`FieldProjection`, the per-process memo), ``_section`` (:class:`SingularSection`),
-``_count`` (:class:`ModeCount`, :class:`ModeCheck`, the specialised sextic).
+The parts, each importing only parts named before it: ``_terms`` (term dicts over ℚ(h): the
+primitive form, the reduction modulo the minimal polynomial, the text), ``_field``
+(:class:`FieldPolynomial`, :class:`FieldProjection`, the per-process memo), ``_section``
+(:class:`SingularSection`), ``_count`` (:class:`ModeCount`, :class:`ModeCheck`, the
+specialised sextic).
 
 Examples
 --------

@@ -10,8 +10,8 @@ written yet never break the build:
 * the table of contents of ``index.md`` (the ``<!-- toctree -->`` marker): every page that
   exists, in :data:`PAGE_ORDER` first, then any other page alphabetically, and the gallery;
 * the API reference: ``api.md`` lists every public module of ``orthoglide_cas`` that imports,
-  grouped by the layers of :data:`API_LAYERS` (the data flow of DESIGN.md; a module not listed
-  there goes under "Other modules"); each module gets a page (``_generated/api/<module>``)
+  grouped by the layers of :data:`API_LAYERS` (the package's folders, architecture.md; a module
+  outside them goes under "Other modules"); each module gets a page (``_generated/api/<module>``)
   and each of its public functions, classes and exceptions a page of its own, by autosummary
   with the templates of ``api/_templates/``. An object is documented once, in the module that
   defines it (:func:`api_members`); the top-level ``orthoglide_cas`` namespace links to those;
@@ -157,51 +157,50 @@ copybutton_line_continuation_character = "\\"  # a command continued with \ is c
 PAGE_ORDER = [
     "getting-started", "model", "reproducing", "gallery", "eliminations", "certification",
     "codegen", "design-tools", "mechanisms", "3rpr", "guarantees", "glossary", "errata", "cli",
-    "api", "benchmarks",
+    "architecture", "api", "benchmarks",
 ]
 #: The gallery's index, listed in the table of contents where PAGE_ORDER says "gallery".
 GALLERY_INDEX = "_generated/gallery/index"
 
-#: The API reference's sections, in the order of DESIGN.md's data flow: (title, what it holds,
-#: modules). Modules that do not exist are skipped; public modules not named here are listed
-#: under "Other modules".
+#: The API reference's sections: the package's layers, lowest first (docs/architecture.md):
+#: (title, what it holds, packages). A public module is listed under the layer whose package
+#: holds it; public modules outside every layer are listed under "Other modules".
 API_LAYERS = [
+    ("Base", "Exceptions, exact number input, size limits, JSON, the strict parser, the "
+     "paper's published numbers.", ["orthoglide_cas.base"]),
+    ("Algebra", "Elimination ideals behind one interface and several engines, the disk cache, "
+     "balls, Krawczyk's test, branch boxes.", ["orthoglide_cas.algebra"]),
     ("Mechanism", "The input of every stage: exact polynomials F(ρ, X, p), parameters, home; "
-     "the Orthoglide and the other built-ins; the exact expressions derived from them.",
-     ["orthoglide_cas.mechanisms._orthoglide_model", "orthoglide_cas.mechanism",
-      "orthoglide_cas.mechanisms", "orthoglide_cas.mechanisms.orthoglide",
-      "orthoglide_cas.mechanisms.linear_delta", "orthoglide_cas.mechanisms.rpr3",
-      "orthoglide_cas.mechanism.toml", "orthoglide_cas.kinematics.robots",
-      "orthoglide_cas.mechanisms._orthoglide_symbolic", "orthoglide_cas.mechanism.angles"]),
+     "angles, actuator limits, the TOML reader.", ["orthoglide_cas.mechanism"]),
+    ("Built-in mechanisms", "The Orthoglide, the linear Delta and the 3-RPR as recipes.",
+     ["orthoglide_cas.mechanisms"]),
     ("Kinematics", "Inverse and direct kinematics, numbers and vectorised, every branch "
-     "labelled (working and assembly modes); Jacobians and rate maps.",
-     ["orthoglide_cas.kinematics", "orthoglide_cas.kinematics.solvers",
-      "orthoglide_cas.analysis.assembly_modes", "orthoglide_cas.analysis.cuspidal"]),
-    ("Trajectory", "Time laws and paths in pose space, the paper's five circles, the joint "
-     "motion, and the one feasibility chain.",
-     ["orthoglide_cas.path.trajectory", "orthoglide_cas.path.feasibility"]),
+     "labelled (working and assembly modes); Jacobians, rate maps; singularity projections "
+     "ε(ρ), ξ(X).", ["orthoglide_cas.kinematics"]),
+    ("Path", "Time laws and paths in pose space, the paper's five circles, the joint motion, "
+     "the one feasibility chain, the trajectory projections Υ.", ["orthoglide_cas.path"]),
     ("Errors", "The joint-error model (Eq. 12), its projection (Eq. 15) and statistics; "
-     "fitting the model to measurements; the paper's published numbers.",
-     ["orthoglide_cas.errors", "orthoglide_cas.errors.fitting", "orthoglide_cas.base.paper"]),
-    ("Elimination", "Elimination ideals behind one interface and several engines, and the "
-     "paper's named projections.",
-     ["orthoglide_cas.algebra.elimination", "orthoglide_cas.path.projections"]),
-    ("Singularity", "det A, det B and their projections ε(ρ), ξ(X); margins.",
-     ["orthoglide_cas.kinematics.singularity"]),
+     "fitting the model to measurements.", ["orthoglide_cas.errors"]),
     ("Certify", "Ball arithmetic: proofs about what the numeric stages computed.",
-     ["orthoglide_cas.certify", "orthoglide_cas.algebra.krawczyk",
-      "orthoglide_cas.algebra.branch_boxes"]),
+     ["orthoglide_cas.certify"]),
+    ("Analysis", "Assembly modes and cuspidal changes of a mechanism.",
+     ["orthoglide_cas.analysis"]),
     ("Code generation", "C, Python/numpy and Octave from the mechanism's expressions.",
      ["orthoglide_cas.codegen"]),
-    ("Design tools", "Accuracy maps, placement, and running both on Dask.",
-     ["orthoglide_cas.maps.accuracy_map", "orthoglide_cas.maps.placement",
-      "orthoglide_cas.maps.distributed"]),
+    ("Maps", "Accuracy maps, placement, and running both on Dask.", ["orthoglide_cas.maps"]),
     ("Plotting, report, command line", "What a person sees; no mathematics lives here.",
      ["orthoglide_cas.plotting", "orthoglide_cas.report", "orthoglide_cas.cli"]),
-    ("Support", "Exceptions, strict number parsing, size limits, JSON, the disk cache.",
-     ["orthoglide_cas.base.exceptions", "orthoglide_cas.base.numbers", "orthoglide_cas.base.limits",
-      "orthoglide_cas.base.jsonio", "orthoglide_cas.algebra.cache"]),
 ]
+
+
+def layer_of(module: str) -> int | None:
+    """The index in :data:`API_LAYERS` of the layer whose package holds ``module``."""
+    for i, (_, _, packages) in enumerate(API_LAYERS):
+        if any(module == p or module.startswith(p + ".") for p in packages):
+            return i
+    return None
+
+
 #: Where the module and object pages are written (regenerated at every build).
 API_DIR = HERE / "_generated" / "api"
 #: A constant's value is shown when its repr is at most this long.
@@ -235,9 +234,7 @@ def public_modules() -> tuple[list[str], list[str]]:
         if any(p.startswith("_") for p in parts[1:]):
             continue
         names.append(info.name)
-    layered = [m for _, _, mods in API_LAYERS for m in mods]
-    ordered = [m for m in layered if m in names]
-    names = ordered + sorted(set(names) - set(ordered))
+    names = sorted(names, key=lambda m: (layer_of(m) is None, layer_of(m) or 0, m))
     ok, failed = [], []
     for name in names:
         try:
@@ -379,10 +376,9 @@ def _autosummary(names: list[str], toctree: str = "_generated/api") -> list[str]
 
 
 def _layers() -> list[tuple[str, str, list[str]]]:
-    layered = {m for _, _, mods in API_LAYERS for m in mods}
-    layers = [(title, text, [m for m in mods if m in API_MODULES])
-              for title, text, mods in API_LAYERS]
-    other = [m for m in API_MODULES if m not in layered]
+    layers = [(title, text, [m for m in API_MODULES if layer_of(m) == i])
+              for i, (title, text, _) in enumerate(API_LAYERS)]
+    other = [m for m in API_MODULES if layer_of(m) is None]
     layers.append(("Other modules", "Public modules not yet placed in a layer.", other))
     return [layer for layer in layers if layer[2]]
 

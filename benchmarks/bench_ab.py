@@ -1,0 +1,99 @@
+"""Same-run A/B: this tree's benchmarks against another revision's, row by row.
+
+Each benchmark script prints a Markdown table (``| task | time | ... |``). This runs every
+script named on the command line in the other revision (extracted with ``git archive``, so the
+checkout is untouched) and in this tree, alternating A B B A … so that a slow spell of the
+machine falls on both, and prints each row's median time in both and the ratio this/base.
+With ``--write`` the table replaces the "A/B" section of docs/benchmarks.md.
+
+    python3 benchmarks/bench_ab.py --base 23b470a bench_core.py bench_certify.py bench_map.py
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tarfile
+import tempfile
+import time
+from pathlib import Path
+
+import _common
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+#: A table cell holding a time: a number and its unit.
+TIME = re.compile(r"^\s*([0-9.]+(?:e[-+]?\d+)?)\s*(ns|µs|us|ms|s)(?:/[\w ]+)?\s*$")
+SCALE = {"ns": 1e-9, "µs": 1e-6, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+
+
+def extract(rev: str, into: Path) -> Path:
+    """The tree of ``rev`` written under ``into`` (``git archive``: no checkout changes)."""
+    archive = into / "tree.tar"
+    with archive.open("wb") as out:
+        subprocess.run(["git", "-C", str(ROOT), "archive", rev], stdout=out, check=True)
+    with tarfile.open(archive) as tar:
+        tar.extractall(into / "tree", filter="data")
+    return into / "tree"
+
+
+def rows(table: str) -> dict[str, float]:
+    """``{task: seconds}`` for the rows of a Markdown table whose second cell is a time."""
+    out = {}
+    for line in table.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) < 2:
+            continue
+        m = TIME.match(cells[1])
+        if m:
+            out[cells[0]] = float(m.group(1)) * SCALE[m.group(2)]
+    return out
+
+
+def run(tree: Path, script: str) -> dict[str, float]:
+    """One run of ``benchmarks/<script>`` in ``tree``, its rows."""
+    env = {**os.environ, "PYTHONPATH": str(tree), "MPLBACKEND": "Agg"}
+    proc = subprocess.run([sys.executable, str(tree / "benchmarks" / script)], cwd=tree,
+                          env=env, capture_output=True, text=True, check=True)
+    return rows(proc.stdout)
+
+
+def main() -> str:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--base", required=True, help="the revision to compare with")
+    parser.add_argument("--rounds", type=int, default=2, help="A B B A rounds (default 2)")
+    parser.add_argument("--write", action="store_true", help="update docs/benchmarks.md")
+    parser.add_argument("scripts", nargs="+")
+    args = parser.parse_args()
+    lines = [f"| benchmark | task | base `{args.base}` | this tree | this / base |",
+             "|---|---|---:|---:|---:|"]
+    with tempfile.TemporaryDirectory() as tmp:
+        base = extract(args.base, Path(tmp))
+        for script in args.scripts:
+            times: dict[str, dict[str, list[float]]] = {"base": {}, "this": {}}
+            for k in range(args.rounds):
+                order = [("base", base), ("this", ROOT)]
+                for name, tree in (order if k % 2 == 0 else order[::-1]):
+                    for task, t in run(tree, script).items():
+                        times[name].setdefault(task, []).append(t)
+            for task, ts in times["this"].items():
+                if task not in times["base"]:
+                    continue
+                a, b = statistics.median(times["base"][task]), statistics.median(ts)
+                lines.append(f"| `{script}` | {task} | {a:.4g} s | {b:.4g} s | {b / a:.2f} |")
+    table = "\n".join(lines)
+    if args.write:
+        _common.write_section(
+            "## A/B: the layered package against the flat one",
+            f"Measured by `python3 benchmarks/bench_ab.py --base {args.base} "
+            f"{' '.join(args.scripts)} --write` ({time.strftime('%Y-%m-%d')}; medians of "
+            f"{args.rounds} runs each, alternating A B B A in one session).\n\n{table}\n")
+    return table
+
+
+if __name__ == "__main__":
+    print(main())

@@ -28,7 +28,8 @@ from orthoglide_cas.base.checks import show
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import finite_float
 from orthoglide_cas.base.paper import K as PAPER_K_EXACT
-from orthoglide_cas.kinematics.robots import Robot, resolve
+from orthoglide_cas.kinematics.rates import rate_maps
+from orthoglide_cas.kinematics.robots import Robot, as_mechanism, resolve
 from orthoglide_cas.kinematics.solvers import dkp_near
 from orthoglide_cas.mechanism import angles
 from orthoglide_cas.path.trajectory import JointMotion, LimitCheck, check_limits, check_motion
@@ -511,12 +512,10 @@ def trajectory_errors(
     e = joint_errors(motion, model)
     scale = _scale(scale)
     robot = motion.robot if robot is None else robot
-    og, mech = resolve(robot)
-    if motion.route == "generic":
-        og = None
-    jac = kin.dx_drho(motion.X, motion.rho) if og is not None else \
-        mech.dx_drho(motion.X, motion.rho)
-    if og is None and mech.angle_pairs:  # Δφ = c Δs − s Δc in rad at the interface
+    mech = as_mechanism(robot)
+    route = "generic" if motion.route == "generic" else "auto"  # as the motion was computed
+    jac = rate_maps(robot, route=route).dx_drho(motion.X, motion.rho)
+    if mech.angle_pairs:  # Δφ = c Δs − s Δc in rad at the interface (never the Orthoglide)
         jac = angles.interface_jacobian(mech, motion.X, jac)
     with np.errstate(over="ignore", invalid="ignore"):
         dx = scale * project_rss(jac, e)
@@ -536,5 +535,5 @@ def trajectory_errors(
         joint_accelerations=axis_statistics(motion.rhodd),
         limits=check_limits(motion, robot),
         series={"t": motion.t, "dX": dx, "e": scale * e},
-        axes=("x", "y", "z") if og is not None else angles.interface_names(mech),
+        axes=angles.interface_names(mech),  # the Orthoglide's: x, y, z
     )

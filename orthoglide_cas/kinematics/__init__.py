@@ -8,7 +8,8 @@ for numpy
 The formulas live in :mod:`orthoglide_cas.mechanisms._orthoglide_closed` and
 :mod:`orthoglide_cas.mechanisms._orthoglide_rates` (re-exported here); :func:`ikp`,
 :func:`ikp_all`, :func:`dkp` and :func:`dkp_all` also take any other mechanism, for
-:mod:`orthoglide_cas.kinematics.solvers`.
+:mod:`orthoglide_cas.kinematics.solvers`.  :func:`rate_maps` gives a stage the rate maps of
+any robot (these closed forms for the Orthoglide, a mechanism's methods otherwise).
 
 Examples
 --------
@@ -23,6 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from orthoglide_cas.kinematics.rates import Rates, rate_maps
 from orthoglide_cas.mechanisms import _orthoglide_closed as _closed
 from orthoglide_cas.mechanisms._orthoglide_closed import (
     DEFAULT_ASSEMBLY,
@@ -69,6 +71,8 @@ __all__ = [
     "dx_drho",
     "joint_velocities",
     "joint_accelerations",
+    "Rates",
+    "rate_maps",
 ]
 
 def _generic(robot):

@@ -5,7 +5,9 @@ Joints ``rho1..rho3``, pose ``x, y, z``, parameter ``l = 310`` (mm) and the cons
 e_i|² − l²``; home
 ``X = 0``, ``ρ = (l, l, l)``.  It carries the closed forms of
 :mod:`orthoglide_cas.mechanisms._orthoglide_closed` (:class:`~orthoglide_cas.mechanism.ClosedForms`)
-as the fast route of :mod:`orthoglide_cas.kinematics.solvers`, and
+as the fast route of :mod:`orthoglide_cas.kinematics.solvers`, its rate maps in closed form
+(:mod:`orthoglide_cas.mechanisms._orthoglide_rates`, chosen by
+:func:`orthoglide_cas.kinematics.rates.rate_maps`), and
 :func:`orthoglide_cas.mechanisms.closed_forms` gives them to every mechanism with these
 equations (at any ``l``).
 
@@ -24,6 +26,7 @@ from orthoglide_cas.base.exceptions import WorkspaceError
 from orthoglide_cas.mechanism import ClosedForms, Mechanism
 from orthoglide_cas.mechanisms import _orthoglide_closed as kin
 from orthoglide_cas.mechanisms import _orthoglide_model as model
+from orthoglide_cas.mechanisms import _orthoglide_rates as rates
 
 __all__ = ["ORTHOGLIDE", "CLOSED_FORMS", "make_orthoglide"]
 
@@ -96,8 +99,13 @@ def _closed_dkp(mech: Mechanism, rho: np.ndarray) -> dict[str, np.ndarray]:
         return _per_sample(both, rho, 3)
 
 
-#: The Orthoglide's closed-form IKP (8 working modes) and DKP (2 assembly modes), at any ``l``.
-CLOSED_FORMS = ClosedForms(ikp=_closed_ikp, dkp=_closed_dkp)
+#: The Orthoglide's closed-form IKP (8 working modes) and DKP (2 assembly modes), at any ``l``,
+#: and its rate maps (:mod:`orthoglide_cas.mechanisms._orthoglide_rates`, independent of ``l``).
+CLOSED_FORMS = ClosedForms(ikp=_closed_ikp, dkp=_closed_dkp,
+                           jacobian_a=rates.jacobian_a, jacobian_b=rates.jacobian_b,
+                           det_a=rates.det_a, det_b=rates.det_b, dx_drho=rates.dx_drho,
+                           joint_velocities=rates.joint_velocities,
+                           joint_accelerations=rates.joint_accelerations)
 
 #: The prototype of the paper, l = 310 mm.
 ORTHOGLIDE: Mechanism = make_orthoglide()

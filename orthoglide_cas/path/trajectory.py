@@ -26,6 +26,7 @@ from orthoglide_cas import kinematics as kin
 from orthoglide_cas.base.checks import show
 from orthoglide_cas.base.exceptions import InputError, SingularityError, WorkspaceError
 from orthoglide_cas.base.limits import check_samples
+from orthoglide_cas.kinematics.rates import rate_maps
 from orthoglide_cas.kinematics.robots import Robot, resolve, robot_name
 from orthoglide_cas.kinematics.solvers import follow_ikp
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, ActuatorLimits
@@ -255,12 +256,9 @@ def joint_motion(
                 "sampled" if decided is None or not decided.ok else decided.method)
     rho = rho[:, 0]
     feasibility = _decide_exactly(trajectory, mode, robot, label, mode_text)
-    if og is not None:
-        rhod = kin.joint_velocities(X, rho, Xd)
-        rhodd = kin.joint_accelerations(X, rho, Xd, rhod, Xdd)
-    else:
-        rhod = mech.joint_velocities(X, rho, Xd)
-        rhodd = mech.joint_accelerations(X, rho, Xd, rhod, Xdd)
+    maps = rate_maps(robot, route)
+    rhod = maps.joint_velocities(X, rho, Xd)
+    rhodd = maps.joint_accelerations(X, rho, Xd, rhod, Xdd)
     return JointMotion(t, X, Xd, Xdd, rho, rhod, rhodd, mode, label, feasibility, robot,
                        route)
 

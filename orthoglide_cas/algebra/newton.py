@@ -73,12 +73,9 @@ def newton(solve: Callable, y, *, steps: int, tol: float | None = None, scale=1.
     ...        residual=lambda v: abs(float(v[0] * v[0] - 2.0)))[0].tolist()
     [1.4166666666666667]
     """
-    one = np.ndim(y) == 1
-    if one:
-        solve, residual = _point(solve, residual)
+    if np.ndim(y) == 1:
+        return _point(solve, y, steps, tol, scale, residual)
     y = np.array(y, dtype=float)
-    if one:
-        y = y[:, None]
     m = y.shape[1]
     scale = np.broadcast_to(np.asarray(scale, dtype=float), (m,))
     done = np.zeros(m, dtype=bool)
@@ -109,21 +106,34 @@ def newton(solve: Callable, y, *, steps: int, tol: float | None = None, scale=1.
         with np.errstate(invalid="ignore"):
             conv = np.abs(step[:, ok]).max(axis=0, initial=0.0) <= tol * scale[good]
         done[good[conv]] = True
-    if one:
-        return y[:, 0], bool(done[0])
     return y, done
 
 
-def _point(solve: Callable, residual: Callable | None):
-    """The batch forms of one point's ``solve`` and ``residual`` (a column of one)."""
-
-    def batch_solve(Y, idx):
+def _point(solve: Callable, y, steps: int, tol: float | None, scale,
+           residual: Callable | None):
+    """:func:`newton` on one point: the iteration of a batch of one column, step for step
+    (the same floats), without the batch's bookkeeping (twice as fast per call)."""
+    y = np.array(y, dtype=float)
+    scale = float(np.broadcast_to(np.asarray(scale, dtype=float), (1,))[0])
+    stop = not np.isfinite(y).all()
+    res = None if residual is None else float(residual(y))
+    done = res == 0
+    for _ in range(steps):
+        if done or stop:
+            break
         try:
-            return solve(Y[:, 0])[:, None], np.ones(1, dtype=bool)
+            step = solve(y)
         except np.linalg.LinAlgError:
-            return np.zeros_like(Y), np.zeros(1, dtype=bool)
-
-    def batch_residual(Y, idx):
-        return np.array([residual(Y[:, 0])])
-
-    return batch_solve, None if residual is None else batch_residual
+            break
+        new = y - step
+        if not np.isfinite(new).all():
+            break
+        if res is not None:
+            r = float(residual(new))
+            if not r < res:
+                break
+            y, res, done = new, r, r == 0
+            continue
+        y = new  # finite, so is the step
+        done = bool(np.abs(step).max(initial=0.0) <= tol * scale)
+    return y, bool(done)

@@ -41,12 +41,9 @@ from orthoglide_cas.errors.fitting import (  # noqa: E402
 )
 from orthoglide_cas.kinematics.singularity import epsilon  # noqa: E402
 from orthoglide_cas.maps.accuracy_map import box_grid, plane_grid  # noqa: E402
+from orthoglide_cas.mechanisms import ActuatorLimits, Orthoglide  # noqa: E402
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE as PROTOTYPE  # noqa: E402
-from orthoglide_cas.mechanisms._orthoglide_model import (  # noqa: E402
-    ActuatorLimits,
-    Orthoglide,
-    constraints,
-)
+from orthoglide_cas.mechanisms._orthoglide_model import constraints  # noqa: E402
 
 #: PROTOTYPE is the Orthoglide record; og.ORTHOGLIDE is the Mechanism (both are robots).
 

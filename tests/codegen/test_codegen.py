@@ -37,7 +37,7 @@ from orthoglide_cas.base.paper import TABLE2, table2_tolerance, table2_value
 from orthoglide_cas.base.paper import K as PAPER_K
 from orthoglide_cas.cli import main
 from orthoglide_cas.errors import PAPER_SCALE, ErrorModel, axis_statistics, project_rss
-from orthoglide_cas.mechanisms._orthoglide_model import Orthoglide
+from orthoglide_cas.mechanisms import Orthoglide
 from orthoglide_cas.path.trajectory import joint_motion, paper_trajectories
 
 GOLDEN = Path(__file__).resolve().parents[1] / "golden"

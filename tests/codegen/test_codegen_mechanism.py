@@ -396,8 +396,7 @@ def test_overflow_is_flagged():
 @pytest.mark.parametrize("params", ["args", "fixed"])
 def test_orthoglide_mechanism_gives_the_orthoglide_files(lang, params):
     assert cg.generate(lang, params=params, robot=ORTHOGLIDE) == cg.generate(lang, params=params)
-    from orthoglide_cas.mechanisms import make_orthoglide
-    from orthoglide_cas.mechanisms._orthoglide_model import Orthoglide
+    from orthoglide_cas.mechanisms import Orthoglide, make_orthoglide
 
     assert (cg.generate(lang, ["ikp", "projection"], params=params,
                         robot=make_orthoglide("621/2"))

@@ -242,21 +242,17 @@ def follow_ikp(mech: Mechanism, X_path, label=None, *, start=None, steps: int = 
             y = y - np.linalg.solve(prob.J(y, g0), _jac_given(prob, y, g0) @ (g1 - g0))
         except np.linalg.LinAlgError:
             return Branch(out, want, k)
-        scale = _scale(y, g1)
-        for _ in range(steps):
-            try:
-                step = np.linalg.solve(prob.J(y, g1), prob.F(y, g1))
-            except np.linalg.LinAlgError:
-                return Branch(out, want, k)
-            y = y - step
-            if not np.all(np.isfinite(y)):
-                return Branch(out, want, k)
-            if float(np.max(np.abs(step))) <= 1e-12 * scale:
-                break
-        else:
+        y, done = newton(_point_step(prob, g1), y, steps=steps, tol=1e-12, scale=_scale(y, g1))
+        if not done:  # a singular or non-finite step, or no convergence in ``steps`` steps
             return Branch(out, want, k)
         out[:, k] = y
     return Branch(out, want)
+
+
+def _point_step(prob: _Problem, g: np.ndarray) -> Callable[[np.ndarray], np.ndarray]:
+    """The Newton step ``J⁻¹ F`` at one point, the givens ``g`` fixed (raises
+    :class:`numpy.linalg.LinAlgError` where ``J`` is singular)."""
+    return lambda y: np.linalg.solve(prob.J(y, g), prob.F(y, g))
 
 
 # ----------------------------------------------------------------------------------------

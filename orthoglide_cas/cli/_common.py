@@ -19,7 +19,8 @@ from orthoglide_cas.base.limits import MAX_SAMPLES
 from orthoglide_cas.base.paper import LEG_LENGTH
 
 __all__ = ["Parser", "number", "positive_int", "count_in", "sample_count", "dump_json",
-           "working_mode", "PAPER_CONVENTION_HELP", "DEFAULT_LENGTH", "os_reason", "one_line"]
+           "working_mode", "PAPER_CONVENTION_HELP", "DEFAULT_LENGTH", "os_reason", "one_line",
+           "library_robot"]
 
 PAPER_CONVENTION_HELP = (
     "Errors are reported in the paper's Table 2 convention: 1e3 x the output of Eq. 15 with the "
@@ -210,6 +211,35 @@ def working_mode(text: str) -> str:
     except InputError as exc:
         raise argparse.ArgumentTypeError(str(exc)) from None
     return text
+
+
+def library_robot(mech):
+    """What the library is given for the ``--robot`` selection: the one place the CLI picks it.
+
+    ``mech`` None (no ``--robot``) is the Orthoglide, given as its record
+    (:data:`orthoglide_cas.mechanisms._orthoglide_model.ORTHOGLIDE`), whose closed forms every
+    stage then routes by :func:`orthoglide_cas.kinematics.robots.resolve`; any other selection
+    is the mechanism itself.
+
+    Parameters
+    ----------
+    mech : Mechanism or None
+        The ``--robot`` mechanism (:func:`orthoglide_cas.cli.robot.selected_mechanism`).
+
+    Returns
+    -------
+    Orthoglide or Mechanism
+        The ``robot`` argument of the library's functions.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> library_robot(None).l, library_robot(LINEAR_DELTA).name
+    (310, 'linear_delta')
+    """
+    from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+
+    return ORTHOGLIDE if mech is None else mech
 
 
 def os_reason(exc: OSError) -> str:

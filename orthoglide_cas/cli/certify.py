@@ -22,6 +22,7 @@ from orthoglide_cas.cli._common import (
     PAPER_CONVENTION_HELP,
     count_in,
     dump_json,
+    library_robot,
     number,
     working_mode,
 )
@@ -134,11 +135,10 @@ def run(args) -> int:
     """
     from orthoglide_cas.certify import certify_trajectory
     from orthoglide_cas.cli.robot import interface_circle, selected_mechanism
-    from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
     from orthoglide_cas.path.trajectory import Circle, paper_trajectory
 
     mech = selected_mechanism(args)
-    robot = ORTHOGLIDE if mech is None else mech
+    robot = library_robot(mech)
     if args.trajectory:
         if any(v is not None for v in (args.radius, args.duration, args.plane)):
             raise InputError("--radius, --duration and --plane go with --center, not with "

@@ -9,7 +9,14 @@ from pathlib import Path
 
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.limits import MAX_CENTRES
-from orthoglide_cas.cli._common import count_in, dump_json, number, sample_count, working_mode
+from orthoglide_cas.cli._common import (
+    count_in,
+    dump_json,
+    library_robot,
+    number,
+    sample_count,
+    working_mode,
+)
 from orthoglide_cas.cli.robot import (
     CoordsFormatter,
     add_robot_arguments,
@@ -194,12 +201,10 @@ def _circle_plane(args, mech):
 
 def _robot(args):
     """``(mech or None, robot)``: None and the Orthoglide without ``--robot``, as before."""
-    from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
-
     mech = selected_mechanism(args)
     if mech is None and args.mode is None:
         args.mode = "+++"  # the Orthoglide's default, recorded as before
-    return mech, (ORTHOGLIDE if mech is None else mech)
+    return mech, library_robot(mech)
 
 
 def _names(symbols) -> list[str]:
@@ -221,16 +226,15 @@ def _model(args):
 # --------------------------------------------------------------------------- map
 
 def _map_grid(args, mech):
-    """The grid of ``--plane/--range`` or ``--box``, in the robot's pose variables."""
+    """The grid of ``--plane/--range`` or ``--box``, in the robot's pose variables (``mech``
+    None: the Orthoglide's x, y, z; its ``--plane`` is always given, z=0 by default)."""
     from orthoglide_cas.maps.accuracy_map import box_grid, plane_grid, pose_names
 
     if args.box is not None:
         return box_grid(args.box, args.step, pose=mech)
-    if mech is None:
-        return plane_grid(args.plane, args.range, args.step)
-    pose = pose_names(mech)
     if args.plane is not None:
         return plane_grid(args.plane, args.range, args.step, pose=mech)
+    pose = pose_names(mech)
     if len(pose) == 2:  # the whole pose plane
         bounds = list(args.range) * 2 if len(args.range) == 2 else list(args.range)
         if len(bounds) != 4:
@@ -279,7 +283,7 @@ def _cmd_map(args) -> int:
     print(f"{grid.size} centres ({' x '.join(map(str, grid.shape))}) in "
           f"{amap.elapsed_s:.2f} s on {amap.params['backend']}: {counts}")
     best = summary["best"]
-    names = "x, y, z" if mech is None else ", ".join(pose_names(mech))
+    names = ", ".join(pose_names(mech))  # the Orthoglide's (None): x, y, z
     unit = " mm" if mech is None else ""
     if mech is not None:
         print(f"{mech.name}, mode {amap.params['mode']}; paths the samples accept, decided "
@@ -334,7 +338,7 @@ def _cmd_place(args) -> int:
         return 1
     c = ", ".join(f"{v:.4f}" for v in res.center)
     unit = " mm" if mech is None else ""
-    names = "x, y, z" if mech is None else ", ".join(pose_names(mech))
+    names = ", ".join(pose_names(mech))  # the Orthoglide's (None): x, y, z
     if mech is not None:
         print(f"{mech.name}, mode {res.params['mode']}; each pose coordinate in its own unit "
               "(mm for lengths, rad for angles)")

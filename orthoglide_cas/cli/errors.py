@@ -39,7 +39,7 @@ def _cmd_errors(args) -> int:
             out = robot.errors_json(mech, motion, res)
         print(dump_json(out))
         return 0
-    axes = "xyz" if mech is None else res.axes
+    axes = res.axes  # the Orthoglide's: x, y, z
     unit = "mm" if mech is None else "units"
     print(f"{circle.label}, {args.samples} samples, mode {mode if mech is None else motion.mode}"
           + ("" if mech is None else f", {mech.name}"))
@@ -58,7 +58,7 @@ def _cmd_errors(args) -> int:
                           for k, a in enumerate(axes))
         print(f"(each coordinate in its own unit, 1e3 x Eq. 15: {units})")
     lim = res.limits
-    if mech is not None and hasattr(lim, "lines"):  # a mechanism's own declared limits
+    if hasattr(lim, "lines"):  # a mechanism's own declared limits (not the Orthoglide's)
         print("\n".join(lim.lines()))
         return 0
     names = [f"joint {i + 1}" for i in range(len(lim.peak_velocity))] if mech is None else \

@@ -24,7 +24,7 @@ import argparse
 import math
 
 from orthoglide_cas.base.exceptions import InputError, SingularityError, WorkspaceError
-from orthoglide_cas.cli._common import DEFAULT_LENGTH, dump_json, number
+from orthoglide_cas.cli._common import DEFAULT_LENGTH, dump_json, library_robot, number
 
 __all__ = ["register", "add_robot_arguments", "add_coordinates", "param_assignment",
            "add_circle_arguments", "plane_of", "robot_circle",
@@ -224,9 +224,9 @@ def robot_circle(args, mech):
     Returns
     -------
     tuple
-        The ``Circle``, the robot (the Orthoglide's model or ``mech``), the mode (or ``"+++"``).
+        The ``Circle``, the robot (:func:`~orthoglide_cas.cli._common.library_robot`), the
+        mode (or ``"+++"``).
     """
-    from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
     from orthoglide_cas.path.trajectory import Circle
 
     if mech is None:
@@ -236,12 +236,12 @@ def robot_circle(args, mech):
         if args.plane not in ("xy", "yz", "zx"):
             raise InputError(f"--plane must be one of xy, yz, zx, got {args.plane!r:.40}")
         return (Circle(tuple(args.center), args.radius, args.plane, args.duration),
-                ORTHOGLIDE, args.mode or "+++")
+                library_robot(mech), args.mode or "+++")
     if args.mode is not None and len(args.mode) != len(mech.joints):
         raise InputError(f"--mode for {mech.name} needs {len(mech.joints)} signs, got "
                          f"{args.mode!r}")
     return interface_circle(mech, args.center, args.radius, args.plane, args.duration), \
-        mech, args.mode
+        library_robot(mech), args.mode
 
 
 def interface_circle(mech, center, radius, plane: str, duration):

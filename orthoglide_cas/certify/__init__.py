@@ -33,12 +33,13 @@ and the shared subdivision), ``_search`` (the branch and bound for a max and the
 quadrature on that subdivision), ``_point_certificates`` (:class:`PointCertificates`, what
 every point certificate returns), ``_mechanism`` (any other mechanism: the path claims from
 :func:`orthoglide_cas.path.feasibility.decide_path`, point boxes from
-:mod:`orthoglide_cas.kinematics.solvers`), ``_path`` (workspace, det A, det B for all t; calls
-``_mechanism`` lazily for another mechanism), ``_points`` (Krawczyk point certificates, on
-:mod:`orthoglide_cas.algebra.krawczyk`; likewise), ``_projections`` (Υ, ε, ξ),
-``_mechanism_extrema`` (any other mechanism's certified max and mean, on ``_search``),
-``_extrema`` (the certified max and mean, on ``_search``; calls ``_mechanism_extrema`` lazily
-for another mechanism), ``_trajectory`` (everything about one trajectory).
+:mod:`orthoglide_cas.kinematics.solvers`), ``_mechanism_extrema`` (any other mechanism's
+certified max and mean, on ``_search``), ``_route`` (the one place the ``robot`` argument is
+read: the Orthoglide, or the generic certificate of a name for any other mechanism),
+``_path`` (workspace, det A, det B for all t), ``_points`` (Krawczyk point certificates, on
+:mod:`orthoglide_cas.algebra.krawczyk`), ``_projections`` (Υ, ε, ξ), ``_extrema`` (the
+certified max and mean, on ``_search``), ``_trajectory`` (everything about one trajectory);
+the last four but ``_projections`` ask ``_route`` which certificate a robot gets.
 
 Any mechanism: ``certify_path``, ``certify_ikp``, ``certify_dkp`` and ``certify_trajectory``
 take ``robot=`` any :class:`~orthoglide_cas.mechanism.Mechanism`; one with the Orthoglide's

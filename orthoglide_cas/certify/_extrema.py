@@ -15,6 +15,7 @@ import numpy as np
 from orthoglide_cas.algebra.balls import bounds, lower, upper  # noqa: F401 - re-exported
 from orthoglide_cas.certify._claims import DEFAULT_WIDTH, Claim, _fmt_t, check_width
 from orthoglide_cas.certify._path import certify_path
+from orthoglide_cas.certify._route import route
 from orthoglide_cas.certify._search import _integral_search, _max_search, _sqrt_bounds
 from orthoglide_cas.certify._taylor import _AXES, _model_k, _Path, _Tree
 from orthoglide_cas.errors import PAPER_SCALE
@@ -69,14 +70,9 @@ def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode=None,
     """
     width = check_width(width)
     if _tree is None:
-        from orthoglide_cas.kinematics.robots import resolve
-
-        og, mech = resolve(robot)
-        if og is None:
-            from orthoglide_cas.certify._mechanism_extrema import certify_mechanism_extrema
-
-            return certify_mechanism_extrema(traj, width, mode, mech, model, scale,
-                                             path_claims=path_claims)
+        og, generic = route(robot, "extrema")
+        if generic is not None:
+            return generic(traj, width, mode, model=model, scale=scale, path_claims=path_claims)
         robot = og
     mode = "+++" if mode is None else mode
     tree = _tree or _Tree(_Path(traj, mode, robot, model, scale))

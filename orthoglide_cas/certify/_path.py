@@ -17,6 +17,7 @@ from orthoglide_cas import kinematics as kin
 from orthoglide_cas.algebra.balls import coef, lower, upper
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.certify._claims import Claim, _fmt_t, _merge
+from orthoglide_cas.certify._route import route
 from orthoglide_cas.certify._taylor import _Path, _Tree
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide
 from orthoglide_cas.path.trajectory import Circle, paper_trajectory  # noqa: F401 - doctests
@@ -229,13 +230,9 @@ def certify_path(traj, mode=None, robot=ORTHOGLIDE, *, _tree=None) -> list[Claim
     True
     """
     if _tree is None:
-        from orthoglide_cas.kinematics.robots import resolve
-
-        og, mech = resolve(robot)
-        if og is None:
-            from orthoglide_cas.certify._mechanism import certify_mechanism_path
-
-            return certify_mechanism_path(traj, mode, mech)
+        og, generic = route(robot, "path")
+        if generic is not None:
+            return generic(traj, mode)
         robot = og
     tree = _tree or _Tree(_Path(traj, "+++" if mode is None else mode, robot))
     ws = _claim_workspace(tree)

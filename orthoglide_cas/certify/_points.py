@@ -20,6 +20,7 @@ from orthoglide_cas.base.checks import coordinate_arrays
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.certify._geometry import _det_a, _legs
 from orthoglide_cas.certify._point_certificates import PointCertificates
+from orthoglide_cas.certify._route import route
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, check_robot
 
 
@@ -95,13 +96,9 @@ def certify_ikp(X, rho=None, mode=None, robot=ORTHOGLIDE) -> PointCertificates:
     >>> certify_ikp([0.0, 0.0, 0.0], rho=[310.0, 310.0, 311.0]).status.tolist()
     ['disproved']
     """
-    from orthoglide_cas.kinematics.robots import resolve
-
-    og, mech = resolve(robot)
-    if og is None:
-        from orthoglide_cas.certify._mechanism import certify_mechanism_ikp
-
-        return certify_mechanism_ikp(X, rho, mode, mech)
+    og, generic = route(robot, "ikp")
+    if generic is not None:
+        return generic(X, rho, mode)
     robot = og
     mode = kin.parse_mode("+++" if mode is None else mode)
     return _certify_points("ikp", X, rho, ("X", "poses", "rho"),
@@ -184,13 +181,9 @@ def certify_dkp(rho, X=None, assembly: int | None = None, robot=ORTHOGLIDE) -> P
     >>> certify_dkp([310.0, 310.0, 310.0], assembly=1).contains([620 / 3] * 3).tolist()
     [True]
     """
-    from orthoglide_cas.kinematics.robots import resolve
-
-    og, mech = resolve(robot)
-    if og is None:
-        from orthoglide_cas.certify._mechanism import certify_mechanism_dkp
-
-        return certify_mechanism_dkp(rho, X, assembly, mech)
+    og, generic = route(robot, "dkp")
+    if generic is not None:
+        return generic(rho, X, assembly)
     robot = og
     assembly = kin.check_assembly(kin.DEFAULT_ASSEMBLY if assembly is None else assembly)
     return _certify_points("dkp", rho, X, ("rho", "joint vectors", "X"),

@@ -21,9 +21,9 @@ from orthoglide_cas.certify._claims import DEFAULT_WIDTH, TrajectoryCertificate,
 from orthoglide_cas.certify._extrema import certify_extrema
 from orthoglide_cas.certify._path import certify_path
 from orthoglide_cas.certify._projections import locate_parallel_singularity, projection_certificates
+from orthoglide_cas.certify._route import route
 from orthoglide_cas.certify._taylor import _AXES, _model_k, _Path, _Tree
 from orthoglide_cas.errors import PAPER_SCALE
-from orthoglide_cas.kinematics.robots import resolve
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
 from orthoglide_cas.path.trajectory import Circle, paper_trajectory
 
@@ -71,10 +71,9 @@ def enclose_at(traj, t: float, mode="+++", robot=ORTHOGLIDE, model=None,
     >>> bool(lo <= m.rho[0, 1] <= hi)
     True
     """
-    og, _ = resolve(robot)
-    if og is None:
-        raise InputError("enclose_at is implemented for the Orthoglide (its Taylor models); "
-                         "for another mechanism use certify_ikp at the pose X(t)")
+    og, generic = route(robot, "enclose_at")
+    if generic is not None:
+        return generic(traj, t, mode, model, scale)
     path = _Path(traj, mode, og, model, scale)
     try:
         t = float(t)
@@ -150,10 +149,9 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode=None,
     samples = check_samples(samples, maximum=MAX_CERTIFY_SAMPLES)
     max_nodes = bounded_int(max_nodes, "max_nodes", 1, 10**6)
     start = time.perf_counter()
-    og, mech = resolve(robot)
-    if og is None:
-        return _mechanism_certificate(traj, width, mode, mech, samples, start, model, scale,
-                                      max_nodes)
+    og, generic = route(robot, "trajectory")
+    if generic is not None:
+        return generic(traj, width, mode, model, scale, samples, max_nodes, start)
     robot = og
     mode = "+++" if mode is None else mode
     path = _Path(traj, mode, robot, model, scale)
@@ -177,33 +175,3 @@ def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode=None,
     return TrajectoryCertificate(path.label, float(width), claims,
                                  time.perf_counter() - start, inputs)
 
-
-def _mechanism_certificate(traj, width, mode, mech, samples: int, start: float, model, scale,
-                           max_nodes: int) -> TrajectoryCertificate:
-    """:func:`certify_trajectory` for a mechanism other than the Orthoglide."""
-    from orthoglide_cas.certify._mechanism import certify_mechanism_path, mechanism_sample_claims
-    from orthoglide_cas.certify._mechanism_extrema import certify_mechanism_extrema
-
-    claims = certify_mechanism_path(traj, mode, mech)
-    inputs = {"robot": mech.name, "params": {k: str(v) for k, v in mech.params.items()},
-              "mode": _mode_text(mode, mech), "k": [str(v) for v in _model_k(model)],
-              "scale": scale}
-    claims += certify_mechanism_extrema(traj, width, mode, mech, model, scale,
-                                        path_claims=claims, max_nodes=max_nodes)
-    if "subintervals" in claims[-2].data:
-        inputs["subintervals"] = claims[-2].data["subintervals"]
-    claims += mechanism_sample_claims(traj, samples, mode, mech)
-    if isinstance(traj, Circle):
-        inputs.update(center=list(traj.center), radius=traj.radius,
-                      plane=traj.plane if isinstance(traj.plane, str) else list(traj.plane),
-                      duration=traj.duration)
-    return TrajectoryCertificate(getattr(traj, "label", "trajectory"), float(width), claims,
-                                 time.perf_counter() - start, inputs)
-
-
-def _mode_text(mode, mech) -> str:
-    from orthoglide_cas.kinematics.solvers import home_label
-
-    if mode is None:
-        return home_label(mech, "ikp")
-    return mode if isinstance(mode, str) else "".join("+" if s > 0 else "-" for s in mode)

@@ -75,6 +75,7 @@ from orthoglide_cas.kinematics.robots import Robot
 from orthoglide_cas.kinematics.solvers import follow_ikp_paths
 from orthoglide_cas.maps._grids import Grid, box_grid, parse_plane, plane_grid, pose_names
 from orthoglide_cas.maps._results import CenterErrors, objective_description
+from orthoglide_cas.maps._route import rates, robot_of
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide, check_robot
 from orthoglide_cas.path.feasibility import branch_samples, decide_circle, orthoglide_samples
 from orthoglide_cas.path.trajectory import Circle
@@ -187,14 +188,12 @@ def evaluate_centers(
     >>> [STATUS[s] for s in res.status], res.feasibility.tolist()
     (['ok', 'workspace'], ['certified', ''])
     """
-    from orthoglide_cas.kinematics.robots import resolve
-
     if engine not in ("numpy", "c"):
         raise InputError(f"engine must be 'numpy' or 'c', got {show(engine)}")
     if engine == "c" and not isinstance(model, ErrorModel):
         raise InputError("the C engine evaluates the paper's model form k1 + k2 rhod + k3 rhodd "
                          "only; use engine='numpy' for fitted models")
-    og, mech = resolve(robot)
+    og, mech = robot_of(robot)
     if og is None:
         return _evaluate_mechanism(centers, radius, plane, duration, samples, model, scale,
                                    mode, mech, engine)
@@ -242,9 +241,10 @@ def evaluate_centers(
         rhod, rhodd, dx = _rates_and_projection_c(X, Xd, Xdd, model, mode, robot)
         dx = scale * dx
     else:
-        rhod = kin.joint_velocities(X, rho, Xd)
-        rhodd = kin.joint_accelerations(X, rho, Xd, rhod, Xdd)
-        jac = kin.dx_drho(X, rho, check=False)
+        maps = rates(robot)  # the closed forms
+        rhod = maps.joint_velocities(X, rho, Xd)
+        rhodd = maps.joint_accelerations(X, rho, Xd, rhod, Xdd)
+        jac = maps.dx_drho(X, rho, check=False)
         dx = scale * project_rss(jac, np.asarray(model(rhod, rhodd), dtype=float))
     out.max_mm[:, idx] = dx.max(axis=-1)
     out.mean_mm[:, idx] = _time_average(dx.reshape(-1, dx.shape[-1])).reshape(3, -1)
@@ -314,15 +314,16 @@ def _evaluate_mechanism(centers, radius, plane, duration, samples, model, scale,
     Xf, rf = Xs.reshape(full, n_all), rho.reshape(k, n_all)
     Vf = np.broadcast_to(vel[:, None, :], Xs.shape).reshape(full, n_all)
     Af = np.broadcast_to(acc[:, None, :], Xs.shape).reshape(full, n_all)
-    rhod = mech.joint_velocities(Xf, rf, Vf)
-    rhodd = mech.joint_accelerations(Xf, rf, Vf, rhod, Af)
+    maps = rates(mech)
+    rhod = maps.joint_velocities(Xf, rf, Vf)
+    rhodd = maps.joint_accelerations(Xf, rf, Vf, rhod, Af)
     with np.errstate(over="ignore", invalid="ignore"):
         e = np.asarray(model(rhod, rhodd), dtype=float)
     if e.shape != rhod.shape:
         raise InputError(f"the error model returned shape {e.shape} for {k} joints, expected "
                          f"{rhod.shape}")
     with np.errstate(over="ignore", invalid="ignore"):
-        dx = scale * project_rss(interface_jacobian(mech, Xf, mech.dx_drho(Xf, rf)), e)
+        dx = scale * project_rss(interface_jacobian(mech, Xf, maps.dx_drho(Xf, rf)), e)
     shape = (idx.size, X.shape[2])
     dx, rhod, rhodd = (a.reshape(a.shape[0], *shape) for a in (dx, rhod, rhodd))
     out.max_mm[:, idx] = dx.max(axis=-1)
@@ -624,11 +625,9 @@ def compute_map(
     """
     from tqdm import tqdm
 
-    from orthoglide_cas.kinematics.robots import resolve
-
     if not isinstance(grid, Grid):
         raise InputError(f"grid must be a Grid (from plane_grid or box_grid), got {show(grid)}")
-    og, mech = resolve(robot)
+    og, mech = robot_of(robot)
     if og is None and len(mech.relations) > len(mech.angle_pairs):
         raise InputError(f"maps of {mech.name} are not implemented: its pose coordinates are "
                          f"tied by {', '.join(f'{r} = 0' for r in mech.R)}, which a grid of them "

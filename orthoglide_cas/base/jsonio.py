@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import math
+from numbers import Integral, Rational, Real
 
 import numpy as np
 
@@ -22,6 +23,8 @@ def dump_json(obj) -> str:
     ----------
     obj : object
         dicts, lists, tuples, numbers, strings, None, numpy arrays and scalars (nested).
+        Exact numbers stay exact: an integer (a sympy ``Integer`` too) as a JSON integer, a
+        rational (``Fraction``, sympy ``Rational``) as its text ``"p/q"``.
 
     Returns
     -------
@@ -32,6 +35,9 @@ def dump_json(obj) -> str:
     --------
     >>> dump_json({"a": np.arange(2), "b": np.float64(0.5), "c": [float("nan")]}).split()
     ['{', '"a":', '[', '0,', '1', '],', '"b":', '0.5,', '"c":', '[', 'null', ']', '}']
+    >>> import sympy as sp
+    >>> dump_json([sp.Integer(310), sp.Rational(621, 2)]).split()
+    ['[', '310,', '"621/2"', ']']
     """
     return json.dumps(_jsonable(obj), indent=2, allow_nan=False)
 
@@ -41,8 +47,16 @@ def _jsonable(obj):
         obj = obj.tolist()
     elif isinstance(obj, np.generic):
         obj = obj.item()
+    if isinstance(obj, bool) or obj is None or isinstance(obj, str | int):
+        return obj
     if isinstance(obj, float):
         return obj if math.isfinite(obj) else None
+    if isinstance(obj, Integral):  # a sympy Integer, say: an exact integer
+        return int(obj)
+    if isinstance(obj, Rational):  # a Fraction or a sympy Rational: its exact text, p/q
+        return str(obj)
+    if isinstance(obj, Real):  # a sympy Float
+        return _jsonable(float(obj))
     if isinstance(obj, dict):
         return {k: _jsonable(v) for k, v in obj.items()}
     if isinstance(obj, list | tuple):

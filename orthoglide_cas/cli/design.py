@@ -284,8 +284,10 @@ def _cmd_map(args) -> int:
           f"{amap.elapsed_s:.2f} s on {amap.params['backend']}: {counts}")
     best = summary["best"]
     names = ", ".join(pose_names(mech))  # the Orthoglide's (None): x, y, z
-    unit = " mm" if mech is None else ""
-    if mech is not None:
+    # the Orthoglide's closed forms (its l_mm recorded), whatever object named it: its summary
+    closed = "l_mm" in amap.params
+    unit = " mm" if closed else ""
+    if not closed:
         print(f"{mech.name}, mode {amap.params['mode']}; paths the samples accept, decided "
               "for all t: "
               + ", ".join(f"{v} {k}" for k, v in amap.params["feasibility"].items())

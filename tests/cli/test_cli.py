@@ -112,3 +112,22 @@ def test_python_dash_m_and_exit_status_from_a_real_process():
     proc = subprocess.run([sys.executable, "-m", "orthoglide_cas", "errors", "--center", "0",
                            "x", "0"], capture_output=True, text=True)
     assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_map_of_the_orthoglide_named_as_a_mechanism_with_a_param(tmp_path, capsys):
+    """``--robot orthoglide --param l=310`` is the Orthoglide: the map runs its closed forms,
+    prints its summary, and the provenance keeps the exact parameter (a sympy Integer once
+    broke the JSON sidecar, then the summary line)."""
+    import json
+
+    argv = ["map", "--serial", "--no-plot", "--range", "-40", "40", "--step", "40",
+            "--samples", "101", "--out", str(tmp_path)]
+    status, out, err = run(capsys, *argv, "--robot", "orthoglide", "--param", "l=310")
+    assert status == 0, err
+    sidecar = json.loads((tmp_path / "accuracy_map.json").read_text())
+    assert sidecar["command"]["options"]["param"] == [["l", 310]]
+    status, default, _ = run(capsys, *argv)
+    assert status == 0
+    # the same map as the default Orthoglide's (timings apart)
+    strip = lambda text: [ln for ln in text.splitlines() if " s on " not in ln]  # noqa: E731
+    assert strip(out) == strip(default)

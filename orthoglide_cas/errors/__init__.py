@@ -28,8 +28,8 @@ from orthoglide_cas.base.checks import show
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import finite_float
 from orthoglide_cas.base.paper import K as PAPER_K_EXACT
-from orthoglide_cas.errors._route import rates, robot_of
-from orthoglide_cas.kinematics.robots import Robot
+from orthoglide_cas.kinematics.rates import rate_maps
+from orthoglide_cas.kinematics.robots import Robot, resolve
 from orthoglide_cas.kinematics.solvers import dkp_near
 from orthoglide_cas.mechanism import angles
 from orthoglide_cas.path.trajectory import JointMotion, LimitCheck, check_limits, check_motion
@@ -347,7 +347,7 @@ def exact_errors(
     True
     """
     check_motion(motion)
-    og, mech = robot_of(motion.robot if robot is None else robot)
+    og, mech = resolve(motion.robot if robot is None else robot)
     delta = _scale(scale) * joint_errors(motion, model)
     if og is None:
         moved = dkp_near(mech, motion.rho + delta, motion.X)
@@ -512,9 +512,9 @@ def trajectory_errors(
     e = joint_errors(motion, model)
     scale = _scale(scale)
     robot = motion.robot if robot is None else robot
-    mech = robot_of(robot)[1]
+    mech = resolve(robot)[1]
     route = "generic" if motion.route == "generic" else "auto"  # as the motion was computed
-    jac = rates(robot, route=route).dx_drho(motion.X, motion.rho)
+    jac = rate_maps(robot, route=route).dx_drho(motion.X, motion.rho)
     if mech.angle_pairs:  # Δφ = c Δs − s Δc in rad at the interface (never the Orthoglide)
         jac = angles.interface_jacobian(mech, motion.X, jac)
     with np.errstate(over="ignore", invalid="ignore"):

@@ -13,7 +13,7 @@ import numpy as np
 from orthoglide_cas import kinematics as kin
 from orthoglide_cas.base.checks import show
 from orthoglide_cas.base.exceptions import InputError
-from orthoglide_cas.errors._route import robot_of
+from orthoglide_cas.kinematics.robots import resolve
 from orthoglide_cas.kinematics.solvers import home_label
 
 __all__ = ["mode_label"]
@@ -48,7 +48,7 @@ def mode_label(mode, robot) -> str:
     orthoglide_cas.base.exceptions.InputError: mode for linear_delta needs 3 signs (+ or -), got
     '++'
     """
-    og, mech = robot_of(robot)
+    og, mech = resolve(robot)
     if og is not None:
         return kin.mode_string(kin.parse_mode(kin.DEFAULT_MODE if mode is None else mode))
     k = len(mech.joints)

@@ -71,11 +71,11 @@ from orthoglide_cas.errors import (
     project_rss,
 )
 from orthoglide_cas.errors.modes import mode_label
-from orthoglide_cas.kinematics.robots import Robot
+from orthoglide_cas.kinematics.rates import rate_maps
+from orthoglide_cas.kinematics.robots import Robot, resolve
 from orthoglide_cas.kinematics.solvers import follow_ikp_paths
 from orthoglide_cas.maps._grids import Grid, box_grid, parse_plane, plane_grid, pose_names
 from orthoglide_cas.maps._results import CenterErrors, objective_description
-from orthoglide_cas.maps._route import rates, robot_of
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide, check_robot
 from orthoglide_cas.path.feasibility import branch_samples, decide_circle, orthoglide_samples
 from orthoglide_cas.path.trajectory import Circle
@@ -193,7 +193,7 @@ def evaluate_centers(
     if engine == "c" and not isinstance(model, ErrorModel):
         raise InputError("the C engine evaluates the paper's model form k1 + k2 rhod + k3 rhodd "
                          "only; use engine='numpy' for fitted models")
-    og, mech = robot_of(robot)
+    og, mech = resolve(robot)
     if og is None:
         return _evaluate_mechanism(centers, radius, plane, duration, samples, model, scale,
                                    mode, mech, engine)
@@ -241,7 +241,7 @@ def evaluate_centers(
         rhod, rhodd, dx = _rates_and_projection_c(X, Xd, Xdd, model, mode, robot)
         dx = scale * dx
     else:
-        maps = rates(robot)  # the closed forms
+        maps = rate_maps(robot)  # the closed forms
         rhod = maps.joint_velocities(X, rho, Xd)
         rhodd = maps.joint_accelerations(X, rho, Xd, rhod, Xdd)
         jac = maps.dx_drho(X, rho, check=False)
@@ -314,7 +314,7 @@ def _evaluate_mechanism(centers, radius, plane, duration, samples, model, scale,
     Xf, rf = Xs.reshape(full, n_all), rho.reshape(k, n_all)
     Vf = np.broadcast_to(vel[:, None, :], Xs.shape).reshape(full, n_all)
     Af = np.broadcast_to(acc[:, None, :], Xs.shape).reshape(full, n_all)
-    maps = rates(mech)
+    maps = rate_maps(mech)
     rhod = maps.joint_velocities(Xf, rf, Vf)
     rhodd = maps.joint_accelerations(Xf, rf, Vf, rhod, Af)
     with np.errstate(over="ignore", invalid="ignore"):
@@ -627,7 +627,7 @@ def compute_map(
 
     if not isinstance(grid, Grid):
         raise InputError(f"grid must be a Grid (from plane_grid or box_grid), got {show(grid)}")
-    og, mech = robot_of(robot)
+    og, mech = resolve(robot)
     if og is None and len(mech.relations) > len(mech.angle_pairs):
         raise InputError(f"maps of {mech.name} are not implemented: its pose coordinates are "
                          f"tied by {', '.join(f'{r} = 0' for r in mech.R)}, which a grid of them "

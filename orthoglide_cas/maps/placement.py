@@ -48,8 +48,7 @@ from orthoglide_cas.base.checks import flag, sequence
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import bounded_int, finite_float
 from orthoglide_cas.errors import PAPER_MODEL, PAPER_SCALE
-from orthoglide_cas.kinematics.robots import Robot
-from orthoglide_cas.maps._route import robot_of
+from orthoglide_cas.kinematics.robots import Robot, resolve
 from orthoglide_cas.maps.accuracy_map import (
     DEFAULT_SAMPLES,
     LIMITS,
@@ -273,7 +272,7 @@ def _certify(center, kwargs, width: float, sampled: float, dense: float):
     from orthoglide_cas.path.trajectory import Circle
 
     model = kwargs["model"]
-    if robot_of(kwargs["robot"])[0] is None:
+    if resolve(kwargs["robot"])[0] is None:
         return {"status": "skipped", "reason": "the certified enclosure of the max "
                 "(certify.certify_extrema) is the Orthoglide's only; the optimum was re-checked "
                 "by dense resampling"}
@@ -385,7 +384,7 @@ def place(
     (True, 'linear_delta')
     """
     start_time = time.perf_counter()
-    og, mech = robot_of(robot)
+    og, mech = resolve(robot)
     names = pose_names(og if og is not None else mech)
     dim = len(names)
     bounds = " ".join(f"{a.upper()}MIN {a.upper()}MAX" for a in names)

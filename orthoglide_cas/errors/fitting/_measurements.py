@@ -28,11 +28,10 @@ from orthoglide_cas.base.checks import check_path, show
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import bounded_int
 from orthoglide_cas.errors import PAPER_MODEL
-from orthoglide_cas.errors._route import robot_of
 from orthoglide_cas.errors.fitting._derivatives import local_polynomial_derivatives
 from orthoglide_cas.errors.fitting._models import K_UNITS, _sign
 from orthoglide_cas.errors.modes import mode_label
-from orthoglide_cas.kinematics.robots import Robot, robot_name
+from orthoglide_cas.kinematics.robots import Robot, resolve, robot_name
 from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
 
 _TIME_UNITS = {"s": 1.0, "ms": 1e-3}
@@ -104,7 +103,7 @@ def _columns(robot):
     >>> _columns(make_orthoglide(250))[0].l, _columns(LINEAR_DELTA)[2:]
     (250, (('rho1', 'rho2', 'rho3'), ('x', 'y', 'z')))
     """
-    og, mech = robot_of(robot)
+    og, mech = resolve(robot)
     if og is not None:
         return og, mech, ("rho1", "rho2", "rho3"), ("x", "y", "z")
     joints = tuple(s.name.lower() for s in mech.joints)

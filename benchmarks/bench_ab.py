@@ -2,11 +2,13 @@
 
 Each benchmark script prints a Markdown table (``| task | time | ... |``). This runs every
 script named on the command line in the other revision (extracted with ``git archive``, so the
-checkout is untouched) and in this tree, alternating A B B A … so that a slow spell of the
-machine falls on both, and prints each row's median time in both and the ratio this/base.
+checkout is untouched) and in this tree, alternating A B, B A, … (from one script to the next
+as well) so that a slow spell of the machine falls on both, and prints each row's median
+time in both and the ratio this/base.
 With ``--write`` the table replaces the "A/B" section of docs/benchmarks.md.
 
-    python3 benchmarks/bench_ab.py --base 23b470a bench_core.py bench_certify.py bench_map.py
+    python3 benchmarks/bench_ab.py --base 23b470a bench_core.py bench_certify.py \
+        "bench_map.py --step 10 --repeats 1"
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import shlex
 import statistics
 import subprocess
 import sys
@@ -55,9 +58,11 @@ def rows(table: str) -> dict[str, float]:
 
 
 def run(tree: Path, script: str) -> dict[str, float]:
-    """One run of ``benchmarks/<script>`` in ``tree``, its rows."""
+    """One run of ``benchmarks/<script>`` in ``tree`` (``script`` may carry its options:
+    ``"bench_map.py --step 10"``), its rows."""
     env = {**os.environ, "PYTHONPATH": str(tree), "MPLBACKEND": "Agg"}
-    proc = subprocess.run([sys.executable, str(tree / "benchmarks" / script)], cwd=tree,
+    name, *options = shlex.split(script)
+    proc = subprocess.run([sys.executable, str(tree / "benchmarks" / name), *options], cwd=tree,
                           env=env, capture_output=True, text=True, check=True)
     return rows(proc.stdout)
 
@@ -73,11 +78,12 @@ def main() -> str:
              "|---|---|---:|---:|---:|"]
     with tempfile.TemporaryDirectory() as tmp:
         base = extract(args.base, Path(tmp))
-        for script in args.scripts:
+        for j, script in enumerate(args.scripts):
             times: dict[str, dict[str, list[float]]] = {"base": {}, "this": {}}
             for k in range(args.rounds):
                 order = [("base", base), ("this", ROOT)]
-                for name, tree in (order if k % 2 == 0 else order[::-1]):
+                # A B, then B A (and the first of each script alternates too)
+                for name, tree in (order if (k + j) % 2 == 0 else order[::-1]):
                     for task, t in run(tree, script).items():
                         times[name].setdefault(task, []).append(t)
             for task, ts in times["this"].items():

@@ -96,7 +96,10 @@ def test_cli_reference_copy_buttons_and_source_links(html):
     assert (html / "_static" / "copybutton.js").is_file()
     assert re.search(r'<script[^>]*src="_static/copybutton\.js', cli)
     page = (html / "_generated" / "api" / "orthoglide_cas.kinematics.dx_drho.html").read_text()
-    assert "_modules/orthoglide_cas/kinematics.html" in page
+    # the [source] link goes to the module that defines it (mechanisms' closed forms)
+    from orthoglide_cas.kinematics import dx_drho
+
+    assert f"_modules/{dx_drho.__module__.replace('.', '/')}.html" in page
     assert 'href="https://numpy.org/doc/stable/reference/generated/numpy.ndarray.html' in page
     assert (html / "_modules" / "orthoglide_cas" / "kinematics.html").is_file()
 

@@ -62,9 +62,7 @@ from orthoglide_cas.maps.accuracy_map import compute_map
 from orthoglide_cas.maps.placement import place
 from orthoglide_cas.mechanism import Mechanism
 from orthoglide_cas.mechanisms import (
-    LINEAR_DELTA,
     ORTHOGLIDE,
-    RPR3,
     load,
     make_3rpr,
     make_linear_delta,
@@ -103,16 +101,22 @@ __all__ = [
 
 
 def __getattr__(name: str):
-    """``og.reproduce`` is :func:`orthoglide_cas.report.reproduce`, imported when first used.
+    """``og.reproduce`` is :func:`orthoglide_cas.report.reproduce`, imported when first used;
+    ``og.LINEAR_DELTA`` and ``og.RPR3`` are built when first used.
 
-    The report draws figures: importing it (and matplotlib) is left to the first use, so that
-    ``import orthoglide_cas`` stays quick.
+    The report draws figures, and the built-ins derive their exact Jacobians: that is left to
+    the first use, so that ``import orthoglide_cas`` stays quick.
     """
     if name == "reproduce":
         from orthoglide_cas.report import reproduce
 
         globals()["reproduce"] = reproduce
         return reproduce
+    if name in ("LINEAR_DELTA", "RPR3"):
+        from orthoglide_cas import mechanisms
+
+        globals()[name] = value = getattr(mechanisms, name)
+        return value
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 

@@ -17,6 +17,7 @@ Examples
 from __future__ import annotations
 
 import os
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 
 from orthoglide_cas.base.exceptions import InputError
@@ -24,19 +25,44 @@ from orthoglide_cas.base.numbers import show
 from orthoglide_cas.mechanism import ClosedForms, Mechanism
 from orthoglide_cas.mechanism.toml import read as read_toml
 from orthoglide_cas.mechanism.toml import reads as reads_toml
+from orthoglide_cas.mechanisms import linear_delta, rpr3
 from orthoglide_cas.mechanisms._orthoglide_model import ActuatorLimits, Orthoglide
-from orthoglide_cas.mechanisms.linear_delta import LINEAR_DELTA, make_linear_delta
+from orthoglide_cas.mechanisms.linear_delta import make_linear_delta
 from orthoglide_cas.mechanisms.orthoglide import ORTHOGLIDE, make_orthoglide
-from orthoglide_cas.mechanisms.rpr3 import RPR3, make_3rpr
+from orthoglide_cas.mechanisms.rpr3 import make_3rpr
 
 __all__ = ["BUILTINS", "get", "load", "closed_forms", "ORTHOGLIDE", "LINEAR_DELTA", "RPR3",
            "make_orthoglide", "make_linear_delta", "make_3rpr", "read_toml", "reads_toml",
            # the Orthoglide's closed-form record and its actuators (the fast route's parameters)
            "Orthoglide", "ActuatorLimits"]
 
+
+class _Builtins(Mapping):
+    """The built-ins by name, each built when first looked up (the 3-RPR's exact Jacobians over
+    ℚ(h) take about 0.15 s: importing the package does not pay for them)."""
+
+    _WHERE = {"orthoglide": lambda: ORTHOGLIDE, "linear_delta": lambda: linear_delta.LINEAR_DELTA,
+              "3rpr": lambda: rpr3.RPR3}
+
+    def __getitem__(self, name: str) -> Mechanism:
+        return self._WHERE[name]()
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._WHERE)
+
+    def __len__(self) -> int:
+        return len(self._WHERE)
+
+
 #: The built-in mechanisms by name.
-BUILTINS: dict[str, Mechanism] = {"orthoglide": ORTHOGLIDE, "linear_delta": LINEAR_DELTA,
-                                  "3rpr": RPR3}
+BUILTINS: Mapping[str, Mechanism] = _Builtins()
+
+
+def __getattr__(name: str):
+    """``LINEAR_DELTA`` and ``RPR3``, built on first use."""
+    if name in ("LINEAR_DELTA", "RPR3"):
+        return getattr(linear_delta if name == "LINEAR_DELTA" else rpr3, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def get(name: str) -> Mechanism:
@@ -102,16 +128,18 @@ def load(path_or_name: str | os.PathLike) -> Mechanism:
     return read_toml(path)
 
 
-def _by_structure() -> dict[str, ClosedForms]:
-    """The built-ins' closed forms keyed by their :attr:`Mechanism.structure_key` (computed
-    once, on the first lookup)."""
-    if not _CLOSED_BY_KEY:
-        _CLOSED_BY_KEY.update({m.structure_key: m.closed_forms for m in BUILTINS.values()
-                               if m.closed_forms is not None})
-    return _CLOSED_BY_KEY
+#: The built-ins that carry closed forms, with their numbers of joints and pose variables: a
+#: built-in is built (once) only when a mechanism of its size asks for its closed forms.
+_WITH_CLOSED_FORMS = (("orthoglide", 3, 3), ("3rpr", 3, 4))
 
 
-_CLOSED_BY_KEY: dict[str, ClosedForms] = {}
+def _builtin_closed_forms(mech: Mechanism) -> ClosedForms | None:
+    """The closed forms of the built-in with ``mech``'s equations (its structure key), or None."""
+    size = (len(mech.joints), len(mech.pose))
+    for name, *dims in _WITH_CLOSED_FORMS:
+        if tuple(dims) == size and BUILTINS[name].structure_key == mech.structure_key:
+            return BUILTINS[name].closed_forms
+    return None
 
 
 def closed_forms(mech: Mechanism) -> ClosedForms | None:
@@ -140,6 +168,7 @@ def closed_forms(mech: Mechanism) -> ClosedForms | None:
 
     Examples
     --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
     >>> closed_forms(ORTHOGLIDE) is ORTHOGLIDE.closed_forms, closed_forms(LINEAR_DELTA)
     (True, None)
     >>> same = Mechanism(name="copy", joints=ORTHOGLIDE.joints, pose=ORTHOGLIDE.pose,
@@ -153,4 +182,4 @@ def closed_forms(mech: Mechanism) -> ClosedForms | None:
                          f"(a {type(mech).__name__})")
     if mech.closed_forms is not None:
         return mech.closed_forms
-    return _by_structure().get(mech.structure_key)
+    return _builtin_closed_forms(mech)

@@ -16,6 +16,7 @@ Examples
 >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
 >>> make_linear_delta().F == ORTHOGLIDE.F
 True
+>>> from orthoglide_cas.mechanisms.linear_delta import LINEAR_DELTA
 >>> LINEAR_DELTA.home_joints
 (200, 200, 200)
 """
@@ -134,6 +135,14 @@ def make_linear_delta(directions=_AXES, origins=None, offsets=None, l=LEG_LENGTH
 
 
 #: A Kossel-like linear Delta: three vertical rails at radius 150 mm (rational points of the
-#: circle), legs of 250 mm, home X = 0 with the carriages at 200 mm.
-LINEAR_DELTA: Mechanism = make_linear_delta(
-    directions=[(0, 0, 1)] * 3, origins=[(150, 0, 0), (-90, 120, 0), (-90, -120, 0)], l=250)
+#: circle), legs of 250 mm, home X = 0 with the carriages at 200 mm.  Built on first use.
+LINEAR_DELTA: Mechanism
+
+
+def __getattr__(name: str):
+    if name == "LINEAR_DELTA":
+        globals()["LINEAR_DELTA"] = mech = make_linear_delta(
+            directions=[(0, 0, 1)] * 3, origins=[(150, 0, 0), (-90, 120, 0), (-90, -120, 0)],
+            l=250)
+        return mech
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

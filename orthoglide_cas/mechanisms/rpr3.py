@@ -41,6 +41,7 @@ gives a pose, polished by Newton and Krawczyk-certified by :mod:`orthoglide_cas.
 
 Examples
 --------
+>>> from orthoglide_cas.mechanisms.rpr3 import RPR3
 >>> RPR3.params["b3y"].coeffs
 (-208982941167, 0, 806560000)
 >>> from orthoglide_cas.kinematics import solvers
@@ -284,6 +285,7 @@ class Univariate:
 
         Examples
         --------
+        >>> from orthoglide_cas.mechanisms.rpr3 import RPR3
         >>> u = dkp_univariate(RPR3, [14.98, 15.38, 12])
         >>> [sp.Poly(f, u.t).degree() for f, m in u.factors()]
         [6]
@@ -315,6 +317,7 @@ class Univariate:
 
         Examples
         --------
+        >>> from orthoglide_cas.mechanisms.rpr3 import RPR3
         >>> len(dkp_univariate(RPR3, [14.98, 15.38, 12]).real_roots())
         6
         """
@@ -565,6 +568,7 @@ def dkp_univariate(mech: Mechanism, rho=None) -> Univariate:
 
     Examples
     --------
+    >>> from orthoglide_cas.mechanisms.rpr3 import RPR3
     >>> u = dkp_univariate(RPR3, [14.98, 15.38, 12])
     >>> u.degree, u.terms, u.field.split(",")[0]
     (6, 14, 'Q(b3y)')
@@ -654,5 +658,13 @@ def _closed_dkp(mech: Mechanism, rho) -> dict[str, np.ndarray]:
 
 
 #: The literature's 3-RPR (Innocenti & Parenti-Castelli; Chablat & Wenger): six real assembly
-#: modes at ρ = (14.98, 15.38, 12).
-RPR3: Mechanism = make_3rpr()
+#: modes at ρ = (14.98, 15.38, 12).  Built on first use (its exact Jacobians over ℚ(h) take
+#: about 0.15 s), so that importing the package does not pay for it.
+RPR3: Mechanism
+
+
+def __getattr__(name: str):
+    if name == "RPR3":
+        globals()["RPR3"] = mech = make_3rpr()
+        return mech
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -44,16 +44,30 @@ def extract(rev: str, into: Path) -> Path:
     return into / "tree"
 
 
+#: A header cell that says its column holds seconds: "... (s)", "s per map", "s".
+SECONDS_HEADER = re.compile(r"\(s\)|^s\b")
+NUMBER = re.compile(r"^\s*([0-9.]+(?:e[-+]?\d+)?)\s*$")
+
+
 def rows(table: str) -> dict[str, float]:
-    """``{task: seconds}`` for the rows of a Markdown table whose second cell is a time."""
-    out = {}
+    """``{task: seconds}`` for the rows of Markdown tables whose second cell is a time: a
+    number with its unit, or a bare number under a header that says seconds."""
+    out, seconds = {}, False
     for line in table.splitlines():
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if len(cells) < 2:
+        if not line.lstrip().startswith("|"):
+            seconds = False  # a table ended
             continue
-        m = TIME.match(cells[1])
+        cells = [c.strip().strip("*").strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) < 2 or set(cells[1]) <= set("-: "):
+            continue
+        if SECONDS_HEADER.search(cells[1]):
+            seconds = True
+            continue
+        m, bare = TIME.match(cells[1]), NUMBER.match(cells[1])
         if m:
             out[cells[0]] = float(m.group(1)) * SCALE[m.group(2)]
+        elif bare and seconds:
+            out[cells[0]] = float(bare.group(1))
     return out
 
 

@@ -109,9 +109,10 @@ def main() -> str:
     if args.write:
         _common.write_section(
             "## A/B: the layered package against the flat one",
-            f"Measured by `python3 benchmarks/bench_ab.py --base {args.base} "
-            f"{' '.join(args.scripts)} --write` ({time.strftime('%Y-%m-%d')}; medians of "
-            f"{args.rounds} runs each, alternating A B B A in one session).\n\n{table}\n")
+            f"Measured by `python3 benchmarks/bench_ab.py --base {args.base} --rounds "
+            f"{args.rounds} {shlex.join(args.scripts)} --write` ({time.strftime('%Y-%m-%d')}; "
+            f"medians of {args.rounds} runs each, alternating A B, B A in one session)."
+            f"\n\n{table}\n")
     return table
 
 

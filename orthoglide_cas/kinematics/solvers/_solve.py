@@ -166,7 +166,7 @@ def _route(mech: Mechanism, route: str, kind: str) -> Callable | None:
         return None
     fn = getattr(closed_form(mech) or ClosedForm(), kind)
     if fn is None and route == "closed":
-        raise InputError(f"no closed-form {kind.upper()} is registered for {mech.name}")
+        raise InputError(f"{mech.name} carries no closed-form {kind.upper()}")
     return fn
 
 
@@ -289,7 +289,8 @@ def ikp_solutions(mech: Mechanism, X, *, route: str = "auto", certify: bool = Tr
     X : array_like, shape (pose,)
         The pose (floats taken as exact binary numbers).
     route : {"auto", "generic", "closed"}
-        ``auto``: a registered closed form when there is one, else the generic route.
+        ``auto``: the closed forms (:func:`~orthoglide_cas.mechanisms.closed_forms`) when there are
+        some, else the generic route.
     certify : bool
         Krawczyk-certify each solution (default True).
     engine : str
@@ -334,7 +335,8 @@ def dkp_solutions(mech: Mechanism, rho, *, route: str = "auto", certify: bool = 
     rho : array_like, shape (joints,)
         The joint values (floats taken as exact binary numbers).
     route : {"auto", "generic", "closed"}
-        ``auto``: a registered closed form when there is one, else the generic route.
+        ``auto``: the closed forms (:func:`~orthoglide_cas.mechanisms.closed_forms`) when there are
+        some, else the generic route.
     certify : bool
         Krawczyk-certify each solution (default True).
     engine : str
@@ -400,7 +402,8 @@ def ikp_all(mech: Mechanism, X, *, route: str = "auto",
     X : array_like, shape (pose,) or (pose, n)
         Pose(s), one row per pose variable.
     route : {"auto", "generic", "closed"}
-        ``auto``: a registered closed form when there is one, else the generic route.
+        ``auto``: the closed forms (:func:`~orthoglide_cas.mechanisms.closed_forms`) when there are
+        some, else the generic route.
     engine : str
         Elimination engine of the generic route.
 
@@ -431,7 +434,8 @@ def dkp_all(mech: Mechanism, rho, *, route: str = "auto",
     rho : array_like, shape (joints,) or (joints, n)
         Joint values, one row per joint.
     route : {"auto", "generic", "closed"}
-        ``auto``: a registered closed form when there is one, else the generic route.
+        ``auto``: the closed forms (:func:`~orthoglide_cas.mechanisms.closed_forms`) when there are
+        some, else the generic route.
     engine : str
         Elimination engine of the generic route.
 
@@ -495,7 +499,8 @@ def ikp(mech: Mechanism, X, label=None, *, route: str = "auto",
     label : str, optional
         The working mode's IKP label (default: the home's).
     route : {"auto", "generic", "closed"}
-        ``auto``: a registered closed form when there is one, else the generic route.
+        ``auto``: the closed forms (:func:`~orthoglide_cas.mechanisms.closed_forms`) when there are
+        some, else the generic route.
     engine : str
         Elimination engine of the generic route.
 
@@ -535,7 +540,8 @@ def dkp(mech: Mechanism, rho, label=None, *, route: str = "auto",
         The assembly mode: ``"+"``/``"-"`` or ±1 (the sign of det A), or the number of a
         numbered solution (default: the home's).
     route : {"auto", "generic", "closed"}
-        ``auto``: a registered closed form when there is one, else the generic route.
+        ``auto``: the closed forms (:func:`~orthoglide_cas.mechanisms.closed_forms`) when there are
+        some, else the generic route.
     engine : str
         Elimination engine of the generic route.
 

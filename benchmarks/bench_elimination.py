@@ -34,7 +34,7 @@ from orthoglide_cas.algebra.elimination import (
 )
 from orthoglide_cas.algebra.elimination._systems import SYSTEMS
 from orthoglide_cas.kinematics import singularity as sg
-from orthoglide_cas.mechanisms._orthoglide_model import RHO_SYMBOLS, X_SYMBOLS, constraints
+from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, X_SYMBOLS, constraints
 from orthoglide_cas.path.projections import C, S, circle_system
 from orthoglide_cas.path.trajectory import paper_trajectories
 

@@ -66,7 +66,7 @@ from orthoglide_cas.errors.fitting import (  # noqa: E402
 from orthoglide_cas.kinematics.singularity import epsilon, xi  # noqa: E402
 from orthoglide_cas.maps.accuracy_map import box_grid, plane_grid  # noqa: E402
 from orthoglide_cas.mechanisms import ActuatorLimits, Orthoglide  # noqa: E402
-from orthoglide_cas.mechanisms._orthoglide_model import constraints  # noqa: E402
+from orthoglide_cas.mechanisms.orthoglide import constraints  # noqa: E402
 
 settings.register_profile(
     "api-fuzz", max_examples=12, deadline=None, database=None, derandomize=True,

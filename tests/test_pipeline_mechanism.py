@@ -25,7 +25,6 @@ from orthoglide_cas.errors import (
     trajectory_errors,
 )
 from orthoglide_cas.kinematics import solvers
-from orthoglide_cas.kinematics.robots import resolve
 from orthoglide_cas.mechanisms import (
     BUILTINS,
     LINEAR_DELTA,
@@ -34,7 +33,7 @@ from orthoglide_cas.mechanisms import (
     make_linear_delta,
     make_orthoglide,
 )
-from orthoglide_cas.mechanisms._orthoglide_model import Orthoglide
+from orthoglide_cas.mechanisms.orthoglide import Orthoglide, resolve
 from orthoglide_cas.path.trajectory import Circle, joint_motion, paper_trajectories
 
 BIGLIDE = Path(__file__).resolve().parents[1] / "examples" / "biglide.toml"

@@ -19,11 +19,11 @@ from orthoglide_cas.certify._route import route
 from orthoglide_cas.certify._search import _integral_search, _max_search, _sqrt_bounds
 from orthoglide_cas.certify._taylor import _AXES, _model_k, _Path, _Tree
 from orthoglide_cas.errors import PAPER_SCALE
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE
 
 
 def certify_extrema(traj, width: float = DEFAULT_WIDTH, mode=None,
-                    robot=ORTHOGLIDE, model=None, scale: float = PAPER_SCALE,
+                    robot=PROTOTYPE, model=None, scale: float = PAPER_SCALE,
                     *, path_claims: list[Claim] | None = None, _tree=None) -> list[Claim]:
     """Certified ``max_t |ΔX_i(t)|`` and time averages of ``|ΔX_i|`` (Eq. 15), i = x, y, z.
 

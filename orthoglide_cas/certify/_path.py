@@ -19,7 +19,7 @@ from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.certify._claims import Claim, _fmt_t, _merge
 from orthoglide_cas.certify._route import route
 from orthoglide_cas.certify._taylor import _Path, _Tree
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Orthoglide
 from orthoglide_cas.path.trajectory import Circle, paper_trajectory  # noqa: F401 - doctests
 
 
@@ -203,7 +203,7 @@ def _claim_nonzero(tree: _Tree, key: str, name: str, statement: str, what: str,
                  {"t_ranges": [list(r) for r in bad]})
 
 
-def certify_path(traj, mode=None, robot=ORTHOGLIDE, *, _tree=None) -> list[Claim]:
+def certify_path(traj, mode=None, robot=PROTOTYPE, *, _tree=None) -> list[Claim]:
     """Prove, for all t in [0, T], workspace membership, det(A) ≠ 0 and det(B) ≠ 0.
 
     Parameters
@@ -248,7 +248,7 @@ def certify_path(traj, mode=None, robot=ORTHOGLIDE, *, _tree=None) -> list[Claim
     return [ws, det_a, det_b]
 
 
-def circle_workspace_exact(circle: Circle, robot: Orthoglide = ORTHOGLIDE) -> dict:
+def circle_workspace_exact(circle: Circle, robot: Orthoglide = PROTOTYPE) -> dict:
     """Exact root counting: does a circle stay inside the workspace (every radicand > 0)?
 
     An independent engine for the ``workspace`` claim.  Along a circle (exact rational data)

@@ -21,7 +21,7 @@ from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.certify._geometry import _det_a, _legs
 from orthoglide_cas.certify._point_certificates import PointCertificates
 from orthoglide_cas.certify._route import route
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, check_robot
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, check_robot
 
 
 def _as_balls(values, name: str) -> list[list[arb]]:
@@ -66,7 +66,7 @@ def _krawczyk_ikp(Xb: list[arb], y: np.ndarray, mode, l2: arb, scale: float):
     return ("proved" if right_mode else "undecided"), test.lower, test.upper
 
 
-def certify_ikp(X, rho=None, mode=None, robot=ORTHOGLIDE) -> PointCertificates:
+def certify_ikp(X, rho=None, mode=None, robot=PROTOTYPE) -> PointCertificates:
     """Krawczyk certificates for the inverse kinematics at each pose.
 
     Parameters
@@ -151,7 +151,7 @@ def _krawczyk_dkp(rb: list[arb], y: np.ndarray, assembly: int, l2: arb, scale: f
     return "proved", test.lower, test.upper
 
 
-def certify_dkp(rho, X=None, assembly: int | None = None, robot=ORTHOGLIDE) -> PointCertificates:
+def certify_dkp(rho, X=None, assembly: int | None = None, robot=PROTOTYPE) -> PointCertificates:
     """Krawczyk certificates for the direct kinematics at each joint vector.
 
     A ``proved`` box contains exactly one solution X of F(ρ, X) = 0, and det(A) has the sign

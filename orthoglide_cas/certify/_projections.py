@@ -23,7 +23,7 @@ from orthoglide_cas.certify._geometry import _det_a, _legs
 from orthoglide_cas.certify._path import _refine_bracket, _sign_change, _sign_search
 from orthoglide_cas.certify._points import certify_dkp, certify_ikp
 from orthoglide_cas.certify._taylor import _Path, _Tree
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, RHO_SYMBOLS, Orthoglide
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, RHO_SYMBOLS, Orthoglide
 from orthoglide_cas.path.trajectory import Circle, paper_trajectory  # noqa: F401 - doctests
 
 
@@ -42,7 +42,7 @@ def _upsilon(center: tuple, radius, plane: str, duration, l):
     return trajectory(circle, l=l, parts=("upsilon",), samples=0).parts["upsilon"]
 
 
-def upsilon_polynomials(circle: Circle, robot: Orthoglide = ORTHOGLIDE):
+def upsilon_polynomials(circle: Circle, robot: Orthoglide = PROTOTYPE):
     """Υ: generators of the joint-space image of a circle, by Gröbner elimination.
 
     The system Ψ = [X - τ(c, s), F(ρ, X), c² + s² - 1] (the paper's Eq. 10 with
@@ -177,7 +177,7 @@ def _xi_at(X_balls, l):
 
 
 def projection_certificates(traj, samples: int = 101, mode="+++",
-                            robot: Orthoglide = ORTHOGLIDE) -> list[Claim]:
+                            robot: Orthoglide = PROTOTYPE) -> list[Claim]:
     """Certificates at uniform samples t_k: IKP and DKP boxes, Υ ∋ 0, ε ∌ 0, ξ ∌ 0.
 
     At each t_k the pose X(t_k) is a ball (exact circle data, arb sin/cos); the numeric IKP
@@ -288,7 +288,7 @@ def projection_certificates(traj, samples: int = 101, mode="+++",
     return claims
 
 
-def locate_parallel_singularity(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE, *,
+def locate_parallel_singularity(traj, mode="+++", robot: Orthoglide = PROTOTYPE, *,
                                 _tree=None) -> dict | None:
     """A certified singular configuration on a path that crosses det(A) = 0.
 

@@ -2,7 +2,7 @@
 ``robot`` argument.
 
 The Orthoglide (or a mechanism with its equations, at any ``l``:
-:func:`orthoglide_cas.kinematics.robots.resolve`) gets the Orthoglide's certificates, the
+:func:`orthoglide_cas.mechanisms.orthoglide.resolve`) gets the Orthoglide's certificates, the
 Taylor models and closed-form Krawczyk tests of the modules that ask :func:`route`; any other
 mechanism gets the generic certificate of the same name in :data:`GENERIC` (their numbers
 differ: other algorithms), called with the same arguments less the robot.  The generic
@@ -35,8 +35,7 @@ from orthoglide_cas.certify._mechanism import (
 )
 from orthoglide_cas.certify._mechanism_extrema import certify_mechanism_extrema
 from orthoglide_cas.certify._taylor import _model_k
-from orthoglide_cas.kinematics.robots import resolve
-from orthoglide_cas.mechanisms._orthoglide_model import Orthoglide
+from orthoglide_cas.mechanisms.orthoglide import Orthoglide, resolve
 
 __all__ = ["GENERIC", "route"]
 
@@ -104,7 +103,7 @@ def route(robot, certificate: str) -> tuple[Orthoglide | None, Callable | None]:
     -------
     tuple
         ``(og, None)`` when the robot is the Orthoglide (``og`` its
-        :class:`~orthoglide_cas.mechanisms._orthoglide_model.Orthoglide` record), else
+        :class:`~orthoglide_cas.mechanisms.orthoglide.Orthoglide` record), else
         ``(None, generic)``: :data:`GENERIC`'s function with the mechanism bound as ``mech``.
 
     Raises

@@ -21,7 +21,7 @@ from orthoglide_cas.base.numbers import exact_fraction, finite_float
 from orthoglide_cas.base.paper import K as PAPER_K
 from orthoglide_cas.certify._geometry import _cross
 from orthoglide_cas.errors import PAPER_SCALE, ErrorModel
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide, check_robot
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Orthoglide, check_robot
 from orthoglide_cas.path.trajectory import Circle, Segment
 
 #: Series length in t: rho to order 8, so rho'' and Eq. 15 to order 6 (degree-6 Taylor forms).
@@ -71,7 +71,7 @@ def _exact_number(value, name: str, positive: bool = False):
 class _Path:
     """X(t), ρ(t), det A, det B and Eq. 15 along a trajectory, on balls and series in t."""
 
-    def __init__(self, traj, mode="+++", robot: Orthoglide = ORTHOGLIDE, model=None,
+    def __init__(self, traj, mode="+++", robot: Orthoglide = PROTOTYPE, model=None,
                  scale: float = PAPER_SCALE) -> None:
         if not isinstance(traj, Circle | Segment):
             raise InputError(f"cannot certify a {type(traj).__name__}: only Circle and Segment")

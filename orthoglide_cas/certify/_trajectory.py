@@ -24,7 +24,7 @@ from orthoglide_cas.certify._projections import locate_parallel_singularity, pro
 from orthoglide_cas.certify._route import route
 from orthoglide_cas.certify._taylor import _AXES, _model_k, _Path, _Tree
 from orthoglide_cas.errors import PAPER_SCALE
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE
 from orthoglide_cas.path.trajectory import Circle, paper_trajectory
 
 # --------------------------------------------------------------------------------------
@@ -32,7 +32,7 @@ from orthoglide_cas.path.trajectory import Circle, paper_trajectory
 # --------------------------------------------------------------------------------------
 
 
-def enclose_at(traj, t: float, mode="+++", robot=ORTHOGLIDE, model=None,
+def enclose_at(traj, t: float, mode="+++", robot=PROTOTYPE, model=None,
                scale: float = PAPER_SCALE) -> dict:
     """Certified enclosures of the kinematic quantities at one time ``t`` (exact float).
 
@@ -100,7 +100,7 @@ def enclose_at(traj, t: float, mode="+++", robot=ORTHOGLIDE, model=None,
 
 
 def certify_trajectory(traj, width: float = DEFAULT_WIDTH, mode=None,
-                       robot=ORTHOGLIDE, model=None,
+                       robot=PROTOTYPE, model=None,
                        scale: float = PAPER_SCALE, samples: int = 101,
                        max_nodes: int = 60000) -> TrajectoryCertificate:
     """All claims about one trajectory: path, extrema, means and projections.

@@ -217,8 +217,8 @@ def library_robot(mech):
     """What the library is given for the ``--robot`` selection: the one place the CLI picks it.
 
     ``mech`` None (no ``--robot``) is the Orthoglide, given as its record
-    (:data:`orthoglide_cas.mechanisms._orthoglide_model.ORTHOGLIDE`), whose closed forms every
-    stage then routes by :func:`orthoglide_cas.kinematics.robots.resolve`; any other selection
+    (:data:`orthoglide_cas.mechanisms.orthoglide.PROTOTYPE`), whose closed forms every
+    stage then routes by :func:`orthoglide_cas.mechanisms.orthoglide.resolve`; any other selection
     is the mechanism itself.
 
     Parameters
@@ -237,9 +237,9 @@ def library_robot(mech):
     >>> library_robot(None).l, library_robot(LINEAR_DELTA).name
     (310, 'linear_delta')
     """
-    from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+    from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE
 
-    return ORTHOGLIDE if mech is None else mech
+    return PROTOTYPE if mech is None else mech
 
 
 def os_reason(exc: OSError) -> str:

@@ -173,11 +173,11 @@ def _names(functions) -> list[str]:
 
 def _route(robot, l, mode, assembly):
     """``("orthoglide", l)`` for the Orthoglide (``robot`` None, an Orthoglide, or a mechanism
-    with its equations, :func:`orthoglide_cas.kinematics.robots.resolve`), else ``("mechanism",
+    with its equations, :func:`orthoglide_cas.mechanisms.orthoglide.resolve`), else ``("mechanism",
     mech)``."""
     if robot is None:
         return "orthoglide", LEG_LENGTH if l is None else l
-    from orthoglide_cas.kinematics.robots import resolve
+    from orthoglide_cas.mechanisms.orthoglide import resolve
 
     og, mech = resolve(robot)
     if og is not None:
@@ -215,7 +215,7 @@ def programs(functions=None, params: str = "args", l=None, k=tuple(PAPER_K), mod
         DKP assembly mode, the sign of det(A) (default -1, the home pose's; the Orthoglide's).
     robot : Orthoglide or Mechanism, optional
         None: the Orthoglide.  A mechanism with the Orthoglide's equations (at any ``l``) is
-        the Orthoglide (:func:`orthoglide_cas.kinematics.robots.resolve`); any other gets
+        the Orthoglide (:func:`orthoglide_cas.mechanisms.orthoglide.resolve`); any other gets
         :class:`Program` and :class:`NewtonProgram` objects of :mod:`._mechanism`.
 
     Returns

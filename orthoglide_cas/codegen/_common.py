@@ -20,7 +20,7 @@ from orthoglide_cas.codegen._program import (
     FunctionSpec,
     Program,
 )
-from orthoglide_cas.mechanisms._orthoglide_model import L
+from orthoglide_cas.mechanisms.orthoglide import L
 
 GENERATOR = "orthoglide_cas.codegen"
 _TAU = f"{NEAR_SINGULAR:g}".replace("e-0", "e-")  # 1e-9, not 1e-09

@@ -57,7 +57,7 @@ from orthoglide_cas.codegen._program import (
     ZeroIfBelowRoot,
 )
 from orthoglide_cas.mechanisms import _orthoglide_symbolic as ex
-from orthoglide_cas.mechanisms._orthoglide_model import RHO_SYMBOLS, X_SYMBOLS, L
+from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, X_SYMBOLS, L
 from orthoglide_cas.path.trajectory import SINGULAR_TOLERANCE  # noqa: F401 - re-exported
 
 __all__ = [

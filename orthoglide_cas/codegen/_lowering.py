@@ -27,7 +27,7 @@ from orthoglide_cas.codegen._program import (
     ZeroIfBelow,
     ZeroIfBelowRoot,
 )
-from orthoglide_cas.mechanisms._orthoglide_model import RHO_SYMBOLS, X_SYMBOLS, L
+from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, X_SYMBOLS, L
 
 __all__ = ["lower", "operation_counts"]
 

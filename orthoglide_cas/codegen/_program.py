@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from orthoglide_cas.mechanisms._orthoglide_model import L
+from orthoglide_cas.mechanisms.orthoglide import L
 from orthoglide_cas.path.trajectory import SINGULAR_TOLERANCE
 
 __all__ = [

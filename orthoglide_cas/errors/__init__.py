@@ -29,9 +29,9 @@ from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import finite_float
 from orthoglide_cas.base.paper import K as PAPER_K_EXACT
 from orthoglide_cas.kinematics.rates import rate_maps
-from orthoglide_cas.kinematics.robots import Robot, resolve
 from orthoglide_cas.kinematics.solvers import dkp_near
 from orthoglide_cas.mechanism import angles
+from orthoglide_cas.mechanisms.orthoglide import Robot, resolve
 from orthoglide_cas.path.trajectory import JointMotion, LimitCheck, check_limits, check_motion
 
 __all__ = [

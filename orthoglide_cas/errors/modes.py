@@ -13,8 +13,8 @@ import numpy as np
 from orthoglide_cas import kinematics as kin
 from orthoglide_cas.base.checks import show
 from orthoglide_cas.base.exceptions import InputError
-from orthoglide_cas.kinematics.robots import resolve
 from orthoglide_cas.kinematics.solvers import home_label
+from orthoglide_cas.mechanisms.orthoglide import resolve
 
 __all__ = ["mode_label"]
 
@@ -29,7 +29,7 @@ def mode_label(mode, robot) -> str:
         ``None`` (the default mode), a sign string such as ``"+-+"``, or one sign per joint
         as ±1 integers.
     robot : Orthoglide or Mechanism or str
-        The robot (anything :func:`orthoglide_cas.kinematics.robots.resolve` accepts).
+        The robot (anything :func:`orthoglide_cas.mechanisms.orthoglide.resolve` accepts).
 
     Returns
     -------
@@ -39,8 +39,8 @@ def mode_label(mode, robot) -> str:
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
-    >>> from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
-    >>> mode_label(None, ORTHOGLIDE), mode_label((1, -1, 1), LINEAR_DELTA)
+    >>> from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE
+    >>> mode_label(None, PROTOTYPE), mode_label((1, -1, 1), LINEAR_DELTA)
     ('+++', '+-+')
     >>> mode_label("++", LINEAR_DELTA)
     Traceback (most recent call last):

@@ -35,7 +35,6 @@ from orthoglide_cas.mechanisms._orthoglide_closed import (
     parse_mode,
     radicands,
 )
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide
 from orthoglide_cas.mechanisms._orthoglide_rates import (
     det3,
     det_a,
@@ -48,6 +47,7 @@ from orthoglide_cas.mechanisms._orthoglide_rates import (
     leg_vectors,
     relative_det_a,
 )
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Orthoglide
 
 __all__ = [
     "WORKING_MODES",
@@ -78,7 +78,7 @@ __all__ = [
 def _generic(robot):
     """The Mechanism when ``robot`` is not the Orthoglide (its closed forms below), else None,
     and the Orthoglide to use."""
-    from orthoglide_cas.kinematics.robots import resolve
+    from orthoglide_cas.mechanisms.orthoglide import resolve
 
     if isinstance(robot, Orthoglide):
         return None, robot
@@ -87,7 +87,7 @@ def _generic(robot):
 
 
 def ikp(
-    X, mode: tuple[int, int, int] | str | None = None, robot: Orthoglide = ORTHOGLIDE
+    X, mode: tuple[int, int, int] | str | None = None, robot: Orthoglide = PROTOTYPE
 ) -> np.ndarray:
     """Inverse kinematics ρ = γ(X) in one working mode (Eq. 3).
 
@@ -134,7 +134,7 @@ def ikp(
     return _closed.ikp(X, mode, robot)
 
 
-def ikp_all(X, robot: Orthoglide = ORTHOGLIDE) -> dict[str, np.ndarray]:
+def ikp_all(X, robot: Orthoglide = PROTOTYPE) -> dict[str, np.ndarray]:
     """All eight working modes, keyed by sign string.
 
     Parameters
@@ -166,7 +166,7 @@ def ikp_all(X, robot: Orthoglide = ORTHOGLIDE) -> dict[str, np.ndarray]:
     return _closed.ikp_all(X, robot)
 
 
-def dkp(rho, assembly: int | None = None, robot: Orthoglide = ORTHOGLIDE) -> np.ndarray:
+def dkp(rho, assembly: int | None = None, robot: Orthoglide = PROTOTYPE) -> np.ndarray:
     """Direct kinematics X = β(ρ) in one assembly mode.
 
     The two real solutions come from a scaled closed form (no overflow or underflow for any
@@ -216,7 +216,7 @@ def dkp(rho, assembly: int | None = None, robot: Orthoglide = ORTHOGLIDE) -> np.
     return _closed.dkp(rho, assembly, robot)
 
 
-def dkp_all(rho, robot: Orthoglide = ORTHOGLIDE) -> dict:
+def dkp_all(rho, robot: Orthoglide = PROTOTYPE) -> dict:
     """Both assembly modes, keyed by the sign of det(A).
 
     Parameters

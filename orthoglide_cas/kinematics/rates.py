@@ -24,8 +24,8 @@ from dataclasses import dataclass, fields
 
 from orthoglide_cas.base.checks import show
 from orthoglide_cas.base.exceptions import InputError
-from orthoglide_cas.kinematics.robots import resolve
 from orthoglide_cas.mechanisms import ORTHOGLIDE, closed_forms
+from orthoglide_cas.mechanisms.orthoglide import resolve
 
 __all__ = ["ROUTES", "Rates", "rate_maps"]
 
@@ -68,7 +68,7 @@ def rate_maps(robot, route: str = "auto", name: str = "robot") -> Rates:
     With ``route="auto"`` each map is the closed form of the robot's table
     (:func:`orthoglide_cas.mechanisms.closed_forms`) when the stages treat the robot as its
     family: for the Orthoglide's equations exactly when
-    :func:`~orthoglide_cas.kinematics.robots.as_orthoglide` recognises it (one common joint
+    :func:`~orthoglide_cas.mechanisms.orthoglide.as_orthoglide` recognises it (one common joint
     range, no pose limits; otherwise the generic methods, as for every other stage of such a
     mechanism); for any other mechanism whenever its table has that map.  A map the table
     lacks, and every map with ``route="generic"``, is the mechanism's method.

@@ -28,7 +28,7 @@ import sympy as sp
 from orthoglide_cas.algebra.elimination import Elimination, eliminate
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.paper import LEG_LENGTH
-from orthoglide_cas.mechanisms._orthoglide_model import (
+from orthoglide_cas.mechanisms.orthoglide import (
     RHO_SYMBOLS,
     X_SYMBOLS,
     constraints,

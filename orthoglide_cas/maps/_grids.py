@@ -16,7 +16,7 @@ from orthoglide_cas.base.checks import sequence, show
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.limits import check_centres
 from orthoglide_cas.base.numbers import finite_float
-from orthoglide_cas.mechanisms._orthoglide_model import Orthoglide
+from orthoglide_cas.mechanisms.orthoglide import Orthoglide
 
 _AXES = "xyz"
 

@@ -72,11 +72,10 @@ from orthoglide_cas.errors import (
 )
 from orthoglide_cas.errors.modes import mode_label
 from orthoglide_cas.kinematics.rates import rate_maps
-from orthoglide_cas.kinematics.robots import Robot, resolve
 from orthoglide_cas.kinematics.solvers import follow_ikp_paths
 from orthoglide_cas.maps._grids import Grid, box_grid, parse_plane, plane_grid, pose_names
 from orthoglide_cas.maps._results import CenterErrors, objective_description
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide, check_robot
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Orthoglide, Robot, check_robot, resolve
 from orthoglide_cas.path.feasibility import branch_samples, decide_circle, orthoglide_samples
 from orthoglide_cas.path.trajectory import Circle
 
@@ -130,7 +129,7 @@ def evaluate_centers(
     model=PAPER_MODEL,
     scale: float = PAPER_SCALE,
     mode=None,
-    robot: Robot = ORTHOGLIDE,
+    robot: Robot = PROTOTYPE,
     engine: str = "numpy",
 ) -> CenterErrors:
     """Errors of the circle placed at each centre, all centres at once (one numpy pass).
@@ -565,7 +564,7 @@ def compute_map(
     model=PAPER_MODEL,
     scale: float = PAPER_SCALE,
     mode=None,
-    robot: Robot = ORTHOGLIDE,
+    robot: Robot = PROTOTYPE,
     chunk: int = DEFAULT_CHUNK,
     client=None,
     progress: bool | None = None,

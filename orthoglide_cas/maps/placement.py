@@ -48,7 +48,6 @@ from orthoglide_cas.base.checks import flag, sequence
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import bounded_int, finite_float
 from orthoglide_cas.errors import PAPER_MODEL, PAPER_SCALE
-from orthoglide_cas.kinematics.robots import Robot, resolve
 from orthoglide_cas.maps.accuracy_map import (
     DEFAULT_SAMPLES,
     LIMITS,
@@ -62,7 +61,7 @@ from orthoglide_cas.maps.accuracy_map import (
     objective_description,
     pose_names,
 )
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Robot, resolve
 
 __all__ = ["Placement", "objective", "nelder_mead", "place"]
 
@@ -310,7 +309,7 @@ def place(
     model=PAPER_MODEL,
     scale: float = PAPER_SCALE,
     mode=None,
-    robot: Robot = ORTHOGLIDE,
+    robot: Robot = PROTOTYPE,
     coarse: int = 11,
     starts: int = 3,
     xtol: float = 1e-3,

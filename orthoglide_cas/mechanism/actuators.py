@@ -1,7 +1,7 @@
 """Actuator limits of any mechanism: the ones it declares, in its own units.
 
 The Orthoglide brings its actuators
-(:class:`orthoglide_cas.mechanisms._orthoglide_model.ActuatorLimits`, 1200 mm/s
+(:class:`orthoglide_cas.mechanisms.orthoglide.ActuatorLimits`, 1200 mm/s
 and 13000 mm/s²).  Another :class:`~orthoglide_cas.mechanism.Mechanism` declares its own as
 ranges of the joint rates in its ``limits`` (``rho1_dot = [-1200, 1200]``, ``rho1_ddot =
 [-13000, 13000]``; :attr:`Mechanism.actuator_limits`): only those are checked, each signed

@@ -26,9 +26,13 @@ from orthoglide_cas.mechanism import ClosedForms, Mechanism
 from orthoglide_cas.mechanism.toml import read as read_toml
 from orthoglide_cas.mechanism.toml import reads as reads_toml
 from orthoglide_cas.mechanisms import linear_delta, rpr3
-from orthoglide_cas.mechanisms._orthoglide_model import ActuatorLimits, Orthoglide
 from orthoglide_cas.mechanisms.linear_delta import make_linear_delta
-from orthoglide_cas.mechanisms.orthoglide import ORTHOGLIDE, make_orthoglide
+from orthoglide_cas.mechanisms.orthoglide import (
+    ORTHOGLIDE,
+    ActuatorLimits,
+    Orthoglide,
+    make_orthoglide,
+)
 from orthoglide_cas.mechanisms.rpr3 import make_3rpr
 
 __all__ = ["BUILTINS", "get", "load", "closed_forms", "ORTHOGLIDE", "LINEAR_DELTA", "RPR3",

@@ -29,7 +29,7 @@ from orthoglide_cas.base.checks import coordinate_arrays, show
 from orthoglide_cas.base.exceptions import InputError, WorkspaceError
 from orthoglide_cas.base.limits import MAX_LENGTH
 from orthoglide_cas.base.numbers import finite_float
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide, check_robot
+from orthoglide_cas.mechanisms._orthoglide_model import PROTOTYPE, Orthoglide, check_robot
 from orthoglide_cas.mechanisms._orthoglide_rates import _where
 
 __all__ = ["WORKING_MODES", "DEFAULT_MODE", "DEFAULT_ASSEMBLY", "parse_mode", "mode_string",
@@ -181,7 +181,7 @@ def radicands(X, l: float) -> np.ndarray:
 
 
 def ikp(
-    X, mode: tuple[int, int, int] | str | None = None, robot: Orthoglide = ORTHOGLIDE
+    X, mode: tuple[int, int, int] | str | None = None, robot: Orthoglide = PROTOTYPE
 ) -> np.ndarray:
     """Inverse kinematics ρ = γ(X) in one working mode (Eq. 3).
 
@@ -229,7 +229,7 @@ def ikp(
     return X + signs.reshape(shape) * np.sqrt(rad)
 
 
-def ikp_all(X, robot: Orthoglide = ORTHOGLIDE) -> dict[str, np.ndarray]:
+def ikp_all(X, robot: Orthoglide = PROTOTYPE) -> dict[str, np.ndarray]:
     """All eight working modes, keyed by sign string.
 
     Parameters
@@ -295,7 +295,7 @@ def _dkp_both(rho: np.ndarray, l: sp.Rational) -> tuple[np.ndarray, np.ndarray, 
         return (t_minus * w_hat + rho) / 2.0, (t_plus * w_hat + rho) / 2.0, disc
 
 
-def dkp(rho, assembly: int | None = None, robot: Orthoglide = ORTHOGLIDE) -> np.ndarray:
+def dkp(rho, assembly: int | None = None, robot: Orthoglide = PROTOTYPE) -> np.ndarray:
     """Direct kinematics X = β(ρ) in one assembly mode.
 
     The two real solutions come from a scaled closed form (no overflow or underflow for any
@@ -368,7 +368,7 @@ def dkp(rho, assembly: int | None = None, robot: Orthoglide = ORTHOGLIDE) -> np.
     return np.where(take_minus, X_minus, X_plus)
 
 
-def dkp_all(rho, robot: Orthoglide = ORTHOGLIDE) -> dict:
+def dkp_all(rho, robot: Orthoglide = PROTOTYPE) -> dict:
     """Both assembly modes, keyed by the sign of det(A).
 
     Parameters

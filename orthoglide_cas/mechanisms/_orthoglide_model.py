@@ -30,7 +30,7 @@ __all__ = [
     "T",
     "ActuatorLimits",
     "Orthoglide",
-    "ORTHOGLIDE",
+    "PROTOTYPE",
     "check_robot",
     "exact_length",
     "constraints",
@@ -147,7 +147,7 @@ class Orthoglide:
 
 
 #: The prototype of the paper: l = 310 mm, 1.2 m/s, 13 m/s², no joint limits.
-ORTHOGLIDE = Orthoglide()
+PROTOTYPE = Orthoglide()
 
 
 def check_robot(robot, name: str = "robot") -> Orthoglide:
@@ -167,7 +167,7 @@ def check_robot(robot, name: str = "robot") -> Orthoglide:
 
     Examples
     --------
-    >>> check_robot(ORTHOGLIDE).l
+    >>> check_robot(PROTOTYPE).l
     310
     >>> check_robot("x")
     Traceback (most recent call last):

@@ -1,8 +1,8 @@
-"""The Orthoglide 3-axis as a :class:`~orthoglide_cas.mechanism.Mechanism`, with its closed forms.
+"""The Orthoglide 3-axis: a :class:`~orthoglide_cas.mechanism.Mechanism` with its closed forms.
 
-Joints ``rho1..rho3``, pose ``x, y, z``, parameter ``l = 310`` (mm) and the constraints of
-:func:`orthoglide_cas.mechanisms._orthoglide_model.constraints` (the same symbols), ``F_i = |X − ρ_i
-e_i|² − l²``; home
+The one home of the Orthoglide.  Joints ``rho1..rho3``, pose ``x, y, z``, parameter
+``l = 310`` (mm) and the constraints of :func:`constraints` (the symbols :data:`X_SYMBOLS`,
+:data:`RHO_SYMBOLS`, :data:`L`), ``F_i = |X − ρ_i e_i|² − l²``; home
 ``X = 0``, ``ρ = (l, l, l)``.  It carries the closed forms of
 :mod:`orthoglide_cas.mechanisms._orthoglide_closed` (:class:`~orthoglide_cas.mechanism.ClosedForms`)
 as the fast route of :mod:`orthoglide_cas.kinematics.solvers`, its rate maps in closed form
@@ -11,24 +11,60 @@ as the fast route of :mod:`orthoglide_cas.kinematics.solvers`, its rate maps in 
 :func:`orthoglide_cas.mechanisms.closed_forms` gives them to every mechanism with these
 equations (at any ``l``).
 
+The closed forms read their parameters from an :class:`Orthoglide` record (leg length, joint
+range, actuator limits; :data:`PROTOTYPE` is the paper's).  A stage's ``robot`` argument is
+either; :func:`resolve` is the one test "is this robot the Orthoglide?" (a mechanism with the
+Orthoglide's equations, at any ``l``, and one common joint range), so the Orthoglide's numbers
+never depend on which of the two objects the user passed.
+
 Examples
 --------
->>> ORTHOGLIDE.F == tuple(sp.expand(f) for f in model.constraints(310))
+>>> ORTHOGLIDE.F == tuple(sp.expand(f) for f in constraints(310))
 True
+>>> og, mech = resolve(make_orthoglide("621/2"))
+>>> og.l, mech.name
+(621/2, 'orthoglide')
+>>> from orthoglide_cas.mechanisms.linear_delta import LINEAR_DELTA
+>>> resolve(LINEAR_DELTA)[0] is None
+True
+>>> resolve("delta")
+Traceback (most recent call last):
+...
+orthoglide_cas.base.exceptions.InputError: robot must be an Orthoglide or a Mechanism (see
+orthoglide_cas.mechanisms), got 'delta' (a str)
 """
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 import sympy as sp  # noqa: F401 - used by the module's doctest
 
-from orthoglide_cas.base.exceptions import WorkspaceError
+from orthoglide_cas.base.exceptions import InputError, WorkspaceError
 from orthoglide_cas.mechanism import ClosedForms, Mechanism
 from orthoglide_cas.mechanisms import _orthoglide_closed as kin
-from orthoglide_cas.mechanisms import _orthoglide_model as model
 from orthoglide_cas.mechanisms import _orthoglide_rates as rates
+from orthoglide_cas.mechanisms._orthoglide_model import (
+    PROTOTYPE,
+    RHO_SYMBOLS,
+    X_SYMBOLS,
+    ActuatorLimits,
+    L,
+    Orthoglide,
+    T,
+    check_robot,
+    constraints,
+    exact_length,
+    flint_constraints,
+)
 
-__all__ = ["ORTHOGLIDE", "CLOSED_FORMS", "make_orthoglide"]
+__all__ = [
+    "ORTHOGLIDE", "CLOSED_FORMS", "make_orthoglide",
+    "X_SYMBOLS", "RHO_SYMBOLS", "L", "T", "ActuatorLimits", "Orthoglide", "PROTOTYPE",
+    "check_robot", "exact_length", "constraints", "flint_constraints",
+    "Robot", "resolve", "as_mechanism", "as_orthoglide", "robot_name",
+]
 
 
 def make_orthoglide(l=310) -> Mechanism:
@@ -50,15 +86,15 @@ def make_orthoglide(l=310) -> Mechanism:
     >>> make_orthoglide("621/2").home_joints
     (621/2, 621/2, 621/2)
     """
-    home = {s.name: 0 for s in model.X_SYMBOLS}
-    home.update({s.name: model.L for s in model.RHO_SYMBOLS})
-    return Mechanism(name="orthoglide", joints=model.RHO_SYMBOLS, pose=model.X_SYMBOLS,
-                     constraints=model.constraints(), params={"l": l}, home=home,
+    home = {s.name: 0 for s in X_SYMBOLS}
+    home.update({s.name: L for s in RHO_SYMBOLS})
+    return Mechanism(name="orthoglide", joints=RHO_SYMBOLS, pose=X_SYMBOLS,
+                     constraints=constraints(), params={"l": l}, home=home,
                      closed_forms=CLOSED_FORMS)
 
 
-def _robot(mech: Mechanism) -> model.Orthoglide:
-    return model.Orthoglide(l=mech.params["l"])
+def _robot(mech: Mechanism) -> Orthoglide:
+    return Orthoglide(l=mech.params["l"])
 
 
 def _per_sample(fn, values: np.ndarray, rows: int) -> dict:
@@ -109,3 +145,145 @@ CLOSED_FORMS = ClosedForms(ikp=_closed_ikp, dkp=_closed_dkp,
 
 #: The prototype of the paper, l = 310 mm.
 ORTHOGLIDE: Mechanism = make_orthoglide()
+
+
+#: What a stage accepts as its ``robot``.
+Robot = Orthoglide | Mechanism
+
+
+def _refuse(robot, name: str):
+    raise InputError(f"{name} must be an Orthoglide or a Mechanism (see "
+                     f"orthoglide_cas.mechanisms), got {robot!r:.60} (a {type(robot).__name__})")
+
+
+def as_orthoglide(robot, name: str = "robot") -> Orthoglide | None:
+    """The :class:`Orthoglide` that ``robot`` is, or None for another mechanism.
+
+    A mechanism is the Orthoglide when it has the Orthoglide's equations in the Orthoglide's
+    variables (:attr:`~orthoglide_cas.mechanism.Mechanism.structure_key`) and no limits
+    other than one common joint range.
+
+    Parameters
+    ----------
+    robot : Orthoglide or Mechanism
+        A stage's ``robot`` argument.
+    name : str
+        The argument's name in the error message.
+
+    Returns
+    -------
+    Orthoglide or None
+        The Orthoglide (with its leg length and limits), or None.
+
+    Examples
+    --------
+    >>> as_orthoglide(ORTHOGLIDE).l
+    310
+    """
+    if isinstance(robot, Orthoglide):
+        return robot
+    if not isinstance(robot, Mechanism):
+        _refuse(robot, name)
+    if robot.structure_key != ORTHOGLIDE.structure_key:
+        return None
+    limits = dict(robot.limits or {})
+    ranges = {limits.pop(s.name, None) for s in robot.joints}
+    if limits or len(ranges) != 1:
+        return None  # pose limits, or joints with different ranges: the generic route
+    (joint_range,) = ranges
+    return Orthoglide(l=robot.params["l"],
+                      joint_range=None if joint_range is None else tuple(joint_range))
+
+
+def as_mechanism(robot, name: str = "robot") -> Mechanism:
+    """``robot`` as a Mechanism (an Orthoglide becomes the built-in with its ``l``).
+
+    Parameters
+    ----------
+    robot : Orthoglide or Mechanism
+        A stage's ``robot`` argument.
+    name : str
+        The argument's name in the error message.
+
+    Returns
+    -------
+    Mechanism
+        ``robot`` itself, or the built-in Orthoglide mechanism with its ``l``.
+
+    Examples
+    --------
+    >>> as_mechanism(Orthoglide(l=250)).params["l"]
+    250
+    >>> as_mechanism(Orthoglide(joint_range=(100, 400))).limits["rho1"]
+    (100, 400)
+    """
+    if isinstance(robot, Mechanism):
+        return robot
+    if not isinstance(robot, Orthoglide):
+        _refuse(robot, name)
+    return _orthoglide_mechanism(robot.l, robot.joint_range)
+
+
+@lru_cache(maxsize=32)
+def _orthoglide_mechanism(l, joint_range) -> Mechanism:
+    """The built-in with leg length ``l`` and the joint range (built once: a Mechanism
+    derives its Jacobians exactly when it is made)."""
+    mech = make_orthoglide(l)
+    if joint_range is not None:
+        lo, hi = joint_range
+        if lo < float(l) < hi:  # a mechanism's limits must hold at its home
+            mech = Mechanism(name=mech.name, joints=mech.joints, pose=mech.pose,
+                             constraints=mech.constraints, params=dict(mech.params),
+                             home=dict(mech.home),
+                             limits={s.name: (lo, hi) for s in mech.joints})
+    return mech
+
+
+def resolve(robot, name: str = "robot") -> tuple[Orthoglide | None, Mechanism]:
+    """``(orthoglide or None, mechanism)`` for a stage's ``robot`` argument.
+
+    Parameters
+    ----------
+    robot : Orthoglide or Mechanism
+        A stage's ``robot`` argument.
+    name : str
+        The argument's name in the error message.
+
+    Returns
+    -------
+    tuple
+        ``(orthoglide, mechanism)``: the
+        :class:`Orthoglide` that
+        ``robot`` is (or None for another mechanism), and ``robot`` as a Mechanism.
+
+    Examples
+    --------
+    >>> og, mech = resolve(PROTOTYPE)
+    >>> og is PROTOTYPE, mech.name
+    (True, 'orthoglide')
+    """
+    og = as_orthoglide(robot, name)
+    if isinstance(robot, Mechanism):
+        return og, robot
+    return og, as_mechanism(robot, name)
+
+
+def robot_name(robot) -> str:
+    """The name a stage shows for ``robot``.
+
+    Parameters
+    ----------
+    robot : Orthoglide or Mechanism
+        Any robot.
+
+    Returns
+    -------
+    str
+        Its name, e.g. ``"orthoglide"``.
+
+    Examples
+    --------
+    >>> robot_name(PROTOTYPE)
+    'orthoglide'
+    """
+    return robot.name if isinstance(robot, Mechanism) else "orthoglide"

@@ -18,7 +18,7 @@ from orthoglide_cas.base.checks import sequence, show
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.limits import MAX_DURATION, MAX_LENGTH
 from orthoglide_cas.base.numbers import exact_rational, finite_float
-from orthoglide_cas.mechanisms._orthoglide_model import T  # noqa: F401 - doctests
+from orthoglide_cas.mechanisms.orthoglide import T  # noqa: F401 - doctests
 from orthoglide_cas.path._time_law import QuinticTimeLaw, _positive
 
 __all__ = ["Circle", "Segment", "PAPER_CENTERS", "PAPER_RADIUS", "PAPER_DURATION",

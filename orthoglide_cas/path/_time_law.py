@@ -12,7 +12,7 @@ import sympy as sp
 
 from orthoglide_cas.base.limits import MAX_DURATION, MIN_DURATION
 from orthoglide_cas.base.numbers import exact_rational, finite_float
-from orthoglide_cas.mechanisms._orthoglide_model import T
+from orthoglide_cas.mechanisms.orthoglide import T
 
 __all__ = ["QuinticTimeLaw"]
 
@@ -54,7 +54,7 @@ class QuinticTimeLaw:
         return 60 * tau * (1 - tau) * (1 - 2 * tau) / self.duration**2
 
     def symbolic(self) -> sp.Expr:
-        """``s`` as a sympy expression in :data:`orthoglide_cas.mechanisms._orthoglide_model.T`
+        """``s`` as a sympy expression in :data:`orthoglide_cas.mechanisms.orthoglide.T`
         (exact duration).
 
         Examples

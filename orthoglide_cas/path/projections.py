@@ -25,8 +25,8 @@ from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import exact_rational
 from orthoglide_cas.base.paper import LEG_LENGTH
 from orthoglide_cas.kinematics import WORKING_MODES, ikp, mode_string, parse_mode, singularity
-from orthoglide_cas.mechanisms._orthoglide_model import (
-    ORTHOGLIDE,
+from orthoglide_cas.mechanisms.orthoglide import (
+    PROTOTYPE,
     RHO_SYMBOLS,
     X_SYMBOLS,
     Orthoglide,
@@ -473,7 +473,7 @@ def stage_eliminations(out, context: dict) -> list[str]:
 
     out = Path(out)
     cache = Cache()
-    l = ORTHOGLIDE.l  # the robot of the paper's trajectories
+    l = PROTOTYPE.l  # the robot of the paper's trajectories
     results = {
         "epsilon": projection("epsilon", l=l, cache=cache),
         "epsilon_symbolic": projection("epsilon", l=None, cache=cache),

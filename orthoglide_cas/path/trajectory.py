@@ -27,9 +27,14 @@ from orthoglide_cas.base.checks import show
 from orthoglide_cas.base.exceptions import InputError, SingularityError, WorkspaceError
 from orthoglide_cas.base.limits import check_samples
 from orthoglide_cas.kinematics.rates import rate_maps
-from orthoglide_cas.kinematics.robots import Robot, resolve, robot_name
 from orthoglide_cas.kinematics.solvers import follow_ikp
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, ActuatorLimits
+from orthoglide_cas.mechanisms.orthoglide import (
+    PROTOTYPE,
+    ActuatorLimits,
+    Robot,
+    resolve,
+    robot_name,
+)
 from orthoglide_cas.path import _curves
 from orthoglide_cas.path._curves import (
     MAX_POSE_DIM,  # noqa: F401 - importable from here too
@@ -92,7 +97,7 @@ class JointMotion:
     #: ``"sampled"`` (other path objects, or no decision for this mechanism: at the samples).
     feasibility: str = "sampled"
     #: The robot the motion was computed for (an Orthoglide or a Mechanism).
-    robot: object = ORTHOGLIDE
+    robot: object = PROTOTYPE
     #: ``generic`` when the mechanism's route was forced (:func:`joint_motion`).
     route: str = "auto"
 
@@ -129,7 +134,7 @@ def joint_motion(
     trajectory,
     samples: int = 2001,
     mode=None,
-    robot: Robot = ORTHOGLIDE,
+    robot: Robot = PROTOTYPE,
     *,
     route: str = "auto",
 ) -> JointMotion:

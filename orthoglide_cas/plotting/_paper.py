@@ -6,8 +6,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from orthoglide_cas.base.exceptions import InputError
-from orthoglide_cas.mechanisms._orthoglide_model import (
-    ORTHOGLIDE,
+from orthoglide_cas.mechanisms.orthoglide import (
+    PROTOTYPE,
     Orthoglide,
     check_robot,
 )
@@ -28,7 +28,7 @@ FIGURE_FORMATS = ("png", "svg", "pdf")
 # All figures, files, and the reproduce stage
 
 
-def paper_motions(samples: int = 2001, robot: Orthoglide = ORTHOGLIDE) -> dict[str, JointMotion]:
+def paper_motions(samples: int = 2001, robot: Orthoglide = PROTOTYPE) -> dict[str, JointMotion]:
     """The joint motions of T1…T5, by name.
 
     Parameters
@@ -167,7 +167,7 @@ def _metadata(fmt: str, caption: str) -> dict:
     return {"Title": caption, "Creator": creator, "CreationDate": None}
 
 
-def xi_polynomial(robot: Orthoglide = ORTHOGLIDE):
+def xi_polynomial(robot: Orthoglide = PROTOTYPE):
     """The square-free part of ξ(X) for ``robot``'s leg length, from
     :mod:`orthoglide_cas.kinematics.singularity`, or None.
 
@@ -188,7 +188,7 @@ def xi_polynomial(robot: Orthoglide = ORTHOGLIDE):
     Examples
     --------
     >>> import sympy as sp
-    >>> from orthoglide_cas.mechanisms._orthoglide_model import X_SYMBOLS
+    >>> from orthoglide_cas.mechanisms.orthoglide import X_SYMBOLS
     >>> p = xi_polynomial()
     >>> p is None or sp.Poly(p, *X_SYMBOLS).total_degree() == 16
     True

@@ -11,8 +11,8 @@ from matplotlib.lines import Line2D
 
 from orthoglide_cas import kinematics as kin
 from orthoglide_cas.base.exceptions import InputError
-from orthoglide_cas.mechanisms._orthoglide_model import (
-    ORTHOGLIDE,
+from orthoglide_cas.mechanisms.orthoglide import (
+    PROTOTYPE,
     X_SYMBOLS,
     Orthoglide,
 )
@@ -21,7 +21,7 @@ from orthoglide_cas.plotting._figure import _AXES, _TRAJ_COLORS, new_figure
 
 
 def singular_function(polynomial=None, mode=kin.DEFAULT_MODE,
-                      robot: Orthoglide = ORTHOGLIDE) -> Callable[[np.ndarray], np.ndarray]:
+                      robot: Orthoglide = PROTOTYPE) -> Callable[[np.ndarray], np.ndarray]:
     """The function whose zero set is drawn as the singular surface of Fig. 3.
 
     Parameters
@@ -29,7 +29,7 @@ def singular_function(polynomial=None, mode=kin.DEFAULT_MODE,
     polynomial : sympy expression, callable or None
         ``None`` (default): ``det A(X, IKP(X)) / (8 l^3)`` in ``mode`` (the legs have length
         l, so this is the signed volume of the three unit leg vectors, in [-1, 1]).
-        A sympy expression in :data:`~orthoglide_cas.mechanisms._orthoglide_model.X_SYMBOLS` (e.g.
+        A sympy expression in :data:`~orthoglide_cas.mechanisms.orthoglide.X_SYMBOLS` (e.g.
         ξ(X)) or a
         vectorised callable ``f(x, y, z)``: evaluated as given.
     mode : working mode used by the default.
@@ -91,7 +91,7 @@ def _in_workspace(X: np.ndarray, l: float) -> np.ndarray:
     return (kin.radicands(X, l) >= 0).all(axis=0)
 
 
-def singular_slices(polynomial=None, mode=kin.DEFAULT_MODE, robot: Orthoglide = ORTHOGLIDE,
+def singular_slices(polynomial=None, mode=kin.DEFAULT_MODE, robot: Orthoglide = PROTOTYPE,
                     levels: int = 13, resolution: int = 161, axes: str = "xyz") -> dict:
     """Zero set of :func:`singular_function` on planar slices through the workspace.
 
@@ -226,7 +226,7 @@ def _closest_drawn(P: np.ndarray, lines) -> tuple[float, np.ndarray, np.ndarray]
 
 
 def plot_workspace(trajectories=None, polynomial=None, mode=kin.DEFAULT_MODE,
-                   robot: Orthoglide = ORTHOGLIDE, levels: int = 13, resolution: int = 161,
+                   robot: Orthoglide = PROTOTYPE, levels: int = 13, resolution: int = 161,
                    fig: Figure | None = None, elev: float = 16.0, azim: float = -50.0,
                    polynomial_label: str = "ξ(X)", section: bool = True) -> Figure:
     """Fig. 3: the workspace, the parallel singular surface and the circles.

@@ -53,7 +53,7 @@ from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.limits import check_samples
 from orthoglide_cas.base.provenance import versions
 from orthoglide_cas.errors import PAPER_MODEL, PAPER_SCALE
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE
 from orthoglide_cas.path.projections import stage_eliminations
 from orthoglide_cas.path.trajectory import paper_trajectories
 from orthoglide_cas.report._conclusion import (
@@ -192,7 +192,7 @@ def reproduce(out: str | Path = "results", samples: int = DEFAULT_SAMPLES,
             "samples": samples,
             "k": list(PAPER_MODEL.k),
             "scale": PAPER_SCALE,
-            "leg_length_mm": _json_number(ORTHOGLIDE.l),
+            "leg_length_mm": _json_number(PROTOTYPE.l),
             "trajectories": {n: {"center": list(t.center), "radius": t.radius,
                                  "duration": t.duration, "plane": t.plane}
                              for n, t in paper_trajectories().items()},

@@ -25,7 +25,7 @@ from pathlib import Path
 
 from orthoglide_cas.base.paper import TABLE2, check_entry, round_half_even, table2_value
 from orthoglide_cas.errors import PAPER_MODEL, PAPER_SCALE, trajectory_errors
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Orthoglide
 from orthoglide_cas.path.trajectory import joint_motion, paper_trajectories
 
 __all__ = ["DEFAULT_SAMPLES", "TABLE2_COLUMNS", "TABLE2_RULE", "FINEST_WIDTH", "table2_rows",
@@ -65,7 +65,7 @@ def _relative(value: float, printed: str) -> float | None:
 
 
 def table2_rows(samples: int = DEFAULT_SAMPLES, results: dict | None = None,
-                robot: Orthoglide = ORTHOGLIDE) -> list[dict]:
+                robot: Orthoglide = PROTOTYPE) -> list[dict]:
     """Table 2 recomputed, one row per trajectory and axis, beside the paper's values.
 
     Each row holds the reproduced ``max_mm`` and ``mean_mm``, the printed entries

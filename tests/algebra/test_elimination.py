@@ -23,7 +23,7 @@ from orthoglide_cas.algebra.elimination import (
 from orthoglide_cas.algebra.elimination._poly import format_polynomial, parse_polynomial
 from orthoglide_cas.cli import main
 from orthoglide_cas.kinematics import singularity as sg
-from orthoglide_cas.mechanisms._orthoglide_model import RHO_SYMBOLS, X_SYMBOLS, constraints
+from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, X_SYMBOLS, constraints
 from orthoglide_cas.path.projections import C, S, circle_system, projection
 from orthoglide_cas.path.trajectory import Circle, paper_trajectories
 

@@ -24,7 +24,7 @@ from orthoglide_cas.algebra.balls import eval_terms, hull, sympy_terms, to_arb
 from orthoglide_cas.base.paper import TABLE2, table2_tolerance, table2_value
 from orthoglide_cas.cli import main
 from orthoglide_cas.errors import PAPER_MODEL, project_rss
-from orthoglide_cas.mechanisms._orthoglide_model import RHO_SYMBOLS, L
+from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, L
 from orthoglide_cas.path.trajectory import Circle, Segment, joint_motion, paper_trajectory
 
 SETTINGS = settings(max_examples=25, deadline=None,
@@ -453,7 +453,7 @@ def test_upsilon_is_the_substitution_of_the_circle_into_F():
     traj = paper_trajectory("T4")
     c, s = sp.symbols("c s", real=True)
     x, y, z = 80 + 40 * s, 80 + 40 * c, 80
-    from orthoglide_cas.mechanisms._orthoglide_model import constraints
+    from orthoglide_cas.mechanisms.orthoglide import constraints
 
     substituted = [sp.expand(f.subs({sp.Symbol("x", real=True): x, sp.Symbol("y", real=True): y,
                                      sp.Symbol("z", real=True): z}))
@@ -483,7 +483,7 @@ def test_xi_is_the_product_of_det_A_over_the_eight_working_modes():
     # independent derivation: the resultant chain Res_rho1(Res_rho2(Res_rho3(det A, F3), F2), F1)
     # in python-flint is the product of det(A) over the 8 IKP branches; it factors as the
     # degree-14 surface times the sphere to the 5th power, the shared xi as P14 * sphere^2
-    from orthoglide_cas.mechanisms._orthoglide_model import flint_constraints
+    from orthoglide_cas.mechanisms.orthoglide import flint_constraints
 
     polys, ctx = flint_constraints(310)
     x, y, z, r1, r2, r3 = ctx.gens()

@@ -42,8 +42,7 @@ from orthoglide_cas.errors.fitting import (  # noqa: E402
 from orthoglide_cas.kinematics.singularity import epsilon  # noqa: E402
 from orthoglide_cas.maps.accuracy_map import box_grid, plane_grid  # noqa: E402
 from orthoglide_cas.mechanisms import ActuatorLimits, Orthoglide  # noqa: E402
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE as PROTOTYPE  # noqa: E402
-from orthoglide_cas.mechanisms._orthoglide_model import constraints  # noqa: E402
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, constraints  # noqa: E402
 
 #: PROTOTYPE is the Orthoglide record; og.ORTHOGLIDE is the Mechanism (both are robots).
 
@@ -413,7 +412,7 @@ def test_circle_and_mode_refuse_strings_and_non_integers():
 def test_symbolic_circle_is_exact_decimal():
     import sympy as sp
 
-    from orthoglide_cas.mechanisms._orthoglide_model import T
+    from orthoglide_cas.mechanisms.orthoglide import T
 
     x, _, _ = og.Circle((141.4213562373095, 0, 0), radius=0.1).symbolic()
     assert "sqrt" not in str(x)

@@ -83,7 +83,7 @@ def test_robot_is_a_parameter_of_the_data(tmp_path):
     """The leg length of the robot the data were measured on is the one the IKP uses; an
     Orthoglide given as a Mechanism reads the same; another mechanism uses its own IKP."""
     from orthoglide_cas.mechanisms import LINEAR_DELTA, make_orthoglide
-    from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide
+    from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Orthoglide
 
     short = Orthoglide(l=250)
     sim = simulate_measurements(["T3"], samples=101, noise_um=0.0, robot=short)
@@ -95,7 +95,7 @@ def test_robot_is_a_parameter_of_the_data(tmp_path):
     assert meas.source["robot"] == "orthoglide, l = 250 mm"
     default = read_measurements(p)  # the paper's l = 310 by default: other joints
     assert np.abs(default.rho - sim.rho).min() > 1.0
-    assert read_measurements(p, robot=ORTHOGLIDE).rho.tobytes() == default.rho.tobytes()
+    assert read_measurements(p, robot=PROTOTYPE).rho.tobytes() == default.rho.tobytes()
     # another mechanism reads the same x, y, z columns through its own IKP (its own joints)
     delta = read_measurements(p, robot=LINEAR_DELTA)
     assert delta.source["robot"] == "linear_delta (l = 250)" and delta.joints == sim.joints

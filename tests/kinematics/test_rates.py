@@ -11,7 +11,7 @@ from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.kinematics.rates import Rates, rate_maps
 from orthoglide_cas.mechanism import ClosedForms, Mechanism
 from orthoglide_cas.mechanisms import LINEAR_DELTA, ORTHOGLIDE, RPR3, make_orthoglide
-from orthoglide_cas.mechanisms._orthoglide_model import Orthoglide
+from orthoglide_cas.mechanisms.orthoglide import Orthoglide, as_orthoglide
 
 NAMES = ("jacobian_a", "jacobian_b", "det_a", "det_b", "dx_drho", "joint_velocities",
          "joint_accelerations")
@@ -78,7 +78,7 @@ def test_orthoglide_equations_refused_by_as_orthoglide_stay_generic():
                         constraints=ORTHOGLIDE.constraints, params={"l": 310},
                         home=dict(ORTHOGLIDE.home), limits={"x": (-100, 100)},
                         closed_forms=ORTHOGLIDE.closed_forms)
-    assert kin.robots.as_orthoglide(limited) is None
+    assert as_orthoglide(limited) is None
     maps = rate_maps(limited)
     assert maps.route == "generic" and maps.dx_drho == limited.dx_drho
 

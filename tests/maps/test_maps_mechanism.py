@@ -21,7 +21,6 @@ from orthoglide_cas.errors.fitting import (
     write_measurements,
 )
 from orthoglide_cas.kinematics import solvers
-from orthoglide_cas.kinematics.robots import resolve
 from orthoglide_cas.maps.accuracy_map import (
     LIMITS,
     OK,
@@ -36,6 +35,7 @@ from orthoglide_cas.maps.accuracy_map import (
 from orthoglide_cas.maps.placement import place
 from orthoglide_cas.mechanism import Mechanism
 from orthoglide_cas.mechanisms import LINEAR_DELTA, load, make_linear_delta
+from orthoglide_cas.mechanisms.orthoglide import resolve
 from orthoglide_cas.path.trajectory import Circle, joint_motion
 
 BIGLIDE = Path(__file__).resolve().parents[2] / "examples" / "biglide.toml"

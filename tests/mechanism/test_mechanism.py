@@ -15,7 +15,7 @@ from orthoglide_cas.base.exceptions import InputError, SingularityError
 from orthoglide_cas.kinematics import solvers
 from orthoglide_cas.mechanism import Mechanism, as_coords, parse_polynomial
 from orthoglide_cas.mechanisms import LINEAR_DELTA, ORTHOGLIDE, make_linear_delta
-from orthoglide_cas.mechanisms import _orthoglide_model as model
+from orthoglide_cas.mechanisms import orthoglide as model
 
 coord = st.floats(-150, 150, allow_nan=False)
 pose = st.tuples(coord, coord, coord).map(np.array)

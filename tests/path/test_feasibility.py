@@ -16,7 +16,7 @@ from orthoglide_cas.base.exceptions import SingularityError, WorkspaceError
 from orthoglide_cas.certify import certify_path, circle_workspace_exact, enclose_at
 from orthoglide_cas.cli import main
 from orthoglide_cas.maps.accuracy_map import SINGULAR, STATUS, evaluate_centers
-from orthoglide_cas.mechanisms._orthoglide_model import Orthoglide
+from orthoglide_cas.mechanisms.orthoglide import Orthoglide
 from orthoglide_cas.path.feasibility import decide_circle, decide_path
 from orthoglide_cas.path.trajectory import Circle, Segment, joint_motion, paper_trajectories
 

@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from orthoglide_cas.base.exceptions import InputError, SingularityError, WorkspaceError
-from orthoglide_cas.mechanisms._orthoglide_model import T
+from orthoglide_cas.mechanisms.orthoglide import T
 from orthoglide_cas.path.trajectory import (
     PAPER_CENTERS,
     Circle,

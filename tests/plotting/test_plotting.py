@@ -20,7 +20,7 @@ from orthoglide_cas import plotting as P  # noqa: E402
 from orthoglide_cas.base.exceptions import InputError  # noqa: E402
 from orthoglide_cas.base.paper import TABLE1, TABLE2, table2_tolerance  # noqa: E402
 from orthoglide_cas.errors import ErrorModel, trajectory_errors  # noqa: E402
-from orthoglide_cas.mechanisms._orthoglide_model import X_SYMBOLS  # noqa: E402
+from orthoglide_cas.mechanisms.orthoglide import X_SYMBOLS  # noqa: E402
 from orthoglide_cas.path.trajectory import (  # noqa: E402
     Circle,
     Segment,

@@ -31,8 +31,7 @@ from orthoglide_cas.errors import PAPER_MODEL
 from orthoglide_cas.errors.fitting._derivatives import local_polynomial_derivatives
 from orthoglide_cas.errors.fitting._models import K_UNITS, _sign
 from orthoglide_cas.errors.modes import mode_label
-from orthoglide_cas.kinematics.robots import Robot, resolve, robot_name
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Robot, resolve, robot_name
 
 _TIME_UNITS = {"s": 1.0, "ms": 1e-3}
 _LENGTH_UNITS = {"m": 1e3, "mm": 1.0, "um": 1e-3, "µm": 1e-3, "μm": 1e-3}
@@ -123,7 +122,7 @@ def _need_text(joints, pose) -> str:
 
 
 def read_measurements(path, units=None, window: int = 7, degree: int = 3,
-                      mode=None, robot: Robot = ORTHOGLIDE) -> Measurements:
+                      mode=None, robot: Robot = PROTOTYPE) -> Measurements:
     """Read and validate a measurement CSV; compute ρ (IKP if needed), ρ̇ and ρ̈.
 
     Parameters
@@ -327,7 +326,7 @@ def _mechanism_ikp(mech, X, run, runs: int, mode, name: str, pose_cols):
 
 def write_measurements(meas: Measurements, path, columns: str = "rho",
                        drho_unit: str = "um", mode=kin.DEFAULT_MODE,
-                       robot: Robot = ORTHOGLIDE) -> Path:
+                       robot: Robot = PROTOTYPE) -> Path:
     """Write measurements as a CSV :func:`read_measurements` reads (units in the header).
 
     ``columns="rho"`` writes the joints (rho1..3 for the Orthoglide), ``"xyz"`` the tool
@@ -396,7 +395,7 @@ def write_measurements(meas: Measurements, path, columns: str = "rho",
 def simulate_measurements(trajectories=("T1", "T2", "T3", "T4", "T5"), model=PAPER_MODEL,
                           friction_mm: float = 0.0, noise_um: float = 20.0,
                           samples: int = 2001, seed: int = 0, k_unit: str = "m",
-                          robot: Robot = ORTHOGLIDE, mode=None) -> Measurements:
+                          robot: Robot = PROTOTYPE, mode=None) -> Measurements:
     """Synthetic measurements: a known model plus Gaussian noise along the paper's circles.
 
     ``Δρ_i = model(ρ̇_i, ρ̈_i) / K_UNITS[k_unit] + friction_mm · sign(ρ̇_i) + N(0, noise)``

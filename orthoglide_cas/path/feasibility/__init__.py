@@ -21,7 +21,7 @@ Examples
 
 from __future__ import annotations
 
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE
 from orthoglide_cas.path._curves import Circle
 from orthoglide_cas.path.feasibility._mechanism import decide_mechanism_path
 from orthoglide_cas.path.feasibility._orthoglide import decide_orthoglide_path
@@ -41,7 +41,7 @@ __all__ = ["Feasibility", "STATUSES", "decide_path", "decide_circle", "decide_or
            "orthoglide_samples", "mechanism_samples", "relative_det", "relative_det_b"]
 
 
-def decide_path(traj, mode=None, robot=ORTHOGLIDE) -> Feasibility | None:
+def decide_path(traj, mode=None, robot=PROTOTYPE) -> Feasibility | None:
     """Decide whether a circle or segment stays feasible for all t in [0, T].
 
     Parameters
@@ -68,7 +68,7 @@ def decide_path(traj, mode=None, robot=ORTHOGLIDE) -> Feasibility | None:
     >>> decide_path(Segment((0, 0, 0), (30, 0, 0))).ok
     True
     """
-    from orthoglide_cas.kinematics.robots import resolve
+    from orthoglide_cas.mechanisms.orthoglide import resolve
 
     og, mech = resolve(robot)
     if og is not None:
@@ -76,7 +76,7 @@ def decide_path(traj, mode=None, robot=ORTHOGLIDE) -> Feasibility | None:
     return decide_mechanism_path(traj, mode, mech)
 
 
-def decide_circle(center, radius, plane="xy", mode=None, robot=ORTHOGLIDE) -> Feasibility | None:
+def decide_circle(center, radius, plane="xy", mode=None, robot=PROTOTYPE) -> Feasibility | None:
     """:func:`decide_path` for the circle of the given centre, radius and plane.
 
     Parameters

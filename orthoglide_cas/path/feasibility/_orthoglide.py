@@ -72,7 +72,7 @@ from flint import arb, fmpq, fmpz_poly
 
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import binary_fraction
-from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE, Orthoglide
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Orthoglide
 from orthoglide_cas.path._curves import Circle
 from orthoglide_cas.path.feasibility._conic import ConicPath as _ConicPath
 from orthoglide_cas.path.feasibility._conic import Root as _Root
@@ -412,7 +412,7 @@ def _box_regular(box: list[arb], l: Fraction) -> bool:
         flint.ctx.prec = old
 
 
-def decide_orthoglide_path(traj, mode="+++", robot: Orthoglide = ORTHOGLIDE) -> Feasibility | None:
+def decide_orthoglide_path(traj, mode="+++", robot: Orthoglide = PROTOTYPE) -> Feasibility | None:
     """Decide exactly whether a circle or segment stays feasible for all t in [0, T].
 
     Parameters

@@ -172,11 +172,11 @@ def orthoglide_samples(X: np.ndarray, signs, robot) -> tuple[np.ndarray, Sampled
 
     Examples
     --------
-    >>> from orthoglide_cas.mechanisms._orthoglide_model import ORTHOGLIDE
+    >>> from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE
     >>> X = np.zeros((3, 3, 2))            # three paths of two samples
     >>> X[:, 1] = [[50.0], [186.0], [248.0]]  # path 1 on the boundary (rho1 = x)
     >>> X[0, 2, 1] = 320.0                 # path 2 leaves the workspace
-    >>> rho, v = orthoglide_samples(X, (1, 1, 1), ORTHOGLIDE)
+    >>> rho, v = orthoglide_samples(X, (1, 1, 1), PROTOTYPE)
     >>> v.status.tolist(), v.index.tolist(), v.detail
     (['ok', 'serial', 'workspace'], [-1, 0, 1], ['', '', 'x^2 + z^2 > l^2'])
     """

@@ -66,7 +66,7 @@ def _check(base, other, exact: bool) -> None:
         raise SystemExit("benchmark aborted: statuses differ from the serial numpy map")
 
 
-def _robot_rows(args, kw, mock, amap_module) -> list:
+def _robot_rows(args, kw, mock, generic_module) -> list:
     """Rows for ``--robot``: the same grid in its pose variables, with and without the exact
     decision (the statuses may differ where the samples miss a crossing)."""
     from orthoglide_cas.maps.accuracy_map import box_grid
@@ -81,7 +81,7 @@ def _robot_rows(args, kw, mock, amap_module) -> list:
     rkw = dict(kw, robot=mech)
     r_t, r_map = _time(lambda: compute_map(grid, **rkw), args.repeats)
     decided = sum(r_map.params["feasibility"].values())
-    with mock.patch.object(amap_module, "decide_circle", lambda *a, **k: None):
+    with mock.patch.object(generic_module, "decide_circle", lambda *a, **k: None):
         s_t, _ = _time(lambda: compute_map(grid, **rkw), args.repeats)
     counts = ", ".join(f"{v} {k}" for k, v in r_map.counts().items() if v)
     per = 1e3 * (r_t - s_t) / decided if decided else float("nan")
@@ -115,9 +115,9 @@ def main(argv=None) -> int:
     # mode the package offers; the statuses may differ where samples miss a crossing)
     from unittest import mock
 
-    import orthoglide_cas.maps.accuracy_map as amap_module
+    import orthoglide_cas.maps._closed as closed_module
 
-    with mock.patch.object(amap_module, "_exact_status", lambda *a, **k: amap_module.OK):
+    with mock.patch.object(closed_module, "exact_status", lambda *a, **k: closed_module.OK):
         s_t, _ = _time(lambda: compute_map(grid, **kw), args.repeats)
     rows.append(("serial, numpy, samples only (exact decision off)", s_t,
                  f"the decision costs {1e3 * (base_t - s_t) / n:.2f} ms a centre"))
@@ -162,7 +162,9 @@ def main(argv=None) -> int:
         dask_rows.append(("Dask", None, "omitted: dask.distributed not installed"))
     rows += dask_rows
     if args.robot != "none":
-        rows += _robot_rows(args, kw, mock, amap_module)
+        import orthoglide_cas.maps._generic as generic_module
+
+        rows += _robot_rows(args, kw, mock, generic_module)
 
     lines = [
         f"Map of the paper's circle (r = 40 mm, 1 s, xy) over {n} centres (plane z = 0, "

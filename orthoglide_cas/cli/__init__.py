@@ -101,7 +101,7 @@ def main(argv: list[str] | None = None) -> int:
     """
     parser = build_parser()
     args = parser.parse_args(argv)
-    from orthoglide_cas.algebra.elimination._process import (
+    from orthoglide_cas.algebra.elimination import (
         EliminationTimeout,
         EngineError,
         time_limit,

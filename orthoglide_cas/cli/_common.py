@@ -214,32 +214,33 @@ def working_mode(text: str) -> str:
 
 
 def library_robot(mech):
-    """What the library is given for the ``--robot`` selection: the one place the CLI picks it.
+    """What the library is given for a ``--robot`` selection: the mechanism itself, the
+    built-in Orthoglide (:data:`orthoglide_cas.mechanisms.ORTHOGLIDE`) without ``--robot``.
 
-    ``mech`` None (no ``--robot``) is the Orthoglide, given as its record
-    (:data:`orthoglide_cas.mechanisms.orthoglide.PROTOTYPE`), whose closed forms every
-    stage then routes by :func:`orthoglide_cas.mechanisms.orthoglide.resolve`; any other selection
-    is the mechanism itself.
+    The commands take it, with the view they show it in, from
+    :func:`orthoglide_cas.cli.robot.select`; the library routes the Orthoglide through its
+    closed forms (:func:`orthoglide_cas.mechanisms.orthoglide.resolve`).
 
     Parameters
     ----------
     mech : Mechanism or None
-        The ``--robot`` mechanism (:func:`orthoglide_cas.cli.robot.selected_mechanism`).
+        The ``--robot`` mechanism (:func:`orthoglide_cas.cli.robot.selected_mechanism`);
+        None without ``--robot``.
 
     Returns
     -------
-    Orthoglide or Mechanism
+    Mechanism
         The ``robot`` argument of the library's functions.
 
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
-    >>> library_robot(None).l, library_robot(LINEAR_DELTA).name
-    (310, 'linear_delta')
+    >>> library_robot(None).name, library_robot(LINEAR_DELTA).name
+    ('orthoglide', 'linear_delta')
     """
-    from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE
+    from orthoglide_cas.mechanisms import ORTHOGLIDE
 
-    return PROTOTYPE if mech is None else mech
+    return mech or ORTHOGLIDE
 
 
 def os_reason(exc: OSError) -> str:

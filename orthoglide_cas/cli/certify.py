@@ -22,7 +22,6 @@ from orthoglide_cas.cli._common import (
     PAPER_CONVENTION_HELP,
     count_in,
     dump_json,
-    library_robot,
     number,
     working_mode,
 )
@@ -134,31 +133,29 @@ def run(args) -> int:
     0
     """
     from orthoglide_cas.certify import certify_trajectory
-    from orthoglide_cas.cli.robot import interface_circle, selected_mechanism
-    from orthoglide_cas.path.trajectory import Circle, paper_trajectory
+    from orthoglide_cas.cli.robot import select
+    from orthoglide_cas.errors.modes import mode_label
+    from orthoglide_cas.path.trajectory import paper_trajectory
 
-    mech = selected_mechanism(args)
-    robot = library_robot(mech)
+    t = select(args)
     if args.trajectory:
         if any(v is not None for v in (args.radius, args.duration, args.plane)):
             raise InputError("--radius, --duration and --plane go with --center, not with "
                              "--trajectory")
         traj = paper_trajectory(args.trajectory)
     else:
-        if mech is None and len(args.center) != 3:  # as argparse did with nargs=3
-            print("orthoglide-cas certify: error: argument --center: expected 3 arguments",
-                  file=sys.stderr)
+        nargs = t.view.nargs(t.mech)  # the Orthoglide's three, as argparse did with nargs=3
+        if nargs not in (None, len(args.center)):
+            print(f"orthoglide-cas certify: error: argument --center: expected {nargs} "
+                  "arguments", file=sys.stderr)
             raise SystemExit(2)
         radius = 40.0 if args.radius is None else args.radius
         duration = 1.0 if args.duration is None else args.duration
-        traj = Circle(tuple(args.center), radius, args.plane or "xy", duration) \
-            if mech is None else interface_circle(mech, args.center, radius,
-                                                  args.plane or "xy", duration)
-    if mech is not None and args.mode is not None and len(args.mode) != len(mech.joints):
-        raise InputError(f"--mode for {mech.name} needs {len(mech.joints)} signs, got "
-                         f"{args.mode!r}")
+        traj = t.view.circle(t.mech, args.center, radius, args.plane or "xy", duration)
+    if args.mode is not None:
+        mode_label(args.mode, t.mech)  # one sign per joint, checked before any work
     cert = certify_trajectory(traj, width=args.width, mode=args.mode, samples=args.samples,
-                              robot=robot)
+                              robot=t.mech)
     if args.json:
         print(dump_json(cert.as_dict()))
         return cert.exit_status

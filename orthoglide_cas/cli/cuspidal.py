@@ -73,12 +73,11 @@ def _radius(text: str) -> float:
 
 
 def _mechanism(args):
-    from orthoglide_cas import mechanisms
-    from orthoglide_cas.cli.robot import selected_mechanism
+    from orthoglide_cas.cli.robot import select
 
     if args.robot is None:
         args.robot = "3rpr"
-    return selected_mechanism(args) or mechanisms.get("orthoglide")
+    return select(args).mech
 
 
 def _fmt(values, digits: int = 6) -> str:

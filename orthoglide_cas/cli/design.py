@@ -12,17 +12,12 @@ from orthoglide_cas.base.limits import MAX_CENTRES
 from orthoglide_cas.cli._common import (
     count_in,
     dump_json,
-    library_robot,
     number,
     sample_count,
     working_mode,
 )
-from orthoglide_cas.cli.robot import (
-    CoordsFormatter,
-    add_robot_arguments,
-    plane_of,
-    selected_mechanism,
-)
+from orthoglide_cas.cli._mechanism import common_unit
+from orthoglide_cas.cli.robot import CoordsFormatter, add_robot_arguments, select
 
 K_HELP = ("error-model constants k1 k2 k3 (default Eq. 13: 4e-5 5e-7 2.4e-7; paper convention: "
           "delta rho in m from rates in mm/s, mm/s^2)")
@@ -62,9 +57,9 @@ def _cmd_fit(args) -> int:
         read_measurements,
     )
 
-    mech, robot = _robot(args)
+    t = _robot(args)
     meas = read_measurements(args.data, units=args.units, window=args.window,
-                             degree=args.degree, mode=args.mode, robot=robot)
+                             degree=args.degree, mode=args.mode, robot=t.mech)
     fit = fit_error_model(meas, args.model, per_joint=args.per_joint, k_unit=args.k_unit,
                           level=args.level)
     comparison = compare_models(meas)
@@ -91,8 +86,8 @@ def _cmd_fit(args) -> int:
     runs = ", ".join(r or "-" for r in meas.runs)
     print(f"{args.data}: {meas.n} samples, trajectories: {runs}")
     print(f"joints from {meas.source['rho']}; rates by {meas.source['rates']}")
-    if mech is not None:
-        print(f"robot {mech.name}: joints {', '.join(meas.joints)}")
+    if title := t.view.title(t.mech):
+        print(f"robot {title}: joints {', '.join(meas.joints)}")
     print("Table 1 of the data (um): min / max / mean |drho|")
     errors = [f"d{j}" for j in meas.joints]
     for row in stats:
@@ -189,26 +184,21 @@ def _add_path(p) -> None:
     add_robot_arguments(p)
 
 
-def _circle_plane(args, mech):
-    """``--circle-plane``: xy, yz or zx for the Orthoglide; pose indices for a mechanism."""
-    if mech is None:
-        if args.circle_plane not in ("xy", "yz", "zx"):
-            raise InputError(f"--circle-plane must be one of xy, yz, zx, got "
-                             f"{args.circle_plane!r:.40}")
-        return args.circle_plane
-    return plane_of(mech, args.circle_plane)
+def _circle_plane(args, t):
+    """``--circle-plane`` as the library takes it: xy, yz or zx for the Orthoglide, pose
+    indices for a mechanism (:attr:`orthoglide_cas.cli._routes.View.circle_plane`)."""
+    return t.view.circle_plane(t.mech, args.circle_plane, "--circle-plane")
 
 
 def _robot(args):
-    """``(mech or None, robot)``: None and the Orthoglide without ``--robot``, as before."""
-    mech = selected_mechanism(args)
-    if mech is None and args.mode is None:
-        args.mode = "+++"  # the Orthoglide's default, recorded as before
-    return mech, library_robot(mech)
+    """The ``--robot`` selection (:func:`~orthoglide_cas.cli.robot.select`), its default
+    working mode recorded in ``args`` for the provenance."""
+    from orthoglide_cas.errors.modes import mode_label
 
-
-def _names(symbols) -> list[str]:
-    return [s.name for s in symbols]
+    t = select(args)
+    if args.mode is None:
+        args.mode = mode_label(None, t.mech)  # the robot's default: +++ or the home's
+    return t
 
 
 def _model(args):
@@ -226,22 +216,23 @@ def _model(args):
 # --------------------------------------------------------------------------- map
 
 def _map_grid(args, mech):
-    """The grid of ``--plane/--range`` or ``--box``, in the robot's pose variables (``mech``
-    None: the Orthoglide's x, y, z; its ``--plane`` is always given, z=0 by default)."""
+    """The grid of ``--plane/--range`` or ``--box``, in the robot's pose variables: by
+    default the plane z=0 of a pose with a z (recorded in ``args`` for the provenance), or
+    the whole pose plane of a 2-D pose."""
     from orthoglide_cas.maps.accuracy_map import box_grid, plane_grid, pose_names
 
+    pose = pose_names(mech)
+    if args.plane is None and len(pose) != 2 and "z" in pose:
+        args.plane = "z=0"  # the default plane, recorded
     if args.box is not None:
         return box_grid(args.box, args.step, pose=mech)
     if args.plane is not None:
         return plane_grid(args.plane, args.range, args.step, pose=mech)
-    pose = pose_names(mech)
     if len(pose) == 2:  # the whole pose plane
         bounds = list(args.range) * 2 if len(args.range) == 2 else list(args.range)
         if len(bounds) != 4:
             raise InputError(f"range must be 2 or 4 numbers, got {len(args.range)}")
         return box_grid(bounds, args.step, pose=mech)
-    if "z" in pose:
-        return plane_grid("z=0", args.range, args.step, pose=mech)
     raise InputError(f"give --plane NAME=VALUE (one of {', '.join(pose)}) or --box for "
                      f"{mech.name}")
 
@@ -249,22 +240,21 @@ def _map_grid(args, mech):
 def _cmd_map(args) -> int:
     from orthoglide_cas.maps.accuracy_map import DEFAULT_SAMPLES, compute_map, pose_names
 
-    mech, robot = _robot(args)
-    if mech is None and args.plane is None:
-        args.plane = "z=0"  # the Orthoglide's default, recorded as before
+    t = _robot(args)
+    mech = t.mech
     grid = _map_grid(args, mech)
-    plane = _circle_plane(args, mech)
+    plane = _circle_plane(args, t)
     if grid.size > args.max_centres:
         raise InputError(f"{grid.size} centres exceed --max-centres {args.max_centres}; "
                          "use a larger --step or raise the limit")
-    if mech is not None and args.engine == "c":
-        raise InputError(f"--engine c is generated for the Orthoglide only; use --engine numpy "
-                         f"for {mech.name}")
+    if args.engine not in t.view.engines:
+        raise InputError(f"--engine {args.engine} is generated for the Orthoglide only; use "
+                         f"--engine numpy for {mech.name}")
     model = _model(args)
     with _client(args) as client:
         amap = compute_map(grid, radius=args.radius, plane=plane,
                            duration=args.duration, samples=args.samples or DEFAULT_SAMPLES,
-                           model=model, mode=args.mode, robot=robot, chunk=args.chunk,
+                           model=model, mode=args.mode, robot=mech, chunk=args.chunk,
                            client=client, engine=args.engine)
         if client is not None:
             amap.params["scheduler"] = args.scheduler or "local cluster"
@@ -283,11 +273,10 @@ def _cmd_map(args) -> int:
     print(f"{grid.size} centres ({' x '.join(map(str, grid.shape))}) in "
           f"{amap.elapsed_s:.2f} s on {amap.params['backend']}: {counts}")
     best = summary["best"]
-    names = ", ".join(pose_names(mech))  # the Orthoglide's (None): x, y, z
-    # the Orthoglide's closed forms (its l_mm recorded), whatever object named it: its summary
-    closed = "l_mm" in amap.params
-    unit = " mm" if closed else ""
-    if not closed:
+    names = ", ".join(pose_names(mech))
+    unit = common_unit(mech)  # mm when every pose coordinate is a length
+    unit = f" {unit}" if unit else ""
+    if "feasibility" in amap.params:  # the generic route's decisions (the closed forms have none)
         print(f"{mech.name}, mode {amap.params['mode']}; paths the samples accept, decided "
               "for all t: "
               + ", ".join(f"{v} {k}" for k, v in amap.params["feasibility"].items())
@@ -317,13 +306,13 @@ def _cmd_place(args) -> int:
     from orthoglide_cas.maps.accuracy_map import DEFAULT_SAMPLES, pose_names
     from orthoglide_cas.maps.placement import place
 
-    mech, robot = _robot(args)
-    plane = _circle_plane(args, mech)
+    t = _robot(args)
+    plane = _circle_plane(args, t)
     model = _model(args)
     with _client(args) as client:
         res = place(radius=args.radius, box=args.box, plane=plane,
                     duration=args.duration, samples=args.samples or DEFAULT_SAMPLES,
-                    model=model, mode=args.mode, robot=robot, coarse=args.coarse,
+                    model=model, mode=args.mode, robot=t.mech, coarse=args.coarse,
                     starts=args.starts,
                     allow_limits=args.allow_limits, check=not args.no_check,
                     certify_width=None if args.no_certify else args.certify_width,
@@ -339,10 +328,11 @@ def _cmd_place(args) -> int:
               "meets a singularity or exceeds an actuator limit)")
         return 1
     c = ", ".join(f"{v:.4f}" for v in res.center)
-    unit = " mm" if mech is None else ""
-    names = ", ".join(pose_names(mech))  # the Orthoglide's (None): x, y, z
-    if mech is not None:
-        print(f"{mech.name}, mode {res.params['mode']}; each pose coordinate in its own unit "
+    unit = common_unit(t.mech)  # mm when every pose coordinate is a length
+    unit = f" {unit}" if unit else ""
+    names = ", ".join(pose_names(t.mech))
+    if title := t.view.title(t.mech):
+        print(f"{title}, mode {res.params['mode']}; each pose coordinate in its own unit "
               "(mm for lengths, rad for angles)")
     print(f"best centre [{c}]{unit}: worst-axis max error {res.worst_max_mm:.5f}{unit} "
           f"({res.params['samples']} samples), status {res.status}")

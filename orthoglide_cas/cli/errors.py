@@ -26,44 +26,41 @@ __all__ = ["register"]
 
 def _cmd_errors(args) -> int:
     from orthoglide_cas.errors import ErrorModel, trajectory_errors
+    from orthoglide_cas.errors.modes import mode_label
+    from orthoglide_cas.mechanism.angles import angle_indices
     from orthoglide_cas.path.trajectory import joint_motion
 
-    mech = robot.selected_mechanism(args)  # None: the Orthoglide, exactly as before
-    circle, model_robot, mode = robot.robot_circle(args, mech)
+    t = robot.select(args)
+    circle = robot.robot_circle(args, t)
+    if args.mode is not None:
+        mode_label(args.mode, t.mech)  # one sign per joint, checked before any work
     model = ErrorModel(*args.k)
-    motion = joint_motion(circle, samples=args.samples, mode=mode, robot=model_robot)
+    motion = joint_motion(circle, samples=args.samples, mode=args.mode, robot=t.mech)
     res = trajectory_errors(motion, model)
     if args.json:
-        out = res.as_dict()
-        if mech is not None:  # keys and units from the mechanism's variables
-            out = robot.errors_json(mech, motion, res)
-        print(dump_json(out))
+        print(dump_json(t.view.errors_json(t.mech, motion, res)))
         return 0
-    axes = res.axes  # the Orthoglide's: x, y, z
-    unit = "mm" if mech is None else "units"
-    print(f"{circle.label}, {args.samples} samples, mode {mode if mech is None else motion.mode}"
-          + ("" if mech is None else f", {mech.name}"))
+    axes, title = res.axes, t.view.title(t.mech)
+    turned = set(angle_indices(t.mech))  # each coordinate's unit: rad for an angle, else mm
+    units = ["rad" if k in turned else "mm" for k in range(len(axes))]
+    unit = units[0] if len(set(units)) == 1 else "units"
+    print(f"{circle.label}, {args.samples} samples, mode {mode_label(motion.mode, t.mech)}"
+          + (f", {title}" if title else ""))
     print(PAPER_CONVENTION_HELP)
-    width, col = max(4, *(len(a) for a in axes)), 10 if mech is None else 12
+    width, col = max(4, *(len(a) for a in axes)), max(10, len(f"mean ({unit})"))
     print(f"{'axis':>{width}} {f'max ({unit})':>{col}} {f'mean ({unit})':>{col}} "
           f"{'worst-case max':>15}")
     for i, axis in enumerate(axes):
         print(f"{axis:>{width}} {res.max_mm[i]:{col}.4f} {res.mean_mm[i]:{col}.4f} "
               f"{res.worst_case.max_abs[i]:15.4f}")
-    if mech is not None:
-        from orthoglide_cas.mechanism.angles import angle_indices
-
-        turned = set(angle_indices(mech))
-        units = "; ".join(f"{a} in {'rad' if k in turned else 'mm'}"
-                          for k, a in enumerate(axes))
-        print(f"(each coordinate in its own unit, 1e3 x Eq. 15: {units})")
+    if title:  # a named robot: each coordinate's unit
+        print("(each coordinate in its own unit, 1e3 x Eq. 15: "
+              + "; ".join(f"{a} in {u}" for a, u in zip(axes, units, strict=True)) + ")")
     lim = res.limits
     if hasattr(lim, "lines"):  # a mechanism's own declared limits (not the Orthoglide's)
         print("\n".join(lim.lines()))
         return 0
-    names = [f"joint {i + 1}" for i in range(len(lim.peak_velocity))] if mech is None else \
-        [s.name for s in mech.joints]
-    for i, name in enumerate(names):
+    for i, name in enumerate(t.view.joint_names(t.mech)):
         print(f"{name}: peak |rho'| = {lim.peak_velocity[i]:8.2f} mm/s "
               f"(limit {lim.max_velocity:g}), peak |rho''| = {lim.peak_acceleration[i]:9.2f} "
               f"mm/s^2 (limit {lim.max_acceleration:g})")

@@ -1,6 +1,7 @@
 """The ``ikp`` and ``dkp`` subcommands: the inverse and direct kinematics at one point, the
 Orthoglide's closed forms (every working mode, both assembly modes) or, with ``--robot``, every
-certified real solution of any mechanism (:func:`orthoglide_cas.cli.robot.robot_command`).
+certified real solution of any mechanism (:func:`orthoglide_cas.cli.robot.robot_command`, the
+choice made by :mod:`orthoglide_cas.cli._routes`).
 
 Examples
 --------
@@ -12,51 +13,18 @@ Examples
 
 from __future__ import annotations
 
-import numpy as np
-
 import orthoglide_cas.cli.robot as robot
-from orthoglide_cas.cli._common import dump_json, working_mode
+from orthoglide_cas.cli._common import working_mode
 
 __all__ = ["register"]
 
 
 def _cmd_ikp(args) -> int:
-    status = robot.robot_command(args, "ikp")  # --robot; None: the Orthoglide's path below
-    if status is not None:
-        return status
-    from orthoglide_cas.kinematics import WORKING_MODES, ikp, mode_string
-
-    X = np.array([args.x, args.y, args.z])
-    modes = [args.mode] if args.mode else [mode_string(m) for m in WORKING_MODES]
-    sols = {m: ikp(X, m).tolist() for m in modes}
-    if args.json:
-        print(dump_json({"X": X.tolist(), "solutions": sols, "default_mode": "+++"}))
-        return 0
-    for m, rho in sols.items():
-        mark = "  (default)" if m == "+++" else ""
-        print(f"{m}  rho = [{rho[0]:.9g}, {rho[1]:.9g}, {rho[2]:.9g}]{mark}")
-    return 0
+    return robot.robot_command(args, "ikp")
 
 
 def _cmd_dkp(args) -> int:
-    status = robot.robot_command(args, "dkp")  # --robot; None: the Orthoglide's path below
-    if status is not None:
-        return status
-    from orthoglide_cas.kinematics import DEFAULT_ASSEMBLY, dkp_all
-
-    rho = np.array([args.rho1, args.rho2, args.rho3])
-    sols = {a: X.tolist() for a, X in dkp_all(rho).items()}
-    if args.json:
-        print(dump_json({
-            "rho": rho.tolist(),
-            "solutions": [{"assembly": a, "sign_det_A": a, "X": X,
-                           "default": a == DEFAULT_ASSEMBLY} for a, X in sols.items()],
-        }))
-        return 0
-    for a, X in sols.items():
-        mark = "  (default)" if a == DEFAULT_ASSEMBLY else ""
-        print(f"det(A) {'<' if a < 0 else '>'} 0  X = [{X[0]:.9g}, {X[1]:.9g}, {X[2]:.9g}]{mark}")
-    return 0
+    return robot.robot_command(args, "dkp")
 
 
 def register(subparsers) -> None:

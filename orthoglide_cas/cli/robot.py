@@ -3,10 +3,12 @@
 
 ``--robot NAME|FILE.toml`` picks a built-in (:data:`orthoglide_cas.mechanisms.BUILTINS`) or a
 mechanism file; ``--param NAME=VALUE`` (repeatable) changes a parameter, the value read
-exactly (:func:`orthoglide_cas.base.numbers.exact_rational`, never evaluated).  Without
-``--robot`` (or with ``--robot orthoglide`` and no ``--param``) the commands run the
-Orthoglide's closed forms exactly as before; any other mechanism goes through
-:mod:`orthoglide_cas.kinematics.solvers` (every real solution, labelled and Krawczyk-certified) and
+exactly (:func:`orthoglide_cas.base.numbers.exact_rational`, never evaluated).  :func:`select`
+turns the selection into the mechanism the library is given and the view the commands show
+it in, chosen once (:mod:`orthoglide_cas.cli._routes`): without ``--robot`` (or with
+``--robot orthoglide`` and no ``--param``) the built-in Orthoglide, shown exactly as before;
+any other mechanism by its own variables, through :mod:`orthoglide_cas.kinematics.solvers`
+(every real solution, labelled and Krawczyk-certified) and
 :func:`orthoglide_cas.algebra.elimination.eliminate`.
 
 Examples
@@ -21,15 +23,24 @@ linear_delta: IKP at (x, y, z) = [0, 0, 0]: 1 real solution(s), label = signs of
 from __future__ import annotations
 
 import argparse
-import math
 
-from orthoglide_cas.base.exceptions import InputError, SingularityError, WorkspaceError
-from orthoglide_cas.cli._common import DEFAULT_LENGTH, dump_json, library_robot, number
+from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.cli import _routes as routes
+from orthoglide_cas.cli._common import DEFAULT_LENGTH, dump_json, number
+from orthoglide_cas.cli._mechanism import (
+    angles,
+    errors_json,
+    interface_circle,
+    plane_of,
+    pose_center,
+    symbol_names,
+)
 
 __all__ = ["register", "add_robot_arguments", "add_coordinates", "param_assignment",
-           "add_circle_arguments", "plane_of", "robot_circle",
-           "selected_mechanism", "robot_command", "robot_projections", "ROBOT_PROJECTIONS",
-           "CoordsFormatter", "describe", "angles", "ROBOT_ONLY_PROJECTIONS", "errors_json"]
+           "add_circle_arguments", "plane_of", "robot_circle", "select", "interface_circle",
+           "pose_center", "selected_mechanism", "robot_command", "robot_projections",
+           "ROBOT_PROJECTIONS", "CoordsFormatter", "describe", "angles",
+           "ROBOT_ONLY_PROJECTIONS", "errors_json"]
 
 DEFAULT_ROBOT = "orthoglide"
 
@@ -172,119 +183,57 @@ def add_circle_arguments(parser) -> None:
                              "with --robot, two pose variables, 'xy' or 'x,y'")
 
 
-def plane_of(mech, text: str) -> tuple[int, int]:
-    """The pose indices of ``--plane`` for a mechanism: two pose names, ``"x,y"`` or, when
-    both are one letter, ``"xy"``.
+def robot_circle(args, target) -> object:
+    """The circle of ``--center/--radius/--duration/--plane``, checked against the robot.
 
-    Parameters
-    ----------
-    mech : Mechanism
-        The ``--robot`` mechanism.
-    text : str
-        The option's value.
-
-    Returns
-    -------
-    tuple of (int, int)
-        The indices in ``mech.pose`` of the two variables, in the order given.
-
-    Examples
-    --------
-    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
-    >>> plane_of(LINEAR_DELTA, "zx"), plane_of(LINEAR_DELTA, "y, z")
-    ((2, 0), (1, 2))
-    >>> plane_of(LINEAR_DELTA, "xw")
-    Traceback (most recent call last):
-    ...
-    orthoglide_cas.base.exceptions.InputError: --plane 'xw': linear_delta's pose variables are x,
-    y, z; give two of them, as 'xy' or 'x,y'
-    """
-    pose = _names(mech.pose)
-    parts = [p.strip() for p in text.split(",")] if "," in text else list(text)
-    if len(parts) != 2 or parts[0] == parts[1] or any(p not in pose for p in parts):
-        raise InputError(f"--plane {text!r:.40}: {mech.name}'s pose variables are "
-                         f"{', '.join(pose)}; give two of them, as 'xy' or 'x,y'")
-    return pose.index(parts[0]), pose.index(parts[1])
-
-
-def robot_circle(args, mech):
-    """``(circle, robot, mode)`` for ``--center/--radius/--duration/--plane/--mode``.
-
-    ``mech`` None is the Orthoglide: three centre values and a plane xy, yz or zx, as
-    before.  Otherwise one centre value per pose coordinate and the plane by pose names.
-    :class:`~orthoglide_cas.base.exceptions.InputError` for values that do not fit.
+    The number of centre values and the planes come from the robot
+    (:attr:`orthoglide_cas.cli._routes.View.circle`): the Orthoglide's three values and its
+    planes xy, yz, zx, or one value per pose coordinate of a mechanism and two of its pose
+    names.  :class:`~orthoglide_cas.base.exceptions.InputError` for values that do not fit.
 
     Parameters
     ----------
     args : argparse.Namespace
-        ``center``, ``radius``, ``duration``, ``plane`` (:func:`add_circle_arguments`), ``mode``.
-    mech : Mechanism or None
-        The ``--robot`` mechanism (:func:`selected_mechanism`); None: the Orthoglide.
+        ``center``, ``radius``, ``duration``, ``plane`` (:func:`add_circle_arguments`).
+    target : Target
+        The ``--robot`` selection (:func:`select`).
 
     Returns
     -------
-    tuple
-        The ``Circle``, the robot (:func:`~orthoglide_cas.cli._common.library_robot`), the
-        mode (or ``"+++"``).
-    """
-    from orthoglide_cas.path.trajectory import Circle
-
-    if mech is None:
-        if len(args.center) != 3:
-            raise InputError(f"--center for orthoglide takes 3 values (CX CY CZ), got "
-                             f"{len(args.center)}")
-        if args.plane not in ("xy", "yz", "zx"):
-            raise InputError(f"--plane must be one of xy, yz, zx, got {args.plane!r:.40}")
-        return (Circle(tuple(args.center), args.radius, args.plane, args.duration),
-                library_robot(mech), args.mode or "+++")
-    if args.mode is not None and len(args.mode) != len(mech.joints):
-        raise InputError(f"--mode for {mech.name} needs {len(mech.joints)} signs, got "
-                         f"{args.mode!r}")
-    return interface_circle(mech, args.center, args.radius, args.plane, args.duration), \
-        library_robot(mech), args.mode
-
-
-def interface_circle(mech, center, radius, plane: str, duration):
-    """The circle of ``--center`` (interface values, φ in rad), ``--radius``, ``--plane``
-    (pose names) and ``--duration``, labelled with the values as given.
+    Circle
+        The circle, in the robot's pose.
 
     Examples
     --------
-    >>> from orthoglide_cas.mechanisms import RPR3
-    >>> interface_circle(RPR3, [14.92, -1.34, 0.5], 1, "xy", 1).label
-    'circle r=1 at [14.92, -1.34, 0.5] (x,y)'
+    >>> args = argparse.Namespace(robot=None, param=[], center=[0.0, 0.0, 0.0], radius=40.0,
+    ...                           duration=1.0, plane="yz")
+    >>> robot_circle(args, select(args)).label
+    'circle r=40 at [0, 0, 0] (yz)'
     """
-    from orthoglide_cas.path.trajectory import Circle
-
-    pose_values = pose_center(mech, center)
-    i, j = plane_of(mech, plane)
-    pose = _names(mech.pose)
-    shown = ", ".join(f"{v:g}" for v in center)
-    label = f"circle r={radius:g} at [{shown}] ({pose[i]},{pose[j]})"
-    return Circle(pose_values, radius, (i, j), duration, name=label)
+    t = target
+    return t.view.circle(t.mech, args.center, args.radius, args.plane, args.duration)
 
 
-def pose_center(mech, values, option: str = "--center") -> tuple[float, ...]:
-    """The pose of ``--center``: one value per interface coordinate (φ in rad for an angle
-    pair, :mod:`orthoglide_cas.mechanism.angles`), as the mechanism's pose.
+def select(args):
+    """The ``--robot``/``--param`` selection as a :class:`~orthoglide_cas.cli._routes.Target`:
+    the mechanism the library is given and the view the commands show it in
+    (:func:`orthoglide_cas.cli._routes.target` of :func:`selected_mechanism`).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``robot`` and ``param``.
+
+    Returns
+    -------
+    Target
 
     Examples
     --------
-    >>> from orthoglide_cas.mechanisms import RPR3
-    >>> [round(v, 4) for v in pose_center(RPR3, [14.92, -1.34, 0.0])]
-    [14.92, -1.34, 1.0, 0.0]
-    >>> pose_center(RPR3, [1, 2, 3, 4])
-    Traceback (most recent call last):
-    ...
-    orthoglide_cas.base.exceptions.InputError: --center for 3rpr takes 3 values (x y phi), got 4
+    >>> select(argparse.Namespace(robot=None, param=[])).mech.name
+    'orthoglide'
     """
-    from orthoglide_cas.mechanism.angles import interface_names, to_pose
-
-    names = interface_names(mech)
-    if len(values) != len(names):
-        raise InputError(f"{option} for {mech.name} takes {len(names)} values "
-                         f"({' '.join(names)}), got {len(values)}")
-    return tuple(float(v) for v in to_pose(mech, list(values)))
+    return routes.target(selected_mechanism(args))
 
 
 def selected_mechanism(args):
@@ -329,20 +278,9 @@ def _with_params(mech, params: dict):
     return mech.with_params(rehome=True, **params)
 
 
-def _names(symbols) -> tuple[str, ...]:
-    return tuple(s.name for s in symbols)
-
-
-def _values(args, names: tuple[str, ...], command: str, robot: str, what: str) -> list:
-    if len(args.values) != len(names):
-        raise InputError(f"{command} for {robot} takes {len(names)} {what} "
-                         f"({' '.join(names)}), got {len(args.values)}")
-    return list(args.values)
-
-
-def robot_command(args, kind: str) -> int | None:
-    """Run ``ikp``/``dkp`` for ``--robot``; None (after checking the count and setting the
-    Orthoglide's attributes ``x, y, z`` / ``rho1, rho2, rho3``) for today's path.
+def robot_command(args, kind: str) -> int:
+    """Run ``ikp``/``dkp`` for the selected robot (:func:`select`): the Orthoglide's closed
+    forms (every working mode, both assembly modes) or any mechanism's certified solutions.
 
     Parameters
     ----------
@@ -353,206 +291,25 @@ def robot_command(args, kind: str) -> int | None:
 
     Returns
     -------
-    int or None
-        0 once a mechanism's solutions are printed on stdout; None for the Orthoglide.
+    int
+        0 once the solutions are printed on stdout.
 
     Raises
     ------
     InputError, WorkspaceError, SingularityError
         A wrong number of values or signs; no real solution; infinitely many.
-    """
-    mech = selected_mechanism(args)
-    if mech is None:
-        names = ("x", "y", "z") if kind == "ikp" else ("rho1", "rho2", "rho3")
-        what = "pose coordinates" if kind == "ikp" else "joint values"
-        for n, v in zip(names, _values(args, names, kind, DEFAULT_ROBOT, what), strict=True):
-            setattr(args, n, v)
-        return None
-    return _ikp(args, mech) if kind == "ikp" else _dkp(args, mech)
-
-
-def _fmt(values) -> str:
-    return "[" + ", ".join(f"{float(v):.9g}" for v in values) + "]"
-
-
-def _keyed(solutions) -> dict:
-    """label → solution, a second solution with the same label keyed ``label#2``."""
-    out: dict = {}
-    for s in solutions:
-        key, k = s.label, 1
-        while key in out:
-            k += 1
-            key = f"{s.label}#{k}"
-        out[key] = s
-    return out
-
-
-def _solve(solve, mech, values, what: str):
-    """``solve(mech, values)``, a singular case (infinitely many solutions) named with the
-    mechanism and the input."""
-    try:
-        return solve(mech, values)
-    except SingularityError as exc:
-        raise SingularityError(f"{mech.name}: {what}: {exc}") from None
-
-
-def _ikp(args, mech) -> int:
-    import numpy as np
-
-    from orthoglide_cas.kinematics import solvers
-    from orthoglide_cas.mechanism.angles import interface_names, to_pose
-
-    pose, joints = interface_names(mech), _names(mech.joints)
-    given = np.array(_values(args, pose, "ikp", mech.name, "pose coordinates"))
-    X = to_pose(mech, given)
-    sols = _solve(solvers.ikp_solutions, mech, X, f"IKP at ({', '.join(pose)}) = {_fmt(given)}")
-    if args.mode is not None:
-        if len(args.mode) != len(joints):
-            raise InputError(f"--mode for {mech.name} needs {len(joints)} signs, got "
-                             f"{args.mode!r}")
-        sols = [s for s in sols if s.label == args.mode]
-    if not sols:
-        where = f" on branch {args.mode!r}" if args.mode else ""
-        raise WorkspaceError(f"no real inverse kinematics of {mech.name}{where} at "
-                             f"({', '.join(pose)}) = {_fmt(given)}")
-    default = solvers.home_label(mech, "ikp")
-    keyed = _keyed(sols)
-    if args.json:
-        print(dump_json({"X": X.tolist(), **({"interface": dict(zip(pose, given.tolist(),
-                                                                      strict=True))}
-                                              if mech.angle_pairs else {}),
-                         "solutions": {k: s.value.tolist()
-                                                         for k, s in keyed.items()},
-                         "default_mode": default,
-                         "certified": {k: s.status for k, s in keyed.items()}}))
-        return 0
-    print(f"{mech.name}: IKP at ({', '.join(pose)}) = {_fmt(given)}: {len(sols)} real "
-          "solution(s), label = signs of dF_i/drho_i")
-    for k, s in keyed.items():
-        mark = "  (default)" if s.label == default else ""
-        print(f"{k}  ({', '.join(joints)}) = {_fmt(s.value)}  {s.status}{mark}")
-    return 0
-
-
-def _dkp(args, mech) -> int:
-    import numpy as np
-
-    from orthoglide_cas.kinematics import solvers
-
-    pose, joints = _names(mech.pose), _names(mech.joints)
-    rho = np.array(_values(args, joints, "dkp", mech.name, "joint values"))
-    sols = _solve(solvers.dkp_solutions, mech, rho, f"DKP at ({', '.join(joints)}) = "
-                  f"{_fmt(rho)}")
-    if not sols:
-        raise WorkspaceError(f"no real direct kinematics of {mech.name} at "
-                             f"({', '.join(joints)}) = {_fmt(rho)}")
-    default = solvers.home_label(mech, "dkp")
-    pairs = mech.angle_pairs
-    labels = [s.label for s in sols]
-    # a cuspidal robot: the sign of det A does not tell its assembly modes apart, so no
-    # solution is "the default", and the modes are numbered (by φ, then the pose)
-    cuspidal = len(set(labels)) < len(labels)
-    if cuspidal:
-        sols = sorted(sols, key=lambda s: (angles(pairs, s.value), tuple(s.value)))
-    if args.json:
-        print(dump_json({"rho": rho.tolist(), "solutions": [
-            {**({"mode": k + 1} if cuspidal else {}), "assembly": s.label,
-             "X": s.value.tolist(), **({"phi": angles(pairs, s.value)} if pairs else {}),
-             "default": s.label == default and not cuspidal, "certified": s.status}
-            for k, s in enumerate(sols)]}))
-        return 0
-    order = "phi, then the pose" if pairs else "the pose"
-    print(f"{mech.name}: DKP at ({', '.join(joints)}) = {_fmt(rho)}: {len(sols)} real "
-          "solution(s), label = sign of det A"
-          + (f" (the same label for several modes: the modes are numbered by {order})"
-             if cuspidal else "")
-          + ("; 0: det A rounds to 0 in floats, its sign not decided" if "0" in labels
-             else ""))
-    for k, s in enumerate(sols):
-        mark = "  (default)" if s.label == default and not cuspidal else ""
-        shown = "".join(f"  phi({pose[i]},{pose[j]}) = {a:.9g} rad" for (i, j), a in
-                        zip(pairs, angles(pairs, s.value), strict=True))
-        key = f"{k + 1} ({s.label})" if cuspidal else s.label
-        print(f"{key}  ({', '.join(pose)}) = {_fmt(s.value)}{shown}  {s.status}{mark}")
-    return 0
-
-
-#: ``errors --json`` keys that name mm, and their unit-neutral names for a mechanism.
-_UNIT_FREE_KEYS = {"max_mm": "max", "mean_mm": "mean", "worst_case_max_mm": "worst_case_max",
-                   "worst_case_mean_mm": "worst_case_mean", "joint_errors_mm": "joint_errors",
-                   "joint_positions_mm": "joint_positions",
-                   "joint_velocities_mm_s": "joint_velocities",
-                   "joint_accelerations_mm_s2": "joint_accelerations"}
-
-
-def errors_json(mech, motion, res) -> dict:
-    """``errors --json`` for a mechanism: unit-neutral keys, and ``units`` from its variables
-    (:mod:`orthoglide_cas.mechanism.actuators`: an angle in rad, a length in mm).
-
-    Parameters
-    ----------
-    mech : Mechanism
-    motion : JointMotion
-    res : TrajectoryErrors
-
-    Returns
-    -------
-    dict
 
     Examples
     --------
-    >>> from orthoglide_cas.errors import trajectory_errors
-    >>> from orthoglide_cas.mechanisms import RPR3
-    >>> from orthoglide_cas.path.trajectory import joint_motion
-    >>> circle = interface_circle(RPR3, [14.92, -1.34, 0.5], 0.2, "xy", 1)
-    >>> m = joint_motion(circle, samples=21, robot=RPR3)
-    >>> out = errors_json(RPR3, m, trajectory_errors(m))
-    >>> out["units"]["axes"], "max_mm" in out, out["actuator_limits"]["note"]
-    ({'x': 'mm', 'y': 'mm', 'phi': 'rad'}, False, 'no actuator limits declared')
+    >>> args = argparse.Namespace(robot=None, param=[], values=[300.0, 310.0, 320.0],
+    ...                           json=False)
+    >>> robot_command(args, "dkp")
+    det(A) < 0  X = [-9.83342014, 0.32249664, 10.1561686]  (default)
+    det(A) > 0  X = [203.277787, 206.559149, 209.947926]
+    0
     """
-    from orthoglide_cas.mechanism.actuators import joint_units, pose_units
-
-    axes, joints = list(res.axes), list(_names(mech.joints))
-    ju = joint_units(mech)
-    out = {"robot": mech.name, "pose": list(_names(mech.pose)), "axes": axes,
-           "joints": joints, "mode": motion.mode, "feasibility": motion.feasibility}
-    for key, value in res.as_dict().items():
-        out[_UNIT_FREE_KEYS.get(key, key)] = value
-    out["convention"] = ("value = scale * Eq.15 output (k's as printed, joint rates in the "
-                         "joints' units per s and per s^2), each axis in its unit (units.axes)")
-    out["units"] = {"axes": dict(zip(axes, pose_units(mech), strict=True)),
-                    "joints": dict(zip(joints, ju, strict=True)),
-                    "joint_velocities": {j: f"{u}/s" for j, u in zip(joints, ju, strict=True)},
-                    "joint_accelerations": {j: f"{u}/s^2"
-                                            for j, u in zip(joints, ju, strict=True)}}
-    return out
-
-
-def angles(pairs, X) -> list[float]:
-    """φ = atan2(sin, cos) in (−π, π] for each (cosine, sine) pose pair of ``X``.
-
-    Parameters
-    ----------
-    pairs : sequence of (int, int)
-        The (cosine, sine) indices (:attr:`~orthoglide_cas.mechanism.Mechanism.angle_pairs`).
-    X : sequence of float
-        A pose.
-
-    Returns
-    -------
-    list of float
-        One angle (rad) per pair.
-
-    Examples
-    --------
-    >>> angles(((0, 1),), [-1.0, -0.0])
-    [3.141592653589793]
-    """
-    out = []
-    for i, j in pairs:
-        a = math.atan2(float(X[j]), float(X[i]))
-        out.append(a + 2 * math.pi if a <= -math.pi else a)
-    return out
+    t = select(args)
+    return (t.view.ikp if kind == "ikp" else t.view.dkp)(args, t.mech)
 
 
 # ----------------------------------------------------------------------------------------
@@ -580,7 +337,6 @@ def robot_projections(args) -> list:
         ``--robot``/``--param`` with one of the Orthoglide's own projections, or options
         that do not apply.
     """
-    from orthoglide_cas import mechanisms
     from orthoglide_cas.analysis.robot_projection import robot_projection
 
     if args.name in ROBOT_ONLY_PROJECTIONS:
@@ -595,7 +351,7 @@ def robot_projections(args) -> list:
     if args.l != DEFAULT_LENGTH:
         raise InputError(f"--l applies to the Orthoglide's projections; with {args.name} use "
                          "--param l=VALUE")
-    mech = selected_mechanism(args) or mechanisms.get(DEFAULT_ROBOT)
+    mech = select(args).mech
     options = {"engine": args.engine, "cache": not args.no_cache}
     if args.name == "trajectory":
         return [robot_projection(mech, "trajectory", circle=_robot_circle(args, mech),
@@ -612,19 +368,18 @@ def _robot_circle(args, mech):
     """The circle of ``--center/--radius/--plane/--duration`` for a mechanism's trajectory."""
     if args.center is None or args.trajectory:
         raise InputError(f"the trajectory projection of {mech.name} takes --center (one value "
-                         f"per pose coordinate: {' '.join(_names(mech.pose))}); --trajectory "
-                         "names the Orthoglide's circles")
+                         f"per pose coordinate: {' '.join(symbol_names(mech.pose))}); "
+                         "--trajectory names the Orthoglide's circles")
     return interface_circle(mech, args.center, args.radius, args.plane, args.duration)
 
 
 def _dkp_projection(args):
     """``eliminate dkp --robot R [--joints ...]``: the DKP's univariate and its factors."""
-    from orthoglide_cas import mechanisms
     from orthoglide_cas.analysis.dkp_projection import dkp_projection
 
     if args.center is not None or args.trajectory:
         raise InputError("--center/--trajectory only apply to 'trajectory'")
-    mech = selected_mechanism(args) or mechanisms.get(DEFAULT_ROBOT)
+    mech = select(args).mech
     return dkp_projection(mech, getattr(args, "joints", None), engine=args.engine,
                           cache=not args.no_cache, what="--joints")
 
@@ -654,8 +409,8 @@ def describe(mech) -> dict:
     (['rho1', 'rho2', 'rho3'], {'l': '310'}, '310')
     """
     point = mech.home_point
-    return {"name": mech.name, "joints": list(_names(mech.joints)),
-            "pose": list(_names(mech.pose)),
+    return {"name": mech.name, "joints": list(symbol_names(mech.joints)),
+            "pose": list(symbol_names(mech.pose)),
             "params": {k: str(v) for k, v in mech.params.items()},
             "home": {s.name: str(point[s]) for s in (*mech.pose, *mech.joints)},
             "constraints": [str(e) for e in mech.constraints],

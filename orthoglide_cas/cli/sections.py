@@ -84,13 +84,12 @@ def _exact(text: str, what: str):
 
 
 def _cmd(args) -> int:
-    from orthoglide_cas import mechanisms
     from orthoglide_cas.analysis import assembly_modes as am
-    from orthoglide_cas.cli.robot import selected_mechanism
+    from orthoglide_cas.cli.robot import select
 
     if args.output and not str(args.output).lower().endswith((".png", ".svg", ".pdf")):
         raise InputError(f"--output must end in .png, .svg or .pdf, got {args.output!r:.60}")
-    mech = selected_mechanism(args) or mechanisms.get("orthoglide")
+    mech = select(args).mech
     joint, text = args.joint
     if joint not in [s.name for s in mech.joints]:
         raise InputError(f"{mech.name} has no joint {joint!r:.40}; its joints are "

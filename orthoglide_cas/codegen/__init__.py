@@ -41,6 +41,8 @@ and return φ (:mod:`._interface`), and fixed algebraic parameters are named dou
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 import sympy as sp
@@ -58,7 +60,7 @@ from orthoglide_cas.codegen._build import (
     c_compiler,
 )
 from orthoglide_cas.codegen._c import generate_c
-from orthoglide_cas.codegen._common import select_functions
+from orthoglide_cas.codegen._common import ORTHOGLIDE_STYLE, select_functions
 from orthoglide_cas.codegen._functions import (
     FUNCTION_NAMES,
     L_RANGE,
@@ -90,6 +92,7 @@ from orthoglide_cas.codegen._newton import NEWTON_MAX_ITERATIONS, NEWTON_RTOL, N
 from orthoglide_cas.codegen._octave import generate_octave
 from orthoglide_cas.codegen._python import generate_python
 from orthoglide_cas.codegen._schedule import batch_reciprocals
+from orthoglide_cas.mechanisms.orthoglide import resolve
 
 __all__ = [
     "LANGUAGES",
@@ -171,26 +174,73 @@ def _names(functions) -> list[str]:
     return select_functions(functions, FUNCTION_NAMES)
 
 
-def _route(robot, l, mode, assembly):
-    """``("orthoglide", l)`` for the Orthoglide (``robot`` None, an Orthoglide, or a mechanism
-    with its equations, :func:`orthoglide_cas.mechanisms.orthoglide.resolve`), else ``("mechanism",
-    mech)``."""
-    if robot is None:
-        return "orthoglide", LEG_LENGTH if l is None else l
-    from orthoglide_cas.mechanisms.orthoglide import resolve
+@dataclass(frozen=True)
+class _Target:
+    """What the code export does for one robot, chosen once by :func:`_route`: ``check``
+    ``(og, mech, l, assembly)`` gives the target (the Orthoglide's ``l``, or the mechanism),
+    ``programs`` ``(target, functions, params, k, mode, assembly)`` its lowered programs,
+    ``prefix`` ``(target)`` the default prefix and ``style`` ``(target, prefix)`` the
+    :class:`~orthoglide_cas.codegen._common.Style` of the files."""
 
-    og, mech = resolve(robot)
-    if og is not None:
-        if l is not None and _exact(l, "l") != _exact(og.l, "l"):
-            raise InputError(f"l = {l} contradicts the robot's l = {og.l}: give one of them")
-        return "orthoglide", og.l
+    kind: str
+    check: Callable
+    programs: Callable
+    prefix: Callable
+    style: Callable
+
+
+def _orthoglide_l(og, mech, l, assembly):
+    """The Orthoglide's ``l`` (a given ``l`` must agree with it)."""
+    if l is not None and _exact(l, "l") != _exact(og.l, "l"):
+        raise InputError(f"l = {l} contradicts the robot's l = {og.l}: give one of them")
+    return og.l
+
+
+def _mechanism(og, mech, l, assembly):
+    """The mechanism (``l`` and ``assembly`` are the Orthoglide's options)."""
     if l is not None:
         raise InputError(f"l applies to the Orthoglide; {mech.name}'s parameters are its own "
                          "(robot.with_params(...); --param NAME=VALUE on the command line)")
     if assembly != -1:
         raise InputError(f"mode and assembly apply to the Orthoglide's closed forms; "
                          f"{mech.name}'s Newton functions take an initial guess instead")
-    return "mechanism", mech  # a mode: the closed ikp's, checked by mechanism_programs
+    return mech  # a mode: the closed ikp's, checked by mechanism_programs
+
+
+def _orthoglide_programs(l, functions, params, k, mode, assembly) -> list:
+    from orthoglide_cas.kinematics import parse_mode
+
+    signs = parse_mode(mode)
+    try:
+        kk = tuple(k) if k is not None else None
+        hash((l, kk))  # the lowered programs are cached on these
+    except TypeError:
+        raise InputError(f"l must be a number and k three numbers, got l={l!r}, k={k!r}") from None
+    return [program(n, params, l, kk, signs, assembly) for n in _names(functions)]
+
+
+def _mechanism_programs(mech, functions, params, k, mode, assembly) -> list:
+    return mechanism_programs(mech, functions, params, k,
+                              None if mode in ("+++", (1, 1, 1)) else mode)
+
+
+#: The Orthoglide's closed forms (:mod:`._functions`), and any other mechanism's programs
+#: (:mod:`._mechanism`).
+_ORTHOGLIDE = _Target("orthoglide", _orthoglide_l, _orthoglide_programs,
+                      lambda l: "orthoglide", lambda l, prefix: ORTHOGLIDE_STYLE)
+_MECHANISM = _Target("mechanism", _mechanism, _mechanism_programs,
+                     lambda mech: c_identifier(mech.name), mechanism_style)
+
+
+def _route(robot, l, mode, assembly) -> tuple[_Target, object]:
+    """The code export's one dispatch: ``(target, what)``, the Orthoglide's (``robot`` None:
+    ``l`` or the prototype's; an Orthoglide, or a mechanism with its equations,
+    :func:`orthoglide_cas.mechanisms.orthoglide.resolve`: its ``l``) or the mechanism's."""
+    if robot is None:
+        return _ORTHOGLIDE, LEG_LENGTH if l is None else l
+    og, mech = resolve(robot)
+    target = _ORTHOGLIDE if og is not None else _MECHANISM
+    return target, target.check(og, mech, l, assembly)
 
 
 def programs(functions=None, params: str = "args", l=None, k=tuple(PAPER_K), mode="+++",
@@ -234,30 +284,17 @@ def programs(functions=None, params: str = "args", l=None, k=tuple(PAPER_K), mod
     ...
     orthoglide_cas.base.exceptions.InputError: unknown function(s) nope; choose from ikp, dkp, ...
     """
-    from orthoglide_cas.kinematics import parse_mode
-
-    kind, what = _route(robot, l, mode, assembly)
-    if kind == "mechanism":
-        return mechanism_programs(what, functions, params, k,
-                                  None if mode in ("+++", (1, 1, 1)) else mode)
-    l = what
-    signs = parse_mode(mode)
-    try:
-        kk = tuple(k) if k is not None else None
-        hash((l, kk))  # the lowered programs are cached on these
-    except TypeError:
-        raise InputError(f"l must be a number and k three numbers, got l={l!r}, k={k!r}") from None
-    return [program(n, params, l, kk, signs, assembly) for n in _names(functions)]
+    target, what = _route(robot, l, mode, assembly)
+    return target.programs(what, functions, params, k, mode, assembly)
 
 
 def _prefix(prefix, robot, l, mode, assembly) -> tuple[str, object]:
-    kind, what = _route(robot, l, mode, assembly)
+    target, what = _route(robot, l, mode, assembly)
     if prefix is None:
-        prefix = "orthoglide" if kind == "orthoglide" else c_identifier(what.name)
+        prefix = target.prefix(what)
     if not isinstance(prefix, str) or not prefix.isidentifier() or not prefix.isascii():
         raise InputError(f"prefix must be a C identifier, got {prefix!r}")
-    style = mechanism_style(what, prefix) if kind == "mechanism" else None
-    return prefix, style
+    return prefix, target.style(what, prefix)
 
 
 def generate(lang: str, functions=None, params: str = "args", l=None, k=tuple(PAPER_K),
@@ -295,8 +332,6 @@ def generate(lang: str, functions=None, params: str = "args", l=None, k=tuple(PA
         raise InputError(f"unknown language {lang!r}; choose from {', '.join(LANGUAGES)}")
     prefix, style = _prefix(prefix, robot, l, mode, assembly)
     progs = programs(functions, params, l, k, mode, assembly, robot)
-    if style is None:
-        return _GENERATORS[lang](progs, prefix, __version__, sp.__version__)
     return _GENERATORS[lang](progs, prefix, __version__, sp.__version__, style)
 
 

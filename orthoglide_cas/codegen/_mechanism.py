@@ -512,17 +512,26 @@ def mechanism_function_names(mech: Mechanism) -> tuple[str, ...]:
     return (*MECHANISM_FUNCTION_NAMES[:i], "ikp", *MECHANISM_FUNCTION_NAMES[i:])
 
 
-def mechanism_names(functions, mech: Mechanism | None = None) -> list[str]:
-    """The requested functions of a mechanism, in :func:`mechanism_function_names` order
-    (:data:`MECHANISM_FUNCTION_NAMES` without ``mech``).
+def mechanism_names(functions, mech: Mechanism) -> list[str]:
+    """The requested functions of a mechanism, in :func:`mechanism_function_names` order.
+
+    Parameters
+    ----------
+    functions : list of str, comma-separated str, or None (all)
+    mech : Mechanism
+
+    Returns
+    -------
+    list of str
+        The names, in :func:`mechanism_function_names` order.
 
     Examples
     --------
-    >>> mechanism_names("projection,det_a")
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> mechanism_names("projection,det_a", LINEAR_DELTA)
     ['det_a', 'projection']
     """
-    catalogue = MECHANISM_FUNCTION_NAMES if mech is None else mechanism_function_names(mech)
-    return select_functions(functions, catalogue, " for a mechanism")
+    return select_functions(functions, mechanism_function_names(mech), " for a mechanism")
 
 
 def _signs(mech: Mechanism, mode) -> tuple[int, ...]:

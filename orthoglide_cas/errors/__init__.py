@@ -28,10 +28,10 @@ from orthoglide_cas.base.checks import show
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import finite_float
 from orthoglide_cas.base.paper import K as PAPER_K_EXACT
+from orthoglide_cas.errors._routes import ops
 from orthoglide_cas.kinematics.rates import rate_maps
-from orthoglide_cas.kinematics.solvers import dkp_near
 from orthoglide_cas.mechanism import angles
-from orthoglide_cas.mechanisms.orthoglide import Robot, resolve
+from orthoglide_cas.mechanisms.orthoglide import Robot
 from orthoglide_cas.path.trajectory import JointMotion, LimitCheck, check_limits, check_motion
 
 __all__ = [
@@ -41,6 +41,7 @@ __all__ = [
     "PAPER_SCALE",
     "joint_errors",
     "project_rss",
+    "time_average",
     "project_worst_case",
     "project_linear",
     "exact_errors",
@@ -347,20 +348,9 @@ def exact_errors(
     True
     """
     check_motion(motion)
-    og, mech = resolve(motion.robot if robot is None else robot)
+    o, og, mech = ops(motion.robot if robot is None else robot)
     delta = _scale(scale) * joint_errors(motion, model)
-    if og is None:
-        moved = dkp_near(mech, motion.rho + delta, motion.X)
-        if not mech.angle_pairs:
-            return moved - motion.X
-        # the interface: Δφ in rad, the angle difference taken in (−π, π]
-        diff = angles.from_pose(mech, moved) - angles.from_pose(mech, motion.X)
-        for k in angles.angle_indices(mech):
-            diff[k] = np.angle(np.exp(1j * diff[k]))
-        return diff
-    assembly = kin.check_assembly(assembly, "assembly")
-    base = kin.dkp(motion.rho, assembly, og)
-    return kin.dkp(motion.rho + delta, assembly, og) - base
+    return o.exact(og or mech, motion, delta, assembly)
 
 
 @dataclass(frozen=True)
@@ -413,11 +403,33 @@ def axis_statistics(values: np.ndarray) -> AxisStatistics:
 
     return AxisStatistics(
         row(values.min(axis=1)), row(values.max(axis=1)), row(absval.max(axis=1)),
-        row(_time_average(absval)),
+        row(time_average(absval)),
     )
 
 
-def _time_average(values: np.ndarray) -> np.ndarray:
+def time_average(values: np.ndarray) -> np.ndarray:
+    """The time average of each row of equally spaced samples (the trapezoidal rule).
+
+    Finite values near the float limit are averaged scaled, so a finite input never gives
+    ``inf``.
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        ``(rows, n)`` samples at equally spaced times over the whole interval.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(rows,)``: the mean of each row over time (the single sample when ``n == 1``).
+
+    Examples
+    --------
+    >>> time_average(np.array([[0.0, 1.0, 2.0], [1.0, 1.0, 1.0]])).tolist()
+    [1.0, 1.0]
+    >>> time_average(np.array([[0.0, 1.0]])).tolist()
+    [0.5]
+    """
     n = values.shape[1]
     if n < 2:
         return values[:, 0]
@@ -512,7 +524,7 @@ def trajectory_errors(
     e = joint_errors(motion, model)
     scale = _scale(scale)
     robot = motion.robot if robot is None else robot
-    mech = resolve(robot)[1]
+    mech = ops(robot)[2]
     route = "generic" if motion.route == "generic" else "auto"  # as the motion was computed
     jac = rate_maps(robot, route=route).dx_drho(motion.X, motion.rho)
     if mech.angle_pairs:  # Δφ = c Δs − s Δc in rad at the interface (never the Orthoglide)

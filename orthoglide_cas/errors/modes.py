@@ -8,13 +8,7 @@ label, checked; measurements, accuracy maps and placements record it.
 
 from __future__ import annotations
 
-import numpy as np
-
-from orthoglide_cas import kinematics as kin
-from orthoglide_cas.base.checks import show
-from orthoglide_cas.base.exceptions import InputError
-from orthoglide_cas.kinematics.solvers import home_label
-from orthoglide_cas.mechanisms.orthoglide import resolve
+from orthoglide_cas.errors._routes import ops
 
 __all__ = ["mode_label"]
 
@@ -48,16 +42,5 @@ def mode_label(mode, robot) -> str:
     orthoglide_cas.base.exceptions.InputError: mode for linear_delta needs 3 signs (+ or -), got
     '++'
     """
-    og, mech = resolve(robot)
-    if og is not None:
-        return kin.mode_string(kin.parse_mode(kin.DEFAULT_MODE if mode is None else mode))
-    k = len(mech.joints)
-    if mode is None:
-        return home_label(mech, "ikp")
-    if isinstance(mode, tuple | list) and all(
-            isinstance(v, int | np.integer) and not isinstance(v, bool) and v in (-1, 1)
-            for v in mode):
-        mode = "".join("+" if v > 0 else "-" for v in mode)
-    if not isinstance(mode, str) or len(mode) != k or set(mode) - {"+", "-"}:
-        raise InputError(f"mode for {mech.name} needs {k} signs (+ or -), got {show(mode)}")
-    return mode
+    o, og, mech = ops(robot)
+    return o.mode_label(og or mech, mode)

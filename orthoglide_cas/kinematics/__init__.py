@@ -6,10 +6,22 @@ in mm.  The formulas are those of :mod:`orthoglide_cas.mechanisms._orthoglide_sy
 for numpy
 (the tests compare both); the direct kinematics are evaluated from the derived expressions.
 The formulas live in :mod:`orthoglide_cas.mechanisms._orthoglide_closed` and
-:mod:`orthoglide_cas.mechanisms._orthoglide_rates` (re-exported here); :func:`ikp`,
-:func:`ikp_all`, :func:`dkp` and :func:`dkp_all` also take any other mechanism, for
-:mod:`orthoglide_cas.kinematics.solvers`.  :func:`rate_maps` gives a stage the rate maps of
-any robot (these closed forms for the Orthoglide, a mechanism's methods otherwise).
+:mod:`orthoglide_cas.mechanisms._orthoglide_rates` (re-exported here).  :func:`rate_maps` gives
+a stage the rate maps of any robot (these closed forms for the Orthoglide, a mechanism's
+methods otherwise).
+
+:func:`ikp`, :func:`ikp_all`, :func:`dkp` and :func:`dkp_all` are the X-first fronts of the
+robot-first :mod:`orthoglide_cas.kinematics.solvers` (``ikp(X, mode, robot)`` is
+``solvers.ikp(robot, X, mode)``), through the layer's one route choice
+(:func:`orthoglide_cas.kinematics.rates.ops`): any mechanism other than the Orthoglide goes to
+the solvers; the Orthoglide (the default) keeps its closed forms called directly.  Those give
+the solvers' numbers bit for bit, but not their errors and keys: outside the workspace a
+:class:`~orthoglide_cas.base.exceptions.WorkspaceError` that names the violated inequality and
+the point (the solvers': "no real inverse kinematics on branch '+++' at some sample"), a bad
+mode or assembly refused as an :class:`~orthoglide_cas.base.exceptions.InputError` (the
+solvers: a branch not found), :func:`ikp_all` raising where a point is outside (the solvers:
+NaN, or no branch), :func:`dkp_all` keyed by the sign ``-1``/``+1`` (the solvers: ``"-"``/``"+"``),
+and one working mode computed instead of all eight.
 
 Examples
 --------
@@ -24,8 +36,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from orthoglide_cas.kinematics.rates import Rates, rate_maps
-from orthoglide_cas.mechanisms import _orthoglide_closed as _closed
+from orthoglide_cas.kinematics.rates import Rates, ops, rate_maps
+from orthoglide_cas.mechanisms import ORTHOGLIDE
 from orthoglide_cas.mechanisms._orthoglide_closed import (
     DEFAULT_ASSEMBLY,
     DEFAULT_MODE,
@@ -47,7 +59,7 @@ from orthoglide_cas.mechanisms._orthoglide_rates import (
     leg_vectors,
     relative_det_a,
 )
-from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Orthoglide
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Orthoglide, Robot  # noqa: F401
 
 __all__ = [
     "WORKING_MODES",
@@ -75,19 +87,9 @@ __all__ = [
     "rate_maps",
 ]
 
-def _generic(robot):
-    """The Mechanism when ``robot`` is not the Orthoglide (its closed forms below), else None,
-    and the Orthoglide to use."""
-    from orthoglide_cas.mechanisms.orthoglide import resolve
-
-    if isinstance(robot, Orthoglide):
-        return None, robot
-    og, mech = resolve(robot)
-    return (None, og) if og is not None else (mech, None)
-
 
 def ikp(
-    X, mode: tuple[int, int, int] | str | None = None, robot: Orthoglide = PROTOTYPE
+    X, mode: tuple[int, int, int] | str | None = None, robot: Robot = ORTHOGLIDE
 ) -> np.ndarray:
     """Inverse kinematics ρ = γ(X) in one working mode (Eq. 3).
 
@@ -98,8 +100,10 @@ def ikp(
     mode : sign tuple or string
         Working mode; the default ``+++`` is the paper's, ``rho_i = X_i + sqrt(...)``.
     robot : Orthoglide or Mechanism
-        The Orthoglide (leg length), or any mechanism: then
-        :func:`orthoglide_cas.kinematics.solvers.ikp` (``mode`` its label, default the home's).
+        The Orthoglide (default: the paper's, l = 310 mm; a record or a mechanism with its
+        equations: its closed form), or any other mechanism: then
+        :func:`orthoglide_cas.kinematics.solvers.ikp` ``(robot, X, mode)`` (``mode`` its
+        label, default the home's).
 
     Returns
     -------
@@ -126,15 +130,11 @@ def ikp(
     >>> ikp([0.0, 0.0, 0.0], robot=LINEAR_DELTA)
     array([200., 200., 200.])
     """
-    mech, robot = _generic(robot)
-    if mech is not None:
-        from orthoglide_cas.kinematics import solvers
-
-        return solvers.ikp(mech, X, mode)
-    return _closed.ikp(X, mode, robot)
+    o, og, mech = ops(robot)
+    return o.ikp(og or mech, X, mode)
 
 
-def ikp_all(X, robot: Orthoglide = PROTOTYPE) -> dict[str, np.ndarray]:
+def ikp_all(X, robot: Robot = ORTHOGLIDE) -> dict[str, np.ndarray]:
     """All eight working modes, keyed by sign string.
 
     Parameters
@@ -142,7 +142,8 @@ def ikp_all(X, robot: Orthoglide = PROTOTYPE) -> dict[str, np.ndarray]:
     X : array_like, shape (3,) or (3, n)
         Tool-centre position(s) (x, y, z), mm.
     robot : Orthoglide or Mechanism
-        The Orthoglide (default: the paper's, l = 310 mm), or any mechanism.
+        The Orthoglide (default: the paper's, l = 310 mm), or any other mechanism: then
+        :func:`orthoglide_cas.kinematics.solvers.ikp_all` ``(robot, X)``.
 
     Returns
     -------
@@ -155,18 +156,15 @@ def ikp_all(X, robot: Orthoglide = PROTOTYPE) -> dict[str, np.ndarray]:
     >>> sols = ikp_all([0.0, 0.0, 0.0])
     >>> len(sols), sols["---"].tolist()
     (8, [-310.0, -310.0, -310.0])
-
-    Any other mechanism: :func:`orthoglide_cas.kinematics.solvers.ikp_all` (its real branches).
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> ikp_all([0.0, 0.0, 0.0], LINEAR_DELTA)["+++"].tolist()
+    [200.0, 200.0, 200.0]
     """
-    mech, robot = _generic(robot)
-    if mech is not None:
-        from orthoglide_cas.kinematics import solvers
-
-        return solvers.ikp_all(mech, X)
-    return _closed.ikp_all(X, robot)
+    o, og, mech = ops(robot)
+    return o.ikp_all(og or mech, X)
 
 
-def dkp(rho, assembly: int | None = None, robot: Orthoglide = PROTOTYPE) -> np.ndarray:
+def dkp(rho, assembly: int | None = None, robot: Robot = ORTHOGLIDE) -> np.ndarray:
     """Direct kinematics X = β(ρ) in one assembly mode.
 
     The two real solutions come from a scaled closed form (no overflow or underflow for any
@@ -184,7 +182,8 @@ def dkp(rho, assembly: int | None = None, robot: Orthoglide = PROTOTYPE) -> np.n
         Sign of det(A) on the branch.  ``-1`` (default) is the home-pose branch, the one
         reached from the paper's working mode near the isotropic pose.
     robot : Orthoglide or Mechanism
-        The Orthoglide, or any mechanism: then :func:`orthoglide_cas.kinematics.solvers.dkp`
+        The Orthoglide (default: the paper's, l = 310 mm), or any other mechanism: then
+        :func:`orthoglide_cas.kinematics.solvers.dkp` ``(robot, rho, assembly)``
         (``assembly`` its label or ±1, default the home's).
 
     Returns
@@ -208,15 +207,11 @@ def dkp(rho, assembly: int | None = None, robot: Orthoglide = PROTOTYPE) -> np.n
     >>> dkp([1e-100, 1e-100, 1e-100]).round(6)     # tiny joints: legs through the origin
     array([-178.978583, -178.978583, -178.978583])
     """
-    mech, robot = _generic(robot)
-    if mech is not None:
-        from orthoglide_cas.kinematics import solvers
-
-        return solvers.dkp(mech, rho, assembly)
-    return _closed.dkp(rho, assembly, robot)
+    o, og, mech = ops(robot)
+    return o.dkp(og or mech, rho, assembly)
 
 
-def dkp_all(rho, robot: Orthoglide = PROTOTYPE) -> dict:
+def dkp_all(rho, robot: Robot = ORTHOGLIDE) -> dict:
     """Both assembly modes, keyed by the sign of det(A).
 
     Parameters
@@ -224,7 +219,8 @@ def dkp_all(rho, robot: Orthoglide = PROTOTYPE) -> dict:
     rho : array_like, shape (3,) or (3, n)
         Joint values (ρ1, ρ2, ρ3), mm.
     robot : Orthoglide or Mechanism
-        The Orthoglide (default: the paper's, l = 310 mm), or any mechanism.
+        The Orthoglide (default: the paper's, l = 310 mm), or any other mechanism: then
+        :func:`orthoglide_cas.kinematics.solvers.dkp_all` ``(robot, rho)``.
 
     Returns
     -------
@@ -237,10 +233,10 @@ def dkp_all(rho, robot: Orthoglide = PROTOTYPE) -> dict:
     [-1, 1]
 
     Any other mechanism: :func:`orthoglide_cas.kinematics.solvers.dkp_all` (keyed by its labels).
-    """
-    mech, robot = _generic(robot)
-    if mech is not None:
-        from orthoglide_cas.kinematics import solvers
 
-        return solvers.dkp_all(mech, rho)
-    return _closed.dkp_all(rho, robot)
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> sorted(dkp_all([200.0, 200.0, 200.0], LINEAR_DELTA))
+    ['+', '-']
+    """
+    o, og, mech = ops(robot)
+    return o.dkp_all(og or mech, rho)

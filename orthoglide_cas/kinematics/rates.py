@@ -1,7 +1,15 @@
-"""The rate maps of a robot, one route: its closed forms where it has them, else the generic
-methods of the :class:`~orthoglide_cas.mechanism.Mechanism`.
+"""The kinematics layer's one route choice, and the rate maps of a robot.
 
-The seven maps are the Jacobians ``A = ∂F/∂X`` and ``B = ∂F/∂ρ``, their determinants,
+:func:`ops` is the one place the layer asks which robot it was given
+(:func:`~orthoglide_cas.mechanisms.orthoglide.resolve`): it returns the :class:`Ops` of the
+route, chosen once, as data.  The Orthoglide (a record, or a mechanism with its equations at
+any ``l`` and one common joint range) gets its closed forms
+(:mod:`orthoglide_cas.mechanisms._orthoglide_closed`); any other mechanism the robot-first
+solvers of :mod:`orthoglide_cas.kinematics.solvers`.  The X-first
+:func:`orthoglide_cas.kinematics.ikp` and its siblings, and :func:`rate_maps`, only call the
+chosen :class:`Ops`.
+
+The seven rate maps are the Jacobians ``A = ∂F/∂X`` and ``B = ∂F/∂ρ``, their determinants,
 ``dX/dρ = −A⁻¹B`` and the joint velocities and accelerations.  A mechanism family may carry
 them in closed form, as data (:class:`~orthoglide_cas.mechanism.ClosedForms`, found by
 :func:`orthoglide_cas.mechanisms.closed_forms`); :func:`rate_maps` gives a stage the maps to call,
@@ -15,6 +23,8 @@ Examples
 array([1., 2., 3.])
 >>> rate_maps(LINEAR_DELTA).route
 'generic'
+>>> ops(ORTHOGLIDE)[0].name, ops(LINEAR_DELTA)[0].name
+('closed', 'table')
 """
 
 from __future__ import annotations
@@ -24,13 +34,144 @@ from dataclasses import dataclass, fields
 
 from orthoglide_cas.base.checks import show
 from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.kinematics import solvers
+from orthoglide_cas.mechanism import ClosedForms, Mechanism
 from orthoglide_cas.mechanisms import ORTHOGLIDE, closed_forms
-from orthoglide_cas.mechanisms.orthoglide import resolve
+from orthoglide_cas.mechanisms import _orthoglide_closed as closed
+from orthoglide_cas.mechanisms.orthoglide import Orthoglide, resolve
 
-__all__ = ["ROUTES", "Rates", "rate_maps"]
+__all__ = ["ROUTES", "Ops", "ops", "Rates", "rate_maps"]
 
 #: The routes :func:`rate_maps` takes: ``auto`` (closed forms where there are), ``generic``.
 ROUTES = ("auto", "generic")
+
+
+@dataclass(frozen=True)
+class Ops:
+    """What the kinematics layer does for one robot, chosen once by :func:`ops`.
+
+    Each kinematics map takes the robot first, then the arguments of the X-first entry of
+    its name (:func:`orthoglide_cas.kinematics.ikp` ...): the robot is the
+    :class:`~orthoglide_cas.mechanisms.orthoglide.Orthoglide` record on the ``closed``
+    route, the :class:`~orthoglide_cas.mechanism.Mechanism` on the others.
+
+    Attributes
+    ----------
+    name : str
+        ``closed`` (the Orthoglide's closed forms), ``table`` (the solvers of
+        :mod:`orthoglide_cas.kinematics.solvers`, and the rate maps of the mechanism's table)
+        or ``generic`` (the solvers, and the mechanism's own rate methods).
+    ikp, ikp_all, dkp, dkp_all : callable
+        ``ikp(robot, X, mode)``, ``ikp_all(robot, X)``, ``dkp(robot, rho, assembly)``,
+        ``dkp_all(robot, rho)``.
+    rates : callable
+        ``rates(mech)``: the closed-form rate maps the route uses, by name (a dict).
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import ORTHOGLIDE
+    >>> o, og, mech = ops(ORTHOGLIDE)
+    >>> o.name, o.ikp(og, [0.0, 0.0, 0.0], "-++").tolist()
+    ('closed', [-310.0, 310.0, 310.0])
+    >>> sorted(o.rates(mech))[:2]
+    ['det_a', 'det_b']
+    """
+
+    name: str
+    ikp: Callable
+    ikp_all: Callable
+    dkp: Callable
+    dkp_all: Callable
+    rates: Callable
+
+
+def _closed_ikp(og: Orthoglide, X, mode):
+    return closed.ikp(X, mode, og)
+
+
+def _closed_ikp_all(og: Orthoglide, X):
+    return closed.ikp_all(X, og)
+
+
+def _closed_dkp(og: Orthoglide, rho, assembly):
+    return closed.dkp(rho, assembly, og)
+
+
+def _closed_dkp_all(og: Orthoglide, rho):
+    return closed.dkp_all(rho, og)
+
+
+def _orthoglide_rates(mech: Mechanism) -> dict:
+    """The Orthoglide's closed-form rates, or those of the mechanism's own table."""
+    return {**closed_forms(ORTHOGLIDE).rates, **closed_forms(mech).rates}
+
+
+def _table_rates(mech: Mechanism) -> dict:
+    """The rates of the mechanism's table (:func:`orthoglide_cas.mechanisms.closed_forms`)."""
+    return (closed_forms(mech) or ClosedForms()).rates
+
+
+def _no_rates(mech: Mechanism) -> dict:
+    return {}
+
+
+_SOLVERS = {"ikp": solvers.ikp, "ikp_all": solvers.ikp_all, "dkp": solvers.dkp,
+            "dkp_all": solvers.dkp_all}
+#: The Orthoglide's closed forms.
+_CLOSED = Ops("closed", _closed_ikp, _closed_ikp_all, _closed_dkp, _closed_dkp_all,
+              _orthoglide_rates)
+#: Any other mechanism: the solvers (their own fast route included) and its table's rates.
+_TABLE = Ops("table", **_SOLVERS, rates=_table_rates)
+#: The solvers and the mechanism's rate methods: ``route="generic"``, and the Orthoglide's
+#: equations that :func:`~orthoglide_cas.mechanisms.orthoglide.as_orthoglide` refuses (pose
+#: limits, unequal joint ranges: every stage of such a mechanism is generic).
+_GENERIC = Ops("generic", **_SOLVERS, rates=_no_rates)
+
+
+def ops(robot, route: str = "auto",
+        name: str = "robot") -> tuple[Ops, Orthoglide | None, Mechanism]:
+    """The kinematics layer's one dispatch: the :class:`Ops` of ``robot``'s route.
+
+    Parameters
+    ----------
+    robot : Orthoglide or Mechanism
+        A stage's ``robot`` argument.
+    route : {"auto", "generic"}
+        ``generic`` forces the solvers and the mechanism's rate methods.
+    name : str
+        The argument's name in the error message.
+
+    Returns
+    -------
+    tuple
+        ``(ops, og, mech)``: the route's :class:`Ops`, the
+        :class:`~orthoglide_cas.mechanisms.orthoglide.Orthoglide` that ``robot`` is (or None)
+        and ``robot`` as a Mechanism (:func:`~orthoglide_cas.mechanisms.orthoglide.resolve`).
+        The robot to hand the maps is ``og or mech``.
+
+    Raises
+    ------
+    InputError
+        A robot that is neither an Orthoglide nor a Mechanism, or an unknown route.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA, ORTHOGLIDE
+    >>> [ops(r, route)[0].name for r, route in
+    ...  [(ORTHOGLIDE, "auto"), (ORTHOGLIDE, "generic"), (LINEAR_DELTA, "auto")]]
+    ['closed', 'generic', 'table']
+    >>> o, og, mech = ops(LINEAR_DELTA)
+    >>> og, o.ikp(og or mech, [0.0, 0.0, 0.0]).tolist()
+    (None, [200.0, 200.0, 200.0])
+    """
+    og, mech = resolve(robot, name)
+    if route not in ROUTES:
+        raise InputError(f"route must be 'auto' or 'generic', got {show(route)}")
+    if route == "generic":
+        return _GENERIC, og, mech
+    if og is not None:
+        return _CLOSED, og, mech
+    return (_GENERIC if mech.structure_key == ORTHOGLIDE.structure_key else _TABLE), og, mech
 
 
 @dataclass(frozen=True)
@@ -114,17 +255,7 @@ def rate_maps(robot, route: str = "auto", name: str = "robot") -> Rates:
     ...
     orthoglide_cas.base.exceptions.InputError: route must be 'auto' or 'generic', got 'closed'
     """
-    og, mech = resolve(robot, name)
-    if route not in ROUTES:
-        raise InputError(f"route must be 'auto' or 'generic', got {show(route)}")
-    if route == "generic":
-        fast = {}
-    elif og is not None:  # as the stages: the Orthoglide's closed forms, or its table's own
-        fast = {**closed_forms(ORTHOGLIDE).rates, **closed_forms(mech).rates}
-    elif mech.structure_key == ORTHOGLIDE.structure_key:
-        fast = {}  # the Orthoglide's equations with pose limits or unequal joint ranges
-    else:
-        table = closed_forms(mech)
-        fast = {} if table is None else table.rates
+    o, _, mech = ops(robot, route, name)
+    fast = o.rates(mech)
     maps = {n: fast[n] if n in fast else getattr(mech, n) for n in _NAMES}
     return Rates(**maps, route="closed" if fast else "generic")

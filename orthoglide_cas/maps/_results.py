@@ -1,5 +1,7 @@
 """Per-centre results of a map (private part of :mod:`orthoglide_cas.maps.accuracy_map`):
-the errors, peaks and status of each centre's circle, and the worst-axis objective over them.
+the errors, peaks and status of each centre's circle, the worst-axis objective over them, and
+what both routes of :mod:`orthoglide_cas.maps._routes` share (the status codes, the check of
+the centres, the recording of a chunk's errors, the model's description).
 """
 
 from __future__ import annotations
@@ -9,6 +11,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from orthoglide_cas.base.exceptions import InputError
+from orthoglide_cas.errors import ErrorModel, time_average
+
+#: Status codes, by index.
+STATUS: tuple[str, ...] = ("ok", "limits", "workspace", "singular", "serial")
+OK, LIMITS, WORKSPACE, SINGULAR, SERIAL = range(5)
+#: The status code of each status of the feasibility chain and of an exact decision.
+EXACT_STATUS = {"ok": OK, "workspace": WORKSPACE, "joint_range": WORKSPACE,
+                "serial": SERIAL, "singular": SINGULAR}
 
 
 @dataclass
@@ -117,3 +127,92 @@ def objective_description(pose, angle_rows) -> str:
                 "(the pose has no length axis)")
     return (f"max over the length axes ({', '.join(lengths)}) of max over t of |dX_i|, mm; "
             f"the angle axes ({', '.join(angles)}) are not in it: their max is worst_max_rad, rad")
+
+
+def centre_array(centers, rows: int, what: str = "") -> np.ndarray:
+    """``centers`` as a finite float array of shape ``(rows, m)``.
+
+    Parameters
+    ----------
+    centers : array_like
+        Circle centres, coordinate first.
+    rows : int
+        The number of coordinates.
+    what : str, optional
+        Said after the expected shape in the error message.
+
+    Returns
+    -------
+    numpy.ndarray, shape (rows, m)
+
+    Examples
+    --------
+    >>> centre_array([[0], [1], [2]], 3).shape
+    (3, 1)
+    >>> centre_array([[0, 1]], 3)
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.base.exceptions.InputError: centers must have shape (3, m), got (1, 2)
+    """
+    try:
+        centers = np.asarray(centers, dtype=float)
+    except (TypeError, ValueError, OverflowError) as exc:
+        raise InputError(f"centers must be finite numbers of shape ({rows}, m): {exc}") from None
+    if centers.ndim != 2 or centers.shape[0] != rows:
+        raise InputError(f"centers must have shape ({rows}, m){what}, got {centers.shape}")
+    if not np.all(np.isfinite(centers)):
+        raise InputError("centers contain a non-finite value")
+    return centers
+
+
+def record(out: CenterErrors, idx: np.ndarray, dx: np.ndarray, rhod: np.ndarray,
+           rhodd: np.ndarray) -> None:
+    """Write the errors and peak rates of the centres ``idx`` into ``out``.
+
+    Parameters
+    ----------
+    out : CenterErrors
+        The chunk's results (changed in place).
+    idx : numpy.ndarray of int
+        The centres computed, in ``out``'s order.
+    dx : numpy.ndarray, shape (pose, len(idx), n)
+        The projected errors ``|ΔX_i|`` per sample.
+    rhod, rhodd : numpy.ndarray, shape (joints, len(idx), n)
+        The joint velocities and accelerations per sample.
+
+    Examples
+    --------
+    >>> out = CenterErrors(*(np.full((1, 2), np.nan) for _ in range(4)), np.zeros(2, np.int8))
+    >>> record(out, np.array([1]), np.array([[[1.0, 3.0]]]), np.ones((1, 1, 2)),
+    ...        -np.ones((1, 1, 2)))
+    >>> out.max_mm.tolist(), out.mean_mm.tolist(), out.peak_acceleration.tolist()
+    ([[nan, 3.0]], [[nan, 2.0]], [[nan, 1.0]])
+    """
+    out.max_mm[:, idx] = dx.max(axis=-1)
+    out.mean_mm[:, idx] = time_average(dx.reshape(-1, dx.shape[-1])).reshape(dx.shape[0], -1)
+    out.peak_velocity[:, idx] = np.abs(rhod).max(axis=-1)
+    out.peak_acceleration[:, idx] = np.abs(rhodd).max(axis=-1)
+
+
+def model_description(model) -> dict:
+    """What a map or a placement records of its error model.
+
+    Parameters
+    ----------
+    model : ErrorModel or a fitted model
+        The model of the joint errors.
+
+    Returns
+    -------
+    dict
+        The paper form's k's, or the fitted model's ``as_dict()``, or its repr.
+
+    Examples
+    --------
+    >>> model_description(ErrorModel(1.0, 2.0, 3.0))
+    {'k': [1.0, 2.0, 3.0], 'form': 'k1 + k2 rhod + k3 rhodd'}
+    """
+    if isinstance(model, ErrorModel):
+        return {"k": list(model.k), "form": "k1 + k2 rhod + k3 rhodd"}
+    describe = getattr(model, "as_dict", None)
+    return describe() if describe else {"model": repr(model)}

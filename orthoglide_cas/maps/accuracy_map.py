@@ -50,33 +50,32 @@ import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 
-from orthoglide_cas import kinematics as kin
 from orthoglide_cas.base.checks import flag, show
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.jsonio import dump_json
-from orthoglide_cas.base.limits import MAX_POINTS, check_centres, check_points, check_samples
-from orthoglide_cas.base.numbers import bounded_int, finite_float
+from orthoglide_cas.base.limits import MAX_POINTS, check_centres, check_samples
+from orthoglide_cas.base.numbers import bounded_int
 from orthoglide_cas.base.provenance import versions
-from orthoglide_cas.errors import (
-    PAPER_MODEL,
-    PAPER_SCALE,
-    ErrorModel,
-    _time_average,
-    check_model,
-    project_rss,
-)
+from orthoglide_cas.errors import PAPER_MODEL, PAPER_SCALE, ErrorModel
 from orthoglide_cas.errors.modes import mode_label
-from orthoglide_cas.kinematics.rates import rate_maps
-from orthoglide_cas.kinematics.solvers import follow_ikp_paths
 from orthoglide_cas.maps._grids import Grid, box_grid, parse_plane, plane_grid, pose_names
-from orthoglide_cas.maps._results import CenterErrors, objective_description
-from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Orthoglide, Robot, check_robot, resolve
-from orthoglide_cas.path.feasibility import branch_samples, decide_circle, orthoglide_samples
+from orthoglide_cas.maps._results import (  # noqa: F401 - the status codes, re-exported
+    LIMITS,
+    OK,
+    SERIAL,
+    SINGULAR,
+    STATUS,
+    WORKSPACE,
+    CenterErrors,
+    objective_description,
+)
+from orthoglide_cas.maps._routes import ops
+from orthoglide_cas.mechanisms import ORTHOGLIDE
+from orthoglide_cas.mechanisms.orthoglide import Robot
 from orthoglide_cas.path.trajectory import Circle
 
 __all__ = [
@@ -96,28 +95,12 @@ __all__ = [
     "compute_map",
 ]
 
-#: Status codes, by index.
-STATUS: tuple[str, ...] = ("ok", "limits", "workspace", "singular", "serial")
-OK, LIMITS, WORKSPACE, SINGULAR, SERIAL = range(5)
-
 #: Samples per circle for maps.  At 401 samples the max of the paper's five circles is within
 #: 4e-4 mm of its 20001-sample value and the time average within 1e-7 mm (docs/design-tools.md);
 #: the paper prints its Table 2 to 0.1 mm or 0.01 mm.
 DEFAULT_SAMPLES = 401
 #: Centres per vectorised chunk (also the unit of work of a distributed task).
 DEFAULT_CHUNK = 128
-
-
-def _centres(centers, rows: int, what: str) -> np.ndarray:
-    try:
-        centers = np.asarray(centers, dtype=float)
-    except (TypeError, ValueError, OverflowError) as exc:
-        raise InputError(f"centers must be finite numbers of shape ({rows}, m): {exc}") from None
-    if centers.ndim != 2 or centers.shape[0] != rows:
-        raise InputError(f"centers must have shape ({rows}, m){what}, got {centers.shape}")
-    if not np.all(np.isfinite(centers)):
-        raise InputError("centers contain a non-finite value")
-    return centers
 
 
 def evaluate_centers(
@@ -129,7 +112,7 @@ def evaluate_centers(
     model=PAPER_MODEL,
     scale: float = PAPER_SCALE,
     mode=None,
-    robot: Robot = PROTOTYPE,
+    robot: Robot = ORTHOGLIDE,
     engine: str = "numpy",
 ) -> CenterErrors:
     """Errors of the circle placed at each centre, all centres at once (one numpy pass).
@@ -192,179 +175,12 @@ def evaluate_centers(
     if engine == "c" and not isinstance(model, ErrorModel):
         raise InputError("the C engine evaluates the paper's model form k1 + k2 rhod + k3 rhodd "
                          "only; use engine='numpy' for fitted models")
-    og, mech = resolve(robot)
-    if og is None:
-        return _evaluate_mechanism(centers, radius, plane, duration, samples, model, scale,
-                                   mode, mech, engine)
-    robot = og
-    centers = _centres(centers, 3, "")
-    samples = check_samples(samples)
-    check_points(centers.shape[1], samples)  # the arrays below are (3, centres, samples)
-    check_model(model)
-    check_robot(robot)
-    scale = finite_float(scale, "scale", positive=True)
-    if not isinstance(samples, int | np.integer) or samples < 2:
-        raise InputError(f"samples must be an integer >= 2, got {show(samples)}")
-    mode = kin.DEFAULT_MODE if mode is None else mode
-    signs = kin.parse_mode(mode)
-    m = centers.shape[1]
-    shape3 = (3, m)
-    out = CenterErrors(np.full(shape3, np.nan), np.full(shape3, np.nan),
-                       np.full(shape3, np.nan), np.full(shape3, np.nan),
-                       np.zeros(m, dtype=np.int8))
-    if m == 0:
-        return out
-    circle = Circle((0.0, 0.0, 0.0), radius, plane, duration)
-    t = np.linspace(0.0, circle.duration, int(samples))
-    offset, vel, acc = circle.position(t), circle.velocity(t), circle.acceleration(t)
-
-    X = centers[:, :, None] + offset[:, None, :]  # (3, m, n)
-    rho, verdict = orthoglide_samples(X, signs, robot)  # the feasibility chain of joint_motion
-    for name, code in _EXACT_STATUS.items():
-        out.status[verdict.status == name] = code
-    idx = np.flatnonzero(verdict.ok)
-    X, rho = X[:, idx], rho[:, idx]
-    # the samples cannot see a singularity crossed between two of them: decide exactly
-    exact = np.array([_exact_status(centers[:, n], radius, plane, mode, robot) for n in idx],
-                     dtype=np.int8)
-    bad = exact != OK
-    out.status[idx[bad]] = exact[bad]
-    if bad.any():
-        idx, X, rho = idx[~bad], X[:, ~bad], rho[:, ~bad]
-    if idx.size == 0:
-        return out
-
-    Xd = np.broadcast_to(vel[:, None, :], X.shape)
-    Xdd = np.broadcast_to(acc[:, None, :], X.shape)
-    if engine == "c":
-        rhod, rhodd, dx = _rates_and_projection_c(X, Xd, Xdd, model, mode, robot)
-        dx = scale * dx
-    else:
-        maps = rate_maps(robot)  # the closed forms
-        rhod = maps.joint_velocities(X, rho, Xd)
-        rhodd = maps.joint_accelerations(X, rho, Xd, rhod, Xdd)
-        jac = maps.dx_drho(X, rho, check=False)
-        dx = scale * project_rss(jac, np.asarray(model(rhod, rhodd), dtype=float))
-    out.max_mm[:, idx] = dx.max(axis=-1)
-    out.mean_mm[:, idx] = _time_average(dx.reshape(-1, dx.shape[-1])).reshape(3, -1)
-    out.peak_velocity[:, idx] = np.abs(rhod).max(axis=-1)
-    out.peak_acceleration[:, idx] = np.abs(rhodd).max(axis=-1)
-    over = ((out.peak_velocity[:, idx] > robot.limits.max_velocity).any(axis=0)
-            | (out.peak_acceleration[:, idx] > robot.limits.max_acceleration).any(axis=0))
-    out.status[idx[over]] = LIMITS
-    return out
-
-
-def _evaluate_mechanism(centers, radius, plane, duration, samples, model, scale, mode, mech,
-                        engine) -> CenterErrors:
-    """:func:`evaluate_centers` for a mechanism other than the Orthoglide."""
-    if engine == "c":
+    o, og, mech = ops(robot)
+    if engine not in o.engines:
         raise InputError(f"the C engine is generated for the Orthoglide only; use "
                          f"engine='numpy' for {mech.name}")
-    from orthoglide_cas.mechanism.angles import (
-        angle_indices,
-        interface_jacobian,
-        interface_names,
-        to_pose,
-    )
-
-    pose = list(interface_names(mech))
-    dim, k = len(pose), len(mech.joints)
-    centers = _centres(centers, dim, f" (one row per pose coordinate of {mech.name}: "
-                                     f"{', '.join(pose)})")
-    samples = check_samples(samples)
-    check_points(centers.shape[1], samples)
-    check_model(model)
-    scale = finite_float(scale, "scale", positive=True)
-    if not isinstance(samples, int | np.integer) or samples < 2:
-        raise InputError(f"samples must be an integer >= 2, got {show(samples)}")
-    label = mode_label(mode, mech)
-    m = centers.shape[1]
-    out = CenterErrors(np.full((dim, m), np.nan), np.full((dim, m), np.nan),
-                       np.full((k, m), np.nan), np.full((k, m), np.nan),
-                       np.zeros(m, dtype=np.int8), np.full(m, "", dtype=object),
-                       angle_rows=angle_indices(mech))
-    circle = Circle((0.0,) * len(mech.pose), radius, plane, duration)
-    if m == 0:
-        return out
-    centers = to_pose(mech, centers)  # interface → pose: (c, s) = (cos φ, sin φ)
-    t = np.linspace(0.0, circle.duration, int(samples))
-    offset, vel, acc = circle.position(t), circle.velocity(t), circle.acceleration(t)
-
-    X = centers[:, :, None] + offset[:, None, :]  # (pose, m, n)
-    branch = follow_ikp_paths(mech, X, label)  # the IKP of joint_motion, all paths at once
-    verdict = branch_samples(mech, X, branch.rho, branch.lost)  # joint_motion's chain
-    for name, code in _EXACT_STATUS.items():
-        out.status[verdict.status == name] = code
-    idx = np.flatnonzero(verdict.ok)
-    for n in idx:  # the samples cannot see what happens between two of them: decide
-        decision = decide_circle(tuple(centers[:, n]), radius, plane, label, mech)
-        if decision is None:
-            out.feasibility[n] = "sampled"
-            continue
-        out.feasibility[n] = decision.method
-        out.status[n] = _EXACT_STATUS[decision.status]
-    idx = idx[out.status[idx] == OK]
-    if idx.size == 0:
-        return out
-    Xs, rho = X[:, idx], branch.rho[:, idx]
-    n_all = idx.size * X.shape[2]
-    full = len(mech.pose)
-    Xf, rf = Xs.reshape(full, n_all), rho.reshape(k, n_all)
-    Vf = np.broadcast_to(vel[:, None, :], Xs.shape).reshape(full, n_all)
-    Af = np.broadcast_to(acc[:, None, :], Xs.shape).reshape(full, n_all)
-    maps = rate_maps(mech)
-    rhod = maps.joint_velocities(Xf, rf, Vf)
-    rhodd = maps.joint_accelerations(Xf, rf, Vf, rhod, Af)
-    with np.errstate(over="ignore", invalid="ignore"):
-        e = np.asarray(model(rhod, rhodd), dtype=float)
-    if e.shape != rhod.shape:
-        raise InputError(f"the error model returned shape {e.shape} for {k} joints, expected "
-                         f"{rhod.shape}")
-    with np.errstate(over="ignore", invalid="ignore"):
-        dx = scale * project_rss(interface_jacobian(mech, Xf, maps.dx_drho(Xf, rf)), e)
-    shape = (idx.size, X.shape[2])
-    dx, rhod, rhodd = (a.reshape(a.shape[0], *shape) for a in (dx, rhod, rhodd))
-    out.max_mm[:, idx] = dx.max(axis=-1)
-    out.mean_mm[:, idx] = _time_average(dx.reshape(-1, dx.shape[-1])).reshape(dim, -1)
-    out.peak_velocity[:, idx] = np.abs(rhod).max(axis=-1)
-    out.peak_acceleration[:, idx] = np.abs(rhodd).max(axis=-1)
-    from orthoglide_cas.mechanism.actuators import (
-        exceeded,  # the mechanism's own declared limits, if any
-    )
-
-    out.status[idx[exceeded(mech, rhod, rhodd)]] = LIMITS
-    return out
-
-
-_EXACT_STATUS = {"ok": OK, "workspace": WORKSPACE, "joint_range": WORKSPACE,
-                 "serial": SERIAL, "singular": SINGULAR}
-
-
-def _exact_status(center, radius, plane, mode, robot) -> int:
-    """The status code of :func:`orthoglide_cas.path.feasibility.decide_circle` for one centre."""
-    return _EXACT_STATUS[decide_circle(tuple(center), radius, plane, mode, robot).status]
-
-
-@lru_cache(maxsize=4)
-def _c_library(mode: str):
-    """Generated C for the rates and Eq. 15 (``l`` and the k's as arguments), compiled once."""
-    from orthoglide_cas.codegen import compile_c
-
-    return compile_c(["joint_velocities", "joint_accelerations", "projection"],
-                     params="args", mode=mode)
-
-
-def _rates_and_projection_c(X, Xd, Xdd, model: ErrorModel, mode, robot: Orthoglide):
-    lib = _c_library(kin.mode_string(kin.parse_mode(mode)))
-    shape = X.shape
-    Xf, Vf, Af = (np.ascontiguousarray(a).reshape(3, -1) for a in (X, Xd, Xdd))
-    l = robot.l_float
-    *rd, _ = lib.joint_velocities(l, *Xf, *Vf)
-    *rdd, _ = lib.joint_accelerations(l, *Xf, *Vf, *Af)
-    *d, _ = lib.projection(l, *model.k, *Xf, *Vf, *Af)
-    return (np.stack(rd).reshape(shape), np.stack(rdd).reshape(shape),
-            np.stack(d).reshape(shape))
+    return o.evaluate(og or mech, centers, radius, plane, duration, samples, model, scale, mode,
+                      engine)
 
 
 def _chunks(centers: np.ndarray, chunk: int) -> list[np.ndarray]:
@@ -548,13 +364,6 @@ def _fmt(v: float) -> str:
     return "" if not np.isfinite(v) else f"{v:.10g}"
 
 
-def _model_description(model) -> dict:
-    if isinstance(model, ErrorModel):
-        return {"k": list(model.k), "form": "k1 + k2 rhod + k3 rhodd"}
-    describe = getattr(model, "as_dict", None)
-    return describe() if describe else {"model": repr(model)}
-
-
 def compute_map(
     grid: Grid,
     radius: float = 40.0,
@@ -564,7 +373,7 @@ def compute_map(
     model=PAPER_MODEL,
     scale: float = PAPER_SCALE,
     mode=None,
-    robot: Robot = PROTOTYPE,
+    robot: Robot = ORTHOGLIDE,
     chunk: int = DEFAULT_CHUNK,
     client=None,
     progress: bool | None = None,
@@ -626,17 +435,12 @@ def compute_map(
 
     if not isinstance(grid, Grid):
         raise InputError(f"grid must be a Grid (from plane_grid or box_grid), got {show(grid)}")
-    og, mech = resolve(robot)
-    if og is None and len(mech.relations) > len(mech.angle_pairs):
+    o, og, mech = ops(robot)
+    if len(mech.relations) > len(mech.angle_pairs):
         raise InputError(f"maps of {mech.name} are not implemented: its pose coordinates are "
                          f"tied by {', '.join(f'{r} = 0' for r in mech.R)}, which a grid of them "
                          "would leave (a grid keeps only (cos, sin) pairs, as an angle)")
-    if og is None:
-        pose = pose_names(mech)
-        if tuple(grid.pose) != pose:
-            raise InputError(f"the grid's coordinates ({', '.join(grid.pose)}) are not "
-                             f"{mech.name}'s pose coordinates ({', '.join(pose)}); make the grid "
-                             "with pose=robot")
+    o.check_grid(og or mech, grid)
     check_centres(grid.size)
     samples = check_samples(samples)
     if progress is not None:
@@ -659,33 +463,6 @@ def compute_map(
         parts = map_blocks(client, evaluate_centers, blocks, kwargs, progress=progress)
     elapsed = time.perf_counter() - start
     result = CenterErrors.concatenate(parts)
-    if og is not None:
-        params = {"radius_mm": float(radius), "circle_plane": plane,
-                  "duration_s": float(duration), "samples": int(samples),
-                  "scale": float(scale), "model": _model_description(model),
-                  "mode": mode_label(mode, og), "l_mm": str(og.l),
-                  "max_velocity_mm_s": og.limits.max_velocity,
-                  "max_acceleration_mm_s2": og.limits.max_acceleration,
-                  "chunk": int(chunk), "backend": "serial" if client is None else "dask",
-                  "engine": engine}
-        return AccuracyMap(grid, result, params, elapsed)
-    from orthoglide_cas.mechanism.actuators import summary
-
-    methods = result.feasibility[result.feasibility != ""]
-    counts = {k: int(np.sum(methods == k)) for k in ("exact", "certified", "sampled")}
-    params = {"robot": mech.name, "robot_params": {k: str(v) for k, v in mech.params.items()},
-              "pose": list(grid.pose), "joints": [s.name for s in mech.joints],
-              "radius": float(radius),
-              "circle_plane": plane if isinstance(plane, str) else list(plane),
-              "duration_s": float(duration), "samples": int(samples), "scale": float(scale),
-              "model": _model_description(model), "mode": mode_label(mode, mech),
-              "actuator_limits": summary(mech),
-              "feasibility": {k: v for k, v in counts.items() if v},
-              "chunk": int(chunk), "backend": "serial" if client is None else "dask",
-              "engine": engine}
-    if counts["sampled"]:
-        params["feasibility_note"] = (
-            f"{counts['sampled']} centre(s) decided on the samples only: no exact decision is "
-            f"available for {mech.name}'s circles (feasibility.decide_circle returned None); "
-            "a singularity crossed between two samples would not be seen there")
+    run = {"chunk": int(chunk), "backend": "serial" if client is None else "dask"}
+    params = o.map_params(og or mech, grid, result, kwargs, run)
     return AccuracyMap(grid, result, params, elapsed)

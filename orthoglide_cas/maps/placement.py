@@ -48,6 +48,7 @@ from orthoglide_cas.base.checks import flag, sequence
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import bounded_int, finite_float
 from orthoglide_cas.errors import PAPER_MODEL, PAPER_SCALE
+from orthoglide_cas.maps._routes import ops
 from orthoglide_cas.maps.accuracy_map import (
     DEFAULT_SAMPLES,
     LIMITS,
@@ -61,7 +62,8 @@ from orthoglide_cas.maps.accuracy_map import (
     objective_description,
     pose_names,
 )
-from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Robot, resolve
+from orthoglide_cas.mechanisms import ORTHOGLIDE
+from orthoglide_cas.mechanisms.orthoglide import Robot
 
 __all__ = ["Placement", "objective", "nelder_mead", "place"]
 
@@ -223,8 +225,10 @@ def _refine(start, free, lower, upper, step, base, kwargs, allow_limits, xtol):
 
 
 def _check_optimum(center, f0, coarse_steps, free, box, kwargs, allow_limits, check_samples,
-                   check_points, client, certify_width, names=tuple("xyz")):
-    """``f0`` is the objective at ``center`` with ``kwargs`` (the refinement's value)."""
+                   check_points, client, certify_width, names=tuple("xyz"),
+                   certified_max: bool = True):
+    """``f0`` is the objective at ``center`` with ``kwargs`` (the refinement's value);
+    ``certified_max``: the route encloses the max (:attr:`~._routes.Ops.certified_max`)."""
     c = np.asarray(center, float)
     fine = dict(kwargs, samples=check_samples)
     dense = evaluate_centers(c[:, None], **fine)
@@ -253,16 +257,19 @@ def _check_optimum(center, f0, coarse_steps, free, box, kwargs, allow_limits, ch
         "method": "dense resampling + dense local grid",
     }
     if certify_width:
-        cert = _certify(c, kwargs, certify_width, f0, out["dense_worst_max_mm"])
+        cert = _certify(c, kwargs, certify_width, f0, out["dense_worst_max_mm"],
+                        certified_max)
         if cert is not None:
             out["certify"] = cert
             out["method"] += " + certified enclosure (orthoglide_cas.certify)"
     return out
 
 
-def _certify(center, kwargs, width: float, sampled: float, dense: float):
+def _certify(center, kwargs, width: float, sampled: float, dense: float,
+             certified_max: bool = True):
     """Certified enclosure of the worst-axis max at ``center`` by :mod:`orthoglide_cas.certify`
-    (ball arithmetic over all t, not samples), if that module is there; else ``None``."""
+    (ball arithmetic over all t, not samples), if that module is there; else ``None``.
+    Skipped, said so, where the route does not enclose the max (``certified_max`` False)."""
     try:
         from orthoglide_cas import certify
     except ImportError:
@@ -271,7 +278,7 @@ def _certify(center, kwargs, width: float, sampled: float, dense: float):
     from orthoglide_cas.path.trajectory import Circle
 
     model = kwargs["model"]
-    if resolve(kwargs["robot"])[0] is None:
+    if not certified_max:
         return {"status": "skipped", "reason": "the certified enclosure of the max "
                 "(certify.certify_extrema) is the Orthoglide's only; the optimum was re-checked "
                 "by dense resampling"}
@@ -309,7 +316,7 @@ def place(
     model=PAPER_MODEL,
     scale: float = PAPER_SCALE,
     mode=None,
-    robot: Robot = PROTOTYPE,
+    robot: Robot = ORTHOGLIDE,
     coarse: int = 11,
     starts: int = 3,
     xtol: float = 1e-3,
@@ -383,16 +390,15 @@ def place(
     (True, 'linear_delta')
     """
     start_time = time.perf_counter()
-    og, mech = resolve(robot)
-    names = pose_names(og if og is not None else mech)
+    o, og, mech = ops(robot)
+    names = pose_names(mech)
     dim = len(names)
     bounds = " ".join(f"{a.upper()}MIN {a.upper()}MAX" for a in names)
     box = [finite_float(b, "box")
            for b in sequence(box, "box", f"{2 * dim} finite numbers {bounds}")]
     if len(box) != 2 * dim:
         raise InputError(f"box must be {2 * dim} finite numbers {bounds}"
-                         + ("" if og is not None else f" (one pair per pose variable of "
-                            f"{mech.name}), got {len(box)}"))
+                         + o.box_note.format(name=mech.name, n=len(box)))
     if any(box[2 * i] > box[2 * i + 1] for i in range(dim)):
         raise InputError(f"box must satisfy min <= max on every axis, got {box}")
     allow_limits = flag(allow_limits, "allow_limits")
@@ -429,12 +435,7 @@ def place(
               "mode": mode_label(mode, robot), "allow_limits": allow_limits,
               "objective": objective_description(names, amap.result.angle_rows),
               "method": "coarse grid + Nelder-Mead (scipy.optimize, bounded by the box)"}
-    if og is None:
-        params = {"robot": mech.name, "pose": list(names),
-                  "joints": [s.name for s in mech.joints], **params,
-                  "circle_plane": plane if isinstance(plane, str) else list(plane)}
-        if "feasibility_note" in amap.params:
-            params["feasibility_note"] = amap.params["feasibility_note"]
+    params = o.place_params(og or mech, names, params, amap.params)
     if not np.isfinite(values).any():
         return Placement([], math.inf, [], [], "infeasible", False, box, coarse_info, [],
                          params=params, elapsed_s=time.perf_counter() - start_time)
@@ -468,6 +469,6 @@ def place(
     if check:
         result.check = _check_optimum(c, result.worst_max_mm, steps, free, box, kwargs,
                                       allow_limits, check_samples, check_points, client,
-                                      certify_width, names)
+                                      certify_width, names, o.certified_max)
     result.elapsed_s = time.perf_counter() - start_time
     return result

@@ -6,7 +6,8 @@ analytic (the chain rule on the time law, no finite differences).  Lengths in mm
 The path geometry lives in the private modules ``_time_law`` (:class:`QuinticTimeLaw`) and
 ``_curves`` (:class:`Circle`, :class:`Segment`, the paper's circles), which the feasibility
 decision (:mod:`orthoglide_cas.path.feasibility`) imports without this module; this module
-maps a path to joint space and re-exports them.
+maps a path to joint space and re-exports them.  Which route a stage takes for its robot (the
+Orthoglide's closed forms or the mechanism's) is chosen once, by the private ``_routes``.
 
 Examples
 --------
@@ -22,19 +23,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from orthoglide_cas import kinematics as kin
 from orthoglide_cas.base.checks import show
 from orthoglide_cas.base.exceptions import InputError, SingularityError, WorkspaceError
 from orthoglide_cas.base.limits import check_samples
 from orthoglide_cas.kinematics.rates import rate_maps
-from orthoglide_cas.kinematics.solvers import follow_ikp
-from orthoglide_cas.mechanisms.orthoglide import (
-    PROTOTYPE,
-    ActuatorLimits,
-    Robot,
-    resolve,
-    robot_name,
-)
+from orthoglide_cas.mechanisms import ORTHOGLIDE
+from orthoglide_cas.mechanisms.orthoglide import ActuatorLimits, Robot, robot_name
 from orthoglide_cas.path import _curves
 from orthoglide_cas.path._curves import (
     MAX_POSE_DIM,  # noqa: F401 - importable from here too
@@ -47,13 +41,9 @@ from orthoglide_cas.path._curves import (
     paper_trajectory,
     plane_axes,
 )
+from orthoglide_cas.path._routes import LimitCheck, ops, peak_check
 from orthoglide_cas.path._time_law import QuinticTimeLaw
-from orthoglide_cas.path.feasibility import (
-    SINGULAR_TOLERANCE,
-    branch_samples,
-    decide_path,
-    orthoglide_samples,
-)
+from orthoglide_cas.path.feasibility import SINGULAR_TOLERANCE, decide_path
 
 __all__ = [
     "QuinticTimeLaw",
@@ -97,7 +87,7 @@ class JointMotion:
     #: ``"sampled"`` (other path objects, or no decision for this mechanism: at the samples).
     feasibility: str = "sampled"
     #: The robot the motion was computed for (an Orthoglide or a Mechanism).
-    robot: object = PROTOTYPE
+    robot: object = ORTHOGLIDE
     #: ``generic`` when the mechanism's route was forced (:func:`joint_motion`).
     route: str = "auto"
 
@@ -134,7 +124,7 @@ def joint_motion(
     trajectory,
     samples: int = 2001,
     mode=None,
-    robot: Robot = PROTOTYPE,
+    robot: Robot = ORTHOGLIDE,
     *,
     route: str = "auto",
 ) -> JointMotion:
@@ -159,7 +149,8 @@ def joint_motion(
     route : {"auto", "generic"}
         ``generic`` takes the mechanism's route even for the Orthoglide (to cross-check the
         closed forms; the motion remembers it, and :func:`orthoglide_cas.errors.
-        trajectory_errors` then uses the mechanism's dX/dρ too).
+        trajectory_errors` then uses the mechanism's dX/dρ too).  The decision for all t
+        (:func:`~orthoglide_cas.path.feasibility.decide_path`) is the robot's own either way.
 
     Returns
     -------
@@ -224,13 +215,10 @@ def joint_motion(
     """
     samples = check_samples(samples)  # the size limit first, before any allocation
     check_trajectory(trajectory)
-    og, mech = resolve(robot)
-    if route not in ("auto", "generic"):
-        raise InputError(f"route must be 'auto' or 'generic', got {show(route)}")
+    o, og, mech = ops(robot, route)
     if route == "generic":
-        og, robot = None, mech
-    if og is not None:
-        mode = kin.parse_mode(kin.DEFAULT_MODE if mode is None else mode)
+        robot = mech  # the motion remembers the mechanism whose route it took
+    mode = o.mode(mode)
     if not isinstance(samples, int | np.integer) or samples < 2:
         raise InputError(f"samples must be an integer >= 2, got {show(samples)}")
     label = getattr(trajectory, "label", "trajectory")
@@ -241,13 +229,7 @@ def joint_motion(
         raise InputError(f"{label} has {X.shape[0]} coordinates, but {robot_name(robot)}'s pose "
                          f"has {len(mech.pose)} ({names})")
     Xd, Xdd = trajectory.velocity(t), trajectory.acceleration(t)
-    if og is not None:
-        rho, verdict = orthoglide_samples(X[:, None], mode, og)
-        mode_text = kin.mode_string(mode)
-    else:
-        branch = follow_ikp(mech, X, mode)
-        mode, mode_text, rho = branch.label, branch.label, branch.rho[:, None]
-        verdict = branch_samples(mech, X[:, None], rho, [branch.lost])
+    mode, mode_text, rho, verdict = o.follow(og or mech, X, mode)
     if not verdict.ok[0]:
         # the exact / certified decision decides, the samples only observe (issue 20): a
         # failure of another kind than the samples' is raised as its own; when it proves the
@@ -313,33 +295,6 @@ def _decide_exactly(trajectory, mode, robot, label: str, mode_text: str) -> str:
     return verdict.method
 
 
-@dataclass(frozen=True)
-class LimitCheck:
-    """Peak joint speed and acceleration per joint against the actuator limits."""
-
-    peak_velocity: tuple[float, ...]
-    peak_acceleration: tuple[float, ...]
-    max_velocity: float
-    max_acceleration: float
-
-    @property
-    def ok(self) -> bool:
-        return all(v <= self.max_velocity for v in self.peak_velocity) and all(
-            a <= self.max_acceleration for a in self.peak_acceleration
-        )
-
-    def as_dict(self) -> dict:
-        return {
-            "peak_velocity_mm_s": list(self.peak_velocity),
-            "peak_acceleration_mm_s2": list(self.peak_acceleration),
-            "max_velocity_mm_s": self.max_velocity,
-            "max_acceleration_mm_s2": self.max_acceleration,
-            "velocity_ok": [v <= self.max_velocity for v in self.peak_velocity],
-            "acceleration_ok": [a <= self.max_acceleration for a in self.peak_acceleration],
-            "ok": self.ok,
-        }
-
-
 def check_limits(motion: JointMotion, robot: Robot | None = None,
                  limits: ActuatorLimits | None = None) -> LimitCheck:
     """Compare the sampled peak |ρ̇_i| and |ρ̈_i| with the actuator limits.
@@ -366,19 +321,9 @@ def check_limits(motion: JointMotion, robot: Robot | None = None,
     True
     """
     check_motion(motion)
-    robot = motion.robot if robot is None else robot
-    og, mech = resolve(robot)
-    if limits is None and og is None:
-        from orthoglide_cas.mechanism.actuators import check_mechanism_limits
-
-        return check_mechanism_limits(motion, mech)
+    o, og, mech = ops(motion.robot if robot is None else robot)
     if limits is None:
-        limits = og.limits
-    elif not isinstance(limits, ActuatorLimits):
+        return o.limits(motion, og or mech)  # the robot's own
+    if not isinstance(limits, ActuatorLimits):
         raise InputError(f"limits must be an ActuatorLimits, got {limits!r:.60}")
-    return LimitCheck(
-        tuple(float(v) for v in np.abs(motion.rhod).max(axis=1)),
-        tuple(float(a) for a in np.abs(motion.rhodd).max(axis=1)),
-        limits.max_velocity,
-        limits.max_acceleration,
-    )
+    return peak_check(motion, limits)

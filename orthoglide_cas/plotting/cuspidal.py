@@ -35,6 +35,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
+from orthoglide_cas.mechanisms import get
 from orthoglide_cas.plotting._figure import new_figure
 from orthoglide_cas.plotting.sections import joint_label
 
@@ -129,11 +130,7 @@ def plot_cusp_loop(change, cusps=None, *, cusp: int | None = None, trace=None,
     """
     from orthoglide_cas.analysis.cuspidal import singular_trace
 
-    mech = change.mech
-    if mech is None:
-        from orthoglide_cas.mechanisms import get
-
-        mech = get(change.mechanism)
+    mech = change.mech or get(change.mechanism)  # a ModeChange made without it: by name
     p, q = change.plane
     fixed = next(j for j in range(3) if j not in change.plane)
     names = [s.name for s in mech.joints]

@@ -59,7 +59,9 @@ def test_robots_lists_the_builtins_with_exact_strings(capsys):
 
 @pytest.mark.parametrize("argv", [["ikp", "10", "-20", "30"], ["ikp", "10", "20", "30",
                                                                  "--mode", "-+-"],
-                                  ["dkp", "300", "310", "320"], ["ikp", "0", "0", "0"]])
+                                  ["dkp", "300", "310", "320"], ["ikp", "0", "0", "0"],
+                                  ["errors", "--center", "80", "80", "140", "--plane", "zx",
+                                   "--mode", "+-+", "--samples", "31"]])
 def test_robot_orthoglide_is_byte_for_byte_the_default(capsys, argv):
     for extra in ([], ["--json"]):
         default = run(capsys, *argv, *extra)
@@ -311,6 +313,32 @@ def test_errors_units_come_from_the_mechanism(capsys):
                           "0.5", "--radius", "0.2", "--samples", "101")
     assert status == 0 and "no actuator limits declared" in text
     assert "respected" not in text and "limit 1200" not in text
+
+
+def test_text_units_names_and_mode_come_from_the_robot(capsys, tmp_path):
+    """A pose of lengths is in mm, a pose with an angle in its own units; the mode is the
+    robot's label (not the closed forms' signs), the joints are named by the mechanism."""
+    circle = ["--center", "0", "0", "0", "--samples", "21"]
+    status, out, _ = run(capsys, "errors", *circle, "--robot", "linear_delta")
+    assert status == 0 and "axis   max (mm)  mean (mm)" in out and "(units)" not in out
+    assert "mode +++, linear_delta" in out and "rho1: peak" in out
+    status, out, _ = run(capsys, "errors", *circle, "--mode", "+-+", "--robot", "orthoglide",
+                         "--param", "l=310")
+    assert status == 0 and "mode +-+, orthoglide" in out and "(1, -1, 1)" not in out
+    status, out, _ = run(capsys, "errors", "--robot", "3rpr", "--center", "14.92", "-1.34",
+                         "0.5", "--radius", "0.2", "--samples", "21")
+    assert status == 0 and "max (units) mean (units)" in out and "phi in rad" in out
+    status, out, _ = run(capsys, "place", "--serial", "--robot", "linear_delta", "--box", "-20",
+                         "20", "-20", "20", "0", "0", "--coarse", "3", "--starts", "1",
+                         "--samples", "51", "--no-certify", "--no-check")
+    assert status == 0 and "worst-axis max error" in out and " mm (51 samples)" in out
+    # the default mode and plane a map used are recorded, as the Orthoglide's are
+    status, _, err = run(capsys, "map", "--serial", "--no-plot", "--robot", "linear_delta",
+                         "--range", "-20", "20", "--step", "40", "--samples", "51", "--out",
+                         str(tmp_path))
+    assert status == 0, err
+    options = json.loads((tmp_path / "accuracy_map.json").read_text())["command"]["options"]
+    assert options["mode"] == "+++" and options["plane"] == "z=0"
 
 
 @pytest.mark.parametrize("bound, ok", [("100", False), ("1000", True)])

@@ -120,3 +120,26 @@ def test_closed_forms_agree_with_the_generic_methods():
             assert a.shape == b.shape, name
             scale = np.max(np.abs(b), axis=tuple(range(b.ndim - 1)), keepdims=True)
             assert np.all(np.abs(a - b) <= 1e-9 * scale), name
+
+
+def test_ops_is_the_layers_one_route_choice():
+    """ops: the Orthoglide's closed forms, else the solvers; the X-first entries follow it."""
+    from orthoglide_cas.kinematics import solvers
+    from orthoglide_cas.kinematics.rates import ops
+
+    assert {ops(robot)[0].name for robot in ORTHOGLIDES} == {"closed"}
+    assert ops(ORTHOGLIDE, "generic")[0].name == "generic"
+    assert ops(LINEAR_DELTA)[0].name == ops(RPR3)[0].name == "table"
+    limited = Mechanism(name="limited", joints=ORTHOGLIDE.joints, pose=ORTHOGLIDE.pose,
+                        constraints=ORTHOGLIDE.constraints, params={"l": 310},
+                        home=dict(ORTHOGLIDE.home), limits={"x": (-100, 100)})
+    assert ops(limited)[0].name == "generic"
+    o, og, mech = ops(Orthoglide(l=250))
+    assert og.l == 250 and mech.params["l"] == 250
+    X = np.array([[0.0, 10.0], [0.0, -5.0], [0.0, 20.0]])
+    assert np.array_equal(kin.ikp(X, "+-+", Orthoglide(l=250)), o.ikp(og, X, "+-+"))
+    assert np.array_equal(kin.ikp(X, robot=LINEAR_DELTA), solvers.ikp(LINEAR_DELTA, X))
+    rho = kin.ikp(X, robot=LINEAR_DELTA)
+    assert np.array_equal(kin.dkp(rho, robot=LINEAR_DELTA), solvers.dkp(LINEAR_DELTA, rho))
+    with pytest.raises(InputError, match="robot must be an Orthoglide or a Mechanism"):
+        ops("delta")

@@ -259,7 +259,7 @@ def test_objective_keeps_angles_out_of_the_mm_max():
 
 
 def test_3rpr_map_objective_is_over_the_length_axes(tmp_path):
-    from orthoglide_cas.maps.placement import _objective_values
+    from orthoglide_cas.maps.placement import objective
     from orthoglide_cas.mechanism.angles import interface_names, unit
     from orthoglide_cas.mechanisms import RPR3
 
@@ -274,7 +274,7 @@ def test_3rpr_map_objective_is_over_the_length_axes(tmp_path):
     assert best["worst_max_mm"] == max(amap.max_mm[i, 0] for i in lengths)
     assert best["worst_max_rad"] == amap.max_mm[2, 0]
     assert "length axes (x, y)" in best["objective"] and "(phi)" in best["objective"]
-    assert _objective_values(amap.result, False)[0] == best["worst_max_mm"]
+    assert objective(amap.centers, radius=1, samples=21, robot=RPR3)[0] == best["worst_max_mm"]
     amap.save(tmp_path, plot=False)
     with open(tmp_path / "accuracy_map.csv") as fh:
         row = next(csv.DictReader(fh))

@@ -34,8 +34,8 @@ from orthoglide_cas.maps.accuracy_map import (
 )
 from orthoglide_cas.maps.placement import place
 from orthoglide_cas.mechanism import Mechanism
-from orthoglide_cas.mechanisms import LINEAR_DELTA, load, make_linear_delta
-from orthoglide_cas.mechanisms.orthoglide import resolve
+from orthoglide_cas.mechanisms import LINEAR_DELTA, ORTHOGLIDE, load, make_linear_delta
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, resolve
 from orthoglide_cas.path.trajectory import Circle, joint_motion
 
 BIGLIDE = Path(__file__).resolve().parents[2] / "examples" / "biglide.toml"
@@ -109,6 +109,23 @@ def test_orthogonal_delta_on_the_generic_route_gives_the_orthoglide_map():
         np.testing.assert_allclose(getattr(generic.result, name), getattr(ortho.result, name),
                                    rtol=1e-9, equal_nan=True)
     assert generic.params["pose"] == ["u", "v", "w"]
+
+
+def test_the_maps_route_is_the_robot_s_whatever_form_it_is_given_in():
+    """The record and the Mechanism take the closed forms (no feasibility column, the C
+    engine), another mechanism the generic route (its feasibility, numpy only)."""
+    centers = [[0.0], [0.0], [0.0]]
+    for robot in (PROTOTYPE, ORTHOGLIDE):
+        res = evaluate_centers(centers, samples=51, robot=robot)
+        assert res.feasibility is None and res.status.tolist() == [OK]
+    res = evaluate_centers(centers, radius=20, samples=51, robot=LINEAR_DELTA)
+    assert res.feasibility.tolist() == ["certified"]
+    with pytest.raises(InputError, match="C engine is generated for the Orthoglide only"):
+        evaluate_centers(centers, samples=51, robot=LINEAR_DELTA, engine="c")
+    with pytest.raises(InputError, match=r"\(one pair per pose variable of linear_delta\), got 2"):
+        place(box=(0, 1), robot=LINEAR_DELTA)
+    with pytest.raises(InputError, match=r"ZMIN ZMAX$"):
+        place(box=(0, 1), robot=ORTHOGLIDE)
 
 
 def test_place_on_the_delta_is_no_worse_than_the_grid():

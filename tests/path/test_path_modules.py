@@ -47,3 +47,36 @@ def test_exact_fraction_means_one_thing():
         module = importlib.import_module(name)
         if hasattr(module, "exact_fraction"):
             assert module.exact_fraction is numbers.exact_fraction, name
+
+
+def _resolves_or_branches(path: Path) -> list[str]:
+    """The ``resolve(...)`` calls and the ``og``/``mech`` ``is (not) None`` tests of a module."""
+    out = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Call) and getattr(node.func, "id", None) == "resolve":
+            out.append(f"resolve() line {node.lineno}")
+        elif (isinstance(node, ast.Compare) and getattr(node.left, "id", None) in ("og", "mech")
+              and isinstance(node.ops[0], ast.Is | ast.IsNot)):
+            out.append(f"{node.left.id} is (not) None line {node.lineno}")
+    return out
+
+
+def test_one_module_of_the_layer_chooses_the_route():
+    """Only the dispatch ``_routes`` asks what the robot is; no stage branches on it."""
+    found = {name: _resolves_or_branches(path) for name, path in _modules().items()}
+    assert found.pop("orthoglide_cas.path._routes")
+    assert not {name: hits for name, hits in found.items() if hits}
+
+
+def test_the_stages_default_to_the_orthoglide_mechanism():
+    from orthoglide_cas.mechanisms import ORTHOGLIDE
+    from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE
+    from orthoglide_cas.path.feasibility import decide_path
+
+    traj = trajectory.paper_trajectory("T3")
+    motion = trajectory.joint_motion(traj, samples=3)
+    assert motion.robot is ORTHOGLIDE and motion.mode == (1, 1, 1)
+    record = trajectory.joint_motion(traj, samples=3, robot=PROTOTYPE)
+    assert record.robot is PROTOTYPE and record.rho.tobytes() == motion.rho.tobytes()
+    assert trajectory.check_limits(motion) == trajectory.check_limits(record)
+    assert decide_path(traj) == decide_path(traj, None, PROTOTYPE)

@@ -28,10 +28,10 @@ from orthoglide_cas.base.checks import check_path, show
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import bounded_int
 from orthoglide_cas.errors import PAPER_MODEL
+from orthoglide_cas.errors._routes import ops
 from orthoglide_cas.errors.fitting._derivatives import local_polynomial_derivatives
 from orthoglide_cas.errors.fitting._models import K_UNITS, _sign
-from orthoglide_cas.errors.modes import mode_label
-from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Robot, resolve, robot_name
+from orthoglide_cas.mechanisms.orthoglide import ORTHOGLIDE, Robot, robot_name
 
 _TIME_UNITS = {"s": 1.0, "ms": 1e-3}
 _LENGTH_UNITS = {"m": 1e3, "mm": 1.0, "um": 1e-3, "µm": 1e-3, "μm": 1e-3}
@@ -93,18 +93,19 @@ def _factor(column: str, unit: str | None, where: str) -> float:
 
 
 def _columns(robot):
-    """``(og, mech, joints, pose)``: the robot and the column names of its joints and pose
-    (the Orthoglide's rho1..3 and x, y, z; a mechanism's variables, lower case).
+    """``(ops, og, mech, joints, pose)``: the errors layer's route for the robot
+    (:func:`orthoglide_cas.errors._routes.ops`) and the column names of its joints and pose,
+    its variables in lower case (the Orthoglide's rho1..3 and x, y, z).
 
     Examples
     --------
     >>> from orthoglide_cas.mechanisms import LINEAR_DELTA, make_orthoglide
-    >>> _columns(make_orthoglide(250))[0].l, _columns(LINEAR_DELTA)[2:]
+    >>> _columns(make_orthoglide(250))[1].l, _columns(make_orthoglide(250))[3:]
     (250, (('rho1', 'rho2', 'rho3'), ('x', 'y', 'z')))
+    >>> _columns(LINEAR_DELTA)[0].name, _columns(LINEAR_DELTA)[3:]
+    ('generic', (('rho1', 'rho2', 'rho3'), ('x', 'y', 'z')))
     """
-    og, mech = resolve(robot)
-    if og is not None:
-        return og, mech, ("rho1", "rho2", "rho3"), ("x", "y", "z")
+    o, og, mech = ops(robot)
     joints = tuple(s.name.lower() for s in mech.joints)
     pose = tuple(s.name.lower() for s in mech.pose)
     names = [*joints, *pose, *(f"d{j}" for j in joints)]
@@ -112,7 +113,7 @@ def _columns(robot):
         raise InputError(f"{robot_name(robot)}'s variables do not give distinct measurement "
                          f"columns (case-insensitive, t and trajectory reserved): "
                          f"{', '.join(names)}")
-    return None, mech, joints, pose
+    return o, og, mech, joints, pose
 
 
 def _need_text(joints, pose) -> str:
@@ -122,7 +123,7 @@ def _need_text(joints, pose) -> str:
 
 
 def read_measurements(path, units=None, window: int = 7, degree: int = 3,
-                      mode=None, robot: Robot = PROTOTYPE) -> Measurements:
+                      mode=None, robot: Robot = ORTHOGLIDE) -> Measurements:
     """Read and validate a measurement CSV; compute ρ (IKP if needed), ρ̇ and ρ̈.
 
     Parameters
@@ -169,7 +170,7 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
     orthoglide_cas.base.exceptions.InputError: bad.csv: row 1 (line 2), column 'drho3': not a
     number: 'x'
     """
-    og, mech, joint_cols, pose_cols = _columns(robot)
+    o, og, mech, joint_cols, pose_cols = _columns(robot)
     error_cols = tuple(f"d{j}" for j in joint_cols)
     max_bytes = limits.MAX_MEASUREMENT_BYTES  # read at the call: the limit can be lowered
     path = limits.check_input_file(check_path(path), max_bytes, "measurement file")
@@ -263,24 +264,10 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
     X = None
     if use_joints:
         rho = np.stack([data[c] for c in joint_cols])
-        origin = "rho1..3 columns" if og is not None else f"{', '.join(joint_cols)} columns"
-    elif og is not None:
-        X = np.stack([data["x"], data["y"], data["z"]])
-        rad = kin.radicands(X, og.l_float)
-        bad = np.flatnonzero((rad < 0).any(axis=0))
-        if bad.size:
-            i = int(bad[0])
-            pair = ["y^2 + z^2", "x^2 + z^2", "x^2 + y^2"][int(np.flatnonzero(rad[:, i] < 0)[0])]
-            raise InputError(f"{name}: row {i + 1} (line {i + 2}), columns 'x', 'y', 'z': "
-                             f"no real inverse kinematics ({pair} > l^2)")
-        signs = kin.parse_mode(kin.DEFAULT_MODE if mode is None else mode)
-        rho = kin.ikp(X, signs, og)
-        origin = f"IKP (mode {kin.mode_string(signs)}) of x, y, z columns"
+        origin = f"{o.joint_span(joint_cols)} columns"
     else:
         X = np.stack([data[c] for c in pose_cols])
-        rho, label = _mechanism_ikp(mech, X, run, len(runs), mode, name, pose_cols)
-        origin = (f"IKP (mode {label}, Newton continuation along each run) of "
-                  f"{', '.join(pose_cols)} columns")
+        rho, origin = o.pose_joints(og or mech, X, run, len(runs), mode, name, pose_cols)
     rhod = np.empty_like(rho)
     rhodd = np.empty_like(rho)
     for k in range(len(runs)):
@@ -294,39 +281,14 @@ def read_measurements(path, units=None, window: int = 7, degree: int = 3,
     drho = np.stack([data[c] for c in error_cols])
     source = {"file": str(path), "rho": origin,
               "rates": f"local polynomial fit, degree {degree}, window {window} samples",
-              "units_in": "t s, lengths mm (converted)"}
-    if og is not None:
-        source["robot"] = f"orthoglide, l = {og.l} mm"
-        return Measurements(t, rho, rhod, rhodd, drho, run, runs, source)
-    params = ", ".join(f"{k} = {v}" for k, v in mech.params.items())
-    source["robot"] = mech.name + (f" ({params})" if params else "")
-    return Measurements(t, rho, rhod, rhodd, drho, run, runs, source, joint_cols, X, pose_cols)
-
-
-def _mechanism_ikp(mech, X, run, runs: int, mode, name: str, pose_cols):
-    """The joints of pose samples ``X``, run by run: the IKP branch ``mode`` at each run's
-    first row, followed by Newton continuation
-    (:func:`~orthoglide_cas.kinematics.solvers.follow_ikp`)."""
-    from orthoglide_cas.kinematics.solvers import follow_ikp
-
-    label = mode_label(mode, mech)
-    rho = np.empty((len(mech.joints), X.shape[1]))
-    for k in range(runs):
-        rows_k = np.flatnonzero(run == k)
-        branch = follow_ikp(mech, X[:, rows_k], label)
-        if branch.lost >= 0:
-            i = int(rows_k[branch.lost])
-            cols = ", ".join(f"'{c}'" for c in pose_cols)
-            raise InputError(f"{name}: row {i + 1} (line {i + 2}), columns {cols}: no real "
-                             f"inverse kinematics of {mech.name} on branch {label} near the "
-                             "previous row (the path leaves the working mode's workspace)")
-        rho[:, rows_k] = branch.rho
-    return rho, label
+              "units_in": "t s, lengths mm (converted)", "robot": o.describe(og or mech)}
+    return Measurements(t, rho, rhod, rhodd, drho, run, runs, source, joint_cols,
+                        X if o.carries_pose else None, pose_cols)
 
 
 def write_measurements(meas: Measurements, path, columns: str = "rho",
                        drho_unit: str = "um", mode=kin.DEFAULT_MODE,
-                       robot: Robot = PROTOTYPE) -> Path:
+                       robot: Robot = ORTHOGLIDE) -> Path:
     """Write measurements as a CSV :func:`read_measurements` reads (units in the header).
 
     ``columns="rho"`` writes the joints (rho1..3 for the Orthoglide), ``"xyz"`` the tool
@@ -361,7 +323,7 @@ def write_measurements(meas: Measurements, path, columns: str = "rho",
     >>> open(p).readline().strip()
     'trajectory,t[s],rho1[mm],rho2[mm],rho3[mm],drho1[um],drho2[um],drho3[um]'
     """
-    og, mech, joint_cols, pose_cols = _columns(robot)
+    o, og, mech, joint_cols, pose_cols = _columns(robot)
     path = Path(path)
     if drho_unit not in _LENGTH_UNITS:
         raise InputError(f"unknown unit {show(drho_unit)}; use one of {', '.join(_LENGTH_UNITS)}")
@@ -370,15 +332,10 @@ def write_measurements(meas: Measurements, path, columns: str = "rho",
         raise InputError(f"the measurements have {meas.rho.shape[0]} joints, "
                          f"{robot_name(robot)} has {len(joint_cols)}")
     if columns == "rho":
-        pos = meas.rho
-        names = [f"{c}[mm]" for c in joint_cols] if og is not None else list(joint_cols)
-    elif columns == "xyz" and og is not None:
-        pos, names = kin.dkp(meas.rho, robot=og), ["x[mm]", "y[mm]", "z[mm]"]
+        pos, names = meas.rho, [f"{c}{o.position_unit}" for c in joint_cols]
     elif columns == "xyz":
-        if meas.X is None or meas.X.shape[0] != len(pose_cols):
-            raise InputError(f"these measurements carry no pose of {mech.name}; write "
-                             "columns='rho'")
-        pos, names = meas.X, list(pose_cols)
+        pos, names = (o.written_pose(og or mech, meas),
+                      [f"{c}{o.position_unit}" for c in pose_cols])
     else:
         raise InputError(f"columns must be 'rho' or 'xyz', got {show(columns)}")
     with open(path, "w", newline="") as fh:
@@ -395,7 +352,7 @@ def write_measurements(meas: Measurements, path, columns: str = "rho",
 def simulate_measurements(trajectories=("T1", "T2", "T3", "T4", "T5"), model=PAPER_MODEL,
                           friction_mm: float = 0.0, noise_um: float = 20.0,
                           samples: int = 2001, seed: int = 0, k_unit: str = "m",
-                          robot: Robot = PROTOTYPE, mode=None) -> Measurements:
+                          robot: Robot = ORTHOGLIDE, mode=None) -> Measurements:
     """Synthetic measurements: a known model plus Gaussian noise along the paper's circles.
 
     ``Δρ_i = model(ρ̇_i, ρ̈_i) / K_UNITS[k_unit] + friction_mm · sign(ρ̇_i) + N(0, noise)``
@@ -442,9 +399,9 @@ def simulate_measurements(trajectories=("T1", "T2", "T3", "T4", "T5"), model=PAP
     >>> simulate_measurements(["T3"], samples=11, robot=LINEAR_DELTA).source["robot"]
     'linear_delta'
     """
-    from orthoglide_cas.path.trajectory import joint_motion, paper_trajectory
+    from orthoglide_cas.path.trajectory import paper_trajectory
 
-    og, mech, joint_cols, pose_cols = _columns(robot)
+    o, og, mech, joint_cols, pose_cols = _columns(robot)
     if isinstance(trajectories, str) or not hasattr(trajectories, "__iter__"):
         raise InputError(f"trajectories must be a list of names or paths, got "
                          f"{show(trajectories)}")
@@ -453,10 +410,7 @@ def simulate_measurements(trajectories=("T1", "T2", "T3", "T4", "T5"), model=PAP
     parts = []
     for name in trajectories:
         traj = name if hasattr(name, "position") else paper_trajectory(name)
-        if og is not None:
-            parts.append(joint_motion(traj, samples=samples, robot=og))
-        else:
-            parts.append(joint_motion(traj, samples=samples, mode=mode, robot=mech))
+        parts.append(o.motion(og or mech, traj, samples, mode))
     if not parts:
         raise InputError("no trajectories to simulate")
     t = np.concatenate([p.t for p in parts])
@@ -468,10 +422,7 @@ def simulate_measurements(trajectories=("T1", "T2", "T3", "T4", "T5"), model=PAP
     drho = drho + friction_mm * _sign(rhod) + rng.normal(0.0, noise_um * 1e-3, rhod.shape)
     runs = [getattr(n, "label", n) if not isinstance(n, str) else n for n in trajectories]
     source = {"rates": "exact (simulated)", "noise_um": noise_um,
-              "friction_mm": friction_mm, "seed": seed}
-    if og is not None:
-        return Measurements(t, rho, rhod, rhodd, drho, run, list(runs), source)
-    X = np.concatenate([p.X for p in parts], axis=1)
-    source = {**source, "robot": mech.name, "mode": parts[0].mode}
+              "friction_mm": friction_mm, "seed": seed, **o.simulated(og or mech, parts)}
+    X = np.concatenate([p.X for p in parts], axis=1) if o.carries_pose else None
     return Measurements(t, rho, rhod, rhodd, drho, run, list(runs), source, joint_cols, X,
                         pose_cols)

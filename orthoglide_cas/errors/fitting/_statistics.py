@@ -17,7 +17,7 @@ if TYPE_CHECKING:
     from orthoglide_cas.errors.fitting._measurements import Measurements
 
 
-def _time_average(t: np.ndarray, v: np.ndarray) -> np.ndarray:
+def _trapezoid_mean(t: np.ndarray, v: np.ndarray) -> np.ndarray:
     if t.size < 2:
         return v[..., 0]
     dt = np.diff(t)
@@ -51,7 +51,7 @@ def data_statistics(meas: Measurements) -> list[dict]:
     for k, label in enumerate(meas.runs):
         sel = meas.run == k
         t, d = meas.t[sel], meas.drho[:, sel] * 1e3
-        avg = _time_average(t, np.abs(d))
+        avg = _trapezoid_mean(t, np.abs(d))
         row = {"trajectory": label, "samples": int(sel.sum())}
         for i, name in enumerate(getattr(meas, "joints", ("rho1", "rho2", "rho3"))):
             row[f"d{name}"] = {"min_um": float(d[i].min()), "max_um": float(d[i].max()),

@@ -7,7 +7,8 @@ Two layers, used by every numeric stage in this order:
 * the **decision** (:func:`decide_path`): for circles and segments, whether the path stays
   feasible for *all* t, not just at the samples, decided exactly (root counting on the path's
   rational parametrisation) or certified (ball arithmetic).  The Orthoglide's decision is
-  :mod:`._orthoglide`; any other mechanism's is :mod:`._mechanism`.
+  :mod:`._orthoglide`; any other mechanism's is :mod:`._mechanism`; which one a robot gets is
+  chosen by the path layer's one dispatch (:mod:`orthoglide_cas.path._routes`).
 
 Examples
 --------
@@ -21,7 +22,7 @@ Examples
 
 from __future__ import annotations
 
-from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE
+from orthoglide_cas.mechanisms import ORTHOGLIDE
 from orthoglide_cas.path._curves import Circle
 from orthoglide_cas.path.feasibility._mechanism import decide_mechanism_path
 from orthoglide_cas.path.feasibility._orthoglide import decide_orthoglide_path
@@ -41,7 +42,7 @@ __all__ = ["Feasibility", "STATUSES", "decide_path", "decide_circle", "decide_or
            "orthoglide_samples", "mechanism_samples", "relative_det", "relative_det_b"]
 
 
-def decide_path(traj, mode=None, robot=PROTOTYPE) -> Feasibility | None:
+def decide_path(traj, mode=None, robot=ORTHOGLIDE) -> Feasibility | None:
     """Decide whether a circle or segment stays feasible for all t in [0, T].
 
     Parameters
@@ -68,15 +69,15 @@ def decide_path(traj, mode=None, robot=PROTOTYPE) -> Feasibility | None:
     >>> decide_path(Segment((0, 0, 0), (30, 0, 0))).ok
     True
     """
-    from orthoglide_cas.mechanisms.orthoglide import resolve
+    # imported here: the dispatch imports this package's submodules, so importing it first
+    # must not come back here
+    from orthoglide_cas.path._routes import ops
 
-    og, mech = resolve(robot)
-    if og is not None:
-        return decide_orthoglide_path(traj, "+++" if mode is None else mode, og)
-    return decide_mechanism_path(traj, mode, mech)
+    o, og, mech = ops(robot)
+    return o.decide(traj, mode, og or mech)
 
 
-def decide_circle(center, radius, plane="xy", mode=None, robot=PROTOTYPE) -> Feasibility | None:
+def decide_circle(center, radius, plane="xy", mode=None, robot=ORTHOGLIDE) -> Feasibility | None:
     """:func:`decide_path` for the circle of the given centre, radius and plane.
 
     Parameters

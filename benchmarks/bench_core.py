@@ -22,8 +22,8 @@ from _common import median_time
 
 from orthoglide_cas import kinematics as kin
 from orthoglide_cas.errors import PAPER_MODEL, project_rss
-from orthoglide_cas.mechanisms import _orthoglide_symbolic as ex
 from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, X_SYMBOLS
+from orthoglide_cas.mechanisms.orthoglide import symbolic as ex
 from orthoglide_cas.path.trajectory import Circle, joint_motion
 from orthoglide_cas.report import reproduce
 

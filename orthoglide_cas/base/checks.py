@@ -307,3 +307,31 @@ def as_coords(values, rows: int, name: str, max_ndim: int | None = 2) -> np.ndar
     if not np.all(np.isfinite(arr)):
         raise InputError(f"{name} contains a non-finite value")
     return arr
+
+
+def where_sample(arr: np.ndarray, mask, precision: int = 4) -> str:
+    """Describe the first sample where ``mask`` holds, for an error message.
+
+    Parameters
+    ----------
+    arr : numpy.ndarray
+        The samples, coordinate first: ``(rows,)`` or ``(rows, n)``.
+    mask : array_like
+        ``()`` or ``(n,)`` booleans; at least one holds when ``arr`` has samples.
+    precision : int
+        Digits printed for each coordinate.
+
+    Returns
+    -------
+    str
+        ``"at [...]"`` for one sample, else ``"at sample k [...]"``.
+
+    Examples
+    --------
+    >>> where_sample(np.array([[1.0, 2.0], [3.0, 4.0]]), np.array([False, True]))
+    'at sample 1 [2. 4.]'
+    """
+    if arr.ndim == 1:
+        return f"at {np.array2string(arr, precision=precision)}"
+    idx = int(np.flatnonzero(np.asarray(mask).ravel())[0])
+    return f"at sample {idx} {np.array2string(arr[:, idx], precision=precision)}"

@@ -4,7 +4,7 @@ The exported functions (:data:`FUNCTION_NAMES`) are the IKP (default working mod
 (default assembly mode), dX/dρ, the joint velocities and accelerations from (X, Ẋ, Ẍ), the
 joint-error model (Eq. 12) and the Eq. 15 projection, from (X, Ẋ, Ẍ) -- the whole pipeline a
 planning script needs -- and from (ρ, ρ̇, ρ̈), what a controller measures.  Each is generated from
-:mod:`orthoglide_cas.mechanisms._orthoglide_symbolic`: square roots and divisions become named steps
+:mod:`orthoglide_cas.mechanisms.orthoglide.symbolic`: square roots and divisions become named steps
 (so the code
 can report points outside the workspace and singular points), common subexpressions are
 eliminated with :func:`sympy.cse`, integer powers are printed as products.

@@ -2,7 +2,7 @@
 
 Each :class:`~._program.FunctionSpec` (:func:`function_spec`) names its inputs, parameters and
 outputs and says how its outputs are computed from
-:mod:`orthoglide_cas.mechanisms._orthoglide_symbolic` -- the same exact sympy expressions the
+:mod:`orthoglide_cas.mechanisms.orthoglide.symbolic` -- the same exact sympy expressions the
 library evaluates.  :func:`~._lowering.lower` turns a spec into a :class:`~._program.Program`:
 a straight-line sequence of assignments in which every square root and every division is an
 explicit, named step (so that the printers can check radicands and denominators), common
@@ -56,8 +56,8 @@ from orthoglide_cas.codegen._program import (
     ZeroIfBelow,
     ZeroIfBelowRoot,
 )
-from orthoglide_cas.mechanisms import _orthoglide_symbolic as ex
 from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, X_SYMBOLS, L
+from orthoglide_cas.mechanisms.orthoglide import symbolic as ex
 from orthoglide_cas.path.trajectory import SINGULAR_TOLERANCE  # noqa: F401 - re-exported
 
 __all__ = [

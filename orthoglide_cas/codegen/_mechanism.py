@@ -104,7 +104,7 @@ from orthoglide_cas.codegen._program import (
     Program,
 )
 from orthoglide_cas.mechanism import Mechanism
-from orthoglide_cas.mechanisms._orthoglide_symbolic import K_SYMBOLS
+from orthoglide_cas.mechanisms.orthoglide.symbolic import K_SYMBOLS
 
 __all__ = ["MECHANISM_FUNCTION_NAMES", "MAX_DIMENSION", "c_identifier", "check_names",
            "mechanism_function_names", "mechanism_names", "mechanism_programs",

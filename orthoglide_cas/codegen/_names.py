@@ -16,7 +16,7 @@ from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.codegen._constants import constant_name
 from orthoglide_cas.codegen._interface import Interface
 from orthoglide_cas.mechanism import Mechanism
-from orthoglide_cas.mechanisms._orthoglide_symbolic import K_SYMBOLS
+from orthoglide_cas.mechanisms.orthoglide.symbolic import K_SYMBOLS
 
 __all__ = ["MAX_DIMENSION", "c_identifier", "check_names"]
 

@@ -2,11 +2,11 @@
 
 Arrays are *coordinate first*: a pose is ``X`` of shape ``(3,)`` or ``(3, n)`` (rows x, y, z),
 joints ``rho`` likewise, and a Jacobian has shape ``(3, 3)`` or ``(3, 3, n)``.  All lengths
-in mm.  The formulas are those of :mod:`orthoglide_cas.mechanisms._orthoglide_symbolic`, written out
+in mm.  The formulas are those of :mod:`orthoglide_cas.mechanisms.orthoglide.symbolic`, written out
 for numpy
 (the tests compare both); the direct kinematics are evaluated from the derived expressions.
-The formulas live in :mod:`orthoglide_cas.mechanisms._orthoglide_closed` and
-:mod:`orthoglide_cas.mechanisms._orthoglide_rates` (re-exported here).  :func:`rate_maps` gives
+The formulas live in :mod:`orthoglide_cas.mechanisms.orthoglide.closed` and
+:mod:`orthoglide_cas.mechanisms.orthoglide.rates` (re-exported here).  :func:`rate_maps` gives
 a stage the rate maps of any robot (these closed forms for the Orthoglide, a mechanism's
 methods otherwise).
 
@@ -38,7 +38,8 @@ import numpy as np
 
 from orthoglide_cas.kinematics.rates import Rates, ops, rate_maps
 from orthoglide_cas.mechanisms import ORTHOGLIDE
-from orthoglide_cas.mechanisms._orthoglide_closed import (
+from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Orthoglide, Robot  # noqa: F401
+from orthoglide_cas.mechanisms.orthoglide.closed import (
     DEFAULT_ASSEMBLY,
     DEFAULT_MODE,
     WORKING_MODES,
@@ -47,7 +48,7 @@ from orthoglide_cas.mechanisms._orthoglide_closed import (
     parse_mode,
     radicands,
 )
-from orthoglide_cas.mechanisms._orthoglide_rates import (
+from orthoglide_cas.mechanisms.orthoglide.rates import (
     det3,
     det_a,
     det_b,
@@ -59,7 +60,6 @@ from orthoglide_cas.mechanisms._orthoglide_rates import (
     leg_vectors,
     relative_det_a,
 )
-from orthoglide_cas.mechanisms.orthoglide import PROTOTYPE, Orthoglide, Robot  # noqa: F401
 
 __all__ = [
     "WORKING_MODES",

@@ -4,7 +4,7 @@
 (:func:`~orthoglide_cas.mechanisms.orthoglide.resolve`): it returns the :class:`Ops` of the
 route, chosen once, as data.  The Orthoglide (a record, or a mechanism with its equations at
 any ``l`` and one common joint range) gets its closed forms
-(:mod:`orthoglide_cas.mechanisms._orthoglide_closed`); any other mechanism the robot-first
+(:mod:`orthoglide_cas.mechanisms.orthoglide.closed`); any other mechanism the robot-first
 solvers of :mod:`orthoglide_cas.kinematics.solvers`.  The X-first
 :func:`orthoglide_cas.kinematics.ikp` and its siblings, and :func:`rate_maps`, only call the
 chosen :class:`Ops`.
@@ -37,8 +37,8 @@ from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.kinematics import solvers
 from orthoglide_cas.mechanism import ClosedForms, Mechanism
 from orthoglide_cas.mechanisms import ORTHOGLIDE, closed_forms
-from orthoglide_cas.mechanisms import _orthoglide_closed as closed
 from orthoglide_cas.mechanisms.orthoglide import Orthoglide, resolve
+from orthoglide_cas.mechanisms.orthoglide import closed as closed
 
 __all__ = ["ROUTES", "Ops", "ops", "Rates", "rate_maps"]
 

@@ -68,7 +68,7 @@ def det_a(l=None) -> sp.Expr:
     >>> sp.Poly(det_a(), *RHO_SYMBOLS).coeff_monomial(_r1 * _r2 * _r3)
     -8
     """
-    from orthoglide_cas.mechanisms._orthoglide_symbolic import jacobian_a
+    from orthoglide_cas.mechanisms.orthoglide.symbolic import jacobian_a
 
     return sp.expand(jacobian_a(l).det())
 
@@ -91,7 +91,7 @@ def det_b(l=None) -> sp.Expr:
     >>> sp.factor(det_b())
     -8*(-rho1 + x)*(-rho2 + y)*(-rho3 + z)
     """
-    from orthoglide_cas.mechanisms._orthoglide_symbolic import jacobian_b
+    from orthoglide_cas.mechanisms.orthoglide.symbolic import jacobian_b
 
     return sp.expand(jacobian_b(l).det())
 

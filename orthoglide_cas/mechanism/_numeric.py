@@ -8,10 +8,9 @@ from collections.abc import Callable
 import numpy as np
 import sympy as sp
 
-from orthoglide_cas.base.checks import as_coords
+from orthoglide_cas.base.checks import as_coords, where_sample
 from orthoglide_cas.base.exceptions import InputError, SingularityError
 from orthoglide_cas.mechanism._derived import _floated
-from orthoglide_cas.mechanism._text import _where
 
 
 def lambdify(exprs, args) -> Callable:
@@ -61,7 +60,7 @@ def solve(M: np.ndarray, rhs: np.ndarray, det: np.ndarray, what: str, X) -> np.n
     """Solve ``M sol = rhs`` per sample (matrices ``(r, r, ...)``, right sides ``(r, c,
     ...)``); SingularityError where ``det`` is exactly 0."""
     if np.any(det == 0):
-        raise SingularityError(f"{what} {_where(X, det == 0)}")
+        raise SingularityError(f"{what} {where_sample(X, det == 0, precision=6)}")
     if M.ndim == 2:
         return np.linalg.solve(M, rhs)
     Mm = np.moveaxis(M, (0, 1), (-2, -1))

@@ -6,7 +6,6 @@ import keyword
 import re
 from collections.abc import Mapping, Sequence
 
-import numpy as np
 import sympy as sp
 
 from orthoglide_cas.base import parse as _parse
@@ -59,13 +58,6 @@ def parse_polynomial(text: str, symbols: Mapping[str, sp.Symbol], key: str = "te
 def _show(value) -> str:
     text = repr(value)
     return text if len(text) <= 70 else text[:50] + "..." + text[-12:]
-
-
-def _where(arr: np.ndarray, mask) -> str:
-    if arr.ndim == 1:
-        return f"at {np.array2string(arr, precision=6)}"
-    idx = int(np.flatnonzero(np.asarray(mask).ravel())[0])
-    return f"at sample {idx} {np.array2string(arr[:, idx], precision=6)}"
 
 
 def _names(value, key: str, given: dict[str, sp.Symbol]) -> tuple[str, ...]:

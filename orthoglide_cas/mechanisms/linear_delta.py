@@ -31,7 +31,7 @@ from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import exact_rational
 from orthoglide_cas.base.paper import LEG_LENGTH
 from orthoglide_cas.mechanism import Mechanism
-from orthoglide_cas.mechanisms import _orthoglide_model as model
+from orthoglide_cas.mechanisms.orthoglide import _model as model
 
 __all__ = ["make_linear_delta", "LINEAR_DELTA"]
 

@@ -6,8 +6,8 @@ import numpy as np
 import sympy as sp
 
 from orthoglide_cas import kinematics as kin
-from orthoglide_cas.mechanisms import _orthoglide_symbolic as ex
 from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, X_SYMBOLS
+from orthoglide_cas.mechanisms.orthoglide import symbolic as ex
 
 r1, r2, r3 = RHO_SYMBOLS
 x, y, z = X_SYMBOLS

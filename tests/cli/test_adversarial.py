@@ -766,7 +766,7 @@ def test_singular_function_never_sympifies_text():
 def test_joint_error_expressions_are_exact_and_never_evaluate_text():
     import sympy as sp
 
-    from orthoglide_cas.mechanisms._orthoglide_symbolic import joint_error_expressions
+    from orthoglide_cas.mechanisms.orthoglide.symbolic import joint_error_expressions
 
     e1 = joint_error_expressions((0.1, "1/3", 2))[0]
     assert e1.coeff(sp.Symbol("rhod1", real=True)) == sp.Rational(1, 3)

@@ -52,8 +52,8 @@ def test_paper_conclusion_t5_worst_t3_best(rows):
 
 
 def test_eq15_matches_symbolic_projection():
-    from orthoglide_cas.mechanisms import _orthoglide_symbolic as ex
     from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, X_SYMBOLS
+    from orthoglide_cas.mechanisms.orthoglide import symbolic as ex
 
     m = joint_motion(paper_trajectory("T1"), samples=5)
     i = 2

@@ -10,8 +10,8 @@ from hypothesis import strategies as st
 
 from orthoglide_cas import kinematics as kin
 from orthoglide_cas.base.exceptions import InputError, SingularityError, WorkspaceError
-from orthoglide_cas.mechanisms import _orthoglide_symbolic as ex
 from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, X_SYMBOLS, constraints
+from orthoglide_cas.mechanisms.orthoglide import symbolic as ex
 
 L = 310.0
 coord = st.floats(-200.0, 200.0, allow_nan=False)

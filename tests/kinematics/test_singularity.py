@@ -16,8 +16,8 @@ from hypothesis import strategies as st
 from orthoglide_cas.algebra.elimination import membership
 from orthoglide_cas.kinematics import WORKING_MODES, ikp, mode_string
 from orthoglide_cas.kinematics import singularity as sg
-from orthoglide_cas.mechanisms._orthoglide_symbolic import dkp_basis, dkp_radicand
 from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, X_SYMBOLS, L, constraints
+from orthoglide_cas.mechanisms.orthoglide.symbolic import dkp_basis, dkp_radicand
 from orthoglide_cas.path.projections import C, S, dkp, projection, upsilon_solutions
 from orthoglide_cas.path.trajectory import paper_trajectories
 

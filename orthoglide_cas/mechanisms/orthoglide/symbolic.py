@@ -20,7 +20,7 @@ from functools import lru_cache
 import sympy as sp
 
 from orthoglide_cas.base.numbers import exact_rational
-from orthoglide_cas.mechanisms._orthoglide_model import (
+from orthoglide_cas.mechanisms.orthoglide._model import (
     RHO_SYMBOLS,
     X_SYMBOLS,
     constraints,

@@ -1,6 +1,6 @@
 """The Orthoglide's Jacobians and rate maps in closed form, vectorised over samples.
 
-Coordinate first, as :mod:`orthoglide_cas.mechanisms._orthoglide_closed`: the leg vectors
+Coordinate first, as :mod:`orthoglide_cas.mechanisms.orthoglide.closed`: the leg vectors
 ``v_i = X − ρ_i e_i``, ``A = ∂F/∂X`` (rows ``2 v_i``), the diagonal ``B = ∂F/∂ρ``, their
 determinants, ``dX/dρ = −A⁻¹B`` and the joint velocities and accelerations, each refusing a
 singular sample with a :class:`~orthoglide_cas.base.exceptions.SingularityError`.
@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from orthoglide_cas.base.checks import coordinate_arrays, flag
+from orthoglide_cas.base.checks import coordinate_arrays, flag, where_sample
 from orthoglide_cas.base.exceptions import InputError, SingularityError
 from orthoglide_cas.mechanism import as_coords
 
@@ -31,15 +31,8 @@ def _finite_rates(values: np.ndarray, X: np.ndarray, what: str, why: str) -> np.
         return values
     bad = ~np.isfinite(values).reshape((-1,) + values.shape[values.ndim - X.ndim + 1:])
     raise SingularityError(f"{what} is not representable as a float ({why}) "
-                           f"{_where(X, bad.any(axis=0))}")
+                           f"{where_sample(X, bad.any(axis=0))}")
 
-
-def _where(arr: np.ndarray, mask: np.ndarray) -> str:
-    """Describe the first sample where ``mask`` holds."""
-    if arr.ndim == 1:
-        return f"at {np.array2string(arr, precision=4)}"
-    idx = int(np.flatnonzero(mask)[0])
-    return f"at sample {idx} {np.array2string(arr[:, idx], precision=4)}"
 
 
 def leg_vectors(X, rho) -> np.ndarray:
@@ -96,7 +89,7 @@ def relative_det_a(X, rho) -> np.ndarray:
     norms = np.prod(np.linalg.norm(legs, axis=1), axis=0)
     if np.any(norms == 0):
         X = coordinate_arrays(3, X=X, rho=rho)[0]
-        raise SingularityError(f"a leg vector X - rho_i e_i is zero {_where(X, norms == 0)}")
+        raise SingularityError(f"a leg vector X - rho_i e_i is zero {where_sample(X, norms == 0)}")
     return det3(legs) / norms
 
 
@@ -284,7 +277,7 @@ def dx_drho(X, rho, check: bool = True) -> np.ndarray:
     c11, c22, c33 = d2 * d3 - y * z, d1 * d3 - x * z, d1 * d2 - x * y
     det = d1 * c11 + x * (y * r3 + z * r2)
     if check and np.any(det == 0):
-        raise SingularityError(f"parallel singularity, det(A) = 0 {_where(X, det == 0)}")
+        raise SingularityError(f"parallel singularity, det(A) = 0 {where_sample(X, det == 0)}")
     with np.errstate(all="ignore"):
         e1, e2, e3 = d1 / det, d2 / det, d3 / det
         out = np.array([
@@ -332,7 +325,8 @@ def joint_velocities(X, rho, Xd) -> np.ndarray:
     v = leg_vectors(X, rho)
     denom = X - rho
     if np.any(denom == 0):
-        raise SingularityError(f"serial singularity, det(B) = 0 {_where(X, (denom == 0).any(0))}")
+        raise SingularityError("serial singularity, det(B) = 0 "
+                               f"{where_sample(X, (denom == 0).any(0))}")
     with np.errstate(all="ignore"):
         out = np.einsum("ij...,j...->i...", v, Xd) / denom
     return _finite_rates(out, X, "a joint velocity", "X_i - rho_i too close to 0: near a "
@@ -382,7 +376,8 @@ def joint_accelerations(X, rho, Xd, rhod, Xdd) -> np.ndarray:
     w = leg_vectors(Xd, rhod)  # Xd - rhod_i e_i
     denom = X - rho
     if np.any(denom == 0):
-        raise SingularityError(f"serial singularity, det(B) = 0 {_where(X, (denom == 0).any(0))}")
+        raise SingularityError("serial singularity, det(B) = 0 "
+                               f"{where_sample(X, (denom == 0).any(0))}")
     with np.errstate(all="ignore"):
         num = np.einsum("ij...,ij...->i...", w, w) + np.einsum("ij...,j...->i...", v, Xdd)
         out = num / denom

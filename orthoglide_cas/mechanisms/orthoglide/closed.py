@@ -2,7 +2,7 @@
 
 Arrays are *coordinate first*: a pose is ``X`` of shape ``(3,)`` or ``(3, n)`` (rows x, y, z),
 joints ``rho`` likewise, and a Jacobian has shape ``(3, 3)`` or ``(3, 3, n)``.  All lengths
-in mm.  The formulas are those of :mod:`orthoglide_cas.mechanisms._orthoglide_symbolic`,
+in mm.  The formulas are those of :mod:`orthoglide_cas.mechanisms.orthoglide.symbolic`,
 written out for numpy: the 8-mode IKP, the 2-solution DKP (its discriminant's sign decided
 exactly where the floats cannot tell), the Jacobians, their determinants and the rate maps.
 :mod:`orthoglide_cas.kinematics` re-exports them and dispatches any other mechanism to the
@@ -25,12 +25,11 @@ from itertools import product
 import numpy as np
 import sympy as sp
 
-from orthoglide_cas.base.checks import coordinate_arrays, show
+from orthoglide_cas.base.checks import coordinate_arrays, show, where_sample
 from orthoglide_cas.base.exceptions import InputError, WorkspaceError
 from orthoglide_cas.base.limits import MAX_LENGTH
 from orthoglide_cas.base.numbers import finite_float
-from orthoglide_cas.mechanisms._orthoglide_model import PROTOTYPE, Orthoglide, check_robot
-from orthoglide_cas.mechanisms._orthoglide_rates import _where
+from orthoglide_cas.mechanisms.orthoglide._model import PROTOTYPE, Orthoglide, check_robot
 
 __all__ = ["WORKING_MODES", "DEFAULT_MODE", "DEFAULT_ASSEMBLY", "parse_mode", "mode_string",
            "check_assembly", "ikp", "ikp_all", "dkp", "dkp_all", "radicands"]
@@ -224,7 +223,8 @@ def ikp(
         rows = bad.any(axis=tuple(range(1, bad.ndim))) if bad.ndim > 1 else bad
         row = int(np.flatnonzero(rows)[0])
         pair = ["y^2 + z^2", "x^2 + z^2", "x^2 + y^2"][row]
-        raise WorkspaceError(f"no real inverse kinematics: {pair} > l^2 {_where(X, bad[row])}")
+        raise WorkspaceError(f"no real inverse kinematics: {pair} > l^2 "
+                             f"{where_sample(X, bad[row])}")
     shape = (3,) + (1,) * (X.ndim - 1)
     return X + signs.reshape(shape) * np.sqrt(rad)
 
@@ -342,7 +342,7 @@ def dkp(rho, assembly: int | None = None, robot: Orthoglide = PROTOTYPE) -> np.n
     two_zero = (rho == 0).sum(axis=0) >= 2
     if np.any(two_zero):
         raise InputError("rho has two zero joints: the direct kinematics has a circle of solutions "
-                         f"{_where(rho, two_zero)}")
+                         f"{where_sample(rho, two_zero)}")
     X_minus, X_plus, disc = _dkp_both(rho, robot.l)
     flat = rho.reshape(3, -1)
     d = np.atleast_1d(disc)
@@ -356,9 +356,9 @@ def dkp(rho, assembly: int | None = None, robot: Orthoglide = PROTOTYPE) -> np.n
         sign[k] = _dkp_discriminant_exact(flat[:, k], robot.l)
     if np.any(sign < 0):
         bad = (sign < 0).reshape(np.shape(disc))
-        raise WorkspaceError(f"no real direct kinematics (radicand < 0) {_where(rho, bad)}")
+        raise WorkspaceError(f"no real direct kinematics (radicand < 0) {where_sample(rho, bad)}")
     if not (np.all(np.isfinite(X_minus)) and np.all(np.isfinite(X_plus))):
-        where = _where(rho, ~(np.isfinite(X_minus) & np.isfinite(X_plus)).all(axis=0))
+        where = where_sample(rho, ~(np.isfinite(X_minus) & np.isfinite(X_plus)).all(axis=0))
         raise WorkspaceError(f"no finite direct kinematics {where}")
     # det V = ρ1ρ2ρ3 (Σ X_i/ρ_i - 1) (the matrix determinant lemma on V = 1 Xᵀ - diag ρ),
     # which is ρ1ρ2ρ3 n (T n + 1)/2 = ∓ρ1ρ2ρ3 n √D / 2 on the two solutions: X_minus has the

@@ -4,9 +4,9 @@ The one home of the Orthoglide.  Joints ``rho1..rho3``, pose ``x, y, z``, parame
 ``l = 310`` (mm) and the constraints of :func:`constraints` (the symbols :data:`X_SYMBOLS`,
 :data:`RHO_SYMBOLS`, :data:`L`), ``F_i = |X − ρ_i e_i|² − l²``; home
 ``X = 0``, ``ρ = (l, l, l)``.  It carries the closed forms of
-:mod:`orthoglide_cas.mechanisms._orthoglide_closed` (:class:`~orthoglide_cas.mechanism.ClosedForms`)
+:mod:`orthoglide_cas.mechanisms.orthoglide.closed` (:class:`~orthoglide_cas.mechanism.ClosedForms`)
 as the fast route of :mod:`orthoglide_cas.kinematics.solvers`, its rate maps in closed form
-(:mod:`orthoglide_cas.mechanisms._orthoglide_rates`, chosen by
+(:mod:`orthoglide_cas.mechanisms.orthoglide.rates`, chosen by
 :func:`orthoglide_cas.kinematics.rates.rate_maps`), and
 :func:`orthoglide_cas.mechanisms.closed_forms` gives them to every mechanism with these
 equations (at any ``l``).
@@ -43,9 +43,9 @@ import sympy as sp  # noqa: F401 - used by the module's doctest
 
 from orthoglide_cas.base.exceptions import InputError, WorkspaceError
 from orthoglide_cas.mechanism import ClosedForms, Mechanism
-from orthoglide_cas.mechanisms import _orthoglide_closed as kin
-from orthoglide_cas.mechanisms import _orthoglide_rates as rates
-from orthoglide_cas.mechanisms._orthoglide_model import (
+from orthoglide_cas.mechanisms.orthoglide import closed as kin
+from orthoglide_cas.mechanisms.orthoglide import rates
+from orthoglide_cas.mechanisms.orthoglide._model import (
     PROTOTYPE,
     RHO_SYMBOLS,
     X_SYMBOLS,
@@ -136,7 +136,7 @@ def _closed_dkp(mech: Mechanism, rho: np.ndarray) -> dict[str, np.ndarray]:
 
 
 #: The Orthoglide's closed-form IKP (8 working modes) and DKP (2 assembly modes), at any ``l``,
-#: and its rate maps (:mod:`orthoglide_cas.mechanisms._orthoglide_rates`, independent of ``l``).
+#: and its rate maps (:mod:`orthoglide_cas.mechanisms.orthoglide.rates`, independent of ``l``).
 CLOSED_FORMS = ClosedForms(ikp=_closed_ikp, dkp=_closed_dkp,
                            jacobian_a=rates.jacobian_a, jacobian_b=rates.jacobian_b,
                            det_a=rates.det_a, det_b=rates.det_b, dx_drho=rates.dx_drho,

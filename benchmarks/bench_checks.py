@@ -2,7 +2,7 @@
 check (membership and minimality), against the unchecked runs measured in the same run.
 
 For each system routed to msolve (the general systems of
-``orthoglide_cas.algebra.elimination._systems`` and the 3-RPR's serial-singularity projection over
+``orthoglide_cas.algebra.elimination.systems`` and the 3-RPR's serial-singularity projection over
 ℚ):
 
 * ``msolve`` — ``_msolve.run`` alone: the multi-modular answer, unchecked (the baseline);
@@ -30,8 +30,8 @@ import _common
 from orthoglide_cas.algebra.cache import Cache
 from orthoglide_cas.algebra.elimination import _msolve, check_result, eliminate, to_int_polys
 from orthoglide_cas.algebra.elimination._inputs import _internal
-from orthoglide_cas.algebra.elimination._systems import SYSTEMS
 from orthoglide_cas.algebra.elimination._verify import _grevlex_basis
+from orthoglide_cas.algebra.elimination.systems import SYSTEMS
 
 HEADING = "## Exact checks of engine answers and cache hits (issue 20)"
 

@@ -6,7 +6,7 @@ around the engine call, conversions included; Singular by its own ``rtimer`` aro
 ``eliminate`` + reduced ``std``, start-up excluded — its wall time including the process start
 is a separate column).  Ratios are against flint measured in the same run.
 
-The second table runs the general systems of ``orthoglide_cas.algebra.elimination._systems``
+The second table runs the general systems of ``orthoglide_cas.algebra.elimination.systems``
 (katsura-5/6, cyclic-5, the 3-RPR joint-space singularity, the inclined-rail Delta) under every
 engine side by side with Singular, flint and sympy capped by ``--cap`` seconds (the engine is
 stopped past it), and checks every finishing engine's basis equal to Singular's.
@@ -32,7 +32,7 @@ from orthoglide_cas.algebra.elimination import (
     eliminate,
     to_int_polys,
 )
-from orthoglide_cas.algebra.elimination._systems import SYSTEMS
+from orthoglide_cas.algebra.elimination.systems import SYSTEMS
 from orthoglide_cas.kinematics import singularity as sg
 from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, X_SYMBOLS, constraints
 from orthoglide_cas.path.projections import C, S, circle_system

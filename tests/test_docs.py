@@ -95,9 +95,11 @@ def test_cli_reference_copy_buttons_and_source_links(html):
     assert 'id="cmdoption-orthoglide-cas-map-step"' in cli
     assert (html / "_static" / "copybutton.js").is_file()
     assert re.search(r'<script[^>]*src="_static/copybutton\.js', cli)
-    page = (html / "_generated" / "api" / "orthoglide_cas.kinematics.dx_drho.html").read_text()
-    # the [source] link goes to the module that defines it (mechanisms' closed forms)
+    # a name re-exported by kinematics is documented once, where it is defined (the
+    # Orthoglide's closed-form rates), and its [source] link goes to that module
     from orthoglide_cas.kinematics import dx_drho
+
+    page = (html / "_generated" / "api" / f"{dx_drho.__module__}.dx_drho.html").read_text()
 
     assert f"_modules/{dx_drho.__module__.replace('.', '/')}.html" in page
     assert 'href="https://numpy.org/doc/stable/reference/generated/numpy.ndarray.html' in page
@@ -251,7 +253,7 @@ def _writes_in_reproduce(name: str) -> bool:
 
     path = Path(name)
     if path.parts[0] == "figures":  # the figures stage draws these stems, PNG by default
-        return path.suffix == ".png" and path.stem in {s for s, _ in plotting._FIGURES}
+        return path.suffix == ".png" and path.stem in {s for s, _ in plotting.FIGURES}
     if path.parts[0] == "code":  # code/<lang>/<file>, the files codegen generates
         return len(path.parts) == 3 and path.parts[2] in generate(path.parts[1])
     if name == "report.json":
@@ -302,7 +304,7 @@ def test_scope_matrix_figures_are_the_figure_stage_s():
     from orthoglide_cas import plotting
 
     text = (DOCS / "scope.md").read_text()
-    for stem, _ in plotting._FIGURES:
+    for stem, _ in plotting.FIGURES:
         assert f"results/figures/{stem}.png" in text, stem
 
 

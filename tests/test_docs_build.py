@@ -156,9 +156,9 @@ def test_every_example_has_a_figure_for_its_thumbnail():
         import gallery_conf
     finally:
         sys.path.remove(str(DOCS))
-    from orthoglide_cas.plotting import _FIGURES
+    from orthoglide_cas.plotting import FIGURES
 
-    drawn = {f"_generated/figures/{stem}.png" for stem, _ in _FIGURES}
+    drawn = {f"_generated/figures/{stem}.png" for stem, _ in FIGURES}
     for script in sorted((ROOT / "examples").glob("*.py")):
         text = script.read_text(encoding="utf-8")
         if "savefig" in text or "save_figures" in text:

@@ -24,7 +24,7 @@ from orthoglide_cas.algebra.balls import working_precision
 from orthoglide_cas.algebra.elimination import eliminate
 from orthoglide_cas.base.exceptions import InputError, SingularityError
 
-__all__ = ["real_solutions"]
+__all__ = ["real_solutions", "free_variable"]
 
 _SEP = sp.Symbol("_t_separating")
 
@@ -146,7 +146,7 @@ def real_solutions(polys, unknowns, engine: str = "flint") -> list[np.ndarray]:
         basis = list(res.int_polys)
         if len(basis) == 1 and set(basis[0]) == {(0,) * (n + 1)}:
             return []
-        free = _free_variable(basis, n + 1)
+        free = free_variable(basis, n + 1)
         if free is not None:
             name = str(unknowns[free]) if free < n else "the separating form t"
             raise SingularityError(_INFINITE.format(
@@ -163,16 +163,30 @@ _INFINITE = ("the solution set is not finite: infinitely many solutions, a posit
              "dimensional set (decided exactly: {what})")
 
 
-def _free_variable(basis: list[dict], nvars: int) -> int | None:
+def free_variable(basis: list[dict], nvars: int) -> int | None:
     """The index of a variable that no leading monomial of the lex Gröbner basis ``basis`` is
     a pure power of, or None: the ideal is zero-dimensional iff every variable has one
     (the finiteness criterion).
 
+    Parameters
+    ----------
+    basis : list of dict
+        A lex Gröbner basis as integer dicts ``{exponents: coefficient}`` (exponent tuples in
+        the variable order, the first variable the largest).
+    nvars : int
+        The number of variables.
+
+    Returns
+    -------
+    int or None
+        The first variable index with no pure-power leading monomial; None when every
+        variable has one (the ideal is zero-dimensional).
+
     Examples
     --------
-    >>> _free_variable([{(1, 0): 1, (0, 1): -1}, {(0, 2): 1, (0, 0): -1}], 2) is None
+    >>> free_variable([{(1, 0): 1, (0, 1): -1}, {(0, 2): 1, (0, 0): -1}], 2) is None
     True
-    >>> _free_variable([{(1, 0): 1, (0, 1): -1}], 2)
+    >>> free_variable([{(1, 0): 1, (0, 1): -1}], 2)
     1
     """
     pure = set()

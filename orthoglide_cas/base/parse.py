@@ -5,8 +5,7 @@ Two front-ends read polynomial text, and they legitimately differ.  :func:`parse
 wrote: parentheses, decimals, ``/`` by a constant, every name checked against the mechanism's,
 and the result a sympy expression kept as written, because normalising it would change the sign
 of a constraint ``F_i`` and so its working-mode label.
-:func:`orthoglide_cas.algebra.elimination._poly.parse_polynomial` reads what msolve and Singular
-print,
+:func:`orthoglide_cas.algebra.elimination.parse_polynomial` reads what msolve and Singular print,
 flat sums of hundreds of monomials with coefficients of thousands of digits, straight into
 normalised integer dicts without building a sympy object.  Both read their text through
 :func:`tokens`, so a number, a name and an operator mean the same to both.

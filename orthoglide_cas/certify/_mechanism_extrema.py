@@ -64,8 +64,8 @@ from orthoglide_cas.certify._search import _integral_search, _max_search, _sqrt_
 from orthoglide_cas.certify._taylor import _coeffs, _exact_number, _model_k, _Node, _Tree
 from orthoglide_cas.errors import PAPER_SCALE
 from orthoglide_cas.mechanism import Mechanism
-from orthoglide_cas.mechanism.angles import angle_indices, exact_point, interface_names
-from orthoglide_cas.path.feasibility._conic import exact_data
+from orthoglide_cas.mechanism.angles import angle_indices, exact_point, interface_names, layout
+from orthoglide_cas.path.feasibility import exact_data
 
 __all__ = ["GENERIC_WIDTH", "certify_mechanism_extrema"]
 
@@ -94,12 +94,10 @@ def _eq15_polys(mech: Mechanism) -> Polys:
     (row-major; an angle pair's rows become ``c ∂s − s ∂c``, :mod:`orthoglide_cas.mechanism.angles`)
     and det A_square, on balls and series, one table of powers; algebraic parameters exact
     (:meth:`Polys.of`)."""
-    from orthoglide_cas.mechanism.angles import _layout
-
     b_full = mech.B_symbolic.col_join(sp.zeros(len(mech.relations), len(mech.joints)))
     num = -mech.A_square_symbolic.adjugate(method="berkowitz") * b_full
     rows = []
-    for kind, where in _layout(mech):
+    for kind, where in layout(mech):
         if kind == "pose":
             rows.append(num.row(where))
         else:

@@ -91,7 +91,13 @@ from orthoglide_cas.codegen._mechanism import (
 from orthoglide_cas.codegen._newton import NEWTON_MAX_ITERATIONS, NEWTON_RTOL, NewtonProgram
 from orthoglide_cas.codegen._octave import generate_octave
 from orthoglide_cas.codegen._python import generate_python
-from orthoglide_cas.codegen._schedule import batch_reciprocals
+from orthoglide_cas.codegen._schedule import (
+    batch_reciprocals,
+    checks_show_in_outputs,
+    hoist_by_level,
+    levels,
+    phases,
+)
 from orthoglide_cas.mechanisms.orthoglide import resolve
 
 __all__ = [
@@ -122,6 +128,10 @@ __all__ = [
     "programs",
     "operation_counts",
     "batch_reciprocals",
+    "levels",
+    "phases",
+    "hoist_by_level",
+    "checks_show_in_outputs",
     "generate",
     "write",
     "compile_c",

@@ -69,6 +69,16 @@ def levels(prog: Program) -> dict[sp.Symbol, int]:
     Inputs and parameters are at level 0; a ``sqrt`` or ``reciprocal`` step is one level above
     its argument; any other step is at the level of its deepest argument.
 
+    Parameters
+    ----------
+    prog : Program
+        A straight-line program (:func:`~orthoglide_cas.codegen.program`).
+
+    Returns
+    -------
+    dict
+        Each input, parameter and step symbol → its level (an int, 0 for the inputs).
+
     Examples
     --------
     >>> from orthoglide_cas.codegen import program
@@ -273,7 +283,19 @@ def _cost(expr) -> int:
 
 
 def phases(prog: Program) -> list[Phase]:
-    """Split ``prog`` into :class:`Phase` loops by :func:`levels` (see the module docstring).
+    """Split ``prog`` into phase loops by :func:`levels` (see the module docstring).
+
+    Parameters
+    ----------
+    prog : Program
+        A straight-line program (:func:`~orthoglide_cas.codegen.program`).
+
+    Returns
+    -------
+    list of Phase
+        The loops of the split batch body, in order: each with its ``steps``, the
+        ``outputs`` and ``checks`` it writes and tests, and the values it ``loads`` from
+        earlier phases and ``stores`` for later ones.
 
     Examples
     --------
@@ -356,6 +378,16 @@ def checks_show_in_outputs(prog: Program) -> bool:
     check passed: a batch function can test the outputs of a block and compute the codes only
     where one of them is not finite.  (The parameters are tested once per call.)
 
+    Parameters
+    ----------
+    prog : Program
+        A straight-line program (:func:`~orthoglide_cas.codegen.program`).
+
+    Returns
+    -------
+    bool
+        True when finite outputs prove that every check passed and every input was finite.
+
     Examples
     --------
     >>> from orthoglide_cas.codegen import program
@@ -404,6 +436,16 @@ def hoist_by_level(prog: Program) -> Program:
     the work where the divider has them wait anyway, and pass one value on instead of three.
     Exact in real arithmetic; in floating point only the order of the additions or
     multiplications changes.
+
+    Parameters
+    ----------
+    prog : Program
+        A straight-line program (:func:`~orthoglide_cas.codegen.program`).
+
+    Returns
+    -------
+    Program
+        The same outputs, checks and operation counts, the sums and products reassociated.
 
     Examples
     --------

@@ -52,14 +52,13 @@ import sympy as sp
 from orthoglide_cas.base.checks import as_coords
 from orthoglide_cas.mechanism import _build, _derived, _home, _numeric
 from orthoglide_cas.mechanism._closed_forms import ClosedForms
-from orthoglide_cas.mechanism._derived import _floated as _floated
-from orthoglide_cas.mechanism._derived import _jacobian
+from orthoglide_cas.mechanism._derived import _jacobian, floated
 from orthoglide_cas.mechanism._exact import RealAlgebraic, _exact_number, exactly_zero
 from orthoglide_cas.mechanism._home import home_label
 from orthoglide_cas.mechanism._text import NAME, parse_polynomial
 
 __all__ = ["Mechanism", "RealAlgebraic", "ClosedForms", "as_coords", "parse_polynomial",
-           "exactly_zero", "home_label", "NAME"]
+           "exactly_zero", "home_label", "NAME", "floated"]
 
 
 @dataclass(frozen=True, eq=False)

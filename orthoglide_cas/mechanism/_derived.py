@@ -19,8 +19,29 @@ def _jacobian(exprs, variables) -> sp.Matrix:
     return sp.Matrix(len(rows), len(variables), [c for row in rows for c in row])
 
 
-def _floated(e):
-    """``e`` with each ``CRootOf`` (no radical form) replaced by its float, for lambdify."""
+def floated(e):
+    """``e`` with each ``CRootOf`` (an algebraic number with no radical form) replaced by its
+    float, for ``sympy.lambdify``.
+
+    Parameters
+    ----------
+    e : sympy expression or any object
+        Anything else is returned as it is.
+
+    Returns
+    -------
+    sympy expression or object
+        ``e`` itself when it holds no ``CRootOf``, else a copy with each replaced by a
+        17-digit ``sympy.Float``.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> floated(x - sp.CRootOf(x**5 - x - 1, 0))
+    x - 1.1673039782614187
+    >>> floated(2)
+    2
+    """
     if not isinstance(e, sp.Basic):
         return e
     roots = e.atoms(sp.CRootOf)

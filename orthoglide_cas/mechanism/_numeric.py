@@ -10,13 +10,13 @@ import sympy as sp
 
 from orthoglide_cas.base.checks import as_coords, where_sample
 from orthoglide_cas.base.exceptions import InputError, SingularityError
-from orthoglide_cas.mechanism._derived import _floated
+from orthoglide_cas.mechanism._derived import floated
 
 
 def lambdify(exprs, args) -> Callable:
     """A vectorised evaluator of the (trusted, derived) ``exprs``: each value broadcast
     to the samples' shape and stacked (``dummify``: no name reaches the generated code)."""
-    flat = [_floated(e) for e in exprs]
+    flat = [floated(e) for e in exprs]
     fn = sp.lambdify(list(args), flat, modules="numpy", dummify=True, cse=True)
 
     def evaluate(*values):

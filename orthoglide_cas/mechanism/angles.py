@@ -36,7 +36,7 @@ from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import binary_fraction
 
 __all__ = ["angle_indices", "exact_point", "from_pose", "interface_jacobian", "interface_names",
-           "rational_point", "to_pose", "unit"]
+           "layout", "rational_point", "to_pose", "unit"]
 
 
 def _pairs(mech) -> tuple[tuple[int, int], ...]:
@@ -115,11 +115,29 @@ def angle_indices(mech) -> tuple[int, ...]:
     >>> angle_indices(RPR3)
     (2,)
     """
-    return tuple(k for k, (kind, _) in enumerate(_layout(mech)) if kind == "angle")
+    return tuple(k for k, (kind, _) in enumerate(layout(mech)) if kind == "angle")
 
 
-def _layout(mech):
-    """For each interface coordinate: ``("pose", i)`` or ``("angle", (i, j))``."""
+def layout(mech) -> list[tuple[str, int | tuple[int, int]]]:
+    """Where each interface coordinate comes from: a pose variable or an angle pair.
+
+    Parameters
+    ----------
+    mech : Mechanism
+
+    Returns
+    -------
+    list of tuple
+        One per interface coordinate (:func:`interface_names`), in order: ``("pose", i)``
+        for the pose variable ``i``, ``("angle", (i, j))`` for the angle of the pair
+        ``(c, s) = (X_i, X_j)``.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import RPR3
+    >>> layout(RPR3)
+    [('pose', 0), ('pose', 1), ('angle', (2, 3))]
+    """
     pairs = _pairs(mech)
     out = []
     for k in range(len(mech.pose)):
@@ -167,7 +185,7 @@ def to_pose(mech, values) -> np.ndarray:
     if not np.all(np.isfinite(arr)):
         raise InputError(f"{mech.name}: interface coordinates must be finite numbers")
     out = np.empty((len(mech.pose), *arr.shape[1:]))
-    for k, (kind, where) in enumerate(_layout(mech)):
+    for k, (kind, where) in enumerate(layout(mech)):
         if kind == "pose":
             out[where] = arr[k]
         else:
@@ -198,7 +216,7 @@ def from_pose(mech, X) -> np.ndarray:
     """
     X = np.asarray(X, dtype=float)
     rows = []
-    for kind, where in _layout(mech):
+    for kind, where in layout(mech):
         rows.append(X[where] if kind == "pose" else np.arctan2(X[where[1]], X[where[0]]))
     return np.array(rows)
 
@@ -313,7 +331,7 @@ def interface_jacobian(mech, X, jac) -> np.ndarray:
     X = np.asarray(X, dtype=float)
     jac = np.asarray(jac, dtype=float)
     rows = []
-    for kind, where in _layout(mech):
+    for kind, where in layout(mech):
         if kind == "pose":
             rows.append(jac[where])
         else:

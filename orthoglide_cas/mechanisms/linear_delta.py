@@ -31,7 +31,8 @@ from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import exact_rational
 from orthoglide_cas.base.paper import LEG_LENGTH
 from orthoglide_cas.mechanism import Mechanism
-from orthoglide_cas.mechanisms.orthoglide import _model as model
+from orthoglide_cas.mechanisms.orthoglide import RHO_SYMBOLS, X_SYMBOLS
+from orthoglide_cas.mechanisms.orthoglide import L as LENGTH
 
 __all__ = ["make_linear_delta", "LINEAR_DELTA"]
 
@@ -112,7 +113,7 @@ def make_linear_delta(directions=_AXES, origins=None, offsets=None, l=LEG_LENGTH
     Bv = _vectors(origins, "origins")
     P = _vectors(offsets, "offsets")
     lval = exact_rational(l, "params.l", positive=True)
-    X, rho, L = model.X_SYMBOLS, model.RHO_SYMBOLS, model.L
+    X, rho, L = X_SYMBOLS, RHO_SYMBOLS, LENGTH
     cons = []
     for i in range(3):
         leg = [X[j] + P[i][j] - Bv[i][j] - rho[i] * U[i][j] for j in range(3)]

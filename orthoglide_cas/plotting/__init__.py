@@ -51,9 +51,9 @@ from orthoglide_cas.plotting._motion import (
     plot_cartesian_velocities,
     plot_joint_motion,
 )
-from orthoglide_cas.plotting._paper import _FIGURES as _FIGURES
 from orthoglide_cas.plotting._paper import (
     FIGURE_FORMATS,
+    FIGURES,
     paper_figures,
     paper_motions,
     save_figures,
@@ -64,6 +64,7 @@ from orthoglide_cas.plotting.design import plot_fit, plot_map
 
 __all__ = [
     "FIGURE_FORMATS",
+    "FIGURES",
     "new_figure",
     "singular_function",
     "singular_slices",

@@ -54,7 +54,7 @@ def paper_motions(samples: int = 2001, robot: Orthoglide = PROTOTYPE) -> dict[st
 
 
 #: (file stem, caption) of each figure :func:`paper_figures` draws, in order.
-_FIGURES = (
+FIGURES = (
     ("fig3_workspace", "Fig. 3: workspace, parallel singular surface and the circles T1–T5"),
     ("fig4_cartesian_velocities", "Fig. 4: Cartesian velocities along T1–T5"),
     ("fig5_cartesian_accelerations", "Fig. 5: Cartesian accelerations along T1–T5"),
@@ -95,11 +95,11 @@ def paper_figures(samples: int = 2001, polynomial=None, levels: int = 13,
         lambda: plot_joint_errors(motions),
         lambda: plot_cartesian_errors(motions),
     )
-    stems = [stem for stem, _ in _FIGURES]
+    stems = [stem for stem, _ in FIGURES]
     unknown = set(only or ()) - set(stems)
     if unknown:
         raise InputError(f"unknown figures {sorted(unknown)}; choose from {', '.join(stems)}")
-    for (stem, caption), build in zip(_FIGURES, builders, strict=True):
+    for (stem, caption), build in zip(FIGURES, builders, strict=True):
         if only is None or stem in only:
             yield stem, caption, build()
 
@@ -145,7 +145,7 @@ def save_figures(out: str | Path, fmt: str = "png", dpi: int = 130, samples: int
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     items = []
-    total = len(_FIGURES) if only is None else len(set(only))
+    total = len(FIGURES) if only is None else len(set(only))
     bar = tqdm(paper_figures(samples, polynomial, levels, resolution, only), total=total,
                desc="figures", unit="fig", disable=None if progress is None else not progress,
                leave=False)

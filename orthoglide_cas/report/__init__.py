@@ -25,7 +25,8 @@ The package's parts (the public names of the first three are re-exported here):
   (:func:`singularity_margins`, :func:`conclusion_rows`, :func:`conclusion_verdict`,
   :func:`format_conclusion`);
 * ``report._markdown``: ``stage_report_md``, the last stage (in :data:`STAGES`, not
-  re-exported): ``report.md``, what the others wrote, read top to bottom.
+  re-exported): ``report.md``, what the others wrote, read top to bottom; the inputs'
+  headings demoted under its sections by :func:`demote_headings` (re-exported).
 
 The other stages live in modules of their own: :mod:`orthoglide_cas.report.figures_stage`
 (the figures, drawn by :mod:`orthoglide_cas.plotting`), :mod:`orthoglide_cas.report.codegen_stage`
@@ -62,7 +63,7 @@ from orthoglide_cas.report._conclusion import (
     format_conclusion,
     singularity_margins,
 )
-from orthoglide_cas.report._markdown import stage_report_md
+from orthoglide_cas.report._markdown import demote_headings, stage_report_md
 from orthoglide_cas.report._table1 import _stage_table1 as _stage_table1
 from orthoglide_cas.report._table1 import (
     fitted_table2_rows,
@@ -98,7 +99,7 @@ __all__ = ["DEFAULT_SAMPLES", "TABLE2_COLUMNS", "TABLE2_RULE", "table2_rows", "w
            "format_constant", "format_statistics_fit", "format_fit_residuals", "fitted_table2_rows",
            "format_table2_fitted", "singularity_margins", "conclusion_rows",
            "conclusion_verdict", "format_conclusion", "table1_analysis",
-           "reproduce", "STAGES", "versions"]
+           "reproduce", "STAGES", "versions", "demote_headings"]
 
 Stage = Callable[[Path, dict], list[str]]
 

@@ -70,6 +70,20 @@ def demote_headings(text: str, levels: int = 1, drop_title: bool = True) -> str:
 
     With ``drop_title`` a first-line level-1 heading is removed (the report gives its own).
 
+    Parameters
+    ----------
+    text : str
+        Markdown.
+    levels : int, optional
+        How many levels down (a heading stops at level 6).
+    drop_title : bool, optional
+        Remove a level-1 heading on the first line (and the blank lines after it).
+
+    Returns
+    -------
+    str
+        The text with its headings demoted, code fences untouched.
+
     Examples
     --------
     >>> print(demote_headings("# A\\n## B\\n```\\n# not a heading\\n```", drop_title=False))

@@ -21,7 +21,6 @@ from hypothesis import strategies as st
 
 from orthoglide_cas.algebra.cache import Cache
 from orthoglide_cas.algebra.elimination import EngineError, _flint, _msolve, check_result, eliminate
-from orthoglide_cas.algebra.elimination._inputs import _internal
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.cli import main
 
@@ -123,8 +122,11 @@ def test_cli_eliminate_with_a_lying_msolve_exits_2_and_caches_nothing(tmp_path, 
 
 @needs_msolve
 def test_the_decision_path_never_uses_a_lying_msolve(tmp_path, monkeypatch, capsys):
+    from orthoglide_cas.kinematics.singularity import mechanism_projection
     from orthoglide_cas.mechanisms import load
-    from orthoglide_cas.path.feasibility._mechanism import singularity_projection
+
+    def singularity_projection(mech, which):  # the decision's projections, over Q
+        return mechanism_projection(mech, f"{which}-singularity", over="Q")
 
     args = ["certify", "--robot", BIGLIDE, "--center", "0", "0", "--radius", "50",
             "--samples", "3", "--width", "1e-3", "--json"]
@@ -165,7 +167,7 @@ def test_any_changed_coefficient_fails_the_exact_check(shift, which):
     g[mono] += shift
     if g[mono] == 0:
         del g[mono]
-    names = _internal(3)
+    names = ("v0", "v1", "v2")  # the system's variables, as the engines name them
     problem, _ = check_result([g], list(truth.system), names, 1)
     assert problem is not None
 

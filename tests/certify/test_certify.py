@@ -7,6 +7,7 @@ float result of the numeric code.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 
@@ -269,8 +270,10 @@ def test_path_claims_agree_with_dense_numeric_sampling(center, radius, plane):
     rad = kin.radicands(X, 310.0)
     inside = np.all(rad > 0)
     exact = C.circle_workspace_exact(traj)["inside"]  # independent engine: root counting
-    alone = C._claim_workspace_subdivision(C._Tree(C._Path(traj)))  # subdivision alone
-    assert not (alone.proved and not exact) and not (alone.status == "disproved" and exact)
+    # the subdivision alone never contradicts root counting: the workspace claim runs both
+    # and says so when they disagree (a proof against a real zero, or the reverse)
+    assert claims["workspace"].data["exact_root_counting"]["inside"] == exact
+    assert "engines disagree" not in claims["workspace"].detail
     if claims["workspace"].proved:
         assert inside and exact
     if claims["workspace"].status == "disproved":
@@ -439,11 +442,10 @@ def test_projection_certificates_along_T2_and_a_perturbed_upsilon():
     traj = paper_trajectory("T2")
     c, s = sp.symbols("c s", real=True)
     polys = C.upsilon_polynomials(traj)
-    path = C._Path(traj)
     t = 0.3
     X = traj.position([t])
     rho = kin.ikp(X)[:, 0] + 1e-6
-    cs, sn = path.angle(arb(t))
+    sn, cs = (2 * arb(float(traj.law.s(t)))).sin_cos_pi()  # the circle's angle 2 pi s(t/T)
     values = [eval_terms(sympy_terms(g, (*RHO_SYMBOLS, c, s)), [arb(v) for v in rho] + [cs, sn])
               for g in polys if g.free_symbols & set(RHO_SYMBOLS)]
     assert not all(v.contains(0) for v in values)
@@ -473,9 +475,13 @@ def test_epsilon_is_Q_minus_4l2M_not_the_printed_minus_16():
     assert sp.expand(C.epsilon_polynomial(310) - (Q - 16 * M)) != 0
 
 
-def _xi_ball(X):
-    from orthoglide_cas.certify import _xi_terms
+@functools.lru_cache(maxsize=1)
+def _xi_terms():
+    xi = C.xi_polynomial()
+    return sympy_terms(xi, sorted(xi.free_symbols, key=lambda v: "xyzl".index(v.name)))
 
+
+def _xi_ball(X):
     return eval_terms(_xi_terms(), [to_arb(float(v)) for v in X] + [arb(310)])
 
 
@@ -560,13 +566,15 @@ def test_cli_bad_input_exits_2(capsys):
 
 
 def test_reproduce_stage_writes_certificates(tmp_path, monkeypatch):
-    from orthoglide_cas.report import _stage_table2
+    from orthoglide_cas.report import STAGES
     from orthoglide_cas.report import certify_stage as stage
+
+    table2 = next(s for s in STAGES if s.__name__.lstrip("_") == "stage_table2")
 
     monkeypatch.setattr(stage, "REPRODUCE_WIDTH", 1e-3)
     monkeypatch.setattr(stage, "REPRODUCE_SAMPLES", 5)
     context = {"summary": [], "samples": 201}
-    _stage_table2(tmp_path, context)
+    table2(tmp_path, context)
     files = stage.stage_certificates(tmp_path, context)
     assert files == ["certificates.json", "table2_certified.csv", "table2_certified.md"]
     data = json.loads((tmp_path / "certificates.json").read_text())

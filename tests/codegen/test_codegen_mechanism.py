@@ -207,11 +207,8 @@ def test_c_scalar_equals_batch(name):
 @pytest.mark.parametrize("name", sorted(MECHS))
 @pytest.mark.parametrize("params", ["fixed", "args"])
 def test_c_compiles_warning_free(name, params, tmp_path):
-    files = cg.generate("c", robot=MECHS[name], params=params)
-    prefix = cg.c_identifier(MECHS[name].name)
-    from orthoglide_cas.codegen._build import build_shared
-
-    build_shared(files, tmp_path, prefix, (*cg.STRICT_CFLAGS, "-pedantic"))
+    cg.compile_c(robot=MECHS[name], params=params, directory=tmp_path,
+                 cflags=(*cg.STRICT_CFLAGS, "-pedantic"))
 
 
 # ------------------------------------------------------------------------------------------
@@ -546,10 +543,8 @@ def test_near_library_names_compile_and_match(name, tmp_path):
     # names next to the refused ones are kept: the C compiles warning-free and computes what
     # the library computes
     mech = _named_biglide(name)
-    files = cg.generate("c", robot=mech, params="args")
-    from orthoglide_cas.codegen._build import build_shared
-
-    build_shared(files, tmp_path, "named", (*cg.STRICT_CFLAGS, "-pedantic"))
+    cg.compile_c(robot=mech, params="args", directory=tmp_path,
+                 cflags=(*cg.STRICT_CFLAGS, "-pedantic"))
     lib = cg.compile_c(robot=mech, params="args")
     X = np.array([[3.0, -20.0], [4.0, 15.0]])
     rho = solvers.ikp(mech, X)

@@ -269,10 +269,8 @@ def test_c_scalar_equals_batch():
 @needs_cc
 @pytest.mark.parametrize("params", ["fixed", "args"])
 def test_c_compiles_warning_free(params, tmp_path):
-    from orthoglide_cas.codegen._build import build_shared
-
-    files = cg.generate("c", robot=RPR3, params=params)
-    build_shared(files, tmp_path, PREFIX, (*cg.STRICT_CFLAGS, "-pedantic"))
+    cg.compile_c(robot=RPR3, params=params, directory=tmp_path,
+                 cflags=(*cg.STRICT_CFLAGS, "-pedantic"))
 
 
 @needs_cc

@@ -19,12 +19,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from orthoglide_cas import codegen as cg
-from orthoglide_cas.codegen._schedule import (
-    checks_show_in_outputs,
-    hoist_by_level,
-    levels,
-    phases,
-)
+from orthoglide_cas.codegen import checks_show_in_outputs, hoist_by_level, levels, phases
 
 NAMES = cg.FUNCTION_NAMES
 HAVE_CC = cg.c_compiler() is not None

@@ -11,6 +11,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from orthoglide_cas import kinematics as kin
+from orthoglide_cas.algebra.real_solving import free_variable
 from orthoglide_cas.base.exceptions import InputError, SingularityError, WorkspaceError
 from orthoglide_cas.kinematics import solvers
 from orthoglide_cas.mechanism import Mechanism
@@ -390,7 +391,7 @@ def test_dkp_with_infinitely_many_solutions_is_refused():
         solvers.real_solutions([sp.Integer(0), y], [x, y])
     with pytest.raises(SingularityError, match="not finite"):
         solvers.real_solutions([x * y, x * (y - 1)], [x, y])  # a line and a point
-    assert solvers._free_variable([{(1, 0): 1}, {(0, 1): 1}], 2) is None
+    assert free_variable([{(1, 0): 1}, {(0, 1): 1}], 2) is None
 
 
 def test_one_dof_double_roots():

@@ -54,17 +54,17 @@ def test_paper_trajectories_are_proved_regular():
         assert verdict.ok and verdict.method in ("certified", "exact")
 
 
-def test_box_proofs_agree_with_exact_root_counting(monkeypatch):
-    import orthoglide_cas.path.feasibility._orthoglide as feas
-
+def test_box_proofs_agree_with_exact_root_counting():
     rng = np.random.default_rng(7)
     circles = [Circle(tuple(rng.uniform(-150, 150, 3)), float(rng.uniform(0.5, 8.0)) * 1e-7)
                for _ in range(20)] + list(paper_trajectories().values())
     proved = [c for c in circles if decide_path(c).method == "certified"]
     assert len(proved) >= 5
-    monkeypatch.setattr(feas, "_box_proof", lambda *a, **k: False)
+    # a joint range the joints never reach (|rho_i| < 150 + 310 here) adds its bounds to the
+    # exact decision, which then counts the roots instead of trying the box proof
+    unbounded = Orthoglide(joint_range=(-1000, 1000))
     for c in proved:
-        verdict = decide_path(c)
+        verdict = decide_path(c, None, unbounded)
         assert verdict.method == "exact" and verdict.ok
 
 
@@ -191,12 +191,8 @@ def _seeded_circles(count: int = 16):
 
 @pytest.mark.parametrize("circle, mode", list(_seeded_circles()))
 def test_exact_decision_never_contradicts_the_path_certificate(circle, mode):
-    from orthoglide_cas.certify import _Path, _Tree
-
     verdict = decide_path(circle, mode)
-    # a capped subdivision: near-tangent circles end 'undecided' (asserting nothing) quickly
-    tree = _Tree(_Path(circle, mode), max_nodes=4000)
-    claims = {c.claim: c.status for c in certify_path(circle, mode, _tree=tree)}
+    claims = {c.claim: c.status for c in certify_path(circle, mode)}
     if verdict.ok:
         assert "disproved" not in claims.values()
     if all(s == "proved" for s in claims.values()):

@@ -206,11 +206,20 @@ def test_bad_input_is_refused():
 
 
 def test_projections_are_computed_once_per_structure_and_parameters():
-    from orthoglide_cas.path.feasibility import _mechanism as generic
+    """The exact decision keeps its singularity projections with the mechanism's branch
+    system (under ``"feasibility"``), so a mechanism with the same equations and parameters
+    finds them there and another parameter value does not."""
+    from orthoglide_cas.algebra.branch_boxes import branch_system
 
-    a = generic._structure(BIGLIDE)
-    assert generic._structure(load("examples/biglide.toml")) is a
-    assert generic._structure(BIGLIDE.with_params(l=300, rehome=True)) is not a
+    def kept(mech):
+        return branch_system(mech).derived("feasibility", lambda: None)
+
+    # leaving the workspace is decided exactly: the decision derives the projections
+    assert decide_path(Circle((250, 0), 80, XY), "++", BIGLIDE).method == "exact"
+    a = kept(BIGLIDE)
+    assert a is not None and a is kept(BIGLIDE)
+    assert kept(load("examples/biglide.toml")) is a
+    assert kept(BIGLIDE.with_params(l=300, rehome=True)) is not a
     start = time.perf_counter()
     for r in (10, 20, 30):
         assert decide_path(Circle((0, 0), r, XY), None, BIGLIDE).ok

@@ -672,21 +672,22 @@ def test_save_figures_refuses_unknown_format_and_figure(tmp_path):
 
 
 def test_reproduce_stage_writes_every_figure_and_reports_it(tmp_path):
-    from orthoglide_cas.report import _stage_table2, stage_figures, stage_report_md
+    from orthoglide_cas.report import STAGES
 
-    stages = [_stage_table2, stage_figures, stage_report_md]
+    by_name = {s.__name__.lstrip("_"): s for s in STAGES}
+    stages = [by_name["stage_table2"], by_name["stage_figures"], by_name["stage_report_md"]]
     rep = reproduce(tmp_path, samples=101, stages=stages, echo=lambda *a: None,
                     options={"figure_format": "svg", "figure_dpi": 20, "figure_levels": 3,
                              "figure_resolution": 31})
     figs = sorted(p.name for p in (tmp_path / "figures").iterdir())
-    assert figs == sorted(f"{stem}.svg" for stem, _ in P._FIGURES)
+    assert figs == sorted(f"{stem}.svg" for stem, _ in P.FIGURES)
     assert all(f"figures/{f}" in rep["files"] for f in figs)
     saved = json.loads((tmp_path / "report.json").read_text())
     assert saved["figures"]["format"] == "svg"
     assert [it["file"] for it in saved["figures"]["items"]] == [
-        f"figures/{stem}.svg" for stem, _ in P._FIGURES]
+        f"figures/{stem}.svg" for stem, _ in P.FIGURES]
     md = (tmp_path / "report.md").read_text()
-    assert md.count("](figures/") == len(P._FIGURES)
+    assert md.count("](figures/") == len(P.FIGURES)
 
 
 def test_cli_figure_format_option():

@@ -13,9 +13,8 @@ import pytest
 
 from orthoglide_cas.base.paper import TABLE2, check_entry, round_half_even, table2_decimals
 from orthoglide_cas.report import (
-    _stage_table1,
-    _stage_table2,
-    _stage_table2_brackets,
+    STAGES,
+    demote_headings,
     format_conclusion,
     format_fit_residuals,
     format_statistics_fit,
@@ -28,9 +27,11 @@ from orthoglide_cas.report import (
     table2_rows,
     within_rounding,
 )
-from orthoglide_cas.report._markdown import _SOURCE_DOCS, demote_headings, stage_report_md
 
 DOCS = Path(__file__).resolve().parents[2] / "docs" / "reproducing.md"
+#: The reproduce pipeline's stages, by name (as report.json's ``timings_s`` names them).
+STAGE = {stage.__name__.lstrip("_"): stage for stage in STAGES}
+stage_report_md = STAGE["stage_report_md"]
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +52,7 @@ def test_only_existing_sections_and_the_file_list(tmp_path):
     assert "Certificates" not in heads and "Generated code" not in heads
     assert "Figures" not in heads
     assert heads[-1] == "Files"
-    assert ("Errata in the paper" in heads) == (_SOURCE_DOCS / "errata.md").is_file()
+    assert ("Errata in the paper" in heads) == (DOCS.parent / "errata.md").is_file()
 
 
 def test_all_sections_in_order(tmp_path):
@@ -271,7 +272,7 @@ def test_brackets_stage_refines_a_straddling_entry(tmp_path, rows):
     (tmp_path / "certificates.json").write_text(json.dumps(
         {"width": 1e-4, "table2_certified": certified_rows(cert, rows)}))
     context = {"summary": [], "table2_rows": [dict(r) for r in rows]}
-    _stage_table2_brackets(tmp_path, context)
+    STAGE["stage_table2_brackets"](tmp_path, context)
     t5z = next(r for r in context["table2_rows"] if (r["trajectory"], r["axis"]) == ("T5", "z"))
     lo, hi = t5z["mean_certified_mm"]
     assert lo <= t5z["mean_mm"] <= hi and t5z["mean_verdict"] == "yes"
@@ -326,7 +327,7 @@ def test_demote_headings(text, expected):
 
 
 def test_report_md_is_last_and_lists_every_stage_file(tmp_path):
-    stages = [_stage_table2, stage_report_md]
+    stages = [STAGE["stage_table2"], stage_report_md]
     rep = reproduce(tmp_path, samples=201, stages=stages, echo=lambda *a: None)
     assert rep["files"][-2:] == ["report.md", "report.json"]
     text = (tmp_path / "report.md").read_text()
@@ -392,7 +393,7 @@ def test_report_cites_the_paper_and_links_no_missing_page(tmp_path):
 
 
 def test_report_findings_and_sections_from_the_stages(tmp_path):
-    stages = [_stage_table2, _stage_table1, stage_report_md]
+    stages = [STAGE["stage_table2"], STAGE["stage_table1"], stage_report_md]
     rep = reproduce(tmp_path, samples=401, stages=stages, echo=lambda *a: None)
     text = (tmp_path / "report.md").read_text()
     assert _headings(text)[:3] == [

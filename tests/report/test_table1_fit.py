@@ -20,13 +20,18 @@ from orthoglide_cas.errors import (
     trajectory_errors,
 )
 from orthoglide_cas.errors.fitting import (
+    MODELS,
     STATISTICS,
     fit_statistics,
     model_statistics,
+    statistics_blocks,
     table1_statistics,
 )
 from orthoglide_cas.path.trajectory import joint_motion, paper_trajectories
-from orthoglide_cas.report import _stage_table1, format_fit_residuals, table1_analysis
+from orthoglide_cas.report import STAGES, format_fit_residuals, table1_analysis
+
+#: The reproduce stage of Table 1, found by its name in the pipeline.
+STAGE_TABLE1 = next(s for s in STAGES if s.__name__.lstrip("_") == "stage_table1")
 
 
 @pytest.fixture(scope="module")
@@ -117,7 +122,7 @@ def test_table1_fit_residuals_are_those_printed(analysis, tmp_path):
         row = next(r for r in ref if r["trajectory"] == name)
         assert res == pytest.approx(row[joint][stat] - t1[name][joint][stat], abs=1e-6)
     # the report prints exactly these residuals, one decimal
-    _stage_table1(tmp_path, {"summary": [], "samples": 2001})
+    STAGE_TABLE1(tmp_path, {"summary": [], "samples": 2001})
     text = (tmp_path / "table1.md").read_text()
     assert format_fit_residuals(fit) in text
     printed = {}
@@ -208,9 +213,7 @@ def test_statistics_of_a_point_are_its_own_after_the_memo(motions):
     """The fit keeps the last point's statistics (a residual and its Jacobian share one
     evaluation): alternating points must each get their own values, equal to an independent
     numpy evaluation of min, max and trapezoid mean |Δρ| (µm)."""
-    from orthoglide_cas.errors.fitting._summary import _blocks, _terms
-
-    blocks = _blocks(table1_statistics(), motions, _terms("paper"))
+    blocks = statistics_blocks(table1_statistics(), motions, MODELS["paper"])
     points = [np.array([40.0, 0.5, 0.24]), np.array([10.0, -0.2, 0.05])]
     for c in (points[0], points[1], points[0], points[0].copy(), points[1]):
         values, jac, _ = blocks.statistics(c)

@@ -55,7 +55,9 @@ from orthoglide_cas.algebra.elimination._poly import (
     IntPoly,
     format_polynomial,
     is_reduced_basis,
+    normalize,
     normalize_basis,
+    parse_polynomial,
 )
 from orthoglide_cas.algebra.elimination._process import (
     EliminationTimeout,
@@ -70,7 +72,8 @@ from orthoglide_cas.base.exceptions import InputError
 __all__ = ["eliminate", "Elimination", "ENGINES", "available_engines", "engine_versions",
            "to_int_polys", "membership", "verify_generator", "check_basis", "check_result",
            "verify",
-           "time_limit", "remaining", "EliminationTimeout", "EngineError", "CHECKED"]
+           "time_limit", "remaining", "EliminationTimeout", "EngineError", "CHECKED",
+           "parse_polynomial", "format_polynomial", "normalize"]
 
 _LOG = logging.getLogger(__name__)
 

@@ -29,6 +29,17 @@ __all__ = ["IntPoly", "normalize", "normalize_basis", "parse_polynomial", "forma
 def normalize(poly: dict) -> IntPoly:
     """Primitive integer polynomial with a positive lex-leading coefficient.
 
+    Parameters
+    ----------
+    poly : dict
+        ``{exponents: coefficient}``, the coefficients integers or rationals.
+
+    Returns
+    -------
+    dict
+        The polynomial scaled to integer coefficients with gcd 1 and a positive coefficient
+        on the lex-largest monomial, its terms in decreasing lex order (``{}`` for zero).
+
     Examples
     --------
     >>> normalize({(1, 0): Fraction(-1, 2), (0, 0): 3})
@@ -117,6 +128,23 @@ def parse_polynomial(text: str, names) -> IntPoly:
     factors joined by ``*``, signs before a term); anything else raises ``ValueError``.
     Coefficients are cleared to integers by :func:`normalize`.
 
+    Parameters
+    ----------
+    text : str
+        The polynomial.
+    names : sequence of str
+        The variable names, in the order of the exponent tuples.
+
+    Returns
+    -------
+    dict
+        ``{exponents: coefficient}``, normalised (:func:`normalize`).
+
+    Raises
+    ------
+    ValueError
+        Text that is not an expanded polynomial in ``names``.
+
     Examples
     --------
     >>> parse_polynomial("x^2*y-3/2*y+1", ("x", "y"))
@@ -193,6 +221,18 @@ def _parse_terms(text: str, index: dict[str, int]) -> IntPoly:
 
 def format_polynomial(poly: IntPoly, names) -> str:
     """An expanded polynomial as text that Singular and sympy both read.
+
+    Parameters
+    ----------
+    poly : dict
+        ``{exponents: coefficient}`` with integer coefficients.
+    names : sequence of str
+        The variable names, in the order of the exponent tuples.
+
+    Returns
+    -------
+    str
+        Terms ``c*v1^e1*v2^e2`` in decreasing lex order (``"0"`` for zero).
 
     Examples
     --------

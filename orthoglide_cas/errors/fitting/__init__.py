@@ -81,6 +81,7 @@ from orthoglide_cas.errors.fitting._summary import (
     StatisticsFit,
     fit_statistics,
     model_statistics,
+    statistics_blocks,
     table1_statistics,
 )
 
@@ -108,4 +109,5 @@ __all__ = [
     "table1_statistics",
     "model_statistics",
     "fit_statistics",
+    "statistics_blocks",
 ]

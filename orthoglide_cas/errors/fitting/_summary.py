@@ -120,7 +120,46 @@ class _Blocks:
         return np.asarray(values), np.asarray(jac), tuple(active)
 
 
-def _blocks(targets: list[dict], motions: dict, terms) -> _Blocks:
+def statistics_blocks(targets: list[dict], motions: dict, terms) -> _Blocks:
+    """The model's regressors along each (run, joint) of ``targets``, ready for their statistics.
+
+    For constants ``c`` (Δρ in µm) the returned object's ``statistics(c)`` gives the min, max
+    and time-average |Δρ| of ``Δρ_i(t) = Σ_j c_j f_j(ρ̇_i(t), ρ̈_i(t))`` per block (3 per
+    block, µm), their Jacobian in ``c`` and the active set (the attaining samples and the
+    signs); the last point's answer is kept, so a residual and its Jacobian at one point share
+    one evaluation.  :func:`fit_statistics` and :func:`model_statistics` run on it.
+
+    Parameters
+    ----------
+    targets : list of dict
+        Per-run statistics as :func:`table1_statistics` gives them: ``trajectory`` and
+        ``d<joint>`` entries (only their keys are read here).
+    motions : dict
+        Run label → :class:`~orthoglide_cas.path.trajectory.JointMotion`.
+    terms : tuple of str
+        The model's terms, a value of :data:`~orthoglide_cas.errors.fitting.MODELS`.
+
+    Returns
+    -------
+    object
+        With ``labels`` (``(trajectory, joint key)`` per block), ``A`` (each block's
+        regressors, ``(samples, len(terms))``), ``w`` (trapezoid weights of the time average)
+        and ``statistics(c) -> (values, jacobian, active)``.
+
+    Raises
+    ------
+    InputError
+        A run without a motion, or a joint count that differs from the motion's.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.errors.fitting import MODELS
+    >>> from orthoglide_cas.path.trajectory import joint_motion, paper_trajectory
+    >>> motions = {"T3": joint_motion(paper_trajectory("T3"), samples=201)}
+    >>> blocks = statistics_blocks(table1_statistics()[2:3], motions, MODELS["paper"])
+    >>> blocks.labels[2], blocks.statistics([40.0, 0.0, 0.0])[0][6:].round(9).tolist()
+    (('T3', 'drho3'), [40.0, 40.0, 40.0])
+    """
     labels, As, ws = [], [], []
     for row in targets:
         name = row.get("trajectory")
@@ -199,7 +238,7 @@ def model_statistics(k, motions: dict, model: str = "paper", k_unit: str = "m",
     c = _constants_um(k, terms, k_unit)
     rows = [{"trajectory": name, "samples": int(np.size(mo.t)),
              **{f"d{j}": {} for j in joints}} for name, mo in motions.items()]
-    blocks = _blocks(rows, motions, terms)
+    blocks = statistics_blocks(rows, motions, terms)
     values = blocks.statistics(c)[0].reshape(-1, 3)
     by_label = dict(zip(blocks.labels, values, strict=True))
     for row in rows:
@@ -430,7 +469,7 @@ def fit_statistics(targets: list[dict], motions: dict | None = None, model: str 
         raise InputError("targets must be a non-empty list of per-run statistics")
     if motions is None:
         motions = _paper_motions([r.get("trajectory") for r in targets], samples)
-    blocks = _blocks(targets, motions, terms)
+    blocks = statistics_blocks(targets, motions, terms)
     target = []
     for row in targets:
         for key in _joint_keys(row):

@@ -48,7 +48,6 @@ array([0., 0., 0.])
 from __future__ import annotations
 
 from orthoglide_cas.algebra.krawczyk import MAX_BOX_RADIUS
-from orthoglide_cas.algebra.real_solving import _free_variable as _free_variable
 from orthoglide_cas.algebra.real_solving import real_solutions
 from orthoglide_cas.kinematics.solvers._continuation import (
     Branch,

@@ -15,7 +15,7 @@ from orthoglide_cas.algebra.krawczyk import MAX_BOX_RADIUS, box_radius, krawczyk
 from orthoglide_cas.algebra.newton import newton
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.base.numbers import show
-from orthoglide_cas.mechanism import Mechanism, _floated
+from orthoglide_cas.mechanism import Mechanism, floated
 
 
 def _check_mech(mech) -> Mechanism:
@@ -47,7 +47,7 @@ class _Problem:
         # det A_square as its expanded polynomial: its sign where the float determinant of the
         # matrix cancels to 0 (entries of 1e29 whose products cancel) and on a Krawczyk box
         self.det_num = None if kind == "ikp" else sp.lambdify(
-            gens, _floated(mech.det_A), modules="numpy", dummify=True)
+            gens, floated(mech.det_A), modules="numpy", dummify=True)
         self.det_terms = None if kind == "ikp" else sympy_terms(mech.det_A, gens)
         self.f_num = sp.lambdify(gens, list(self.exprs), modules="numpy", dummify=True)
         self.j_num = sp.lambdify(gens, jac.tolist(), modules="numpy", dummify=True)

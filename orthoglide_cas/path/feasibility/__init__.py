@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from orthoglide_cas.mechanisms import ORTHOGLIDE
 from orthoglide_cas.path._curves import Circle
+from orthoglide_cas.path.feasibility._conic import exact_data
 from orthoglide_cas.path.feasibility._mechanism import decide_mechanism_path
 from orthoglide_cas.path.feasibility._orthoglide import decide_orthoglide_path
 from orthoglide_cas.path.feasibility._sampled import (
@@ -39,7 +40,8 @@ from orthoglide_cas.path.feasibility._verdict import STATUSES, Feasibility
 
 __all__ = ["Feasibility", "STATUSES", "decide_path", "decide_circle", "decide_orthoglide_path",
            "decide_mechanism_path", "SINGULAR_TOLERANCE", "SampledVerdict", "branch_samples",
-           "orthoglide_samples", "mechanism_samples", "relative_det", "relative_det_b"]
+           "orthoglide_samples", "mechanism_samples", "relative_det", "relative_det_b",
+           "exact_data"]
 
 
 def decide_path(traj, mode=None, robot=ORTHOGLIDE) -> Feasibility | None:

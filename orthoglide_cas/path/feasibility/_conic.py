@@ -118,11 +118,35 @@ def inverse_quintic(s: float) -> float:
 
 
 def exact_data(traj, exact=None) -> dict:
-    """The exact data of a Circle (``center``, ``radius``) or Segment (``start``, ``end``):
-    each float as the binary fraction it is, then ``exact(point, fixed)`` applied to each
-    point (``fixed``: the coordinates the path keeps constant), if given — how a mechanism
-    puts an angle pair that floats hold only near the unit circle exactly on it
-    (:func:`orthoglide_cas.mechanism.angles.exact_point`)."""
+    """The exact data of a Circle (``center``, ``radius``) or Segment (``start``, ``end``).
+
+    Each float is read as the binary fraction it is; then ``exact(point, fixed)`` is applied
+    to each point (``fixed``: the coordinates the path keeps constant), if given — how a
+    mechanism puts an angle pair that floats hold only near the unit circle exactly on it
+    (:func:`orthoglide_cas.mechanism.angles.exact_point`).
+
+    Parameters
+    ----------
+    traj : Circle or Segment
+        The path.
+    exact : callable, optional
+        ``exact(point, fixed) -> point``, a list of fractions and the set of the coordinate
+        indices the path keeps constant; default the binary fractions as they are.
+
+    Returns
+    -------
+    dict
+        ``{"center": [Fraction, ...], "radius": Fraction}`` for a circle,
+        ``{"start": [...], "end": [...]}`` for a segment.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.path.trajectory import Circle, Segment
+    >>> exact_data(Circle((0.5, 0, 1), radius=0.1))["radius"]
+    Fraction(3602879701896397, 36028797018963968)
+    >>> exact_data(Segment((0, 0, 0), (1.5, 0, 0)))["end"]
+    [Fraction(3, 2), Fraction(0, 1), Fraction(0, 1)]
+    """
     if isinstance(traj, Circle):
         center = [binary_fraction(c) for c in traj.center]
         if exact is not None:

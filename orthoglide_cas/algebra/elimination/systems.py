@@ -49,6 +49,21 @@ def katsura(n: int) -> System:
     ``Σ_{i=-n}^{n} u_i = 1`` and ``Σ_{i=-n}^{n} u_i u_{m-i} = u_m`` for ``m < n``, with
     ``u_{-i} = u_i`` and ``u_i = 0`` for ``|i| > n``.
 
+    Parameters
+    ----------
+    n : int
+        At least 1.
+
+    Returns
+    -------
+    System
+        Eliminate ``u0 … u(n-1)``, keep ``un``.
+
+    Raises
+    ------
+    ValueError
+        ``n`` not an integer of at least 1.
+
     Examples
     --------
     >>> katsura(2).polys
@@ -71,6 +86,21 @@ def katsura(n: int) -> System:
 
 def cyclic(n: int) -> System:
     """Cyclic n-roots in ``z1 … zn``, projected onto ``zn``.
+
+    Parameters
+    ----------
+    n : int
+        At least 2.
+
+    Returns
+    -------
+    System
+        Eliminate ``z1 … z(n-1)``, keep ``zn``.
+
+    Raises
+    ------
+    ValueError
+        ``n`` not an integer of at least 2.
 
     Examples
     --------
@@ -108,6 +138,11 @@ def rpr3() -> System:
     ``(x, y, c, s)``: on the circle it equals ``−2`` times the determinant of
     ``∂F/∂(x, y, θ)`` (expand along the last row), so it vanishes exactly at the parallel
     singularities.  The generator has degree 24 and 455 terms.
+
+    Returns
+    -------
+    System
+        Eliminate ``(x, y, c, s)``, keep ``(rho1, rho2, rho3)``.
 
     Examples
     --------
@@ -147,6 +182,16 @@ def inclined_delta(target: str = "pose") -> System:
     target : {"pose", "joint"}
         ``"pose"``: eliminate ρ, keep ``(x, y, z)`` (degree 18); ``"joint"``: eliminate X,
         keep ρ (degree 6, the analogue of ε).
+
+    Returns
+    -------
+    System
+        ``F1, F2, F3`` and ``det A``, the target's variables kept, the others eliminated.
+
+    Raises
+    ------
+    ValueError
+        Another ``target``.
 
     Examples
     --------

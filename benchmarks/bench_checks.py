@@ -5,7 +5,7 @@ For each system routed to msolve (the general systems of
 ``orthoglide_cas.algebra.elimination.systems`` and the 3-RPR's serial-singularity projection over
 ℚ):
 
-* ``msolve`` — ``_msolve.run`` alone: the multi-modular answer, unchecked (the baseline);
+* ``msolve`` — ``msolve.run`` alone: the multi-modular answer, unchecked (the baseline);
 * ``check`` — :func:`orthoglide_cas.algebra.elimination.check_result` on that answer (the grevlex
   Gröbner basis of the system by python-flint, each generator reduced by it, a single
   generator's quotients by its factors too), in a fresh process state (its in-memory basis
@@ -28,7 +28,7 @@ import tempfile
 import _common
 
 from orthoglide_cas.algebra.cache import Cache
-from orthoglide_cas.algebra.elimination import _msolve, check_result, eliminate, to_int_polys
+from orthoglide_cas.algebra.elimination import check_result, eliminate, msolve, to_int_polys
 from orthoglide_cas.algebra.elimination._inputs import _internal
 from orthoglide_cas.algebra.elimination._verify import _grevlex_basis
 from orthoglide_cas.algebra.elimination.systems import SYSTEMS
@@ -60,7 +60,7 @@ def measure(name: str, repeat: int) -> dict:
     names = _internal(len(gens))
     n_elim = len(system.eliminate)
     t_msolve, (basis, _meth) = _common.timed(
-        lambda: _msolve.run(ints, names, n_elim), repeat)
+        lambda: msolve.run(ints, names, n_elim), repeat)
 
     def check():
         _grevlex_basis.cache_clear()
@@ -106,7 +106,7 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--only", nargs="*", choices=sorted(CASES), default=None)
     args = parser.parse_args()
-    if _msolve.executable() is None:
+    if msolve.executable() is None:
         raise SystemExit("msolve is not installed: nothing to check")
     rows = [measure(n, args.repeat) for n in (args.only or CASES)]
     body = table(rows)
@@ -114,7 +114,7 @@ def main() -> None:
     if args.write:
         note = (f"Measured by `python3 benchmarks/bench_checks.py --write` (median of "
                 f"{args.repeat}; {platform.processor() or platform.machine()}, "
-                f"{os.cpu_count()} cores, msolve {_msolve.version()}).  *msolve alone* is the "
+                f"{os.cpu_count()} cores, msolve {msolve.version()}).  *msolve alone* is the "
                 "unchecked multi-modular answer (what was returned, cached and used in "
                 "decisions before issue 20); *check* is `check_result` on it (python-flint "
                 "grevlex basis of the system, membership of every generator, minimality of a "

@@ -26,22 +26,40 @@ def lambdify(exprs, args) -> Callable:
     return evaluate
 
 
+class _Evaluators(dict):
+    """The numeric evaluators of a mechanism, each built on first use (a 7 × 7 det A of a
+    spatial platform takes minutes to lambdify; a stage that never asks for it never pays)."""
+
+    def __init__(self, mech):
+        super().__init__()
+        self._mech = mech
+
+    def __missing__(self, key: str):
+        mech = self._mech
+        args = [*mech.pose, *mech.joints]
+        if key == "F":
+            fn = lambdify(mech.F, args)
+        elif key == "R":
+            fn = lambdify(mech.R, mech.pose) if mech.R else None
+        elif key in ("A", "A_square", "B"):
+            fn = lambdify(list(getattr(mech, key)), args)
+        elif key in ("det_A", "det_B"):
+            fn = lambdify([getattr(mech, key)], args)
+        elif key == "Q":
+            rs = mech.rate_symbols
+            fn = lambdify(mech._second_order, [*args, *rs["pose_dot"], *rs["joints_dot"]])
+        elif key == "shape":
+            fn = (len(mech.pose), len(mech.joints))
+        else:
+            raise KeyError(key)
+        self[key] = fn
+        return fn
+
+
 def numeric(mech) -> dict:
-    """The numeric evaluators of ``mech``, by name."""
-    args = [*mech.pose, *mech.joints]
-    m, k = len(mech.pose), len(mech.joints)
-    rs = mech.rate_symbols
-    return {
-        "F": lambdify(mech.F, args),
-        "R": lambdify(mech.R, mech.pose) if mech.R else None,
-        "A": lambdify(list(mech.A), args),
-        "A_square": lambdify(list(mech.A_square), args),
-        "B": lambdify(list(mech.B), args),
-        "det_A": lambdify([mech.det_A], args),
-        "det_B": lambdify([mech.det_B], args),
-        "Q": lambdify(mech._second_order, [*args, *rs["pose_dot"], *rs["joints_dot"]]),
-        "shape": (m, k),
-    }
+    """The numeric evaluators of ``mech``, by name (``F``, ``R``, ``A``, ``A_square``, ``B``,
+    ``det_A``, ``det_B``, ``Q``, ``shape``), each lambdified when first looked up."""
+    return _Evaluators(mech)
 
 
 def points(mech, X, rho):

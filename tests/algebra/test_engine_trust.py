@@ -20,13 +20,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from orthoglide_cas.algebra.cache import Cache
-from orthoglide_cas.algebra.elimination import EngineError, _flint, _msolve, check_result, eliminate
+from orthoglide_cas.algebra.elimination import EngineError, _flint, check_result, eliminate, msolve
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]
 BIGLIDE = str(ROOT / "examples" / "biglide.toml")
-REAL = _msolve._from_wheel() or shutil.which("msolve")
+REAL = msolve._from_wheel() or shutil.which("msolve")
 needs_msolve = pytest.mark.skipif(REAL is None, reason="no msolve binary")
 
 a, b, t = sp.symbols("a b t")
@@ -52,7 +52,7 @@ def _fake(tmp_path, monkeypatch, body: str, shell: bool = False) -> Path:
     exe.write_text(("#!/bin/sh\n" if shell else f"#!{sys.executable}\n") + body)
     exe.chmod(0o755)
     monkeypatch.setenv("ORTHOGLIDE_CAS_MSOLVE", str(exe))
-    _msolve._version_of.cache_clear()
+    msolve._version_of.cache_clear()
     return exe
 
 
@@ -291,21 +291,21 @@ def test_agile_eye_serial_singularity_honours_the_timeout(tmp_path):
 def test_a_bad_msolve_variable_is_an_error_naming_it(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("ORTHOGLIDE_CAS_MSOLVE", str(tmp_path / "missing"))
     with pytest.raises(InputError, match="ORTHOGLIDE_CAS_MSOLVE"):
-        _msolve.executable()
+        msolve.executable()
     assert main(["eliminate", "epsilon", "--engine", "msolve", "--no-cache"]) == 2
     assert "ORTHOGLIDE_CAS_MSOLVE" in _one_line(capsys.readouterr().err)
     plain = tmp_path / "plain"
     plain.write_text("not executable")
     monkeypatch.setenv("ORTHOGLIDE_CAS_MSOLVE", str(plain))
     with pytest.raises(InputError, match="not an executable"):
-        _msolve.executable()
+        msolve.executable()
 
 
 def test_an_explicit_msolve_variable_wins_over_the_wheel(tmp_path, monkeypatch):
     exe = _fake(tmp_path, monkeypatch, "exit 0\n", shell=True)
-    assert _msolve.executable() == str(exe)
+    assert msolve.executable() == str(exe)
     monkeypatch.delenv("ORTHOGLIDE_CAS_MSOLVE")
-    assert _msolve.executable() == (_msolve._from_wheel() or shutil.which("msolve"))
+    assert msolve.executable() == (msolve._from_wheel() or shutil.which("msolve"))
 
 
 

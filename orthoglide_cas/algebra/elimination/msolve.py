@@ -45,7 +45,8 @@ from orthoglide_cas.algebra.elimination._poly import (
 )
 from orthoglide_cas.base.limits import UnsafeFile, read_regular
 
-__all__ = ["executable", "version", "run", "MsolveError", "parse_output", "input_text"]
+__all__ = ["executable", "version", "run", "MsolveError", "parse_output", "input_text",
+           "run_group", "read_capped", "limit_file_size", "MAX_OUTPUT"]
 
 #: Seconds before a run is abandoned when the caller gives no limit.
 TIMEOUT = 3600
@@ -124,7 +125,7 @@ def _version_of(exe: str) -> str | None:
         with tempfile.TemporaryFile() as errf, tempfile.NamedTemporaryFile() as outf:
             cmd = [exe, "-V"]
             with subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=outf, stderr=errf,
-                                  preexec_fn=_limit_file_size, start_new_session=True) as proc:
+                                  preexec_fn=limit_file_size, start_new_session=True) as proc:
                 try:
                     proc.wait(VERSION_TIMEOUT)
                 except BaseException:
@@ -132,26 +133,55 @@ def _version_of(exe: str) -> str | None:
                         os.killpg(proc.pid, 9)
                     proc.wait()
                     raise
-            text = _read_capped(Path(outf.name), 200).strip()
+            text = read_capped(Path(outf.name), 200).strip()
     except (OSError, subprocess.SubprocessError, MsolveError):
         return None
     return text if re.fullmatch(r"[0-9][0-9A-Za-z.+-]{0,40}", text) else None
 
 
-def _limit_file_size() -> None:  # pragma: no cover - runs in the child before exec
+def limit_file_size() -> None:  # pragma: no cover - runs in the child before exec
+    """Cap the size of every file the calling process writes at :data:`MAX_OUTPUT` bytes
+    (``RLIMIT_FSIZE``); the ``preexec_fn`` of :func:`run_group`'s child.
+
+    Returns
+    -------
+    None
+    """
     import resource
 
     resource.setrlimit(resource.RLIMIT_FSIZE, (MAX_OUTPUT + 1, MAX_OUTPUT + 1))
 
 
-def _run_group(cmd: list[str], errf, timeout: float) -> subprocess.CompletedProcess:
+def run_group(cmd: list[str], errf, timeout: float) -> subprocess.CompletedProcess:
     """Run ``cmd`` in its own process group (stdout discarded, stderr to ``errf``, output files
     capped); on a time limit or any interruption the whole group is killed (a wrapper
-    script's own children too) and the exception re-raised."""
+    script's own children too) and the exception re-raised.
+
+    Parameters
+    ----------
+    cmd : list of str
+        The command line.
+    errf : file
+        Where the child's stderr goes (a file opened for binary writing).
+    timeout : float
+        Seconds before ``subprocess.TimeoutExpired``.
+
+    Returns
+    -------
+    subprocess.CompletedProcess
+        With the exit code (no output: stdout is discarded).
+
+    Examples
+    --------
+    >>> import sys, tempfile
+    >>> with tempfile.TemporaryFile() as errf:
+    ...     run_group([sys.executable, "-c", "pass"], errf, 30).returncode
+    0
+    """
     import signal
 
     with subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                          stderr=errf, preexec_fn=_limit_file_size,
+                          stderr=errf, preexec_fn=limit_file_size,
                           start_new_session=True) as proc:
         try:
             proc.wait(timeout)
@@ -165,10 +195,37 @@ def _run_group(cmd: list[str], errf, timeout: float) -> subprocess.CompletedProc
     return subprocess.CompletedProcess(cmd, proc.returncode)
 
 
-def _read_capped(path: Path, limit: int, tail: bool = False) -> str:
-    """At most ``limit`` bytes of a regular file as ASCII text; :class:`MsolveError` when the
-    file is larger (``tail``: its last ``limit`` bytes instead) or not a regular file
-    (:func:`~orthoglide_cas.base.limits.read_regular`)."""
+def read_capped(path: Path, limit: int, tail: bool = False) -> str:
+    """At most ``limit`` bytes of a regular file as ASCII text.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The file msolve wrote.
+    limit : int
+        Largest size read, bytes.
+    tail : bool
+        Read the last ``limit`` bytes of a larger file instead of refusing it.
+
+    Returns
+    -------
+    str
+        The text (undecodable bytes replaced).
+
+    Raises
+    ------
+    MsolveError
+        The file is larger (without ``tail``), not a regular file
+        (:func:`~orthoglide_cas.base.limits.read_regular`) or unreadable.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.NamedTemporaryFile("w", suffix=".ms") as f:
+    ...     _ = f.write("[0]"); f.flush()
+    ...     read_capped(Path(f.name), 10)
+    '[0]'
+    """
     try:
         data = read_regular(path, limit, tail=tail)
     except (OSError, UnsafeFile) as exc:
@@ -211,7 +268,7 @@ def parse_output(text: str, names: tuple[str, ...]) -> list[IntPoly]:
     >>> parse_output(out.replace("a^3", "a^3)"), ("a", "b"))
     Traceback (most recent call last):
     ...
-    orthoglide_cas.algebra.elimination._msolve.MsolveError: msolve output: cannot parse polynomial
+    orthoglide_cas.algebra.elimination.msolve.MsolveError: msolve output: cannot parse polynomial
     ...
     """
     header = [line for line in text.splitlines() if line.startswith("#")]
@@ -279,13 +336,13 @@ def run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
         src, dst, err = Path(tmp) / "in.ms", Path(tmp) / "out.ms", Path(tmp) / "err.txt"
         src.write_text(input_text(polys, nvars))
         with open(err, "wb") as errf:
-            proc = _run_group([exe, *block, "-g", "2", "-f", str(src), "-o", str(dst)], errf,
+            proc = run_group([exe, *block, "-g", "2", "-f", str(src), "-o", str(dst)], errf,
                               TIMEOUT if timeout is None else timeout)
         if proc.returncode != 0 or not dst.is_file():
-            tail = _read_capped(err, 2**16, tail=True)
+            tail = read_capped(err, 2**16, tail=True)
             raise MsolveError(f"msolve failed (exit {proc.returncode}): "
                               f"{' '.join(tail.split())[-300:]}")
-        text = _read_capped(dst, MAX_OUTPUT)
+        text = read_capped(dst, MAX_OUTPUT)
     basis = parse_output(text, kept)
     if len(basis) > 1 and len(kept) > 1:  # flint's lex conversion: in a child, time-limited
         from orthoglide_cas.algebra.elimination._flint import lex_basis

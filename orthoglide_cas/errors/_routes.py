@@ -38,7 +38,7 @@ from orthoglide_cas.base.checks import show
 from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.kinematics.solvers import dkp_near, follow_ikp, home_label
 from orthoglide_cas.mechanism import Mechanism, angles
-from orthoglide_cas.mechanisms.orthoglide import Orthoglide, resolve
+from orthoglide_cas.mechanisms.orthoglide import Orthoglide, choose
 from orthoglide_cas.path.trajectory import JointMotion, joint_motion
 
 __all__ = ["Ops", "CLOSED", "GENERIC", "ops"]
@@ -224,9 +224,4 @@ def ops(robot, route: str = "auto") -> tuple[Ops, Orthoglide | None, Mechanism]:
     >>> o is CLOSED, og is PROTOTYPE, mech.name
     (True, True, 'orthoglide')
     """
-    if route not in ("auto", "generic"):
-        raise InputError(f"route must be 'auto' or 'generic', got {show(route)}")
-    og, mech = resolve(robot)
-    if og is None or route == "generic":
-        return GENERIC, None, mech
-    return CLOSED, og, mech
+    return choose(robot, route, CLOSED, GENERIC)

@@ -12,11 +12,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from orthoglide_cas.base.checks import show
-from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.maps import _closed, _generic
 from orthoglide_cas.mechanism import Mechanism
-from orthoglide_cas.mechanisms.orthoglide import Orthoglide, resolve
+from orthoglide_cas.mechanisms.orthoglide import Orthoglide, choose
 
 __all__ = ["Ops", "ROUTES", "ops"]
 
@@ -111,12 +109,4 @@ def ops(robot, route: str = "auto") -> tuple[Ops, Orthoglide | None, Mechanism]:
     >>> bool(np.allclose(a.max_mm, b.max_mm, rtol=1e-9, atol=0))
     True
     """
-    if route not in ("auto", "closed", "generic"):
-        raise InputError(f"route must be 'auto', 'closed' or 'generic', got {show(route)}")
-    og, mech = resolve(robot)
-    if route == "closed" and og is None:
-        raise InputError(f"route='closed' needs the Orthoglide's closed forms; {mech.name} "
-                         "has none")
-    if og is None or route == "generic":
-        return ROUTES["generic"], None, mech
-    return ROUTES["closed"], og, mech
+    return choose(robot, route, ROUTES["closed"], ROUTES["generic"], closed_route=True)

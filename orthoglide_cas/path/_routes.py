@@ -25,11 +25,9 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 
 from orthoglide_cas import kinematics as kin
-from orthoglide_cas.base.checks import show
-from orthoglide_cas.base.exceptions import InputError
 from orthoglide_cas.kinematics.solvers import follow_ikp
 from orthoglide_cas.mechanism.actuators import check_mechanism_limits
-from orthoglide_cas.mechanisms.orthoglide import ActuatorLimits, resolve
+from orthoglide_cas.mechanisms.orthoglide import ActuatorLimits, choose
 from orthoglide_cas.path.feasibility._mechanism import decide_mechanism_path
 from orthoglide_cas.path.feasibility._orthoglide import decide_orthoglide_path
 from orthoglide_cas.path.feasibility._sampled import (
@@ -211,9 +209,4 @@ def ops(robot, route: str = "auto") -> tuple[Ops, Orthoglide | None, Mechanism]:
     ...
     orthoglide_cas.base.exceptions.InputError: route must be 'auto' or 'generic', got 'closed'
     """
-    og, mech = resolve(robot)
-    if route not in ("auto", "generic"):
-        raise InputError(f"route must be 'auto' or 'generic', got {show(route)}")
-    if og is None or route == "generic":
-        return ROUTES["generic"], None, mech
-    return ROUTES["closed"], og, mech
+    return choose(robot, route, ROUTES["closed"], ROUTES["generic"])

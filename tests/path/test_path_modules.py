@@ -54,11 +54,12 @@ def test_exact_fraction_means_one_thing():
 
 
 def _resolves_or_branches(path: Path) -> list[str]:
-    """The ``resolve(...)`` calls and the ``og``/``mech`` ``is (not) None`` tests of a module."""
+    """The ``resolve(...)``/``choose(...)`` calls and the ``og``/``mech`` ``is (not) None``
+    tests of a module."""
     out = []
     for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-        if isinstance(node, ast.Call) and getattr(node.func, "id", None) == "resolve":
-            out.append(f"resolve() line {node.lineno}")
+        if isinstance(node, ast.Call) and getattr(node.func, "id", None) in ("resolve", "choose"):
+            out.append(f"{node.func.id}() line {node.lineno}")
         elif (isinstance(node, ast.Compare) and getattr(node.left, "id", None) in ("og", "mech")
               and isinstance(node.ops[0], ast.Is | ast.IsNot)):
             out.append(f"{node.left.id} is (not) None line {node.lineno}")

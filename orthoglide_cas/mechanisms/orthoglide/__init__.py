@@ -42,6 +42,7 @@ import numpy as np
 import sympy as sp  # noqa: F401 - used by the module's doctest
 
 from orthoglide_cas.base.exceptions import InputError, WorkspaceError
+from orthoglide_cas.base.numbers import show
 from orthoglide_cas.mechanism import ClosedForms, Mechanism
 from orthoglide_cas.mechanisms.orthoglide import closed as kin
 from orthoglide_cas.mechanisms.orthoglide import rates
@@ -63,7 +64,7 @@ __all__ = [
     "ORTHOGLIDE", "CLOSED_FORMS", "make_orthoglide",
     "X_SYMBOLS", "RHO_SYMBOLS", "L", "T", "ActuatorLimits", "Orthoglide", "PROTOTYPE",
     "check_robot", "exact_length", "constraints", "flint_constraints",
-    "Robot", "resolve", "as_mechanism", "as_orthoglide", "robot_name",
+    "Robot", "resolve", "choose", "as_mechanism", "as_orthoglide", "robot_name",
 ]
 
 
@@ -266,6 +267,62 @@ def resolve(robot, name: str = "robot") -> tuple[Orthoglide | None, Mechanism]:
     if isinstance(robot, Mechanism):
         return og, robot
     return og, as_mechanism(robot, name)
+
+
+def choose(robot, route: str, closed, generic, *, closed_route: bool = False):
+    """A layer's route table for ``robot``: ``(closed, og, mech)`` for the Orthoglide,
+    ``(generic, None, mech)`` for any other mechanism or under ``route="generic"``.
+
+    The one rule every layer's dispatch (``ops``) applies, so the layers agree on what "the
+    Orthoglide" is (:func:`resolve`) and on the route names.
+
+    Parameters
+    ----------
+    robot : Orthoglide or Mechanism
+        A stage's ``robot`` argument.
+    route : str
+        ``"auto"`` (the closed forms when the robot has them) or ``"generic"``; with
+        ``closed_route`` also ``"closed"`` (refused for a robot without them).
+    closed, generic : object
+        The layer's two tables.
+    closed_route : bool
+        Whether the layer accepts ``route="closed"``.
+
+    Returns
+    -------
+    tuple
+        ``(table, og, mech)``: the chosen table, the Orthoglide record (None on the generic
+        route) and the robot as a Mechanism.
+
+    Raises
+    ------
+    InputError
+        An unknown route, ``route="closed"`` for a robot without closed forms, or a robot that
+        is neither an Orthoglide nor a Mechanism.
+
+    Examples
+    --------
+    >>> choose(PROTOTYPE, "auto", "closed", "generic")[:2] == ("closed", PROTOTYPE)
+    True
+    >>> choose(ORTHOGLIDE, "generic", "closed", "generic")[:2]
+    ('generic', None)
+    >>> choose(ORTHOGLIDE, "closed", "c", "g")
+    Traceback (most recent call last):
+    ...
+    orthoglide_cas.base.exceptions.InputError: route must be 'auto' or 'generic', got 'closed'
+    """
+    names = ("auto", "closed", "generic") if closed_route else ("auto", "generic")
+    if route not in names:
+        shown = " or ".join(repr(n) for n in names) if len(names) == 2 else \
+            "'auto', 'closed' or 'generic'"
+        raise InputError(f"route must be {shown}, got {show(route)}")
+    og, mech = resolve(robot)
+    if route == "closed" and og is None:
+        raise InputError(f"route='closed' needs the Orthoglide's closed forms; {mech.name} "
+                         "has none")
+    if og is None or route == "generic":
+        return generic, None, mech
+    return closed, og, mech
 
 
 def robot_name(robot) -> str:

@@ -7,6 +7,25 @@ h(t)`` (making the ideal radical first when it is not), isolates the real roots 
 exactly with python-flint and evaluates the ``g_i`` in ball arithmetic to float accuracy.
 A positive-dimensional solution set is decided exactly and refused.
 
+Two more routes, chosen up front from the system alone (:func:`route_of`):
+
+* **univariate**: when every equation involves exactly one unknown and each unknown has
+  one (the system decouples: an IKP whose constraints each hold one joint), the real roots
+  of each univariate (their gcd) are isolated exactly by python-flint and the solutions are
+  the product of these roots (no Gröbner basis at all);
+* **msolve real isolation** (:func:`orthoglide_cas.algebra.real_isolation.isolate`, every
+  solution Krawczyk-proved, the count checked against msolve's parametrization) for systems
+  beyond the lex-basis route's reach, by the size rule of :data:`MAX_FLINT_UNKNOWNS` and
+  :data:`MAX_FLINT_BEZOUT`: more than 4 unknowns, or a Bézout number above 64.  Measured:
+  the Orthoglide and the linear Delta (3 unknowns, Bézout 8) and the 3-RPR (4 unknowns,
+  Bézout 16) stay on python-flint's lex basis (milliseconds); the 6-6 Gough–Stewart DKP
+  (7 unknowns, Bézout 3⁶·2 = 1458) is solved by msolve in about a second, where the lex basis
+  of the 7-variable ideal does not finish in minutes.  ``engine="msolve"`` forces it, when
+  msolve is installed (else the lex route runs).
+
+The result is a list (:class:`RealPoints`) that also says how many complex solutions the
+system has (:attr:`RealPoints.complex_count`) and which route ran.
+
 Examples
 --------
 >>> x, y = sp.symbols("x y")
@@ -24,7 +43,48 @@ from orthoglide_cas.algebra.balls import working_precision
 from orthoglide_cas.algebra.elimination import eliminate
 from orthoglide_cas.base.exceptions import InputError, SingularityError
 
-__all__ = ["real_solutions", "free_variable"]
+__all__ = ["real_solutions", "free_variable", "RealPoints", "route_of", "solution_count",
+           "MAX_FLINT_UNKNOWNS", "MAX_FLINT_BEZOUT"]
+
+#: The lex-basis route (python-flint) takes systems of at most this many unknowns ...
+MAX_FLINT_UNKNOWNS = 4
+#: ... and a Bézout number (the product of the total degrees) of at most this; beyond either,
+#: msolve's real isolation (when msolve is installed).
+MAX_FLINT_BEZOUT = 64
+
+
+class RealPoints(list):
+    """The real solutions (a list of float vectors), with what the solver learnt.
+
+    Attributes
+    ----------
+    complex_count : int or None
+        The complex solutions: msolve's count with multiplicity (route ``msolve``), the
+        degree of the eliminating polynomial ``h``, distinct solutions (route ``flint``),
+        the product of the univariates' distinct root counts (route ``univariate``); 0 when
+        the system has no complex solution.
+    route : str
+        ``"flint"`` (lex basis and shape), ``"univariate"`` or ``"msolve"``.
+    certified : bool
+        Every point was Krawczyk-proved by the solver itself (the msolve route).
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> sols = real_solutions([x**2 - 4, y**2 + 1], [x, y])
+    >>> sols, sols.complex_count, sols.route
+    ([], 4, 'univariate')
+    """
+
+    complex_count: int | None = None
+    route: str = "flint"
+    certified: bool = False
+
+    @classmethod
+    def of(cls, points, complex_count, route: str, certified: bool = False) -> RealPoints:
+        out = cls(points)
+        out.complex_count, out.route, out.certified = complex_count, route, certified
+        return out
 
 _SEP = sp.Symbol("_t_separating")
 
@@ -97,8 +157,158 @@ def _radical(system, unknowns, engine):
     return [*system, *extra]
 
 
-def real_solutions(polys, unknowns, engine: str = "flint") -> list[np.ndarray]:
+def route_of(polys, unknowns, engine: str = "flint") -> str:
+    """The route :func:`real_solutions` takes for a system, decided from its shape alone.
+
+    ``"univariate"`` when every non-zero equation involves exactly one unknown and every
+    unknown has one; else ``"msolve"`` when ``engine="msolve"`` or the system is beyond
+    :data:`MAX_FLINT_UNKNOWNS` unknowns or a Bézout number of :data:`MAX_FLINT_BEZOUT`, and
+    msolve is installed; else ``"flint"`` (the lex basis of the ``engine``).
+
+    Parameters
+    ----------
+    polys : sequence of sympy expressions
+    unknowns : sequence of sympy.Symbol
+    engine : str
+        As for :func:`real_solutions`.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> x, y, z, u, v = sp.symbols("x y z u v")
+    >>> route_of([x * y - 6, x - y - 1], [x, y]), route_of([x**2 - 2, y - 3], [x, y])
+    ('flint', 'univariate')
+    >>> from orthoglide_cas.algebra.elimination import available_engines
+    >>> big = route_of([x*y - 1, y*z - 1, z*u - 1, u*v - 1, v*x - 2], [x, y, z, u, v])
+    >>> big == ("msolve" if "msolve" in available_engines() else "flint")
+    True
+    """
+    unknowns = list(unknowns)
+    system = [e for e in (sp.expand(p) for p in polys) if e != 0]
+    if _decoupled(system, unknowns) is not None:
+        return "univariate"
+    return _big_route(system, unknowns, engine)
+
+
+def _big_route(system, unknowns, engine: str) -> str:
+    n = len(unknowns)
+    big = engine == "msolve" or n > MAX_FLINT_UNKNOWNS or _bezout(system, unknowns) > \
+        MAX_FLINT_BEZOUT
+    if big:
+        from orthoglide_cas.algebra.elimination import available_engines
+
+        if "msolve" in available_engines():
+            return "msolve"
+    return "flint"
+
+
+def _bezout(system, unknowns) -> int:
+    """The product of the total degrees of the ``len(unknowns)`` highest-degree equations."""
+    degrees = sorted((sp.Poly(e, *unknowns).total_degree() for e in system), reverse=True)
+    out = 1
+    for d in degrees[:len(unknowns)]:
+        out *= max(d, 1)
+    return out
+
+
+def _decoupled(system, unknowns) -> list[list[sp.Expr]] | None:
+    """Per unknown, the equations in that unknown alone, when every equation has exactly one
+    unknown and every unknown one equation at least; else None."""
+    per: list[list[sp.Expr]] = [[] for _ in unknowns]
+    index = {u: k for k, u in enumerate(unknowns)}
+    for e in system:
+        used = [index[s] for s in e.free_symbols if s in index]
+        if len(used) != 1 or len(e.free_symbols) != 1 or not e.is_polynomial() or not all(
+                c.is_Rational for c in sp.Poly(e, unknowns[used[0]]).coeffs()):
+            return None  # the lex route names what is wrong (an irrational coefficient...)
+        per[used[0]].append(e)
+    return per if system and all(per) else None
+
+
+def _univariate_roots(polys, u) -> tuple[list[float], int]:
+    """The real roots of the gcd of univariate polynomials (floats, correctly rounded up to
+    an ulp, increasing) and the number of its distinct complex roots."""
+    g = None
+    for e in polys:
+        q = sp.Poly(e, u, domain=sp.QQ)
+        g = q if g is None else g.gcd(q)
+    coeffs = [int(c) for c in reversed(g.clear_denoms()[1].all_coeffs())]
+    p = flint.fmpz_poly(coeffs)
+    p = p // p.gcd(p.derivative())
+    if p.degree() < 1:
+        if p.degree() == 0:
+            return [], 0
+        raise SingularityError(_INFINITE.format(what=f"every equation in {u} vanishes"))
+    bits = 64
+    for _ in range(8):
+        with working_precision(bits):
+            roots = [r.real for r, _m in p.complex_roots() if r.imag.is_zero()]
+            if all(float(r.rad()) <= 1e-17 * max(abs(float(r.mid())), 1e-300) for r in roots):
+                return sorted(float(r.mid()) for r in roots), p.degree()
+        bits *= 2
+    raise SingularityError("root refinement did not reach float accuracy")  # pragma: no cover
+
+
+def _product(per, unknowns) -> RealPoints:
+    import itertools
+
+    roots, count = [], 1
+    for polys, u in zip(per, unknowns, strict=True):
+        r, c = _univariate_roots(polys, u)
+        roots.append(r)
+        count *= c
+    points = [np.array(p, dtype=float) for p in itertools.product(*roots)]
+    return RealPoints.of(points, count, "univariate")
+
+
+def _isolated(system, unknowns) -> RealPoints:
+    """msolve's real isolation: Krawczyk-proved points (positive dimension: SingularityError)."""
+    from orthoglide_cas.algebra.real_isolation import isolate
+
+    try:
+        sols = isolate(system, unknowns)
+    except InputError as exc:
+        if str(exc).startswith("positive-dimensional"):
+            raise SingularityError(_INFINITE.format(what="msolve finds a solution set of "
+                                                         "positive dimension")) from None
+        raise
+    points = [np.array(p, dtype=float) for p in sols.points]
+    return RealPoints.of(points, sols.complex_count, "msolve", sols.all_certified)
+
+
+def solution_count(polys, unknowns, engine: str = "flint") -> int | None:
+    """The number of complex solutions of a square zero-dimensional system.
+
+    Parameters
+    ----------
+    polys, unknowns, engine
+        As for :func:`real_solutions`.
+
+    Returns
+    -------
+    int or None
+        :attr:`RealPoints.complex_count` of the route :func:`real_solutions` takes.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> solution_count([x**2 + y**2 - 25, x - y - 1], [x, y])
+    2
+    """
+    return real_solutions(polys, unknowns, engine).complex_count
+
+
+def real_solutions(polys, unknowns, engine: str = "flint") -> RealPoints:
     """All real solutions of a square zero-dimensional system with rational coefficients.
+
+    The route is decided up front (:func:`route_of`): a decoupled system as univariates; a
+    system beyond :data:`MAX_FLINT_UNKNOWNS` unknowns or a Bézout number of
+    :data:`MAX_FLINT_BEZOUT` (or ``engine="msolve"``) by msolve's certified real isolation;
+    else the lex basis and its shape.  Time limits: an enclosing
+    :func:`~orthoglide_cas.algebra.elimination.time_limit` bounds every route.
 
     Parameters
     ----------
@@ -106,18 +316,22 @@ def real_solutions(polys, unknowns, engine: str = "flint") -> list[np.ndarray]:
         Polynomials in ``unknowns`` only, with rational coefficients.
     unknowns : sequence of sympy.Symbol
     engine : str
-        The :func:`orthoglide_cas.algebra.elimination.eliminate` engine (default python-flint).
+        The :func:`orthoglide_cas.algebra.elimination.eliminate` engine (default python-flint)
+        of the lex route; ``"msolve"``: msolve's real isolation.
 
     Returns
     -------
-    list of numpy.ndarray
-        One float vector per distinct real solution (correctly rounded up to a few ulp),
-        ordered by the separating form ``t``.
+    RealPoints
+        A list: one float vector per distinct real solution (correctly rounded up to a few
+        ulp), ordered by the separating form ``t`` (lex route), lexicographically (univariate
+        route) or as msolve orders them; with ``complex_count`` and ``route``.
 
     Raises
     ------
     SingularityError
         If the system has infinitely many complex solutions.
+    EliminationTimeout
+        Past the enclosing time limit.
 
     Examples
     --------
@@ -136,6 +350,11 @@ def real_solutions(polys, unknowns, engine: str = "flint") -> list[np.ndarray]:
     system = [e for e in (sp.expand(p) for p in polys) if e != 0]
     if not system:
         raise SingularityError(_INFINITE.format(what="every equation vanishes identically"))
+    per = _decoupled(system, unknowns)
+    if per is not None:
+        return _product(per, unknowns)
+    if _big_route(system, unknowns, engine) == "msolve":
+        return _isolated(system, unknowns)
     radical = False
     for c in _trials(n):
         lin = _SEP - sum(ci * u for ci, u in zip(c, unknowns, strict=True))
@@ -145,7 +364,7 @@ def real_solutions(polys, unknowns, engine: str = "flint") -> list[np.ndarray]:
                              f"{[str(v) for v in res.variables]}")
         basis = list(res.int_polys)
         if len(basis) == 1 and set(basis[0]) == {(0,) * (n + 1)}:
-            return []
+            return RealPoints.of([], 0, "flint")
         free = free_variable(basis, n + 1)
         if free is not None:
             name = str(unknowns[free]) if free < n else "the separating form t"
@@ -153,7 +372,7 @@ def real_solutions(polys, unknowns, engine: str = "flint") -> list[np.ndarray]:
                 what=f"no leading term of its lex Groebner basis is a pure power of {name}"))
         shape = _shape(basis, n)
         if shape is not None and _squarefree(shape[0]):
-            return _points(*shape)
+            return RealPoints.of(_points(*shape), len(shape[0]) - 1, "flint")
         if not radical:
             system, radical = _radical(system, unknowns, engine), True
     raise SingularityError("no separating linear form found among the trials")

@@ -350,6 +350,8 @@ def mechanism_dkp(args, mech) -> int:
         raise WorkspaceError(f"no real direct kinematics of {mech.name} at "
                              f"({', '.join(joints)}) = {_fmt(rho)}")
     default = solvers.home_label(mech, "dkp")
+    counts = {"complex_count": getattr(sols, "complex_count", None),
+              "complex_poses": getattr(sols, "complex_poses", None)}
     pairs = mech.angle_pairs
     labels = [s.label for s in sols]
     # a cuspidal robot: the sign of det A does not tell its assembly modes apart, so no
@@ -357,12 +359,15 @@ def mechanism_dkp(args, mech) -> int:
     cuspidal = len(set(labels)) < len(labels)
     if cuspidal:
         sols = sorted(sols, key=lambda s: (angles(pairs, s.value), tuple(s.value)))
+    quat = solvers.quaternion_of(mech)
     if args.json:
         print(dump_json({"rho": rho.tolist(), "solutions": [
             {**({"mode": k + 1} if cuspidal else {}), "assembly": s.label,
              "X": s.value.tolist(), **({"phi": angles(pairs, s.value)} if pairs else {}),
+             **(_orientation(s.value, quat) if quat else {}),
              "default": s.label == default and not cuspidal, "certified": s.status}
-            for k, s in enumerate(sols)]}))
+            for k, s in enumerate(sols)],
+            **(counts if quat else {})}))
         return 0
     order = "phi, then the pose" if pairs else "the pose"
     print(f"{mech.name}: DKP at ({', '.join(joints)}) = {_fmt(rho)}: {len(sols)} real "
@@ -376,8 +381,37 @@ def mechanism_dkp(args, mech) -> int:
         shown = "".join(f"  phi({pose[i]},{pose[j]}) = {a:.9g} rad" for (i, j), a in
                         zip(pairs, angles(pairs, s.value), strict=True))
         key = f"{k + 1} ({s.label})" if cuspidal else s.label
+        if quat:
+            o = _orientation(s.value, quat)
+            shown = (f"  position = {_fmt(o['position'])} mm  rotation vector = "
+                     f"{_fmt(o['rotation_vector'])} rad")
         print(f"{key}  ({', '.join(pose)}) = {_fmt(s.value)}{shown}  {s.status}{mark}")
+    if quat:
+        c = counts
+        print(f"complex solutions: {c['complex_count']} in ({', '.join(pose)}), "
+              f"{c['complex_poses']} poses (q and -q are one pose: each real pose is listed "
+              "once, with w >= 0; orientation as a rotation vector, axis times angle, in rad)")
     return 0
+
+
+def _orientation(value, quat) -> dict:
+    """The pose of a unit-quaternion mechanism: ``position`` (the other pose variables, mm),
+    ``quaternion`` ``[w, i, j, k]`` (``w ≥ 0``), ``rotation_matrix``, ``rotation_vector`` (rad)."""
+    import numpy as np
+
+    from orthoglide_cas.mechanism.rotations import (
+        canonical_quaternion,
+        quaternion_to_matrix,
+        quaternion_to_rotvec,
+    )
+
+    v = np.asarray(value, dtype=float)
+    q = canonical_quaternion(v[list(quat)] / np.linalg.norm(v[list(quat)])) + 0.0
+    rest = [float(v[n]) + 0.0 for n in range(len(v)) if n not in quat]
+    return {"position": rest, "quaternion": q.tolist(),
+            "rotation_matrix": (quaternion_to_matrix(q) + 0.0).tolist(),
+            "rotation_vector": (quaternion_to_rotvec(q) + 0.0).tolist()}
+
 
 
 #: ``errors --json`` keys that name mm, and their unit-neutral names for a mechanism.

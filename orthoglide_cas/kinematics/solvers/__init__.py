@@ -31,6 +31,13 @@ with a built-in's equations gets the built-in's (:func:`closed_form`, that is
 :func:`orthoglide_cas.mechanisms.closed_forms`).  ``route`` chooses: ``"auto"`` (closed form
 when there is one), ``"generic"`` or ``"closed"``.
 
+A system beyond python-flint's lex basis (more than 4 unknowns or a Bézout number above 64:
+a Gough–Stewart platform's 7 × 7 DKP) is solved by msolve's certified real isolation, and a
+decoupled one (each constraint holding one unknown: a hexapod's IKP) as univariates
+(:func:`orthoglide_cas.algebra.real_solving.route_of`); the lists returned carry the complex
+count (:class:`Solutions`).  A DKP whose pose has a unit quaternion ``q`` with constraints
+even in it (:func:`quaternion_of`) reports each pose once, ``q`` with ``w ≥ 0``.
+
 The exact real solving is :func:`orthoglide_cas.algebra.real_solving.real_solutions` and the
 home's labels :func:`orthoglide_cas.mechanism.home_label` (both re-exported here).
 
@@ -59,12 +66,14 @@ from orthoglide_cas.kinematics.solvers._continuation import (
     label_determines_solution,
     track,
 )
+from orthoglide_cas.kinematics.solvers._quaternion import quaternion_of
 from orthoglide_cas.kinematics.solvers._solve import (
     MAX_MAGNITUDE,
     MIN_MAGNITUDE,
     ROUTES,
     ClosedForm,
     Solution,
+    Solutions,
     certify_solution,
     closed_form,
     dkp,
@@ -80,4 +89,4 @@ __all__ = ["Branch", "Branches", "follow_ikp", "follow_ikp_paths", "label_determ
            "dkp_near", "Solution", "ClosedForm", "Track", "ROUTES", "closed_form",
            "home_label", "real_solutions", "ikp_solutions", "dkp_solutions", "ikp_all",
            "dkp_all", "ikp", "dkp", "certify_solution", "track", "MAX_BOX_RADIUS",
-           "MIN_MAGNITUDE", "MAX_MAGNITUDE"]
+           "MIN_MAGNITUDE", "MAX_MAGNITUDE", "Solutions", "quaternion_of"]

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import weakref
 from fractions import Fraction
+from functools import cached_property
 
 import numpy as np
 import sympy as sp
@@ -44,16 +45,26 @@ class _Problem:
             jac = mech.A_square
         gens = (*self.unknowns, *self.givens)
         self.jac = jac
-        # det A_square as its expanded polynomial: its sign where the float determinant of the
-        # matrix cancels to 0 (entries of 1e29 whose products cancel) and on a Krawczyk box
-        self.det_num = None if kind == "ikp" else sp.lambdify(
-            gens, floated(mech.det_A), modules="numpy", dummify=True)
-        self.det_terms = None if kind == "ikp" else sympy_terms(mech.det_A, gens)
+        # a weak reference: the problems are cached per mechanism in a WeakKeyDictionary
+        self._mech, self._gens = weakref.ref(mech), gens
         self.f_num = sp.lambdify(gens, list(self.exprs), modules="numpy", dummify=True)
         self.j_num = sp.lambdify(gens, jac.tolist(), modules="numpy", dummify=True)
         self.f_terms = [sympy_terms(e, gens) for e in self.exprs]
         self.j_terms = [[sympy_terms(e, gens) for e in row] for row in jac.tolist()]
         self.n = len(self.unknowns)
+
+    # det A_square as its expanded polynomial: its sign where the float determinant of the
+    # matrix cancels to 0 (entries of 1e29 whose products cancel) and on a Krawczyk box whose
+    # ball determinant is not decided.  Built on first use: a 7 x 7 A_square (a Gough-Stewart
+    # platform's) has an expanded determinant far too large to build for every DKP.
+    @cached_property
+    def det_num(self):
+        return None if self.kind == "ikp" else sp.lambdify(
+            self._gens, floated(self._mech().det_A), modules="numpy", dummify=True)
+
+    @cached_property
+    def det_terms(self):
+        return None if self.kind == "ikp" else sympy_terms(self._mech().det_A, self._gens)
 
     def F(self, y, g) -> np.ndarray:
         return np.array(self.f_num(*y, *g), dtype=float)

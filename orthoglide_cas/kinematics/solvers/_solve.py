@@ -25,6 +25,7 @@ from orthoglide_cas.kinematics.solvers._problem import (
     _problem,
     _scale,
 )
+from orthoglide_cas.kinematics.solvers._quaternion import one_per_pose, quaternion_of
 from orthoglide_cas.mechanism import ClosedForms, Mechanism, as_coords, home_label
 from orthoglide_cas.mechanisms import closed_forms
 
@@ -239,6 +240,7 @@ def _solutions(mech, kind, given, route, certify, engine,
     _check_magnitudes(mech, kind, g)
     exact = _exact_given(mech, kind, g, checked)
     fast = _route(mech, route, kind)
+    count = None
     if fast is not None:
         values = [np.asarray(v, dtype=float) for v in fast(mech, g).values()]
         values = [v for v in values if np.all(np.isfinite(v))]
@@ -246,8 +248,9 @@ def _solutions(mech, kind, given, route, certify, engine,
     else:
         # Newton at the floats of the exact givens (an angle pair moved onto the circle)
         gn = np.array([float(v) for v in exact])
-        values = [_newton(prob, y, gn) for y in
-                  real_solutions(prob.exact_system(g, exact), prob.unknowns, engine)]
+        points = real_solutions(prob.exact_system(g, exact), prob.unknowns, engine)
+        count = points.complex_count
+        values = [_newton(prob, y, gn) for y in points]
         how = "generic"
     out = []
     gballs = [arb(flint.fmpq(v.numerator, v.denominator)) for v in exact]
@@ -260,7 +263,50 @@ def _solutions(mech, kind, given, route, certify, engine,
         out.append(Solution(y, label if label is not None else prob.label_float(y, g),
                             status, lo, hi, how))
     _check_distinct(mech, kind, g, out)
-    return sorted(out, key=lambda s: (s.label, tuple(s.value)))
+    quat = quaternion_of(mech) if kind == "dkp" else None
+    if quat is not None:
+        out = one_per_pose(out, quat, lambda s: _flipped(s, quat))
+    return Solutions.of(sorted(out, key=lambda s: (s.label, tuple(s.value))), count,
+                        None if quat is None or count is None else count // 2)
+
+
+def _flipped(s: Solution, quat) -> Solution:
+    """The same pose with ``−q`` (``F`` even in ``q``: the same label, the box negated)."""
+    v, lo, hi = s.value.copy(), s.lower.copy(), s.upper.copy()
+    for n in quat:
+        v[n], lo[n], hi[n] = -v[n] + 0.0, -hi[n], -lo[n]
+    return Solution(v, s.label, s.status, lo, hi, s.route)
+
+
+class Solutions(list):
+    """The solutions of :func:`ikp_solutions` / :func:`dkp_solutions` (a list of
+    :class:`Solution`), with the count of complex solutions when the generic route ran.
+
+    Attributes
+    ----------
+    complex_count : int or None
+        :attr:`orthoglide_cas.algebra.real_solving.RealPoints.complex_count` of the system
+        (None on a closed-form route).
+    complex_poses : int or None
+        For a DKP with a unit quaternion ``q`` (``q`` and ``−q`` one pose): half the complex
+        count; else None.
+
+    Examples
+    --------
+    >>> from orthoglide_cas.mechanisms import LINEAR_DELTA
+    >>> sols = dkp_solutions(LINEAR_DELTA, [200.0, 200.0, 200.0])
+    >>> len(sols), sols.complex_count, sols.complex_poses
+    (2, 2, None)
+    """
+
+    complex_count: int | None = None
+    complex_poses: int | None = None
+
+    @classmethod
+    def of(cls, items, complex_count, complex_poses=None) -> Solutions:
+        out = cls(items)
+        out.complex_count, out.complex_poses = complex_count, complex_poses
+        return out
 
 
 def _check_distinct(mech: Mechanism, kind: str, g: np.ndarray, sols: list[Solution]) -> None:

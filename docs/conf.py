@@ -156,7 +156,8 @@ copybutton_line_continuation_character = "\\"  # a command continued with \ is c
 #: Pages in reading order; pages that do not exist (yet) are left out, others are appended.
 PAGE_ORDER = [
     "getting-started", "model", "reproducing", "gallery", "eliminations", "certification",
-    "codegen", "design-tools", "mechanisms", "3rpr", "guarantees", "glossary", "errata", "cli",
+    "codegen", "design-tools", "mechanisms", "3rpr", "gough-stewart", "guarantees", "glossary",
+    "errata", "cli",
     "architecture", "api", "benchmarks",
 ]
 #: The gallery's index, listed in the table of contents where PAGE_ORDER says "gallery".

@@ -67,23 +67,31 @@ class RealPoints(list):
         ``"flint"`` (lex basis and shape), ``"univariate"`` or ``"msolve"``.
     certified : bool
         Every point was Krawczyk-proved by the solver itself (the msolve route).
+    complete : bool
+        No real solution is missing, decided exactly: always on the exact routes (``flint``,
+        ``univariate``); on the ``msolve`` route only when msolve's count was checked exactly
+        (:attr:`orthoglide_cas.algebra.real_isolation.RealSolutions.complete`).  A yes/no
+        decision must not rest on a list that is not complete.
 
     Examples
     --------
     >>> x, y = sp.symbols("x y")
     >>> sols = real_solutions([x**2 - 4, y**2 + 1], [x, y])
-    >>> sols, sols.complex_count, sols.route
-    ([], 4, 'univariate')
+    >>> sols, sols.complex_count, sols.route, sols.complete
+    ([], 4, 'univariate', True)
     """
 
     complex_count: int | None = None
     route: str = "flint"
     certified: bool = False
+    complete: bool = True
 
     @classmethod
-    def of(cls, points, complex_count, route: str, certified: bool = False) -> RealPoints:
+    def of(cls, points, complex_count, route: str, certified: bool = False,
+           complete: bool = True) -> RealPoints:
         out = cls(points)
         out.complex_count, out.route, out.certified = complex_count, route, certified
+        out.complete = complete
         return out
 
 _SEP = sp.Symbol("_t_separating")
@@ -276,7 +284,8 @@ def _isolated(system, unknowns) -> RealPoints:
                                                          "positive dimension")) from None
         raise
     points = [np.array(p, dtype=float) for p in sols.points]
-    return RealPoints.of(points, sols.complex_count, "msolve", sols.all_certified)
+    return RealPoints.of(points, sols.complex_count, "msolve", sols.all_certified,
+                         bool(sols.complete))
 
 
 def solution_count(polys, unknowns, engine: str = "flint") -> int | None:

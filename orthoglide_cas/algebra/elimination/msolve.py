@@ -237,6 +237,18 @@ def read_capped(path: Path, limit: int, tail: bool = False) -> str:
 def input_text(polys: list[IntPoly], nvars: int) -> str:
     """msolve's input format: variables, characteristic 0, expanded polynomials.
 
+    Parameters
+    ----------
+    polys : list of dict
+        Integer polynomials (exponent tuple → coefficient) in ``v0, v1, …``.
+    nvars : int
+        The number of variables.
+
+    Returns
+    -------
+    str
+        The text of an msolve input file.
+
     Examples
     --------
     >>> print(input_text([{(2, 0): 1, (0, 1): -1}, {(1, 1): 3}], 2))
@@ -258,6 +270,23 @@ def parse_output(text: str, names: tuple[str, ...]) -> list[IntPoly]:
 
     Checks the header (characteristic 0, variable order = ``names``, element count) and the
     bracket syntax; each polynomial goes through the package's parser.
+
+    Parameters
+    ----------
+    text : str
+        What msolve wrote to its output file.
+    names : tuple of str
+        The kept variables, in msolve's order.
+
+    Returns
+    -------
+    list of dict
+        The basis as integer polynomials (exponent tuple → coefficient) over ``names``.
+
+    Raises
+    ------
+    MsolveError
+        A header that does not match the request, or text that is not a basis.
 
     Examples
     --------
@@ -310,8 +339,31 @@ def run(polys: list[IntPoly], names: tuple[str, ...], n_elim: int,
         method: str | None = None, timeout: float | None = None) -> tuple[list[IntPoly], str]:
     """Reduced lex Gröbner basis of the elimination ideal, computed by msolve.
 
-    Raises :class:`MsolveError` when msolve fails or prints anything but the basis, and
-    ``subprocess.TimeoutExpired`` past ``timeout`` seconds (the process is killed).
+    Parameters
+    ----------
+    polys : list of dict
+        Integer polynomials (exponent tuple → coefficient) in ``names``.
+    names : tuple of str
+        The variables, the ``n_elim`` eliminated ones first.
+    n_elim : int
+        How many leading variables to eliminate (0 to ``len(names) - 1``).
+    method : str, optional
+        Not used by msolve (the engines' common signature).
+    timeout : float, optional
+        Seconds before the run is abandoned (default :data:`TIMEOUT`).
+
+    Returns
+    -------
+    tuple
+        ``(basis, method)``: the reduced lex basis over the kept variables and a description
+        of how it was computed.
+
+    Raises
+    ------
+    MsolveError
+        msolve is missing, fails or prints anything but the basis.
+    subprocess.TimeoutExpired
+        Past ``timeout`` seconds (the process group is killed).
 
     Examples
     --------

@@ -68,9 +68,11 @@ class RealPoints(list):
     certified : bool
         Every point was Krawczyk-proved by the solver itself (the msolve route).
     complete : bool
-        No real solution is missing, decided exactly: always on the exact routes (``flint``,
-        ``univariate``); on the ``msolve`` route only when msolve's count was checked exactly
-        (:attr:`orthoglide_cas.algebra.real_isolation.RealSolutions.complete`).  A yes/no
+        No real solution is missing, decided exactly: True on the exact routes (``flint``,
+        ``univariate``), False on the ``msolve`` route.  There every point is proved and the
+        real points of msolve's parametrization are counted exactly
+        (:attr:`orthoglide_cas.algebra.real_isolation.RealSolutions.complete`), but that the
+        parametrization holds every solution is msolve's (probabilistic) word.  A yes/no
         decision must not rest on a list that is not complete.
 
     Examples
@@ -285,7 +287,7 @@ def _isolated(system, unknowns) -> RealPoints:
         raise
     points = [np.array(p, dtype=float) for p in sols.points]
     return RealPoints.of(points, sols.complex_count, "msolve", sols.all_certified,
-                         bool(sols.complete))
+                         complete=False)
 
 
 def solution_count(polys, unknowns, engine: str = "flint") -> int | None:

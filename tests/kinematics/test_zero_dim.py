@@ -81,14 +81,16 @@ def test_gough_stewart_cli(capsys):
 
 
 @pytest.mark.skipif("msolve" not in available_engines(), reason="msolve not installed")
-def test_the_msolve_route_says_whether_its_count_was_checked_exactly():
-    """A list from msolve's (probabilistic) isolation is complete only when its count was
-    checked exactly; the flint route's answer agrees with it point for point."""
+def test_the_msolve_route_is_never_called_complete():
+    """A list from msolve's (probabilistic) isolation is not complete (no yes/no decision may
+    rest on it) even when every point is proved; the flint route's exact answer agrees with
+    it point for point."""
     x, y = sp.symbols("x y")
     system = [x**2 + y**2 - 25, x * y - 12]
     by_msolve = real_solutions(system, [x, y], engine="msolve")
     by_flint = real_solutions(system, [x, y])
-    assert by_msolve.route == "msolve" and by_msolve.complete and by_flint.complete
+    assert by_msolve.route == "msolve" and by_msolve.certified and not by_msolve.complete
+    assert by_flint.complete
     assert by_msolve.complex_count == 4 == len(by_flint)
     key = sorted(tuple(np.round(p, 9)) for p in by_flint)
     assert sorted(tuple(np.round(p, 9)) for p in by_msolve) == key

@@ -269,7 +269,7 @@ def _solutions(bs: BranchSystem, X: tuple[Fraction, ...]):
     unknowns = (*bs.joints, *bs.algebraic)
     found = real_solutions(polys, unknowns)
     if not found.complete:
-        return None  # msolve's count not checked exactly: a solution may be missing
+        return None  # msolve's (probabilistic) isolation: a solution could be missing
     for k, (sym, alg) in enumerate(bs.algebraic.items()):
         roots = [float(r) for r in sp.Poly(alg.minpoly(sym), sym).real_roots()]
         mine = min(roots, key=lambda r: abs(r - float(alg)))
